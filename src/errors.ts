@@ -1,0 +1,10 @@
+/** Every error planar-mirror throws carries this prefix, so a console line names its source. */
+export const ERROR_PREFIX = 'planar-mirror:';
+
+/** An error thrown at one of planar-mirror's public edges (a parser, a loader, the GL layer). */
+export class PlanarMirrorError extends Error {
+  constructor(message: string) {
+    super(`${ERROR_PREFIX} ${message}`);
+    this.name = 'PlanarMirrorError';
+  }
+}
