@@ -1,0 +1,629 @@
+import { LitElement, css, html, type PropertyValues } from 'lit';
+import type { FrameStats } from '../gl/gl-device';
+import { createWebGL2Context } from '../gl/context';
+import { WebGLUnavailableError } from '../gl/webgl-unavailable-error';
+import { Mirror, type ClippingMode, type MirrorOptions } from '../render/mirror';
+import { MASKING_MODES, MAX_RECURSION, Renderer, type MaskingMode } from '../render/renderer';
+import { Scene } from '../scene/scene';
+import { BobbingTeapot } from '../scene/teapot-preset';
+import {
+  parseCameraOrbit,
+  parseChoice,
+  parseInteger,
+  parseNumberInRange,
+  parseShadowMapSize,
+  parseSwitch,
+  parseVector3,
+} from './attribute-parsers';
+import { CameraControls, type Orbit } from './camera-controls';
+import { applyMirrorAttribute, isMirrorAttribute, MIRROR_ATTRIBUTES, type MirrorAttribute } from './mirror-attributes';
+import { messageOf, reportError } from './report-error';
+
+/** Scene presets: the built-in teapot scene, or an empty stage for the page to fill. */
+export type ScenePreset = 'teapot' | 'none';
+const PRESETS: readonly ScenePreset[] = ['teapot', 'none'];
+
+/** The drawing buffer follows the device pixel ratio up to this cap (cost grows with its square). */
+export const MAX_PIXEL_RATIO = 2;
+
+const ELEMENT_ATTRIBUTES = [
+  'masking',
+  'recursion',
+  'shadows',
+  'shadow-map-size',
+  'paused',
+  'time',
+  'camera-orbit',
+  'camera-target',
+  'camera-controls',
+  'preset',
+  'alt',
+] as const;
+type ElementAttribute = (typeof ELEMENT_ATTRIBUTES)[number];
+
+const DEFAULT_ORBIT: Orbit = Object.freeze({ azimuth: 30, elevation: 25, distance: 9 }) as Orbit;
+
+/**
+ * `<planar-mirror>`: a 3D scene with real-time planar mirrors (stencil-masked, obliquely
+ * clipped, shadow-mapped). Its own attributes describe its first mirror; more mirrors are
+ * `<mirror-surface>` children.
+ *
+ * @element planar-mirror
+ * @slot - Fallback content, shown when WebGL2 is unavailable.
+ * @fires load - Once, when the first frame is on screen.
+ * @fires error - A CustomEvent whose detail is {@link PlanarMirrorErrorDetail}: a bad attribute value, no WebGL2, a lost context.
+ * @fires camera-change - After the user moved the camera with the controls.
+ * @csspart canvas - The canvas the scene is drawn in.
+ * @cssprop [--planar-mirror-focus-ring=2px solid #4c9ffe] - The focus ring with camera-controls.
+ */
+export class PlanarMirrorElement extends LitElement {
+  static override styles = css`
+    :host {
+      display: inline-block;
+      position: relative;
+      width: 300px;
+      height: 150px;
+      contain: content;
+    }
+    :host(:focus-visible) {
+      outline: var(--planar-mirror-focus-ring, 2px solid #4c9ffe);
+      outline-offset: 2px;
+    }
+    canvas {
+      display: block;
+      width: 100%;
+      height: 100%;
+      touch-action: none;
+    }
+    :host([camera-controls]) canvas {
+      cursor: grab;
+    }
+    .fallback[hidden] {
+      display: none;
+    }
+  `;
+
+  static override get observedAttributes(): string[] {
+    return [...super.observedAttributes, ...MIRROR_ATTRIBUTES, ...ELEMENT_ATTRIBUTES];
+  }
+
+  /** The objects drawn: add and remove your own {@link SceneObject}s. */
+  readonly scene = new Scene();
+
+  private readonly firstMirror = new Mirror();
+  private readonly childMirrors = new Map<Element, Mirror>();
+  private mirrorList: Mirror[] = [this.firstMirror];
+  private maskingValue: MaskingMode = 'stencil';
+  private recursionValue = 1;
+  private shadowsValue = true;
+  private shadowMapSizeValue = 1024;
+  private pausedValue = false;
+  private timeValue = 0;
+  private readonly orbit: Orbit = { ...DEFAULT_ORBIT };
+  private readonly target: [number, number, number] = [0, 0.5, 0];
+  private cameraControlsValue = false;
+  private presetValue: ScenePreset = 'teapot';
+  private altValue = 'A 3D scene with a mirror';
+  private readonly presetObjects = [new BobbingTeapot()];
+
+  private canvas: HTMLCanvasElement | null = null;
+  private renderer: Renderer | null = null;
+  private failed = false;
+  private loaded = false;
+  private frameHandle = 0;
+  private lastFrameTime: number | null = null;
+  private visibleOnScreen = true;
+  private reducedMotion = false;
+  private cssWidth = 0;
+  private cssHeight = 0;
+  private controls: CameraControls | null = null;
+  private resizeObserver: ResizeObserver | null = null;
+  private intersectionObserver: IntersectionObserver | null = null;
+  private mutationObserver: MutationObserver | null = null;
+  private motionQuery: MediaQueryList | null = null;
+
+  constructor() {
+    super();
+    this.scene.onChange = (removed) => {
+      if (removed && this.renderer) removed.releaseGPU?.(this.renderer.device);
+      this.requestRender();
+    };
+    this.applyPreset();
+  }
+
+  // ---- Typed properties (each mirrors an attribute; bad values warn and are ignored) ----
+
+  /** The first mirror's plane a, b, c, d (normal towards the reflecting side). */
+  get plane(): [number, number, number, number] {
+    const p = this.firstMirror.plane;
+    return [p[0], p[1], p[2], p[3]];
+  }
+  set plane(value: readonly number[] | string) {
+    this.setFromProperty('plane', listText(value));
+  }
+
+  /** Opacity of the first mirror's surface over its reflection: 0 a perfect mirror, 1 opaque. */
+  get alpha(): number {
+    return this.firstMirror.alpha;
+  }
+  set alpha(value: number) {
+    this.setFromProperty('alpha', String(value));
+  }
+
+  /** How geometry behind the mirror is kept out of it: 'oblique', 'discard' or 'none'. */
+  get clipping(): ClippingMode {
+    return this.firstMirror.clipping;
+  }
+  set clipping(value: ClippingMode) {
+    this.setFromProperty('clipping', String(value));
+  }
+
+  /** The first mirror's width and height. */
+  get size(): [number, number] {
+    return [this.firstMirror.size[0], this.firstMirror.size[1]];
+  }
+  set size(value: readonly number[] | string) {
+    this.setFromProperty('size', listText(value));
+  }
+
+  /** The first mirror's up direction hint, or null for the default. */
+  get up(): [number, number, number] | null {
+    const m = this.firstMirror;
+    return m.hasUpHint ? [m.up[0], m.up[1], m.up[2]] : null;
+  }
+  set up(value: readonly number[] | string | null) {
+    this.setFromProperty('up', value === null ? null : listText(value));
+  }
+
+  /** Whether the first mirror's opacity rises towards grazing angles. */
+  get fresnel(): boolean {
+    return this.firstMirror.material.fresnel;
+  }
+  set fresnel(value: boolean) {
+    this.setFromProperty('fresnel', value ? 'on' : 'off');
+  }
+
+  /** 'stencil' keeps reflections inside their mirrors; 'none' shows the leak. */
+  get masking(): MaskingMode {
+    return this.maskingValue;
+  }
+  set masking(value: MaskingMode) {
+    this.setFromProperty('masking', String(value));
+  }
+
+  /** Bounces drawn: 1 is a plain mirror, 2 or more shows mirrors inside mirrors (max {@link MAX_RECURSION}). */
+  get recursion(): number {
+    return this.recursionValue;
+  }
+  set recursion(value: number) {
+    this.setFromProperty('recursion', String(value));
+  }
+
+  /** Shadow mapping on or off. */
+  get shadows(): boolean {
+    return this.shadowsValue;
+  }
+  set shadows(value: boolean) {
+    this.setFromProperty('shadows', value ? 'on' : 'off');
+  }
+
+  /** The shadow map's width and height in texels (a power of two, 128..4096). */
+  get shadowMapSize(): number {
+    return this.shadowMapSizeValue;
+  }
+  set shadowMapSize(value: number) {
+    this.setFromProperty('shadow-map-size', String(value));
+  }
+
+  /** Stops the animation clock. */
+  get paused(): boolean {
+    return this.pausedValue;
+  }
+  set paused(value: boolean) {
+    this.setFromProperty('paused', value ? 'on' : 'off');
+  }
+
+  /** The animation clock in seconds; set it to show an exact moment. */
+  get time(): number {
+    return this.timeValue;
+  }
+  set time(value: number) {
+    this.setFromProperty('time', String(value));
+  }
+
+  /** [azimuth°, elevation°, distance]. */
+  get cameraOrbit(): [number, number, number] {
+    return [this.orbit.azimuth, this.orbit.elevation, this.orbit.distance];
+  }
+  set cameraOrbit(value: readonly number[] | string) {
+    this.setFromProperty('camera-orbit', listText(value));
+  }
+
+  /** The point the camera orbits and looks at. */
+  get cameraTarget(): [number, number, number] {
+    return [...this.target];
+  }
+  set cameraTarget(value: readonly number[] | string) {
+    this.setFromProperty('camera-target', listText(value));
+  }
+
+  /** Orbit with pointer, touch and keyboard. */
+  get cameraControls(): boolean {
+    return this.cameraControlsValue;
+  }
+  set cameraControls(value: boolean) {
+    this.setFromProperty('camera-controls', value ? 'on' : 'off');
+  }
+
+  /** 'teapot' (the built-in scene) or 'none' (an empty stage). */
+  get preset(): ScenePreset {
+    return this.presetValue;
+  }
+  set preset(value: ScenePreset) {
+    this.setFromProperty('preset', String(value));
+  }
+
+  /** The text alternative of the rendered image. */
+  get alt(): string {
+    return this.altValue;
+  }
+  set alt(value: string) {
+    this.setFromProperty('alt', String(value));
+  }
+
+  /** The last frame's costs: draw calls, reflection passes, culled mirrors and objects. */
+  get stats(): Readonly<FrameStats> | null {
+    return this.renderer ? { ...this.renderer.stats } : null;
+  }
+
+  /** Every mirror drawn: the element's own first, then the `<mirror-surface>` children and script-added ones. */
+  get mirrors(): readonly Mirror[] {
+    return this.mirrorList;
+  }
+
+  /** Adds a mirror from script; returns the handle to pass to {@link removeMirror}. */
+  addMirror(options: MirrorOptions = {}): Mirror {
+    const mirror = new Mirror(options);
+    this.mirrorList = [...this.mirrorList, mirror];
+    this.requestRender();
+    return mirror;
+  }
+
+  removeMirror(mirror: Mirror): void {
+    if (mirror === this.firstMirror || !this.mirrorList.includes(mirror)) return;
+    this.mirrorList = this.mirrorList.filter((m) => m !== mirror);
+    if (this.renderer) mirror.releaseGPU(this.renderer.device);
+    this.requestRender();
+  }
+
+  /** Draws a frame now and returns it as a data URL (for screenshots and tests). */
+  toDataURL(type = 'image/png'): string {
+    this.drawFrame();
+    return this.canvas?.toDataURL(type) ?? '';
+  }
+
+  /** Asks for a frame (after changing scene objects from script). */
+  requestRender(): void {
+    if (this.frameHandle === 0 && this.isConnected && this.renderer) {
+      this.frameHandle = requestAnimationFrame(this.onAnimationFrame);
+    }
+  }
+
+  // ---- Attributes ----
+
+  override attributeChangedCallback(name: string, old: string | null, value: string | null): void {
+    if (isMirrorAttribute(name) || (ELEMENT_ATTRIBUTES as readonly string[]).includes(name)) {
+      if (old !== value) this.applyAttribute(name as MirrorAttribute | ElementAttribute, value, name);
+      return;
+    }
+    super.attributeChangedCallback(name, old, value);
+  }
+
+  private setFromProperty(attribute: MirrorAttribute | ElementAttribute, text: string | null): void {
+    this.applyAttribute(attribute, text, attribute);
+  }
+
+  /** Parses and applies a value; a bad one is reported and the last good value kept. */
+  private applyAttribute(name: MirrorAttribute | ElementAttribute, text: string | null, label: string): void {
+    try {
+      if (isMirrorAttribute(name)) applyMirrorAttribute(this.firstMirror, name, text);
+      else this.applyElementAttribute(name, text);
+    } catch (error) {
+      reportError(this, { type: 'attribute', message: messageOf(error), attribute: label, value: text ?? '' });
+      return;
+    }
+    this.requestRender();
+  }
+
+  private applyElementAttribute(name: ElementAttribute, text: string | null): void {
+    const present = text !== null;
+    switch (name) {
+      case 'masking':
+        this.maskingValue = present ? parseChoice(text, 'masking', MASKING_MODES) : 'stencil';
+        return;
+      case 'recursion': {
+        const value = present ? parseInteger(text, 'recursion', 1, Number.MAX_SAFE_INTEGER) : 1;
+        if (value > MAX_RECURSION) {
+          reportError(this, {
+            type: 'attribute',
+            message: `recursion is clamped to ${MAX_RECURSION}: each level redraws the scene per visible mirror, and the stencil counts levels`,
+            attribute: 'recursion',
+            value: text ?? '',
+          });
+        }
+        this.recursionValue = Math.min(value, MAX_RECURSION);
+        return;
+      }
+      case 'shadows':
+        this.shadowsValue = present ? parseSwitch(text, 'shadows') : true;
+        return;
+      case 'shadow-map-size':
+        this.shadowMapSizeValue = present ? parseShadowMapSize(text, 'shadow-map-size') : 1024;
+        return;
+      case 'paused':
+        this.pausedValue = present ? parseSwitch(text, 'paused') : false;
+        if (!this.pausedValue) this.lastFrameTime = null;
+        return;
+      case 'time':
+        this.timeValue = present ? parseNumberInRange(text, 'time', 0, 1e9) : 0;
+        return;
+      case 'camera-orbit': {
+        const [azimuth, elevation, distance] = present ? parseCameraOrbit(text, 'camera-orbit') : [30, 25, 9];
+        Object.assign(this.orbit, { azimuth, elevation, distance });
+        return;
+      }
+      case 'camera-target': {
+        const target = present ? parseVector3(text, 'camera-target') : [0, 0.5, 0];
+        this.target.splice(0, 3, ...target);
+        return;
+      }
+      case 'camera-controls':
+        this.cameraControlsValue = present ? parseSwitch(text, 'camera-controls') : false;
+        this.updateControls();
+        return;
+      case 'preset':
+        this.presetValue = present ? parseChoice(text, 'preset', PRESETS) : 'teapot';
+        this.applyPreset();
+        return;
+      case 'alt':
+        this.altValue = text ?? 'A 3D scene with a mirror';
+        this.requestUpdate();
+        return;
+    }
+  }
+
+  // ---- Lifecycle ----
+
+  override connectedCallback(): void {
+    super.connectedCallback();
+    this.observeChildren();
+    if (typeof matchMedia === 'function') {
+      this.motionQuery = matchMedia('(prefers-reduced-motion: reduce)');
+      this.reducedMotion = this.motionQuery.matches;
+      this.motionQuery.addEventListener('change', this.onMotionPreference);
+    }
+    if (this.canvas) this.start();
+  }
+
+  override disconnectedCallback(): void {
+    super.disconnectedCallback();
+    this.stop();
+    this.mutationObserver?.disconnect();
+    this.mutationObserver = null;
+    this.motionQuery?.removeEventListener('change', this.onMotionPreference);
+    this.motionQuery = null;
+  }
+
+  protected override render(): unknown {
+    return html`<canvas part="canvas" role="img" aria-label=${this.altValue} ?hidden=${this.failed}></canvas>
+      <div class="fallback" ?hidden=${!this.failed}><slot></slot></div>`;
+  }
+
+  protected override firstUpdated(changed: PropertyValues): void {
+    super.firstUpdated(changed);
+    this.canvas = this.renderRoot.querySelector('canvas');
+    this.canvas?.addEventListener('webglcontextlost', this.onContextLost);
+    this.canvas?.addEventListener('webglcontextrestored', this.onContextRestored);
+    if (this.isConnected) this.start();
+  }
+
+  /** Creates the GL resources and starts observing size, visibility and children. */
+  private start(): void {
+    if (!this.canvas || this.renderer || this.failed) return;
+    try {
+      const gl = createWebGL2Context(this.canvas);
+      this.renderer = new Renderer(gl, this.scene);
+    } catch (error) {
+      this.failed = error instanceof WebGLUnavailableError;
+      reportError(this, {
+        type: error instanceof WebGLUnavailableError ? 'webgl-unavailable' : 'render',
+        message: messageOf(error),
+      });
+      this.requestUpdate();
+      return;
+    }
+    this.resizeObserver = new ResizeObserver(this.onResize);
+    this.resizeObserver.observe(this);
+    if (typeof IntersectionObserver === 'function') {
+      this.intersectionObserver = new IntersectionObserver(this.onIntersection);
+      this.intersectionObserver.observe(this);
+    }
+    this.updateControls();
+    const rect = this.getBoundingClientRect();
+    this.cssWidth = rect.width;
+    this.cssHeight = rect.height;
+    this.requestRender();
+  }
+
+  /** Stops the frame loop and frees every GPU resource (the element may be connected again). */
+  private stop(): void {
+    if (this.frameHandle) cancelAnimationFrame(this.frameHandle);
+    this.frameHandle = 0;
+    this.lastFrameTime = null;
+    this.resizeObserver?.disconnect();
+    this.resizeObserver = null;
+    this.intersectionObserver?.disconnect();
+    this.intersectionObserver = null;
+    this.controls?.dispose();
+    this.controls = null;
+    if (this.renderer) {
+      // The context stays with the canvas (a reconnect reuses it); everything made on it goes.
+      this.renderer.mirrors = this.mirrorList;
+      this.renderer.dispose();
+      this.renderer = null;
+    }
+  }
+
+  private isAnimating(): boolean {
+    return !this.pausedValue && !this.reducedMotion && this.visibleOnScreen;
+  }
+
+  private readonly onAnimationFrame = (now: number): void => {
+    this.frameHandle = 0;
+    if (this.isAnimating()) {
+      if (this.lastFrameTime !== null) this.timeValue += Math.min(0.1, (now - this.lastFrameTime) / 1000);
+      this.lastFrameTime = now;
+    } else {
+      this.lastFrameTime = null;
+    }
+    this.drawFrame();
+    if (this.isAnimating()) this.requestRender();
+  };
+
+  /** Brings the renderer up to date with the element and draws one frame. */
+  private drawFrame(): void {
+    const renderer = this.renderer;
+    const canvas = this.canvas;
+    if (!renderer || !canvas || renderer.device.gl.isContextLost()) return;
+    const ratio = Math.min(MAX_PIXEL_RATIO, window.devicePixelRatio || 1);
+    const width = Math.max(1, Math.round(this.cssWidth * ratio));
+    const height = Math.max(1, Math.round(this.cssHeight * ratio));
+    if (canvas.width !== width) canvas.width = width;
+    if (canvas.height !== height) canvas.height = height;
+    renderer.setSize(width, height);
+    const settings = renderer.settings;
+    settings.masking = this.maskingValue;
+    settings.recursion = this.recursionValue;
+    settings.shadows = this.shadowsValue;
+    settings.shadowMapSize = this.shadowMapSizeValue;
+    const camera = renderer.camera;
+    camera.azimuth = this.orbit.azimuth;
+    camera.elevation = this.orbit.elevation;
+    camera.distance = this.orbit.distance;
+    camera.target[0] = this.target[0];
+    camera.target[1] = this.target[1];
+    camera.target[2] = this.target[2];
+    renderer.mirrors = this.mirrorList;
+    this.scene.update(this.timeValue);
+    try {
+      renderer.render();
+    } catch (error) {
+      reportError(this, { type: 'render', message: messageOf(error) });
+      return;
+    }
+    if (!this.loaded && this.cssWidth > 0 && this.cssHeight > 0) {
+      this.loaded = true;
+      this.dispatchEvent(new Event('load'));
+    }
+  }
+
+  private readonly onResize = (entries: ResizeObserverEntry[]): void => {
+    const box = entries[entries.length - 1].contentRect;
+    if (box.width === this.cssWidth && box.height === this.cssHeight) return;
+    this.cssWidth = box.width;
+    this.cssHeight = box.height;
+    this.requestRender();
+  };
+
+  private readonly onIntersection = (entries: IntersectionObserverEntry[]): void => {
+    this.visibleOnScreen = entries[entries.length - 1].isIntersecting;
+    this.requestRender();
+  };
+
+  private readonly onMotionPreference = (event: MediaQueryListEvent): void => {
+    this.reducedMotion = event.matches;
+    this.requestRender();
+  };
+
+  private readonly onContextLost = (event: Event): void => {
+    event.preventDefault();
+    if (!this.renderer) return;
+    if (this.frameHandle) cancelAnimationFrame(this.frameHandle);
+    this.frameHandle = 0;
+    // GPU objects are gone with the context; forget them so they are rebuilt on restore.
+    for (const object of this.scene.objects) object.releaseGPU?.(this.renderer.device);
+    for (const mirror of this.mirrorList) mirror.releaseGPU(this.renderer.device);
+    this.renderer = null;
+    reportError(this, { type: 'context-lost', message: 'the WebGL context was lost; waiting for it to be restored' });
+  };
+
+  private readonly onContextRestored = (): void => {
+    if (!this.canvas || this.renderer) return;
+    try {
+      this.renderer = new Renderer(createWebGL2Context(this.canvas), this.scene);
+    } catch (error) {
+      reportError(this, { type: 'render', message: messageOf(error) });
+      return;
+    }
+    this.dispatchEvent(new Event('context-restored'));
+    this.requestRender();
+  };
+
+  private updateControls(): void {
+    const wanted = this.cameraControlsValue && this.isConnected;
+    if (wanted && !this.controls) {
+      this.controls = new CameraControls(this, this.orbit, this.onControlsChange);
+      if (!this.hasAttribute('tabindex')) this.tabIndex = 0;
+    } else if (!wanted && this.controls) {
+      this.controls.dispose();
+      this.controls = null;
+      if (this.getAttribute('tabindex') === '0') this.removeAttribute('tabindex');
+    }
+  }
+
+  private readonly onControlsChange = (): void => {
+    this.requestRender();
+    this.dispatchEvent(new Event('camera-change'));
+  };
+
+  private applyPreset(): void {
+    for (const object of this.presetObjects) this.scene.remove(object);
+    if (this.presetValue === 'teapot') for (const object of this.presetObjects) this.scene.add(object);
+  }
+
+  // ---- <mirror-surface> children ----
+
+  private observeChildren(): void {
+    this.mutationObserver = new MutationObserver(() => this.collectChildMirrors());
+    this.mutationObserver.observe(this, { childList: true });
+    this.collectChildMirrors();
+  }
+
+  /** Rebuilds the mirror list from the `<mirror-surface>` children (in document order). */
+  collectChildMirrors(): void {
+    const scriptMirrors = this.mirrorList.filter((m) => m !== this.firstMirror && ![...this.childMirrors.values()].includes(m));
+    const seen = new Map<Element, Mirror>();
+    for (const child of Array.from(this.children)) {
+      const mirror = (child as { mirror?: unknown }).mirror;
+      if (child.localName === 'mirror-surface' && mirror instanceof Mirror) seen.set(child, mirror);
+    }
+    for (const [child, mirror] of this.childMirrors) {
+      if (!seen.has(child) && this.renderer) mirror.releaseGPU(this.renderer.device);
+    }
+    this.childMirrors.clear();
+    for (const [child, mirror] of seen) this.childMirrors.set(child, mirror);
+    this.mirrorList = [this.firstMirror, ...seen.values(), ...scriptMirrors];
+    this.requestRender();
+  }
+}
+
+function listText(value: readonly number[] | string | ArrayLike<number>): string {
+  if (typeof value === 'string') return value;
+  return Array.from(value as ArrayLike<number>, (v) => String(v)).join(' ');
+}
+
+declare global {
+  interface HTMLElementTagNameMap {
+    'planar-mirror': PlanarMirrorElement;
+  }
+}

@@ -1,0 +1,26 @@
+/** What an `error` event carries in its `detail`. */
+export interface PlanarMirrorErrorDetail {
+  /** 'attribute' (a bad attribute or property value), 'webgl-unavailable', 'context-lost', 'render', 'scene'. */
+  type: 'attribute' | 'webgl-unavailable' | 'context-lost' | 'render' | 'scene';
+  message: string;
+  /** For type 'attribute': the attribute (or property) name. */
+  attribute?: string;
+  /** For type 'attribute': the rejected value, as given. */
+  value?: string;
+}
+
+/**
+ * Tells the page that something went wrong without throwing into it: a console warning that
+ * names the element, the attribute and the value, and a plain `error` CustomEvent
+ * (not bubbling, as model-viewer's) whose detail says the same.
+ */
+export function reportError(host: HTMLElement, detail: PlanarMirrorErrorDetail): void {
+  const where = detail.attribute === undefined ? '' : ` ${detail.attribute}=${JSON.stringify(detail.value ?? '')}`;
+  console.warn(`<${host.localName}>${where}: ${detail.message}`);
+  host.dispatchEvent(new CustomEvent<PlanarMirrorErrorDetail>('error', { detail }));
+}
+
+/** The message of anything thrown, without our prefix (the warning adds context of its own). */
+export function messageOf(error: unknown): string {
+  return error instanceof Error ? error.message : String(error);
+}

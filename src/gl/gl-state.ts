@@ -1,0 +1,222 @@
+import { GL_CCW, GL_CW } from './gl-constants';
+import type { RenderState } from './render-state';
+
+/**
+ * The one place GL state changes happen. Every setter compares with the cached value first
+ * (OGL, three.js's WebGLState), so passes can declare their full state without paying for it.
+ * After a context restore, {@link reset} forgets the cache so every value is set again.
+ */
+export class GLState {
+  /** GL calls that were actually made (the rest were answered from the cache). */
+  stateChanges = 0;
+
+  private depthTest: boolean | null = null;
+  private depthFunc = -1;
+  private depthWrite: boolean | null = null;
+  private depthAtFar: boolean | null = null;
+  private colorWrite: boolean | null = null;
+  private cull: boolean | null = null;
+  private frontFaceCW: boolean | null = null;
+  private blend: boolean | null = null;
+  private blendSrc = -1;
+  private blendDst = -1;
+  private stencilTest: boolean | null = null;
+  private stencilFunc = -1;
+  private stencilRef = -1;
+  private stencilFail = -1;
+  private stencilDepthFail = -1;
+  private stencilPass = -1;
+  private polygonOffset: boolean | null = null;
+  private scissor: boolean | null = null;
+  private readonly scissorBox = new Int32Array([-1, -1, -1, -1]);
+  private readonly viewportBox = new Int32Array([-1, -1, -1, -1]);
+  private program: WebGLProgram | null = null;
+  private vertexArray: WebGLVertexArrayObject | null = null;
+  private framebuffer: WebGLFramebuffer | null | undefined = undefined;
+  private readonly textures: (WebGLTexture | null | undefined)[] = [];
+  private activeUnit = -1;
+
+  constructor(readonly gl: WebGL2RenderingContext) {}
+
+  /** Forgets every cached value (after a context restore or foreign GL calls). */
+  reset(): void {
+    this.depthTest = this.depthWrite = this.depthAtFar = this.colorWrite = null;
+    this.cull = this.frontFaceCW = this.blend = this.stencilTest = this.scissor = this.polygonOffset = null;
+    this.depthFunc = this.blendSrc = this.blendDst = -1;
+    this.stencilFunc = this.stencilRef = this.stencilFail = this.stencilDepthFail = this.stencilPass = -1;
+    this.scissorBox.fill(-1);
+    this.viewportBox.fill(-1);
+    this.program = this.vertexArray = null;
+    this.framebuffer = undefined;
+    this.textures.length = 0;
+    this.activeUnit = -1;
+  }
+
+  /** Applies a declared render state, with `stencilRef` for its stencil function. */
+  apply(state: RenderState, stencilRef = 0): void {
+    const gl = this.gl;
+    if (this.depthTest !== state.depthTest) {
+      if (state.depthTest) gl.enable(gl.DEPTH_TEST);
+      else gl.disable(gl.DEPTH_TEST);
+      this.depthTest = state.depthTest;
+      this.stateChanges++;
+    }
+    if (this.depthFunc !== state.depthFunc) {
+      gl.depthFunc(state.depthFunc);
+      this.depthFunc = state.depthFunc;
+      this.stateChanges++;
+    }
+    if (this.depthWrite !== state.depthWrite) {
+      gl.depthMask(state.depthWrite);
+      this.depthWrite = state.depthWrite;
+      this.stateChanges++;
+    }
+    if (this.depthAtFar !== state.depthAtFar) {
+      gl.depthRange(state.depthAtFar ? 1 : 0, 1);
+      this.depthAtFar = state.depthAtFar;
+      this.stateChanges++;
+    }
+    if (this.colorWrite !== state.colorWrite) {
+      const on = state.colorWrite;
+      gl.colorMask(on, on, on, on);
+      this.colorWrite = on;
+      this.stateChanges++;
+    }
+    if (this.cull !== state.cullBackFaces) {
+      if (state.cullBackFaces) gl.enable(gl.CULL_FACE);
+      else gl.disable(gl.CULL_FACE);
+      this.cull = state.cullBackFaces;
+      this.stateChanges++;
+    }
+    if (this.blend !== state.blend) {
+      if (state.blend) gl.enable(gl.BLEND);
+      else gl.disable(gl.BLEND);
+      this.blend = state.blend;
+      this.stateChanges++;
+    }
+    if (state.blend && (this.blendSrc !== state.blendSrc || this.blendDst !== state.blendDst)) {
+      gl.blendFunc(state.blendSrc, state.blendDst);
+      this.blendSrc = state.blendSrc;
+      this.blendDst = state.blendDst;
+      this.stateChanges++;
+    }
+    if (this.polygonOffset !== state.polygonOffset) {
+      if (state.polygonOffset) {
+        gl.enable(gl.POLYGON_OFFSET_FILL);
+        gl.polygonOffset(2, 4);
+      } else gl.disable(gl.POLYGON_OFFSET_FILL);
+      this.polygonOffset = state.polygonOffset;
+      this.stateChanges++;
+    }
+    if (this.stencilTest !== state.stencilTest) {
+      if (state.stencilTest) gl.enable(gl.STENCIL_TEST);
+      else gl.disable(gl.STENCIL_TEST);
+      this.stencilTest = state.stencilTest;
+      this.stateChanges++;
+    }
+    if (!state.stencilTest) return;
+    if (this.stencilFunc !== state.stencilFunc || this.stencilRef !== stencilRef) {
+      gl.stencilFunc(state.stencilFunc, stencilRef, 0xff);
+      this.stencilFunc = state.stencilFunc;
+      this.stencilRef = stencilRef;
+      this.stateChanges++;
+    }
+    if (
+      this.stencilFail !== state.stencilFail ||
+      this.stencilDepthFail !== state.stencilDepthFail ||
+      this.stencilPass !== state.stencilPass
+    ) {
+      gl.stencilOp(state.stencilFail, state.stencilDepthFail, state.stencilPass);
+      this.stencilFail = state.stencilFail;
+      this.stencilDepthFail = state.stencilDepthFail;
+      this.stencilPass = state.stencilPass;
+      this.stateChanges++;
+    }
+  }
+
+  /** Counter-clockwise front faces normally; clockwise under an odd number of reflections. */
+  setFrontFaceClockwise(clockwise: boolean): void {
+    if (this.frontFaceCW === clockwise) return;
+    this.gl.frontFace(clockwise ? GL_CW : GL_CCW);
+    this.frontFaceCW = clockwise;
+    this.stateChanges++;
+  }
+
+  /** Restricts drawing to a rectangle in framebuffer pixels, or lifts the restriction (null). */
+  setScissor(x: number, y: number, width: number, height: number): void {
+    const gl = this.gl;
+    if (this.scissor !== true) {
+      gl.enable(gl.SCISSOR_TEST);
+      this.scissor = true;
+      this.stateChanges++;
+    }
+    const box = this.scissorBox;
+    if (box[0] !== x || box[1] !== y || box[2] !== width || box[3] !== height) {
+      gl.scissor(x, y, width, height);
+      box[0] = x;
+      box[1] = y;
+      box[2] = width;
+      box[3] = height;
+      this.stateChanges++;
+    }
+  }
+
+  disableScissor(): void {
+    if (this.scissor === false) return;
+    this.gl.disable(this.gl.SCISSOR_TEST);
+    this.scissor = false;
+    this.stateChanges++;
+  }
+
+  setViewport(x: number, y: number, width: number, height: number): void {
+    const box = this.viewportBox;
+    if (box[0] === x && box[1] === y && box[2] === width && box[3] === height) return;
+    this.gl.viewport(x, y, width, height);
+    box[0] = x;
+    box[1] = y;
+    box[2] = width;
+    box[3] = height;
+    this.stateChanges++;
+  }
+
+  useProgram(program: WebGLProgram | null): void {
+    if (this.program === program) return;
+    this.gl.useProgram(program);
+    this.program = program;
+    this.stateChanges++;
+  }
+
+  bindVertexArray(vertexArray: WebGLVertexArrayObject | null): void {
+    if (this.vertexArray === vertexArray) return;
+    this.gl.bindVertexArray(vertexArray);
+    this.vertexArray = vertexArray;
+    this.stateChanges++;
+  }
+
+  bindFramebuffer(framebuffer: WebGLFramebuffer | null): void {
+    if (this.framebuffer === framebuffer) return;
+    this.gl.bindFramebuffer(this.gl.FRAMEBUFFER, framebuffer);
+    this.framebuffer = framebuffer;
+    this.stateChanges++;
+  }
+
+  bindTexture(unit: number, target: number, texture: WebGLTexture | null): void {
+    if (this.textures[unit] === texture) return;
+    const gl = this.gl;
+    if (this.activeUnit !== unit) {
+      gl.activeTexture(gl.TEXTURE0 + unit);
+      this.activeUnit = unit;
+    }
+    gl.bindTexture(target, texture);
+    this.textures[unit] = texture;
+    this.stateChanges++;
+  }
+
+  /** Forgets a deleted object, so a recycled handle is bound again. */
+  forget(object: WebGLProgram | WebGLVertexArrayObject | WebGLTexture | WebGLFramebuffer): void {
+    if (this.program === object) this.program = null;
+    if (this.vertexArray === object) this.vertexArray = null;
+    if (this.framebuffer === object) this.framebuffer = undefined;
+    for (let i = 0; i < this.textures.length; i++) if (this.textures[i] === object) this.textures[i] = undefined;
+  }
+}

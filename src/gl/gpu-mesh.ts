@@ -1,0 +1,60 @@
+import type { MeshData } from '../geometry/mesh-data';
+import type { GLDevice } from './gl-device';
+import { ATTRIBUTE_NORMAL, ATTRIBUTE_POSITION } from './program';
+
+/** Indexed triangles on the GPU: one vertex array with positions, normals and indices. */
+export class GpuMesh {
+  readonly indexCount: number;
+  private readonly vertexArray: WebGLVertexArrayObject;
+  private readonly buffers: WebGLBuffer[] = [];
+  private readonly indexType: number;
+
+  constructor(
+    private readonly device: GLDevice,
+    data: MeshData,
+  ) {
+    const gl = device.gl;
+    const resources = device.resources;
+    this.vertexArray = resources.track(gl.createVertexArray(), 'a vertex array');
+    device.state.bindVertexArray(this.vertexArray);
+    this.attribute(ATTRIBUTE_POSITION, data.positions);
+    this.attribute(ATTRIBUTE_NORMAL, data.normals);
+    const indexBuffer = resources.track(gl.createBuffer(), 'an index buffer');
+    this.buffers.push(indexBuffer);
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, indexBuffer);
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, data.indices, gl.STATIC_DRAW);
+    device.state.bindVertexArray(null);
+    this.indexCount = data.indices.length;
+    this.indexType = data.indices instanceof Uint32Array ? gl.UNSIGNED_INT : gl.UNSIGNED_SHORT;
+  }
+
+  /** Binds this mesh and draws all of its triangles with the current program and state. */
+  draw(): void {
+    this.device.state.bindVertexArray(this.vertexArray);
+    this.device.gl.drawElements(this.device.gl.TRIANGLES, this.indexCount, this.indexType, 0);
+    this.device.stats.drawCalls++;
+    this.device.stats.triangles += this.indexCount / 3;
+  }
+
+  dispose(): void {
+    const gl = this.device.gl;
+    this.device.state.forget(this.vertexArray);
+    gl.deleteVertexArray(this.vertexArray);
+    this.device.resources.release();
+    for (const buffer of this.buffers) {
+      gl.deleteBuffer(buffer);
+      this.device.resources.release();
+    }
+    this.buffers.length = 0;
+  }
+
+  private attribute(location: number, values: Float32Array): void {
+    const gl = this.device.gl;
+    const buffer = this.device.resources.track(gl.createBuffer(), 'a vertex buffer');
+    this.buffers.push(buffer);
+    gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+    gl.bufferData(gl.ARRAY_BUFFER, values, gl.STATIC_DRAW);
+    gl.enableVertexAttribArray(location);
+    gl.vertexAttribPointer(location, 3, gl.FLOAT, false, 0, 0);
+  }
+}

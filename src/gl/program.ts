@@ -1,0 +1,72 @@
+import { PlanarMirrorError } from '../errors';
+import type { GLDevice } from './gl-device';
+import { formatShaderError } from './shader-source-error';
+
+/** Attribute locations shared by every program, so one vertex array works with all of them. */
+export const ATTRIBUTE_POSITION = 0;
+export const ATTRIBUTE_NORMAL = 1;
+
+/** A linked program with its uniform locations looked up once. */
+export class Program {
+  readonly program: WebGLProgram;
+  private readonly locations = new Map<string, WebGLUniformLocation | null>();
+
+  constructor(
+    private readonly device: GLDevice,
+    readonly label: string,
+    vertexSource: string,
+    fragmentSource: string,
+  ) {
+    const gl = device.gl;
+    const vertex = compile(gl, gl.VERTEX_SHADER, `${label} vertex`, vertexSource);
+    const fragment = compile(gl, gl.FRAGMENT_SHADER, `${label} fragment`, fragmentSource);
+    const program = gl.createProgram();
+    if (!program) throw new PlanarMirrorError(`could not create the ${label} program (is the context lost?)`);
+    gl.attachShader(program, vertex);
+    gl.attachShader(program, fragment);
+    gl.bindAttribLocation(program, ATTRIBUTE_POSITION, 'position');
+    gl.bindAttribLocation(program, ATTRIBUTE_NORMAL, 'normal');
+    gl.linkProgram(program);
+    gl.deleteShader(vertex);
+    gl.deleteShader(fragment);
+    if (!gl.getProgramParameter(program, gl.LINK_STATUS) && !gl.isContextLost()) {
+      const log = gl.getProgramInfoLog(program) ?? '';
+      gl.deleteProgram(program);
+      throw new PlanarMirrorError(`${label} program failed to link: ${log}`);
+    }
+    this.program = device.resources.track(program, `the ${label} program`);
+  }
+
+  /** The location of a uniform (looked up once; null when the compiler removed it). */
+  uniform(name: string): WebGLUniformLocation | null {
+    let location = this.locations.get(name);
+    if (location === undefined) {
+      location = this.device.gl.getUniformLocation(this.program, name);
+      this.locations.set(name, location);
+    }
+    return location;
+  }
+
+  use(): void {
+    this.device.state.useProgram(this.program);
+  }
+
+  dispose(): void {
+    this.device.state.forget(this.program);
+    this.device.gl.deleteProgram(this.program);
+    this.device.resources.release();
+  }
+}
+
+function compile(gl: WebGL2RenderingContext, type: number, label: string, source: string): WebGLShader {
+  const shader = gl.createShader(type);
+  if (!shader) throw new PlanarMirrorError(`could not create the ${label} shader (is the context lost?)`);
+  gl.shaderSource(shader, source);
+  gl.compileShader(shader);
+  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS) && !gl.isContextLost()) {
+    const log = gl.getShaderInfoLog(shader) ?? '';
+    gl.deleteShader(shader);
+    throw new PlanarMirrorError(formatShaderError(label, source, log));
+  }
+  return shader;
+}

@@ -1,0 +1,41 @@
+import type { GLDevice } from './gl-device';
+
+/**
+ * The shadow map: a square depth texture behind a framebuffer with no colour attachment.
+ * Compare mode is on, so shaders sample it through sampler2DShadow and get hardware 2x2 PCF
+ * per tap (the lit shader adds a 3x3 kernel of taps on top).
+ */
+export class ShadowTarget {
+  readonly texture: WebGLTexture;
+  readonly framebuffer: WebGLFramebuffer;
+
+  constructor(
+    private readonly device: GLDevice,
+    readonly size: number,
+  ) {
+    const gl = device.gl;
+    this.texture = device.resources.track(gl.createTexture(), 'the shadow map');
+    device.state.bindTexture(0, gl.TEXTURE_2D, this.texture);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.DEPTH_COMPONENT24, size, size);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_MODE, gl.COMPARE_REF_TO_TEXTURE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_FUNC, gl.LEQUAL);
+    this.framebuffer = device.resources.track(gl.createFramebuffer(), 'the shadow framebuffer');
+    device.state.bindFramebuffer(this.framebuffer);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, this.texture, 0);
+    device.state.bindFramebuffer(null);
+  }
+
+  dispose(): void {
+    const gl = this.device.gl;
+    this.device.state.forget(this.framebuffer);
+    this.device.state.forget(this.texture);
+    gl.deleteFramebuffer(this.framebuffer);
+    gl.deleteTexture(this.texture);
+    this.device.resources.release();
+    this.device.resources.release();
+  }
+}

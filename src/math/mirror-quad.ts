@@ -1,0 +1,98 @@
+import { vec3 } from 'gl-matrix';
+import type { ReadonlyVec3, ReadonlyVec4 } from 'gl-matrix';
+import { PlanarMirrorError } from '../errors';
+import { MIN_NORMAL_LENGTH, planePoint } from './plane';
+
+/** Above this |cos| between the normal and an up hint, the hint is treated as parallel. */
+export const UP_HINT_PARALLEL_COS = 0.999;
+
+const WORLD_UP: ReadonlyVec3 = [0, 1, 0];
+
+const normal = vec3.create();
+const center = vec3.create();
+const right = vec3.create();
+const up = vec3.create();
+
+/** Writes the unit hint `(x, y, z)` projected into the plane of `n` into `out`; false if parallel. */
+function projectHint(out: vec3, n: ReadonlyVec3, x: number, y: number, z: number): boolean {
+  const length = Math.hypot(x, y, z);
+  const cos = (n[0] * x + n[1] * y + n[2] * z) / length;
+  if (Math.abs(cos) > UP_HINT_PARALLEL_COS) return false;
+  vec3.set(out, x / length - cos * n[0], y / length - cos * n[1], z / length - cos * n[2]);
+  vec3.normalize(out, out);
+  return true;
+}
+
+/**
+ * An orthonormal frame for a mirror on `plane`, with `right × up = n` (right-handed, `n` the
+ * unit normal). `center` is the plane point closest to the origin. `up` is `upHint` (default
+ * world +Y) projected into the plane; if the hint is within |cos| > 0.999 of the normal, world
+ * -Z is used instead, and if that is parallel too, world +Y. So a floor `0 1 0 0` gets
+ * up = -Z, right = +X. Then `right = up × n`.
+ * The three outputs must be distinct; `upHint` may be one of them.
+ *
+ * @throws PlanarMirrorError on a zero normal or a zero / non-finite up hint
+ */
+export function mirrorBasis(
+  outCenter: vec3,
+  outRight: vec3,
+  outUp: vec3,
+  plane: ReadonlyVec4,
+  upHint: ReadonlyVec3 = WORLD_UP,
+): void {
+  const length = Math.hypot(plane[0], plane[1], plane[2]);
+  if (!(length >= MIN_NORMAL_LENGTH)) {
+    throw new PlanarMirrorError(
+      `mirror plane (${plane[0]}, ${plane[1]}, ${plane[2]}, ${plane[3]}) has a zero normal`,
+    );
+  }
+  const hx = upHint[0];
+  const hy = upHint[1];
+  const hz = upHint[2];
+  const hintLength = Math.hypot(hx, hy, hz);
+  if (!(hintLength >= MIN_NORMAL_LENGTH) || !Number.isFinite(hintLength)) {
+    throw new PlanarMirrorError(`up hint (${hx}, ${hy}, ${hz}) must be a non-zero finite vector`);
+  }
+  vec3.set(normal, plane[0] / length, plane[1] / length, plane[2] / length);
+  if (!projectHint(outUp, normal, hx, hy, hz) && !projectHint(outUp, normal, 0, 0, -1)) {
+    projectHint(outUp, normal, 0, 1, 0);
+  }
+  vec3.cross(outRight, outUp, normal);
+  planePoint(outCenter, plane);
+}
+
+/**
+ * The four corners of a `width × height` mirror centred on {@link mirrorBasis}'s centre, as
+ * xyz triples in `out[0..11]`: bottom-left, bottom-right, top-right, top-left. That is
+ * counter-clockwise seen from the reflecting side, so front-facing there with CCW front faces.
+ *
+ * @throws PlanarMirrorError when `out` holds fewer than 12 floats or a size is not positive
+ */
+export function mirrorQuadCorners(
+  out: Float32Array,
+  plane: ReadonlyVec4,
+  width: number,
+  height: number,
+  upHint?: ReadonlyVec3,
+): Float32Array {
+  if (out.length < 12) {
+    throw new PlanarMirrorError(`mirror corners need 12 floats, got an array of ${out.length}`);
+  }
+  if (!(width > 0) || !(height > 0) || !Number.isFinite(width) || !Number.isFinite(height)) {
+    throw new PlanarMirrorError(
+      `mirror size ${width} × ${height}: both must be positive finite numbers`,
+    );
+  }
+  mirrorBasis(center, right, up, plane, upHint);
+  const hw = width / 2;
+  const hh = height / 2;
+  for (let corner = 0; corner < 4; corner++) {
+    // bottom-left (-,-), bottom-right (+,-), top-right (+,+), top-left (-,+)
+    const sx = corner === 1 || corner === 2 ? hw : -hw;
+    const sy = corner >= 2 ? hh : -hh;
+    for (let axis = 0; axis < 3; axis++) {
+      out[3 * corner + axis] = center[axis] + sx * right[axis] + sy * up[axis];
+    }
+  }
+  return out;
+}

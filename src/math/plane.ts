@@ -1,0 +1,122 @@
+import { mat4, vec4 } from 'gl-matrix';
+import type { ReadonlyMat4, ReadonlyVec3, ReadonlyVec4, vec3 } from 'gl-matrix';
+import { PlanarMirrorError } from '../errors';
+import { parseNumberList } from './number-list';
+
+/**
+ * A plane is a vec4 `(a, b, c, d)` with `a·x + b·y + c·z + d = 0`; the normal `(a, b, c)`
+ * points to the reflecting side (TECHNIQUE.md, stage 1). Normals shorter than this are rejected.
+ */
+export const MIN_NORMAL_LENGTH = 1e-8;
+
+/** Scratch inverse, in double precision so that transformPlane loses nothing to float32. */
+const inverse = new Float64Array(16);
+
+/**
+ * Parses "a b c d" (spaces and/or commas) into a normalised plane.
+ *
+ * @param out receives the plane; a new vec4 when omitted
+ * @throws PlanarMirrorError on a bad number list, a (near-)zero normal, or an offset too large
+ */
+export function parsePlane(text: string, out: vec4 = vec4.create()): vec4 {
+  const [a, b, c, d] = parseNumberList(text, 4, 'plane') as [number, number, number, number];
+  const length = Math.hypot(a, b, c);
+  if (!(length >= MIN_NORMAL_LENGTH)) {
+    throw new PlanarMirrorError(
+      `plane ${JSON.stringify(text)}: the normal (${a}, ${b}, ${c}) has length ${length}; ` +
+        `it must be at least ${MIN_NORMAL_LENGTH} (e.g. "0 1 0 0" is the floor y = 0)`,
+    );
+  }
+  const offset = d / length;
+  if (!Number.isFinite(Math.fround(offset))) {
+    throw new PlanarMirrorError(
+      `plane ${JSON.stringify(text)}: its distance from the origin (${offset}) is too large`,
+    );
+  }
+  return vec4.set(out, a / length, b / length, c / length, offset);
+}
+
+/**
+ * Scales a plane so that its normal has unit length (all four components divided by |n|).
+ * `out` may be `plane`.
+ *
+ * @throws PlanarMirrorError when the normal is shorter than {@link MIN_NORMAL_LENGTH}
+ */
+export function normalizePlane(out: vec4, plane: ReadonlyVec4): vec4 {
+  const length = Math.hypot(plane[0], plane[1], plane[2]);
+  if (!(length >= MIN_NORMAL_LENGTH)) {
+    throw new PlanarMirrorError(
+      `cannot normalise plane (${plane[0]}, ${plane[1]}, ${plane[2]}, ${plane[3]}): ` +
+        `its normal has length ${length}, at least ${MIN_NORMAL_LENGTH} is needed`,
+    );
+  }
+  return vec4.scale(out, plane, 1 / length);
+}
+
+/**
+ * Signed distance `a·x + b·y + c·z + d` of `point` from a normalised plane: positive on the
+ * reflecting side. For an unnormalised plane it is the distance times |n|.
+ */
+export function planeDistance(plane: ReadonlyVec4, point: ReadonlyVec3): number {
+  return plane[0] * point[0] + plane[1] * point[1] + plane[2] * point[2] + plane[3];
+}
+
+/**
+ * Transforms a plane by the point transform `matrix` (e.g. a view matrix, giving an eye-space
+ * plane): `out = (M⁻¹)ᵀ · plane`, so that `p` on the plane maps to `M·p` on `out` and signs of
+ * distances are kept. The result is not renormalised: it stays normalised for rigid transforms,
+ * and for scaled ones distances are scaled. `out` may be `plane`.
+ * Used for the eye-space clip plane of TECHNIQUE.md stage 4.
+ *
+ * @throws PlanarMirrorError when `matrix` is singular
+ */
+export function transformPlane(out: vec4, plane: ReadonlyVec4, matrix: ReadonlyMat4): vec4 {
+  if (!mat4.invert(inverse, matrix)) {
+    throw new PlanarMirrorError('cannot transform a plane by a singular matrix (determinant 0)');
+  }
+  const a = plane[0];
+  const b = plane[1];
+  const c = plane[2];
+  const d = plane[3];
+  // Row i of (M⁻¹)ᵀ is column i of M⁻¹, i.e. inverse[4i .. 4i + 3].
+  for (let i = 0; i < 4; i++) {
+    const k = 4 * i;
+    out[i] = inverse[k] * a + inverse[k + 1] * b + inverse[k + 2] * c + inverse[k + 3] * d;
+  }
+  return out;
+}
+
+/**
+ * The cheap form of {@link transformPlane} when the caller already has `(M⁻¹)ᵀ`:
+ * `out = inverseTranspose · plane` as a column vector. Not renormalised; `out` may be `plane`.
+ */
+export function transformPlaneInverseTranspose(
+  out: vec4,
+  plane: ReadonlyVec4,
+  inverseTranspose: ReadonlyMat4,
+): vec4 {
+  return vec4.transformMat4(out, plane, inverseTranspose);
+}
+
+/**
+ * The point of the plane closest to the origin: `-d·n / |n|²`, which is `-d·n` for a
+ * normalised plane.
+ *
+ * @throws PlanarMirrorError when the normal is shorter than {@link MIN_NORMAL_LENGTH}
+ */
+export function planePoint(out: vec3, plane: ReadonlyVec4): vec3 {
+  const a = plane[0];
+  const b = plane[1];
+  const c = plane[2];
+  const lengthSquared = a * a + b * b + c * c;
+  if (!(lengthSquared >= MIN_NORMAL_LENGTH * MIN_NORMAL_LENGTH)) {
+    throw new PlanarMirrorError(
+      `plane (${a}, ${b}, ${c}, ${plane[3]}) has no point: its normal has length 0`,
+    );
+  }
+  const s = -plane[3] / lengthSquared;
+  out[0] = a * s;
+  out[1] = b * s;
+  out[2] = c * s;
+  return out;
+}

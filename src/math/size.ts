@@ -1,0 +1,19 @@
+import { PlanarMirrorError } from '../errors';
+import { parseNumberList } from './number-list';
+
+/**
+ * Parses a mirror size "width height" (spaces and/or commas) into two positive finite numbers.
+ * Allocates the returned pair: an attribute parser, not per-frame code.
+ *
+ * @throws PlanarMirrorError naming the text and the bad value
+ */
+export function parseSize(text: string): [number, number] {
+  const [width, height] = parseNumberList(text, 2, 'size') as [number, number];
+  if (!(width > 0) || !(height > 0)) {
+    const which = width > 0 ? `height ${height}` : `width ${width}`;
+    throw new PlanarMirrorError(
+      `size ${JSON.stringify(text)}: ${which} must be a positive number (e.g. "8 8")`,
+    );
+  }
+  return [width, height];
+}

@@ -1,0 +1,34 @@
+import { mat4, vec3 } from 'gl-matrix';
+
+/** Maps clip space -1..1 to texture space 0..1, for shadow-map lookups. */
+const CLIP_TO_TEXTURE = mat4.fromValues(0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1);
+
+/**
+ * The scene's sun: a directional light at `position` aimed at `target`, with an orthographic
+ * shadow frustum of half-size `extent` (the benchmark scene's light: (3, 8, 4), extent 4).
+ */
+export class DirectionalLight {
+  readonly position = vec3.fromValues(3, 8, 4);
+  readonly target = vec3.fromValues(0, 0, 0);
+  extent = 5;
+  near = 1;
+  far = 20;
+  /** Unit vector from the scene towards the light. */
+  readonly direction = vec3.create();
+  readonly viewProjection = mat4.create();
+  /** World position to shadow-map texture coordinates and depth. */
+  readonly shadowMatrix = mat4.create();
+  private readonly view = mat4.create();
+  private readonly projection = mat4.create();
+  private static readonly UP = vec3.fromValues(0, 1, 0);
+
+  update(): void {
+    vec3.subtract(this.direction, this.position, this.target);
+    vec3.normalize(this.direction, this.direction);
+    mat4.lookAt(this.view, this.position, this.target, DirectionalLight.UP);
+    const e = this.extent;
+    mat4.orthoNO(this.projection, -e, e, -e, e, this.near, this.far);
+    mat4.multiply(this.viewProjection, this.projection, this.view);
+    mat4.multiply(this.shadowMatrix, CLIP_TO_TEXTURE, this.viewProjection);
+  }
+}

@@ -1,0 +1,42 @@
+import { mat4, vec3, vec4, type ReadonlyMat4, type ReadonlyVec4 } from 'gl-matrix';
+import type { GLDevice } from '../gl/gl-device';
+import type { Program } from '../gl/program';
+import type { DrawContext, PassKind } from '../scene/draw-context';
+import type { LitProgram } from '../scene/lit-program';
+
+const NO_CLIP = vec4.fromValues(0, 0, 0, 1);
+
+/** The renderer's one mutable {@link DrawContext}, re-pointed at each pass (no per-frame objects). */
+export class FrameContext implements DrawContext {
+  pass: PassKind = 'color';
+  depth = 0;
+  viewProjection: ReadonlyMat4 = mat4.create();
+  reflection: ReadonlyMat4 = mat4.create();
+  discardPlane: ReadonlyVec4 = NO_CLIP;
+  readonly cameraPosition = vec3.create();
+  readonly lightDirection = vec3.create();
+  readonly up = vec3.fromValues(0, 1, 0);
+  shadowMatrix: ReadonlyMat4 = mat4.create();
+  shadowMap: WebGLTexture | null = null;
+  shadows = true;
+  passSerial = 0;
+
+  constructor(
+    readonly device: GLDevice,
+    readonly lit: LitProgram,
+    readonly depthProgram: Program,
+  ) {}
+
+  get clipPlane(): ReadonlyVec4 {
+    return this.discardPlane;
+  }
+
+  beginPass(pass: PassKind, depth: number, viewProjection: ReadonlyMat4, reflection: ReadonlyMat4): void {
+    this.pass = pass;
+    this.depth = depth;
+    this.viewProjection = viewProjection;
+    this.reflection = reflection;
+    this.discardPlane = NO_CLIP;
+    this.passSerial++;
+  }
+}

@@ -1,0 +1,56 @@
+import { GL_ALWAYS, GL_DECR, GL_EQUAL, GL_INCR } from '../gl/gl-constants';
+import { renderState } from '../gl/render-state';
+
+// The render state of every pass, as data (TECHNIQUE.md, stage 3). Colour passes test the
+// stencil against the current recursion level, which each draw passes as the reference.
+
+/** The light's depth pass: slope-scaled offset against acne. */
+export const SHADOW_PASS = renderState({ polygonOffset: true });
+
+/** Before gl.clear: every buffer writable (clears obey the write masks). */
+export const CLEAR_PASS = renderState({});
+
+/** Opaque objects at a recursion level: only where the stencil equals that level. */
+export const OPAQUE_PASS = renderState({ stencilTest: true, stencilFunc: GL_EQUAL });
+
+/** Opaque objects when masking is off: no stencil, the reflection lands wherever it projects. */
+export const OPAQUE_UNMASKED_PASS = renderState({});
+
+/** A mirror seen from behind, or past the recursion limit: drawn as a plain two-sided panel. */
+export const PANEL_PASS = renderState({ stencilTest: true, stencilFunc: GL_EQUAL, cullBackFaces: false });
+
+/** Step 2: tag the mirror's visible pixels (stencil level -> level + 1), colour and depth untouched. */
+export const MASK_PASS = renderState({
+  colorWrite: false,
+  depthWrite: false,
+  stencilTest: true,
+  stencilFunc: GL_EQUAL,
+  stencilPass: GL_INCR,
+});
+
+/** Step 3: depth forced to far in exactly the tagged pixels, so the reflection can draw there. */
+export const DEPTH_RESET_PASS = renderState({
+  colorWrite: false,
+  depthFunc: GL_ALWAYS,
+  depthAtFar: true,
+  stencilTest: true,
+  stencilFunc: GL_EQUAL,
+});
+
+/**
+ * Step 5: the surface blended over the reflection. Depth ALWAYS: the tagged pixels are exactly
+ * the mirror's visible ones, and the reflection's depths came from another (oblique)
+ * projection, so comparing with them would be meaningless. The surface writes its own depth
+ * back and decrements the stencil so the next mirror at this level starts clean.
+ */
+export const SURFACE_PASS = renderState({
+  blend: true,
+  depthFunc: GL_ALWAYS,
+  stencilTest: true,
+  stencilFunc: GL_EQUAL,
+  stencilPass: GL_DECR,
+});
+
+/** The surface when masking is off: blended over whatever is there, depth-tested. */
+export const SURFACE_UNMASKED_PASS = renderState({ blend: true, cullBackFaces: false });
+

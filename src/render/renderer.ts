@@ -1,0 +1,363 @@
+import { mat4, vec3, vec4, type ReadonlyMat4 } from 'gl-matrix';
+import { GLDevice, type FrameStats } from '../gl/gl-device';
+import { Program } from '../gl/program';
+import type { RenderState } from '../gl/render-state';
+import { ShadowTarget } from '../gl/shadow-target';
+import { frustumPlanes, sphereInFrustum } from '../math/frustum';
+import { obliqueApplies, obliqueProjectionNO } from '../math/oblique';
+import { polygonScreenRect } from '../math/screen-rect';
+import { transformPlane } from '../math/plane';
+import { DEPTH_FRAGMENT, DEPTH_VERTEX } from '../shaders/depth-shader';
+import { LitProgram } from '../scene/lit-program';
+import type { Scene } from '../scene/scene';
+import { DirectionalLight } from './directional-light';
+import { FrameContext } from './frame-context';
+import type { Mirror } from './mirror';
+import { OrbitCamera } from './orbit-camera';
+import {
+  CLEAR_PASS,
+  DEPTH_RESET_PASS,
+  MASK_PASS,
+  OPAQUE_PASS,
+  OPAQUE_UNMASKED_PASS,
+  PANEL_PASS,
+  SHADOW_PASS,
+  SURFACE_PASS,
+  SURFACE_UNMASKED_PASS,
+} from './pass-states';
+import { ReflectionLevel } from './reflection-level';
+
+/** How reflections are kept inside their mirrors. */
+export type MaskingMode = 'stencil' | 'none';
+export const MASKING_MODES: readonly MaskingMode[] = ['stencil', 'none'];
+
+/** The deepest recursion drawn. The 8-bit stencil could count to 255; cost grows far sooner. */
+export const MAX_RECURSION = 8;
+
+/** Renderer settings that the element's attributes drive. */
+export interface RendererSettings {
+  masking: MaskingMode;
+  /** Bounces drawn, 1..{@link MAX_RECURSION}. */
+  recursion: number;
+  shadows: boolean;
+  shadowMapSize: number;
+  /** Linear-light clear colour is not needed: this is the sRGB colour written as is. */
+  clearColor: [number, number, number, number];
+}
+
+const Y_AXIS = vec3.fromValues(0, 1, 0);
+const bounds = vec4.create();
+const center = vec3.create();
+const eyePlane = vec4.create();
+const identity = mat4.create();
+
+/**
+ * Draws a scene with planar mirrors into the default framebuffer of one WebGL2 context:
+ * the shadow pass, the main pass, and per visible mirror the stencil mask, the depth reset,
+ * the reflected scene (recursively) and the blended surface (TECHNIQUE.md, stages 1-4).
+ */
+export class Renderer {
+  readonly device: GLDevice;
+  readonly camera = new OrbitCamera();
+  readonly light = new DirectionalLight();
+  readonly settings: RendererSettings = {
+    masking: 'stencil',
+    recursion: 1,
+    shadows: true,
+    shadowMapSize: 1024,
+    clearColor: [0x20 / 255, 0x20 / 255, 0x20 / 255, 1],
+  };
+  mirrors: readonly Mirror[] = [];
+  width = 1;
+  height = 1;
+
+  private readonly lit: LitProgram;
+  private readonly depthProgram: Program;
+  private shadowTarget: ShadowTarget | null = null;
+  private readonly context: FrameContext;
+  private readonly levels: ReflectionLevel[] = [];
+
+  constructor(
+    gl: WebGL2RenderingContext,
+    readonly scene: Scene,
+  ) {
+    this.device = new GLDevice(gl);
+    this.lit = new LitProgram(this.device);
+    this.depthProgram = new Program(this.device, 'depth', DEPTH_VERTEX, DEPTH_FRAGMENT);
+    this.context = new FrameContext(this.device, this.lit, this.depthProgram);
+    for (let i = 0; i <= MAX_RECURSION; i++) this.levels.push(new ReflectionLevel());
+  }
+
+  /** The last frame's costs. */
+  get stats(): Readonly<FrameStats> {
+    return this.device.stats;
+  }
+
+  setSize(width: number, height: number): void {
+    this.width = Math.max(1, Math.floor(width));
+    this.height = Math.max(1, Math.floor(height));
+  }
+
+  /** Draws one frame. */
+  render(): void {
+    const device = this.device;
+    const state = device.state;
+    const gl = device.gl;
+    device.resetStats();
+    this.camera.update(this.width / this.height);
+    this.light.update();
+
+    const shadows = this.settings.shadows;
+    if (shadows) this.renderShadowMap();
+
+    state.bindFramebuffer(null);
+    state.setViewport(0, 0, this.width, this.height);
+    state.disableScissor();
+    state.apply(CLEAR_PASS);
+    const c = this.settings.clearColor;
+    gl.clearColor(c[0], c[1], c[2], c[3]);
+    gl.clearStencil(0);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
+
+    const context = this.context;
+    context.shadows = shadows;
+    context.shadowMap = shadows && this.shadowTarget ? this.shadowTarget.texture : null;
+    context.shadowMatrix = this.light.shadowMatrix;
+    vec3.copy(context.cameraPosition, this.camera.position);
+
+    const root = this.levels[0];
+    mat4.identity(root.reflection);
+    mat4.copy(root.projection, this.camera.projection);
+    mat4.multiply(root.viewProjection, this.camera.projection, this.camera.view);
+    vec4.set(root.discardPlane, 0, 0, 0, 1);
+    frustumPlanes(root.frustum, root.viewProjection);
+    root.rect[0] = 0;
+    root.rect[1] = 0;
+    root.rect[2] = this.width;
+    root.rect[3] = this.height;
+    root.mirror = null;
+
+    if (this.settings.masking === 'stencil') this.renderLevel(0);
+    else this.renderUnmasked();
+    state.disableScissor();
+    state.setFrontFaceClockwise(false);
+  }
+
+  /** Frees every GPU resource this renderer and the scene's objects made on its context. */
+  dispose(): void {
+    for (const object of this.scene.objects) object.releaseGPU?.(this.device);
+    for (const mirror of this.mirrors) mirror.releaseGPU(this.device);
+    this.shadowTarget?.dispose();
+    this.shadowTarget = null;
+    this.lit.dispose();
+    this.depthProgram.dispose();
+  }
+
+  private renderShadowMap(): void {
+    const size = this.settings.shadowMapSize;
+    if (!this.shadowTarget || this.shadowTarget.size !== size) {
+      this.shadowTarget?.dispose();
+      this.shadowTarget = new ShadowTarget(this.device, size);
+      this.lit.setShadowMapSize(size);
+    }
+    const state = this.device.state;
+    const gl = this.device.gl;
+    state.bindFramebuffer(this.shadowTarget.framebuffer);
+    state.setViewport(0, 0, size, size);
+    state.disableScissor();
+    state.setFrontFaceClockwise(false);
+    state.apply(SHADOW_PASS);
+    gl.clear(gl.DEPTH_BUFFER_BIT);
+    const context = this.context;
+    context.beginPass('shadow', 0, this.light.viewProjection, identity);
+    this.depthProgram.use();
+    gl.uniformMatrix4fv(this.depthProgram.uniform('uViewProjection'), false, this.light.viewProjection);
+    const objects = this.scene.objects;
+    for (let i = 0; i < objects.length; i++) {
+      const object = objects[i];
+      if (object.visible && object.castsShadow) object.draw(context);
+    }
+  }
+
+  /** Draws the scene at recursion `depth` and, through each visible mirror, the next level. */
+  private renderLevel(depth: number): void {
+    const level = this.levels[depth];
+    this.beginLevel(depth);
+    this.drawObjects(depth, OPAQUE_PASS);
+    const mirrors = this.mirrors;
+    for (let i = 0; i < mirrors.length; i++) {
+      const mirror = mirrors[i];
+      if (mirror === level.mirror) continue;
+      const child = this.levels[depth + 1];
+      const visibility = this.examineMirror(depth, mirror, child.rect);
+      if (visibility === 'hidden') continue;
+      if (visibility === 'back' || depth >= this.settings.recursion) {
+        this.drawPanel(depth, mirror);
+        continue;
+      }
+      this.prepareChild(depth, mirror);
+      // Step 2: tag the mirror's visible pixels; step 3: reset their depth to far.
+      this.drawQuadDepthOnly(depth, mirror, MASK_PASS, depth);
+      this.drawQuadDepthOnly(depth, mirror, DEPTH_RESET_PASS, depth + 1);
+      this.device.stats.reflectionPasses++;
+      this.renderLevel(depth + 1);
+      // Step 5: blend the surface over the reflection and give the pixels back to this level.
+      this.beginLevel(depth);
+      this.device.state.setScissor(child.rect[0], child.rect[1], child.rect[2], child.rect[3]);
+      this.drawSurface(mirror, SURFACE_PASS, depth + 1);
+    }
+  }
+
+  /** Without the stencil mask (the method's stage 2): reflections first, wherever they project. */
+  private renderUnmasked(): void {
+    const gl = this.device.gl;
+    const mirrors = this.mirrors;
+    const root = this.levels[0];
+    const child = this.levels[1];
+    for (let i = 0; i < mirrors.length; i++) {
+      const mirror = mirrors[i];
+      if (this.examineMirror(0, mirror, child.rect) !== 'front') continue;
+      this.prepareChild(0, mirror);
+      child.rect.set(root.rect);
+      this.device.stats.reflectionPasses++;
+      this.beginLevel(1);
+      this.drawObjects(1, OPAQUE_UNMASKED_PASS);
+    }
+    this.device.state.disableScissor();
+    this.device.state.apply(CLEAR_PASS);
+    gl.clear(gl.DEPTH_BUFFER_BIT);
+    this.beginLevel(0);
+    this.drawObjects(0, OPAQUE_UNMASKED_PASS);
+    for (let i = 0; i < mirrors.length; i++) this.drawSurface(mirrors[i], SURFACE_UNMASKED_PASS, 0);
+  }
+
+  /**
+   * Moves a mirror into level `depth`'s rendered space and decides what it costs: 'hidden'
+   * (outside the level's scissor rectangle), 'back' (seen from behind), or 'front' with its
+   * screen rectangle in `rect`.
+   */
+  private examineMirror(depth: number, mirror: Mirror, rect: Int32Array): 'hidden' | 'back' | 'front' {
+    const level = this.levels[depth];
+    const corners = level.corners;
+    for (let i = 0; i < 12; i += 3) {
+      center[0] = mirror.corners[i];
+      center[1] = mirror.corners[i + 1];
+      center[2] = mirror.corners[i + 2];
+      vec3.transformMat4(center, center, level.reflection);
+      corners[i] = center[0];
+      corners[i + 1] = center[1];
+      corners[i + 2] = center[2];
+    }
+    if (!polygonScreenRect(rect, corners, level.viewProjection, this.width, this.height, level.rect)) {
+      this.device.stats.mirrorsCulled++;
+      return 'hidden';
+    }
+    transformPlane(level.plane, mirror.plane, level.reflection);
+    const eye = this.camera.position;
+    const side = level.plane[0] * eye[0] + level.plane[1] * eye[1] + level.plane[2] * eye[2] + level.plane[3];
+    if (side <= 0) {
+      this.device.stats.mirrorsCulled++;
+      return 'back';
+    }
+    return 'front';
+  }
+
+  /** Sets up level `depth + 1`: seen through `mirror`, clipped at its plane (stage 4). */
+  private prepareChild(depth: number, mirror: Mirror): void {
+    const level = this.levels[depth];
+    const child = this.levels[depth + 1];
+    child.mirror = mirror;
+    mat4.multiply(child.reflection, level.reflection, mirror.reflection);
+    // The reflected pass keeps what lies behind the (virtual) mirror, the negative side of its
+    // plane in rendered space: objects that were in front of it, now mirrored.
+    const keep = child.discardPlane;
+    vec4.negate(keep, level.plane);
+    const camera = this.camera;
+    mat4.copy(child.projection, camera.projection);
+    if (mirror.clipping === 'oblique') {
+      transformPlane(eyePlane, keep, camera.view);
+      if (obliqueApplies(eyePlane)) obliqueProjectionNO(child.projection, camera.projection, eyePlane);
+    }
+    if (mirror.clipping !== 'discard') vec4.set(keep, 0, 0, 0, 1);
+    mat4.multiply(child.viewProjection, child.projection, camera.view);
+    frustumPlanes(child.frustum, child.viewProjection);
+  }
+
+  /** Points the draw context at level `depth` and sets its winding and scissor. */
+  private beginLevel(depth: number): void {
+    const level = this.levels[depth];
+    const context = this.context;
+    transformDirection(level.lightDirection, this.light.direction, level.reflection);
+    transformDirection(level.up, Y_AXIS, level.reflection);
+    context.beginPass('color', depth, level.viewProjection, level.reflection);
+    context.discardPlane = level.discardPlane;
+    vec3.copy(context.lightDirection, level.lightDirection);
+    vec3.copy(context.up, level.up);
+    // Each reflection flips the winding: an odd number of them makes front faces clockwise.
+    this.device.state.setFrontFaceClockwise((depth & 1) === 1);
+    const rect = level.rect;
+    this.device.state.setScissor(rect[0], rect[1], rect[2], rect[3]);
+  }
+
+  /** Draws every visible object that survives frustum culling at level `depth`. */
+  private drawObjects(depth: number, pass: RenderState): void {
+    const level = this.levels[depth];
+    const objects = this.scene.objects;
+    const stats = this.device.stats;
+    for (let i = 0; i < objects.length; i++) {
+      const object = objects[i];
+      if (!object.visible) continue;
+      if (object.getBoundingSphere(bounds)) {
+        vec3.set(center, bounds[0], bounds[1], bounds[2]);
+        vec3.transformMat4(center, center, level.reflection);
+        if (!sphereInFrustum(level.frustum, center, bounds[3])) {
+          stats.objectsCulled++;
+          continue;
+        }
+      }
+      // Objects may bind programs; the pass's fixed-function state is re-applied per object.
+      this.device.state.apply(pass, depth);
+      object.draw(this.context);
+    }
+  }
+
+  /** The mirror's quad, position only, at level `depth` (stencil tagging and depth reset). */
+  private drawQuadDepthOnly(depth: number, mirror: Mirror, pass: RenderState, stencilRef: number): void {
+    const level = this.levels[depth];
+    const gl = this.device.gl;
+    const program = this.depthProgram;
+    this.device.state.apply(pass, stencilRef);
+    program.use();
+    gl.uniformMatrix4fv(program.uniform('uViewProjection'), false, level.viewProjection);
+    gl.uniformMatrix4fv(program.uniform('uModel'), false, level.reflection);
+    mirror.quad(this.device).draw();
+  }
+
+  /** The mirror's lit surface, blended with its alpha, at the context's current level. */
+  private drawSurface(mirror: Mirror, pass: RenderState, stencilRef: number): void {
+    this.device.state.apply(pass, stencilRef);
+    this.lit.bindPass(this.context);
+    this.lit.setDraw(identity, mirror.material, this.context.discardPlane);
+    mirror.quad(this.device).draw();
+  }
+
+  /** A mirror drawn as an opaque panel: seen from behind, or beyond the recursion limit. */
+  private drawPanel(depth: number, mirror: Mirror): void {
+    const material = mirror.material;
+    const opacity = material.opacity;
+    material.opacity = 1;
+    this.drawSurface(mirror, PANEL_PASS, depth);
+    material.opacity = opacity;
+  }
+}
+
+/** `out = linear part of m applied to v` (a direction: no translation). */
+function transformDirection(out: vec3, v: vec3, m: ReadonlyMat4): vec3 {
+  const x = v[0];
+  const y = v[1];
+  const z = v[2];
+  out[0] = m[0] * x + m[4] * y + m[8] * z;
+  out[1] = m[1] * x + m[5] * y + m[9] * z;
+  out[2] = m[2] * x + m[6] * y + m[10] * z;
+  return out;
+}

@@ -1,0 +1,41 @@
+import type { ReadonlyMat4, ReadonlyVec3, ReadonlyVec4 } from 'gl-matrix';
+import type { GLDevice } from '../gl/gl-device';
+import type { Program } from '../gl/program';
+import type { LitProgram } from './lit-program';
+
+/** Which kind of pass is drawing: the light's depth pass, or a colour pass (main or reflected). */
+export type PassKind = 'shadow' | 'color';
+
+/**
+ * What the renderer hands a {@link SceneObject} for each pass. The render state (depth, stencil,
+ * blending, winding, scissor) is already applied; objects only bind programs, set uniforms and
+ * draw. An object that must change GL state does it through `device.state`, never `gl` directly,
+ * so the state cache stays true.
+ */
+export interface DrawContext {
+  readonly device: GLDevice;
+  readonly pass: PassKind;
+  /** 0 for the main view, k for the scene seen through k mirrors. */
+  readonly depth: number;
+  /** Clip from rendered space: the light's for shadows, the camera's (oblique when clipping) otherwise. */
+  readonly viewProjection: ReadonlyMat4;
+  /** World to rendered space: the product of the reflections of this pass (identity in the main view). */
+  readonly reflection: ReadonlyMat4;
+  /** Rendered-space plane; a colour pass in `discard` mode drops fragments with a negative distance. */
+  readonly clipPlane: ReadonlyVec4;
+  readonly cameraPosition: ReadonlyVec3;
+  /** Unit vector towards the light, in rendered space (reflected with the scene). */
+  readonly lightDirection: ReadonlyVec3;
+  /** World up in rendered space, for the hemisphere light. */
+  readonly up: ReadonlyVec3;
+  /** World (unreflected) position to shadow-map coordinates. */
+  readonly shadowMatrix: ReadonlyMat4;
+  readonly shadowMap: WebGLTexture | null;
+  readonly shadows: boolean;
+  /** The shared lit program the built-in objects use. */
+  readonly lit: LitProgram;
+  /** The shared position-only program, for shadow passes. */
+  readonly depthProgram: Program;
+  /** Increases with every pass, so programs upload per-pass uniforms once per pass. */
+  readonly passSerial: number;
+}

@@ -1,0 +1,148 @@
+import { mat4, quat, vec3, vec4 } from 'gl-matrix';
+import type { MeshData } from '../geometry/mesh-data';
+import type { GLDevice } from '../gl/gl-device';
+import { GpuMesh } from '../gl/gpu-mesh';
+import { parseColor } from './color';
+import type { DrawContext } from './draw-context';
+import type { LitMaterial } from './lit-program';
+import type { SceneObject } from './scene-object';
+
+/** Options shared by every built-in object. */
+export interface MeshObjectOptions {
+  /** World position. Default (0, 0, 0). */
+  position?: readonly [number, number, number];
+  /** Euler angles in radians, applied X, then Y, then Z. Default (0, 0, 0). */
+  rotation?: readonly [number, number, number];
+  /** Per-axis scale. Default (1, 1, 1). */
+  scale?: readonly [number, number, number];
+  /** '#rrggbb' or [r, g, b] in 0..1 (sRGB). Default '#c8a060'. */
+  color?: string | readonly [number, number, number];
+  /** Specular colour, same forms. Default '#444444'. */
+  specular?: string | readonly [number, number, number];
+  shininess?: number;
+  /** Opacity 0..1. Default 1. */
+  opacity?: number;
+  castsShadow?: boolean;
+  visible?: boolean;
+}
+
+const rotationQuat = quat.create();
+const worldCenter = vec3.create();
+
+/**
+ * A built-in object: triangles with a transform and a lit material. `position`, `rotation` and
+ * `scale` are mutable vectors; after changing them, ask the element to render again
+ * (`element.requestRender()`), unless it is animating anyway.
+ */
+export class MeshObject implements SceneObject {
+  readonly position = vec3.create();
+  readonly rotation = vec3.create();
+  readonly scale = vec3.fromValues(1, 1, 1);
+  visible = true;
+  castsShadow = true;
+  readonly material: LitMaterial & { color: vec3; specular: vec3; opacity: number; shininess: number };
+  /** The local-space bounding sphere of the geometry (x, y, z, r). */
+  protected readonly localBounds = vec4.create();
+  private readonly model = mat4.create();
+  private readonly meshes = new Map<GLDevice, GpuMesh>();
+
+  constructor(
+    readonly geometry: MeshData,
+    options: MeshObjectOptions = {},
+  ) {
+    if (options.position) vec3.copy(this.position, options.position as vec3);
+    if (options.rotation) vec3.copy(this.rotation, options.rotation as vec3);
+    if (options.scale) vec3.copy(this.scale, options.scale as vec3);
+    this.material = {
+      color: parseColor(options.color ?? '#c8a060'),
+      specular: parseColor(options.specular ?? '#444444'),
+      shininess: options.shininess ?? 60,
+      opacity: options.opacity ?? 1,
+      fresnel: false,
+      clipped: true,
+    };
+    this.castsShadow = options.castsShadow ?? true;
+    this.visible = options.visible ?? true;
+    computeLocalBounds(this.localBounds, geometry.positions);
+  }
+
+  /** Sets the colour from '#rrggbb' or [r, g, b] (sRGB, 0..1). */
+  setColor(color: string | readonly [number, number, number]): void {
+    parseColor(color, this.material.color);
+  }
+
+  /** The world matrix from position, rotation and scale. */
+  modelMatrix(): mat4 {
+    const r = this.rotation;
+    quat.fromEuler(rotationQuat, (r[0] * 180) / Math.PI, (r[1] * 180) / Math.PI, (r[2] * 180) / Math.PI);
+    return mat4.fromRotationTranslationScale(this.model, rotationQuat, this.position, this.scale);
+  }
+
+  getBoundingSphere(out: vec4): boolean {
+    const model = this.modelMatrix();
+    vec3.set(worldCenter, this.localBounds[0], this.localBounds[1], this.localBounds[2]);
+    vec3.transformMat4(worldCenter, worldCenter, model);
+    const s = this.scale;
+    const maxScale = Math.max(Math.abs(s[0]), Math.abs(s[1]), Math.abs(s[2]));
+    out[0] = worldCenter[0];
+    out[1] = worldCenter[1];
+    out[2] = worldCenter[2];
+    out[3] = this.localBounds[3] * maxScale;
+    return true;
+  }
+
+  draw(context: DrawContext): void {
+    const mesh = this.gpuMesh(context.device);
+    const model = this.modelMatrix();
+    if (context.pass === 'shadow') {
+      const program = context.depthProgram;
+      program.use();
+      context.device.gl.uniformMatrix4fv(program.uniform('uModel'), false, model);
+      mesh.draw();
+      return;
+    }
+    context.lit.bindPass(context);
+    context.lit.setDraw(model, this.material, context.clipPlane);
+    mesh.draw();
+  }
+
+  releaseGPU(device: GLDevice): void {
+    const mesh = this.meshes.get(device);
+    if (!mesh) return;
+    mesh.dispose();
+    this.meshes.delete(device);
+  }
+
+  private gpuMesh(device: GLDevice): GpuMesh {
+    let mesh = this.meshes.get(device);
+    if (!mesh) {
+      mesh = new GpuMesh(device, this.geometry);
+      this.meshes.set(device, mesh);
+    }
+    return mesh;
+  }
+}
+
+/** Centre of the axis-aligned box and the radius that encloses every vertex. */
+function computeLocalBounds(out: vec4, positions: Float32Array): void {
+  let minX = Infinity, minY = Infinity, minZ = Infinity;
+  let maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+  for (let i = 0; i < positions.length; i += 3) {
+    minX = Math.min(minX, positions[i]);
+    maxX = Math.max(maxX, positions[i]);
+    minY = Math.min(minY, positions[i + 1]);
+    maxY = Math.max(maxY, positions[i + 1]);
+    minZ = Math.min(minZ, positions[i + 2]);
+    maxZ = Math.max(maxZ, positions[i + 2]);
+  }
+  if (positions.length === 0) {
+    vec4.set(out, 0, 0, 0, 0);
+    return;
+  }
+  const cx = (minX + maxX) / 2, cy = (minY + maxY) / 2, cz = (minZ + maxZ) / 2;
+  let radius = 0;
+  for (let i = 0; i < positions.length; i += 3) {
+    radius = Math.max(radius, Math.hypot(positions[i] - cx, positions[i + 1] - cy, positions[i + 2] - cz));
+  }
+  vec4.set(out, cx, cy, cz, radius);
+}

@@ -1,0 +1,30 @@
+import type { vec4 } from 'gl-matrix';
+import type { GLDevice } from '../gl/gl-device';
+import type { DrawContext } from './draw-context';
+
+/**
+ * Anything the renderer can draw, in every pass: the shadow pass, the main view, and the
+ * reflected views at any depth. Implement it to put your own geometry or shader in a mirror.
+ *
+ * The renderer calls {@link SceneObject.draw} once per pass in which the object is visible; the
+ * context carries the matrices and the lighting of that pass. Reflected passes already flip the
+ * winding and set the oblique projection, so an object that uses `context.viewProjection` and
+ * `context.reflection` is reflected and clipped correctly without knowing it.
+ */
+export interface SceneObject {
+  /** Hidden objects are skipped in every pass. */
+  visible: boolean;
+  /** Whether the object is drawn into the shadow map. */
+  castsShadow: boolean;
+  /**
+   * Writes the world-space bounding sphere (x, y, z, radius) for frustum culling.
+   * Return false when the object has no bounds (it is then never culled).
+   */
+  getBoundingSphere(out: vec4): boolean;
+  /** Draws the object for one pass. */
+  draw(context: DrawContext): void;
+  /** Advances an animation to `time` seconds; return true when anything changed. */
+  update?(time: number): boolean;
+  /** Frees the GPU resources this object created on `device` (context loss, removal, disconnect). */
+  releaseGPU?(device: GLDevice): void;
+}

@@ -1,0 +1,51 @@
+import type { SceneObject } from './scene-object';
+
+/**
+ * The objects the renderer draws. `element.scene` is one: add and remove objects from script;
+ * the element re-renders on every change.
+ */
+export class Scene {
+  private readonly list: SceneObject[] = [];
+  /** Called after every add or remove (the element schedules a frame). */
+  onChange: ((removed: SceneObject | null) => void) | null = null;
+
+  /** The objects, in drawing order. */
+  get objects(): readonly SceneObject[] {
+    return this.list;
+  }
+
+  add(object: SceneObject): this {
+    if (!object || typeof object.draw !== 'function' || typeof object.getBoundingSphere !== 'function') {
+      throw new TypeError('planar-mirror: scene.add() takes a SceneObject (with draw() and getBoundingSphere())');
+    }
+    if (!this.list.includes(object)) {
+      this.list.push(object);
+      this.onChange?.(null);
+    }
+    return this;
+  }
+
+  remove(object: SceneObject): this {
+    const index = this.list.indexOf(object);
+    if (index >= 0) {
+      this.list.splice(index, 1);
+      this.onChange?.(object);
+    }
+    return this;
+  }
+
+  clear(): this {
+    while (this.list.length) this.remove(this.list[this.list.length - 1]);
+    return this;
+  }
+
+  /** Advances every animated object to `time`; true when anything changed. */
+  update(time: number): boolean {
+    let changed = false;
+    for (let i = 0; i < this.list.length; i++) {
+      const object = this.list[i];
+      if (object.update && object.update(time)) changed = true;
+    }
+    return changed;
+  }
+}

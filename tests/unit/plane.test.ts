@@ -1,0 +1,293 @@
+import fc from 'fast-check';
+import { mat4, quat, vec3, vec4 } from 'gl-matrix';
+import { describe, expect, it } from 'vitest';
+import { PlanarMirrorError } from '../../src/errors';
+import {
+  normalizePlane,
+  parsePlane,
+  planeDistance,
+  planePoint,
+  transformPlane,
+  transformPlaneInverseTranspose,
+} from '../../src/math/plane';
+import { plane as planeArb, point as pointArb, RUNS, unitVector } from './helpers/arbitraries';
+import { expectNear } from './helpers/near';
+
+describe('parsePlane', () => {
+  it.each([
+    ['0 1 0 0', [0, 1, 0, 0]],
+    ['0,1,0,0', [0, 1, 0, 0]],
+    [' 0, 1 ,0 0 ', [0, 1, 0, 0]],
+    ['0\t2\n0 -4', [0, 1, 0, -2]],
+    ['-.5 0 0 +2', [-1, 0, 0, 4]],
+    ['3 0 4 1e1', [0.6, 0, 0.8, 2]],
+    ['1e-3 0 0 1e-3', [1, 0, 0, 1]],
+  ])('parses and normalises %j', (text, expected) => {
+    expectNear(parsePlane(text), expected, 1e-7);
+  });
+
+  it('writes into and returns out', () => {
+    const out = vec4.create();
+    expect(parsePlane('0 0 2 1', out)).toBe(out);
+    expectNear(out, [0, 0, 1, 0.5]);
+  });
+
+  it.each([
+    ['0 1 0', 'must have 4 numbers, got 3'],
+    ['0 1 0 0 0', 'must have 4 numbers, got 5'],
+    ['', 'must have 4 numbers, got 0'],
+    ['0 abc 0 0', '"abc" is not a finite number'],
+    ['0 NaN 0 0', '"NaN" is not a finite number'],
+    ['0 Infinity 0 0', '"Infinity" is not a finite number'],
+    ['0 1 0 1e999', '"1e999" is not a finite number'],
+    ['0 1px 0 0', '"1px" is not a finite number'],
+    ['0 0x1 0 0', '"0x1" is not a finite number'],
+    ['floor', '"floor" is not a finite number'],
+    ['0 0 0 1', 'the normal (0, 0, 0) has length 0'],
+    ['1e-9 0 0 1', 'the normal (1e-9, 0, 0) has length 1e-9'],
+    ['0 1e-8 0 1e38', 'distance from the origin'],
+  ])('rejects %j', (text, message) => {
+    const call = () => parsePlane(text);
+    expect(call).toThrow(PlanarMirrorError);
+    expect(call).toThrow(`plane ${JSON.stringify(text)}`);
+    expect(call).toThrow(message);
+  });
+
+  it('leaves out untouched when it throws', () => {
+    const out = vec4.fromValues(1, 2, 3, 4);
+    expect(() => parsePlane('0 0 0 1', out)).toThrow(PlanarMirrorError);
+    expect(Array.from(out)).toEqual([1, 2, 3, 4]);
+  });
+
+  const checkParse = (text: string) => {
+    try {
+      const p = parsePlane(text);
+      expectNear(Math.hypot(p[0], p[1], p[2]), 1, 1e-6);
+      expect(Number.isFinite(p[3])).toBe(true);
+    } catch (error) {
+      expect(error).toBeInstanceOf(PlanarMirrorError);
+      expect((error as Error).message).toContain(JSON.stringify(text));
+    }
+  };
+
+  it('fuzz: arbitrary text gives a normalised plane or a PlanarMirrorError', () => {
+    fc.assert(fc.property(fc.string(), checkParse), { numRuns: RUNS });
+  });
+
+  it('fuzz: near-valid text gives a normalised plane or a PlanarMirrorError', () => {
+    const token = fc.oneof(
+      fc.double({ noNaN: true }).map(String),
+      fc.integer({ min: -3, max: 3 }).map(String),
+      fc.constantFrom('NaN', '1px', '', '-', '.', 'e', '1e', '0x1', '1..2', '+-1', '1e-400'),
+    );
+    const separator = fc.constantFrom(' ', ',', ', ', ',,', '\t', '');
+    const text = fc
+      .array(fc.tuple(token, separator), { maxLength: 6 })
+      .map((items) => items.map(([t, s]) => t + s).join(''));
+    fc.assert(fc.property(text, checkParse), { numRuns: RUNS });
+  });
+});
+
+describe('normalizePlane', () => {
+  it('separate output', () => {
+    const out = vec4.create();
+    expect(normalizePlane(out, [0, 3, 4, 10])).toBe(out);
+    expectNear(out, [0, 0.6, 0.8, 2]);
+  });
+
+  it('output aliases the input', () => {
+    const p = vec4.fromValues(0, 3, 4, 10);
+    expect(normalizePlane(p, p)).toBe(p);
+    expectNear(p, [0, 0.6, 0.8, 2]);
+  });
+
+  it('inputs untouched', () => {
+    const p = [0, 3, 4, 10];
+    normalizePlane(vec4.create(), p);
+    expect(p).toEqual([0, 3, 4, 10]);
+  });
+
+  it('throws on a zero normal, naming the plane', () => {
+    expect(() => normalizePlane(vec4.create(), [0, 0, 0, 1])).toThrow(PlanarMirrorError);
+    expect(() => normalizePlane(vec4.create(), [0, 0, 0, 1])).toThrow('(0, 0, 0, 1)');
+  });
+
+  it('property: a unit normal, and the same set of points', () => {
+    fc.assert(
+      fc.property(planeArb, fc.double({ min: 0.01, max: 100, noNaN: true }), pointArb, (p, k, x) => {
+        const scaled = [p[0] * k, p[1] * k, p[2] * k, p[3] * k];
+        const n = normalizePlane([0, 0, 0, 0], scaled);
+        expectNear(n, p, 1e-9);
+        expectNear(planeDistance(n, x), planeDistance(scaled, x) / k, 1e-9);
+      }),
+      { numRuns: RUNS },
+    );
+  });
+});
+
+describe('planeDistance', () => {
+  it('is signed: positive on the normal side', () => {
+    const floorAt2 = [0, 1, 0, -2];
+    expect(planeDistance(floorAt2, [5, 3, -1])).toBe(1);
+    expect(planeDistance(floorAt2, [5, 2, -1])).toBe(0);
+    expect(planeDistance(floorAt2, [5, -1, -1])).toBe(-3);
+  });
+});
+
+describe('planePoint', () => {
+  it('separate output', () => {
+    const out = vec3.create();
+    expect(planePoint(out, [0, 1, 0, -2])).toBe(out);
+    expectNear(out, [0, 2, 0]);
+  });
+
+  it('handles an unnormalised plane', () => {
+    expectNear(planePoint(vec3.create(), [0, 2, 0, -4]), [0, 2, 0]);
+  });
+
+  it('inputs untouched', () => {
+    const p = [0, 2, 0, -4];
+    planePoint(vec3.create(), p);
+    expect(p).toEqual([0, 2, 0, -4]);
+  });
+
+  it('throws on a zero normal', () => {
+    expect(() => planePoint(vec3.create(), [0, 0, 0, 1])).toThrow(PlanarMirrorError);
+  });
+
+  it('property: the closest plane point to the origin is -d·n', () => {
+    fc.assert(
+      fc.property(planeArb, (p) => {
+        const x = planePoint([0, 0, 0], p);
+        expectNear(planeDistance(p, x), 0, 1e-12);
+        expectNear(x, [-p[3] * p[0], -p[3] * p[1], -p[3] * p[2]], 1e-12);
+      }),
+      { numRuns: RUNS },
+    );
+  });
+});
+
+/** A rigid transform (rotation about a random axis, then translation), optionally scaled. */
+const transform = (scaled: boolean) =>
+  fc
+    .tuple(
+      unitVector,
+      fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }),
+      fc.tuple(
+        fc.double({ min: -50, max: 50, noNaN: true }),
+        fc.double({ min: -50, max: 50, noNaN: true }),
+        fc.double({ min: -50, max: 50, noNaN: true }),
+      ),
+      fc.tuple(
+        fc.double({ min: 0.1, max: 10, noNaN: true }),
+        fc.double({ min: 0.1, max: 10, noNaN: true }),
+        fc.double({ min: 0.1, max: 10, noNaN: true }),
+      ),
+      fc.tuple(fc.boolean(), fc.boolean(), fc.boolean()),
+    )
+    .map(([axis, angle, t, s, flip]) => {
+      const q = quat.setAxisAngle([0, 0, 0, 1], axis, angle);
+      const scale = scaled ? s.map((v, i) => (flip[i] ? -v : v)) : [1, 1, 1];
+      return mat4.fromRotationTranslationScale(new Float64Array(16), q, t, scale);
+    });
+
+describe('transformPlane', () => {
+  const up3 = mat4.fromTranslation(mat4.create(), [0, 3, 0]);
+
+  it('separate output', () => {
+    const out = vec4.create();
+    expect(transformPlane(out, [0, 1, 0, 0], up3)).toBe(out);
+    expectNear(out, [0, 1, 0, -3]);
+  });
+
+  it('output aliases the plane', () => {
+    const p = vec4.fromValues(0, 1, 0, 0);
+    expect(transformPlane(p, p, up3)).toBe(p);
+    expectNear(p, [0, 1, 0, -3]);
+  });
+
+  it('inputs untouched', () => {
+    const p = [0, 1, 0, 0];
+    const m = mat4.clone(up3);
+    transformPlane(vec4.create(), p, m);
+    expect(p).toEqual([0, 1, 0, 0]);
+    expect(Array.from(m)).toEqual(Array.from(up3));
+  });
+
+  it('rotates the normal with the transform', () => {
+    // A quarter turn about +Z takes the floor's +Y normal to -X.
+    const rotation = mat4.fromZRotation(mat4.create(), Math.PI / 2);
+    expectNear(transformPlane(vec4.create(), [0, 1, 0, -1], rotation), [-1, 0, 0, -1], 1e-7);
+  });
+
+  it('throws on a singular matrix', () => {
+    const singular = mat4.fromScaling(mat4.create(), [1, 0, 1]);
+    expect(() => transformPlane(vec4.create(), [0, 1, 0, 0], singular)).toThrow(
+      PlanarMirrorError,
+    );
+  });
+
+  it('property: rigid transforms keep distances exactly and the plane normalised', () => {
+    fc.assert(
+      fc.property(planeArb, transform(false), pointArb, (p, m, x) => {
+        const out = transformPlane([0, 0, 0, 0], p, m);
+        expectNear(Math.hypot(out[0], out[1], out[2]), 1, 1e-12);
+        const mx = vec3.transformMat4([0, 0, 0], x, m);
+        expectNear(planeDistance(out, mx), planeDistance(p, x), 1e-9);
+      }),
+      { numRuns: RUNS },
+    );
+  });
+
+  it('property: scaled transforms keep the side of every point (and the plane equation value)', () => {
+    fc.assert(
+      fc.property(planeArb, transform(true), pointArb, (p, m, x) => {
+        const out = transformPlane([0, 0, 0, 0], p, m);
+        const mx = vec3.transformMat4([0, 0, 0], x, m);
+        const before = planeDistance(p, x);
+        const after = planeDistance(out, mx);
+        expectNear(after, before, 1e-8 * (1 + Math.abs(before)));
+        if (Math.abs(before) > 1e-6) expect(Math.sign(after)).toBe(Math.sign(before));
+      }),
+      { numRuns: RUNS },
+    );
+  });
+});
+
+describe('transformPlaneInverseTranspose', () => {
+  const m = mat4.fromTranslation(mat4.create(), [0, 3, 0]);
+  const it3 = mat4.transpose(mat4.create(), mat4.invert(mat4.create(), m)!);
+
+  it('separate output', () => {
+    const out = vec4.create();
+    expect(transformPlaneInverseTranspose(out, [0, 1, 0, 0], it3)).toBe(out);
+    expectNear(out, [0, 1, 0, -3]);
+  });
+
+  it('output aliases the plane', () => {
+    const p = vec4.fromValues(0, 1, 0, 0);
+    expect(transformPlaneInverseTranspose(p, p, it3)).toBe(p);
+    expectNear(p, [0, 1, 0, -3]);
+  });
+
+  it('inputs untouched', () => {
+    const p = [0, 1, 0, 0];
+    const copy = mat4.clone(it3);
+    transformPlaneInverseTranspose(vec4.create(), p, it3);
+    expect(p).toEqual([0, 1, 0, 0]);
+    expect(Array.from(it3)).toEqual(Array.from(copy));
+  });
+
+  it('property: agrees with transformPlane', () => {
+    fc.assert(
+      fc.property(planeArb, transform(true), (p, m) => {
+        const inv = mat4.invert(new Float64Array(16), m)!;
+        const invT = mat4.transpose(new Float64Array(16), inv);
+        const expected = transformPlane([0, 0, 0, 0], p, m);
+        const scale = 1 + Math.max(...Array.from(expected, Math.abs));
+        expectNear(transformPlaneInverseTranspose([0, 0, 0, 0], p, invT), expected, 1e-12 * scale);
+      }),
+      { numRuns: RUNS },
+    );
+  });
+});
