@@ -67,7 +67,10 @@ export function parseOBJ(text: string, options: ParseOBJOptions = {}): MeshData 
     const lineNumber = i + 1;
     let line = stripComment(lines[i]);
     // A trailing backslash joins the next line to this one.
-    while (line.endsWith('\\') && i + 1 < lines.length) line = line.slice(0, -1) + ' ' + stripComment(lines[++i]);
+    while (line.trimEnd().endsWith('\\')) {
+      line = line.trimEnd().slice(0, -1);
+      if (i + 1 < lines.length) line += ` ${stripComment(lines[++i])}`;
+    }
     line = line.trim();
     if (line === '') continue;
     const tokens = line.split(/\s+/);
@@ -80,7 +83,9 @@ export function parseOBJ(text: string, options: ParseOBJOptions = {}): MeshData 
       const isNormal = keyword === 'vn';
       const count = tokens.length - 1;
       if (isNormal ? count !== 3 : count < 3 || count > 7) {
-        fail(isNormal ? `vn needs 3 numbers, got ${count}` : `v needs 3 numbers (up to 7 with w or a colour), got ${count}`);
+        fail(isNormal
+          ? `vn needs 3 numbers, got ${count}`
+          : `v needs 3 numbers (up to 7 with w or a colour), got ${count}`);
       }
       const target = isNormal ? normals : positions;
       if (target.length / 3 >= maxVertices) fail(`more than maxVertices (${maxVertices}) ${keyword} statements`);
@@ -97,9 +102,13 @@ export function parseOBJ(text: string, options: ParseOBJOptions = {}): MeshData 
       faceN.length = 0;
       for (let k = 1; k <= count; k++) {
         const parts = tokens[k].split('/');
-        if (parts.length > 3) fail(`${quote(tokens[k])} is not a corner (v, v/vt, v//vn or v/vt/vn)`);
+        if (parts.length > 3) {
+          fail(`${quote(tokens[k])} is not a corner (v, v/vt, v//vn or v/vt/vn)`);
+        }
         faceV.push(resolveIndex(parts[0], positions.length / 3, 'vertex', tokens[k], fail));
-        if (parts.length > 1 && parts[1] !== '' && !INTEGER.test(parts[1])) fail(`${quote(parts[1])} is not a texture index`);
+        if (parts.length > 1 && parts[1] !== '' && !INTEGER.test(parts[1])) {
+          fail(`${quote(parts[1])} is not a texture index`);
+        }
         if (parts.length === 3) {
           faceN.push(resolveIndex(parts[2], normals.length / 3, 'normal', tokens[k], fail));
         } else {
@@ -113,11 +122,13 @@ export function parseOBJ(text: string, options: ParseOBJOptions = {}): MeshData 
         triangleLine.push(lineNumber);
       }
     } else if (!IGNORED.has(keyword)) {
-      fail(`unknown statement ${quote(keyword)} (read: v, vn, f; skipped: vt, o, g, s, usemtl, mtllib and the rest of the format)`);
+      fail(`unknown statement ${quote(keyword)} (read: v, vn, f; skipped: vt, o, g, s, usemtl, mtllib `
+        + 'and the rest of the format)');
     }
   }
   if (cornerV.length === 0) {
-    throw new PlanarMirrorError(`parseOBJ: no faces (f statements) in ${lines.length} line${lines.length === 1 ? '' : 's'} of input.`);
+    const counted = `${lines.length} line${lines.length === 1 ? '' : 's'}`;
+    throw new PlanarMirrorError(`parseOBJ: no faces (f statements) in ${counted} of input.`);
   }
   return buildMesh(positions, normals, cornerV, allCornersHaveNormals ? cornerN : null, triangleLine, maxVertices);
 }
@@ -142,7 +153,9 @@ function buildMesh(
     if (index === undefined) {
       index = outV.length;
       if (index >= maxVertices) {
-        throw new PlanarMirrorError(`parseOBJ: line ${triangleLine[Math.floor(c / 3)]}: the faces use more than maxVertices (${maxVertices}) distinct vertices.`);
+        const line = triangleLine[Math.floor(c / 3)];
+        throw new PlanarMirrorError(
+          `parseOBJ: line ${line}: the faces use more than maxVertices (${maxVertices}) distinct vertices.`);
       }
       vertexOf.set(key, index);
       outV.push(cornerV[c]);
@@ -158,7 +171,8 @@ function buildMesh(
   }
   const outIndices = toIndexArray(vertexCount, indices);
   if (cornerN === null) {
-    return { positions: outPositions, normals: computeSmoothNormals(outPositions, outIndices), indices: outIndices };
+    const smooth = computeSmoothNormals(outPositions, outIndices);
+    return { positions: outPositions, normals: smooth, indices: outIndices };
   }
   const outNormals = new Float32Array(vertexCount * 3);
   let computed: Float32Array | null = null;

@@ -12,6 +12,7 @@ const CREASE_ANGLE = (60 * Math.PI) / 180;
 
 /** How far (in patch parameters) to step off a pole, where ∂S/∂u vanishes, to find its normal. */
 const POLE_STEP = 1e-4;
+const poleSample = new Float64Array(9);
 
 // The data's extremes along z: the bottom's centre (z = 0) and the lid's apex (z = 3.15).
 const [Z_MIN, Z_MAX] = zRange(TEAPOT_VERTICES);
@@ -27,7 +28,8 @@ const [Z_MIN, Z_MAX] = zRange(TEAPOT_VERTICES);
  * Each patch is sampled on a (segments + 1)² grid with analytic normals (∂S/∂u × ∂S/∂v, stepped
  * off the poles of the lid and the bottom where that cross product vanishes). Coincident vertices
  * along seams are welded with their normals averaged unless they differ by more than 60°, and the
- * zero-area triangles at the poles are dropped: 32 · 2 · segments² - 8 · segments triangles.
+ * zero-area triangles at the poles are dropped: 64 · segments² - 8 · segments triangles (4032 at
+ * 8 segments, as three.js's; at 1 segment the spout's flat tip loses 4 more).
  * Fronts are counter-clockwise seen from outside. Note that the mesh is open (the rim, the spout's
  * mouth and the gap under the lid show its inside), so draw it without back-face culling if
  * those should be visible.
@@ -76,8 +78,12 @@ export function createTeapotGeometry(size = 1, segments = 8): MeshData {
         const b = a + 1;
         const d = a + n + 1;
         const c = d + 1;
-        indices.set([a, b, c, a, c, d], t);
-        t += 6;
+        indices[t++] = a;
+        indices[t++] = b;
+        indices[t++] = c;
+        indices[t++] = a;
+        indices[t++] = c;
+        indices[t++] = d;
       }
     }
   }
@@ -103,8 +109,7 @@ function patchNormal(
   let len = Math.hypot(nx, ny, nz);
   const tiny = 1e-10 * (Math.hypot(sample[3], sample[4], sample[5]) + Math.hypot(sample[6], sample[7], sample[8])) ** 2;
   if (len <= tiny) {
-    const scratch = new Float64Array(9);
-    evaluateBezierPatch(scratch, control, stepInside(u), stepInside(v));
+    const scratch = evaluateBezierPatch(poleSample, control, stepInside(u), stepInside(v));
     nx = scratch[4] * scratch[8] - scratch[5] * scratch[7];
     ny = scratch[5] * scratch[6] - scratch[3] * scratch[8];
     nz = scratch[3] * scratch[7] - scratch[4] * scratch[6];

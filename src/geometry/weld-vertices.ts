@@ -32,7 +32,10 @@ export function weldVertices(
 
   for (let v = 0; v < vertexCount; v++) {
     const o = v * 3;
-    const key = `${Math.round(positions[o] * inverseTolerance)},${Math.round(positions[o + 1] * inverseTolerance)},${Math.round(positions[o + 2] * inverseTolerance)}`;
+    const qx = Math.round(positions[o] * inverseTolerance);
+    const qy = Math.round(positions[o + 1] * inverseTolerance);
+    const qz = Math.round(positions[o + 2] * inverseTolerance);
+    const key = `${qx},${qy},${qz}`;
     const nx = normals[o];
     const ny = normals[o + 1];
     const nz = normals[o + 2];
@@ -76,10 +79,10 @@ export function weldVertices(
     const b = clusterOf[indices[t + 1]];
     const c = clusterOf[indices[t + 2]];
     if (a === b || b === c || a === c || hasNoArea(clusterPosition, a, b, c)) continue;
-    for (const k of [a, b, c]) {
-      if (newIndex[k] < 0) newIndex[k] = used++;
-      kept.push(newIndex[k]);
-    }
+    if (newIndex[a] < 0) newIndex[a] = used++;
+    if (newIndex[b] < 0) newIndex[b] = used++;
+    if (newIndex[c] < 0) newIndex[c] = used++;
+    kept.push(newIndex[a], newIndex[b], newIndex[c]);
   }
 
   const outPositions = new Float32Array(used * 3);

@@ -95,7 +95,8 @@ export class GLState {
       this.stateChanges++;
     }
     if (state.blend && (this.blendSrc !== state.blendSrc || this.blendDst !== state.blendDst)) {
-      gl.blendFunc(state.blendSrc, state.blendDst);
+      // Alpha composites "over" so an opaque canvas stays opaque under blended surfaces.
+      gl.blendFuncSeparate(state.blendSrc, state.blendDst, gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
       this.blendSrc = state.blendSrc;
       this.blendDst = state.blendDst;
       this.stateChanges++;

@@ -28,9 +28,12 @@ export const MASK_PASS = renderState({
   stencilPass: GL_INCR,
 });
 
-/** Step 3: depth forced to far in exactly the tagged pixels, so the reflection can draw there. */
+/**
+ * Step 3: depth forced to far in exactly the tagged pixels, so the reflection can draw there.
+ * Colour is reset to the background too: a mirror is not a window, and without this whatever
+ * the main pass drew behind the mirror would show wherever the reflection has no geometry.
+ */
 export const DEPTH_RESET_PASS = renderState({
-  colorWrite: false,
   depthFunc: GL_ALWAYS,
   depthAtFar: true,
   stencilTest: true,

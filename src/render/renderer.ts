@@ -321,7 +321,7 @@ export class Renderer {
     }
   }
 
-  /** The mirror's quad, position only, at level `depth` (stencil tagging and depth reset). */
+  /** The mirror's quad, flat, at level `depth` (stencil tagging; depth and colour reset). */
   private drawQuadDepthOnly(depth: number, mirror: Mirror, pass: RenderState, stencilRef: number): void {
     const level = this.levels[depth];
     const gl = this.device.gl;
@@ -330,6 +330,8 @@ export class Renderer {
     program.use();
     gl.uniformMatrix4fv(program.uniform('uViewProjection'), false, level.viewProjection);
     gl.uniformMatrix4fv(program.uniform('uModel'), false, level.reflection);
+    const c = this.settings.clearColor;
+    gl.uniform4f(program.uniform('uColor'), c[0], c[1], c[2], c[3]);
     mirror.quad(this.device).draw();
   }
 

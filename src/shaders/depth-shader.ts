@@ -1,4 +1,4 @@
-// The shadow map's depth pass and the mirrors' stencil passes: position only, no colour.
+// The shadow map's depth pass and the mirrors' stencil passes: position only, one flat colour.
 
 export const DEPTH_VERTEX = /* glsl */ `#version 300 es
 layout(location = 0) in vec3 position;
@@ -11,8 +11,10 @@ void main() {
 
 export const DEPTH_FRAGMENT = /* glsl */ `#version 300 es
 precision mediump float;
+uniform vec4 uColor;
 out vec4 outColor;
 void main() {
-  outColor = vec4(1.0);
+  // The shadow pass has no colour attachment; the mirror's depth reset paints the background.
+  outColor = uColor;
 }
 `;

@@ -79,10 +79,10 @@ describe('parseOBJ: what it reads', () => {
     const text = [
       '# a comment', '', '   ', 'mtllib scene.mtl', 'o thing', 'g group', 's 1', 'usemtl red',
       'v 0 0 0 # inline comment', 'v 1 0 0 1', 'v 0 1 0 0.5 0.5 0.5', 'vt 0.5 0.5', 'l 1 2', 's off',
-      'f 1 2 \\', '  3', '\t',
+      'f 1 2 \\', '  3', 'f 1 \\  ', '3 2 \\', '\t',
     ].join('\r\n');
     const mesh = parseOBJ(text);
-    expect(Array.from(mesh.indices)).toEqual([0, 1, 2]);
+    expect(Array.from(mesh.indices)).toEqual([0, 1, 2, 0, 2, 1]);
     expect(Array.from(mesh.positions)).toEqual([0, 0, 0, 1, 0, 0, 0, 1, 0]);
   });
 
@@ -206,7 +206,7 @@ describe('parseOBJ: fuzz', () => {
     fc.assert(fc.property(fc.string({ unit: 'binary', maxLength: 200 }), onlyPlanarMirrorErrors), { numRuns: 300 });
   });
 
-  it('throws nothing but PlanarMirrorError on OBJ-like token soup, and often parses it', () => {
+  it('throws nothing but PlanarMirrorError on OBJ-like token soup', () => {
     const token = fc.constantFrom(
       'v', 'vn', 'vt', 'f', 'o', 'g', '#', '\n', '\n', '\n', ' ', '\t', '\\', '1', '2', '3', '-1', '-2', '0',
       '0.5', '1e3', '1/1', '1//1', '2/2/2', '-1//-1', '/', '//', 'nan', '1e999', 'x', '3/1', '\r\n',

@@ -162,12 +162,15 @@ describe('createTeapotGeometry', () => {
 
   it('points the normals at the lid\'s apex straight up and at the bottom\'s centre straight down', () => {
     const p = teapot.positions;
-    let top = 0;
-    let bottom = 0;
-    for (let i = 0; i < p.length / 3; i++) {
-      if (p[i * 3 + 1] > p[top * 3 + 1]) top = i;
-      if (p[i * 3 + 1] < p[bottom * 3 + 1] || (p[i * 3 + 1] === p[bottom * 3 + 1] && Math.hypot(p[i * 3], p[i * 3 + 2]) < Math.hypot(p[bottom * 3], p[bottom * 3 + 2]))) bottom = i;
-    }
+    // The vertices nearest (0, ±1, 0).
+    const nearest = (y: number) => {
+      let best = 0;
+      const distance = (i: number) => Math.hypot(p[i * 3], p[i * 3 + 1] - y, p[i * 3 + 2]);
+      for (let i = 1; i < p.length / 3; i++) if (distance(i) < distance(best)) best = i;
+      return best;
+    };
+    const top = nearest(1);
+    const bottom = nearest(-1);
     expect(Array.from(p.subarray(top * 3, top * 3 + 3)).map((v) => +v.toFixed(5) + 0)).toEqual([0, 1, 0]);
     expect(teapot.normals[top * 3 + 1]).toBeGreaterThan(0.9999);
     expect(Array.from(p.subarray(bottom * 3, bottom * 3 + 3)).map((v) => +v.toFixed(5) + 0)).toEqual([0, -1, 0]);

@@ -1,0 +1,130 @@
+import { Box, loadOBJ, Sphere, type PlanarMirrorElement, type SceneObject } from '../src/index';
+import type { StatusLine } from './status-line';
+
+/** What a demo needs from the page: set attributes (controls follow), and tell it the scene changed. */
+export interface DemoHost {
+  setAttributes(attributes: Readonly<Record<string, string | null>>): void;
+  changed(): void;
+}
+
+type Attributes = Readonly<Record<string, string | null>>;
+
+/** A wall at x = -4 facing +x, one at z = -4 facing +z: with the floor, a corner of three mirrors. */
+const ROOM_WALLS: readonly Attributes[] = [
+  { plane: '1 0 0 4', size: '8 4', up: '0 1 0', alpha: '0.25' },
+  { plane: '0 0 1 4', size: '8 4', up: '0 1 0', alpha: '0.25' },
+];
+
+/** Two walls facing each other across x = ±3: reflections of reflections, recursion deep. */
+const CORRIDOR_WALLS: readonly Attributes[] = [
+  { plane: '1 0 0 3', size: '24 4', up: '0 1 0', alpha: '0.15' },
+  { plane: '-1 0 0 3', size: '24 4', up: '0 1 0', alpha: '0.15' },
+];
+
+/**
+ * The "Demos" buttons. Each one replaces the previous demo's `<mirror-surface>` children and
+ * script-added objects; none throws: failures (a missing file, an unfinished feature) go to the status line.
+ */
+export class Demos {
+  /** Script-added objects, tagged by the demo that added them. */
+  private readonly added: { object: SceneObject; note: string; tag: string }[] = [];
+
+  constructor(
+    private readonly element: PlanarMirrorElement,
+    private readonly host: DemoHost,
+    private readonly status: StatusLine,
+    private readonly initialAttributes: Attributes,
+  ) {}
+
+  /** Lines for the snippet: what was added from script and so is not in the markup. */
+  get notes(): readonly string[] {
+    return this.added.map((entry) => entry.note);
+  }
+
+  roomOfMirrors(): void {
+    this.run('Room of mirrors', () => {
+      this.clear();
+      this.host.setAttributes({ preset: 'teapot', recursion: '2', 'camera-orbit': '45 20 11', 'camera-target': null, plane: null, size: null });
+      this.addWalls(ROOM_WALLS);
+    });
+  }
+
+  infiniteCorridor(): void {
+    this.run('Infinite corridor', () => {
+      this.clear();
+      this.host.setAttributes({ preset: 'teapot', recursion: '4', 'camera-orbit': '20 12 8', 'camera-target': '0 0.8 0', plane: null, size: null });
+      this.addWalls(CORRIDOR_WALLS);
+    });
+  }
+
+  customObjects(): void {
+    this.run('Custom object', () => {
+      this.removeObjects('custom');
+      this.addObject('custom', new Box({ position: [2, 0.5, -1.5], width: 1, height: 1, depth: 1, color: '#4080c0' }), 'scene.add(new Box({ position: [2, 0.5, -1.5], color: "#4080c0" }))');
+      this.addObject('custom', new Sphere({ position: [-2, 0.7, 1.5], radius: 0.6, color: '#60b070' }), 'scene.add(new Sphere({ position: [-2, 0.7, 1.5], radius: 0.6, color: "#60b070" }))');
+    });
+  }
+
+  async objModel(): Promise<void> {
+    const url = '/models/pyramid.obj';
+    this.status.info(`Loading ${url}…`);
+    try {
+      const pyramid = await loadOBJ(url, { position: [-2.2, 0, -2], scale: [0.8, 0.8, 0.8], color: '#c05a50' });
+      this.removeObjects('obj');
+      this.addObject('obj', pyramid, `scene.add(await loadOBJ("${url}", { position: [-2.2, 0, -2], scale: [0.8, 0.8, 0.8] }))`);
+      this.status.info(`Demo: OBJ model (${url}, ${pyramid.geometry.indices.length / 3} triangles) added.`);
+    } catch (error) {
+      this.status.error(`OBJ model failed: ${error instanceof Error ? error.message : String(error)}`);
+    }
+  }
+
+  reset(): void {
+    this.run('Reset', () => {
+      this.clear();
+      const attributes: Record<string, string | null> = {};
+      for (const attribute of Array.from(this.element.attributes)) {
+        if (attribute.name !== 'tabindex' && attribute.name !== 'style') attributes[attribute.name] = null;
+      }
+      this.host.setAttributes({ ...attributes, ...this.initialAttributes });
+    });
+  }
+
+  private run(name: string, action: () => void): void {
+    try {
+      action();
+      this.status.info(`Demo: ${name}.`);
+    } catch (error) {
+      this.status.error(`${name} failed: ${error instanceof Error ? error.message : String(error)}`);
+    }
+    this.host.changed();
+  }
+
+  private clear(): void {
+    for (const child of Array.from(this.element.querySelectorAll(':scope > mirror-surface'))) child.remove();
+    this.removeObjects();
+  }
+
+  private addWalls(walls: readonly Attributes[]): void {
+    for (const wall of walls) {
+      const surface = document.createElement('mirror-surface');
+      this.status.listen(surface);
+      for (const [name, value] of Object.entries(wall)) if (value !== null) surface.setAttribute(name, value);
+      this.element.append(surface);
+    }
+  }
+
+  private addObject(tag: string, object: SceneObject, note: string): void {
+    this.element.scene.add(object);
+    this.added.push({ object, note, tag });
+    this.host.changed();
+  }
+
+  /** Removes the objects a demo added (all of them without a tag). */
+  private removeObjects(tag?: string): void {
+    for (let i = this.added.length - 1; i >= 0; i--) {
+      if (tag !== undefined && this.added[i].tag !== tag) continue;
+      this.element.scene.remove(this.added[i].object);
+      this.added.splice(i, 1);
+    }
+  }
+}

@@ -1,0 +1,21 @@
+import type { PlanarMirrorElement } from '../src/index';
+
+export const STATS_INTERVAL_MS = 500;
+
+/** Live frame costs under the element, refreshed on an interval (not per frame). */
+export function startStatsPanel(element: PlanarMirrorElement, output: HTMLElement): () => void {
+  const update = (): void => {
+    const stats = element.stats;
+    if (!stats) {
+      output.textContent = 'no frame yet';
+      return;
+    }
+    output.textContent =
+      `draw calls ${stats.drawCalls} · reflection passes ${stats.reflectionPasses} · ` +
+      `triangles ${stats.triangles.toLocaleString('en-US')} · mirrors culled ${stats.mirrorsCulled} · ` +
+      `objects culled ${stats.objectsCulled} · time ${element.time.toFixed(1)} s`;
+  };
+  update();
+  const handle = window.setInterval(update, STATS_INTERVAL_MS);
+  return () => window.clearInterval(handle);
+}
