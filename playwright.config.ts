@@ -12,6 +12,8 @@ const port = Number(process.env.PLANAR_MIRROR_TEST_PORT ?? 5199);
 export default defineConfig({
   testDir: 'tests/browser',
   testMatch: '**/*.spec.ts',
+  // One reference image per test, no platform suffix: the tolerance absorbs renderer drift.
+  snapshotPathTemplate: '{testDir}/__screenshots__/{testFileName}/{arg}{ext}',
   timeout: 60_000,
   expect: { timeout: 20_000 },
   fullyParallel: false,

@@ -14,6 +14,7 @@ export type ApplyFn = (attribute: string, value: string | null) => string | null
 
 /** One widget: it writes its attribute on input, and `sync` reads the attribute back. */
 interface Widget {
+  attribute: string;
   row: HTMLElement;
   sync(): void;
 }
@@ -44,9 +45,9 @@ export class AttributeControls {
     this.sync();
   }
 
-  /** Makes every widget show the element's current attributes (and clears invalid marks). */
-  sync(): void {
-    for (const widget of this.widgets) widget.sync();
+  /** Makes the widgets show the element's current attributes (and clears invalid marks); all without a name. */
+  sync(attribute?: string): void {
+    for (const widget of this.widgets) if (attribute === undefined || widget.attribute === attribute) widget.sync();
   }
 
   private build(spec: ControlSpec): Widget {
@@ -79,6 +80,7 @@ export class AttributeControls {
     });
     body.append(input, output);
     return {
+      attribute: spec.attribute,
       row,
       sync: () => {
         const value = Number.parseFloat(this.read(spec.attribute) ?? '');
@@ -96,6 +98,7 @@ export class AttributeControls {
     select.addEventListener('change', () => this.apply(spec.attribute, select.value));
     body.append(select);
     return {
+      attribute: spec.attribute,
       row,
       sync: () => {
         const value = (this.read(spec.attribute) ?? spec.fallback).trim().toLowerCase();
@@ -116,6 +119,7 @@ export class AttributeControls {
     });
     body.append(box);
     return {
+      attribute: spec.attribute,
       row,
       sync: () => {
         const text = this.read(spec.attribute);
@@ -142,6 +146,7 @@ export class AttributeControls {
     });
     body.append(input);
     return {
+      attribute: spec.attribute,
       row,
       sync: () => {
         input.value = this.read(spec.attribute) ?? spec.fallback;
@@ -172,6 +177,7 @@ export class AttributeControls {
       body.append(label, input, output);
     });
     return {
+      attribute: spec.attribute,
       row,
       sync: () => {
         const parts = (this.read(spec.attribute) ?? '').trim().split(/[\s,]+/).map(Number);

@@ -22,8 +22,9 @@ const CORRIDOR_WALLS: readonly Attributes[] = [
 ];
 
 /**
- * The "Demos" buttons. Each one replaces the previous demo's `<mirror-surface>` children and
- * script-added objects; none throws: failures (a missing file, an unfinished feature) go to the status line.
+ * The "Demos" buttons. A mirror demo replaces the previous one's `<mirror-surface>` children, an
+ * object demo its own objects; Reset removes everything. None throws: failures (a missing
+ * file, an unfinished feature) go to the status line.
  */
 export class Demos {
   /** Script-added objects, tagged by the demo that added them. */
@@ -43,7 +44,7 @@ export class Demos {
 
   roomOfMirrors(): void {
     this.run('Room of mirrors', () => {
-      this.clear();
+      this.removeWalls();
       this.host.setAttributes({ preset: 'teapot', recursion: '2', 'camera-orbit': '45 20 11', 'camera-target': null, plane: null, size: null });
       this.addWalls(ROOM_WALLS);
     });
@@ -51,7 +52,7 @@ export class Demos {
 
   infiniteCorridor(): void {
     this.run('Infinite corridor', () => {
-      this.clear();
+      this.removeWalls();
       this.host.setAttributes({ preset: 'teapot', recursion: '4', 'camera-orbit': '20 12 8', 'camera-target': '0 0.8 0', plane: null, size: null });
       this.addWalls(CORRIDOR_WALLS);
     });
@@ -80,7 +81,8 @@ export class Demos {
 
   reset(): void {
     this.run('Reset', () => {
-      this.clear();
+      this.removeWalls();
+      this.removeObjects();
       const attributes: Record<string, string | null> = {};
       for (const attribute of Array.from(this.element.attributes)) {
         if (attribute.name !== 'tabindex' && attribute.name !== 'style') attributes[attribute.name] = null;
@@ -99,9 +101,8 @@ export class Demos {
     this.host.changed();
   }
 
-  private clear(): void {
+  private removeWalls(): void {
     for (const child of Array.from(this.element.querySelectorAll(':scope > mirror-surface'))) child.remove();
-    this.removeObjects();
   }
 
   private addWalls(walls: readonly Attributes[]): void {

@@ -1,7 +1,10 @@
 import type { PlanarMirrorErrorDetail } from '../src/index';
 
-/** The one-line status under the controls: the last error (red) or the last notice. */
+/** The one-line status under the element: the last error (red) or the last notice. */
 export class StatusLine {
+  /** The attribute the shown error is about, if any. */
+  private errorAttribute: string | null = null;
+
   constructor(private readonly output: HTMLElement) {
     this.info('Ready. Drag the scene to orbit, wheel to zoom, arrow keys and +/- when focused.');
   }
@@ -9,11 +12,18 @@ export class StatusLine {
   info(text: string): void {
     this.output.textContent = text;
     this.output.dataset.kind = 'info';
+    this.errorAttribute = null;
   }
 
-  error(text: string): void {
+  error(text: string, attribute: string | null = null): void {
     this.output.textContent = text;
     this.output.dataset.kind = 'error';
+    this.errorAttribute = attribute;
+  }
+
+  /** Whether the line shows an error about `attribute` (so that fixing it may clear it). */
+  isErrorAbout(attribute: string): boolean {
+    return this.errorAttribute === attribute;
   }
 
   /** Shows every `error` event that `source` fires (the element, or a `<mirror-surface>`). */
@@ -22,7 +32,7 @@ export class StatusLine {
       const detail = (event as CustomEvent<PlanarMirrorErrorDetail>).detail;
       if (!detail) return;
       const where = detail.attribute ? ` ${detail.attribute}=${JSON.stringify(detail.value ?? '')}` : '';
-      this.error(`error (${detail.type}) on <${source.localName}>${where}: ${detail.message}`);
+      this.error(`error (${detail.type}) on <${source.localName}>${where}: ${detail.message}`, detail.attribute ?? null);
     });
   }
 }

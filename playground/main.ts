@@ -1,0 +1,104 @@
+import '../src/index';
+import type { PlanarMirrorElement } from '../src/index';
+import { applyAttribute } from './apply-attribute';
+import { AttributeControls } from './attribute-controls';
+import { Demos } from './demos';
+import { copyText, elementSnippet } from './snippet';
+import { StageSelector } from './stage-selector';
+import { startStatsPanel } from './stats-panel';
+import { StatusLine } from './status-line';
+
+// The playground page: wires the element to its controls, stages, snippet and demos.
+
+function byId<T extends HTMLElement>(id: string): T {
+  const found = document.getElementById(id);
+  if (!found) throw new Error(`playground: #${id} is missing from index.html`);
+  return found as T;
+}
+
+const element = document.querySelector('planar-mirror') as PlanarMirrorElement;
+const status = new StatusLine(byId('status'));
+status.listen(element);
+
+const initialAttributes: Record<string, string> = {};
+for (const attribute of Array.from(element.attributes)) initialAttributes[attribute.name] = attribute.value;
+
+const snippetCode = byId<HTMLElement>('snippet-code');
+let demos: Demos | null = null;
+const refreshSnippet = (): void => {
+  snippetCode.textContent = elementSnippet(element, demos?.notes ?? []);
+};
+
+/** Applies one attribute; a rejected value is shown by the status line (the element's error event). */
+function set(attribute: string, value: string | null): string | null {
+  const error = applyAttribute(element, attribute, value);
+  if (error === null && status.isErrorAbout(attribute)) {
+    status.info(`${attribute} accepted: ${value === null ? '(default)' : JSON.stringify(value)}`);
+  }
+  return error;
+}
+
+function setMany(attributes: Readonly<Record<string, string | null>>): void {
+  for (const [name, value] of Object.entries(attributes)) set(name, value);
+  controls.sync();
+}
+
+const stages = new StageSelector(byId('stage'), byId('stage-explanation'), (stage) => {
+  setMany(stage.attributes);
+  status.info(`Stage ${stage.title}`);
+});
+
+const controls = new AttributeControls(byId('controls'), element, (attribute, value) => {
+  stages.noteChange(attribute);
+  return set(attribute, value);
+});
+
+demos = new Demos(
+  element,
+  {
+    setAttributes: (attributes) => {
+      stages.clear();
+      setMany(attributes);
+    },
+    changed: refreshSnippet,
+  },
+  status,
+  initialAttributes,
+);
+byId('demo-room').addEventListener('click', () => demos?.roomOfMirrors());
+byId('demo-corridor').addEventListener('click', () => demos?.infiniteCorridor());
+byId('demo-objects').addEventListener('click', () => demos?.customObjects());
+byId('demo-obj').addEventListener('click', () => void demos?.objModel());
+byId('demo-reset').addEventListener('click', () => demos?.reset());
+
+// Dragging the camera changes the orbit inside the element: write it back to the attribute so
+// that the sliders and the snippet follow.
+element.addEventListener('camera-change', () => {
+  const [azimuth, elevation, distance] = element.cameraOrbit;
+  set('camera-orbit', `${round(azimuth, 1)} ${round(elevation, 1)} ${round(distance, 2)}`);
+  controls.sync('camera-orbit');
+});
+
+element.addEventListener('load', () => status.info('Loaded: the first frame is on screen.'), { once: true });
+
+new MutationObserver(refreshSnippet).observe(element, { attributes: true, childList: true, subtree: true });
+refreshSnippet();
+
+const copyButton = byId<HTMLButtonElement>('snippet-copy');
+copyButton.addEventListener('click', async () => {
+  try {
+    await copyText(snippetCode.textContent ?? '');
+    copyButton.textContent = 'Copied';
+    status.info('Snippet copied to the clipboard.');
+  } catch (error) {
+    status.error(`Copy failed: ${error instanceof Error ? error.message : String(error)}`);
+  }
+  window.setTimeout(() => (copyButton.textContent = 'Copy'), 1500);
+});
+
+startStatsPanel(element, byId('stats'));
+
+function round(value: number, digits: number): number {
+  const scale = 10 ** digits;
+  return Math.round(value * scale) / scale;
+}
