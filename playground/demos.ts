@@ -45,7 +45,7 @@ export class Demos {
   roomOfMirrors(): void {
     this.run('Room of mirrors', () => {
       this.removeWalls();
-      this.host.setAttributes({ preset: 'teapot', recursion: '2', 'camera-orbit': '45 20 11', 'camera-target': null, plane: null, size: null });
+      this.host.setAttributes({ preset: 'teapot', masking: null, recursion: '2', 'camera-orbit': '45 20 11', 'camera-target': null, plane: null, size: null });
       this.addWalls(ROOM_WALLS);
     });
   }
@@ -53,7 +53,7 @@ export class Demos {
   infiniteCorridor(): void {
     this.run('Infinite corridor', () => {
       this.removeWalls();
-      this.host.setAttributes({ preset: 'teapot', recursion: '4', 'camera-orbit': '20 12 8', 'camera-target': '0 0.8 0', plane: null, size: null });
+      this.host.setAttributes({ preset: 'teapot', masking: null, recursion: '4', 'camera-orbit': '31 5 10.5', 'camera-target': '-3 1 0', plane: null, size: '6 24' });
       this.addWalls(CORRIDOR_WALLS);
     });
   }
@@ -61,7 +61,9 @@ export class Demos {
   customObjects(): void {
     this.run('Custom object', () => {
       this.removeObjects('custom');
-      this.addObject('custom', new Box({ position: [2, 0.5, -1.5], width: 1, height: 1, depth: 1, color: '#4080c0' }), 'scene.add(new Box({ position: [2, 0.5, -1.5], color: "#4080c0" }))');
+      // Tilted through the floor: with clipping="none" its buried end shows up in the reflection.
+      const box = new Box({ position: [2, 0.2, -1.2], rotation: [0, 0.5, 0.6], width: 0.5, height: 2, depth: 0.5, color: '#4080c0' });
+      this.addObject('custom', box, 'scene.add(new Box({ position: [2, 0.2, -1.2], rotation: [0, 0.5, 0.6], width: 0.5, height: 2, depth: 0.5, color: "#4080c0" }))');
       this.addObject('custom', new Sphere({ position: [-2, 0.7, 1.5], radius: 0.6, color: '#60b070' }), 'scene.add(new Sphere({ position: [-2, 0.7, 1.5], radius: 0.6, color: "#60b070" }))');
     });
   }

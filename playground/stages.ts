@@ -7,7 +7,7 @@ export interface Stage {
   attributes: Readonly<Record<string, string | null>>;
 }
 
-const LOW_CAMERA = '30 12 9';
+const LOW_CAMERA = '30 5 9';
 
 export const STAGES: readonly Stage[] = Object.freeze([
   {
@@ -31,7 +31,7 @@ export const STAGES: readonly Stage[] = Object.freeze([
   {
     title: '4. Clipped by the oblique plane',
     explanation:
-      'The projection’s near plane is replaced by the mirror plane (Lengyel), so the part of the teapot below the floor no longer shows up in the reflection.',
+      'The projection’s near plane is replaced by the mirror plane (Lengyel), so nothing below the floor can appear in the reflection: add the tilted box of “Custom object”, which pierces the floor, and compare with clipping “none”.',
     attributes: { alpha: '0.4', masking: 'stencil', clipping: 'oblique', shadows: 'off', 'camera-orbit': LOW_CAMERA },
   },
   {

@@ -31,8 +31,9 @@ export class StatusLine {
     source.addEventListener('error', (event) => {
       const detail = (event as CustomEvent<PlanarMirrorErrorDetail>).detail;
       if (!detail) return;
-      const where = detail.attribute ? ` ${detail.attribute}=${JSON.stringify(detail.value ?? '')}` : '';
-      this.error(`error (${detail.type}) on <${source.localName}>${where}: ${detail.message}`, detail.attribute ?? null);
+      // The message already names the attribute and the rejected value.
+      const where = source.localName === 'planar-mirror' ? '' : ` on <${source.localName}>`;
+      this.error(`Error (${detail.type})${where}: ${detail.message}`, detail.attribute ?? null);
     });
   }
 }

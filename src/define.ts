@@ -1,5 +1,5 @@
-import { MirrorSurfaceElement } from './element/mirror-surface-element';
-import { PlanarMirrorElement } from './element/planar-mirror-element';
+import { MirrorSurfaceElement } from './element/mirror-surface-element.js';
+import { PlanarMirrorElement } from './element/planar-mirror-element.js';
 
 /**
  * Defines `<planar-mirror>` and `<mirror-surface>`. Safe to run twice (two copies of the package

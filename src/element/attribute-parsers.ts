@@ -1,5 +1,5 @@
-import { PlanarMirrorError } from '../errors';
-import { parseNumberList } from '../math/number-list';
+import { PlanarMirrorError } from '../errors.js';
+import { parseNumberList } from '../math/number-list.js';
 
 // Parsers for the element's attribute text. Each returns the typed value or throws a
 // PlanarMirrorError naming the attribute, the value and what is allowed; the element turns

@@ -1,7 +1,7 @@
-import { parsePlane } from '../math/plane';
-import { parseSize } from '../math/size';
-import { CLIPPING_MODES, type Mirror } from '../render/mirror';
-import { parseChoice, parseDirection, parseNumberInRange, parseSwitch } from './attribute-parsers';
+import { parsePlane } from '../math/plane.js';
+import { parseSize } from '../math/size.js';
+import { CLIPPING_MODES, type Mirror } from '../render/mirror.js';
+import { parseChoice, parseDirection, parseNumberInRange, parseSwitch } from './attribute-parsers.js';
 
 /** The attributes that describe a mirror, on `<planar-mirror>` (its first mirror) and `<mirror-surface>`. */
 export const MIRROR_ATTRIBUTES = ['plane', 'size', 'alpha', 'clipping', 'up', 'fresnel'] as const;

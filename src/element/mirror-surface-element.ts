@@ -1,6 +1,6 @@
-import { Mirror } from '../render/mirror';
-import { applyMirrorAttribute, isMirrorAttribute, MIRROR_ATTRIBUTES } from './mirror-attributes';
-import { messageOf, reportError } from './report-error';
+import { Mirror } from '../render/mirror.js';
+import { applyMirrorAttribute, isMirrorAttribute, MIRROR_ATTRIBUTES } from './mirror-attributes.js';
+import { messageOf, reportError } from './report-error.js';
 
 /** The parent's side of the conversation: what a `<mirror-surface>` tells its `<planar-mirror>`. */
 interface MirrorHost extends Element {
@@ -12,14 +12,24 @@ function isMirrorHost(element: Element | null): element is MirrorHost {
   return !!element && typeof (element as Partial<MirrorHost>).collectChildMirrors === 'function';
 }
 
+// Node (server-side rendering) has no HTMLElement: a stand-in base lets the module load there.
+const ElementBase: typeof HTMLElement =
+  globalThis.HTMLElement ?? (class {} as unknown as typeof HTMLElement);
+
 /**
  * `<mirror-surface>`: one more mirror in its parent `<planar-mirror>`'s scene, with the same
  * attributes as the parent's own mirror: plane, size, alpha, clipping, up, fresnel.
  *
  * @element mirror-surface
+ * @attr {string} [plane=0 1 0 0] - The mirror's plane a b c d (a x + b y + c z + d = 0; the normal points to the reflecting side).
+ * @attr {string} [size=8 8] - The mirror's width and height.
+ * @attr {number} [alpha=0.4] - Opacity of the surface over its reflection, 0..1: 0 a perfect mirror, 1 opaque.
+ * @attr {'oblique' | 'discard' | 'none'} [clipping=oblique] - How geometry behind the mirror is kept out of the reflection.
+ * @attr {string} up - The direction x y z of the mirror quad's up edge; unset: world +Y (world -Z for floors and ceilings).
+ * @attr {boolean} [fresnel=off] - A switch (present, on or off): opacity rises towards grazing angles.
  * @fires error - A bad attribute value (the last good one is kept).
  */
-export class MirrorSurfaceElement extends HTMLElement {
+export class MirrorSurfaceElement extends ElementBase {
   static get observedAttributes(): string[] {
     return [...MIRROR_ATTRIBUTES];
   }

@@ -1,11 +1,11 @@
 import { LitElement, css, html, type PropertyValues } from 'lit';
-import type { FrameStats } from '../gl/gl-device';
-import { createWebGL2Context } from '../gl/context';
-import { WebGLUnavailableError } from '../gl/webgl-unavailable-error';
-import { Mirror, type ClippingMode, type MirrorOptions } from '../render/mirror';
-import { MASKING_MODES, MAX_RECURSION, Renderer, type MaskingMode } from '../render/renderer';
-import { Scene } from '../scene/scene';
-import { BobbingTeapot } from '../scene/teapot-preset';
+import type { FrameStats } from '../gl/gl-device.js';
+import { createWebGL2Context } from '../gl/context.js';
+import { WebGLUnavailableError } from '../gl/webgl-unavailable-error.js';
+import { Mirror, type ClippingMode, type MirrorOptions } from '../render/mirror.js';
+import { MASKING_MODES, MAX_RECURSION, Renderer, type MaskingMode } from '../render/renderer.js';
+import { Scene } from '../scene/scene.js';
+import { BobbingTeapot } from '../scene/teapot-preset.js';
 import {
   parseCameraOrbit,
   parseChoice,
@@ -14,10 +14,10 @@ import {
   parseShadowMapSize,
   parseSwitch,
   parseVector3,
-} from './attribute-parsers';
-import { CameraControls, type Orbit } from './camera-controls';
-import { applyMirrorAttribute, isMirrorAttribute, MIRROR_ATTRIBUTES, type MirrorAttribute } from './mirror-attributes';
-import { messageOf, reportError } from './report-error';
+} from './attribute-parsers.js';
+import { CameraControls, type Orbit } from './camera-controls.js';
+import { applyMirrorAttribute, isMirrorAttribute, MIRROR_ATTRIBUTES, type MirrorAttribute } from './mirror-attributes.js';
+import { messageOf, reportError } from './report-error.js';
 
 /** Scene presets: the built-in teapot scene, or an empty stage for the page to fill. */
 export type ScenePreset = 'teapot' | 'none';
@@ -49,6 +49,23 @@ const DEFAULT_ORBIT: Orbit = Object.freeze({ azimuth: 30, elevation: 25, distanc
  * `<mirror-surface>` children.
  *
  * @element planar-mirror
+ * @attr {string} [plane=0 1 0 0] - The mirror's plane a b c d (a x + b y + c z + d = 0; the normal points to the reflecting side).
+ * @attr {string} [size=8 8] - The mirror's width and height.
+ * @attr {number} [alpha=0.4] - Opacity of the surface over its reflection, 0..1: 0 a perfect mirror, 1 opaque.
+ * @attr {'oblique' | 'discard' | 'none'} [clipping=oblique] - How geometry behind the mirror is kept out of the reflection.
+ * @attr {string} up - The direction x y z of the mirror quad's up edge; unset: world +Y (world -Z for floors and ceilings).
+ * @attr {boolean} [fresnel=off] - A switch (present, on or off): opacity rises towards grazing angles.
+ * @attr {'stencil' | 'none'} [masking=stencil] - 'stencil' keeps reflections inside their mirrors; 'none' shows the leak.
+ * @attr {number} [recursion=1] - Bounces drawn, 1..8: 2 or more shows mirrors inside mirrors.
+ * @attr {boolean} [shadows=on] - A switch (present, on or off): shadow mapping.
+ * @attr {number} [shadow-map-size=1024] - The shadow map's width and height in texels: a power of two, 128..4096.
+ * @attr {boolean} [paused=off] - A switch (present, on or off): stops the animation clock.
+ * @attr {number} [time=0] - The animation clock in seconds; set it to show an exact moment.
+ * @attr {string} [camera-orbit=30 25 9] - Azimuth and elevation in degrees, and distance.
+ * @attr {string} [camera-target=0 0.5 0] - The point the camera orbits and looks at, x y z.
+ * @attr {boolean} [camera-controls=off] - A switch (present, on or off): orbit with pointer, touch and keyboard.
+ * @attr {'teapot' | 'none'} [preset=teapot] - The built-in scene, or an empty stage for the page to fill.
+ * @attr {string} [alt=A 3D scene with a mirror] - The text alternative of the rendered image.
  * @slot - Fallback content, shown when WebGL2 is unavailable.
  * @fires load - Once, when the first frame is on screen.
  * @fires error - A CustomEvent whose detail is {@link PlanarMirrorErrorDetail}: a bad attribute value, no WebGL2, a lost context.

@@ -1,3 +1,5 @@
+import { ERROR_PREFIX } from '../errors.js';
+
 /** What an `error` event carries in its `detail`. */
 export interface PlanarMirrorErrorDetail {
   /** 'attribute' (a bad attribute or property value), 'webgl-unavailable', 'context-lost', 'render', 'scene'. */
@@ -22,5 +24,6 @@ export function reportError(host: HTMLElement, detail: PlanarMirrorErrorDetail):
 
 /** The message of anything thrown, without our prefix (the warning adds context of its own). */
 export function messageOf(error: unknown): string {
-  return error instanceof Error ? error.message : String(error);
+  const message = error instanceof Error ? error.message : String(error);
+  return message.startsWith(ERROR_PREFIX) ? message.slice(ERROR_PREFIX.length).trimStart() : message;
 }

@@ -1,5 +1,5 @@
-import type { MeshData } from './mesh-data';
-import { requirePositiveFinite } from './validate';
+import type { MeshData } from './mesh-data.js';
+import { requirePositiveFinite } from './validate.js';
 
 // Each face: its outward normal and two in-plane axes u, v with u × v = normal, so the corners
 // (-u-v, +u-v, +u+v, -u+v) run counter-clockwise seen from outside.

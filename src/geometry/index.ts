@@ -1,4 +1,4 @@
-export type { Bounds, MeshData } from './mesh-data';
+export type { Bounds, MeshData } from './mesh-data.js';
 export {
   accumulateFaceNormals,
   computeBounds,
@@ -6,12 +6,12 @@ export {
   createIndexArray,
   normalizeNormals,
   toIndexArray,
-} from './mesh-data';
-export { bernstein, evaluateBezierPatch } from './bezier-patch';
-export { createBoxGeometry } from './box';
-export { createQuadGeometry } from './quad';
-export { createSphereGeometry } from './sphere';
-export { createTeapotGeometry, TEAPOT_MAX_SEGMENTS } from './teapot';
-export { TEAPOT_PARTS, TEAPOT_PATCH_COUNT, TEAPOT_PATCHES, TEAPOT_VERTICES } from './teapot-patches';
-export { OBJ_DEFAULT_MAX_BYTES, OBJ_DEFAULT_MAX_VERTICES, parseOBJ, type ParseOBJOptions } from './obj';
-export { weldVertices, type WeldOptions } from './weld-vertices';
+} from './mesh-data.js';
+export { bernstein, evaluateBezierPatch } from './bezier-patch.js';
+export { createBoxGeometry } from './box.js';
+export { createQuadGeometry } from './quad.js';
+export { createSphereGeometry } from './sphere.js';
+export { createTeapotGeometry, TEAPOT_MAX_SEGMENTS } from './teapot.js';
+export { TEAPOT_PARTS, TEAPOT_PATCH_COUNT, TEAPOT_PATCHES, TEAPOT_VERTICES } from './teapot-patches.js';
+export { OBJ_DEFAULT_MAX_BYTES, OBJ_DEFAULT_MAX_VERTICES, parseOBJ, type ParseOBJOptions } from './obj.js';
+export { weldVertices, type WeldOptions } from './weld-vertices.js';

@@ -1,6 +1,6 @@
-import { PlanarMirrorError } from '../errors';
-import { computeSmoothNormals, toIndexArray, type MeshData } from './mesh-data';
-import { requireIntegerInRange } from './validate';
+import { PlanarMirrorError } from '../errors.js';
+import { computeSmoothNormals, toIndexArray, type MeshData } from './mesh-data.js';
+import { requireIntegerInRange } from './validate.js';
 
 /** Limits that keep a hostile or mistaken file from exhausting memory. */
 export interface ParseOBJOptions {

@@ -1,5 +1,5 @@
-import type { MeshData } from './mesh-data';
-import { requirePositiveFinite } from './validate';
+import type { MeshData } from './mesh-data.js';
+import { requirePositiveFinite } from './validate.js';
 
 /**
  * A rectangle in the XZ plane, centred on the origin and facing +Y (the floor of a scene):

@@ -1,5 +1,5 @@
-import { createIndexArray, type MeshData } from './mesh-data';
-import { requireIntegerInRange, requirePositiveFinite } from './validate';
+import { createIndexArray, type MeshData } from './mesh-data.js';
+import { requireIntegerInRange, requirePositiveFinite } from './validate.js';
 
 /** Most segments accepted either way: keeps a typo from allocating gigabytes. */
 const MAX_SEGMENTS = 1024;

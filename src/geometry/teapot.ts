@@ -1,8 +1,8 @@
-import { evaluateBezierPatch } from './bezier-patch';
-import type { MeshData } from './mesh-data';
-import { TEAPOT_PATCH_COUNT, TEAPOT_PATCHES, TEAPOT_VERTICES } from './teapot-patches';
-import { requireIntegerInRange, requirePositiveFinite } from './validate';
-import { weldVertices } from './weld-vertices';
+import { evaluateBezierPatch } from './bezier-patch.js';
+import type { MeshData } from './mesh-data.js';
+import { TEAPOT_PATCH_COUNT, TEAPOT_PATCHES, TEAPOT_VERTICES } from './teapot-patches.js';
+import { requireIntegerInRange, requirePositiveFinite } from './validate.js';
+import { weldVertices } from './weld-vertices.js';
 
 /** Most segments per patch edge accepted: 32 · 129² ≈ 530k vertices before welding. */
 export const TEAPOT_MAX_SEGMENTS = 128;

@@ -1,4 +1,4 @@
-import { PlanarMirrorError } from '../errors';
+import { PlanarMirrorError } from '../errors.js';
 
 /** Throws unless `value` is a finite number > 0. `where` names the function and argument. */
 export function requirePositiveFinite(where: string, name: string, value: number): number {

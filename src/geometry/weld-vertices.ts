@@ -1,4 +1,4 @@
-import { accumulateFaceNormals, normalizeNormals, toIndexArray, type MeshData } from './mesh-data';
+import { accumulateFaceNormals, normalizeNormals, toIndexArray, type MeshData } from './mesh-data.js';
 
 /** How {@link weldVertices} decides that two vertices are one. */
 export interface WeldOptions {

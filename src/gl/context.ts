@@ -1,4 +1,4 @@
-import { WebGLUnavailableError } from './webgl-unavailable-error';
+import { WebGLUnavailableError } from './webgl-unavailable-error.js';
 
 /** Context attributes planar-mirror needs: the stencil buffer is what masks each mirror. */
 export const CONTEXT_ATTRIBUTES: WebGLContextAttributes = Object.freeze({

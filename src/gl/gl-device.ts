@@ -1,5 +1,5 @@
-import { GLResources } from './gl-resources';
-import { GLState } from './gl-state';
+import { GLResources } from './gl-resources.js';
+import { GLState } from './gl-state.js';
 
 /** What one frame cost: read by the element's public `stats`. */
 export interface FrameStats {

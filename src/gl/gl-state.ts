@@ -1,5 +1,5 @@
-import { GL_CCW, GL_CW } from './gl-constants';
-import type { RenderState } from './render-state';
+import { GL_CCW, GL_CW } from './gl-constants.js';
+import type { RenderState } from './render-state.js';
 
 /**
  * The one place GL state changes happen. Every setter compares with the cached value first

@@ -1,6 +1,6 @@
-import type { MeshData } from '../geometry/mesh-data';
-import type { GLDevice } from './gl-device';
-import { ATTRIBUTE_NORMAL, ATTRIBUTE_POSITION } from './program';
+import type { MeshData } from '../geometry/mesh-data.js';
+import type { GLDevice } from './gl-device.js';
+import { ATTRIBUTE_NORMAL, ATTRIBUTE_POSITION } from './program.js';
 
 /** Indexed triangles on the GPU: one vertex array with positions, normals and indices. */
 export class GpuMesh {

@@ -1,6 +1,6 @@
-import { PlanarMirrorError } from '../errors';
-import type { GLDevice } from './gl-device';
-import { formatShaderError } from './shader-source-error';
+import { PlanarMirrorError } from '../errors.js';
+import type { GLDevice } from './gl-device.js';
+import { formatShaderError } from './shader-source-error.js';
 
 /** Attribute locations shared by every program, so one vertex array works with all of them. */
 export const ATTRIBUTE_POSITION = 0;

@@ -1,4 +1,4 @@
-import { GL_ALWAYS, GL_KEEP, GL_LESS, GL_ONE_MINUS_SRC_ALPHA, GL_SRC_ALPHA } from './gl-constants';
+import { GL_ALWAYS, GL_KEEP, GL_LESS, GL_ONE_MINUS_SRC_ALPHA, GL_SRC_ALPHA } from './gl-constants.js';
 
 /**
  * Everything a pass needs from fixed-function GL, as frozen data (regl's "commands", OGL's

@@ -1,4 +1,4 @@
-import type { GLDevice } from './gl-device';
+import type { GLDevice } from './gl-device.js';
 
 /**
  * The shadow map: a square depth texture behind a framebuffer with no colour attachment.

@@ -1,4 +1,4 @@
-import { PlanarMirrorError } from '../errors';
+import { PlanarMirrorError } from '../errors.js';
 
 /** Thrown when a canvas cannot give a WebGL2 context with an 8-bit stencil buffer. */
 export class WebGLUnavailableError extends PlanarMirrorError {

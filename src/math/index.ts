@@ -1,5 +1,5 @@
 /** The pure math layer: planes, reflections, oblique projections and mirror quads. */
-export { parseNumberList } from './number-list';
+export { parseNumberList } from './number-list.js';
 export {
   MIN_NORMAL_LENGTH,
   normalizePlane,
@@ -8,8 +8,8 @@ export {
   planePoint,
   transformPlane,
   transformPlaneInverseTranspose,
-} from './plane';
-export { reflectionMatrix } from './reflection';
-export { OBLIQUE_MIN_EYE_DISTANCE, obliqueApplies, obliqueProjectionNO } from './oblique';
-export { UP_HINT_PARALLEL_COS, mirrorBasis, mirrorQuadCorners } from './mirror-quad';
-export { parseSize } from './size';
+} from './plane.js';
+export { reflectionMatrix } from './reflection.js';
+export { OBLIQUE_MIN_EYE_DISTANCE, obliqueApplies, obliqueProjectionNO } from './oblique.js';
+export { UP_HINT_PARALLEL_COS, mirrorBasis, mirrorQuadCorners } from './mirror-quad.js';
+export { parseSize } from './size.js';

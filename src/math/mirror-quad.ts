@@ -1,7 +1,7 @@
 import { vec3 } from 'gl-matrix';
 import type { ReadonlyVec3, ReadonlyVec4 } from 'gl-matrix';
-import { PlanarMirrorError } from '../errors';
-import { MIN_NORMAL_LENGTH, planePoint } from './plane';
+import { PlanarMirrorError } from '../errors.js';
+import { MIN_NORMAL_LENGTH, planePoint } from './plane.js';
 
 /** Above this |cos| between the normal and an up hint, the hint is treated as parallel. */
 export const UP_HINT_PARALLEL_COS = 0.999;

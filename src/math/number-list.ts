@@ -1,4 +1,4 @@
-import { PlanarMirrorError } from '../errors';
+import { PlanarMirrorError } from '../errors.js';
 
 /** One separator: a comma with optional spaces around it, or a run of whitespace. */
 const SEPARATOR = /\s*,\s*|\s+/;

@@ -1,7 +1,7 @@
 import { mat4, vec4 } from 'gl-matrix';
 import type { ReadonlyMat4, ReadonlyVec3, ReadonlyVec4, vec3 } from 'gl-matrix';
-import { PlanarMirrorError } from '../errors';
-import { parseNumberList } from './number-list';
+import { PlanarMirrorError } from '../errors.js';
+import { parseNumberList } from './number-list.js';
 
 /**
  * A plane is a vec4 `(a, b, c, d)` with `a·x + b·y + c·z + d = 0`; the normal `(a, b, c)`

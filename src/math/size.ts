@@ -1,5 +1,5 @@
-import { PlanarMirrorError } from '../errors';
-import { parseNumberList } from './number-list';
+import { PlanarMirrorError } from '../errors.js';
+import { parseNumberList } from './number-list.js';
 
 /**
  * Parses a mirror size "width height" (spaces and/or commas) into two positive finite numbers.

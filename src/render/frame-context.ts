@@ -1,8 +1,8 @@
 import { mat4, vec3, vec4, type ReadonlyMat4, type ReadonlyVec4 } from 'gl-matrix';
-import type { GLDevice } from '../gl/gl-device';
-import type { Program } from '../gl/program';
-import type { DrawContext, PassKind } from '../scene/draw-context';
-import type { LitProgram } from '../scene/lit-program';
+import type { GLDevice } from '../gl/gl-device.js';
+import type { Program } from '../gl/program.js';
+import type { DrawContext, PassKind } from '../scene/draw-context.js';
+import type { LitProgram } from '../scene/lit-program.js';
 
 const NO_CLIP = vec4.fromValues(0, 0, 0, 1);
 

@@ -1,11 +1,11 @@
 import { mat4, vec3, vec4, type ReadonlyVec3, type ReadonlyVec4 } from 'gl-matrix';
-import type { GLDevice } from '../gl/gl-device';
-import { GpuMesh } from '../gl/gpu-mesh';
-import { mirrorQuadCorners } from '../math/mirror-quad';
-import { normalizePlane } from '../math/plane';
-import { reflectionMatrix } from '../math/reflection';
-import { parseColor } from '../scene/color';
-import type { LitMaterial } from '../scene/lit-program';
+import type { GLDevice } from '../gl/gl-device.js';
+import { GpuMesh } from '../gl/gpu-mesh.js';
+import { mirrorQuadCorners } from '../math/mirror-quad.js';
+import { normalizePlane } from '../math/plane.js';
+import { reflectionMatrix } from '../math/reflection.js';
+import { parseColor } from '../scene/color.js';
+import type { LitMaterial } from '../scene/lit-program.js';
 
 /** How geometry behind a mirror is kept out of its reflection. */
 export type ClippingMode = 'oblique' | 'discard' | 'none';

@@ -1,5 +1,5 @@
-import { GL_ALWAYS, GL_DECR, GL_EQUAL, GL_INCR } from '../gl/gl-constants';
-import { renderState } from '../gl/render-state';
+import { GL_ALWAYS, GL_DECR, GL_EQUAL, GL_INCR } from '../gl/gl-constants.js';
+import { renderState } from '../gl/render-state.js';
 
 // The render state of every pass, as data (TECHNIQUE.md, stage 3). Colour passes test the
 // stencil against the current recursion level, which each draw passes as the reference.

@@ -1,6 +1,6 @@
 import { mat4, vec3, vec4 } from 'gl-matrix';
-import { createFrustumPlanes } from '../math/frustum';
-import type { Mirror } from './mirror';
+import { createFrustumPlanes } from '../math/frustum.js';
+import type { Mirror } from './mirror.js';
 
 /**
  * Scratch state for one recursion level, allocated once: the renderer keeps one per possible

@@ -1,19 +1,19 @@
 import { mat4, vec3, vec4, type ReadonlyMat4 } from 'gl-matrix';
-import { GLDevice, type FrameStats } from '../gl/gl-device';
-import { Program } from '../gl/program';
-import type { RenderState } from '../gl/render-state';
-import { ShadowTarget } from '../gl/shadow-target';
-import { frustumPlanes, sphereInFrustum } from '../math/frustum';
-import { obliqueApplies, obliqueProjectionNO } from '../math/oblique';
-import { polygonScreenRect } from '../math/screen-rect';
-import { transformPlane } from '../math/plane';
-import { DEPTH_FRAGMENT, DEPTH_VERTEX } from '../shaders/depth-shader';
-import { LitProgram } from '../scene/lit-program';
-import type { Scene } from '../scene/scene';
-import { DirectionalLight } from './directional-light';
-import { FrameContext } from './frame-context';
-import type { Mirror } from './mirror';
-import { OrbitCamera } from './orbit-camera';
+import { GLDevice, type FrameStats } from '../gl/gl-device.js';
+import { Program } from '../gl/program.js';
+import type { RenderState } from '../gl/render-state.js';
+import { ShadowTarget } from '../gl/shadow-target.js';
+import { frustumPlanes, sphereInFrustum } from '../math/frustum.js';
+import { obliqueApplies, obliqueProjectionNO } from '../math/oblique.js';
+import { polygonScreenRect } from '../math/screen-rect.js';
+import { transformPlane } from '../math/plane.js';
+import { DEPTH_FRAGMENT, DEPTH_VERTEX } from '../shaders/depth-shader.js';
+import { LitProgram } from '../scene/lit-program.js';
+import type { Scene } from '../scene/scene.js';
+import { DirectionalLight } from './directional-light.js';
+import { FrameContext } from './frame-context.js';
+import type { Mirror } from './mirror.js';
+import { OrbitCamera } from './orbit-camera.js';
 import {
   CLEAR_PASS,
   DEPTH_RESET_PASS,
@@ -24,8 +24,8 @@ import {
   SHADOW_PASS,
   SURFACE_PASS,
   SURFACE_UNMASKED_PASS,
-} from './pass-states';
-import { ReflectionLevel } from './reflection-level';
+} from './pass-states.js';
+import { ReflectionLevel } from './reflection-level.js';
 
 /** How reflections are kept inside their mirrors. */
 export type MaskingMode = 'stencil' | 'none';
@@ -191,11 +191,15 @@ export class Renderer {
       const child = this.levels[depth + 1];
       const visibility = this.examineMirror(depth, mirror, child.rect);
       if (visibility === 'hidden') continue;
+      const state = this.device.state;
       if (visibility === 'back' || depth >= this.settings.recursion) {
+        state.setScissor(level.rect[0], level.rect[1], level.rect[2], level.rect[3]);
         this.drawPanel(depth, mirror);
         continue;
       }
       this.prepareChild(depth, mirror);
+      // Every pass of this mirror is scissored to its screen rectangle.
+      state.setScissor(child.rect[0], child.rect[1], child.rect[2], child.rect[3]);
       // Step 2: tag the mirror's visible pixels; step 3: reset their depth to far.
       this.drawQuadDepthOnly(depth, mirror, MASK_PASS, depth);
       this.drawQuadDepthOnly(depth, mirror, DEPTH_RESET_PASS, depth + 1);
@@ -203,7 +207,7 @@ export class Renderer {
       this.renderLevel(depth + 1);
       // Step 5: blend the surface over the reflection and give the pixels back to this level.
       this.beginLevel(depth);
-      this.device.state.setScissor(child.rect[0], child.rect[1], child.rect[2], child.rect[3]);
+      state.setScissor(child.rect[0], child.rect[1], child.rect[2], child.rect[3]);
       this.drawSurface(mirror, SURFACE_PASS, depth + 1);
     }
   }

@@ -1,5 +1,5 @@
 import { vec3 } from 'gl-matrix';
-import { PlanarMirrorError } from '../errors';
+import { PlanarMirrorError } from '../errors.js';
 
 /**
  * Parses a CSS hex colour (#rgb or #rrggbb) or an [r, g, b] triple of 0..1 sRGB values into

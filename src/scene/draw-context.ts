@@ -1,7 +1,7 @@
 import type { ReadonlyMat4, ReadonlyVec3, ReadonlyVec4 } from 'gl-matrix';
-import type { GLDevice } from '../gl/gl-device';
-import type { Program } from '../gl/program';
-import type { LitProgram } from './lit-program';
+import type { GLDevice } from '../gl/gl-device.js';
+import type { Program } from '../gl/program.js';
+import type { LitProgram } from './lit-program.js';
 
 /** Which kind of pass is drawing: the light's depth pass, or a colour pass (main or reflected). */
 export type PassKind = 'shadow' | 'color';

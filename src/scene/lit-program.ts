@@ -1,13 +1,13 @@
 import { mat3, type ReadonlyMat4, type ReadonlyVec3, type ReadonlyVec4 } from 'gl-matrix';
-import type { GLDevice } from '../gl/gl-device';
-import { Program } from '../gl/program';
-import { LIT_FRAGMENT, LIT_VERTEX } from '../shaders/lit-shader';
-import type { DrawContext } from './draw-context';
+import type { GLDevice } from '../gl/gl-device.js';
+import { Program } from '../gl/program.js';
+import { LIT_FRAGMENT, LIT_VERTEX } from '../shaders/lit-shader.js';
+import type { DrawContext } from './draw-context.js';
 
 /** Light colours of the default rig (linear), matching the benchmark scene's lights. */
-const LIGHT_COLOR = new Float32Array([2.3, 2.3, 2.3]);
-const SKY_COLOR = new Float32Array([0.55, 0.55, 0.58]);
-const GROUND_COLOR = new Float32Array([0.12, 0.12, 0.12]);
+const LIGHT_COLOR = new Float32Array([1.6, 1.6, 1.6]);
+const SKY_COLOR = new Float32Array([0.4, 0.4, 0.44]);
+const GROUND_COLOR = new Float32Array([0.08, 0.08, 0.08]);
 const NO_CLIP = new Float32Array([0, 0, 0, 1]);
 
 const normalMatrix = mat3.create();

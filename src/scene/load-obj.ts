@@ -1,7 +1,7 @@
-import { parseOBJ, type ParseOBJOptions } from '../geometry/obj';
-import { PlanarMirrorError } from '../errors';
-import type { MeshObjectOptions } from './mesh-object';
-import { MeshObject } from './mesh-object';
+import { parseOBJ, type ParseOBJOptions } from '../geometry/obj.js';
+import { PlanarMirrorError } from '../errors.js';
+import type { MeshObjectOptions } from './mesh-object.js';
+import { MeshObject } from './mesh-object.js';
 
 /**
  * Fetches an OBJ file and makes a scene object of it. Rejects with a PlanarMirrorError that
@@ -16,6 +16,10 @@ export async function loadOBJ(url: string, options: MeshObjectOptions & ParseOBJ
     throw new PlanarMirrorError(`could not fetch OBJ ${JSON.stringify(url)}: ${String(error)}`);
   }
   if (!response.ok) throw new PlanarMirrorError(`could not fetch OBJ ${JSON.stringify(url)}: HTTP ${response.status}`);
+  // Dev servers answer unknown paths with their HTML page and a 200.
+  if ((response.headers.get('content-type') ?? '').includes('text/html')) {
+    throw new PlanarMirrorError(`OBJ ${JSON.stringify(url)} answered with an HTML page, not an OBJ file`);
+  }
   const declared = Number(response.headers.get('content-length') ?? 0);
   const limit = options.maxBytes ?? 32 * 1024 * 1024;
   if (declared > limit) {

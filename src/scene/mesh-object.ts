@@ -1,11 +1,11 @@
 import { mat4, quat, vec3, vec4 } from 'gl-matrix';
-import type { MeshData } from '../geometry/mesh-data';
-import type { GLDevice } from '../gl/gl-device';
-import { GpuMesh } from '../gl/gpu-mesh';
-import { parseColor } from './color';
-import type { DrawContext } from './draw-context';
-import type { LitMaterial } from './lit-program';
-import type { SceneObject } from './scene-object';
+import type { MeshData } from '../geometry/mesh-data.js';
+import type { GLDevice } from '../gl/gl-device.js';
+import { GpuMesh } from '../gl/gpu-mesh.js';
+import { parseColor } from './color.js';
+import type { DrawContext } from './draw-context.js';
+import type { LitMaterial } from './lit-program.js';
+import type { SceneObject } from './scene-object.js';
 
 /** Options shared by every built-in object. */
 export interface MeshObjectOptions {

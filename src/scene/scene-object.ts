@@ -1,6 +1,6 @@
 import type { vec4 } from 'gl-matrix';
-import type { GLDevice } from '../gl/gl-device';
-import type { DrawContext } from './draw-context';
+import type { GLDevice } from '../gl/gl-device.js';
+import type { DrawContext } from './draw-context.js';
 
 /**
  * Anything the renderer can draw, in every pass: the shadow pass, the main view, and the

@@ -1,4 +1,4 @@
-import type { SceneObject } from './scene-object';
+import type { SceneObject } from './scene-object.js';
 
 /**
  * The objects the renderer draws. `element.scene` is one: add and remove objects from script;

@@ -1,11 +1,11 @@
-import { createBoxGeometry } from '../geometry/box';
-import type { MeshData } from '../geometry/mesh-data';
-import { computeSmoothNormals } from '../geometry/mesh-data';
-import { createQuadGeometry } from '../geometry/quad';
-import { createSphereGeometry } from '../geometry/sphere';
-import { createTeapotGeometry } from '../geometry/teapot';
-import { PlanarMirrorError } from '../errors';
-import { MeshObject, type MeshObjectOptions } from './mesh-object';
+import { createBoxGeometry } from '../geometry/box.js';
+import type { MeshData } from '../geometry/mesh-data.js';
+import { computeSmoothNormals } from '../geometry/mesh-data.js';
+import { createQuadGeometry } from '../geometry/quad.js';
+import { createSphereGeometry } from '../geometry/sphere.js';
+import { createTeapotGeometry } from '../geometry/teapot.js';
+import { PlanarMirrorError } from '../errors.js';
+import { MeshObject, type MeshObjectOptions } from './mesh-object.js';
 
 // The built-in scene objects: each is a MeshObject over one generated geometry.
 

@@ -1,4 +1,4 @@
-import { Teapot } from './shapes';
+import { Teapot } from './shapes.js';
 
 /**
  * The default scene's teapot (the benchmark scene's): bobs through the floor's height,

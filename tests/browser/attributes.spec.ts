@@ -47,7 +47,7 @@ test.describe('attributes', () => {
           const originalWarn = console.warn;
           console.warn = (...args: unknown[]) => warnings.push(args.join(' '));
           const events: { type: string; attribute?: string; value?: string; message: string }[] = [];
-          element.addEventListener('error', (event) => events.push((event as CustomEvent).detail));
+          element.addEventListener('error', (event) => events.push((event as unknown as CustomEvent).detail));
           element.setAttribute(attribute, good);
           const afterGood = read();
           const rejected: { value: string; kept: boolean; event: boolean; warned: boolean }[] = [];
@@ -82,7 +82,7 @@ test.describe('attributes', () => {
     const result = await page.evaluate(() => {
       const element = document.querySelector('planar-mirror')!;
       const errors: string[] = [];
-      element.addEventListener('error', (event) => errors.push((event as CustomEvent).detail.attribute));
+      element.addEventListener('error', (event) => errors.push((event as unknown as CustomEvent).detail.attribute));
       console.warn = () => {};
       element.alpha = 0.7;
       element.plane = [1, 0, 0, 2];
@@ -98,7 +98,7 @@ test.describe('attributes', () => {
     const result = await page.evaluate(() => {
       const element = document.querySelector('planar-mirror')!;
       const details: string[] = [];
-      element.addEventListener('error', (event) => details.push((event as CustomEvent).detail.message));
+      element.addEventListener('error', (event) => details.push((event as unknown as CustomEvent).detail.message));
       console.warn = () => {};
       element.setAttribute('recursion', '40');
       return { recursion: element.recursion, max: (window as unknown as { planarMirror: { MAX_RECURSION: number } }).planarMirror.MAX_RECURSION, details };

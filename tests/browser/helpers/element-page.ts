@@ -79,7 +79,7 @@ export function isWarm([r, g, b]: [number, number, number]): boolean {
 }
 
 export function isRed([r, g, b]: [number, number, number]): boolean {
-  return r > 90 && r > 2 * g + 20 && r > 2 * b + 20;
+  return r > 60 && r > 2 * g + 20 && r > 2 * b + 20;
 }
 
 export function luminance([r, g, b]: [number, number, number]): number {

@@ -1,0 +1,324 @@
+import { execFile } from 'node:child_process';
+import { mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync, copyFileSync } from 'node:fs';
+import { createServer, type Server } from 'node:http';
+import { createRequire } from 'node:module';
+import type { AddressInfo } from 'node:net';
+import { tmpdir } from 'node:os';
+import { dirname, extname, join, normalize, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { promisify } from 'node:util';
+import { expect, test, type Page } from '@playwright/test';
+
+// The published package as a user gets it: `npm pack` (prepack builds dist/ and the manifest),
+// installed into a fresh project outside the repository, then used from Node, TypeScript, a
+// bundler and a plain HTML page with the no-build bundle.
+
+const run = promisify(execFile);
+const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
+const tsc = join(root, 'node_modules/.bin/tsc');
+const vite = join(root, 'node_modules/.bin/vite');
+
+const MIRROR_ATTRIBUTES = ['plane', 'size', 'alpha', 'clipping', 'up', 'fresnel'];
+const ELEMENT_ATTRIBUTES = [
+  ...MIRROR_ATTRIBUTES,
+  'masking',
+  'recursion',
+  'shadows',
+  'shadow-map-size',
+  'paused',
+  'time',
+  'camera-orbit',
+  'camera-target',
+  'camera-controls',
+  'preset',
+  'alt',
+];
+
+let work = '';
+let consumer = '';
+let tarball = '';
+let installed = '';
+
+/** Runs a command; on failure the error carries its output. */
+async function sh(file: string, args: string[], cwd: string): Promise<{ stdout: string; stderr: string }> {
+  try {
+    return await run(file, args, { cwd, encoding: 'utf8', maxBuffer: 16 << 20 });
+  } catch (error) {
+    const e = error as { message: string; stdout?: string; stderr?: string };
+    throw new Error(`${e.message}\n${e.stdout ?? ''}\n${e.stderr ?? ''}`);
+  }
+}
+
+/** Like sh, but a failure is a result (for the check that must not type-check). */
+async function shStatus(file: string, args: string[], cwd: string): Promise<{ code: number; output: string }> {
+  try {
+    const { stdout, stderr } = await run(file, args, { cwd, encoding: 'utf8' });
+    return { code: 0, output: stdout + stderr };
+  } catch (error) {
+    const e = error as { code?: number; stdout?: string; stderr?: string };
+    return { code: typeof e.code === 'number' ? e.code : 1, output: `${e.stdout ?? ''}${e.stderr ?? ''}` };
+  }
+}
+
+function writeJSON(path: string, value: unknown): void {
+  writeFileSync(path, `${JSON.stringify(value, null, 2)}\n`);
+}
+
+test.describe.configure({ mode: 'serial' });
+
+test.beforeAll(async () => {
+  test.setTimeout(150_000);
+  work = mkdtempSync(join(tmpdir(), 'planar-mirror-package-'));
+  await sh('npm', ['pack', '--pack-destination', work, '--silent'], root);
+  const packed = readdirSync(work).filter((name) => name.endsWith('.tgz'));
+  expect(packed).toHaveLength(1);
+  tarball = join(work, packed[0]);
+
+  consumer = join(work, 'consumer');
+  mkdirSync(consumer);
+  writeJSON(join(consumer, 'package.json'), { name: 'consumer', version: '0.0.0', private: true, type: 'module' });
+  // lit and gl-matrix come from npm's cache where it has them (the repository installed them).
+  await sh(
+    'npm',
+    ['install', tarball, '--prefer-offline', '--no-audit', '--no-fund', '--ignore-scripts', '--no-package-lock'],
+    consumer,
+  );
+  installed = join(consumer, 'node_modules/planar-mirror');
+});
+
+test.afterAll(() => {
+  if (work) rmSync(work, { recursive: true, force: true });
+});
+
+test('the tarball holds dist/, the manifest and the licence, and no tests', async () => {
+  const { stdout } = await sh('tar', ['-tzf', tarball], work);
+  const files = stdout.split('\n').filter(Boolean);
+  for (const file of [
+    'package/package.json',
+    'package/LICENSE',
+    'package/custom-elements.json',
+    'package/dist/index.js',
+    'package/dist/index.d.ts',
+    'package/dist/index.js.map',
+    'package/dist/define.js',
+    'package/dist/planar-mirror.bundle.js',
+  ]) {
+    expect(files, file).toContain(file);
+  }
+  expect(files.filter((f) => /^package\/(tests|playground|node_modules)\//.test(f))).toEqual([]);
+  // Emitted ES modules name their imports with extensions (Node and browsers need them).
+  const index = readFileSync(join(installed, 'dist/index.js'), 'utf8');
+  expect(index).toContain("from './define.js'");
+  expect(index).not.toMatch(/from '\.\.?\/[^']*(?<!\.js)'/);
+});
+
+test('Node imports the package without a DOM (server-side rendering)', async () => {
+  const script = `
+    const m = await import('planar-mirror');
+    await import('planar-mirror/define');
+    const manifest = await import('planar-mirror/custom-elements.json', { with: { type: 'json' } });
+    console.log(JSON.stringify({
+      element: typeof m.PlanarMirrorElement,
+      surface: typeof m.MirrorSurfaceElement,
+      plane: Array.from(m.parsePlane('0 2 0 0')),
+      manifest: manifest.default.schemaVersion,
+      bundle: import.meta.resolve('planar-mirror/bundle').endsWith('/dist/planar-mirror.bundle.js'),
+    }));`;
+  const { stdout, stderr } = await sh('node', ['--input-type=module', '-e', script], consumer);
+  const result = JSON.parse(stdout.trim().split('\n').pop() ?? '');
+  expect(result).toEqual({ element: 'function', surface: 'function', plane: [0, 1, 0, 0], manifest: expect.any(String), bundle: true });
+  expect(stderr).not.toMatch(/Error/);
+});
+
+test('TypeScript consumers get typed elements, and a wrong type fails', async () => {
+  const compilerOptions = {
+    target: 'ES2022',
+    module: 'NodeNext',
+    moduleResolution: 'NodeNext',
+    lib: ['ES2022', 'DOM', 'DOM.Iterable'],
+    strict: true,
+    noEmit: true,
+    skipLibCheck: false,
+    types: [],
+  };
+  writeFileSync(
+    join(consumer, 'good.ts'),
+    `import 'planar-mirror';
+import { PlanarMirrorElement, type ClippingMode, type PlanarMirrorErrorDetail } from 'planar-mirror';
+
+const el = document.createElement('planar-mirror');
+el.alpha = 0.3;
+el.plane = [0, 1, 0, 0];
+el.clipping = 'discard' satisfies ClippingMode;
+el.shadowMapSize = 2048;
+const typed: PlanarMirrorElement = el;
+const surface = document.createElement('mirror-surface');
+surface.mirror.set({ alpha: 0.5 });
+el.addEventListener('error', (event) => {
+  const detail = (event as unknown as CustomEvent<PlanarMirrorErrorDetail>).detail;
+  console.log(detail.message);
+});
+const alpha: number = typed.alpha;
+console.log(alpha, surface.mirror.alpha);
+`,
+  );
+  writeFileSync(
+    join(consumer, 'bad.ts'),
+    `import 'planar-mirror';
+
+const el = document.createElement('planar-mirror');
+el.alpha = 'x';
+`,
+  );
+  writeJSON(join(consumer, 'tsconfig.json'), { compilerOptions, files: ['good.ts'] });
+  writeJSON(join(consumer, 'tsconfig.bundler.json'), {
+    compilerOptions: { ...compilerOptions, module: 'ESNext', moduleResolution: 'Bundler' },
+    files: ['good.ts'],
+  });
+  writeJSON(join(consumer, 'tsconfig.bad.json'), { compilerOptions, files: ['bad.ts'] });
+
+  const [good, bundler, bad] = await Promise.all([
+    shStatus(tsc, ['-p', 'tsconfig.json'], consumer),
+    shStatus(tsc, ['-p', 'tsconfig.bundler.json'], consumer),
+    shStatus(tsc, ['-p', 'tsconfig.bad.json'], consumer),
+  ]);
+  expect(good.output).toBe('');
+  expect(good.code).toBe(0);
+  expect(bundler.output).toBe('');
+  expect(bundler.code).toBe(0);
+  expect(bad.code).not.toBe(0);
+  expect(bad.output).toMatch(/bad\.ts\(4,1\): error TS2322: Type 'string' is not assignable to type 'number'/);
+});
+
+test('a bundler keeps the element definitions of a bare import', async () => {
+  writeFileSync(join(consumer, 'entry.js'), "import 'planar-mirror';\n");
+  writeFileSync(join(consumer, 'index.html'), '<script type="module" src="./entry.js"></script>\n');
+  await sh(vite, ['build', '--logLevel', 'error', '--outDir', 'site', '--emptyOutDir'], consumer);
+  const assets = join(consumer, 'site/assets');
+  const code = readdirSync(assets)
+    .filter((name) => name.endsWith('.js'))
+    .map((name) => readFileSync(join(assets, name), 'utf8'))
+    .join('\n');
+  expect(code).toContain('planar-mirror');
+  expect(code).toContain('already defined');
+});
+
+test.describe('the no-build bundle in a plain HTML page', () => {
+  let server: Server;
+  let origin = '';
+  let manifestAttributes: Record<string, string[]> = {};
+
+  test.beforeAll(async () => {
+    const site = join(work, 'site');
+    mkdirSync(site);
+    copyFileSync(createRequire(join(consumer, 'package.json')).resolve('planar-mirror/bundle'), join(site, 'planar-mirror.bundle.js'));
+    const page = (scripts: string) => `<!doctype html>
+<html lang="en">
+  <head><meta charset="utf-8"><link rel="icon" href="data:,"><title>bundle</title></head>
+  <body style="margin:0">
+    ${scripts}
+    <planar-mirror paused time="1" style="width:160px;height:120px"></planar-mirror>
+    <script>
+      // Before the module scripts run: the element's first load event is not missed.
+      document.querySelector('planar-mirror').addEventListener('load', () => { window.planarMirrorLoaded = true; });
+    </script>
+  </body>
+</html>
+`;
+    writeFileSync(join(site, 'index.html'), page('<script type="module" src="./planar-mirror.bundle.js"></script>'));
+    writeFileSync(
+      join(site, 'twice.html'),
+      page(
+        '<script type="module" src="./planar-mirror.bundle.js?copy=1"></script>\n    <script type="module" src="./planar-mirror.bundle.js?copy=2"></script>',
+      ),
+    );
+
+    const types: Record<string, string> = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8' };
+    server = createServer((request, response) => {
+      const path = normalize(decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname));
+      const file = join(site, path === '/' ? 'index.html' : path);
+      if (!file.startsWith(site)) return void response.writeHead(403).end();
+      try {
+        const body = readFileSync(file);
+        response.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream' }).end(body);
+      } catch {
+        response.writeHead(404).end();
+      }
+    });
+    await new Promise<void>((done) => server.listen(0, '127.0.0.1', done));
+    origin = `http://127.0.0.1:${(server.address() as AddressInfo).port}`;
+
+    const manifest = JSON.parse(readFileSync(join(installed, 'custom-elements.json'), 'utf8'));
+    for (const mod of manifest.modules) {
+      for (const declaration of mod.declarations ?? []) {
+        if (declaration.tagName) manifestAttributes[declaration.tagName] = declaration.attributes.map((a: { name: string }) => a.name);
+      }
+    }
+  });
+
+  test.afterAll(async () => {
+    await new Promise((done) => server?.close(done));
+  });
+
+  /** Console errors and warnings, and uncaught exceptions, from here on. */
+  function listen(page: Page): { errors: string[]; warnings: string[] } {
+    const log = { errors: [] as string[], warnings: [] as string[] };
+    page.on('console', (message) => {
+      if (message.type() === 'error') log.errors.push(message.text());
+      if (message.type() === 'warning') log.warnings.push(message.text());
+    });
+    page.on('pageerror', (error) => log.errors.push(String(error)));
+    return log;
+  }
+
+  /** Pixels of the element's frame that are not the #202020 background (per channel tolerance 8). */
+  async function foregroundShare(page: Page): Promise<{ width: number; height: number; share: number }> {
+    return page.evaluate(async () => {
+      const element = document.querySelector('planar-mirror') as HTMLElement & { toDataURL(): string };
+      const image = new Image();
+      image.src = element.toDataURL();
+      await image.decode();
+      const canvas = document.createElement('canvas');
+      canvas.width = image.width;
+      canvas.height = image.height;
+      const context = canvas.getContext('2d') as CanvasRenderingContext2D;
+      context.drawImage(image, 0, 0);
+      const { data } = context.getImageData(0, 0, canvas.width, canvas.height);
+      let foreground = 0;
+      for (let i = 0; i < data.length; i += 4) {
+        if (Math.abs(data[i] - 0x20) > 8 || Math.abs(data[i + 1] - 0x20) > 8 || Math.abs(data[i + 2] - 0x20) > 8) foreground++;
+      }
+      return { width: canvas.width, height: canvas.height, share: foreground / (data.length / 4) };
+    });
+  }
+
+  test('renders the teapot scene with no console errors', async ({ page }) => {
+    const log = listen(page);
+    await page.goto(`${origin}/index.html`);
+    await page.waitForFunction(() => (window as unknown as { planarMirrorLoaded?: boolean }).planarMirrorLoaded === true);
+    const frame = await foregroundShare(page);
+    expect(frame.width).toBe(160);
+    expect(frame.height).toBe(120);
+    // The teapot, the mirror floor and its reflection cover a good part of the frame.
+    expect(frame.share).toBeGreaterThan(0.1);
+    // The manifest documents every attribute the element observes.
+    const observed = await page.evaluate(() => ({
+      'planar-mirror': [...(customElements.get('planar-mirror') as unknown as { observedAttributes: string[] }).observedAttributes],
+      'mirror-surface': [...(customElements.get('mirror-surface') as unknown as { observedAttributes: string[] }).observedAttributes],
+    }));
+    expect([...manifestAttributes['planar-mirror']].sort()).toEqual([...observed['planar-mirror']].sort());
+    expect([...manifestAttributes['mirror-surface']].sort()).toEqual([...observed['mirror-surface']].sort());
+    expect([...manifestAttributes['planar-mirror']].sort()).toEqual([...ELEMENT_ATTRIBUTES].sort());
+    expect([...manifestAttributes['mirror-surface']].sort()).toEqual([...MIRROR_ATTRIBUTES].sort());
+    expect(log.errors).toEqual([]);
+  });
+
+  test('two copies of the bundle on one page warn and keep the first definition', async ({ page }) => {
+    const log = listen(page);
+    await page.goto(`${origin}/twice.html`);
+    await page.waitForFunction(() => (window as unknown as { planarMirrorLoaded?: boolean }).planarMirrorLoaded === true);
+    await expect.poll(() => log.warnings.filter((text) => text.includes('already defined')).length).toBe(2);
+    expect((await foregroundShare(page)).share).toBeGreaterThan(0.1);
+    expect(log.errors).toEqual([]);
+  });
+});
