@@ -1,0 +1,82 @@
+import { expect, test, type Page } from '@playwright/test';
+import { readPixels } from './helpers/element-page';
+
+// The playground (npm start) as a visitor uses it: it loads cleanly, every stage changes what is
+// drawn, and the HTML snippet it shows reproduces the image on a blank page.
+
+async function imageOf(page: Page): Promise<number[]> {
+  return (await readPixels(page)).data;
+}
+
+function meanDifference(a: number[], b: number[]): number {
+  expect(a.length).toBe(b.length);
+  let sum = 0;
+  for (let i = 0; i < a.length; i++) if (i % 4 !== 3) sum += Math.abs(a[i] - b[i]);
+  return sum / ((a.length / 4) * 3);
+}
+
+test('the playground loads without errors, walks the stages, and its snippet reproduces the image', async ({ page }) => {
+  test.setTimeout(120_000);
+  const problems: string[] = [];
+  page.on('pageerror', (error) => problems.push(error.message));
+  page.on('console', (message) => {
+    if (message.type() === 'error') problems.push(message.text());
+  });
+  await page.setViewportSize({ width: 900, height: 700 });
+  await page.goto('/');
+  // A smaller element keeps the software rasterizer quick; freeze the clock for exact frames.
+  await page.evaluate(async () => {
+    const element = document.querySelector('planar-mirror')!;
+    element.style.width = '200px';
+    element.style.height = '125px';
+    element.setAttribute('paused', '');
+    element.setAttribute('time', '1');
+    if (!element.stats) await new Promise((resolve) => element.addEventListener('load', resolve, { once: true }));
+  });
+
+  const stageCount = await page.locator('#stage option').count();
+  expect(stageCount).toBeGreaterThanOrEqual(5);
+  const images: number[][] = [];
+  for (let stage = 0; stage < 5; stage++) {
+    await page.selectOption('#stage', String(stage));
+    await expect(page.locator('#stage-explanation')).not.toBeEmpty();
+    images.push(await imageOf(page));
+  }
+  for (let stage = 1; stage < 5; stage++) {
+    // Stage 4 (oblique clipping) differs from 3 only where something pierces the floor.
+    if (stage === 3) continue;
+    const difference = meanDifference(images[stage - 1], images[stage]);
+    expect(difference, `stage ${stage} -> ${stage + 1} changes the image`).toBeGreaterThan(0.2);
+  }
+
+  // A control changes the image: the alpha slider.
+  const before = await imageOf(page);
+  await page.evaluate(() => document.querySelector('planar-mirror')!.setAttribute('alpha', '0'));
+  expect(meanDifference(before, await imageOf(page))).toBeGreaterThan(0.5);
+
+  // The snippet, pasted into a blank page at the same size, renders the same image.
+  const snippet = await page.locator('#snippet-code').innerText();
+  expect(snippet).toContain('alpha="0"');
+  expect(snippet).toContain('paused');
+  const original = await imageOf(page);
+  // The playground's element has a border (border-box): match its canvas, not its box.
+  const canvasSize = await page.evaluate(() => {
+    const canvas = document.querySelector('planar-mirror')!.shadowRoot!.querySelector('canvas')!;
+    return [canvas.clientWidth, canvas.clientHeight];
+  });
+  await page.goto('/tests/browser/pages/blank.html');
+  await page.waitForFunction(() => (window as unknown as { planarMirrorReady?: boolean }).planarMirrorReady);
+  await page.evaluate(
+    async ([html, width, height]) => {
+      document.body.innerHTML = html;
+      const element = document.querySelector('planar-mirror')!;
+      element.style.width = `${width}px`;
+      element.style.height = `${height}px`;
+      await new Promise((resolve) => element.addEventListener('load', resolve, { once: true }));
+    },
+    [snippet, canvasSize[0], canvasSize[1]] as const,
+  );
+  const copy = await imageOf(page);
+  expect(meanDifference(original, copy), 'mean channel difference, snippet vs playground').toBeLessThan(2);
+  expect(problems).toEqual([]);
+});
