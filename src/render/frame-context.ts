@@ -12,7 +12,7 @@ export class FrameContext implements DrawContext {
   depth = 0;
   viewProjection: ReadonlyMat4 = mat4.create();
   reflection: ReadonlyMat4 = mat4.create();
-  discardPlane: ReadonlyVec4 = NO_CLIP;
+  clipPlane: ReadonlyVec4 = NO_CLIP;
   readonly cameraPosition = vec3.create();
   readonly lightDirection = vec3.create();
   readonly up = vec3.fromValues(0, 1, 0);
@@ -27,16 +27,12 @@ export class FrameContext implements DrawContext {
     readonly depthProgram: Program,
   ) {}
 
-  get clipPlane(): ReadonlyVec4 {
-    return this.discardPlane;
-  }
-
   beginPass(pass: PassKind, depth: number, viewProjection: ReadonlyMat4, reflection: ReadonlyMat4): void {
     this.pass = pass;
     this.depth = depth;
     this.viewProjection = viewProjection;
     this.reflection = reflection;
-    this.discardPlane = NO_CLIP;
+    this.clipPlane = NO_CLIP;
     this.passSerial++;
   }
 }

@@ -294,7 +294,7 @@ export class Renderer {
     transformDirection(level.lightDirection, this.light.direction, level.reflection);
     transformDirection(level.up, Y_AXIS, level.reflection);
     context.beginPass('color', depth, level.viewProjection, level.reflection);
-    context.discardPlane = level.discardPlane;
+    context.clipPlane = level.discardPlane;
     vec3.copy(context.lightDirection, level.lightDirection);
     vec3.copy(context.up, level.up);
     // Each reflection flips the winding: an odd number of them makes front faces clockwise.
@@ -343,7 +343,7 @@ export class Renderer {
   private drawSurface(mirror: Mirror, pass: RenderState, stencilRef: number): void {
     this.device.state.apply(pass, stencilRef);
     this.lit.bindPass(this.context);
-    this.lit.setDraw(identity, mirror.material, this.context.discardPlane);
+    this.lit.setDraw(identity, mirror.material, this.context.clipPlane);
     mirror.quad(this.device).draw();
   }
 

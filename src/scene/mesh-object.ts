@@ -44,6 +44,8 @@ export class MeshObject implements SceneObject {
   /** The local-space bounding sphere of the geometry (x, y, z, r). */
   protected readonly localBounds = vec4.create();
   private readonly model = mat4.create();
+  /** The position, rotation and scale `model` was built from (NaN: not built yet). */
+  private readonly modelKey = new Float64Array(9).fill(Number.NaN);
   private readonly meshes = new Map<GLDevice, GpuMesh>();
 
   constructor(
@@ -71,11 +73,27 @@ export class MeshObject implements SceneObject {
     parseColor(color, this.material.color);
   }
 
-  /** The world matrix from position, rotation and scale. */
+  /**
+   * The world matrix from position, rotation and scale. Each pass asks for it (bounds and draw,
+   * at every recursion level), so it is rebuilt only when one of the nine values changed.
+   */
   modelMatrix(): mat4 {
+    const key = this.modelKey;
+    const p = this.position;
     const r = this.rotation;
+    const s = this.scale;
+    if (
+      key[0] === p[0] && key[1] === p[1] && key[2] === p[2] &&
+      key[3] === r[0] && key[4] === r[1] && key[5] === r[2] &&
+      key[6] === s[0] && key[7] === s[1] && key[8] === s[2]
+    ) {
+      return this.model;
+    }
+    key[0] = p[0]; key[1] = p[1]; key[2] = p[2];
+    key[3] = r[0]; key[4] = r[1]; key[5] = r[2];
+    key[6] = s[0]; key[7] = s[1]; key[8] = s[2];
     quat.fromEuler(rotationQuat, (r[0] * 180) / Math.PI, (r[1] * 180) / Math.PI, (r[2] * 180) / Math.PI);
-    return mat4.fromRotationTranslationScale(this.model, rotationQuat, this.position, this.scale);
+    return mat4.fromRotationTranslationScale(this.model, rotationQuat, p, s);
   }
 
   getBoundingSphere(out: vec4): boolean {

@@ -1,5 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import {
+  addShape,
   countPixels,
   isRed,
   isWarm,
@@ -12,13 +13,6 @@ import {
 } from './helpers/element-page';
 
 // Several mirrors, walls, recursion, custom scene objects and OBJ files.
-
-type PlanarMirrorModule = typeof import('../../src/index');
-declare global {
-  interface Window {
-    planarMirror: PlanarMirrorModule;
-  }
-}
 
 async function stats(page: Page) {
   return page.evaluate(() => {
@@ -49,10 +43,7 @@ test.describe('mirrors', () => {
     expect(reflected, 'teapot pixels reflected in the wall').toBeGreaterThan(60);
 
     // A red box behind the wall (x = 4.5) is cut by the oblique plane, and shows without it.
-    await page.evaluate(() => {
-      const { Box } = window.planarMirror;
-      document.querySelector('planar-mirror')!.scene.add(new Box({ position: [4.5, 0.5, 0], color: '#ff0000' }));
-    });
+    await addShape(page, 'Box', { position: [4.5, 0.5, 0], color: '#ff0000' });
     const behind = countPixels(await readPixels(page), isRed, inWall);
     await setAttributes(page, { clipping: 'none' });
     const unclipped = countPixels(await readPixels(page), isRed, inWall);
@@ -77,10 +68,7 @@ test.describe('mirrors', () => {
       `paused preset="none" plane="-1 0 0 1" size="8 4" alpha="0.1" shadows="off" camera-target="0 0 0" camera-orbit="${orbit.join(' ')}" recursion="1"`,
       '<mirror-surface plane="1 0 0 1" size="8 4" alpha="0.1"></mirror-surface>',
     );
-    await page.evaluate(() => {
-      const { Sphere } = window.planarMirror;
-      document.querySelector('planar-mirror')!.scene.add(new Sphere({ position: [0, 0, 0.9], radius: 0.2, color: '#ff0000' }));
-    });
+    await addShape(page, 'Sphere', { position: [0, 0, 0.9], radius: 0.2, color: '#ff0000' });
     const redAt = (pixels: Awaited<ReturnType<typeof readPixels>>) => probes.map(([x, y]) => isRed(pixelAt(pixels, x, y)));
     const one = redAt(await readPixels(page));
     await setAttributes(page, { recursion: '3' });
@@ -102,10 +90,7 @@ test.describe('mirrors', () => {
       '<mirror-surface plane="1 0 0 4" size="8 4" up="0 1 0" alpha="0"></mirror-surface>' +
         '<mirror-surface plane="0 0 1 4" size="8 4" up="0 1 0" alpha="0"></mirror-surface>',
     );
-    await page.evaluate(() => {
-      const { Sphere } = window.planarMirror;
-      document.querySelector('planar-mirror')!.scene.add(new Sphere({ position: [-2, 1, -2], radius: 0.6, color: '#ff0000' }));
-    });
+    await addShape(page, 'Sphere', { position: [-2, 1, -2], radius: 0.6, color: '#ff0000' });
     const pixels = await readPixels(page);
     const images: Record<string, [number, number, number]> = {
       real: [-2, 1, -2],

@@ -8,6 +8,7 @@ import { dirname, extname, join, normalize, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { promisify } from 'node:util';
 import { expect, test, type Page } from '@playwright/test';
+import { readPixels } from './helpers/element-page';
 
 // The published package as a user gets it: `npm pack` (prepack builds dist/ and the manifest),
 // installed into a fresh project outside the repository, then used from Node, TypeScript, a
@@ -273,23 +274,12 @@ test.describe('the no-build bundle in a plain HTML page', () => {
 
   /** Pixels of the element's frame that are not the #202020 background (per channel tolerance 8). */
   async function foregroundShare(page: Page): Promise<{ width: number; height: number; share: number }> {
-    return page.evaluate(async () => {
-      const element = document.querySelector('planar-mirror') as HTMLElement & { toDataURL(): string };
-      const image = new Image();
-      image.src = element.toDataURL();
-      await image.decode();
-      const canvas = document.createElement('canvas');
-      canvas.width = image.width;
-      canvas.height = image.height;
-      const context = canvas.getContext('2d') as CanvasRenderingContext2D;
-      context.drawImage(image, 0, 0);
-      const { data } = context.getImageData(0, 0, canvas.width, canvas.height);
-      let foreground = 0;
-      for (let i = 0; i < data.length; i += 4) {
-        if (Math.abs(data[i] - 0x20) > 8 || Math.abs(data[i + 1] - 0x20) > 8 || Math.abs(data[i + 2] - 0x20) > 8) foreground++;
-      }
-      return { width: canvas.width, height: canvas.height, share: foreground / (data.length / 4) };
-    });
+    const { width, height, data } = await readPixels(page);
+    let foreground = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (Math.abs(data[i] - 0x20) > 8 || Math.abs(data[i + 1] - 0x20) > 8 || Math.abs(data[i + 2] - 0x20) > 8) foreground++;
+    }
+    return { width, height, share: foreground / (data.length / 4) };
   }
 
   test('renders the teapot scene with no console errors', async ({ page }) => {

@@ -1,5 +1,6 @@
 import { expect, test } from '@playwright/test';
 import {
+  addShape,
   countPixels,
   isRed,
   isWarm,
@@ -75,10 +76,7 @@ test.describe('the planar reflector, stage by stage', () => {
   test('stage 4: an object behind the mirror shows in it only without clipping', async ({ page }) => {
     await mountElement(page, `paused preset="none" alpha="0" shadows="off" camera-orbit="30 40 9"`);
     // A red box entirely below the floor: its mirror image floats above the floor, in view.
-    await page.evaluate(() => {
-      const { Box } = (window as unknown as { planarMirror: typeof import('../../src/index') }).planarMirror;
-      document.querySelector('planar-mirror')!.scene.add(new Box({ position: [0, -1.2, 0], color: '#ff0000' }));
-    });
+    await addShape(page, 'Box', { position: [0, -1.2, 0], color: '#ff0000' });
     const counts: Record<string, number> = {};
     for (const clipping of ['none', 'oblique', 'discard']) {
       await setAttributes(page, { clipping });
@@ -92,10 +90,7 @@ test.describe('the planar reflector, stage by stage', () => {
   test('stage 4: clipping keeps everything in front of the mirror', async ({ page }) => {
     // The same box above the floor must be reflected in every mode.
     await mountElement(page, `paused preset="none" alpha="0" shadows="off" camera-orbit="30 40 9"`);
-    await page.evaluate(() => {
-      const { Box } = (window as unknown as { planarMirror: typeof import('../../src/index') }).planarMirror;
-      document.querySelector('planar-mirror')!.scene.add(new Box({ position: [0, 1.2, 0], color: '#ff0000' }));
-    });
+    await addShape(page, 'Box', { position: [0, 1.2, 0], color: '#ff0000' });
     const counts: number[] = [];
     for (const clipping of ['none', 'oblique', 'discard']) {
       await setAttributes(page, { clipping });

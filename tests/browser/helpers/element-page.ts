@@ -136,3 +136,26 @@ export class ScreenProjector {
     return true;
   }
 }
+
+/** The package's module, as the blank test page exposes it. */
+type PlanarMirrorModule = typeof import('../../../src/index');
+declare global {
+  interface Window {
+    planarMirror: PlanarMirrorModule;
+  }
+}
+
+/** Adds a built-in shape (e.g. a red Box) to the mounted element's scene. */
+export async function addShape(
+  page: Page,
+  shape: 'Box' | 'Sphere',
+  options: import('../../../src/index').MeshObjectOptions & { radius?: number },
+): Promise<void> {
+  await page.evaluate(
+    ([shape, options]) => {
+      const Shape = window.planarMirror[shape];
+      document.querySelector('planar-mirror')!.scene.add(new Shape(options));
+    },
+    [shape, options] as const,
+  );
+}
