@@ -1,9 +1,56 @@
-import { defineConfig } from 'vite';
+import { execFileSync } from 'node:child_process';
+import { existsSync, readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { defineConfig, type Plugin } from 'vite';
 
-// The dev server hosts the playground (index.html) and the browser-test pages
-// (tests/browser/pages). It listens on 127.0.0.1 only.
+// The dev server hosts the docs site (the playground at index.html, the other pages in site/)
+// and the browser-test pages (tests/browser/pages). It listens on 127.0.0.1 only.
+// `vite build` writes the docs site, every page, as a static site into dist-site/.
+
+const root = fileURLToPath(new URL('.', import.meta.url));
+const MANIFEST = `${root}custom-elements.json`;
+const MANIFEST_MODULE = 'virtual:planar-mirror-manifest';
+
+/**
+ * `import manifest from 'virtual:planar-mirror-manifest'`: custom-elements.json, bundled into the
+ * reference page. It is generated (gitignored); `npm start` and `build:site` regenerate it, and
+ * this generates it when it is missing (a fresh clone running the tests).
+ */
+function customElementsManifest(): Plugin {
+  const resolved = `\0${MANIFEST_MODULE}`;
+  return {
+    name: 'planar-mirror-manifest',
+    resolveId: (id) => (id === MANIFEST_MODULE ? resolved : null),
+    load(id) {
+      if (id !== resolved) return null;
+      if (!existsSync(MANIFEST)) {
+        execFileSync(`${root}node_modules/.bin/custom-elements-manifest`, ['analyze', '--quiet'], { cwd: root, stdio: 'inherit' });
+      }
+      this.addWatchFile(MANIFEST);
+      return `export default ${readFileSync(MANIFEST, 'utf8')};`;
+    },
+  };
+}
+
+const page = (path: string): string => fileURLToPath(new URL(path, import.meta.url));
+
 export default defineConfig({
+  // Relative asset URLs: the built site works from any folder of a static server.
+  base: './',
+  plugins: [customElementsManifest()],
   server: { host: '127.0.0.1', port: 5173, strictPort: false },
   preview: { host: '127.0.0.1' },
-  build: { outDir: 'dist-site', target: 'es2022' },
+  build: {
+    outDir: 'dist-site',
+    target: 'es2022',
+    rolldownOptions: {
+      input: {
+        playground: page('index.html'),
+        'getting-started': page('site/getting-started.html'),
+        reference: page('site/reference.html'),
+        tour: page('site/tour.html'),
+        examples: page('site/examples.html'),
+      },
+    },
+  },
 });

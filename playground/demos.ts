@@ -69,7 +69,8 @@ export class Demos {
   }
 
   async objModel(): Promise<void> {
-    const url = '/models/pyramid.obj';
+    // Relative to the page, so that the built site works from any folder of a server.
+    const url = 'models/pyramid.obj';
     this.status.info(`Loading ${url}…`);
     try {
       const pyramid = await loadOBJ(url, { position: [-2.2, 0, -2], scale: [0.8, 0.8, 0.8], color: '#c05a50' });

@@ -2,7 +2,7 @@
 import './define.js';
 
 export { defineElements } from './define.js';
-export { PlanarMirrorElement, MAX_PIXEL_RATIO, type ScenePreset } from './element/planar-mirror-element.js';
+export { PlanarMirrorElement, MAX_PIXEL_RATIO, type ScenePreset, type PlanarMirrorDebugInfo } from './element/planar-mirror-element.js';
 export { MirrorSurfaceElement } from './element/mirror-surface-element.js';
 export type { PlanarMirrorErrorDetail } from './element/report-error.js';
 export { CONTROL_KEYS } from './element/camera-controls.js';

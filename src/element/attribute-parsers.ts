@@ -50,9 +50,12 @@ export function parseShadowMapSize(text: string, attribute: string): number {
   return value;
 }
 
-/** Three numbers, e.g. camera-target="0 0.5 0". */
+/** Three numbers, e.g. camera-target="0 0.5 0"; each within float32's range (the GPU's). */
 export function parseVector3(text: string, attribute: string): [number, number, number] {
   const [x, y, z] = parseNumberList(text, 3, attribute);
+  if (!Number.isFinite(Math.fround(x)) || !Number.isFinite(Math.fround(y)) || !Number.isFinite(Math.fround(z))) {
+    throw new PlanarMirrorError(`${attribute} ${JSON.stringify(text)}: each number must be within ±3.4e38 (float32)`);
+  }
   return [x, y, z];
 }
 

@@ -1,6 +1,6 @@
 import { LitElement, css, html, type PropertyValues } from 'lit';
 import type { FrameStats } from '../gl/gl-device.js';
-import { createWebGL2Context } from '../gl/context.js';
+import { SharedContext, type SharedContextUser } from '../gl/shared-context.js';
 import { WebGLUnavailableError } from '../gl/webgl-unavailable-error.js';
 import { Mirror, type ClippingMode, type MirrorOptions } from '../render/mirror.js';
 import { MASKING_MODES, MAX_RECURSION, Renderer, type MaskingMode } from '../render/renderer.js';
@@ -41,6 +41,20 @@ const ELEMENT_ATTRIBUTES = [
 ] as const;
 type ElementAttribute = (typeof ELEMENT_ATTRIBUTES)[number];
 
+/** What {@link PlanarMirrorElement.debug} reports about the shared context (tests, diagnostics). */
+export interface PlanarMirrorDebugInfo {
+  /** The WebGL2 context every element draws with. */
+  gl: WebGL2RenderingContext;
+  /** GPU objects created and deleted on it since it was made (or last restored). */
+  created: number;
+  deleted: number;
+  live: number;
+  /** Geometries on the GPU (each shared by every object that draws it). */
+  meshes: number;
+  /** Elements drawing with it now. */
+  elements: number;
+}
+
 const DEFAULT_ORBIT: Orbit = Object.freeze({ azimuth: 30, elevation: 25, distance: 9 }) as Orbit;
 
 /**
@@ -69,11 +83,12 @@ const DEFAULT_ORBIT: Orbit = Object.freeze({ azimuth: 30, elevation: 25, distanc
  * @slot - Fallback content, shown when WebGL2 is unavailable.
  * @fires load - Once, when the first frame is on screen.
  * @fires error - A CustomEvent whose detail is {@link PlanarMirrorErrorDetail}: a bad attribute value, no WebGL2, a lost context.
+ * @fires context-restored - The WebGL context came back after a loss; the scene is drawn again.
  * @fires camera-change - After the user moved the camera with the controls.
  * @csspart canvas - The canvas the scene is drawn in.
  * @cssprop [--planar-mirror-focus-ring=2px solid #4c9ffe] - The focus ring with camera-controls.
  */
-export class PlanarMirrorElement extends LitElement {
+export class PlanarMirrorElement extends LitElement implements SharedContextUser {
   static override styles = css`
     :host {
       display: inline-block;
@@ -95,6 +110,7 @@ export class PlanarMirrorElement extends LitElement {
     :host([camera-controls]) canvas {
       cursor: grab;
     }
+    canvas[hidden],
     .fallback[hidden] {
       display: none;
     }
@@ -124,7 +140,11 @@ export class PlanarMirrorElement extends LitElement {
   private readonly presetObjects = [new BobbingTeapot()];
 
   private canvas: HTMLCanvasElement | null = null;
+  /** The element's canvas shows frames drawn on the page's shared WebGL context. */
+  private output: CanvasRenderingContext2D | null = null;
+  private shared: SharedContext | null = null;
   private renderer: Renderer | null = null;
+  private readonly lastStats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0 };
   private failed = false;
   private loaded = false;
   private frameHandle = 0;
@@ -138,6 +158,8 @@ export class PlanarMirrorElement extends LitElement {
   private intersectionObserver: IntersectionObserver | null = null;
   private mutationObserver: MutationObserver | null = null;
   private motionQuery: MediaQueryList | null = null;
+  /** Matches the current device pixel ratio; its change (zoom, another screen) redraws. */
+  private ratioQuery: MediaQueryList | null = null;
 
   constructor() {
     super();
@@ -290,8 +312,28 @@ export class PlanarMirrorElement extends LitElement {
 
   /** The last frame's costs: draw calls, reflection passes, culled mirrors and objects. */
   get stats(): Readonly<FrameStats> | null {
-    return this.renderer ? { ...this.renderer.stats } : null;
+    return this.renderer ? { ...this.lastStats } : null;
   }
+
+  /**
+   * Diagnostics of the WebGL2 context that every element on the page shares (null before the
+   * first element connected, or without WebGL2): tests count GPU objects with it.
+   */
+  static debug(): PlanarMirrorDebugInfo | null {
+    const shared = SharedContext.peek();
+    if (!shared) return null;
+    const resources = shared.device.resources;
+    return {
+      gl: shared.device.gl,
+      created: resources.created,
+      deleted: resources.deleted,
+      live: resources.live,
+      meshes: shared.device.meshes.size,
+      elements: PlanarMirrorElement.connectedCount,
+    };
+  }
+
+  private static connectedCount = 0;
 
   /** Every mirror drawn: the element's own first, then the `<mirror-surface>` children and script-added ones. */
   get mirrors(): readonly Mirror[] {
@@ -313,6 +355,17 @@ export class PlanarMirrorElement extends LitElement {
     this.requestRender();
   }
 
+  /**
+   * Draws `count` frames now, the clock advancing `step` seconds before each (unless paused):
+   * for offline rendering, soak tests and benchmarks, without waiting for animation frames.
+   */
+  drawFrames(count: number, step = 1 / 60): void {
+    for (let i = 0; i < count; i++) {
+      if (!this.pausedValue) this.timeValue += step;
+      this.drawFrame();
+    }
+  }
+
   /** Draws a frame now and returns it as a data URL (for screenshots and tests). */
   toDataURL(type = 'image/png'): string {
     this.drawFrame();
@@ -330,7 +383,9 @@ export class PlanarMirrorElement extends LitElement {
 
   override attributeChangedCallback(name: string, old: string | null, value: string | null): void {
     if (isMirrorAttribute(name) || (ELEMENT_ATTRIBUTES as readonly string[]).includes(name)) {
-      if (old !== value) this.applyAttribute(name as MirrorAttribute | ElementAttribute, value, name);
+      // Applied even when the text is unchanged: a property set since then may have replaced
+      // the value without touching the attribute.
+      this.applyAttribute(name as MirrorAttribute | ElementAttribute, value, name);
       return;
     }
     super.attributeChangedCallback(name, old, value);
@@ -418,6 +473,7 @@ export class PlanarMirrorElement extends LitElement {
       this.motionQuery = matchMedia('(prefers-reduced-motion: reduce)');
       this.reducedMotion = this.motionQuery.matches;
       this.motionQuery.addEventListener('change', this.onMotionPreference);
+      this.watchPixelRatio();
     }
     if (this.canvas) this.start();
   }
@@ -429,7 +485,20 @@ export class PlanarMirrorElement extends LitElement {
     this.mutationObserver = null;
     this.motionQuery?.removeEventListener('change', this.onMotionPreference);
     this.motionQuery = null;
+    this.ratioQuery?.removeEventListener('change', this.onPixelRatioChange);
+    this.ratioQuery = null;
   }
+
+  private watchPixelRatio(): void {
+    this.ratioQuery?.removeEventListener('change', this.onPixelRatioChange);
+    this.ratioQuery = matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
+    this.ratioQuery.addEventListener('change', this.onPixelRatioChange);
+  }
+
+  private readonly onPixelRatioChange = (): void => {
+    this.watchPixelRatio();
+    this.requestRender();
+  };
 
   protected override render(): unknown {
     return html`<canvas part="canvas" role="img" aria-label=${this.altValue} ?hidden=${this.failed}></canvas>
@@ -439,8 +508,6 @@ export class PlanarMirrorElement extends LitElement {
   protected override firstUpdated(changed: PropertyValues): void {
     super.firstUpdated(changed);
     this.canvas = this.renderRoot.querySelector('canvas');
-    this.canvas?.addEventListener('webglcontextlost', this.onContextLost);
-    this.canvas?.addEventListener('webglcontextrestored', this.onContextRestored);
     if (this.isConnected) this.start();
   }
 
@@ -448,8 +515,13 @@ export class PlanarMirrorElement extends LitElement {
   private start(): void {
     if (!this.canvas || this.renderer || this.failed) return;
     try {
-      const gl = createWebGL2Context(this.canvas);
-      this.renderer = new Renderer(gl, this.scene);
+      const shared = SharedContext.acquire();
+      this.output ??= this.canvas.getContext('2d');
+      if (!this.output) throw new Error('the canvas has no 2D context to show frames in');
+      this.shared = shared;
+      shared.add(this);
+      PlanarMirrorElement.connectedCount++;
+      if (!shared.lost) this.renderer = new Renderer(shared.device, this.scene);
     } catch (error) {
       this.failed = error instanceof WebGLUnavailableError;
       reportError(this, {
@@ -484,10 +556,15 @@ export class PlanarMirrorElement extends LitElement {
     this.controls?.dispose();
     this.controls = null;
     if (this.renderer) {
-      // The context stays with the canvas (a reconnect reuses it); everything made on it goes.
+      // The shared context stays (other elements, a reconnect); what this element made on it goes.
       this.renderer.mirrors = this.mirrorList;
       this.renderer.dispose();
       this.renderer = null;
+    }
+    if (this.shared) {
+      this.shared.remove(this);
+      this.shared = null;
+      PlanarMirrorElement.connectedCount--;
     }
   }
 
@@ -511,12 +588,17 @@ export class PlanarMirrorElement extends LitElement {
   private drawFrame(): void {
     const renderer = this.renderer;
     const canvas = this.canvas;
-    if (!renderer || !canvas || renderer.device.gl.isContextLost()) return;
+    const shared = this.shared;
+    const output = this.output;
+    if (!renderer || !canvas || !shared || !output || shared.lost) return;
+    // Nothing to show in a zero-size (or display: none) box; the ResizeObserver wakes us.
+    if (this.cssWidth <= 0 || this.cssHeight <= 0) return;
     const ratio = Math.min(MAX_PIXEL_RATIO, window.devicePixelRatio || 1);
     const width = Math.max(1, Math.round(this.cssWidth * ratio));
     const height = Math.max(1, Math.round(this.cssHeight * ratio));
     if (canvas.width !== width) canvas.width = width;
     if (canvas.height !== height) canvas.height = height;
+    shared.reserve(width, height);
     renderer.setSize(width, height);
     const settings = renderer.settings;
     settings.masking = this.maskingValue;
@@ -538,7 +620,12 @@ export class PlanarMirrorElement extends LitElement {
       reportError(this, { type: 'render', message: messageOf(error) });
       return;
     }
-    if (!this.loaded && this.cssWidth > 0 && this.cssHeight > 0) {
+    copyStats(this.lastStats, renderer.stats);
+    // The frame lies in the shared canvas's bottom-left corner (GL's origin); 'copy' replaces
+    // the previous frame, alpha included.
+    output.globalCompositeOperation = 'copy';
+    output.drawImage(shared.canvas, 0, shared.canvas.height - height, width, height, 0, 0, width, height);
+    if (!this.loaded) {
       this.loaded = true;
       this.dispatchEvent(new Event('load'));
     }
@@ -562,29 +649,32 @@ export class PlanarMirrorElement extends LitElement {
     this.requestRender();
   };
 
-  private readonly onContextLost = (event: Event): void => {
-    event.preventDefault();
-    if (!this.renderer) return;
+  /** The shared context was lost (called by {@link SharedContext}); the last frame stays shown. */
+  contextLost(): void {
     if (this.frameHandle) cancelAnimationFrame(this.frameHandle);
     this.frameHandle = 0;
-    // GPU objects are gone with the context; forget them so they are rebuilt on restore.
-    for (const object of this.scene.objects) object.releaseGPU?.(this.renderer.device);
-    for (const mirror of this.mirrorList) mirror.releaseGPU(this.renderer.device);
-    this.renderer = null;
+    const renderer = this.renderer;
+    if (renderer) {
+      // GPU objects are gone with the context; forget them so they are rebuilt on restore.
+      for (const object of this.scene.objects) object.releaseGPU?.(renderer.device);
+      for (const mirror of this.mirrorList) mirror.releaseGPU(renderer.device);
+      this.renderer = null;
+    }
     reportError(this, { type: 'context-lost', message: 'the WebGL context was lost; waiting for it to be restored' });
-  };
+  }
 
-  private readonly onContextRestored = (): void => {
-    if (!this.canvas || this.renderer) return;
+  /** The shared context is back with a new device (called by {@link SharedContext}). */
+  contextRestored(): void {
+    if (!this.shared || this.renderer) return;
     try {
-      this.renderer = new Renderer(createWebGL2Context(this.canvas), this.scene);
+      this.renderer = new Renderer(this.shared.device, this.scene);
     } catch (error) {
       reportError(this, { type: 'render', message: messageOf(error) });
       return;
     }
     this.dispatchEvent(new Event('context-restored'));
     this.requestRender();
-  };
+  }
 
   private updateControls(): void {
     const wanted = this.cameraControlsValue && this.isConnected;
@@ -632,6 +722,14 @@ export class PlanarMirrorElement extends LitElement {
     this.mirrorList = [this.firstMirror, ...seen.values(), ...scriptMirrors];
     this.requestRender();
   }
+}
+
+function copyStats(out: FrameStats, from: Readonly<FrameStats>): void {
+  out.drawCalls = from.drawCalls;
+  out.triangles = from.triangles;
+  out.reflectionPasses = from.reflectionPasses;
+  out.mirrorsCulled = from.mirrorsCulled;
+  out.objectsCulled = from.objectsCulled;
 }
 
 function listText(value: readonly number[] | string | ArrayLike<number>): string {

@@ -1,5 +1,6 @@
 import { GLResources } from './gl-resources.js';
 import { GLState } from './gl-state.js';
+import { MeshCache } from './mesh-cache.js';
 
 /** What one frame cost: read by the element's public `stats`. */
 export interface FrameStats {
@@ -17,10 +18,35 @@ export interface FrameStats {
 export class GLDevice {
   readonly state: GLState;
   readonly resources = new GLResources();
+  /** Geometry on the GPU, shared by every object (and element) that draws the same MeshData. */
+  readonly meshes: MeshCache = new MeshCache(this);
   readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0 };
+
+  /** GPU objects shared by every renderer on this context (programs, shadow maps), by key. */
+  private readonly sharedObjects = new Map<string, { dispose(): void }>();
 
   constructor(readonly gl: WebGL2RenderingContext) {
     this.state = new GLState(gl);
+  }
+
+  /**
+   * The object shared under `key` on this context, created by `create` on first use. Several
+   * renderers (one per element) draw in turn on one context, so each program or shadow map is
+   * made once; {@link disposeShared} frees them.
+   */
+  shared<T extends { dispose(): void }>(key: string, create: () => T): T {
+    let object = this.sharedObjects.get(key);
+    if (object === undefined) {
+      object = create();
+      this.sharedObjects.set(key, object);
+    }
+    return object as T;
+  }
+
+  /** Frees every shared object (the context's last user is gone, or it was lost). */
+  disposeShared(): void {
+    for (const object of this.sharedObjects.values()) object.dispose();
+    this.sharedObjects.clear();
   }
 
   resetStats(): void {

@@ -9,6 +9,9 @@ import { parseNumberList } from './number-list.js';
  */
 export function parseSize(text: string): [number, number] {
   const [width, height] = parseNumberList(text, 2, 'size') as [number, number];
+  if (!Number.isFinite(Math.fround(width)) || !Number.isFinite(Math.fround(height))) {
+    throw new PlanarMirrorError(`size ${JSON.stringify(text)}: each number must be within 3.4e38 (float32)`);
+  }
   if (!(width > 0) || !(height > 0)) {
     const which = width > 0 ? `height ${height}` : `width ${width}`;
     throw new PlanarMirrorError(

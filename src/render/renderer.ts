@@ -8,7 +8,7 @@ import { obliqueApplies, obliqueProjectionNO } from '../math/oblique.js';
 import { polygonScreenRect } from '../math/screen-rect.js';
 import { transformPlane } from '../math/plane.js';
 import { DEPTH_FRAGMENT, DEPTH_VERTEX } from '../shaders/depth-shader.js';
-import { LitProgram } from '../scene/lit-program.js';
+import { defaultLighting, LitProgram, type LightingSettings } from '../scene/lit-program.js';
 import type { Scene } from '../scene/scene.js';
 import { DirectionalLight } from './directional-light.js';
 import { FrameContext } from './frame-context.js';
@@ -43,6 +43,8 @@ export interface RendererSettings {
   shadowMapSize: number;
   /** Linear-light clear colour is not needed: this is the sRGB colour written as is. */
   clearColor: [number, number, number, number];
+  /** The lit shader's light rig (hemisphere and directional intensities and colours). */
+  lighting: LightingSettings;
 }
 
 const Y_AXIS = vec3.fromValues(0, 1, 0);
@@ -66,6 +68,7 @@ export class Renderer {
     shadows: true,
     shadowMapSize: 1024,
     clearColor: [0x20 / 255, 0x20 / 255, 0x20 / 255, 1],
+    lighting: defaultLighting(),
   };
   mirrors: readonly Mirror[] = [];
   width = 1;
@@ -77,13 +80,22 @@ export class Renderer {
   private readonly context: FrameContext;
   private readonly levels: ReflectionLevel[] = [];
 
+  /** Whether this renderer made its device (and so frees the device's shared objects). */
+  private readonly ownsDevice: boolean;
+
+  /**
+   * Renders on a context of its own (`gl`), or on a device shared with other renderers, which
+   * then share its programs, meshes and shadow maps (elements on one page share one context).
+   */
   constructor(
-    gl: WebGL2RenderingContext,
+    gl: WebGL2RenderingContext | GLDevice,
     readonly scene: Scene,
   ) {
-    this.device = new GLDevice(gl);
-    this.lit = new LitProgram(this.device);
-    this.depthProgram = new Program(this.device, 'depth', DEPTH_VERTEX, DEPTH_FRAGMENT);
+    this.ownsDevice = !(gl instanceof GLDevice);
+    const device = gl instanceof GLDevice ? gl : new GLDevice(gl);
+    this.device = device;
+    this.lit = device.shared('lit-program', () => new LitProgram(device));
+    this.depthProgram = device.shared('depth-program', () => new Program(device, 'depth', DEPTH_VERTEX, DEPTH_FRAGMENT));
     this.context = new FrameContext(this.device, this.lit, this.depthProgram);
     for (let i = 0; i <= MAX_RECURSION; i++) this.levels.push(new ReflectionLevel());
   }
@@ -106,6 +118,7 @@ export class Renderer {
     device.resetStats();
     this.camera.update(this.width / this.height);
     this.light.update();
+    this.lit.setLighting(this.settings.lighting);
 
     const shadows = this.settings.shadows;
     if (shadows) this.renderShadowMap();
@@ -147,19 +160,19 @@ export class Renderer {
   dispose(): void {
     for (const object of this.scene.objects) object.releaseGPU?.(this.device);
     for (const mirror of this.mirrors) mirror.releaseGPU(this.device);
-    this.shadowTarget?.dispose();
     this.shadowTarget = null;
-    this.lit.dispose();
-    this.depthProgram.dispose();
+    // Programs and shadow maps are the device's; they go with the device's last renderer.
+    if (this.ownsDevice) this.device.disposeShared();
   }
 
   private renderShadowMap(): void {
     const size = this.settings.shadowMapSize;
     if (!this.shadowTarget || this.shadowTarget.size !== size) {
-      this.shadowTarget?.dispose();
-      this.shadowTarget = new ShadowTarget(this.device, size);
-      this.lit.setShadowMapSize(size);
+      // One map per size per device: renderers draw in turn, so each can reuse it.
+      const device = this.device;
+      this.shadowTarget = device.shared(`shadow-map-${size}`, () => new ShadowTarget(device, size));
     }
+    this.lit.setShadowMapSize(size);
     const state = this.device.state;
     const gl = this.device.gl;
     state.bindFramebuffer(this.shadowTarget.framebuffer);

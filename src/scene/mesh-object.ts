@@ -1,7 +1,7 @@
 import { mat4, quat, vec3, vec4 } from 'gl-matrix';
 import type { MeshData } from '../geometry/mesh-data.js';
 import type { GLDevice } from '../gl/gl-device.js';
-import { GpuMesh } from '../gl/gpu-mesh.js';
+import type { GpuMesh } from '../gl/gpu-mesh.js';
 import { parseColor } from './color.js';
 import type { DrawContext } from './draw-context.js';
 import type { LitMaterial } from './lit-program.js';
@@ -125,16 +125,16 @@ export class MeshObject implements SceneObject {
   }
 
   releaseGPU(device: GLDevice): void {
-    const mesh = this.meshes.get(device);
-    if (!mesh) return;
-    mesh.dispose();
+    if (!this.meshes.has(device)) return;
+    device.meshes.release(this.geometry);
     this.meshes.delete(device);
   }
 
   private gpuMesh(device: GLDevice): GpuMesh {
     let mesh = this.meshes.get(device);
     if (!mesh) {
-      mesh = new GpuMesh(device, this.geometry);
+      // Objects with the same geometry (every element's teapot) share one copy on the GPU.
+      mesh = device.meshes.acquire(this.geometry);
       this.meshes.set(device, mesh);
     }
     return mesh;

@@ -57,18 +57,28 @@ float shadowFactor() {
   if (uShadows < 0.5) return 1.0;
   vec3 coord = vShadow.xyz / vShadow.w;
   if (coord.x < 0.0 || coord.x > 1.0 || coord.y < 0.0 || coord.y > 1.0 || coord.z > 1.0) return 1.0;
-  // 3x3 taps of hardware-filtered comparisons: a soft, stable PCF edge.
-  float sum = 0.0;
-  for (int x = -1; x <= 1; x++) {
-    for (int y = -1; y <= 1; y++) {
-      sum += texture(uShadowMap, vec3(coord.xy + vec2(float(x), float(y)) * uShadowTexel, coord.z - 0.0015));
-    }
-  }
+  // A 3x3 box of hardware-filtered comparisons (a soft, stable PCF edge) in four taps: per axis
+  // the nine taps weigh texel columns base-1 .. base+2 by (1 - f, 1, 1, f), which two bilinear
+  // taps reproduce, (1 - f, 1) at base - 1 + 1 / (2 - f) and (1, f) at base + 1 + f / (1 + f).
+  vec2 texel = coord.xy / uShadowTexel - 0.5;
+  vec2 base = floor(texel);
+  vec2 f = texel - base;
+  vec2 w0 = 2.0 - f;
+  vec2 w1 = 1.0 + f;
+  vec2 p0 = (base - 0.5 + 1.0 / w0) * uShadowTexel;
+  vec2 p1 = (base + 1.5 + f / w1) * uShadowTexel;
+  float z = coord.z - 0.0015;
+  float sum = w0.x * w0.y * texture(uShadowMap, vec3(p0.x, p0.y, z))
+    + w1.x * w0.y * texture(uShadowMap, vec3(p1.x, p0.y, z))
+    + w0.x * w1.y * texture(uShadowMap, vec3(p0.x, p1.y, z))
+    + w1.x * w1.y * texture(uShadowMap, vec3(p1.x, p1.y, z));
   return sum / 9.0;
 }
 
 void main() {
+#ifdef CLIP_DISCARD
   if (dot(uClipPlane, vec4(vRendered, 1.0)) < 0.0) discard;
+#endif
   vec3 n = normalize(vNormal);
   vec3 toEye = normalize(uCameraPosition - vRendered);
   // Two-sided: a back face seen through an opening is lit from its visible side.
@@ -76,7 +86,8 @@ void main() {
   float diffuse = max(dot(n, uLightDirection), 0.0);
   vec3 halfway = normalize(uLightDirection + toEye);
   float specular = diffuse > 0.0 ? pow(max(dot(n, halfway), 0.0), uShininess) : 0.0;
-  float lit = shadowFactor();
+  // Faces turned from the light get neither diffuse nor specular: skip the nine shadow taps.
+  float lit = diffuse > 0.0 ? shadowFactor() : 1.0;
   vec3 hemisphere = mix(uGroundColor, uSkyColor, 0.5 + 0.5 * dot(n, uUp));
   vec3 color = uColor.rgb * (hemisphere + uLightColor * diffuse * lit) + uSpecular * uLightColor * specular * lit;
   float alpha = uColor.a;
@@ -86,3 +97,10 @@ void main() {
   outColor = vec4(pow(color, vec3(1.0 / 2.2)), alpha);
 }
 `;
+
+/**
+ * The lit fragment shader for passes with a discard plane (clipping="discard"). Only those use
+ * it: a shader that can discard makes the rasterizer test depth and stencil after shading
+ * instead of before, so every other pass uses {@link LIT_FRAGMENT}, which never discards.
+ */
+export const LIT_FRAGMENT_DISCARD = LIT_FRAGMENT.replace('#version 300 es\n', '#version 300 es\n#define CLIP_DISCARD\n');

@@ -1,0 +1,115 @@
+// One benchmark run per page load: ?impl=pm|three&variant=<json>&warm=20&frames=150&mode=time|heap
+// BENCH-SCENE.md "Measuring": after load, in one task, warm-up frames each followed by a
+// 1-pixel readPixels, then timed frames from before the scene update to after the readPixels.
+import type { Runner } from './pm.js';
+import { FPS, HEIGHT, WIDTH, type Variant } from './scene.js';
+
+interface Result {
+  impl: string;
+  variant: string;
+  mode: string;
+  frames: number;
+  times: number[];
+  drawCalls: number;
+  triangles: number;
+  /** Module loaded -> context, shaders, geometry and the first frame read back (ms). */
+  setupToFirstFrame: number;
+  /** Navigation start -> first frame read back (ms; dev server, unminified modules). */
+  navigationToFirstFrame: number;
+  heap?: { before: number; afterFrames: number; afterGC: number; frames: number };
+  error?: string;
+}
+
+declare global {
+  interface Window {
+    __bench?: Result;
+    gc?: () => void;
+  }
+  interface Performance {
+    memory?: { usedJSHeapSize: number };
+  }
+}
+
+const params = new URLSearchParams(location.search);
+const impl = params.get('impl') ?? 'pm';
+const variant = JSON.parse(params.get('variant') ?? '{}') as Variant;
+const warm = Number(params.get('warm') ?? 20);
+const frames = Number(params.get('frames') ?? 150);
+const mode = params.get('mode') ?? 'time';
+// The heap run measures JS allocations, not pixels: a small canvas keeps it short.
+const scale = mode === 'heap' ? 0.1 : 1;
+
+async function main(): Promise<void> {
+  const canvas = document.createElement('canvas');
+  canvas.width = WIDTH * scale;
+  canvas.height = HEIGHT * scale;
+  canvas.style.width = `${canvas.width}px`;
+  canvas.style.height = `${canvas.height}px`;
+  document.body.append(canvas);
+  // 'pmbase': the same planar-mirror page over a snapshot of src/ taken before the optimizations
+// (bench/out/base, made by run.mjs --ab), for before/after ratios within one run.
+  const module =
+    impl === 'pm' ? await import('./pm.js') : impl === 'pmbase' ? await import('./out/base/bench/pm.js') : await import('./three.js');
+  const start = performance.now();
+  const runner: Runner = module.create(canvas, variant);
+  runner.frame(0);
+  runner.read();
+  const firstFrame = performance.now();
+  const result: Result = {
+    impl,
+    variant: variant.id,
+    mode,
+    frames,
+    times: [],
+    drawCalls: 0,
+    triangles: 0,
+    setupToFirstFrame: firstFrame - start,
+    navigationToFirstFrame: firstFrame,
+  };
+  if (document.readyState !== 'complete') await new Promise((resolve) => addEventListener('load', resolve, { once: true }));
+  await new Promise((resolve) => setTimeout(resolve, 0));
+  // From here on: one task.
+  for (let i = 0; i < warm; i++) {
+    runner.frame(i / FPS);
+    runner.read();
+  }
+  if (mode === 'heap') {
+    window.gc?.();
+    const before = performance.memory?.usedJSHeapSize ?? 0;
+    for (let i = 0; i < frames; i++) {
+      // Time wraps so the teapot stays above the floor (frames at or under 188).
+      runner.frame(((i % 150) + warm) / FPS);
+      runner.read();
+    }
+    const afterFrames = performance.memory?.usedJSHeapSize ?? 0;
+    window.gc?.();
+    const afterGC = performance.memory?.usedJSHeapSize ?? 0;
+    result.heap = { before, afterFrames, afterGC, frames };
+  } else {
+    const times = result.times;
+    for (let i = warm; i < warm + frames; i++) {
+      const t0 = performance.now();
+      runner.frame(i / FPS);
+      runner.read();
+      times.push(performance.now() - t0);
+    }
+  }
+  result.drawCalls = runner.drawCalls();
+  result.triangles = runner.triangles();
+  window.__bench = result;
+}
+
+main().catch((error: unknown) => {
+  window.__bench = {
+    impl,
+    variant: variant.id,
+    mode,
+    frames: 0,
+    times: [],
+    drawCalls: 0,
+    triangles: 0,
+    setupToFirstFrame: 0,
+    navigationToFirstFrame: 0,
+    error: String(error instanceof Error ? error.stack : error),
+  };
+});

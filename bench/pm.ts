@@ -1,0 +1,113 @@
+// planar-mirror side of the benchmark: the library's programmatic API, no element, so a
+// variant without any mirror (an opaque floor quad) is possible.
+import { createWebGL2Context } from '../src/gl/context.js';
+import { Mirror } from '../src/render/mirror.js';
+import { Renderer } from '../src/render/renderer.js';
+import { Scene } from '../src/scene/scene.js';
+import { Quad, Teapot } from '../src/scene/shapes.js';
+import {
+  CAMERA_HEIGHT,
+  CAMERA_RADIUS,
+  CAMERA_TARGET,
+  GRID_POSITIONS,
+  GRID_SCALE,
+  cameraAzimuth,
+  teapotTurn,
+  teapotY,
+  type Variant,
+} from './scene.js';
+
+const DEG = 180 / Math.PI;
+
+/**
+ * BENCH-SCENE's lights in our shading model. three.js r187 (physically based units, no legacy
+ * lights) shades Phong as  albedo / pi * (hemisphere + 2.5 * N.L * shadow) + specular, with the
+ * hemisphere mix(ground, sky) times its intensity 1. Our shader computes
+ * albedo * (hemisphere + light * N.L * shadow), so: directional 2.5 / pi, hemisphere 1 / pi,
+ * sky white, ground #404040 = 0.0513 linear. The specular lobe (three: normalised Blinn-Phong
+ * with Schlick Fresnel) and our mild tone curve are not matched.
+ */
+const LIGHTING = {
+  sky: [1, 1, 1] as [number, number, number],
+  ground: [0.0513, 0.0513, 0.0513] as [number, number, number],
+  hemisphereIntensity: 1 / Math.PI,
+  directionalIntensity: 2.5 / Math.PI,
+};
+
+function wall(plane: [number, number, number, number], lift: number): Mirror {
+  const mirror = new Mirror({ plane, size: [8, 4] });
+  // Our mirrors are centred on the plane point nearest the origin; the walls stand on the floor.
+  for (let i = 1; i < 12; i += 3) mirror.corners[i] += lift;
+  return mirror;
+}
+
+export interface Runner {
+  frame(t: number): void;
+  read(): void;
+  drawCalls(): number;
+  triangles(): number;
+}
+
+export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
+  const gl = createWebGL2Context(canvas, { antialias: false });
+  const scene = new Scene();
+  const teapots: Teapot[] = [];
+  const teapotOptions = { color: '#c8a060', specular: '#444444', shininess: 60 } as const;
+  if (variant.teapots === 1) {
+    teapots.push(new Teapot(teapotOptions));
+  } else {
+    for (const p of GRID_POSITIONS) teapots.push(new Teapot({ ...teapotOptions, position: p, scale: [GRID_SCALE, GRID_SCALE, GRID_SCALE] }));
+  }
+  for (const teapot of teapots) scene.add(teapot);
+  const mirrors: Mirror[] = [];
+  for (const id of variant.mirrors) {
+    if (id === 'floor') mirrors.push(new Mirror({ plane: [0, 1, 0, 0], size: [8, 8], alpha: 0.4, color: '#9a9a9a' }));
+    else if (id === 'wallX') mirrors.push(wall([1, 0, 0, 4], 2));
+    else if (id === 'wallZ') mirrors.push(wall([0, 0, 1, 4], 2));
+    else mirrors.push(wall([-1, 0, 0, 7], 2));
+  }
+  if (!variant.mirrors.includes('floor')) {
+    scene.add(new Quad({ width: 8, height: 8, color: '#9a9a9a', specular: '#000000', castsShadow: false }));
+  }
+  const renderer = new Renderer(gl, scene);
+  renderer.setSize(canvas.width, canvas.height);
+  renderer.mirrors = mirrors;
+  const settings = renderer.settings;
+  settings.recursion = variant.recursion;
+  settings.shadowMapSize = 1024;
+  settings.lighting = LIGHTING;
+  if ((variant as { shadows?: boolean }).shadows === false) settings.shadows = false;
+  const light = renderer.light;
+  light.position.set([3, 8, 4]);
+  light.target.set([0, 0, 0]);
+  light.extent = 4;
+  light.near = 1;
+  light.far = 20;
+  const camera = renderer.camera;
+  camera.fov = 45;
+  camera.near = 0.1;
+  camera.far = 100;
+  camera.target.set(CAMERA_TARGET);
+  // (6 sin a, 3, 6 cos a) around (0, 0.5, 0): distance 6.5, elevation atan(2.5 / 6), azimuth a.
+  const rise = CAMERA_HEIGHT - CAMERA_TARGET[1];
+  camera.distance = Math.hypot(CAMERA_RADIUS, rise);
+  camera.elevation = Math.atan2(rise, CAMERA_RADIUS) * DEG;
+  const pixel = new Uint8Array(4);
+  return {
+    frame(t: number): void {
+      camera.azimuth = cameraAzimuth(t) * DEG;
+      if (variant.teapots === 1) {
+        teapots[0].position[1] = teapotY(t);
+        teapots[0].rotation[1] = teapotTurn(t);
+      } else {
+        for (let k = 0; k < teapots.length; k++) teapots[k].rotation[1] = teapotTurn(t) + k;
+      }
+      renderer.render();
+    },
+    read(): void {
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    },
+    drawCalls: () => renderer.stats.drawCalls,
+    triangles: () => renderer.stats.triangles,
+  };
+}

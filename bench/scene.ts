@@ -1,0 +1,52 @@
+// The benchmark scene of ../shared/BENCH-SCENE.md as plain numbers, shared by both
+// implementations so that they cannot drift apart. Units: y up, angles in radians.
+
+export const WIDTH = 960;
+export const HEIGHT = 540;
+/** Frames are drawn at t = i / 60 s; nothing reads the wall clock. */
+export const FPS = 60;
+
+/** Camera azimuth at time t; position (6 sin a, 3, 6 cos a), looking at (0, 0.5, 0). */
+export function cameraAzimuth(t: number): number {
+  return 0.5 + 0.25 * t;
+}
+export const CAMERA_RADIUS = 6;
+export const CAMERA_HEIGHT = 3;
+export const CAMERA_TARGET: readonly [number, number, number] = [0, 0.5, 0];
+
+/** The single teapot: (0, 1 + 0.5 sin t, 0), turned about y by 0.8 t. */
+export function teapotY(t: number): number {
+  return 1 + 0.5 * Math.sin(t);
+}
+export function teapotTurn(t: number): number {
+  return 0.8 * t;
+}
+
+/**
+ * The 20-teapot variant: teapots of scale 0.3 (local y -0.3..0.3) standing on the floor
+ * (y = 0.3) on a 5 x 4 grid, x in {-3, -1.5, 0, 1.5, 3}, z in {-2.25, -0.75, 0.75, 2.25};
+ * teapot k turns about y by 0.8 t + k (they do not bob).
+ */
+export const GRID_SCALE = 0.3;
+export const GRID_POSITIONS: readonly (readonly [number, number, number])[] = (() => {
+  const out: [number, number, number][] = [];
+  for (let row = 0; row < 4; row++) {
+    for (let column = 0; column < 5; column++) out.push([-3 + 1.5 * column, GRID_SCALE, -2.25 + 1.5 * row]);
+  }
+  return out;
+})();
+
+/** One benchmark case. Mirrors: 'floor' (plane 0 1 0 0, 8x8), 'wallX' at (-4, 2, 0) facing +x,
+ * 'wallZ' at (0, 2, -4) facing +z (both 8 wide, 4 high), 'wallFar' at (7, 2, 0) facing -x. */
+export interface Variant {
+  id: string;
+  label: string;
+  mirrors: readonly ('floor' | 'wallX' | 'wallZ' | 'wallFar')[];
+  teapots: 1 | 20;
+  /** planar-mirror's recursion setting. */
+  recursion: number;
+  /** three.js: Reflector multisampling (BENCH-SCENE: default 4). */
+  multisample: number;
+  /** three.js: hide the reflectors from each other's passes (single bounce). */
+  singleBounce: boolean;
+}

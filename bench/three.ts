@@ -1,0 +1,140 @@
+// three.js side of the benchmark: WebGLRenderer, Reflector and TeapotGeometry, r187.
+import {
+  DirectionalLight,
+  HemisphereLight,
+  Mesh,
+  MeshPhongMaterial,
+  PCFShadowMap,
+  PerspectiveCamera,
+  PlaneGeometry,
+  Scene,
+  WebGLRenderer,
+  type Object3D,
+} from 'three';
+import { TeapotGeometry } from 'three/examples/jsm/geometries/TeapotGeometry.js';
+import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
+import type { Runner } from './pm.js';
+import {
+  CAMERA_HEIGHT,
+  CAMERA_RADIUS,
+  CAMERA_TARGET,
+  GRID_POSITIONS,
+  GRID_SCALE,
+  cameraAzimuth,
+  teapotTurn,
+  teapotY,
+  type Variant,
+} from './scene.js';
+
+export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
+  const renderer = new WebGLRenderer({ canvas, antialias: false, stencil: true });
+  renderer.setPixelRatio(1);
+  renderer.setSize(canvas.width, canvas.height, false);
+  renderer.setClearColor(0x202020);
+  renderer.shadowMap.enabled = true;
+  renderer.shadowMap.type = PCFShadowMap;
+  // Count every draw of the frame (shadow map and reflector passes too): reset per frame by hand.
+  renderer.info.autoReset = false;
+  const gl = renderer.getContext();
+
+  const scene = new Scene();
+  const camera = new PerspectiveCamera(45, canvas.width / canvas.height, 0.1, 100);
+  scene.add(new HemisphereLight(0xffffff, 0x404040, 1));
+  const sun = new DirectionalLight(0xffffff, 2.5);
+  sun.position.set(3, 8, 4);
+  sun.castShadow = true;
+  sun.shadow.mapSize.set(1024, 1024);
+  const sc = sun.shadow.camera;
+  sc.left = -4;
+  sc.right = 4;
+  sc.top = 4;
+  sc.bottom = -4;
+  sc.near = 1;
+  sc.far = 20;
+  scene.add(sun);
+
+  const geometry = new TeapotGeometry(1, 8);
+  const material = new MeshPhongMaterial({ color: 0xc8a060, specular: 0x444444, shininess: 60 });
+  const teapots: Mesh[] = [];
+  if (variant.teapots === 1) {
+    teapots.push(new Mesh(geometry, material));
+  } else {
+    for (const p of GRID_POSITIONS) {
+      const mesh = new Mesh(geometry, material);
+      mesh.position.set(p[0], p[1], p[2]);
+      mesh.scale.setScalar(GRID_SCALE);
+      teapots.push(mesh);
+    }
+  }
+  for (const teapot of teapots) {
+    teapot.castShadow = true;
+    teapot.receiveShadow = true; // planar-mirror's lit shader always self-shadows
+    scene.add(teapot);
+  }
+
+  const reflectors: Reflector[] = [];
+  const reflectorOptions = { clipBias: 0.003, textureWidth: 960, textureHeight: 540, multisample: variant.multisample };
+  const hasFloorMirror = variant.mirrors.includes('floor');
+  const floor = new Mesh(
+    new PlaneGeometry(8, 8),
+    new MeshPhongMaterial({ color: 0x9a9a9a, specular: 0x000000, transparent: hasFloorMirror, opacity: hasFloorMirror ? 0.4 : 1 }),
+  );
+  floor.rotation.x = -Math.PI / 2;
+  floor.receiveShadow = true;
+  scene.add(floor);
+  for (const id of variant.mirrors) {
+    if (id === 'floor') {
+      const r = new Reflector(new PlaneGeometry(8, 8), reflectorOptions);
+      r.rotation.x = -Math.PI / 2;
+      floor.position.y = 0.001;
+      reflectors.push(r);
+    } else if (id === 'wallX') {
+      const r = new Reflector(new PlaneGeometry(8, 4), reflectorOptions);
+      r.position.set(-4, 2, 0);
+      r.rotation.y = Math.PI / 2;
+      reflectors.push(r);
+    } else if (id === 'wallZ') {
+      const r = new Reflector(new PlaneGeometry(8, 4), reflectorOptions);
+      r.position.set(0, 2, -4);
+      reflectors.push(r);
+    }
+  }
+  for (const r of reflectors) scene.add(r);
+  if (variant.singleBounce) {
+    // Each reflector's own pass renders the scene with the other reflectors hidden: 1 + N passes.
+    for (const r of reflectors) {
+      const others: Object3D[] = reflectors.filter((o) => o !== r);
+      const original = r.onBeforeRender;
+      r.onBeforeRender = function (...args: Parameters<typeof original>) {
+        for (const o of others) o.visible = false;
+        original.apply(this, args);
+        for (const o of others) o.visible = true;
+      };
+    }
+  }
+  const pixel = new Uint8Array(4);
+  let calls = 0;
+  let triangles = 0;
+  return {
+    frame(t: number): void {
+      const a = cameraAzimuth(t);
+      camera.position.set(CAMERA_RADIUS * Math.sin(a), CAMERA_HEIGHT, CAMERA_RADIUS * Math.cos(a));
+      camera.lookAt(CAMERA_TARGET[0], CAMERA_TARGET[1], CAMERA_TARGET[2]);
+      if (variant.teapots === 1) {
+        teapots[0].position.y = teapotY(t);
+        teapots[0].rotation.y = teapotTurn(t);
+      } else {
+        for (let k = 0; k < teapots.length; k++) teapots[k].rotation.y = teapotTurn(t) + k;
+      }
+      renderer.info.reset();
+      renderer.render(scene, camera);
+      calls = renderer.info.render.calls;
+      triangles = renderer.info.render.triangles;
+    },
+    read(): void {
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    },
+    drawCalls: () => calls,
+    triangles: () => triangles,
+  };
+}

@@ -1,0 +1,28 @@
+import '../src/index';
+import { byId, reportStatus, showCode } from './docs-page';
+
+// Getting started: the embed and npm lines, and the first result, live from the very markup shown.
+
+const EMBED = `<script type="module" src="https://unpkg.com/planar-mirror/dist/planar-mirror.bundle.js"></script>
+
+<planar-mirror camera-controls style="width: 640px; height: 400px"></planar-mirror>`;
+
+const NPM = `npm install planar-mirror
+
+// in your module: defines <planar-mirror> and <mirror-surface>
+import 'planar-mirror';
+// the classes, scene objects and types are exported too
+import { PlanarMirrorElement, Box, loadOBJ, type SceneObject } from 'planar-mirror';`;
+
+const FIRST = `<planar-mirror camera-controls alpha="0.35" style="width: 320px; height: 200px">
+  <mirror-surface plane="1 0 0 4" size="8 4" up="0 1 0" alpha="0.3"></mirror-surface>
+  <p>Your browser has no WebGL2: a teapot over a mirror floor, by a mirror wall.</p>
+</planar-mirror>`;
+
+showCode('embed-code', EMBED);
+showCode('npm-code', NPM);
+showCode('first-code', FIRST);
+
+const host = byId('first-result');
+host.innerHTML = FIRST;
+reportStatus(host.querySelector('planar-mirror')!, byId('first-status'));

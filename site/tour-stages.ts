@@ -1,0 +1,101 @@
+// The technique tour's stages (docs/TECHNIQUE.md): for each, the attributes that show it, and the
+// attributes that switch its fix off and on. `null` removes an attribute (its default).
+
+export type Attributes = Readonly<Record<string, string | null>>;
+
+export interface TourStage {
+  /** Matches the `data-stage` of the stage's article in tour.html. */
+  id: string;
+  title: string;
+  /** Applied when the stage is picked; every other attribute in MANAGED goes back to its default. */
+  attributes: Attributes;
+  /** The fix, off and on. */
+  off: Attributes;
+  on: Attributes;
+  /** The toggle's label, and what the view shows in each state. */
+  toggle: string;
+  offCaption: string;
+  onCaption: string;
+  /** Scene additions: a box through the floor, or two facing walls. */
+  extra?: 'piercing-box' | 'facing-walls';
+}
+
+/** Every attribute a stage may set: picking a stage resets the others. */
+export const MANAGED = ['alpha', 'masking', 'clipping', 'shadows', 'recursion', 'camera-orbit', 'camera-target', 'size', 'time'] as const;
+
+/** Low, so that an unmasked reflection visibly leaks below the floor's far edge. */
+const LOW_CAMERA = '30 5 9';
+/** The teapot at its lowest (y = 1 + 0.5 sin t): its bottom is half a unit under the floor. */
+const TEAPOT_LOWEST = '4.7';
+const TEAPOT_HIGH = '1.4';
+
+export const TOUR_STAGES: readonly TourStage[] = Object.freeze<TourStage[]>([
+  {
+    id: 'reflection',
+    title: '1. The reflected object',
+    attributes: { clipping: 'none', shadows: 'off', 'camera-orbit': LOW_CAMERA, time: TEAPOT_HIGH },
+    off: { alpha: '1', masking: 'stencil' },
+    on: { alpha: '0', masking: 'none' },
+    toggle: 'Draw the scene again through R',
+    offCaption: 'Off: an opaque floor, no reflection.',
+    onCaption: 'On: the mirror image, drawn with view · R · model, wherever it projects.',
+  },
+  {
+    id: 'blending',
+    title: '2. Blending the surface over it',
+    attributes: { masking: 'none', clipping: 'none', shadows: 'off', 'camera-orbit': LOW_CAMERA, time: TEAPOT_HIGH },
+    off: { alpha: '0' },
+    on: { alpha: '0.4' },
+    toggle: 'Blend the floor over the reflection',
+    offCaption: 'Off: alpha 0, a perfect mirror; the floor itself is invisible.',
+    onCaption: 'On: alpha 0.4, the floor is drawn over its reflection.',
+  },
+  {
+    id: 'stencil',
+    title: '3. The stencil mask',
+    attributes: { alpha: '0.4', clipping: 'none', shadows: 'off', 'camera-orbit': LOW_CAMERA, time: TEAPOT_HIGH },
+    off: { masking: 'none' },
+    on: { masking: 'stencil' },
+    toggle: 'Mask the reflection with the stencil',
+    offCaption: 'Off: masking="none", the reflection spills past the floor’s edge.',
+    onCaption: 'On: masking="stencil", the reflection stays inside the mirror.',
+  },
+  {
+    id: 'clipping',
+    title: '4. Oblique near-plane clipping',
+    attributes: { alpha: '0.4', masking: 'stencil', shadows: 'off', 'camera-orbit': '30 22 8', time: TEAPOT_LOWEST },
+    off: { clipping: 'none' },
+    on: { clipping: 'oblique' },
+    toggle: 'Clip at the mirror plane (Lengyel)',
+    offCaption: 'Off: clipping="none", the parts under the floor show up in the reflection.',
+    onCaption: 'On: clipping="oblique", nothing behind the mirror is reflected.',
+    extra: 'piercing-box',
+  },
+  {
+    id: 'shadows',
+    title: '5. Shadows',
+    attributes: { alpha: '0.4', masking: 'stencil', clipping: 'oblique', 'camera-orbit': '30 35 8', time: TEAPOT_HIGH },
+    off: { shadows: 'off' },
+    on: { shadows: null },
+    toggle: 'Shadow mapping',
+    offCaption: 'Off: shadows="off", the teapot floats.',
+    onCaption: 'On: the shadow map, in the scene and in its reflection.',
+  },
+  {
+    id: 'recursion',
+    title: '6. Mirrors seeing mirrors',
+    attributes: { alpha: '0.4', 'camera-orbit': '31 5 10.5', 'camera-target': '-3 1 0', size: '6 24', time: TEAPOT_HIGH },
+    off: { recursion: '1' },
+    on: { recursion: '3' },
+    toggle: 'Reflections of reflections (recursion 3)',
+    offCaption: 'Off: recursion 1, each wall shows the scene once; the other wall is empty in it.',
+    onCaption: 'On: recursion 3, the walls see each other, three bounces deep.',
+    extra: 'facing-walls',
+  },
+]);
+
+/** Two walls facing each other across x = ±3, as in the playground's corridor. */
+export const FACING_WALLS: readonly Attributes[] = [
+  { plane: '1 0 0 3', size: '24 4', up: '0 1 0', alpha: '0.15' },
+  { plane: '-1 0 0 3', size: '24 4', up: '0 1 0', alpha: '0.15' },
+];
