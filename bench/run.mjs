@@ -306,6 +306,23 @@ What is left is per-fragment work:
   pass over its pixels.
 - The shadow map is drawn every frame, as BENCH-SCENE asks; the teapot moves every frame anyway,
   so re-drawing it only when a caster or the light moved would not show in this bench.
+
+## Optimizations measured with this bench (2026-12-15)
+
+Before/after in one run (pm median, after / before, over src/ as it was before): no mirror 0.57,
+one floor mirror 0.64, three mirrors recursion 3 0.61.
+- The lit shader no longer contains \`discard\` unless a pass has a discard plane
+  (clipping="discard" gets its own program variant): a shader that can discard makes the
+  rasterizer test depth and stencil after shading, so reflected passes shaded fragments that the
+  stencil mask then threw away.
+- The 3x3 PCF box is taken in four hardware-filtered taps instead of nine (same weights), and
+  not at all on faces turned from the light, whose lighting it cannot change.
+- The light rig is a renderer setting (\`settings.lighting\`), uploaded only when it changes.
+
+Remaining: three-mirror single bounce (0.43 against 0.35) and recursion 3 (0.12 against 0.1) pay for
+the mirror panels drawn inside reflections, the mask and depth-reset passes, and the full lit
+shader on every reflected fragment; the bundle (36.3 KB against 35 KB) carries whole gl-matrix
+modules through namespace imports.
 `;
 
 function targets(r) {
