@@ -12,8 +12,9 @@ export function parseSize(text: string): [number, number] {
   if (!Number.isFinite(Math.fround(width)) || !Number.isFinite(Math.fround(height))) {
     throw new PlanarMirrorError(`size ${JSON.stringify(text)}: each number must be within 3.4e38 (float32)`);
   }
-  if (!(width > 0) || !(height > 0)) {
-    const which = width > 0 ? `height ${height}` : `width ${width}`;
+  // Positive after rounding to float32, as the GPU will see it (5e-324 rounds to 0).
+  if (!(Math.fround(width) > 0) || !(Math.fround(height) > 0)) {
+    const which = Math.fround(width) > 0 ? `height ${height}` : `width ${width}`;
     throw new PlanarMirrorError(
       `size ${JSON.stringify(text)}: ${which} must be a positive number (e.g. "8 8")`,
     );

@@ -28,3 +28,10 @@ describe('parseSize', () => {
     expect(call).toThrow(message);
   });
 });
+
+describe('parseSize at the edges of float32', () => {
+  it('rejects a number that rounds to 0 in float32 (found by fuzzing)', () => {
+    expect(() => parseSize('9007199254740991 5e-324')).toThrow(/height 5e-324 must be a positive number/);
+    expect(() => parseSize('1e-50 2')).toThrow(/width 1e-50/);
+  });
+});
