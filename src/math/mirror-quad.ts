@@ -8,18 +8,26 @@ export const UP_HINT_PARALLEL_COS = 0.999;
 
 const WORLD_UP: ReadonlyVec3 = [0, 1, 0];
 
-const normal = vec3.create();
+// Scratch in double precision: projecting a hint that is nearly parallel to the normal
+// amplifies rounding by 1 / sin(angle), which float32 scratch would turn into visible error.
+const normal = new Float64Array(3);
+const projected = new Float64Array(3);
 const center = vec3.create();
 const right = vec3.create();
 const up = vec3.create();
 
 /** Writes the unit hint `(x, y, z)` projected into the plane of `n` into `out`; false if parallel. */
-function projectHint(out: vec3, n: ReadonlyVec3, x: number, y: number, z: number): boolean {
+function projectHint(out: Float64Array, n: Float64Array, x: number, y: number, z: number): boolean {
   const length = Math.hypot(x, y, z);
   const cos = (n[0] * x + n[1] * y + n[2] * z) / length;
   if (Math.abs(cos) > UP_HINT_PARALLEL_COS) return false;
-  vec3.set(out, x / length - cos * n[0], y / length - cos * n[1], z / length - cos * n[2]);
-  vec3.normalize(out, out);
+  const px = x / length - cos * n[0];
+  const py = y / length - cos * n[1];
+  const pz = z / length - cos * n[2];
+  const projectedLength = Math.hypot(px, py, pz);
+  out[0] = px / projectedLength;
+  out[1] = py / projectedLength;
+  out[2] = pz / projectedLength;
   return true;
 }
 
@@ -53,11 +61,20 @@ export function mirrorBasis(
   if (!(hintLength >= MIN_NORMAL_LENGTH) || !Number.isFinite(hintLength)) {
     throw new PlanarMirrorError(`up hint (${hx}, ${hy}, ${hz}) must be a non-zero finite vector`);
   }
-  vec3.set(normal, plane[0] / length, plane[1] / length, plane[2] / length);
-  if (!projectHint(outUp, normal, hx, hy, hz) && !projectHint(outUp, normal, 0, 0, -1)) {
-    projectHint(outUp, normal, 0, 1, 0);
+  normal[0] = plane[0] / length;
+  normal[1] = plane[1] / length;
+  normal[2] = plane[2] / length;
+  if (!projectHint(projected, normal, hx, hy, hz) && !projectHint(projected, normal, 0, 0, -1)) {
+    projectHint(projected, normal, 0, 1, 0);
   }
-  vec3.cross(outRight, outUp, normal);
+  const ux = projected[0];
+  const uy = projected[1];
+  const uz = projected[2];
+  const nx = normal[0];
+  const ny = normal[1];
+  const nz = normal[2];
+  vec3.set(outRight, uy * nz - uz * ny, uz * nx - ux * nz, ux * ny - uy * nx);
+  vec3.set(outUp, ux, uy, uz);
   planePoint(outCenter, plane);
 }
 

@@ -12,6 +12,9 @@ export const MIN_NORMAL_LENGTH = 1e-8;
 /** Scratch inverse, in double precision so that transformPlane loses nothing to float32. */
 const inverse = new Float64Array(16);
 
+/** Scratch for a normalised plane before it is stored (float32 in a vec4). */
+const scratch = new Float64Array(4);
+
 /**
  * Parses "a b c d" (spaces and/or commas) into a normalised plane.
  *
@@ -20,20 +23,19 @@ const inverse = new Float64Array(16);
  */
 export function parsePlane(text: string, out: vec4 = vec4.create()): vec4 {
   const [a, b, c, d] = parseNumberList(text, 4, 'plane') as [number, number, number, number];
-  const length = Math.hypot(a, b, c);
+  const length = normalizeComponents(scratch, a, b, c, d);
   if (!(length >= MIN_NORMAL_LENGTH)) {
     throw new PlanarMirrorError(
       `plane ${JSON.stringify(text)}: the normal (${a}, ${b}, ${c}) has length ${length}; ` +
         `it must be at least ${MIN_NORMAL_LENGTH} (e.g. "0 1 0 0" is the floor y = 0)`,
     );
   }
-  const offset = d / length;
-  if (!Number.isFinite(Math.fround(offset))) {
+  if (!Number.isFinite(Math.fround(scratch[3]))) {
     throw new PlanarMirrorError(
-      `plane ${JSON.stringify(text)}: its distance from the origin (${offset}) is too large`,
+      `plane ${JSON.stringify(text)}: its distance from the origin (${scratch[3]}) is too large`,
     );
   }
-  return vec4.set(out, a / length, b / length, c / length, offset);
+  return vec4.set(out, scratch[0], scratch[1], scratch[2], scratch[3]);
 }
 
 /**
@@ -43,14 +45,37 @@ export function parsePlane(text: string, out: vec4 = vec4.create()): vec4 {
  * @throws PlanarMirrorError when the normal is shorter than {@link MIN_NORMAL_LENGTH}
  */
 export function normalizePlane(out: vec4, plane: ReadonlyVec4): vec4 {
-  const length = Math.hypot(plane[0], plane[1], plane[2]);
+  const length = normalizeComponents(scratch, plane[0], plane[1], plane[2], plane[3]);
   if (!(length >= MIN_NORMAL_LENGTH)) {
     throw new PlanarMirrorError(
       `cannot normalise plane (${plane[0]}, ${plane[1]}, ${plane[2]}, ${plane[3]}): ` +
         `its normal has length ${length}, at least ${MIN_NORMAL_LENGTH} is needed`,
     );
   }
-  return vec4.scale(out, plane, 1 / length);
+  return vec4.set(out, scratch[0], scratch[1], scratch[2], scratch[3]);
+}
+
+/**
+ * Writes `(a, b, c, d) / |(a, b, c)|` into `out` (double precision) and returns `|(a, b, c)|`.
+ * The components are first scaled by the largest of them: `Math.hypot(1e308, 0, 1.5e308)`
+ * overflows to Infinity, and dividing by it would silently give a zero normal. The returned
+ * length may still be Infinity (or 0, or NaN for non-finite input); callers check it.
+ */
+function normalizeComponents(out: Float64Array, a: number, b: number, c: number, d: number): number {
+  const largest = Math.max(Math.abs(a), Math.abs(b), Math.abs(c));
+  if (!(largest > 0) || !Number.isFinite(largest)) {
+    out.fill(0);
+    return largest === 0 ? 0 : Number.NaN;
+  }
+  const x = a / largest;
+  const y = b / largest;
+  const z = c / largest;
+  const scaledLength = Math.hypot(x, y, z); // within [1, √3]
+  out[0] = x / scaledLength;
+  out[1] = y / scaledLength;
+  out[2] = z / scaledLength;
+  out[3] = d / largest / scaledLength;
+  return largest * scaledLength;
 }
 
 /**

@@ -66,6 +66,14 @@ describe('mirrorBasis', () => {
     expect(() => mirrorBasis(v(), v(), v(), [0, 1, 0, 0], [0, 0, 0])).toThrow('(0, 0, 0)');
   });
 
+  it('keeps right × up = n for a hint nearly parallel to the normal (found by npm run fuzz)', () => {
+    const n = [0, -0.9987668052237976, -0.049647444879355906] as const;
+    const [c, r, u] = [vec3.create(), vec3.create(), vec3.create()];
+    mirrorBasis(c, r, u, [n[0], n[1], n[2], 0]);
+    expectNear(vec3.cross(vec3.create(), r, u), n, 1e-6);
+    expectNear(vec3.dot(r, u), 0, 1e-6);
+  });
+
   it('property: orthonormal, right × up = n, up along the hint', () => {
     const hint = fc.option(
       fc.tuple(

@@ -53,6 +53,16 @@ describe('parsePlane', () => {
     expect(call).toThrow(message);
   });
 
+  it.each([
+    // Math.hypot of these overflows to Infinity; dividing by it used to give a zero normal.
+    ['1e+308 0 1.4938877491736455e+308 0', [0.5563, 0, 0.8310, 0]],
+    ['-1.7e308 1.7e308 1.7e308 1e308', [-0.57735, 0.57735, 0.57735, 0.33962]],
+    // and tiny but accepted normals must not underflow on the way
+    ['0 0 3e-8 3e-8', [0, 0, 1, 1]],
+  ])('normalises %j without overflow', (text, expected) => {
+    expectNear(parsePlane(text), expected, 1e-4);
+  });
+
   it('leaves out untouched when it throws', () => {
     const out = vec4.fromValues(1, 2, 3, 4);
     expect(() => parsePlane('0 0 0 1', out)).toThrow(PlanarMirrorError);
@@ -105,6 +115,16 @@ describe('normalizePlane', () => {
     const p = [0, 3, 4, 10];
     normalizePlane(vec4.create(), p);
     expect(p).toEqual([0, 3, 4, 10]);
+  });
+
+  it('normalises components near the largest double without overflow', () => {
+    const out = vec4.create();
+    normalizePlane(out, [1.7e308, 0, 1.7e308, 1.7e308]);
+    expectNear(out, [Math.SQRT1_2, 0, Math.SQRT1_2, Math.SQRT1_2], 1e-6);
+  });
+
+  it('throws on a non-finite normal', () => {
+    expect(() => normalizePlane(vec4.create(), [Infinity, 0, 0, 0])).toThrow(PlanarMirrorError);
   });
 
   it('throws on a zero normal, naming the plane', () => {
