@@ -34,11 +34,9 @@ const LIGHTING = {
   directionalIntensity: 2.5 / Math.PI,
 };
 
-function wall(plane: [number, number, number, number], lift: number): Mirror {
-  const mirror = new Mirror({ plane, size: [8, 4] });
-  // Our mirrors are centred on the plane point nearest the origin; the walls stand on the floor.
-  for (let i = 1; i < 12; i += 3) mirror.corners[i] += lift;
-  return mirror;
+/** An 8 x 4 wall mirror standing on the floor: `center` is 2 up (BENCH-SCENE.md). */
+function wall(plane: [number, number, number, number], center: [number, number, number]): Mirror {
+  return new Mirror({ plane, size: [8, 4], center });
 }
 
 export interface Runner {
@@ -62,9 +60,9 @@ export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
   const mirrors: Mirror[] = [];
   for (const id of variant.mirrors) {
     if (id === 'floor') mirrors.push(new Mirror({ plane: [0, 1, 0, 0], size: [8, 8], alpha: 0.4, color: '#9a9a9a' }));
-    else if (id === 'wallX') mirrors.push(wall([1, 0, 0, 4], 2));
-    else if (id === 'wallZ') mirrors.push(wall([0, 0, 1, 4], 2));
-    else mirrors.push(wall([-1, 0, 0, 7], 2));
+    else if (id === 'wallX') mirrors.push(wall([1, 0, 0, 4], [-4, 2, 0]));
+    else if (id === 'wallZ') mirrors.push(wall([0, 0, 1, 4], [0, 2, -4]));
+    else mirrors.push(wall([-1, 0, 0, 7], [7, 2, 0]));
   }
   if (!variant.mirrors.includes('floor')) {
     scene.add(new Quad({ width: 8, height: 8, color: '#9a9a9a', specular: '#000000', castsShadow: false }));

@@ -59,6 +59,7 @@ export const CONTROL_GROUPS: readonly { title: string; specs: readonly ControlSp
       { kind: 'text', attribute: 'plane', label: 'plane', hint: 'a b c d: a·x + b·y + c·z + d = 0, normal to the reflecting side', fallback: '0 1 0 0', placeholder: 'a b c d' },
       { kind: 'text', attribute: 'size', label: 'size', hint: 'width height of the mirror quad', fallback: '8 8', placeholder: 'w h' },
       { kind: 'text', attribute: 'up', label: 'up', hint: 'the quad’s up edge (empty: +Y, or −Z for floors)', fallback: '', placeholder: 'default' },
+      { kind: 'text', attribute: 'center', label: 'center', hint: 'x y z the quad is centred on, projected onto the plane (empty: nearest the origin)', fallback: '', placeholder: 'default' },
       { kind: 'range', attribute: 'alpha', label: 'alpha', hint: 'surface opacity: 0 perfect mirror, 1 opaque', min: 0, max: 1, step: 0.01, fallback: 0.4 },
       { kind: 'select', attribute: 'clipping', label: 'clipping', hint: 'keeping what is behind the mirror out of it', options: ['oblique', 'discard', 'none'], fallback: 'oblique' },
       { kind: 'switch', attribute: 'fresnel', label: 'fresnel', hint: 'more opaque towards grazing angles', defaultOn: false },

@@ -9,16 +9,19 @@ export interface DemoHost {
 
 type Attributes = Readonly<Record<string, string | null>>;
 
-/** A wall at x = -4 facing +x, one at z = -4 facing +z: with the floor, a corner of three mirrors. */
+/**
+ * A wall at x = -4 facing +x, one at z = -4 facing +z, both standing on the floor (centred 2
+ * up): with the floor, a corner of three mirrors.
+ */
 const ROOM_WALLS: readonly Attributes[] = [
-  { plane: '1 0 0 4', size: '8 4', up: '0 1 0', alpha: '0.25' },
-  { plane: '0 0 1 4', size: '8 4', up: '0 1 0', alpha: '0.25' },
+  { plane: '1 0 0 4', size: '8 4', center: '-4 2 0', up: '0 1 0', alpha: '0.25' },
+  { plane: '0 0 1 4', size: '8 4', center: '0 2 -4', up: '0 1 0', alpha: '0.25' },
 ];
 
-/** Two walls facing each other across x = ±3: reflections of reflections, recursion deep. */
+/** Two walls facing each other across x = ±3, standing on the floor: reflections of reflections, recursion deep. */
 const CORRIDOR_WALLS: readonly Attributes[] = [
-  { plane: '1 0 0 3', size: '24 4', up: '0 1 0', alpha: '0.15' },
-  { plane: '-1 0 0 3', size: '24 4', up: '0 1 0', alpha: '0.15' },
+  { plane: '1 0 0 3', size: '24 4', center: '-3 2 0', up: '0 1 0', alpha: '0.15' },
+  { plane: '-1 0 0 3', size: '24 4', center: '3 2 0', up: '0 1 0', alpha: '0.15' },
 ];
 
 /**

@@ -14,15 +14,15 @@ const SIZE = 'style="width: 320px; height: 200px"';
 
 const ROOM = `<planar-mirror camera-controls recursion="2" camera-orbit="45 20 11"
     ${SIZE}>
-  <mirror-surface plane="1 0 0 4" size="8 4" up="0 1 0" alpha="0.25"></mirror-surface>
-  <mirror-surface plane="0 0 1 4" size="8 4" up="0 1 0" alpha="0.25"></mirror-surface>
+  <mirror-surface plane="1 0 0 4" size="8 4" center="-4 2 0" up="0 1 0" alpha="0.25"></mirror-surface>
+  <mirror-surface plane="0 0 1 4" size="8 4" center="0 2 -4" up="0 1 0" alpha="0.25"></mirror-surface>
 </planar-mirror>`;
 
 const CORRIDOR = `<planar-mirror camera-controls recursion="4" size="6 24"
     camera-orbit="31 5 10.5" camera-target="-3 1 0"
     ${SIZE}>
-  <mirror-surface plane="1 0 0 3" size="24 4" up="0 1 0" alpha="0.15"></mirror-surface>
-  <mirror-surface plane="-1 0 0 3" size="24 4" up="0 1 0" alpha="0.15"></mirror-surface>
+  <mirror-surface plane="1 0 0 3" size="24 4" center="-3 2 0" up="0 1 0" alpha="0.15"></mirror-surface>
+  <mirror-surface plane="-1 0 0 3" size="24 4" center="3 2 0" up="0 1 0" alpha="0.15"></mirror-surface>
 </planar-mirror>`;
 
 const CUSTOM = `<planar-mirror camera-controls alpha="0.3" ${SIZE}></planar-mirror>`;

@@ -15,7 +15,7 @@ import 'planar-mirror';
 import { PlanarMirrorElement, Box, loadOBJ, type SceneObject } from 'planar-mirror';`;
 
 const FIRST = `<planar-mirror camera-controls alpha="0.35" style="width: 320px; height: 200px">
-  <mirror-surface plane="1 0 0 4" size="8 4" up="0 1 0" alpha="0.3"></mirror-surface>
+  <mirror-surface plane="1 0 0 4" size="8 4" center="-4 2 0" up="0 1 0" alpha="0.3"></mirror-surface>
   <p>Your browser has no WebGL2: a teapot over a mirror floor, by a mirror wall.</p>
 </planar-mirror>`;
 

@@ -94,8 +94,8 @@ export const TOUR_STAGES: readonly TourStage[] = Object.freeze<TourStage[]>([
   },
 ]);
 
-/** Two walls facing each other across x = ±3, as in the playground's corridor. */
+/** Two walls facing each other across x = ±3, standing on the floor, as in the playground's corridor. */
 export const FACING_WALLS: readonly Attributes[] = [
-  { plane: '1 0 0 3', size: '24 4', up: '0 1 0', alpha: '0.15' },
-  { plane: '-1 0 0 3', size: '24 4', up: '0 1 0', alpha: '0.15' },
+  { plane: '1 0 0 3', size: '24 4', center: '-3 2 0', up: '0 1 0', alpha: '0.15' },
+  { plane: '-1 0 0 3', size: '24 4', center: '3 2 0', up: '0 1 0', alpha: '0.15' },
 ];

@@ -21,7 +21,7 @@ export function MirrorView({ alpha = 0.35, onRenderError }) {
 
   return (
     <planar-mirror ref={ref} camera-controls recursion="2" style={{ width: 640, height: 400 }}>
-      <mirror-surface plane="1 0 0 4" size="8 4" up="0 1 0" />
+      <mirror-surface plane="1 0 0 4" size="8 4" center="-4 2 0" up="0 1 0" />
       <p>This view needs WebGL2.</p>
     </planar-mirror>
   );

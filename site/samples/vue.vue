@@ -21,7 +21,7 @@ const plane = [0, 1, 0, 0];
     @load="lastError = ''"
     @error="lastError = $event.detail.message"
   >
-    <mirror-surface plane="1 0 0 4" size="8 4" up="0 1 0" />
+    <mirror-surface plane="1 0 0 4" size="8 4" center="-4 2 0" up="0 1 0" />
     <p>This view needs WebGL2.</p>
   </planar-mirror>
   <input v-model.number="alpha" type="range" min="0" max="1" step="0.05" />

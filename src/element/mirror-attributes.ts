@@ -1,19 +1,23 @@
 import { parsePlane } from '../math/plane.js';
 import { parseSize } from '../math/size.js';
 import { CLIPPING_MODES, type Mirror } from '../render/mirror.js';
-import { parseChoice, parseDirection, parseNumberInRange, parseSwitch } from './attribute-parsers.js';
+import { parseChoice, parseDirection, parseNumberInRange, parseSwitch, parseVector3 } from './attribute-parsers.js';
 
 /** The attributes that describe a mirror, on `<planar-mirror>` (its first mirror) and `<mirror-surface>`. */
-export const MIRROR_ATTRIBUTES = ['plane', 'size', 'alpha', 'clipping', 'up', 'fresnel'] as const;
+export const MIRROR_ATTRIBUTES = ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel'] as const;
 export type MirrorAttribute = (typeof MIRROR_ATTRIBUTES)[number];
 
-/** Defaults, as attribute text: the floor y = 0, 8 x 8, 40% opaque, oblique clipping. */
+/**
+ * Defaults, as attribute text: the floor y = 0, 8 x 8, 40% opaque, oblique clipping; no up or
+ * centre hint (null: world up, centred on the plane's point nearest the origin).
+ */
 export const MIRROR_DEFAULTS: Readonly<Record<MirrorAttribute, string | null>> = Object.freeze({
   plane: '0 1 0 0',
   size: '8 8',
   alpha: '0.4',
   clipping: 'oblique',
   up: null,
+  center: null,
   fresnel: 'off',
 });
 
@@ -42,6 +46,9 @@ export function applyMirrorAttribute(mirror: Mirror, name: MirrorAttribute, text
       return;
     case 'up':
       mirror.set({ up: value === null ? null : parseDirection(value, 'up') });
+      return;
+    case 'center':
+      mirror.set({ center: value === null ? null : parseVector3(value, 'center') });
       return;
     case 'fresnel':
       mirror.set({ fresnel: parseSwitch(value ?? '', 'fresnel') });

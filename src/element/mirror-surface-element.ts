@@ -18,7 +18,7 @@ const ElementBase: typeof HTMLElement =
 
 /**
  * `<mirror-surface>`: one more mirror in its parent `<planar-mirror>`'s scene, with the same
- * attributes as the parent's own mirror: plane, size, alpha, clipping, up, fresnel.
+ * attributes as the parent's own mirror: plane, size, alpha, clipping, up, center, fresnel.
  *
  * @element mirror-surface
  * @attr {string} [plane=0 1 0 0] - The mirror's plane a b c d (a x + b y + c z + d = 0; the normal points to the reflecting side).
@@ -26,6 +26,7 @@ const ElementBase: typeof HTMLElement =
  * @attr {number} [alpha=0.4] - Opacity of the surface over its reflection, 0..1: 0 a perfect mirror, 1 opaque.
  * @attr {'oblique' | 'discard' | 'none'} [clipping=oblique] - How geometry behind the mirror is kept out of the reflection.
  * @attr {string} up - The direction x y z of the mirror quad's up edge; unset: world +Y (world -Z for floors and ceilings).
+ * @attr {string} center - A point x y z the mirror quad is centred on, projected onto the plane (so one slightly off it works); unset: the plane's point nearest the origin.
  * @attr {boolean} [fresnel=off] - A switch (present, on or off): opacity rises towards grazing angles.
  * @fires error - A bad attribute value (the last good one is kept).
  */

@@ -68,6 +68,7 @@ const DEFAULT_ORBIT: Orbit = Object.freeze({ azimuth: 30, elevation: 25, distanc
  * @attr {number} [alpha=0.4] - Opacity of the surface over its reflection, 0..1: 0 a perfect mirror, 1 opaque.
  * @attr {'oblique' | 'discard' | 'none'} [clipping=oblique] - How geometry behind the mirror is kept out of the reflection.
  * @attr {string} up - The direction x y z of the mirror quad's up edge; unset: world +Y (world -Z for floors and ceilings).
+ * @attr {string} center - A point x y z the mirror quad is centred on, projected onto the plane (so one slightly off it works); unset: the plane's point nearest the origin.
  * @attr {boolean} [fresnel=off] - A switch (present, on or off): opacity rises towards grazing angles.
  * @attr {'stencil' | 'none'} [masking=stencil] - 'stencil' keeps reflections inside their mirrors; 'none' shows the leak.
  * @attr {number} [recursion=1] - Bounces drawn, 1..8: 2 or more shows mirrors inside mirrors.
@@ -212,6 +213,18 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   }
   set up(value: readonly number[] | string | null) {
     this.setFromProperty('up', value === null ? null : listText(value));
+  }
+
+  /**
+   * The point the first mirror is centred on (projected onto its plane), as given, or null for
+   * the default: the plane's point nearest the origin.
+   */
+  get center(): [number, number, number] | null {
+    const m = this.firstMirror;
+    return m.hasCenter ? [m.center[0], m.center[1], m.center[2]] : null;
+  }
+  set center(value: readonly number[] | string | null) {
+    this.setFromProperty('center', value === null ? null : listText(value));
   }
 
   /** Whether the first mirror's opacity rises towards grazing angles. */

@@ -12,7 +12,7 @@ const WORLD_UP: ReadonlyVec3 = [0, 1, 0];
 // amplifies rounding by 1 / sin(angle), which float32 scratch would turn into visible error.
 const normal = new Float64Array(3);
 const projected = new Float64Array(3);
-const center = vec3.create();
+const quadCenter = vec3.create();
 const right = vec3.create();
 const up = vec3.create();
 
@@ -33,13 +33,14 @@ function projectHint(out: Float64Array, n: Float64Array, x: number, y: number, z
 
 /**
  * An orthonormal frame for a mirror on `plane`, with `right × up = n` (right-handed, `n` the
- * unit normal). `center` is the plane point closest to the origin. `up` is `upHint` (default
- * world +Y) projected into the plane; if the hint is within |cos| > 0.999 of the normal, world
- * -Z is used instead, and if that is parallel too, world +Y. So a floor `0 1 0 0` gets
- * up = -Z, right = +X. Then `right = up × n`.
- * The three outputs must be distinct; `upHint` may be one of them.
+ * unit normal). `center` is the plane point closest to the origin, or, when `centerHint` is
+ * given, that point projected onto the plane (`p - (n·p + d) n`), so a point a little off the
+ * plane still works. `up` is `upHint` (default world +Y) projected into the plane; if the hint
+ * is within |cos| > 0.999 of the normal, world -Z is used instead, and if that is parallel too,
+ * world +Y. So a floor `0 1 0 0` gets up = -Z, right = +X. Then `right = up × n`.
+ * The three outputs must be distinct; `upHint` and `centerHint` may be any of them.
  *
- * @throws PlanarMirrorError on a zero normal or a zero / non-finite up hint
+ * @throws PlanarMirrorError on a zero normal, a zero / non-finite up hint or a non-finite centre
  */
 export function mirrorBasis(
   outCenter: vec3,
@@ -47,6 +48,7 @@ export function mirrorBasis(
   outUp: vec3,
   plane: ReadonlyVec4,
   upHint: ReadonlyVec3 = WORLD_UP,
+  centerHint?: ReadonlyVec3,
 ): void {
   const length = Math.hypot(plane[0], plane[1], plane[2]);
   if (!(length >= MIN_NORMAL_LENGTH)) {
@@ -60,6 +62,14 @@ export function mirrorBasis(
   const hintLength = Math.hypot(hx, hy, hz);
   if (!(hintLength >= MIN_NORMAL_LENGTH) || !Number.isFinite(hintLength)) {
     throw new PlanarMirrorError(`up hint (${hx}, ${hy}, ${hz}) must be a non-zero finite vector`);
+  }
+  // Read before any output is written: the hints may alias the outputs.
+  const hasCenter = centerHint !== undefined;
+  const cx = hasCenter ? centerHint[0] : 0;
+  const cy = hasCenter ? centerHint[1] : 0;
+  const cz = hasCenter ? centerHint[2] : 0;
+  if (!Number.isFinite(cx) || !Number.isFinite(cy) || !Number.isFinite(cz)) {
+    throw new PlanarMirrorError(`mirror centre (${cx}, ${cy}, ${cz}) must be finite`);
   }
   normal[0] = plane[0] / length;
   normal[1] = plane[1] / length;
@@ -75,11 +85,18 @@ export function mirrorBasis(
   const nz = normal[2];
   vec3.set(outRight, uy * nz - uz * ny, uz * nx - ux * nz, ux * ny - uy * nx);
   vec3.set(outUp, ux, uy, uz);
-  planePoint(outCenter, plane);
+  if (!hasCenter) {
+    planePoint(outCenter, plane);
+    return;
+  }
+  // Signed distance of the hint from the plane, in double precision (d scaled like n).
+  const distance = nx * cx + ny * cy + nz * cz + plane[3] / length;
+  vec3.set(outCenter, cx - distance * nx, cy - distance * ny, cz - distance * nz);
 }
 
 /**
- * The four corners of a `width × height` mirror centred on {@link mirrorBasis}'s centre, as
+ * The four corners of a `width × height` mirror centred on {@link mirrorBasis}'s centre (the
+ * plane point nearest the origin, or `centerHint` projected onto the plane), as
  * xyz triples in `out[0..11]`: bottom-left, bottom-right, top-right, top-left. That is
  * counter-clockwise seen from the reflecting side, so front-facing there with CCW front faces.
  *
@@ -91,6 +108,7 @@ export function mirrorQuadCorners(
   width: number,
   height: number,
   upHint?: ReadonlyVec3,
+  centerHint?: ReadonlyVec3,
 ): Float32Array {
   if (out.length < 12) {
     throw new PlanarMirrorError(`mirror corners need 12 floats, got an array of ${out.length}`);
@@ -100,7 +118,7 @@ export function mirrorQuadCorners(
       `mirror size ${width} × ${height}: both must be positive finite numbers`,
     );
   }
-  mirrorBasis(center, right, up, plane, upHint);
+  mirrorBasis(quadCenter, right, up, plane, upHint, centerHint);
   const hw = width / 2;
   const hh = height / 2;
   for (let corner = 0; corner < 4; corner++) {
@@ -108,7 +126,7 @@ export function mirrorQuadCorners(
     const sx = corner === 1 || corner === 2 ? hw : -hw;
     const sy = corner >= 2 ? hh : -hh;
     for (let axis = 0; axis < 3; axis++) {
-      out[3 * corner + axis] = center[axis] + sx * right[axis] + sy * up[axis];
+      out[3 * corner + axis] = quadCenter[axis] + sx * right[axis] + sy * up[axis];
     }
   }
   return out;

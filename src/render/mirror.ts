@@ -22,6 +22,11 @@ export interface MirrorOptions {
   clipping?: ClippingMode;
   /** Direction of the quad's "up" edge; default world +Y (world -Z for floors and ceilings). */
   up?: ReadonlyVec3 | readonly number[] | null;
+  /**
+   * A point the quad is centred on, projected onto the plane (so one a little off it works);
+   * null or absent: the plane's point nearest the origin.
+   */
+  center?: ReadonlyVec3 | readonly number[] | null;
   /** Opacity rises towards grazing angles (Schlick's approximation). Default false. */
   fresnel?: boolean;
   /** Surface colour, '#rrggbb'. Default '#9a9a9a'. */
@@ -37,6 +42,9 @@ export class Mirror {
   readonly size = new Float32Array([8, 8]);
   readonly up = vec3.create();
   hasUpHint = false;
+  /** The centre as given (off the plane, perhaps); used only when {@link hasCenter}. */
+  readonly center = vec3.create();
+  hasCenter = false;
   clipping: ClippingMode = 'oblique';
   readonly reflection = mat4.create();
   /** Four corners, xyz each, counter-clockwise seen from the reflecting side. */
@@ -79,13 +87,25 @@ export class Mirror {
       if (options.up) vec3.copy(this.up, options.up as ReadonlyVec3);
       shapeChanged = true;
     }
+    if (options.center !== undefined) {
+      this.hasCenter = options.center !== null;
+      if (options.center) vec3.copy(this.center, options.center as ReadonlyVec3);
+      shapeChanged = true;
+    }
     if (options.alpha !== undefined) this.material.opacity = options.alpha;
     if (options.clipping) this.clipping = options.clipping;
     if (options.fresnel !== undefined) this.material.fresnel = options.fresnel;
     if (options.color) parseColor(options.color, this.material.color);
     if (shapeChanged || this.shapeVersion === 0) {
       reflectionMatrix(this.reflection, this.plane);
-      mirrorQuadCorners(this.corners, this.plane, this.size[0], this.size[1], this.hasUpHint ? this.up : undefined);
+      mirrorQuadCorners(
+        this.corners,
+        this.plane,
+        this.size[0],
+        this.size[1],
+        this.hasUpHint ? this.up : undefined,
+        this.hasCenter ? this.center : undefined,
+      );
       this.shapeVersion++;
     }
   }

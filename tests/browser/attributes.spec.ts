@@ -19,6 +19,7 @@ const CASES: Case[] = [
   { attribute: 'masking', property: 'masking', good: 'none', expected: 'none', bad: ['stencils', '1'] },
   { attribute: 'size', property: 'size', good: '6 3', expected: [6, 3], bad: ['0 3', '-1 2', '4', 'big', '1e400 1'] },
   { attribute: 'up', property: 'up', good: '0 0 1', expected: [0, 0, 1], bad: ['0 0 0', '1 2', 'up'] },
+  { attribute: 'center', property: 'center', good: '-4, 2 0', expected: [-4, 2, 0], bad: ['1 2', '1 2 3 4', 'a b c', '1 NaN 1', '1e39 0 0', ''] },
   { attribute: 'fresnel', property: 'fresnel', good: '', expected: true, bad: ['maybe'] },
   { attribute: 'shadows', property: 'shadows', good: 'off', expected: false, bad: ['sometimes', '2'] },
   { attribute: 'shadow-map-size', property: 'shadowMapSize', good: '512', expected: 512, bad: ['500', '64', '8192', 'big'] },

@@ -7,12 +7,12 @@ import { countPixels, isWarm, mountElement, openBlankPage, readPixels } from './
 // fires `error`, and keeps the last good value; nothing is thrown; the element still renders.
 
 const ELEMENT_ATTRIBUTES: Record<string, string> = {
-  plane: 'plane', size: 'size', alpha: 'alpha', clipping: 'clipping', up: 'up', fresnel: 'fresnel',
+  plane: 'plane', size: 'size', alpha: 'alpha', clipping: 'clipping', up: 'up', center: 'center', fresnel: 'fresnel',
   masking: 'masking', recursion: 'recursion', shadows: 'shadows', 'shadow-map-size': 'shadowMapSize',
   paused: 'paused', time: 'time', 'camera-orbit': 'cameraOrbit', 'camera-target': 'cameraTarget',
   'camera-controls': 'cameraControls', preset: 'preset', alt: 'alt',
 };
-const MIRROR_ATTRIBUTES = ['plane', 'size', 'alpha', 'clipping', 'up', 'fresnel'];
+const MIRROR_ATTRIBUTES = ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel'];
 const PER_ATTRIBUTE = 18;
 
 const number = fc.oneof(fc.double(), fc.integer({ min: -5000, max: 5000 }), fc.constantFrom(0, -0, 1e308, 5e-324, 2 ** 53));
@@ -81,7 +81,7 @@ test('random attribute values on a live element and a <mirror-surface> child', a
       run(host, (p) => JSON.stringify(hostRecord[p]), elementCases as unknown as (readonly [string, string, string[]])[]);
       const mirror = child.mirror as unknown as Record<string, unknown>;
       const readMirror = (p: string) =>
-        JSON.stringify(p === 'fresnel' ? (mirror.material as { fresnel: boolean }).fresnel : p === 'up' ? [mirror.hasUpHint, Array.from(mirror.up as Float32Array)] : ArrayBuffer.isView(mirror[p]) ? Array.from(mirror[p] as Float32Array) : mirror[p]);
+        JSON.stringify(p === 'fresnel' ? (mirror.material as { fresnel: boolean }).fresnel : p === 'up' ? [mirror.hasUpHint, Array.from(mirror.up as Float32Array)] : p === 'center' ? [mirror.hasCenter, Array.from(mirror.center as Float32Array)] : ArrayBuffer.isView(mirror[p]) ? Array.from(mirror[p] as Float32Array) : mirror[p]);
       run(child, readMirror, childCases as unknown as (readonly [string, string, string[]])[]);
       console.warn = originalWarn;
       return { tried, rejected, problems };

@@ -54,6 +54,19 @@ test('the playground loads without errors, walks the stages, and its snippet rep
   await page.evaluate(() => document.querySelector('planar-mirror')!.setAttribute('alpha', '0'));
   expect(meanDifference(before, await imageOf(page))).toBeGreaterThan(0.5);
 
+  // The center field: a bad value is marked and not applied; a good one reaches the element
+  // and the snippet (which then reproduces the moved mirror below).
+  const center = page.locator('#ctl-center');
+  await center.fill('1 2');
+  await center.press('Enter');
+  await expect(center).toHaveAttribute('aria-invalid', 'true');
+  expect(await page.evaluate(() => document.querySelector('planar-mirror')!.getAttribute('center'))).toBeNull();
+  await center.fill('1 0 -1');
+  await center.press('Enter');
+  await expect(center).not.toHaveAttribute('aria-invalid');
+  expect(await page.evaluate(() => document.querySelector('planar-mirror')!.center)).toEqual([1, 0, -1]);
+  await expect(page.locator('#snippet-code')).toContainText('center="1 0 -1"');
+
   // The snippet, pasted into a blank page at the same size, renders the same image.
   const snippet = await page.locator('#snippet-code').innerText();
   expect(snippet).toContain('alpha="0"');

@@ -63,6 +63,7 @@ const PARSERS: [string, (value: string) => void][] = [
   ['recursion', (v) => check('recursion', v, () => parseInteger(v, 'recursion', 1, Number.MAX_SAFE_INTEGER), (x) => Number.isSafeInteger(x) && x >= 1)],
   ['shadow-map-size', (v) => check('shadow-map-size', v, () => parseShadowMapSize(v, 'shadow-map-size'), (x) => x >= 128 && x <= 4096 && (x & (x - 1)) === 0)],
   ['camera-target', (v) => check('camera-target', v, () => parseVector3(v, 'camera-target'), (x) => x.length === 3 && finite(x))],
+  ['center', (v) => check('center', v, () => parseVector3(v, 'center'), (x) => x.length === 3 && x.every((c) => Number.isFinite(Math.fround(c))))],
   ['up', (v) => check('up', v, () => parseDirection(v, 'up'), (x) => x.length === 3 && finite(x) && Math.hypot(...x) > 0)],
   ['camera-orbit', (v) => check('camera-orbit', v, () => parseCameraOrbit(v, 'camera-orbit'), ([a, e, d]) => Number.isFinite(a) && e >= -89 && e <= 89 && d > 0 && d <= 1000)],
   ['plane', (v) => check('plane', v, () => parsePlane(v), (p) => finite(Array.from(p)) && Math.abs(Math.hypot(p[0], p[1], p[2]) - 1) < 1e-6)],
@@ -80,7 +81,7 @@ describe('attribute parsers under fuzzing', () => {
     const attribute = fc.constantFrom(...MIRROR_ATTRIBUTES);
     fc.assert(
       fc.property(attribute, text, (name, value) => {
-        const mirror = new Mirror({ plane: [0, 1, 0, -0.5], size: [3, 2], alpha: 0.3, clipping: 'discard', up: [0, 0, 1], fresnel: true });
+        const mirror = new Mirror({ plane: [0, 1, 0, -0.5], size: [3, 2], alpha: 0.3, clipping: 'discard', up: [0, 0, 1], center: [1, 0.5, -2], fresnel: true });
         const before = JSON.stringify(snapshot(mirror));
         try {
           applyMirrorAttribute(mirror, name, value);
@@ -92,6 +93,7 @@ describe('attribute parsers under fuzzing', () => {
           return;
         }
         expect(finite(Array.from(mirror.plane)) && finite(Array.from(mirror.size)) && Number.isFinite(mirror.alpha)).toBe(true);
+        expect(finite(Array.from(mirror.center))).toBe(true);
       }),
       { numRuns: RUNS },
     );
@@ -105,6 +107,10 @@ function snapshot(mirror: Mirror): unknown {
     alpha: mirror.alpha,
     clipping: mirror.clipping,
     up: Array.from(mirror.up),
+    hasUpHint: mirror.hasUpHint,
+    center: Array.from(mirror.center),
+    hasCenter: mirror.hasCenter,
+    corners: Array.from(mirror.corners),
     fresnel: mirror.material.fresnel,
   };
 }

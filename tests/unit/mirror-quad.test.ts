@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
 import { mirrorBasis, mirrorQuadCorners } from '../../src/math/mirror-quad';
 import { planeDistance, planePoint } from '../../src/math/plane';
-import { plane as planeArb, RUNS } from './helpers/arbitraries';
+import { plane as planeArb, point as pointArb, RUNS } from './helpers/arbitraries';
 import { expectNear } from './helpers/near';
 
 const corner = (c: Float32Array, i: number) => [c[3 * i]!, c[3 * i + 1]!, c[3 * i + 2]!];
@@ -58,6 +58,50 @@ describe('mirrorBasis', () => {
     mirrorBasis(vec3.create(), vec3.create(), vec3.create(), plane, hint);
     expect(plane).toEqual([0, 2, 0, -4]);
     expect(hint).toEqual([1, 1, 5]);
+  });
+
+  it('a centre off the plane is projected onto it; the frame is unchanged', () => {
+    const [c, r, u] = [vec3.create(), vec3.create(), vec3.create()];
+    // The wall x = -4 (plane 1 0 0 4), centre hint 1.5 in front of it.
+    mirrorBasis(c, r, u, [1, 0, 0, 4], undefined, [-2.5, 2, 1]);
+    expectNear(c, [-4, 2, 1]);
+    expectNear(planeDistance([1, 0, 0, 4], c), 0);
+    const [c0, r0, u0] = [vec3.create(), vec3.create(), vec3.create()];
+    mirrorBasis(c0, r0, u0, [1, 0, 0, 4]);
+    expectNear(r, r0, 0);
+    expectNear(u, u0, 0);
+  });
+
+  it('projects with the unit normal when the plane is not normalised', () => {
+    const [c, r, u] = [vec3.create(), vec3.create(), vec3.create()];
+    mirrorBasis(c, r, u, [0, 2, 0, -4], undefined, [3, 7, -1]);
+    expectNear(c, [3, 2, -1]);
+  });
+
+  it('output aliases the centre hint: same result', () => {
+    const [c, r, u] = [vec3.create(), vec3.create(), vec3.create()];
+    mirrorBasis(c, r, u, [0, 0, 1, 3], [0, 1, 1], [1, 2, 3]);
+    for (const which of [0, 1, 2]) {
+      const outs = [vec3.create(), vec3.create(), vec3.create()];
+      vec3.set(outs[which]!, 1, 2, 3);
+      mirrorBasis(outs[0]!, outs[1]!, outs[2]!, [0, 0, 1, 3], [0, 1, 1], outs[which]!);
+      expectNear(outs[0]!, c, 0);
+      expectNear(outs[1]!, r, 0);
+      expectNear(outs[2]!, u, 0);
+    }
+  });
+
+  it('centre hint untouched', () => {
+    const center = [1, 2, 3];
+    mirrorBasis(vec3.create(), vec3.create(), vec3.create(), [0, 1, 0, 0], undefined, center);
+    expect(center).toEqual([1, 2, 3]);
+  });
+
+  it('throws on a non-finite centre, naming it', () => {
+    const v = () => vec3.create();
+    const call = () => mirrorBasis(v(), v(), v(), [0, 1, 0, 0], undefined, [0, NaN, 1]);
+    expect(call).toThrow(PlanarMirrorError);
+    expect(call).toThrow('mirror centre (0, NaN, 1)');
   });
 
   it('throws on a zero normal or a zero hint', () => {
@@ -122,6 +166,24 @@ describe('mirrorQuadCorners', () => {
     expect(hint).toEqual([1, 0, 0]);
   });
 
+  it('a wall 1 0 0 4, 8 × 4, centred at (-4, 2, 0): x = -4, y 0..4, z -4..4 (on the floor)', () => {
+    const out = mirrorQuadCorners(new Float32Array(12), [1, 0, 0, 4], 8, 4, undefined, [-4, 2, 0]);
+    // Normal +X, up +Y, right = up × n = -Z: bottom-left is at +Z.
+    expectNear(out, [-4, 0, 4, -4, 0, -4, -4, 4, -4, -4, 4, 4]);
+    const uncentred = mirrorQuadCorners(new Float32Array(12), [1, 0, 0, 4], 8, 4);
+    expectNear(uncentred[1]!, -2); // without a centre, half of it is below the floor
+  });
+
+  it('centre hint untouched, and a centre that is the output array works', () => {
+    const center = [0, 5, 1];
+    const expected = mirrorQuadCorners(new Float32Array(12), [0, 0, 1, 0], 2, 2, undefined, center);
+    expect(center).toEqual([0, 5, 1]);
+    const out = new Float32Array(12);
+    out.set(center);
+    mirrorQuadCorners(out, [0, 0, 1, 0], 2, 2, undefined, out);
+    expectNear(out, expected, 0);
+  });
+
   it.each([
     ['a short array', new Float32Array(11), 1, 1, '12 floats'],
     ['a zero width', new Float32Array(12), 0, 1, 'mirror size 0 × 1'],
@@ -149,6 +211,29 @@ describe('mirrorQuadCorners', () => {
         const normal = vec3.cross(vec3.create(), sub(cs[1]!, cs[0]!), sub(cs[3]!, cs[0]!));
         vec3.normalize(normal, normal);
         expectNear(normal, [p[0], p[1], p[2]], 1e-3);
+      }),
+      { numRuns: RUNS },
+    );
+  });
+
+  it('property: centred on the centre hint projected onto the plane, which lies on the plane', () => {
+    const size = fc.double({ min: 0.01, max: 100, noNaN: true });
+    fc.assert(
+      fc.property(planeArb, pointArb, size, size, (p, centre, w, h) => {
+        const before = [...centre];
+        const out = mirrorQuadCorners(new Float32Array(12), p, w, h, undefined, centre);
+        expect(centre).toEqual(before);
+        const cs = [0, 1, 2, 3].map((i) => corner(out, i));
+        const mean = [0, 1, 2].map((k) => (cs[0]![k]! + cs[1]![k]! + cs[2]![k]! + cs[3]![k]!) / 4);
+        const distance = planeDistance(p, centre);
+        const projected = [0, 1, 2].map((k) => centre[k]! - distance * p[k]!);
+        const eps = 2e-5 * (1 + Math.abs(p[3]) + Math.hypot(...centre) + w + h);
+        expectNear(planeDistance(p, projected), 0, 1e-9 * (1 + Math.abs(p[3]) + Math.hypot(...centre)));
+        expectNear(mean, projected, eps);
+        expectNear(planeDistance(p, mean), 0, eps);
+        for (const c of cs) expectNear(planeDistance(p, c), 0, eps);
+        const sides = [0, 1, 2, 3].map((i) => vec3.length(sub(cs[(i + 1) % 4]!, cs[i]!)));
+        expectNear(sides, [w, h, w, h], eps);
       }),
       { numRuns: RUNS },
     );
