@@ -71,7 +71,7 @@ const DEFAULT_ORBIT: Orbit = Object.freeze({ azimuth: 30, elevation: 25, distanc
  * @attr {string} center - A point x y z the mirror quad is centred on, projected onto the plane (so one slightly off it works); unset: the plane's point nearest the origin.
  * @attr {boolean} [fresnel=off] - A switch (present, on or off): opacity rises towards grazing angles.
  * @attr {'stencil' | 'none'} [masking=stencil] - 'stencil' keeps reflections inside their mirrors; 'none' shows the leak.
- * @attr {number} [recursion=1] - Bounces drawn, 1..8: 2 or more shows mirrors inside mirrors.
+ * @attr {number} [recursion=1] - Bounces drawn, 1..8: 2 or more shows mirrors inside mirrors; a mirror seen past the last bounce is drawn as a plain panel of its colour.
  * @attr {boolean} [shadows=on] - A switch (present, on or off): shadow mapping.
  * @attr {number} [shadow-map-size=1024] - The shadow map's width and height in texels: a power of two, 128..4096.
  * @attr {boolean} [paused=off] - A switch (present, on or off): stops the animation clock.
@@ -662,7 +662,10 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
     this.requestRender();
   };
 
-  /** The shared context was lost (called by {@link SharedContext}); the last frame stays shown. */
+  /**
+   * The shared context was lost (called by {@link SharedContext}); the last frame stays shown.
+   * @internal
+   */
   contextLost(): void {
     if (this.frameHandle) cancelAnimationFrame(this.frameHandle);
     this.frameHandle = 0;
@@ -676,7 +679,10 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
     reportError(this, { type: 'context-lost', message: 'the WebGL context was lost; waiting for it to be restored' });
   }
 
-  /** The shared context is back with a new device (called by {@link SharedContext}). */
+  /**
+   * The shared context is back with a new device (called by {@link SharedContext}).
+   * @internal
+   */
   contextRestored(): void {
     if (!this.shared || this.renderer) return;
     try {
@@ -719,7 +725,11 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
     this.collectChildMirrors();
   }
 
-  /** Rebuilds the mirror list from the `<mirror-surface>` children (in document order). */
+  /**
+   * Rebuilds the mirror list from the `<mirror-surface>` children (in document order); called
+   * by a child when its attributes change.
+   * @internal
+   */
   collectChildMirrors(): void {
     const scriptMirrors = this.mirrorList.filter((m) => m !== this.firstMirror && ![...this.childMirrors.values()].includes(m));
     const seen = new Map<Element, Mirror>();

@@ -20,6 +20,7 @@ export class FrameContext implements DrawContext {
   shadowMap: WebGLTexture | null = null;
   shadows = true;
   passSerial = 0;
+  pixelRadius = Infinity;
 
   constructor(
     readonly device: GLDevice,
@@ -33,6 +34,7 @@ export class FrameContext implements DrawContext {
     this.viewProjection = viewProjection;
     this.reflection = reflection;
     this.clipPlane = NO_CLIP;
+    this.pixelRadius = Infinity;
     this.passSerial++;
   }
 }

@@ -14,6 +14,7 @@ import { DirectionalLight } from './directional-light.js';
 import { FrameContext } from './frame-context.js';
 import type { Mirror } from './mirror.js';
 import { OrbitCamera } from './orbit-camera.js';
+import { PanelProgram } from './panel-program.js';
 import {
   CLEAR_PASS,
   DEPTH_RESET_PASS,
@@ -76,6 +77,7 @@ export class Renderer {
 
   private readonly lit: LitProgram;
   private readonly depthProgram: Program;
+  private readonly panels: PanelProgram;
   private shadowTarget: ShadowTarget | null = null;
   private readonly context: FrameContext;
   private readonly levels: ReflectionLevel[] = [];
@@ -96,6 +98,7 @@ export class Renderer {
     this.device = device;
     this.lit = device.shared('lit-program', () => new LitProgram(device));
     this.depthProgram = device.shared('depth-program', () => new Program(device, 'depth', DEPTH_VERTEX, DEPTH_FRAGMENT));
+    this.panels = device.shared('panel-program', () => new PanelProgram(device));
     this.context = new FrameContext(this.device, this.lit, this.depthProgram);
     for (let i = 0; i <= MAX_RECURSION; i++) this.levels.push(new ReflectionLevel());
   }
@@ -207,7 +210,8 @@ export class Renderer {
       const state = this.device.state;
       if (visibility === 'back' || depth >= this.settings.recursion) {
         state.setScissor(level.rect[0], level.rect[1], level.rect[2], level.rect[3]);
-        this.drawPanel(depth, mirror);
+        if (visibility === 'front' && depth > 0 && keepsAll(level.discardPlane)) this.drawLimitPanel(depth, mirror);
+        else this.drawPanel(depth, mirror);
         continue;
       }
       this.prepareChild(depth, mirror);
@@ -234,8 +238,9 @@ export class Renderer {
     for (let i = 0; i < mirrors.length; i++) {
       const mirror = mirrors[i];
       if (this.examineMirror(0, mirror, child.rect) !== 'front') continue;
-      this.prepareChild(0, mirror);
+      // Unmasked, the reflection lands wherever it projects (the artefact this mode shows).
       child.rect.set(root.rect);
+      this.prepareChild(0, mirror);
       this.device.stats.reflectionPasses++;
       this.beginLevel(1);
       this.drawObjects(1, OPAQUE_UNMASKED_PASS);
@@ -279,7 +284,10 @@ export class Renderer {
     return 'front';
   }
 
-  /** Sets up level `depth + 1`: seen through `mirror`, clipped at its plane (stage 4). */
+  /**
+   * Sets up level `depth + 1`: seen through `mirror`, clipped at its plane (stage 4), culling
+   * against its scissor rectangle (`rect`, set by {@link examineMirror}).
+   */
   private prepareChild(depth: number, mirror: Mirror): void {
     const level = this.levels[depth];
     const child = this.levels[depth + 1];
@@ -297,7 +305,12 @@ export class Renderer {
     }
     if (mirror.clipping !== 'discard') vec4.set(keep, 0, 0, 0, 1);
     mat4.multiply(child.viewProjection, child.projection, camera.view);
-    frustumPlanes(child.frustum, child.viewProjection);
+    // Culled against the child's scissor rectangle, not the whole view: what projects outside
+    // the mirror's screen bounds is scissored away anyway, and its vertices cost time too.
+    const rect = child.rect;
+    const w = this.width;
+    const h = this.height;
+    frustumPlanes(child.frustum, child.viewProjection, (2 * rect[0]) / w - 1, (2 * (rect[0] + rect[2])) / w - 1, (2 * rect[1]) / h - 1, (2 * (rect[1] + rect[3])) / h - 1);
   }
 
   /** Points the draw context at level `depth` and sets its winding and scissor. */
@@ -324,6 +337,7 @@ export class Renderer {
     for (let i = 0; i < objects.length; i++) {
       const object = objects[i];
       if (!object.visible) continue;
+      let pixelRadius = Infinity;
       if (object.getBoundingSphere(bounds)) {
         vec3.set(center, bounds[0], bounds[1], bounds[2]);
         vec3.transformMat4(center, center, level.reflection);
@@ -331,11 +345,25 @@ export class Renderer {
           stats.objectsCulled++;
           continue;
         }
+        pixelRadius = this.projectedRadius(level.viewProjection, center, bounds[3]);
       }
+      this.context.pixelRadius = pixelRadius;
       // Objects may bind programs; the pass's fixed-function state is re-applied per object.
       this.device.state.apply(pass, depth);
       object.draw(this.context);
     }
+  }
+
+  /**
+   * The on-screen radius in pixels of a rendered-space sphere (Infinity when the eye is within
+   * a radius of it). Uses clip w, which the oblique near plane leaves alone, and the distance
+   * to the sphere's near side, so it errs large.
+   */
+  private projectedRadius(viewProjection: ReadonlyMat4, c: vec3, radius: number): number {
+    const m = viewProjection;
+    const w = m[3] * c[0] + m[7] * c[1] + m[11] * c[2] + m[15];
+    if (!(w > radius)) return Infinity;
+    return (radius * Math.abs(this.camera.projection[5]) * this.height) / (2 * (w - radius));
   }
 
   /** The mirror's quad, flat, at level `depth` (stencil tagging; depth and colour reset). */
@@ -360,7 +388,24 @@ export class Renderer {
     mirror.quad(this.device).draw();
   }
 
-  /** A mirror drawn as an opaque panel: seen from behind, or beyond the recursion limit. */
+  /**
+   * A mirror past the recursion limit, inside a reflection: a cheap lit panel (PanelProgram).
+   * Only where the pass has no discard plane, which that program does not honour; elsewhere
+   * {@link drawPanel} stands in.
+   */
+  private drawLimitPanel(depth: number, mirror: Mirror): void {
+    const level = this.levels[depth];
+    const context = this.context;
+    this.device.state.apply(PANEL_PASS, depth);
+    // level.plane is the mirror's plane in this level's rendered space (examineMirror), its
+    // normal towards the eye since the mirror was seen from the front.
+    this.panels.draw(mirror.quad(this.device), level, level.plane, mirror.material.color, this.settings.lighting, context.shadowMatrix, context.shadowMap);
+  }
+
+  /**
+   * A mirror drawn as an opaque lit panel with the full lit shader: seen from behind, or past
+   * the recursion limit in a pass with a discard plane.
+   */
   private drawPanel(depth: number, mirror: Mirror): void {
     const material = mirror.material;
     const opacity = material.opacity;
@@ -379,4 +424,9 @@ function transformDirection(out: vec3, v: vec3, m: ReadonlyMat4): vec3 {
   out[1] = m[1] * x + m[5] * y + m[9] * z;
   out[2] = m[2] * x + m[6] * y + m[10] * z;
   return out;
+}
+
+/** Whether a discard plane keeps everything (the pass clips nothing in the shader). */
+function keepsAll(plane: vec4): boolean {
+  return plane[0] === 0 && plane[1] === 0 && plane[2] === 0 && plane[3] >= 0;
 }

@@ -2,6 +2,8 @@ import type { ReadonlyMat4, ReadonlyVec3, ReadonlyVec4 } from 'gl-matrix';
 import type { GLDevice } from '../gl/gl-device.js';
 import type { Program } from '../gl/program.js';
 import type { LitProgram } from './lit-program.js';
+// For the TSDoc link only.
+import type { COARSE_BELOW_PIXEL_RADIUS } from './mesh-object.js';
 
 /** Which kind of pass is drawing: the light's depth pass, or a colour pass (main or reflected). */
 export type PassKind = 'shadow' | 'color';
@@ -38,4 +40,11 @@ export interface DrawContext {
   readonly depthProgram: Program;
   /** Increases with every pass, so programs upload per-pass uniforms once per pass. */
   readonly passSerial: number;
+  /**
+   * The radius, in drawing-buffer pixels, of the object's bounding sphere as this colour pass
+   * projects it (Infinity in the shadow pass, when the sphere is unknown, or when the camera is
+   * inside it). An object may draw less detail when it is small: the built-in teapot switches
+   * to a coarse mesh below {@link COARSE_BELOW_PIXEL_RADIUS}.
+   */
+  readonly pixelRadius: number;
 }

@@ -26,6 +26,14 @@ export interface MeshObjectOptions {
   visible?: boolean;
 }
 
+/**
+ * Below this projected radius (drawing-buffer pixels) an object with a coarse geometry draws
+ * it instead. The built-in teapot's coarse mesh has 4 segments per patch edge instead of 8:
+ * its silhouette deviates from the full mesh's by r (1 - cos(pi / 16)) - r (1 - cos(pi / 32)),
+ * under one pixel at r = 50. Deep reflections are small, and their cost is mostly vertices.
+ */
+export const COARSE_BELOW_PIXEL_RADIUS = 50;
+
 const rotationQuat = quat.create();
 const worldCenter = vec3.create();
 
@@ -47,10 +55,17 @@ export class MeshObject implements SceneObject {
   /** The position, rotation and scale `model` was built from (NaN: not built yet). */
   private readonly modelKey = new Float64Array(9).fill(Number.NaN);
   private readonly meshes = new Map<GLDevice, GpuMesh>();
+  private readonly coarseMeshes = new Map<GLDevice, GpuMesh>();
 
+  /**
+   * @param geometry the triangles
+   * @param coarseGeometry an optional simpler version of the same shape, drawn in colour passes
+   *   where the object's image is smaller than {@link COARSE_BELOW_PIXEL_RADIUS}
+   */
   constructor(
     readonly geometry: MeshData,
     options: MeshObjectOptions = {},
+    readonly coarseGeometry: MeshData | null = null,
   ) {
     if (options.position) vec3.copy(this.position, options.position as vec3);
     if (options.rotation) vec3.copy(this.rotation, options.rotation as vec3);
@@ -110,32 +125,34 @@ export class MeshObject implements SceneObject {
   }
 
   draw(context: DrawContext): void {
-    const mesh = this.gpuMesh(context.device);
     const model = this.modelMatrix();
     if (context.pass === 'shadow') {
       const program = context.depthProgram;
       program.use();
       context.device.gl.uniformMatrix4fv(program.uniform('uModel'), false, model);
-      mesh.draw();
+      this.gpuMesh(context.device, this.geometry, this.meshes).draw();
       return;
     }
+    const coarse = this.coarseGeometry !== null && context.pixelRadius < COARSE_BELOW_PIXEL_RADIUS;
+    const mesh = coarse
+      ? this.gpuMesh(context.device, this.coarseGeometry!, this.coarseMeshes)
+      : this.gpuMesh(context.device, this.geometry, this.meshes);
     context.lit.bindPass(context);
     context.lit.setDraw(model, this.material, context.clipPlane);
     mesh.draw();
   }
 
   releaseGPU(device: GLDevice): void {
-    if (!this.meshes.has(device)) return;
-    device.meshes.release(this.geometry);
-    this.meshes.delete(device);
+    if (this.meshes.delete(device)) device.meshes.release(this.geometry);
+    if (this.coarseMeshes.delete(device)) device.meshes.release(this.coarseGeometry!);
   }
 
-  private gpuMesh(device: GLDevice): GpuMesh {
-    let mesh = this.meshes.get(device);
+  private gpuMesh(device: GLDevice, geometry: MeshData, meshes: Map<GLDevice, GpuMesh>): GpuMesh {
+    let mesh = meshes.get(device);
     if (!mesh) {
       // Objects with the same geometry (every element's teapot) share one copy on the GPU.
-      mesh = device.meshes.acquire(this.geometry);
-      this.meshes.set(device, mesh);
+      mesh = device.meshes.acquire(geometry);
+      meshes.set(device, mesh);
     }
     return mesh;
   }

@@ -10,12 +10,15 @@ import { MeshObject, type MeshObjectOptions } from './mesh-object.js';
 // The built-in scene objects: each is a MeshObject over one generated geometry.
 
 let teapotGeometry: MeshData | null = null;
+let coarseTeapotGeometry: MeshData | null = null;
 
 /** The Utah teapot (Newell's patches, size 1: local y from -1 to 1), shared geometry. */
 export class Teapot extends MeshObject {
   constructor(options: MeshObjectOptions = {}) {
     teapotGeometry ??= createTeapotGeometry(1, 8);
-    super(teapotGeometry, options);
+    // 992 triangles instead of 4,032, for small images (deep reflections): COARSE_BELOW_PIXEL_RADIUS.
+    coarseTeapotGeometry ??= createTeapotGeometry(1, 4);
+    super(teapotGeometry, options, coarseTeapotGeometry);
   }
 }
 

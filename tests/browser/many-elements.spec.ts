@@ -38,11 +38,12 @@ test.describe('many elements', () => {
       for (let j = i + 1; j < COUNT; j++) smallest = Math.min(smallest, cellDifference(frames[i], frames[j]));
     }
     expect(smallest, 'the closest two frames differ').toBeGreaterThan(0.5);
-    // One context: the programs and the teapot's mesh are made once for all of them.
+    // One context: the programs and the teapot's meshes are made once for all of them.
     const objects = await gpuObjects(page);
     expect(objects?.elements).toBe(COUNT);
-    expect(objects?.meshes, 'one teapot mesh for every element (mirror quads are per mirror)').toBe(1);
-    // Programs, the shadow map and the teapot are there once; each more element adds only its
+    // The full teapot (shadow pass) and its coarse mesh (images this small), each once.
+    expect(objects?.meshes, 'one full and one coarse teapot mesh for every element (mirror quads are per mirror)').toBe(2);
+    // Programs, the shadow map and the teapots are there once; each more element adds only its
     // mirror's quad (a vertex array and 3 buffers).
     expect(objects!.live - single.live).toBe(4 * (COUNT - 1));
     expect(problems).toEqual([]);
