@@ -74,13 +74,17 @@ async function main(): Promise<void> {
     runner.read();
   }
   if (mode === 'heap') {
-    window.gc?.();
-    const before = performance.memory?.usedJSHeapSize ?? 0;
-    for (let i = 0; i < frames; i++) {
+    // Steady state: as many frames again first, so that what V8 keeps once (optimised code, its
+    // feedback) is there before the baseline; then the 1,000 measured frames.
+    const heapFrame = (i: number) => {
       // Time wraps so the teapot stays above the floor (frames at or under 188).
       runner.frame(((i % 150) + warm) / FPS);
       runner.read();
-    }
+    };
+    for (let i = 0; i < frames; i++) heapFrame(i);
+    window.gc?.();
+    const before = performance.memory?.usedJSHeapSize ?? 0;
+    for (let i = 0; i < frames; i++) heapFrame(i);
     const afterFrames = performance.memory?.usedJSHeapSize ?? 0;
     window.gc?.();
     const afterGC = performance.memory?.usedJSHeapSize ?? 0;

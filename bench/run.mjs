@@ -1,14 +1,13 @@
 // npm run bench: planar-mirror against three.js's Reflector on the scene of
 // ../shared/BENCH-SCENE.md, interleaved, in headless Chromium with the test flags.
 // Options: --runs=N (default 2), --only=pm|three, --variants=id,id, --skip-extras (no size/heap).
-import { execSync } from 'node:child_process';
+import { execFileSync, execSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { gzipSync } from 'node:zlib';
 import { chromium } from '@playwright/test';
-import { build, createServer } from 'vite';
+import { createServer } from 'vite';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = resolve(here, '..');
@@ -84,36 +83,18 @@ async function runPage(browser, impl, variant, { warm = WARM, frames = FRAMES, m
   return result;
 }
 
-async function bundleSizes() {
-  const gz = (file) => gzipSync(readFileSync(file), { level: 9 }).length;
-  const pmOut = join(outDir, 'bundle-pm');
-  await build({
-    root,
-    configFile: join(root, 'vite.bundle.config.ts'),
-    logLevel: 'warn',
-    build: { outDir: pmOut, emptyOutDir: true, sourcemap: false },
+/**
+ * Sizes of the two no-build bundles, built in a child process: this one runs Vite's dev server,
+ * which sets NODE_ENV=development, and a build in the same process would then resolve lit's
+ * development build (bigger, with dev warnings) instead of what users get.
+ */
+function bundleSizes() {
+  const out = execFileSync(process.execPath, [join(here, 'bundle-sizes.mjs'), outDir], {
+    cwd: root,
+    env: { ...process.env, NODE_ENV: 'production' },
+    encoding: 'utf8',
   });
-  const threeOut = join(outDir, 'bundle-three');
-  await build({
-    root,
-    configFile: false,
-    logLevel: 'warn',
-    publicDir: false,
-    build: {
-      target: 'es2022',
-      outDir: threeOut,
-      emptyOutDir: true,
-      minify: true,
-      rolldownOptions: { output: { minify: true, comments: { legal: true, annotation: false, jsdoc: false } } },
-      lib: { entry: join(here, 'three-entry.js'), formats: ['es'], fileName: () => 'three-reflector.bundle.js' },
-    },
-  });
-  const pmFile = join(pmOut, 'planar-mirror.bundle.js');
-  const threeFile = join(threeOut, 'three-reflector.bundle.js');
-  return {
-    planarMirror: { bytes: readFileSync(pmFile).length, gzip: gz(pmFile) },
-    three: { bytes: readFileSync(threeFile).length, gzip: gz(threeFile) },
-  };
+  return JSON.parse(out.trim().split('\n').pop());
 }
 
 function machine(browserVersion) {
@@ -189,7 +170,7 @@ async function main() {
         heap[`${impl}:${v.id}`] = r.heap;
         log(`heap ${impl} ${v.id}: ${JSON.stringify(r.heap)}`);
       }
-      sizes = await bundleSizes();
+      sizes = bundleSizes();
       log(`bundles: ${JSON.stringify(sizes)}`);
     }
 
@@ -274,11 +255,12 @@ const DOC_NOTES = `## How the scene is matched
 - Both teapots self-shadow (three.js: \`receiveShadow = true\` on the teapot), because our lit
   shader always samples the shadow map. Shadows: ours a 3x3 PCF box (four hardware-filtered
   taps), three.js five Vogel-disk taps.
-- Wall mirrors: planar-mirror centres a mirror on the plane point nearest the origin, so the bench
-  lifts the wall mirrors' corners by 2 (centre (-4, 2, 0) and (0, 2, -4)). Wall mirrors keep
-  planar-mirror's default surface (alpha 0.4, #9a9a9a); three.js's are bare Reflectors.
+- Wall mirrors: placed with the mirror option \`center\` at (-4, 2, 0) and (0, 2, -4), standing on
+  the floor. Wall mirrors keep planar-mirror's default surface (alpha 0.4, #9a9a9a); three.js's
+  are bare Reflectors.
 - Single bounce, three.js: each Reflector's \`onBeforeRender\` hides the other Reflectors, so a frame
-  is 1 + 3 passes (planar-mirror, recursion 1, draws mirrors inside a reflection as opaque panels).
+  is 1 + 3 passes (planar-mirror, recursion 1, draws mirrors inside a reflection as opaque panels
+  of their colour, lit and shadowed by a one-tap panel shader).
 - Two facing mirrors (planar-mirror only): walls at x = -4 facing +x and x = 7 facing -x (8 x 4,
   centre height 2), an opaque floor, recursion 4.
 - 20 teapots: scale 0.3 on a 5 x 4 grid (x = -3 ... 3 step 1.5, z = -2.25 ... 2.25 step 1.5, y = 0.3),
@@ -287,8 +269,11 @@ const DOC_NOTES = `## How the scene is matched
   \`info.autoReset = false\` and a reset before each frame, so shadow and Reflector passes count.
 - Time to first frame: from the module's start (after imports) to the first frame read back; the
   dev server serves unminified modules, so the navigation figure is only indicative.
-- Bundle sizes: planar-mirror's \`vite.bundle.config.ts\` built into bench/out, and bench/three-entry.js
-  built with the same minifier in Vite library mode; gzip level 9.
+- Bundle sizes: bench/bundle-sizes.mjs builds planar-mirror's \`vite.bundle.config.ts\` into bench/out,
+  and bench/three-entry.js with the same minifier in Vite library mode; gzip level 9. It runs in a
+  child process with NODE_ENV=production: this process runs Vite's dev server, which sets
+  NODE_ENV=development, and a build here resolved lit's development build (the 36.3 KB reported
+  by the first runs of this bench were that, not the shipped bundle).
 - \`--ab=floor,three3\` also runs those planar-mirror cases over bench/out/base/src (a snapshot of
   src/ from before a change; copy it there yourself) for before/after ratios within one run.
 
@@ -297,13 +282,15 @@ const DOC_NOTES = `## How the scene is matched
 SwiftShader rasterizes on the CPU, so a frame costs what its shaded fragments cost; JS, uniform
 uploads and state changes are a few per cent at most. planar-mirror's passes are already scissored
 to each mirror, culled when a mirror faces away or is off screen, and frustum-culled per object.
-What is left is per-fragment work:
-- The lit shader's shading and shadow lookup (a 3x3 PCF box, now four hardware-filtered taps;
+What is left:
+- The lit shader's shading and shadow lookup (a 3x3 PCF box, four hardware-filtered taps;
   three.js: five Vogel taps) run on every lit fragment: the floor, the mirror surfaces and the
   reflected teapot alike.
-- Mirrors seen inside a reflection past the recursion limit are drawn as lit opaque panels
-  (three.js hides them in its single-bounce case), and each mirror adds a mask and a depth-reset
-  pass over its pixels.
+- Each mirror adds a mask and a depth-reset pass over its pixels, at every level.
+- Per pass, the teapot's 4,032 triangles go through vertex shading, clipping and setup even when
+  its image is small: with recursion 3 it is drawn in about 20 passes. Not drawing it at depth 2
+  and deeper (an experiment, not a fix) cut that case's frame by 20-25%; the coarse teapot
+  (992 triangles below 50 px of radius) rarely applies at 960x540.
 - The shadow map is drawn every frame, as BENCH-SCENE asks; the teapot moves every frame anyway,
   so re-drawing it only when a caster or the light moved would not show in this bench.
 
@@ -319,10 +306,23 @@ one floor mirror 0.64, three mirrors recursion 3 0.61.
   not at all on faces turned from the light, whose lighting it cannot change.
 - The light rig is a renderer setting (\`settings.lighting\`), uploaded only when it changes.
 
-Remaining: three-mirror single bounce (0.43 against 0.35) and recursion 3 (0.12 against 0.1) pay for
-the mirror panels drawn inside reflections, the mask and depth-reset passes, and the full lit
-shader on every reflected fragment; the bundle (36.3 KB against 35 KB) carries whole gl-matrix
-modules through namespace imports.
+## Optimizations measured with this bench (2026-12-15, later)
+
+The before/after table above compares with src/ at commit 92d9e4a (\`--ab=three1,three3\`; an
+earlier run gave 0.78 for three mirrors single bounce and 0.99 for recursion 3).
+- Mirrors past the recursion limit, inside a reflection, are drawn by a small panel shader: the
+  diffuse and hemisphere light of a plane are constant across it (computed once on the CPU), so
+  the shader adds one hardware-filtered shadow tap and the tone curve. It keeps the teapot's
+  shadow on a reflected floor, which a flat colour (tried: 0.67-0.74) loses.
+- Each reflection pass culls objects against its frustum narrowed to the mirror's screen
+  rectangle, not the whole view.
+- The built-in teapot draws a 992-triangle mesh where its image is under 50 px in radius.
+- Tried and reverted: skipping the shadow taps outside the part of the map that casters cover
+  (exact, but SwiftShader runs both sides of a branch that differs between pixels, so it saved
+  nothing here and cost a little on the floor).
+
+Remaining: recursion 3 (0.13 against 0.1) pays per pass for the teapot's vertices, the mask and
+depth-reset passes and the lit surfaces of the nested mirrors.
 `;
 
 function targets(r) {
@@ -374,7 +374,7 @@ function toMarkdown(r) {
   }
   if (r.heap) {
     const parts = Object.entries(r.heap).map(([k, h]) => `${k} ${fmt((h.afterFrames - h.before) / 1024)} KB without GC, ${fmt((h.afterGC - h.before) / 1024)} KB after GC`);
-    lines.push(`JS heap growth over ${r.config.heapFrames} frames after a forced GC (96x54 canvas, same JS path): ${parts.join('; ')}.`);
+    lines.push(`JS heap growth over ${r.config.heapFrames} frames, after as many warm-up frames and a forced GC (96x54 canvas, same JS path): ${parts.join('; ')}.`);
   }
   if (r.mirrorOwnCost != null) lines.push(`A mirror's own cost (pm floor / pm no mirror, same round): ${fmt(r.mirrorOwnCost, 2)} x.`);
   lines.push('');
