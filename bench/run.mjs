@@ -291,8 +291,8 @@ What is left:
   its image is small: with recursion 3 it is drawn in about 20 passes. Not drawing it at depth 2
   and deeper (an experiment, not a fix) cut that case's frame by 20-25%; the coarse teapot
   (992 triangles below 50 px of radius) rarely applies at 960x540.
-- The shadow map is drawn every frame, as BENCH-SCENE asks; the teapot moves every frame anyway,
-  so re-drawing it only when a caster or the light moved would not show in this bench.
+- The shadow map is drawn every frame here, as BENCH-SCENE asks (the teapot moves every frame);
+  the renderer keeps it when neither the light nor a caster moved, which this bench never sees.
 
 ## Optimizations measured with this bench (2026-12-15)
 

@@ -145,7 +145,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   private output: CanvasRenderingContext2D | null = null;
   private shared: SharedContext | null = null;
   private renderer: Renderer | null = null;
-  private readonly lastStats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0 };
+  private readonly lastStats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, shadowPasses: 0 };
   private failed = false;
   private loaded = false;
   private frameHandle = 0;
@@ -753,6 +753,7 @@ function copyStats(out: FrameStats, from: Readonly<FrameStats>): void {
   out.reflectionPasses = from.reflectionPasses;
   out.mirrorsCulled = from.mirrorsCulled;
   out.objectsCulled = from.objectsCulled;
+  out.shadowPasses = from.shadowPasses;
 }
 
 function listText(value: readonly number[] | string | ArrayLike<number>): string {

@@ -12,6 +12,8 @@ export interface FrameStats {
   mirrorsCulled: number;
   /** Objects skipped by frustum culling, over all passes. */
   objectsCulled: number;
+  /** 1 when the shadow map was drawn this frame, 0 when last frame's still held (nothing moved). */
+  shadowPasses: number;
 }
 
 /** A WebGL2 context with its state cache, resource counter and per-frame statistics. */
@@ -20,7 +22,7 @@ export class GLDevice {
   readonly resources = new GLResources();
   /** Geometry on the GPU, shared by every object (and element) that draws the same MeshData. */
   readonly meshes: MeshCache = new MeshCache(this);
-  readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0 };
+  readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, shadowPasses: 0 };
 
   /** GPU objects shared by every renderer on this context (programs, shadow maps), by key. */
   private readonly sharedObjects = new Map<string, { dispose(): void }>();
@@ -51,6 +53,6 @@ export class GLDevice {
 
   resetStats(): void {
     const stats = this.stats;
-    stats.drawCalls = stats.triangles = stats.reflectionPasses = stats.mirrorsCulled = stats.objectsCulled = 0;
+    stats.drawCalls = stats.triangles = stats.reflectionPasses = stats.mirrorsCulled = stats.objectsCulled = stats.shadowPasses = 0;
   }
 }

@@ -8,6 +8,11 @@ import type { GLDevice } from './gl-device.js';
 export class ShadowTarget {
   readonly texture: WebGLTexture;
   readonly framebuffer: WebGLFramebuffer;
+  /**
+   * Who drew the map last. Renderers on one context share a map of each size, so one may keep
+   * its map from the last frame only if nobody drew into it since.
+   */
+  drawnBy: object | null = null;
 
   constructor(
     private readonly device: GLDevice,

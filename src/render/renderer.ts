@@ -27,6 +27,7 @@ import {
   SURFACE_UNMASKED_PASS,
 } from './pass-states.js';
 import { ReflectionLevel } from './reflection-level.js';
+import { ShadowCache } from './shadow-cache.js';
 
 /** How reflections are kept inside their mirrors. */
 export type MaskingMode = 'stencil' | 'none';
@@ -79,6 +80,7 @@ export class Renderer {
   private readonly depthProgram: Program;
   private readonly panels: PanelProgram;
   private shadowTarget: ShadowTarget | null = null;
+  private readonly shadowCache = new ShadowCache();
   private readonly context: FrameContext;
   private readonly levels: ReflectionLevel[] = [];
 
@@ -176,9 +178,14 @@ export class Renderer {
       this.shadowTarget = device.shared(`shadow-map-${size}`, () => new ShadowTarget(device, size));
     }
     this.lit.setShadowMapSize(size);
+    // A paused scene seen from a moving camera keeps last frame's map: same light, same casters.
+    const target = this.shadowTarget;
+    if (!this.shadowCache.record(this.light.viewProjection, this.scene.objects) && target.drawnBy === this) return;
+    target.drawnBy = this;
+    this.device.stats.shadowPasses++;
     const state = this.device.state;
     const gl = this.device.gl;
-    state.bindFramebuffer(this.shadowTarget.framebuffer);
+    state.bindFramebuffer(target.framebuffer);
     state.setViewport(0, 0, size, size);
     state.disableScissor();
     state.setFrontFaceClockwise(false);

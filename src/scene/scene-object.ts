@@ -14,7 +14,10 @@ import type { DrawContext } from './draw-context.js';
 export interface SceneObject {
   /** Hidden objects are skipped in every pass. */
   visible: boolean;
-  /** Whether the object is drawn into the shadow map. */
+  /**
+   * Whether the object is drawn into the shadow map. The renderer keeps the map while the built-in
+   * objects and the light stay put; a custom object that casts shadows makes it draw every frame.
+   */
   castsShadow: boolean;
   /**
    * Writes the world-space bounding sphere (x, y, z, radius) for frustum culling.

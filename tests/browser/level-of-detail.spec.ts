@@ -18,14 +18,16 @@ async function triangles(page: Page): Promise<number> {
 test('a distant teapot is drawn with the coarse mesh, a close one with the full mesh', async ({ page }) => {
   const problems = await openBlankPage(page);
   // Close: the teapot's image is far above 50 px in radius, in the view and in the floor.
-  await mountElement(page, 'paused time="1" camera-orbit="30 25 3.2"');
+  // Shadows off: the shadow pass (always the full mesh, and kept while nothing moves) is not counted.
+  await mountElement(page, 'paused time="1" shadows="off" camera-orbit="30 25 3.2"');
   const near = await triangles(page);
   // Further: still the whole floor mirror in view, the teapot's image now under 50 px in radius.
   await setAttributes(page, { 'camera-orbit': '30 25 12' });
   const far = await triangles(page);
-  // Main view and reflection both switch: 2 x (4,032 - 992) fewer triangles, shadow pass unchanged.
+  // Main view and reflection both switch: 2 x (4,032 - 992) fewer triangles.
   expect(near - far).toBe(2 * (FULL - COARSE));
-  expect(far).toBeGreaterThanOrEqual(FULL + 2 * COARSE);
+  expect(near).toBeGreaterThanOrEqual(2 * FULL);
+  expect(far).toBeLessThan(2 * FULL);
   await setAttributes(page, { 'camera-orbit': '30 25 3.2' });
   expect(await triangles(page)).toBe(near);
   expect(problems).toEqual([]);
