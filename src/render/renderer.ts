@@ -217,7 +217,7 @@ export class Renderer {
       const state = this.device.state;
       if (visibility === 'back' || depth >= this.settings.recursion) {
         state.setScissor(level.rect[0], level.rect[1], level.rect[2], level.rect[3]);
-        if (visibility === 'front' && depth > 0 && keepsAll(level.discardPlane)) this.drawLimitPanel(depth, mirror);
+        if (visibility === 'front' && keepsAll(level.discardPlane)) this.drawLimitPanel(depth, mirror);
         else this.drawPanel(depth, mirror);
         continue;
       }

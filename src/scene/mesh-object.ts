@@ -133,10 +133,11 @@ export class MeshObject implements SceneObject {
       this.gpuMesh(context.device, this.geometry, this.meshes).draw();
       return;
     }
-    const coarse = this.coarseGeometry !== null && context.pixelRadius < COARSE_BELOW_PIXEL_RADIUS;
-    const mesh = coarse
-      ? this.gpuMesh(context.device, this.coarseGeometry!, this.coarseMeshes)
-      : this.gpuMesh(context.device, this.geometry, this.meshes);
+    const coarse = this.coarseGeometry;
+    const mesh =
+      coarse && context.pixelRadius < COARSE_BELOW_PIXEL_RADIUS
+        ? this.gpuMesh(context.device, coarse, this.coarseMeshes)
+        : this.gpuMesh(context.device, this.geometry, this.meshes);
     context.lit.bindPass(context);
     context.lit.setDraw(model, this.material, context.clipPlane);
     mesh.draw();
@@ -144,7 +145,7 @@ export class MeshObject implements SceneObject {
 
   releaseGPU(device: GLDevice): void {
     if (this.meshes.delete(device)) device.meshes.release(this.geometry);
-    if (this.coarseMeshes.delete(device)) device.meshes.release(this.coarseGeometry!);
+    if (this.coarseGeometry && this.coarseMeshes.delete(device)) device.meshes.release(this.coarseGeometry);
   }
 
   private gpuMesh(device: GLDevice, geometry: MeshData, meshes: Map<GLDevice, GpuMesh>): GpuMesh {
