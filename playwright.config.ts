@@ -40,7 +40,9 @@ export default defineConfig({
     },
   },
   webServer: {
-    command: `npx vite --host 127.0.0.1 --port ${port} --strictPort`,
+    // --bypass-lock: Vite 8 refuses a second dev server of one project (its command lock), which
+    // would stop `npm test` while `npm start` runs; the strict port already keeps test servers apart.
+    command: `npx vite --host 127.0.0.1 --port ${port} --strictPort --bypass-lock`,
     url: `http://127.0.0.1:${port}/tests/browser/pages/stencil.html`,
     reuseExistingServer: !process.env.CI,
     timeout: 60_000,
