@@ -1,5 +1,6 @@
 import { existsSync } from 'node:fs';
 import { defineConfig } from '@playwright/test';
+import { testServerCommand } from './tests/browser/helpers/test-server';
 
 // Debian's Chromium where it exists (browsers cannot be downloaded on our machines),
 // PLANAR_MIRROR_CHROMIUM to override, Playwright's own browser elsewhere.
@@ -40,9 +41,7 @@ export default defineConfig({
     },
   },
   webServer: {
-    // --bypass-lock: Vite 8 refuses a second dev server of one project (its command lock), which
-    // would stop `npm test` while `npm start` runs; the strict port already keeps test servers apart.
-    command: `npx vite --host 127.0.0.1 --port ${port} --strictPort --bypass-lock`,
+    command: testServerCommand(port),
     url: `http://127.0.0.1:${port}/tests/browser/pages/stencil.html`,
     reuseExistingServer: !process.env.CI,
     timeout: 60_000,

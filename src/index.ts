@@ -1,13 +1,14 @@
-// planar-mirror's public API. Importing this module defines the elements (in a browser).
+// planar-mirror's public API: what a page needs. Importing this module defines the elements
+// (in a browser; in Node it only exports). The renderer, the math and the geometry builders are
+// on the `planar-mirror/core` subpath (src/core.ts), which defines nothing.
 import './define.js';
 
 export { defineElements } from './define.js';
-export { PlanarMirrorElement, MAX_PIXEL_RATIO, type ScenePreset, type PlanarMirrorDebugInfo } from './element/planar-mirror-element.js';
+export { PlanarMirrorElement, type ScenePreset, type PlanarMirrorDebugInfo } from './element/planar-mirror-element.js';
 export { MirrorSurfaceElement } from './element/mirror-surface-element.js';
 export type { PlanarMirrorErrorDetail } from './element/report-error.js';
-export { CONTROL_KEYS } from './element/camera-controls.js';
-export { Mirror, CLIPPING_MODES, type ClippingMode, type MirrorOptions } from './render/mirror.js';
-export { Renderer, MAX_RECURSION, MASKING_MODES, type MaskingMode, type RendererSettings } from './render/renderer.js';
+export type { Mirror, ClippingMode, MirrorOptions } from './render/mirror.js';
+export { MAX_RECURSION, type MaskingMode } from './render/renderer.js';
 export { Scene } from './scene/scene.js';
 export type { SceneObject } from './scene/scene-object.js';
 export type { DrawContext, PassKind } from './scene/draw-context.js';
@@ -18,5 +19,5 @@ export type { LitMaterial } from './scene/lit-program.js';
 export type { FrameStats } from './gl/gl-device.js';
 export { PlanarMirrorError } from './errors.js';
 export { WebGLUnavailableError } from './gl/webgl-unavailable-error.js';
-export * from './math/index.js';
-export * from './geometry/index.js';
+export type { ParseOBJOptions } from './geometry/obj.js';
+export type { MeshData } from './geometry/mesh-data.js';

@@ -5,17 +5,6 @@ export interface Orbit {
   distance: number;
 }
 
-/** Keys that orbit and zoom when the element has focus (documented in the README). */
-export const CONTROL_KEYS = Object.freeze({
-  ArrowLeft: 'orbit left',
-  ArrowRight: 'orbit right',
-  ArrowUp: 'orbit up',
-  ArrowDown: 'orbit down',
-  '+': 'zoom in',
-  '=': 'zoom in',
-  '-': 'zoom out',
-});
-
 const KEY_STEP_DEGREES = 5;
 const KEY_ZOOM = 1.1;
 const DRAG_DEGREES_PER_PIXEL = 0.4;

@@ -100,6 +100,8 @@ test('the tarball holds dist/, the manifest and the licence, and no tests', asyn
     'package/custom-elements.json',
     'package/dist/index.js',
     'package/dist/index.d.ts',
+    'package/dist/core.js',
+    'package/dist/core.d.ts',
     'package/dist/index.js.map',
     'package/dist/define.js',
     'package/dist/planar-mirror.bundle.js',
@@ -116,18 +118,32 @@ test('the tarball holds dist/, the manifest and the licence, and no tests', asyn
 test('Node imports the package without a DOM (server-side rendering)', async () => {
   const script = `
     const m = await import('planar-mirror');
+    const core = await import('planar-mirror/core');
     await import('planar-mirror/define');
     const manifest = await import('planar-mirror/custom-elements.json', { with: { type: 'json' } });
     console.log(JSON.stringify({
       element: typeof m.PlanarMirrorElement,
       surface: typeof m.MirrorSurfaceElement,
-      plane: Array.from(m.parsePlane('0 2 0 0')),
+      plane: Array.from(core.normalizePlane(new Float32Array(4), [0, 2, 0, 0])),
+      renderer: typeof core.Renderer,
+      // The main entry is what a page needs; the engine and the math are on the subpath.
+      mainHasMath: 'normalizePlane' in m || 'Renderer' in m,
+      coreDefines: 'PlanarMirrorElement' in core,
       manifest: manifest.default.schemaVersion,
       bundle: import.meta.resolve('planar-mirror/bundle').endsWith('/dist/planar-mirror.bundle.js'),
     }));`;
   const { stdout, stderr } = await sh('node', ['--input-type=module', '-e', script], consumer);
   const result = JSON.parse(stdout.trim().split('\n').pop() ?? '');
-  expect(result).toEqual({ element: 'function', surface: 'function', plane: [0, 1, 0, 0], manifest: expect.any(String), bundle: true });
+  expect(result).toEqual({
+    element: 'function',
+    surface: 'function',
+    plane: [0, 1, 0, 0],
+    renderer: 'function',
+    mainHasMath: false,
+    coreDefines: false,
+    manifest: expect.any(String),
+    bundle: true,
+  });
   expect(stderr).not.toMatch(/Error/);
 });
 
