@@ -42,6 +42,7 @@ export default defineConfig({
   },
   webServer: {
     command: testServerCommand(port),
+    env: { PLANAR_MIRROR_TEST_SERVER: '1' },
     url: `http://127.0.0.1:${port}/tests/browser/pages/stencil.html`,
     reuseExistingServer: !process.env.CI,
     timeout: 60_000,

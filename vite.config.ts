@@ -38,7 +38,14 @@ export default defineConfig({
   // Relative asset URLs: the built site works from any folder of a static server.
   base: './',
   plugins: [customElementsManifest()],
-  server: { host: '127.0.0.1', port: 5173, strictPort: false },
+  server: {
+    host: '127.0.0.1',
+    port: 5173,
+    strictPort: false,
+    // The browser tests' server (playwright.config.ts) runs without hot reload: a page under test
+    // must not reload itself because a source file was saved meanwhile.
+    hmr: process.env.PLANAR_MIRROR_TEST_SERVER ? false : undefined,
+  },
   preview: { host: '127.0.0.1' },
   build: {
     outDir: 'dist-site',

@@ -1,4 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
+import { installFrameReader } from './helpers/frame-reader';
 
 // The docs site (npm start; npm run build:site) as a visitor meets it: every page loads with no
 // console error, links the others, and its live elements draw; the reference lists every
@@ -37,23 +38,13 @@ async function waitForViews(page: Page): Promise<number> {
   return Number(await handle.jsonValue());
 }
 
-/**
- * Reads the view's pixels through `toDataURL()` (as helpers/element-page.ts readPixels does) and
- * keeps them in the page under `key`: comparing there spares sending the images to the test.
- */
+/** Reads the view's pixels (helpers/frame-reader.ts) and keeps them in the page under `key`: comparing there spares sending the images to the test. */
 async function keepFrame(page: Page, key: string): Promise<void> {
+  await installFrameReader(page);
   await page.evaluate(async (key) => {
-    const element = document.querySelector('planar-mirror')!;
-    const image = new Image();
-    image.src = element.toDataURL();
-    await image.decode();
-    const canvas = document.createElement('canvas');
-    canvas.width = image.width;
-    canvas.height = image.height;
-    const context = canvas.getContext('2d')!;
-    context.drawImage(image, 0, 0);
+    const frame = await window.planarMirrorFrame!(document.querySelector('planar-mirror')!);
     const store = ((window as unknown as { docsFrames?: Record<string, Uint8ClampedArray> }).docsFrames ??= {});
-    store[key] = context.getImageData(0, 0, image.width, image.height).data;
+    store[key] = frame.data;
   }, key);
 }
 

@@ -1,6 +1,7 @@
 import type { Page } from '@playwright/test';
 import { mat4, vec3, vec4 } from 'gl-matrix';
 import { OrbitCamera } from '../../../src/render/orbit-camera';
+import { installFrameReader } from './frame-reader';
 
 /** Test canvases are small: the software rasterizer is slow. */
 export const WIDTH = 160;
@@ -52,20 +53,12 @@ export async function setAttributes(page: Page, attributes: Record<string, strin
 }
 
 /** Draws a frame now and reads it back through the element's `toDataURL()`. */
-export async function readPixels(page: Page): Promise<Pixels> {
-  return page.evaluate(async () => {
-    const element = document.querySelector('planar-mirror')!;
-    const image = new Image();
-    image.src = element.toDataURL();
-    await image.decode();
-    const canvas = document.createElement('canvas');
-    canvas.width = image.width;
-    canvas.height = image.height;
-    const context = canvas.getContext('2d')!;
-    context.drawImage(image, 0, 0);
-    const data = context.getImageData(0, 0, image.width, image.height).data;
-    return { width: image.width, height: image.height, data: Array.from(data) };
-  });
+export async function readPixels(page: Page, selector = 'planar-mirror'): Promise<Pixels> {
+  await installFrameReader(page);
+  return page.evaluate(async (selector) => {
+    const frame = await window.planarMirrorFrame!(document.querySelector(selector)!);
+    return { width: frame.width, height: frame.height, data: Array.from(frame.data) };
+  }, selector);
 }
 
 export function pixelAt(pixels: Pixels, x: number, y: number): [number, number, number] {

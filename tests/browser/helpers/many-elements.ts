@@ -1,4 +1,5 @@
 import type { Page } from '@playwright/test';
+import { installFrameReader } from './frame-reader';
 
 /** What the page reports about one element's current frame (computed in the page: small). */
 export interface FrameSummary {
@@ -37,18 +38,12 @@ export async function mountMany(
 
 /** Draws each selected element's frame now (toDataURL) and summarises it. */
 export async function summarise(page: Page, selector = 'planar-mirror'): Promise<FrameSummary[]> {
+  await installFrameReader(page);
   return page.evaluate(async (selector) => {
     const out: FrameSummary[] = [];
     for (const element of [...document.querySelectorAll(selector)] as HTMLElementTagNameMap['planar-mirror'][]) {
-      const image = new Image();
-      image.src = element.toDataURL();
-      await image.decode();
-      const canvas = document.createElement('canvas');
-      canvas.width = image.width;
-      canvas.height = image.height;
-      const context = canvas.getContext('2d')!;
-      context.drawImage(image, 0, 0);
-      const data = context.getImageData(0, 0, image.width, image.height).data;
+      const image = await window.planarMirrorFrame!(element);
+      const data = image.data;
       let warm = 0;
       const sums = new Array<number>(48).fill(0);
       const counts = new Array<number>(48).fill(0);
