@@ -2,6 +2,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
+import { siteChrome } from './site/site-chrome.ts';
 
 // The dev server hosts the docs site (the playground at index.html, the other pages in site/)
 // and the browser-test pages (tests/browser/pages). It listens on 127.0.0.1 only.
@@ -37,7 +38,7 @@ const page = (path: string): string => fileURLToPath(new URL(path, import.meta.u
 export default defineConfig({
   // Relative asset URLs: the built site works from any folder of a static server.
   base: './',
-  plugins: [customElementsManifest()],
+  plugins: [customElementsManifest(), siteChrome()],
   server: {
     host: '127.0.0.1',
     port: 5173,

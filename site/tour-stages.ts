@@ -1,5 +1,6 @@
-// The technique tour's stages (docs/TECHNIQUE.md): for each, the attributes that show it, and the
-// attributes that switch its fix off and on. `null` removes an attribute (its default).
+// The technique's stages (docs/TECHNIQUE.md), for the tour and the playground: for each, the
+// attributes that show it, and the attributes that switch its fix off and on. `null` removes an
+// attribute (its default).
 
 export type Attributes = Readonly<Record<string, string | null>>;
 
@@ -7,6 +8,8 @@ export interface TourStage {
   /** Matches the `data-stage` of the stage's article in tour.html. */
   id: string;
   title: string;
+  /** One or two sentences on what the stage adds (the playground shows it beside its picker). */
+  explanation: string;
   /** Applied when the stage is picked; every other attribute in MANAGED goes back to its default. */
   attributes: Attributes;
   /** The fix, off and on. */
@@ -33,6 +36,8 @@ export const TOUR_STAGES: readonly TourStage[] = Object.freeze<TourStage[]>([
   {
     id: 'reflection',
     title: '1. The reflected object',
+    explanation:
+      'The scene is drawn a second time through the reflection matrix R (winding flipped); with alpha 0 and no mask you see only the mirror image, wherever it projects.',
     attributes: { clipping: 'none', shadows: 'off', 'camera-orbit': LOW_CAMERA, time: TEAPOT_HIGH },
     off: { alpha: '1', masking: 'stencil' },
     on: { alpha: '0', masking: 'none' },
@@ -43,6 +48,8 @@ export const TOUR_STAGES: readonly TourStage[] = Object.freeze<TourStage[]>([
   {
     id: 'blending',
     title: '2. Blending the surface over it',
+    explanation:
+      'The floor is drawn over the reflection with alpha blending (alpha 0.4), so the reflection shows through it, but it still spills outside the floor.',
     attributes: { masking: 'none', clipping: 'none', shadows: 'off', 'camera-orbit': LOW_CAMERA, time: TEAPOT_HIGH },
     off: { alpha: '0' },
     on: { alpha: '0.4' },
@@ -53,6 +60,8 @@ export const TOUR_STAGES: readonly TourStage[] = Object.freeze<TourStage[]>([
   {
     id: 'stencil',
     title: '3. The stencil mask',
+    explanation:
+      'The mirror’s visible pixels are tagged in the stencil buffer and the reflected pass is drawn only where the stencil is 1: nothing leaks past the floor’s edge.',
     attributes: { alpha: '0.4', clipping: 'none', shadows: 'off', 'camera-orbit': LOW_CAMERA, time: TEAPOT_HIGH },
     off: { masking: 'none' },
     on: { masking: 'stencil' },
@@ -63,6 +72,8 @@ export const TOUR_STAGES: readonly TourStage[] = Object.freeze<TourStage[]>([
   {
     id: 'clipping',
     title: '4. Oblique near-plane clipping',
+    explanation:
+      'The projection’s near plane is replaced by the mirror plane (Lengyel), so nothing below the floor can appear in the reflection: the teapot dips through the floor here; compare with clipping “none”.',
     attributes: { alpha: '0.4', masking: 'stencil', shadows: 'off', 'camera-orbit': '30 22 8', time: TEAPOT_LOWEST },
     off: { clipping: 'none' },
     on: { clipping: 'oblique' },
@@ -74,6 +85,8 @@ export const TOUR_STAGES: readonly TourStage[] = Object.freeze<TourStage[]>([
   {
     id: 'shadows',
     title: '5. Shadows',
+    explanation:
+      'A depth pass from the light fills a shadow map; the lit pass (and the reflection, looked up at the unreflected point p) compares against it with PCF filtering.',
     attributes: { alpha: '0.4', masking: 'stencil', clipping: 'oblique', 'camera-orbit': '30 35 8', time: TEAPOT_HIGH },
     off: { shadows: 'off' },
     on: { shadows: null },
@@ -84,6 +97,8 @@ export const TOUR_STAGES: readonly TourStage[] = Object.freeze<TourStage[]>([
   {
     id: 'recursion',
     title: '6. Mirrors seeing mirrors',
+    explanation:
+      'Two walls face each other: at depth k the stencil counts k mirrors, and the scene is drawn through the product of their reflections, clipped at the innermost mirror.',
     attributes: { alpha: '0.4', 'camera-orbit': '31 5 10.5', 'camera-target': '-3 1 0', size: '6 24', time: TEAPOT_HIGH },
     off: { recursion: '1' },
     on: { recursion: '3' },
