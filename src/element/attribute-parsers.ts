@@ -1,15 +1,18 @@
 import { PlanarMirrorError } from '../errors.js';
 import { parseNumberList } from '../math/number-list.js';
+import { quoteText } from '../quote-text.js';
+import { MAX_CAMERA_DISTANCE } from '../render/orbit-camera.js';
 
 // Parsers for the element's attribute text. Each returns the typed value or throws a
 // PlanarMirrorError naming the attribute, the value and what is allowed; the element turns
-// that into a warning and an `error` event and keeps the last good value.
+// that into a warning and an `error` event and keeps the last good value. Messages quote at
+// most 200 characters of the value (quoteText), so a 1 MB value gives a short warning.
 
 /** A number from `min` to `max`, e.g. alpha="0.4". */
 export function parseNumberInRange(text: string, attribute: string, min: number, max: number): number {
   const [value] = parseNumberList(text, 1, attribute);
   if (value < min || value > max) {
-    throw new PlanarMirrorError(`${attribute} ${JSON.stringify(text)} must be from ${min} to ${max}`);
+    throw new PlanarMirrorError(`${attribute} ${quoteText(text)} must be from ${min} to ${max}`);
   }
   return value;
 }
@@ -19,7 +22,7 @@ export function parseChoice<T extends string>(text: string, attribute: string, a
   const word = text.trim().toLowerCase();
   if ((allowed as readonly string[]).includes(word)) return word as T;
   throw new PlanarMirrorError(
-    `${attribute} ${JSON.stringify(text)} is not one of ${allowed.map((a) => JSON.stringify(a)).join(', ')}`,
+    `${attribute} ${quoteText(text)} is not one of ${allowed.map((a) => JSON.stringify(a)).join(', ')}`,
   );
 }
 
@@ -31,13 +34,13 @@ export function parseSwitch(text: string, attribute: string): boolean {
   const word = text.trim().toLowerCase();
   if (TRUE_WORDS.includes(word)) return true;
   if (FALSE_WORDS.includes(word)) return false;
-  throw new PlanarMirrorError(`${attribute} ${JSON.stringify(text)} must be on/off (or true/false)`);
+  throw new PlanarMirrorError(`${attribute} ${quoteText(text)} must be on/off (or true/false)`);
 }
 
 /** A whole number from `min` to `max`. */
 export function parseInteger(text: string, attribute: string, min: number, max: number): number {
   const value = parseNumberInRange(text, attribute, min, max);
-  if (!Number.isInteger(value)) throw new PlanarMirrorError(`${attribute} ${JSON.stringify(text)} must be a whole number`);
+  if (!Number.isInteger(value)) throw new PlanarMirrorError(`${attribute} ${quoteText(text)} must be a whole number`);
   return value;
 }
 
@@ -45,7 +48,7 @@ export function parseInteger(text: string, attribute: string, min: number, max: 
 export function parseShadowMapSize(text: string, attribute: string): number {
   const value = parseInteger(text, attribute, 128, 4096);
   if ((value & (value - 1)) !== 0) {
-    throw new PlanarMirrorError(`${attribute} ${JSON.stringify(text)} must be a power of two (256, 512, 1024, 2048...)`);
+    throw new PlanarMirrorError(`${attribute} ${quoteText(text)} must be a power of two (256, 512, 1024, 2048...)`);
   }
   return value;
 }
@@ -54,7 +57,7 @@ export function parseShadowMapSize(text: string, attribute: string): number {
 export function parseVector3(text: string, attribute: string): [number, number, number] {
   const [x, y, z] = parseNumberList(text, 3, attribute);
   if (!Number.isFinite(Math.fround(x)) || !Number.isFinite(Math.fround(y)) || !Number.isFinite(Math.fround(z))) {
-    throw new PlanarMirrorError(`${attribute} ${JSON.stringify(text)}: each number must be within ±3.4e38 (float32)`);
+    throw new PlanarMirrorError(`${attribute} ${quoteText(text)}: each number must be within ±3.4e38 (float32)`);
   }
   return [x, y, z];
 }
@@ -63,7 +66,7 @@ export function parseVector3(text: string, attribute: string): [number, number, 
 export function parseDirection(text: string, attribute: string): [number, number, number] {
   const v = parseVector3(text, attribute);
   if (Math.hypot(v[0], v[1], v[2]) < 1e-8) {
-    throw new PlanarMirrorError(`${attribute} ${JSON.stringify(text)} must not be the zero vector`);
+    throw new PlanarMirrorError(`${attribute} ${quoteText(text)} must not be the zero vector`);
   }
   return v;
 }
@@ -72,10 +75,10 @@ export function parseDirection(text: string, attribute: string): [number, number
 export function parseCameraOrbit(text: string, attribute: string): [number, number, number] {
   const [azimuth, elevation, distance] = parseNumberList(text, 3, attribute);
   if (elevation < -89 || elevation > 89) {
-    throw new PlanarMirrorError(`${attribute} ${JSON.stringify(text)}: elevation must be from -89 to 89 degrees`);
+    throw new PlanarMirrorError(`${attribute} ${quoteText(text)}: elevation must be from -89 to 89 degrees`);
   }
-  if (distance <= 0 || distance > 1000) {
-    throw new PlanarMirrorError(`${attribute} ${JSON.stringify(text)}: distance must be above 0 and at most 1000`);
+  if (distance <= 0 || distance > MAX_CAMERA_DISTANCE) {
+    throw new PlanarMirrorError(`${attribute} ${quoteText(text)}: distance must be above 0 and at most ${MAX_CAMERA_DISTANCE}`);
   }
   return [azimuth, elevation, distance];
 }

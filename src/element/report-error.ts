@@ -1,4 +1,5 @@
 import { ERROR_PREFIX } from '../errors.js';
+import { clipText, quoteText } from '../quote-text.js';
 
 /** What an `error` event carries in its `detail`. */
 export interface PlanarMirrorErrorDetail {
@@ -7,7 +8,7 @@ export interface PlanarMirrorErrorDetail {
   message: string;
   /** For type 'attribute': the attribute (or property) name. */
   attribute?: string;
-  /** For type 'attribute': the rejected value, as given. */
+  /** For type 'attribute': the rejected value, as given (cut to 200 characters, with its length, when longer). */
   value?: string;
 }
 
@@ -17,9 +18,11 @@ export interface PlanarMirrorErrorDetail {
  * (not bubbling, as model-viewer's) whose detail says the same.
  */
 export function reportError(host: HTMLElement, detail: PlanarMirrorErrorDetail): void {
-  const where = detail.attribute === undefined ? '' : ` ${detail.attribute}=${JSON.stringify(detail.value ?? '')}`;
+  const where = detail.attribute === undefined ? '' : ` ${detail.attribute}=${quoteText(detail.value ?? '')}`;
   console.warn(`<${host.localName}>${where}: ${detail.message}`);
-  host.dispatchEvent(new CustomEvent<PlanarMirrorErrorDetail>('error', { detail }));
+  // A 1 MB value is not repeated whole: the event carries its start and its length.
+  const sent = detail.value === undefined ? detail : { ...detail, value: clipText(detail.value) };
+  host.dispatchEvent(new CustomEvent<PlanarMirrorErrorDetail>('error', { detail: sent }));
 }
 
 /** The message of anything thrown, without our prefix (the warning adds context of its own). */

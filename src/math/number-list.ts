@@ -1,17 +1,22 @@
 import { PlanarMirrorError } from '../errors.js';
+import { quoteText } from '../quote-text.js';
+import { isSpace, parseDecimal } from './decimal-syntax.js';
 
-/** One separator: a comma with optional spaces around it, or a run of whitespace. */
-const SEPARATOR = /\s*,\s*|\s+/;
-
-/** A plain decimal number: optional sign, digits with an optional point, optional exponent. */
-const DECIMAL = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
+/**
+ * The longest text a number list may be: no list of a few numbers needs more, and a longer
+ * value (a 1 MB attribute) is refused before it is read.
+ */
+export const NUMBER_LIST_MAX_LENGTH = 4096;
 
 const ALLOWED = 'decimal numbers such as 1, -0.5, +2 or 1e-3, separated by spaces and/or commas';
+const COMMA = 0x2c;
 
 /**
  * Parses exactly `count` finite numbers separated by whitespace and/or single commas
  * ("0 1 0 0", "0,1,0,0", " 0, 1 ,0 0 "). Hex, units, `NaN`, `Infinity` and empty entries
  * ("0,,1") are rejected. This allocates: it is an attribute parser, not per-frame code.
+ * It reads each character once (no backtracking), and refuses text over
+ * {@link NUMBER_LIST_MAX_LENGTH} characters up front; messages quote at most 200 characters.
  *
  * @param text the text to parse
  * @param count how many numbers it must hold
@@ -22,18 +27,37 @@ export function parseNumberList(text: string, count: number, what: string): numb
   if (typeof text !== 'string') {
     throw new PlanarMirrorError(`${what} must be a string of ${count} numbers, got ${String(text)}`);
   }
-  const quoted = JSON.stringify(text);
-  const trimmed = text.trim();
-  const tokens = trimmed === '' ? [] : trimmed.split(SEPARATOR);
+  const quoted = quoteText(text);
+  if (text.length > NUMBER_LIST_MAX_LENGTH) {
+    throw new PlanarMirrorError(
+      `${what} ${quoted} is longer than ${NUMBER_LIST_MAX_LENGTH} characters (allowed: ${count} ${ALLOWED})`,
+    );
+  }
+  let end = text.length;
+  while (end > 0 && isSpace(text.charCodeAt(end - 1))) end--;
+  let i = 0;
+  while (i < end && isSpace(text.charCodeAt(i))) i++;
   const values: number[] = [];
-  for (const token of tokens) {
-    const value = DECIMAL.test(token) ? Number(token) : NaN;
+  // Entries and separators alternate: an entry (possibly empty, which is an error) runs to the
+  // next space or comma; a separator is a run of spaces with at most one comma in it.
+  while (i < end) {
+    const start = i;
+    while (i < end && !isSpace(text.charCodeAt(i)) && text.charCodeAt(i) !== COMMA) i++;
+    const value = parseDecimal(text, start, i);
     if (!Number.isFinite(value)) {
       throw new PlanarMirrorError(
-        `${what} ${quoted}: ${JSON.stringify(token)} is not a finite number (allowed: ${ALLOWED})`,
+        `${what} ${quoted}: ${quoteText(text.slice(start, i))} is not a finite number (allowed: ${ALLOWED})`,
       );
     }
     values.push(value);
+    while (i < end && isSpace(text.charCodeAt(i))) i++;
+    if (i < end && text.charCodeAt(i) === COMMA) {
+      i++;
+      while (i < end && isSpace(text.charCodeAt(i))) i++;
+      if (i === end) {
+        throw new PlanarMirrorError(`${what} ${quoted}: "" is not a finite number (allowed: ${ALLOWED})`);
+      }
+    }
   }
   if (values.length !== count) {
     throw new PlanarMirrorError(

@@ -3,8 +3,11 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
 import { computeBounds } from '../../src/geometry/mesh-data';
-import { parseOBJ } from '../../src/geometry/obj';
+import { OBJ_DEFAULT_MAX_TRIANGLES, parseOBJ } from '../../src/geometry/obj';
+import { OBJParser } from '../../src/geometry/obj-parser';
 import { expectWellFormed, windingAgreement } from './geometry-checks';
+import { gridOBJ } from './helpers/obj-text';
+import { doublingRatio, medianMs } from './helpers/timing';
 
 const TRIANGLE = 'v 0 0 0\nv 1 0 0\nv 0 1 0\n';
 
@@ -185,10 +188,128 @@ describe('parseOBJ: limits', () => {
     expect(() => parseOBJ(emoji, { maxBytes: emoji.length + 1 })).toThrow('larger than maxBytes');
   });
 
+  it('rejects more triangles than maxTriangles, counting a polygon as its fan', () => {
+    expect(parseOBJ(`${TRIANGLE}v 1 1 0\nf 1 2 4 3\n`, { maxTriangles: 2 }).indices.length).toBe(6);
+    expect(parseError(`${TRIANGLE}v 1 1 0\nf 1 2 4 3\nf 1 2 3\n`, { maxTriangles: 2 }).message)
+      .toContain('line 6: the faces make more than maxTriangles (2) triangles: "f 1 2 3"');
+    expect(parseError(`${TRIANGLE}f 1 2 3 1 2\n`, { maxTriangles: 2 }).message).toContain('line 4: the faces make more than maxTriangles (2)');
+  });
+
+  it(`refuses "f 1 2 3" repeated 4 million times (32 MB) at the default cap of ${OBJ_DEFAULT_MAX_TRIANGLES} triangles`, () => {
+    const text = `${TRIANGLE}${'f 1 2 3\n'.repeat(4_000_000)}`;
+    expect(parseError(text).message).toContain(
+      `line ${OBJ_DEFAULT_MAX_TRIANGLES + 4}: the faces make more than maxTriangles (${OBJ_DEFAULT_MAX_TRIANGLES}) triangles`);
+  }, 120_000);
+
+  it('refuses one face of 10 million corners at the corner that passes the cap', () => {
+    const face = (corners: number) => `${TRIANGLE}f ${'1 2 3 '.repeat(corners / 3)}\n`;
+    expect(parseError(face(10_000_000)).message).toContain(
+      `line 4: the faces make more than maxTriangles (${OBJ_DEFAULT_MAX_TRIANGLES}) triangles: "f 1 2 3 1 2 3`);
+    // Refused at the corner that passes the limit, before the rest of the face has arrived.
+    const parser = new OBJParser({ maxVertices: 10, maxTriangles: 1000 });
+    parser.push(`${TRIANGLE}f`);
+    let pieces = 0;
+    expect(() => {
+      for (; pieces < 10_000; pieces++) parser.push(' 1 2 3 1 2 3 1 2 3 1'); // 10 corners a piece
+    }).toThrow('line 4: the faces make more than maxTriangles (1000) triangles');
+    expect(pieces).toBe(100); // corner 1002 (triangle 1001) ends in the 101st piece
+  }, 120_000);
+
   it('rejects bad options and non-string input', () => {
+    expect(() => parseOBJ(TRIANGLE, { maxTriangles: 0 })).toThrow('options.maxTriangles must be an integer');
     expect(() => parseOBJ(TRIANGLE, { maxVertices: 0 })).toThrow('options.maxVertices must be an integer');
     expect(() => parseOBJ(TRIANGLE, { maxBytes: -1 })).toThrow('options.maxBytes must be an integer');
     expect(() => parseOBJ(42 as unknown as string)).toThrow('expected the file\'s text as a string, got number');
+  });
+});
+
+describe('parseOBJ: time linear in the input', () => {
+  // Each "2x the input takes <= 2.5x the time" compares medians of 5 runs of inputs that take
+  // milliseconds; the regular expressions and re-joined lines this replaced were quadratic.
+  it('reads 160,000 lines ending in a backslash in well under a second (was 28 s)', () => {
+    const text = `${TRIANGLE}f 1 2 3\n${'\\\n'.repeat(160_000)}`;
+    expect(medianMs(() => parseOBJ(text), 3)).toBeLessThan(1000);
+    expect(parseOBJ(text).indices.length).toBe(3);
+  }, 120_000);
+
+  it('continued lines: 2x the lines take at most 2.5x the time', () => {
+    const blank = (n: number) => `${TRIANGLE}f 1 2 3\n${'\\\n'.repeat(n)}`;
+    expect(doublingRatio(blank, (text) => parseOBJ(text), 500_000)).toBeLessThan(2.5);
+    // One face continued over n + 2 lines: 3n + 2 corners, 3n triangles.
+    const face = (n: number) => `${TRIANGLE}f 1 \\\n${'2 3 1 \\\n'.repeat(n)}2\n`;
+    expect(parseOBJ(face(1000)).indices.length).toBe(3 * 1000 * 3);
+    expect(doublingRatio(face, (text) => parseOBJ(text), 100_000)).toBeLessThan(2.5);
+  }, 120_000);
+
+  it('a long bad number: 80,000 digits are refused in milliseconds (was 13 s), quoted short', () => {
+    const text = `v ${'1'.repeat(80_000)}x 0 0\n`;
+    expect(medianMs(() => parseError(text), 3)).toBeLessThan(200);
+    const message = parseError(text).message;
+    expect(message).toContain('line 1: "111');
+    expect(message).toContain('…" is not a finite number');
+    expect(message.length).toBeLessThan(300);
+  });
+
+  it('long numbers: 2x the digits take at most 2.5x the time', () => {
+    const bad = (n: number) => `v ${'1'.repeat(n)}x 0 0\n`;
+    expect(doublingRatio(bad, (text) => parseError(text), 1_000_000)).toBeLessThan(2.5);
+    const bigIndex = (n: number) => `${TRIANGLE}f 1 2 ${'3'.repeat(n)}x\n`;
+    expect(doublingRatio(bigIndex, (text) => parseError(text), 1_000_000)).toBeLessThan(2.5);
+    // Valid long numbers too: a long fraction is rounded as Number() rounds it.
+    const long = (n: number) => `${TRIANGLE}v 0.${'3'.repeat(n)} 0 0\nf 1 2 4\n`;
+    expect(parseOBJ(long(1000)).positions[6]).toBe(Math.fround(1 / 3));
+    expect(doublingRatio(long, (text) => parseOBJ(text), 1_000_000)).toBeLessThan(2.5);
+  }, 120_000);
+
+  it('large valid files: 2x the vertices take at most 2.5x the time', () => {
+    expect(doublingRatio((n) => gridOBJ(n).text, (text) => parseOBJ(text), 2_000_000, 3)).toBeLessThan(2.5);
+  }, 120_000);
+});
+
+describe('OBJParser: text in pieces', () => {
+  /** The mesh, or the message, parseOBJ gives for `text`. */
+  const outcome = (parse: () => unknown) => {
+    try {
+      return JSON.stringify(parse(), (_key, value: unknown) => (ArrayBuffer.isView(value) ? Array.from(value as Float32Array) : value));
+    } catch (error) {
+      return (error as Error).message;
+    }
+  };
+  const inPieces = (text: string, cuts: readonly number[]) => () => {
+    const parser = new OBJParser({ maxVertices: 1000, maxTriangles: 1000 });
+    let start = 0;
+    for (const cut of [...cuts].sort((a, b) => a - b)) {
+      parser.push(text.slice(start, Math.max(start, cut)));
+      start = Math.max(start, cut);
+    }
+    parser.push(text.slice(start));
+    return parser.finish();
+  };
+
+  it('gives the same mesh or message wherever the text is cut, CR LF pairs and continuations included', () => {
+    const line = fc.constantFrom(
+      'v 0 0 0', 'v 1 0 0', 'v 0 1 0', 'v 1 1 0 1', 'vn 0 0 1', 'vt 0 0', 'f 1 2 3', 'f 1//1 2//1 3//1', 'f -3 -2 -1',
+      'f 1 2 3 4', 'f 1 2 \\', '3', '# comment \\', '', '   ', 'g x', 'v 1 x 2', 'f 1 9 2', 'q', '\\',
+    );
+    const breaks = fc.constantFrom('\n', '\r\n', '\r');
+    const text = fc.array(fc.tuple(line, breaks), { maxLength: 14 })
+      .map((lines) => `v 0 0 0\nv 1 0 0\nv 0 1 0\n${lines.map(([l, b]) => l + b).join('')}`);
+    fc.assert(fc.property(text, fc.array(fc.nat(200), { maxLength: 8 }), (obj, cuts) => {
+      expect(outcome(inPieces(obj, cuts))).toBe(outcome(() => parseOBJ(obj, { maxVertices: 1000, maxTriangles: 1000 })));
+    }), { numRuns: 1500 });
+  });
+
+  it('counts lines across pieces, a CR LF split between two pieces as one break', () => {
+    const parser = new OBJParser({ maxVertices: 10, maxTriangles: 10 });
+    for (const piece of ['v 0 0 0\r', '\nv 1 0 0\r', '\n', 'v 0 1 0\r\nf 1 2 3\r', '\nf 1 2 x']) parser.push(piece);
+    expect(() => parser.finish()).toThrow('parseOBJ: line 5: "x" has no valid vertex index: "f 1 2 x".');
+  });
+
+  it('refuses more pieces after finish()', () => {
+    const parser = new OBJParser({ maxVertices: 10, maxTriangles: 10 });
+    parser.push(`${TRIANGLE}f 1 2 3`);
+    expect(parser.finish().indices.length).toBe(3);
+    expect(() => parser.push('f 1 2 3')).toThrow(PlanarMirrorError);
   });
 });
 

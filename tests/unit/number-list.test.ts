@@ -1,8 +1,10 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
-import { parseNumberList } from '../../src/math/number-list';
+import { parseDecimal } from '../../src/math/decimal-syntax';
+import { NUMBER_LIST_MAX_LENGTH, parseNumberList } from '../../src/math/number-list';
 import { RUNS } from './helpers/arbitraries';
+import { doublingRatio, medianMs } from './helpers/timing';
 
 describe('parseNumberList', () => {
   it.each([
@@ -90,4 +92,59 @@ describe('parseNumberList', () => {
       { numRuns: RUNS },
     );
   });
+
+  it('reads in linear time: 2x the digits of a bad number take at most 2.5x the time', () => {
+    // The old pattern (\d+\.?\d*) tried every split of the digits: 2.3 s for 40,000 of them.
+    const bad = (n: number) => `${'1'.repeat(n)}x 0 0`;
+    const parseMany = (text: string) => {
+      for (let k = 0; k < 200; k++) expect(() => parseNumberList(text, 3, 'center')).toThrow(PlanarMirrorError);
+    };
+    expect(doublingRatio(bad, parseMany, 2000)).toBeLessThan(2.5);
+    const spaces = (n: number) => `1${' '.repeat(n)}2 , ${' ,'.repeat(n / 2)}`;
+    const spacedMany = (text: string) => {
+      for (let k = 0; k < 200; k++) expect(() => parseNumberList(text, 2, 'size')).toThrow(PlanarMirrorError);
+    };
+    expect(doublingRatio(spaces, spacedMany, 2000)).toBeLessThan(2.5);
+  }, 60_000);
+
+  it(`refuses text over ${NUMBER_LIST_MAX_LENGTH} characters up front, quoting 200 of them`, () => {
+    const text = `${'1'.repeat(40_000)}x 0 0`;
+    expect(medianMs(() => expect(() => parseNumberList(text, 3, 'up')).toThrow(PlanarMirrorError))).toBeLessThan(5);
+    const message = (() => {
+      try {
+        parseNumberList(`<img src=x onerror=alert(1)>${' '.repeat(1_000_000)}`, 4, 'plane');
+      } catch (error) {
+        return (error as Error).message;
+      }
+      return '';
+    })();
+    expect(message).toContain('plane "<img src=x onerror=alert(1)>');
+    expect(message).toContain(`…" (1000028 characters) is longer than ${NUMBER_LIST_MAX_LENGTH} characters`);
+    expect(message.length).toBeLessThan(400);
+    const longest = `${'0 '.repeat(NUMBER_LIST_MAX_LENGTH / 2 - 2)}0 1`;
+    expect(longest.length).toBe(NUMBER_LIST_MAX_LENGTH - 1);
+    expect(parseNumberList(longest, NUMBER_LIST_MAX_LENGTH / 2, 'list').at(-1)).toBe(1);
+  });
 });
+
+describe('parseDecimal', () => {
+  it('gives what Number() gives for every plain decimal, and NaN for anything else', () => {
+    const digits = fc.string({ unit: fc.constantFrom(...'0123456789'), maxLength: 25 });
+    const decimal = fc
+      .tuple(fc.constantFrom('', '+', '-'), digits, fc.constantFrom('', '.'), digits, fc.constantFrom('', 'e', 'E', 'e+', 'e-', 'E-'), fc.string({ unit: fc.constantFrom(...'0123456789'), maxLength: 4 }))
+      .map((parts) => parts.join(''));
+    const plain = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?$/; // unambiguous: safe to use as the reference
+    fc.assert(fc.property(fc.oneof(decimal, fc.string(), fc.double().map(String)), (text) => {
+      const expected = plain.test(text) ? Number(text) : NaN;
+      expect(Object.is(parseDecimal(text), expected)).toBe(true);
+    }), { numRuns: RUNS * 5 });
+  });
+
+  it('reads a range of the text, and rounds as Number() does at the edges of its fast path', () => {
+    expect(parseDecimal('v 1.5 2', 2, 5)).toBe(1.5);
+    for (const text of ['123456789012345', '1234567890123456', '0.1', '1e22', '1e23', '9007199254740993', '1e-22', '4.35', '-0', '.5e1', '5.e-1']) {
+      expect(Object.is(parseDecimal(text), Number(text))).toBe(true);
+    }
+  });
+});
+
