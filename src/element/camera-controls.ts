@@ -1,3 +1,5 @@
+import { MAX_CAMERA_DISTANCE } from '../render/orbit-camera.js';
+
 /** The orbit the controls move: degrees, degrees, units. */
 export interface Orbit {
   azimuth: number;
@@ -108,7 +110,8 @@ export class CameraControls {
   }
 
   private zoom(factor: number): void {
-    this.orbit.distance = Math.max(0.5, Math.min(1000, this.orbit.distance * factor));
+    // Out to the furthest distance camera-orbit accepts, so the two agree.
+    this.orbit.distance = Math.max(0.5, Math.min(MAX_CAMERA_DISTANCE, this.orbit.distance * factor));
     this.onChange();
   }
 

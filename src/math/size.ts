@@ -1,22 +1,36 @@
 import { PlanarMirrorError } from '../errors.js';
+import { quoteText } from '../quote-text.js';
 import { parseNumberList } from './number-list.js';
 
 /**
- * Parses a mirror size "width height" (spaces and/or commas) into two positive finite numbers.
- * Allocates the returned pair: an attribute parser, not per-frame code.
+ * The largest mirror width or height, in scene units: ten times the farthest camera distance,
+ * so a floor this size reaches the horizon from every orbit. Larger quads break in float32 on
+ * the GPU: positions interpolated across them drift (at 1e5 the shadows on the floor move), at
+ * about 3e5 SwiftShader draws the floor over the whole frame, the teapot gone, and at 1e9 the
+ * mirror vanishes. So larger sizes are refused, with a warning, rather than drawn wrong.
+ */
+export const MAX_MIRROR_SIZE = 1e4;
+
+/**
+ * Parses a mirror size "width height" (spaces and/or commas) into two positive numbers, each at
+ * most {@link MAX_MIRROR_SIZE}. Allocates the returned pair: an attribute parser, not per-frame
+ * code.
  *
  * @throws PlanarMirrorError naming the text and the bad value
  */
 export function parseSize(text: string): [number, number] {
   const [width, height] = parseNumberList(text, 2, 'size') as [number, number];
-  if (!Number.isFinite(Math.fround(width)) || !Number.isFinite(Math.fround(height))) {
-    throw new PlanarMirrorError(`size ${JSON.stringify(text)}: each number must be within 3.4e38 (float32)`);
-  }
   // Positive after rounding to float32, as the GPU will see it (5e-324 rounds to 0).
   if (!(Math.fround(width) > 0) || !(Math.fround(height) > 0)) {
     const which = Math.fround(width) > 0 ? `height ${height}` : `width ${width}`;
     throw new PlanarMirrorError(
-      `size ${JSON.stringify(text)}: ${which} must be a positive number (e.g. "8 8")`,
+      `size ${quoteText(text)}: ${which} must be a positive number (e.g. "8 8")`,
+    );
+  }
+  if (width > MAX_MIRROR_SIZE || height > MAX_MIRROR_SIZE) {
+    const which = width > MAX_MIRROR_SIZE ? `width ${width}` : `height ${height}`;
+    throw new PlanarMirrorError(
+      `size ${quoteText(text)}: ${which} is larger than ${MAX_MIRROR_SIZE} (the largest mirror drawn right in float32)`,
     );
   }
   return [width, height];

@@ -1,10 +1,19 @@
 import { mat4, vec3 } from 'gl-matrix';
+import { frustumCornerCos } from '../math/depth-range.js';
 
 const DEG = Math.PI / 180;
 
 /**
+ * The furthest the camera orbits from its target, in units: `camera-orbit` accepts up to this
+ * and the controls zoom out to it. The depth range follows the scene (math/depth-range.ts), so
+ * the scene stays drawn out here; the limit only keeps a typo or a long scroll finite.
+ */
+export const MAX_CAMERA_DISTANCE = 1000;
+
+/**
  * A perspective camera orbiting a target: azimuth about +Y from +Z (degrees), elevation above
- * the XZ plane (degrees), distance (units). Matrices are recomputed by {@link update}.
+ * the XZ plane (degrees), distance (units). Matrices are recomputed by {@link update}; the
+ * renderer then fits the depth range to the scene with {@link setDepthRange}.
  */
 export class OrbitCamera {
   azimuth = 30;
@@ -16,11 +25,15 @@ export class OrbitCamera {
   near = 0.1;
   far = 100;
   readonly position = vec3.create();
+  /** The unit view direction, towards the target (eye space -z). */
+  readonly forward = vec3.create();
   readonly view = mat4.create();
   readonly projection = mat4.create();
+  private aspect = 1;
   private static readonly UP = vec3.fromValues(0, 1, 0);
 
   update(aspect: number): void {
+    this.aspect = aspect;
     const a = this.azimuth * DEG;
     const e = Math.max(-89.9, Math.min(89.9, this.elevation)) * DEG;
     const t = this.target;
@@ -31,6 +44,21 @@ export class OrbitCamera {
       t[2] + this.distance * Math.cos(e) * Math.cos(a),
     );
     mat4.lookAt(this.view, this.position, t, OrbitCamera.UP);
+    // The view matrix's third row is eye space +z in world space: the eye looks down -z.
+    const v = this.view;
+    vec3.set(this.forward, -v[2], -v[6], -v[10]);
     mat4.perspectiveNO(this.projection, this.fov * DEG, aspect, this.near, this.far);
+  }
+
+  /** Sets the near and far distances and rebuilds the projection (with the last aspect). */
+  setDepthRange(near: number, far: number): void {
+    this.near = near;
+    this.far = far;
+    mat4.perspectiveNO(this.projection, this.fov * DEG, this.aspect, near, far);
+  }
+
+  /** {@link frustumCornerCos} of this camera's projection. */
+  cornerCos(): number {
+    return frustumCornerCos(this.fov * DEG, this.aspect);
   }
 }

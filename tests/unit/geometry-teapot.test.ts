@@ -1,15 +1,39 @@
 import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
-import { computeBounds } from '../../src/geometry/mesh-data';
+import { computeBounds, type MeshData } from '../../src/geometry/mesh-data';
 import { createTeapotGeometry } from '../../src/geometry/teapot';
 import { TEAPOT_PARTS, TEAPOT_PATCHES, TEAPOT_VERTICES } from '../../src/geometry/teapot-patches';
-import { expectWellFormed, outwardFraction, windingAgreement } from './geometry-checks';
+import { expectWellFormed, faceNormal, outwardFraction, windingAgreement } from './geometry-checks';
 
 const SCALE = 1 / 1.575; // size 1: the data's height 3.15 becomes 2
 
 function controlPoint(patch: number, k: number): [number, number, number] {
   const i = TEAPOT_PATCHES[patch * 16 + k] * 3;
   return [TEAPOT_VERTICES[i], TEAPOT_VERTICES[i + 1], TEAPOT_VERTICES[i + 2]];
+}
+
+/**
+ * The edges used by one triangle only (a hole's rim), with vertices matched by position (to
+ * 1e-4), since seams may keep two vertices at one point where the normals crease.
+ */
+function boundaryEdges(mesh: MeshData): [number[], number[]][] {
+  const p = mesh.positions;
+  const key = (i: number) => [0, 1, 2].map((k) => Math.round(p[i * 3 + k] * 1e4)).join();
+  const point = (i: number) => [p[i * 3], p[i * 3 + 1], p[i * 3 + 2]];
+  const edges = new Map<string, { uses: number; ends: [number[], number[]] }>();
+  for (let t = 0; t < mesh.indices.length; t += 3) {
+    for (let e = 0; e < 3; e++) {
+      const a = mesh.indices[t + e];
+      const b = mesh.indices[t + ((e + 1) % 3)];
+      const [ka, kb] = [key(a), key(b)];
+      if (ka === kb) continue;
+      const k = ka < kb ? `${ka}|${kb}` : `${kb}|${ka}`;
+      const edge = edges.get(k) ?? { uses: 0, ends: [point(a), point(b)] };
+      edge.uses++;
+      edges.set(k, edge);
+    }
+  }
+  return [...edges.values()].filter((edge) => edge.uses === 1).map((edge) => edge.ends);
 }
 
 function expectSamePoint(a: readonly number[], b: readonly number[]): void {
@@ -102,6 +126,41 @@ describe('createTeapotGeometry', () => {
     }
     // At 1 segment the spout's tip patches are flat strips: their 4 triangles have no area.
     expect(createTeapotGeometry(1, 1).indices.length / 3).toBe(56 - 4);
+  });
+
+  it('is closed at the bottom, fine and coarse: its only open edges are the classic ones, all above y = -0.75', () => {
+    // The Newell set is open only at the top (the rim's and the lid's lower edges, the spout's
+    // mouth: 80 edges at 8 segments, all at the rim's height, y = 0.52) and where the handle's
+    // and the spout's ends meet the body (48 edges, down to y = -0.61). Without the four bottom
+    // patches, the body's lowest ring (y = -0.905) would be open too: 32 more edges at 8 segments.
+    for (const [segments, open] of [[8, 128], [4, 64]] as const) {
+      const edges = boundaryEdges(createTeapotGeometry(1, segments));
+      expect(edges.length).toBe(open);
+      expect(edges.length).toBe(16 * segments);
+      const lowest = Math.min(...edges.map(([a, b]) => Math.max(a[1], b[1])));
+      expect(lowest).toBeGreaterThan(-0.75);
+      const atRim = edges.filter(([a, b]) => Math.abs(a[1] - 0.5238) < 1e-3 && Math.abs(b[1] - 0.5238) < 1e-3);
+      expect(atRim.length).toBe(10 * segments);
+    }
+  });
+
+  it('faces the bottom down: its triangles wind counter-clockwise seen from below', () => {
+    // Every triangle lying wholly below the body's lowest ring belongs to the bottom patches.
+    for (const segments of [8, 4]) {
+      const mesh = createTeapotGeometry(1, segments);
+      let down = 0;
+      let other = 0;
+      for (let t = 0; t < mesh.indices.length / 3; t++) {
+        const ys = [0, 1, 2].map((k) => mesh.positions[mesh.indices[t * 3 + k] * 3 + 1]);
+        if (Math.max(...ys) > -0.91) continue;
+        if (faceNormal(mesh, t)[1] < 0) down++;
+        else other++;
+      }
+      // The bottom's 8n² - 4n triangles (4n collapse at the pole), less its outermost row of 8n,
+      // which curls up to the seam at y = -0.905.
+      expect(down).toBe(8 * segments * segments - 12 * segments);
+      expect(other).toBe(0);
+    }
   });
 
   it('is well formed: indices in range, finite positions, unit normals', () => {

@@ -1,12 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
-import { parseSize } from '../../src/math/size';
+import { MAX_MIRROR_SIZE, parseSize } from '../../src/math/size';
 
 describe('parseSize', () => {
   it.each([
     ['8 8', [8, 8]],
     ['2,3.5', [2, 3.5]],
     [' 1e1 , .5 ', [10, 0.5]],
+    ['1e4 10000', [1e4, 1e4]],
   ])('parses %j', (text, expected) => {
     expect(parseSize(text)).toEqual(expected);
   });
@@ -21,11 +22,23 @@ describe('parseSize', () => {
     ['-1 2', 'width -1 must be a positive number'],
     ['1 -2', 'height -2 must be a positive number'],
     ['-0 2', 'width 0 must be a positive number'],
+    // Past float32's reach on the GPU (issue 16, bug 7): refused, not drawn wrong.
+    ['1e6 1e6', 'width 1000000 is larger than 10000'],
+    ['8 10000.5', 'height 10000.5 is larger than 10000'],
+    ['1e9 1', 'width 1000000000 is larger than 10000'],
+    ['1e39 1', 'width 1e+39 is larger than 10000'],
   ])('rejects %j', (text, message) => {
     const call = () => parseSize(text);
     expect(call).toThrow(PlanarMirrorError);
     expect(call).toThrow(`size ${JSON.stringify(text)}`);
     expect(call).toThrow(message);
+  });
+});
+
+describe('MAX_MIRROR_SIZE', () => {
+  it('is ten times the farthest camera distance', async () => {
+    const { MAX_CAMERA_DISTANCE } = await import('../../src/render/orbit-camera');
+    expect(MAX_MIRROR_SIZE).toBe(10 * MAX_CAMERA_DISTANCE);
   });
 });
 
