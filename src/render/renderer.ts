@@ -3,13 +3,12 @@ import { GLDevice, type FrameStats } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import type { RenderState } from '../gl/render-state.js';
 import { ShadowTarget } from '../gl/shadow-target.js';
+import { fitDepthRange, ViewContent } from '../math/depth-range.js';
 import { frustumPlanes, sphereInFrustum } from '../math/frustum.js';
-import { obliqueApplies, obliqueProjectionNO } from '../math/oblique.js';
-import { polygonScreenRect } from '../math/screen-rect.js';
-import { transformPlane } from '../math/plane.js';
-import { DEPTH_FRAGMENT, DEPTH_VERTEX } from '../shaders/depth-shader.js';
+import { DEPTH_FRAGMENT, DEPTH_FRAGMENT_DISCARD, DEPTH_VERTEX, DEPTH_VERTEX_DISCARD } from '../shaders/depth-shader.js';
 import { defaultLighting, LitProgram, type LightingSettings } from '../scene/lit-program.js';
 import type { Scene } from '../scene/scene.js';
+import { examineChild, setUpChild } from './child-level.js';
 import { DirectionalLight } from './directional-light.js';
 import { FrameContext } from './frame-context.js';
 import type { Mirror } from './mirror.js';
@@ -47,13 +46,19 @@ export interface RendererSettings {
   clearColor: [number, number, number, number];
   /** The lit shader's light rig (hemisphere and directional intensities and colours). */
   lighting: LightingSettings;
+  /**
+   * Scissor each reflection to its mirror's screen rectangle (and cull objects against it).
+   * True by default; turning it off changes no pixel, only the cost. A testing aid: without
+   * it the stencil alone keeps each reflection inside its mirror, so a test can show it does.
+   */
+  scissor: boolean;
 }
 
 const Y_AXIS = vec3.fromValues(0, 1, 0);
 const bounds = vec4.create();
 const center = vec3.create();
-const eyePlane = vec4.create();
 const identity = mat4.create();
+const depthRange = new Float64Array(2);
 
 /**
  * Draws a scene with planar mirrors into the default framebuffer of one WebGL2 context:
@@ -71,6 +76,7 @@ export class Renderer {
     shadowMapSize: 1024,
     clearColor: [0x20 / 255, 0x20 / 255, 0x20 / 255, 1],
     lighting: defaultLighting(),
+    scissor: true,
   };
   mirrors: readonly Mirror[] = [];
   width = 1;
@@ -78,11 +84,14 @@ export class Renderer {
 
   private readonly lit: LitProgram;
   private readonly depthProgram: Program;
+  /** The depth program that honours a discard plane; made on first use (clipping="discard"). */
+  private depthDiscardProgram: Program | null = null;
   private readonly panels: PanelProgram;
   private shadowTarget: ShadowTarget | null = null;
   private readonly shadowCache = new ShadowCache();
   private readonly context: FrameContext;
   private readonly levels: ReflectionLevel[] = [];
+  private readonly viewContent = new ViewContent();
 
   /** Whether this renderer made its device (and so frees the device's shared objects). */
   private readonly ownsDevice: boolean;
@@ -102,7 +111,9 @@ export class Renderer {
     this.depthProgram = device.shared('depth-program', () => new Program(device, 'depth', DEPTH_VERTEX, DEPTH_FRAGMENT));
     this.panels = device.shared('panel-program', () => new PanelProgram(device));
     this.context = new FrameContext(this.device, this.lit, this.depthProgram);
-    for (let i = 0; i <= MAX_RECURSION; i++) this.levels.push(new ReflectionLevel());
+    // Levels 0..MAX_RECURSION are drawn; one more receives the examination of the mirrors seen
+    // at the deepest level (drawn there as panels).
+    for (let i = 0; i <= MAX_RECURSION + 1; i++) this.levels.push(new ReflectionLevel());
   }
 
   /** The last frame's costs. */
@@ -122,6 +133,7 @@ export class Renderer {
     const gl = device.gl;
     device.resetStats();
     this.camera.update(this.width / this.height);
+    this.fitDepthRange();
     this.light.update();
     this.lit.setLighting(this.settings.lighting);
 
@@ -147,6 +159,7 @@ export class Renderer {
     mat4.identity(root.reflection);
     mat4.copy(root.projection, this.camera.projection);
     mat4.multiply(root.viewProjection, this.camera.projection, this.camera.view);
+    vec4.set(root.keptPlane, 0, 0, 0, 1);
     vec4.set(root.discardPlane, 0, 0, 0, 1);
     frustumPlanes(root.frustum, root.viewProjection);
     root.rect[0] = 0;
@@ -159,6 +172,25 @@ export class Renderer {
     else this.renderUnmasked();
     state.disableScissor();
     state.setFrontFaceClockwise(false);
+  }
+
+  /** Fits the camera's near and far planes to the objects, the mirrors and their images. */
+  private fitDepthRange(): void {
+    const content = this.viewContent;
+    content.clear();
+    const objects = this.scene.objects;
+    for (let i = 0; i < objects.length; i++) {
+      const object = objects[i];
+      if (!object.visible) continue;
+      if (object.getBoundingSphere(bounds)) content.addSphere(bounds);
+      else content.unbounded = true;
+    }
+    const mirrors = this.mirrors;
+    for (let i = 0; i < mirrors.length; i++) content.addMirror(mirrors[i].corners, mirrors[i].plane);
+    const camera = this.camera;
+    const bounces = this.settings.masking === 'stencil' ? this.settings.recursion : 1;
+    fitDepthRange(depthRange, content, camera.position, camera.forward, camera.cornerCos(), bounces);
+    camera.setDepthRange(depthRange[0], depthRange[1]);
   }
 
   /** Frees every GPU resource this renderer and the scene's objects made on its context. */
@@ -205,33 +237,38 @@ export class Renderer {
   /** Draws the scene at recursion `depth` and, through each visible mirror, the next level. */
   private renderLevel(depth: number): void {
     const level = this.levels[depth];
+    const child = this.levels[depth + 1];
+    const stats = this.device.stats;
     this.beginLevel(depth);
     this.drawObjects(depth, OPAQUE_PASS);
     const mirrors = this.mirrors;
     for (let i = 0; i < mirrors.length; i++) {
       const mirror = mirrors[i];
       if (mirror === level.mirror) continue;
-      const child = this.levels[depth + 1];
-      const visibility = this.examineMirror(depth, mirror, child.rect);
-      if (visibility === 'hidden') continue;
-      const state = this.device.state;
+      const visibility = examineChild(child, level, mirror, this.camera, this.width, this.height);
+      if (visibility !== 'front') stats.mirrorsCulled++;
+      if (visibility === 'culled') continue;
       if (visibility === 'back' || depth >= this.settings.recursion) {
-        state.setScissor(level.rect[0], level.rect[1], level.rect[2], level.rect[3]);
+        this.setScissor(level.rect);
         if (visibility === 'front' && keepsAll(level.discardPlane)) this.drawLimitPanel(depth, mirror);
         else this.drawPanel(depth, mirror);
         continue;
       }
-      this.prepareChild(depth, mirror);
+      if (!this.settings.scissor) child.rect.set(this.levels[0].rect);
+      if (!setUpChild(child, level, mirror, this.camera, this.width, this.height)) {
+        stats.mirrorsCulled++;
+        continue;
+      }
       // Every pass of this mirror is scissored to its screen rectangle.
-      state.setScissor(child.rect[0], child.rect[1], child.rect[2], child.rect[3]);
+      this.setScissor(child.rect);
       // Step 2: tag the mirror's visible pixels; step 3: reset their depth to far.
       this.drawQuadDepthOnly(depth, mirror, MASK_PASS, depth);
       this.drawQuadDepthOnly(depth, mirror, DEPTH_RESET_PASS, depth + 1);
-      this.device.stats.reflectionPasses++;
+      stats.reflectionPasses++;
       this.renderLevel(depth + 1);
       // Step 5: blend the surface over the reflection and give the pixels back to this level.
       this.beginLevel(depth);
-      state.setScissor(child.rect[0], child.rect[1], child.rect[2], child.rect[3]);
+      this.setScissor(child.rect);
       this.drawSurface(mirror, SURFACE_PASS, depth + 1);
     }
   }
@@ -244,10 +281,10 @@ export class Renderer {
     const child = this.levels[1];
     for (let i = 0; i < mirrors.length; i++) {
       const mirror = mirrors[i];
-      if (this.examineMirror(0, mirror, child.rect) !== 'front') continue;
+      if (examineChild(child, root, mirror, this.camera, this.width, this.height) !== 'front') continue;
       // Unmasked, the reflection lands wherever it projects (the artefact this mode shows).
       child.rect.set(root.rect);
-      this.prepareChild(0, mirror);
+      if (!setUpChild(child, root, mirror, this.camera, this.width, this.height)) continue;
       this.device.stats.reflectionPasses++;
       this.beginLevel(1);
       this.drawObjects(1, OPAQUE_UNMASKED_PASS);
@@ -258,66 +295,6 @@ export class Renderer {
     this.beginLevel(0);
     this.drawObjects(0, OPAQUE_UNMASKED_PASS);
     for (let i = 0; i < mirrors.length; i++) this.drawSurface(mirrors[i], SURFACE_UNMASKED_PASS, 0);
-  }
-
-  /**
-   * Moves a mirror into level `depth`'s rendered space and decides what it costs: 'hidden'
-   * (outside the level's scissor rectangle), 'back' (seen from behind), or 'front' with its
-   * screen rectangle in `rect`.
-   */
-  private examineMirror(depth: number, mirror: Mirror, rect: Int32Array): 'hidden' | 'back' | 'front' {
-    const level = this.levels[depth];
-    const corners = level.corners;
-    for (let i = 0; i < 12; i += 3) {
-      center[0] = mirror.corners[i];
-      center[1] = mirror.corners[i + 1];
-      center[2] = mirror.corners[i + 2];
-      vec3.transformMat4(center, center, level.reflection);
-      corners[i] = center[0];
-      corners[i + 1] = center[1];
-      corners[i + 2] = center[2];
-    }
-    if (!polygonScreenRect(rect, corners, level.viewProjection, this.width, this.height, level.rect)) {
-      this.device.stats.mirrorsCulled++;
-      return 'hidden';
-    }
-    transformPlane(level.plane, mirror.plane, level.reflection);
-    const eye = this.camera.position;
-    const side = level.plane[0] * eye[0] + level.plane[1] * eye[1] + level.plane[2] * eye[2] + level.plane[3];
-    if (side <= 0) {
-      this.device.stats.mirrorsCulled++;
-      return 'back';
-    }
-    return 'front';
-  }
-
-  /**
-   * Sets up level `depth + 1`: seen through `mirror`, clipped at its plane (stage 4), culling
-   * against its scissor rectangle (`rect`, set by {@link examineMirror}).
-   */
-  private prepareChild(depth: number, mirror: Mirror): void {
-    const level = this.levels[depth];
-    const child = this.levels[depth + 1];
-    child.mirror = mirror;
-    mat4.multiply(child.reflection, level.reflection, mirror.reflection);
-    // The reflected pass keeps what lies behind the (virtual) mirror, the negative side of its
-    // plane in rendered space: objects that were in front of it, now mirrored.
-    const keep = child.discardPlane;
-    vec4.negate(keep, level.plane);
-    const camera = this.camera;
-    mat4.copy(child.projection, camera.projection);
-    if (mirror.clipping === 'oblique') {
-      transformPlane(eyePlane, keep, camera.view);
-      if (obliqueApplies(eyePlane)) obliqueProjectionNO(child.projection, camera.projection, eyePlane);
-    }
-    if (mirror.clipping !== 'discard') vec4.set(keep, 0, 0, 0, 1);
-    mat4.multiply(child.viewProjection, child.projection, camera.view);
-    // Culled against the child's scissor rectangle, not the whole view: what projects outside
-    // the mirror's screen bounds is scissored away anyway, and its vertices cost time too.
-    const rect = child.rect;
-    const w = this.width;
-    const h = this.height;
-    frustumPlanes(child.frustum, child.viewProjection, (2 * rect[0]) / w - 1, (2 * (rect[0] + rect[2])) / w - 1, (2 * rect[1]) / h - 1, (2 * (rect[1] + rect[3])) / h - 1);
   }
 
   /** Points the draw context at level `depth` and sets its winding and scissor. */
@@ -332,8 +309,13 @@ export class Renderer {
     vec3.copy(context.up, level.up);
     // Each reflection flips the winding: an odd number of them makes front faces clockwise.
     this.device.state.setFrontFaceClockwise((depth & 1) === 1);
-    const rect = level.rect;
-    this.device.state.setScissor(rect[0], rect[1], rect[2], rect[3]);
+    this.setScissor(level.rect);
+  }
+
+  /** Scissors to `rect`, or to the whole view when {@link RendererSettings.scissor} is off. */
+  private setScissor(rect: Int32Array): void {
+    const r = this.settings.scissor ? rect : this.levels[0].rect;
+    this.device.state.setScissor(r[0], r[1], r[2], r[3]);
   }
 
   /** Draws every visible object that survives frustum culling at level `depth`. */
@@ -373,18 +355,35 @@ export class Renderer {
     return (radius * Math.abs(this.camera.projection[5]) * this.height) / (2 * (w - radius));
   }
 
-  /** The mirror's quad, flat, at level `depth` (stencil tagging; depth and colour reset). */
+  /**
+   * The mirror's quad, flat, at level `depth` (stencil tagging; depth and colour reset), cut
+   * at the level's discard plane as every other draw of the level is.
+   */
   private drawQuadDepthOnly(depth: number, mirror: Mirror, pass: RenderState, stencilRef: number): void {
     const level = this.levels[depth];
     const gl = this.device.gl;
-    const program = this.depthProgram;
+    const discards = !keepsAll(level.discardPlane);
+    const program = discards ? this.depthDiscard() : this.depthProgram;
     this.device.state.apply(pass, stencilRef);
     program.use();
     gl.uniformMatrix4fv(program.uniform('uViewProjection'), false, level.viewProjection);
     gl.uniformMatrix4fv(program.uniform('uModel'), false, level.reflection);
+    if (discards) gl.uniform4fv(program.uniform('uClipPlane'), level.discardPlane);
     const c = this.settings.clearColor;
     gl.uniform4f(program.uniform('uColor'), c[0], c[1], c[2], c[3]);
     mirror.quad(this.device).draw();
+  }
+
+  /** The depth program with a discard plane, shared by the device's renderers. */
+  private depthDiscard(): Program {
+    if (!this.depthDiscardProgram) {
+      const device = this.device;
+      this.depthDiscardProgram = device.shared(
+        'depth-program-discard',
+        () => new Program(device, 'depth (discard)', DEPTH_VERTEX_DISCARD, DEPTH_FRAGMENT_DISCARD),
+      );
+    }
+    return this.depthDiscardProgram;
   }
 
   /** The mirror's lit surface, blended with its alpha, at the context's current level. */
@@ -404,9 +403,9 @@ export class Renderer {
     const level = this.levels[depth];
     const context = this.context;
     this.device.state.apply(PANEL_PASS, depth);
-    // level.plane is the mirror's plane in this level's rendered space (examineMirror), its
+    // The next level's plane is the mirror's in this level's rendered space (examineChild), its
     // normal towards the eye since the mirror was seen from the front.
-    this.panels.draw(mirror.quad(this.device), level, level.plane, mirror.material.color, this.settings.lighting, context.shadowMatrix, context.shadowMap);
+    this.panels.draw(mirror.quad(this.device), level, this.levels[depth + 1].plane, mirror.material.color, this.settings.lighting, context.shadowMatrix, context.shadowMap);
   }
 
   /**

@@ -33,7 +33,11 @@ export interface LitMaterial {
   readonly specular: ReadonlyVec3;
   readonly shininess: number;
   readonly fresnel: boolean;
-  /** Whether this draw honours the pass's discard plane (mirror surfaces lie on it, so they don't). */
+  /**
+   * Whether this draw honours the pass's discard plane. Every built-in draw does, mirror
+   * surfaces and panels included: the plane is that of the mirror the pass is seen through,
+   * and any other mirror may reach behind it.
+   */
   readonly clipped: boolean;
 }
 

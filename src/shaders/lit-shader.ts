@@ -1,6 +1,7 @@
 // The one lit program every built-in object uses, in every colour pass: main, reflected at any
-// depth, and the mirrors' own surfaces. Positions go model -> world (unreflected: shadow lookup
-// and discard clipping use it) -> rendered (after the product of reflections) -> clip.
+// depth, and the mirrors' own surfaces. Positions go model -> world (unreflected: the shadow
+// lookup uses it) -> rendered (after the product of reflections: lighting and discard clipping
+// use it, since the pass's discard plane is the mirror's plane in rendered space) -> clip.
 
 export const LIT_VERTEX = /* glsl */ `#version 300 es
 layout(location = 0) in vec3 position;

@@ -2,8 +2,9 @@ import fc from 'fast-check';
 import { mat4, vec4 } from 'gl-matrix';
 import type { ReadonlyMat4, ReadonlyVec4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import { obliqueApplies, obliqueProjectionNO } from '../../src/math/oblique';
-import { RUNS, unitVector } from './helpers/arbitraries';
+import { farCornerDot, obliqueApplies, obliqueChoice, obliqueProjectionNO } from '../../src/math/oblique';
+import { transformPlane } from '../../src/math/plane';
+import { plane as arbitraryPlane, RUNS, unitVector } from './helpers/arbitraries';
 import { expectNear } from './helpers/near';
 
 /** Rows 0, 1 and 3 of a column-major 4×4 (the ones the oblique projection must keep). */
@@ -191,12 +192,152 @@ describe('obliqueApplies', () => {
     [[0, 0, -1, -5], true],
     [[0, 1, 0, -1e-5], true],
     [[0, 1, 0, -1e-7], false],
+    [[0, 1, 0, -1e-6], false],
     [[0, 1, 0, 0], false],
     [[0, 1, 0, 2], false],
   ])('%j → %s', (plane, expected) => {
     expect(obliqueApplies(plane)).toBe(expected);
   });
 });
+
+describe('farCornerDot', () => {
+  it('is C·q for the far corner q of TECHNIQUE.md stage 4', () => {
+    fc.assert(
+      fc.property(arbitraryProjection, arbitraryPlane, (m, c) => {
+        const q = farCorner(m, c);
+        const expected = c[0] * q[0]! + c[1] * q[1]! + c[2] * q[2]! + c[3] * q[3]!;
+        expectNear(farCornerDot(c, m), expected, 1e-9 * (1 + Math.abs(c[3])));
+      }),
+      { numRuns: RUNS },
+    );
+  });
+});
+
+describe('obliqueChoice', () => {
+  it('an eye on the kept side, or on the plane, falls back to the discard plane', () => {
+    const m = mat4.perspectiveNO(new Float64Array(16), Math.PI / 4, 4 / 3, 0.1, 100);
+    expect(obliqueChoice([0, 1, 0, 2], m)).toBe('discard');
+    expect(obliqueChoice([0, 0, -1, 5], m)).toBe('discard');
+    expect(obliqueChoice([0, 1, 0, 0], m)).toBe('discard');
+    expect(obliqueChoice([0, 1, 0, -0], m)).toBe('discard');
+    // On a plane whose kept side is behind the camera: still the conservative answer.
+    expect(obliqueChoice([0, 0, 1, 0], m)).toBe('discard');
+    expect(obliqueChoice([0, 0, 1, -0], m)).toBe('discard');
+  });
+
+  it('a plane the view lies wholly in front of (kept side behind the camera) is skipped', () => {
+    const m = mat4.perspectiveNO(new Float64Array(16), Math.PI / 4, 4 / 3, 0.1, 100);
+    // Keeps z > 5: behind the camera, which looks down -z.
+    expect(obliqueChoice([0, 0, 1, -5], m)).toBe('skip');
+    // Keeps x > 200: beside the frustum, past its far corners (x < 100 tan(fovx / 2) there).
+    expect(obliqueChoice([1, 0, 0, -200], m)).toBe('skip');
+    // Edge-on: the kept side starts exactly at the far corner (C·q = 0).
+    const q = farCorner(m, [1, 0, 0, -1]);
+    expect(obliqueChoice([1, 0, 0, -q[0]! / q[3]!], m)).toBe('skip');
+  });
+
+  it('a floor mirror h below the eye, 30 units ahead: oblique down to h = 0.05, discard below', () => {
+    // The issue's measurement: 24-bit depth steps for 5 cm at 30 units. The choice must take
+    // the projection with more steps.
+    const m = mat4.perspectiveNO(new Float64Array(16), Math.PI / 4, 4 / 3, 0.1, 100);
+    const rows = [4, 0.1, 0.05, 0.001, 1e-5].map((h) => {
+      const view = mat4.lookAt(new Float64Array(16), [0, h, 0], [0, 0, -30], [0, 1, 0]);
+      // The reflected pass keeps what is below the floor.
+      const c = transformPlane(new Float64Array(4), [0, -1, 0, 0], view);
+      const oblique = obliqueProjectionNO(new Float64Array(16), m, c);
+      const ray = [0, -h, -30].map((x) => x / Math.hypot(h, 30));
+      const at = (t: number) => vec4.transformMat4([0, 0, 0, 0], [ray[0]! * t, h + ray[1]! * t, ray[2]! * t, 1], view);
+      const steps = (p: ReadonlyMat4) => ((project(p, at(30.05)).z - project(p, at(30)).z) / 2) * 2 ** 24;
+      return { h, choice: obliqueChoice(c, m), standard: Math.round(steps(m)), oblique: Math.round(steps(oblique)) };
+    });
+    expect(rows).toEqual([
+      { h: 4, choice: 'oblique', standard: 93, oblique: 7404 },
+      { h: 0.1, choice: 'oblique', standard: 93, oblique: 223 },
+      { h: 0.05, choice: 'oblique', standard: 93, oblique: 112 },
+      { h: 0.001, choice: 'discard', standard: 93, oblique: 2 },
+      { h: 1e-5, choice: 'discard', standard: 93, oblique: 0 },
+    ]);
+  });
+
+  describe('properties over random projections and planes', () => {
+    it('an eye on the kept side always falls back to the discard plane', () => {
+      fc.assert(
+        fc.property(arbitraryProjection, arbitraryPlane, (m, c) => {
+          if (c[3] >= 0) expect(obliqueChoice(c, m)).toBe('discard');
+        }),
+        { numRuns: RUNS },
+      );
+    });
+
+    it('with the eye behind the plane, skips exactly when no corner of the frustum is kept', () => {
+      fc.assert(
+        fc.property(arbitraryProjection, planeBehindEye, (m, c) => {
+          const inverse = mat4.invert(new Float64Array(16), m)!;
+          let most = -Infinity;
+          for (const x of [-1, 1]) {
+            for (const y of [-1, 1]) {
+              for (const z of [-1, 1]) {
+                const v = vec4.transformMat4([0, 0, 0, 0], [x, y, z, 1], inverse);
+                most = Math.max(most, (c[0] * v[0] + c[1] * v[1] + c[2] * v[2]) / v[3] + c[3]);
+              }
+            }
+          }
+          if (Math.abs(most) < 1e-6 * (1 + Math.abs(c[3]))) return; // a tie: either answer
+          expect(obliqueChoice(c, m) === 'skip').toBe(most <= 0);
+        }),
+        { numRuns: RUNS },
+      );
+    });
+
+    it('takes the oblique projection exactly when it resolves depth at least as finely', () => {
+      fc.assert(
+        fc.property(arbitraryProjection, planeBehindEye, uniform(0.2, 0.8), (m, c, t) => {
+          const choice = obliqueChoice(c, m);
+          if (choice === 'skip') return;
+          const oblique = obliqueProjectionNO(new Float64Array(16), m, c);
+          // NDC depth per unit of eye depth, along the view axis half-way into the frustum:
+          // both projections' slopes scale as 1 / w² along any ray, so one ray tells.
+          const far = m[14] / (m[10] + 1);
+          const near = m[14] / (m[10] - 1);
+          const w = near + t * (far - near);
+          const dw = w * 1e-6;
+          const slope = (p: ReadonlyMat4) => Math.abs(project(p, [0, 0, -w - dw, 1]).z - project(p, [0, 0, -w, 1]).z);
+          const ratio = slope(oblique) / slope(m);
+          if (Math.abs(ratio - 1) < 1e-3) return; // a tie
+          expect(choice).toBe(ratio > 1 ? 'oblique' : 'discard');
+        }),
+        { numRuns: RUNS },
+      );
+    });
+
+    it('when it takes the oblique projection, that projection is finite', () => {
+      fc.assert(
+        fc.property(arbitraryProjection, arbitraryPlane, (m, c) => {
+          if (obliqueChoice(c, m) !== 'oblique') return;
+          const out = obliqueProjectionNO(new Float64Array(16), m, c);
+          for (let i = 0; i < 16; i++) expect(Number.isFinite(out[i])).toBe(true);
+        }),
+        { numRuns: RUNS },
+      );
+    });
+  });
+});
+
+/** A uniform number in [min, max] (fast-check's doubles crowd at the ends and at zero). */
+const uniform = (min: number, max: number) => fc.integer({ min: 0, max: 1_000_000 }).map((i) => min + ((max - min) * i) / 1_000_000);
+
+/** A perspectiveNO projection (float64): field of view, aspect, near from 0.01 to 10, far / near from 2 to 10⁴. */
+const arbitraryProjection = fc
+  .record({ fovy: uniform(20, 100), aspect: uniform(0.5, 3), logNear: uniform(-2, 1), logRatio: uniform(0.3, 4) })
+  .map(({ fovy, aspect, logNear, logRatio }) => {
+    const near = 10 ** logNear;
+    return mat4.perspectiveNO(new Float64Array(16), (fovy * Math.PI) / 180, aspect, near, near * 10 ** logRatio);
+  });
+
+/** A normalised eye-space plane with the eye behind it by 10⁻⁴ to 10² units (`C.w < 0`). */
+const planeBehindEye = fc
+  .tuple(unitVector, uniform(-4, 2))
+  .map(([n, logH]): [number, number, number, number] => [n[0], n[1], n[2], -(10 ** logH)]);
 
 function cross(a: ArrayLike<number>, b: ArrayLike<number>): number[] {
   const x = a[1]! * b[2]! - a[2]! * b[1]!;

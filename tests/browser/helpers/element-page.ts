@@ -152,3 +152,12 @@ export async function addShape(
     [shape, options] as const,
   );
 }
+
+/** Draws a frame of the mounted element now and returns its `stats`. */
+export async function frameStats(page: Page): Promise<NonNullable<HTMLElementTagNameMap['planar-mirror']['stats']>> {
+  return page.evaluate(() => {
+    const element = document.querySelector('planar-mirror')!;
+    element.toDataURL();
+    return element.stats!;
+  });
+}
