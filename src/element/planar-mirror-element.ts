@@ -3,6 +3,7 @@ import type { FrameStats } from '../gl/gl-device.js';
 import { SharedContext, type SharedContextUser } from '../gl/shared-context.js';
 import { WebGLUnavailableError } from '../gl/webgl-unavailable-error.js';
 import { Mirror, type ClippingMode, type MirrorOptions } from '../render/mirror.js';
+import { resolveMirrorOptions } from '../render/mirror-options.js';
 import { MASKING_MODES, MAX_RECURSION, Renderer, type MaskingMode } from '../render/renderer.js';
 import { Scene } from '../scene/scene.js';
 import { BobbingTeapot } from '../scene/teapot-preset.js';
@@ -16,8 +17,12 @@ import {
   parseVector3,
 } from './attribute-parsers.js';
 import { CameraControls, type Orbit } from './camera-controls.js';
+import { checkDrawFrames, MAX_TIME } from './draw-frames.js';
+import { FrameGuard } from './frame-guard.js';
 import { applyMirrorAttribute, isMirrorAttribute, MIRROR_ATTRIBUTES, type MirrorAttribute } from './mirror-attributes.js';
+import { propertyText } from './property-values.js';
 import { messageOf, reportError } from './report-error.js';
+import { describeValue } from './value-text.js';
 
 /** Scene presets: the built-in teapot scene, or an empty stage for the page to fill. */
 export type ScenePreset = 'teapot' | 'none';
@@ -53,7 +58,13 @@ export interface PlanarMirrorDebugInfo {
   meshes: number;
   /** Elements drawing with it now. */
   elements: number;
+  /** Objects shared by every element on it: programs and shadow maps (one per size in use). */
+  sharedObjects: number;
 }
+
+const OWN_MIRROR = "the element's own mirror: its attributes describe it";
+const CHILD_MIRROR = "a <mirror-surface> child's mirror: remove the child element instead";
+const CONTEXT_LOST_MESSAGE = 'the WebGL context was lost; waiting for it to be restored';
 
 const DEFAULT_ORBIT: Orbit = Object.freeze({ azimuth: 30, elevation: 25, distance: 9 }) as Orbit;
 
@@ -147,6 +158,9 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   private renderer: Renderer | null = null;
   private readonly lastStats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, shadowPasses: 0 };
   private failed = false;
+  /** A frame is being drawn (a scene object's draw() may remove the element meanwhile). */
+  private drawing = false;
+  private readonly guard = new FrameGuard(this);
   private loaded = false;
   private frameHandle = 0;
   private lastFrameTime: number | null = null;
@@ -172,38 +186,42 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   }
 
   // ---- Typed properties (each mirrors an attribute; bad values warn and are ignored) ----
+  // A property takes its typed value or the attribute's text, read as the attribute reads it
+  // (`shadows = 'off'` is off); null or undefined restores the default, as removing the
+  // attribute does; a value of another type warns, fires `error` and is ignored. Nothing
+  // thrown reaches the page (property-values.ts).
 
   /** The first mirror's plane a, b, c, d (normal towards the reflecting side). */
   get plane(): [number, number, number, number] {
     const p = this.firstMirror.plane;
     return [p[0], p[1], p[2], p[3]];
   }
-  set plane(value: readonly number[] | string) {
-    this.setFromProperty('plane', listText(value));
+  set plane(value: readonly number[] | string | null | undefined) {
+    this.setFromProperty('plane', value);
   }
 
   /** Opacity of the first mirror's surface over its reflection: 0 a perfect mirror, 1 opaque. */
   get alpha(): number {
     return this.firstMirror.alpha;
   }
-  set alpha(value: number) {
-    this.setFromProperty('alpha', String(value));
+  set alpha(value: number | string | null | undefined) {
+    this.setFromProperty('alpha', value);
   }
 
   /** How geometry behind the mirror is kept out of it: 'oblique', 'discard' or 'none'. */
   get clipping(): ClippingMode {
     return this.firstMirror.clipping;
   }
-  set clipping(value: ClippingMode) {
-    this.setFromProperty('clipping', String(value));
+  set clipping(value: ClippingMode | null | undefined) {
+    this.setFromProperty('clipping', value);
   }
 
   /** The first mirror's width and height. */
   get size(): [number, number] {
     return [this.firstMirror.size[0], this.firstMirror.size[1]];
   }
-  set size(value: readonly number[] | string) {
-    this.setFromProperty('size', listText(value));
+  set size(value: readonly number[] | string | null | undefined) {
+    this.setFromProperty('size', value);
   }
 
   /** The first mirror's up direction hint, or null for the default. */
@@ -211,8 +229,8 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
     const m = this.firstMirror;
     return m.hasUpHint ? [m.up[0], m.up[1], m.up[2]] : null;
   }
-  set up(value: readonly number[] | string | null) {
-    this.setFromProperty('up', value === null ? null : listText(value));
+  set up(value: readonly number[] | string | null | undefined) {
+    this.setFromProperty('up', value);
   }
 
   /**
@@ -223,104 +241,104 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
     const m = this.firstMirror;
     return m.hasCenter ? [m.center[0], m.center[1], m.center[2]] : null;
   }
-  set center(value: readonly number[] | string | null) {
-    this.setFromProperty('center', value === null ? null : listText(value));
+  set center(value: readonly number[] | string | null | undefined) {
+    this.setFromProperty('center', value);
   }
 
   /** Whether the first mirror's opacity rises towards grazing angles. */
   get fresnel(): boolean {
     return this.firstMirror.material.fresnel;
   }
-  set fresnel(value: boolean) {
-    this.setFromProperty('fresnel', value ? 'on' : 'off');
+  set fresnel(value: boolean | string | null | undefined) {
+    this.setFromProperty('fresnel', value);
   }
 
   /** 'stencil' keeps reflections inside their mirrors; 'none' shows the leak. */
   get masking(): MaskingMode {
     return this.maskingValue;
   }
-  set masking(value: MaskingMode) {
-    this.setFromProperty('masking', String(value));
+  set masking(value: MaskingMode | null | undefined) {
+    this.setFromProperty('masking', value);
   }
 
   /** Bounces drawn: 1 is a plain mirror, 2 or more shows mirrors inside mirrors (max {@link MAX_RECURSION}). */
   get recursion(): number {
     return this.recursionValue;
   }
-  set recursion(value: number) {
-    this.setFromProperty('recursion', String(value));
+  set recursion(value: number | string | null | undefined) {
+    this.setFromProperty('recursion', value);
   }
 
   /** Shadow mapping on or off. */
   get shadows(): boolean {
     return this.shadowsValue;
   }
-  set shadows(value: boolean) {
-    this.setFromProperty('shadows', value ? 'on' : 'off');
+  set shadows(value: boolean | string | null | undefined) {
+    this.setFromProperty('shadows', value);
   }
 
   /** The shadow map's width and height in texels (a power of two, 128..4096). */
   get shadowMapSize(): number {
     return this.shadowMapSizeValue;
   }
-  set shadowMapSize(value: number) {
-    this.setFromProperty('shadow-map-size', String(value));
+  set shadowMapSize(value: number | string | null | undefined) {
+    this.setFromProperty('shadow-map-size', value);
   }
 
   /** Stops the animation clock. */
   get paused(): boolean {
     return this.pausedValue;
   }
-  set paused(value: boolean) {
-    this.setFromProperty('paused', value ? 'on' : 'off');
+  set paused(value: boolean | string | null | undefined) {
+    this.setFromProperty('paused', value);
   }
 
   /** The animation clock in seconds; set it to show an exact moment. */
   get time(): number {
     return this.timeValue;
   }
-  set time(value: number) {
-    this.setFromProperty('time', String(value));
+  set time(value: number | string | null | undefined) {
+    this.setFromProperty('time', value);
   }
 
   /** [azimuth°, elevation°, distance]. */
   get cameraOrbit(): [number, number, number] {
     return [this.orbit.azimuth, this.orbit.elevation, this.orbit.distance];
   }
-  set cameraOrbit(value: readonly number[] | string) {
-    this.setFromProperty('camera-orbit', listText(value));
+  set cameraOrbit(value: readonly number[] | string | null | undefined) {
+    this.setFromProperty('camera-orbit', value);
   }
 
   /** The point the camera orbits and looks at. */
   get cameraTarget(): [number, number, number] {
     return [...this.target];
   }
-  set cameraTarget(value: readonly number[] | string) {
-    this.setFromProperty('camera-target', listText(value));
+  set cameraTarget(value: readonly number[] | string | null | undefined) {
+    this.setFromProperty('camera-target', value);
   }
 
   /** Orbit with pointer, touch and keyboard. */
   get cameraControls(): boolean {
     return this.cameraControlsValue;
   }
-  set cameraControls(value: boolean) {
-    this.setFromProperty('camera-controls', value ? 'on' : 'off');
+  set cameraControls(value: boolean | string | null | undefined) {
+    this.setFromProperty('camera-controls', value);
   }
 
   /** 'teapot' (the built-in scene) or 'none' (an empty stage). */
   get preset(): ScenePreset {
     return this.presetValue;
   }
-  set preset(value: ScenePreset) {
-    this.setFromProperty('preset', String(value));
+  set preset(value: ScenePreset | null | undefined) {
+    this.setFromProperty('preset', value);
   }
 
   /** The text alternative of the rendered image. */
   get alt(): string {
     return this.altValue;
   }
-  set alt(value: string) {
-    this.setFromProperty('alt', String(value));
+  set alt(value: string | null | undefined) {
+    this.setFromProperty('alt', value);
   }
 
   /** The last frame's costs: draw calls, reflection passes, culled mirrors and objects. */
@@ -343,6 +361,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
       live: resources.live,
       meshes: shared.device.meshes.size,
       elements: PlanarMirrorElement.connectedCount,
+      sharedObjects: shared.device.sharedCount,
     };
   }
 
@@ -353,16 +372,32 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
     return this.mirrorList;
   }
 
-  /** Adds a mirror from script; returns the handle to pass to {@link removeMirror}. */
+  /**
+   * Adds a mirror from script; returns the handle to change it (`handle.set({ ... })`) and to
+   * pass to {@link removeMirror}. Each option takes its typed value or its attribute's text.
+   *
+   * @throws PlanarMirrorError naming the option and the value, when one is invalid (nothing is added)
+   */
   addMirror(options: MirrorOptions = {}): Mirror {
-    const mirror = new Mirror(options);
+    const mirror = new Mirror();
+    mirror.apply(resolveMirrorOptions(options, 'addMirror'));
     this.mirrorList = [...this.mirrorList, mirror];
     this.requestRender();
     return mirror;
   }
 
+  /**
+   * Removes a mirror that {@link addMirror} added. The element's own mirror (its attributes)
+   * and a `<mirror-surface>` child's (remove the child) are not script's to remove: asking
+   * warns and fires `error` (type 'scene'), and the mirror stays. An unknown handle is ignored.
+   */
   removeMirror(mirror: Mirror): void {
-    if (mirror === this.firstMirror || !this.mirrorList.includes(mirror)) return;
+    if (mirror === this.firstMirror || [...this.childMirrors.values()].includes(mirror)) {
+      const owner = mirror === this.firstMirror ? OWN_MIRROR : CHILD_MIRROR;
+      reportError(this, { type: 'scene', message: `removeMirror: this is ${owner}` });
+      return;
+    }
+    if (!this.mirrorList.includes(mirror)) return;
     this.mirrorList = this.mirrorList.filter((m) => m !== mirror);
     if (this.renderer) mirror.releaseGPU(this.renderer.device);
     this.requestRender();
@@ -371,8 +406,12 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   /**
    * Draws `count` frames now, the clock advancing `step` seconds before each (unless paused):
    * for offline rendering, soak tests and benchmarks, without waiting for animation frames.
+   *
+   * @throws PlanarMirrorError, before drawing anything, when `count` is not a whole number from
+   *   0 to {@link MAX_DRAW_FRAMES} or `step` is not a finite number ≥ 0 (see draw-frames.ts)
    */
   drawFrames(count: number, step = 1 / 60): void {
+    checkDrawFrames(count, step, this.timeValue);
     for (let i = 0; i < count; i++) {
       if (!this.pausedValue) this.timeValue += step;
       this.drawFrame();
@@ -404,7 +443,14 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
     super.attributeChangedCallback(name, old, value);
   }
 
-  private setFromProperty(attribute: MirrorAttribute | ElementAttribute, text: string | null): void {
+  private setFromProperty(attribute: MirrorAttribute | ElementAttribute, value: unknown): void {
+    let text: string | null;
+    try {
+      text = propertyText(attribute, value);
+    } catch (error) {
+      reportError(this, { type: 'attribute', message: messageOf(error), attribute, value: describeValue(value) });
+      return;
+    }
     this.applyAttribute(attribute, text, attribute);
   }
 
@@ -450,7 +496,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
         if (!this.pausedValue) this.lastFrameTime = null;
         return;
       case 'time':
-        this.timeValue = present ? parseNumberInRange(text, 'time', 0, 1e9) : 0;
+        this.timeValue = present ? parseNumberInRange(text, 'time', 0, MAX_TIME) : 0;
         return;
       case 'camera-orbit': {
         const [azimuth, elevation, distance] = present ? parseCameraOrbit(text, 'camera-orbit') : [30, 25, 9];
@@ -534,7 +580,12 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
       this.shared = shared;
       shared.add(this);
       PlanarMirrorElement.connectedCount++;
-      if (!shared.lost) this.renderer = new Renderer(shared.device, this.scene);
+      if (shared.lost) {
+        // Lost before this element came: it is told now, and drawn if the context comes back.
+        reportError(this, { type: 'context-lost', message: CONTEXT_LOST_MESSAGE });
+      } else {
+        this.renderer = new Renderer(shared.device, this.scene);
+      }
     } catch (error) {
       this.failed = error instanceof WebGLUnavailableError;
       reportError(this, {
@@ -568,14 +619,15 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
     this.intersectionObserver = null;
     this.controls?.dispose();
     this.controls = null;
+    // The shared context stays (other elements, a reconnect); what this element made on it
+    // goes, at once or, when a draw() removed the element mid-frame, as that frame ends.
     if (this.renderer) {
-      // The shared context stays (other elements, a reconnect); what this element made on it goes.
       this.renderer.mirrors = this.mirrorList;
-      this.renderer.dispose();
+      if (!this.drawing) this.renderer.dispose();
       this.renderer = null;
     }
     if (this.shared) {
-      this.shared.remove(this);
+      if (!this.drawing) this.shared.remove(this);
       this.shared = null;
       PlanarMirrorElement.connectedCount--;
     }
@@ -626,13 +678,19 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
     camera.target[1] = this.target[1];
     camera.target[2] = this.target[2];
     renderer.mirrors = this.mirrorList;
-    this.scene.update(this.timeValue);
-    try {
-      renderer.render();
-    } catch (error) {
-      reportError(this, { type: 'render', message: messageOf(error) });
+    this.guard.update(this.scene, this.timeValue);
+    // An update() may have removed the element: stop() freed the renderer, draw nothing on it.
+    if (this.renderer !== renderer) return;
+    this.drawing = true;
+    const drawn = this.guard.render(renderer);
+    this.drawing = false;
+    if (this.renderer !== renderer) {
+      // A draw() removed the element; stop() left the frame's GPU objects to be freed here.
+      renderer.dispose();
+      if (this.shared !== shared) shared.remove(this);
       return;
     }
+    if (!drawn) return;
     copyStats(this.lastStats, renderer.stats);
     // The frame lies in the shared canvas's bottom-left corner (GL's origin); 'copy' replaces
     // the previous frame, alpha included.
@@ -676,7 +734,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
       for (const mirror of this.mirrorList) mirror.releaseGPU(renderer.device);
       this.renderer = null;
     }
-    reportError(this, { type: 'context-lost', message: 'the WebGL context was lost; waiting for it to be restored' });
+    reportError(this, { type: 'context-lost', message: CONTEXT_LOST_MESSAGE });
   }
 
   /**
@@ -754,11 +812,6 @@ function copyStats(out: FrameStats, from: Readonly<FrameStats>): void {
   out.mirrorsCulled = from.mirrorsCulled;
   out.objectsCulled = from.objectsCulled;
   out.shadowPasses = from.shadowPasses;
-}
-
-function listText(value: readonly number[] | string | ArrayLike<number>): string {
-  if (typeof value === 'string') return value;
-  return Array.from(value as ArrayLike<number>, (v) => String(v)).join(' ');
 }
 
 declare global {

@@ -45,10 +45,21 @@ export class GLDevice {
     return object as T;
   }
 
-  /** Frees every shared object (the context's last user is gone, or it was lost). */
-  disposeShared(): void {
-    for (const object of this.sharedObjects.values()) object.dispose();
-    this.sharedObjects.clear();
+  /**
+   * Frees the shared objects that `which` selects, every one when it is omitted (the
+   * context's last user is gone, or it was lost).
+   */
+  disposeShared(which?: (object: { dispose(): void }) => boolean): void {
+    for (const [key, object] of this.sharedObjects) {
+      if (which && !which(object)) continue;
+      object.dispose();
+      this.sharedObjects.delete(key);
+    }
+  }
+
+  /** How many shared objects (programs, shadow maps) live on this context. */
+  get sharedCount(): number {
+    return this.sharedObjects.size;
   }
 
   resetStats(): void {

@@ -1,5 +1,6 @@
 import { createWebGL2Context } from './context.js';
 import { GLDevice } from './gl-device.js';
+import { ShadowTarget } from './shadow-target.js';
 
 /** What an element does when the shared context goes away and comes back. */
 export interface SharedContextUser {
@@ -58,8 +59,18 @@ export class SharedContext {
     this.users.add(user);
   }
 
+  /**
+   * Forgets `user`. After the last one, what only drawing needs is freed: the shadow maps
+   * (one per size ever used: a 4096² map alone is 64 MiB) and the drawing buffer, shrunk to
+   * 1 x 1 (the next frame grows it again). Programs stay: they are small, and a reconnect
+   * (an element moved in the page) would otherwise compile them again.
+   */
   remove(user: SharedContextUser): void {
     this.users.delete(user);
+    if (this.users.size > 0) return;
+    this.device.disposeShared((object) => object instanceof ShadowTarget);
+    this.canvas.width = 1;
+    this.canvas.height = 1;
   }
 
   /**

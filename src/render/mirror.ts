@@ -1,37 +1,13 @@
-import { mat4, vec3, vec4, type ReadonlyVec3, type ReadonlyVec4 } from 'gl-matrix';
+import { mat4, vec3, vec4 } from 'gl-matrix';
 import type { GLDevice } from '../gl/gl-device.js';
 import { GpuMesh } from '../gl/gpu-mesh.js';
 import { mirrorQuadCorners } from '../math/mirror-quad.js';
-import { normalizePlane } from '../math/plane.js';
 import { reflectionMatrix } from '../math/reflection.js';
 import { parseColor } from '../scene/color.js';
 import type { LitMaterial } from '../scene/lit-program.js';
+import { resolveMirrorOptions, type ClippingMode, type MirrorOptions, type ResolvedMirrorOptions } from './mirror-options.js';
 
-/** How geometry behind a mirror is kept out of its reflection. */
-export type ClippingMode = 'oblique' | 'discard' | 'none';
-export const CLIPPING_MODES: readonly ClippingMode[] = ['oblique', 'discard', 'none'];
-
-/** Everything that describes one mirror; every field is optional when creating one. */
-export interface MirrorOptions {
-  /** Plane equation a, b, c, d (normal towards the reflecting side). Default (0, 1, 0, 0). */
-  plane?: ReadonlyVec4 | readonly number[];
-  /** Width and height in scene units. Default (8, 8). */
-  size?: readonly [number, number];
-  /** Opacity of the surface blended over the reflection, 0..1. Default 0.4. */
-  alpha?: number;
-  clipping?: ClippingMode;
-  /** Direction of the quad's "up" edge; default world +Y (world -Z for floors and ceilings). */
-  up?: ReadonlyVec3 | readonly number[] | null;
-  /**
-   * A point the quad is centred on, projected onto the plane (so one a little off it works);
-   * null or absent: the plane's point nearest the origin.
-   */
-  center?: ReadonlyVec3 | readonly number[] | null;
-  /** Opacity rises towards grazing angles (Schlick's approximation). Default false. */
-  fresnel?: boolean;
-  /** Surface colour, '#rrggbb'. Default '#9a9a9a'. */
-  color?: string;
-}
+export { CLIPPING_MODES, type ClippingMode, type MirrorOptions } from './mirror-options.js';
 
 /**
  * One planar mirror: a rectangle on a plane, its reflection matrix and its surface. Derived
@@ -54,27 +30,44 @@ export class Mirror {
   private shapeVersion = 0;
   private readonly meshVersions = new Map<GLDevice, number>();
 
+  /**
+   * @throws PlanarMirrorError on a bad option, as {@link set}
+   */
   constructor(options: MirrorOptions = {}) {
     this.material = {
-      color: parseColor(options.color ?? '#9a9a9a'),
+      color: parseColor('#9a9a9a'),
       opacity: 0.4,
       specular: vec3.fromValues(0.02, 0.02, 0.02),
       shininess: 80,
       fresnel: false,
-      clipped: false,
+      clipped: true,
     };
-    this.set(options);
+    this.apply(resolveMirrorOptions(options, 'new Mirror'));
   }
 
   get alpha(): number {
     return this.material.opacity;
   }
 
-  /** Applies any subset of options; values are assumed valid (the element validates them). */
+  /**
+   * Changes any subset of the options. Every option is checked first, with the rules of its
+   * attribute (strings are read as the attribute reads them: `plane: '1 0 0 4'`); one bad
+   * value throws and changes nothing. `null` restores an option's default.
+   *
+   * @throws PlanarMirrorError naming the option, the value and what is allowed
+   */
   set(options: MirrorOptions): void {
+    this.apply(resolveMirrorOptions(options, 'Mirror.set'));
+  }
+
+  /**
+   * Applies options that {@link resolveMirrorOptions} checked (it cannot fail).
+   * @internal
+   */
+  apply(options: ResolvedMirrorOptions): void {
     let shapeChanged = false;
     if (options.plane) {
-      normalizePlane(this.plane, options.plane as ReadonlyVec4);
+      vec4.copy(this.plane, options.plane);
       shapeChanged = true;
     }
     if (options.size) {
@@ -84,18 +77,18 @@ export class Mirror {
     }
     if (options.up !== undefined) {
       this.hasUpHint = options.up !== null;
-      if (options.up) vec3.copy(this.up, options.up as ReadonlyVec3);
+      if (options.up) vec3.copy(this.up, options.up);
       shapeChanged = true;
     }
     if (options.center !== undefined) {
       this.hasCenter = options.center !== null;
-      if (options.center) vec3.copy(this.center, options.center as ReadonlyVec3);
+      if (options.center) vec3.copy(this.center, options.center);
       shapeChanged = true;
     }
     if (options.alpha !== undefined) this.material.opacity = options.alpha;
     if (options.clipping) this.clipping = options.clipping;
     if (options.fresnel !== undefined) this.material.fresnel = options.fresnel;
-    if (options.color) parseColor(options.color, this.material.color);
+    if (options.color) vec3.copy(this.material.color, options.color);
     if (shapeChanged || this.shapeVersion === 0) {
       reflectionMatrix(this.reflection, this.plane);
       mirrorQuadCorners(

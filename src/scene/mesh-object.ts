@@ -1,30 +1,15 @@
 import { mat4, quat, vec3, vec4 } from 'gl-matrix';
+import { PlanarMirrorError } from '../errors.js';
 import type { MeshData } from '../geometry/mesh-data.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
 import { parseColor } from './color.js';
 import type { DrawContext } from './draw-context.js';
 import type { LitMaterial } from './lit-program.js';
+import { checkMeshObjectOptions, type MeshObjectOptions } from './mesh-object-options.js';
 import type { SceneObject } from './scene-object.js';
 
-/** Options shared by every built-in object. */
-export interface MeshObjectOptions {
-  /** World position. Default (0, 0, 0). */
-  position?: readonly [number, number, number];
-  /** Euler angles in radians, applied X, then Y, then Z. Default (0, 0, 0). */
-  rotation?: readonly [number, number, number];
-  /** Per-axis scale. Default (1, 1, 1). */
-  scale?: readonly [number, number, number];
-  /** '#rrggbb' or [r, g, b] in 0..1 (sRGB). Default '#c8a060'. */
-  color?: string | readonly [number, number, number];
-  /** Specular colour, same forms. Default '#444444'. */
-  specular?: string | readonly [number, number, number];
-  shininess?: number;
-  /** Opacity 0..1. Default 1. */
-  opacity?: number;
-  castsShadow?: boolean;
-  visible?: boolean;
-}
+export type { MeshObjectOptions } from './mesh-object-options.js';
 
 /**
  * Below this projected radius (drawing-buffer pixels) an object with a coarse geometry draws
@@ -34,7 +19,11 @@ export interface MeshObjectOptions {
  */
 export const COARSE_BELOW_PIXEL_RADIUS = 50;
 
+/** The smallest scale drawn (a zero one set at run time is drawn at this). */
+export const MIN_SCALE = 1e-6;
+
 const rotationQuat = quat.create();
+const safeScale = vec3.create();
 const worldCenter = vec3.create();
 
 /**
@@ -67,6 +56,7 @@ export class MeshObject implements SceneObject {
     options: MeshObjectOptions = {},
     readonly coarseGeometry: MeshData | null = null,
   ) {
+    options = checkMeshObjectOptions(options);
     if (options.position) vec3.copy(this.position, options.position as vec3);
     if (options.rotation) vec3.copy(this.rotation, options.rotation as vec3);
     if (options.scale) vec3.copy(this.scale, options.scale as vec3);
@@ -104,11 +94,20 @@ export class MeshObject implements SceneObject {
     ) {
       return this.model;
     }
+    if (!allFinite(p) || !allFinite(r) || !allFinite(s)) {
+      // Refused, not guessed: the frame is not drawn and the element reports this (once).
+      throw new PlanarMirrorError(
+        `a scene object's position (${listOf(p)}), rotation (${listOf(r)}) or scale (${listOf(s)}) is not finite`,
+      );
+    }
     key[0] = p[0]; key[1] = p[1]; key[2] = p[2];
     key[3] = r[0]; key[4] = r[1]; key[5] = r[2];
     key[6] = s[0]; key[7] = s[1]; key[8] = s[2];
     quat.fromEuler(rotationQuat, (r[0] * 180) / Math.PI, (r[1] * 180) / Math.PI, (r[2] * 180) / Math.PI);
-    return mat4.fromRotationTranslationScale(this.model, rotationQuat, p, s);
+    // A zero scale set at run time (an animation through 0) is drawn as MIN_SCALE: the matrix
+    // stays invertible, so the normal matrix is the flat object's limit, not undefined.
+    vec3.set(safeScale, nonZero(s[0]), nonZero(s[1]), nonZero(s[2]));
+    return mat4.fromRotationTranslationScale(this.model, rotationQuat, p, safeScale);
   }
 
   getBoundingSphere(out: vec4): boolean {
@@ -157,6 +156,18 @@ export class MeshObject implements SceneObject {
     }
     return mesh;
   }
+}
+
+function allFinite(v: vec3): boolean {
+  return Number.isFinite(v[0]) && Number.isFinite(v[1]) && Number.isFinite(v[2]);
+}
+
+function listOf(v: vec3): string {
+  return `${v[0]}, ${v[1]}, ${v[2]}`;
+}
+
+function nonZero(value: number): number {
+  return value === 0 ? MIN_SCALE : value;
 }
 
 /** Centre of the axis-aligned box and the radius that encloses every vertex. */

@@ -39,13 +39,25 @@ export class Scene {
     return this;
   }
 
-  /** Advances every animated object to `time`; true when anything changed. */
+  /**
+   * Advances every animated object to `time`; true when anything changed. An object whose
+   * `update()` throws does not stop the others: each is updated, then the first error is
+   * thrown (the element reports it and draws the frame anyway).
+   */
   update(time: number): boolean {
     let changed = false;
+    let failure: unknown = null;
+    let failed = false;
     for (let i = 0; i < this.list.length; i++) {
       const object = this.list[i];
-      if (object.update && object.update(time)) changed = true;
+      try {
+        if (object.update && object.update(time)) changed = true;
+      } catch (error) {
+        if (!failed) failure = error;
+        failed = true;
+      }
     }
+    if (failed) throw failure;
     return changed;
   }
 }

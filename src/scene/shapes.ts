@@ -1,10 +1,9 @@
 import { createBoxGeometry } from '../geometry/box.js';
+import { meshDataFrom, type MeshArrays } from '../geometry/mesh-arrays.js';
 import type { MeshData } from '../geometry/mesh-data.js';
-import { computeSmoothNormals } from '../geometry/mesh-data.js';
 import { createQuadGeometry } from '../geometry/quad.js';
 import { createSphereGeometry } from '../geometry/sphere.js';
 import { createTeapotGeometry } from '../geometry/teapot.js';
-import { PlanarMirrorError } from '../errors.js';
 import { MeshObject, type MeshObjectOptions } from './mesh-object.js';
 
 // The built-in scene objects: each is a MeshObject over one generated geometry.
@@ -44,46 +43,16 @@ export class Quad extends MeshObject {
   }
 }
 
-/** Triangles from typed arrays: positions (xyz), optional normals (computed when absent), indices. */
-export interface MeshArrays {
-  positions: Float32Array | readonly number[];
-  normals?: Float32Array | readonly number[];
-  indices: Uint16Array | Uint32Array | readonly number[];
-}
+export type { MeshArrays } from '../geometry/mesh-arrays.js';
 
-/** Any indexed triangle mesh, e.g. from your own loader. */
+/**
+ * Any indexed triangle mesh, e.g. from your own loader. The arrays are checked and copied:
+ * indices that are not whole numbers below the vertex count (no wrapping to 16 bits),
+ * non-finite positions and non-finite or zero normals are refused with a PlanarMirrorError;
+ * other normals are normalised (geometry/mesh-arrays.ts).
+ */
 export class Mesh extends MeshObject {
   constructor(arrays: MeshArrays, options: MeshObjectOptions = {}) {
     super(meshDataFrom(arrays), options);
   }
-}
-
-function meshDataFrom(arrays: MeshArrays): MeshData {
-  const positions = Float32Array.from(arrays.positions);
-  if (positions.length === 0 || positions.length % 3 !== 0) {
-    throw new PlanarMirrorError(`Mesh positions must be xyz triples, got ${positions.length} numbers`);
-  }
-  const vertexCount = positions.length / 3;
-  const indices = vertexCount > 0xffff ? Uint32Array.from(arrays.indices) : Uint16Array.from(arrays.indices);
-  if (indices.length === 0 || indices.length % 3 !== 0) {
-    throw new PlanarMirrorError(`Mesh indices must be triangles (a multiple of 3), got ${indices.length}`);
-  }
-  for (let i = 0; i < indices.length; i++) {
-    if (indices[i] >= vertexCount || !Number.isInteger(Number(arrays.indices[i])) || Number(arrays.indices[i]) < 0) {
-      throw new PlanarMirrorError(`Mesh index ${String(arrays.indices[i])} at ${i} is not a vertex (0..${vertexCount - 1})`);
-    }
-  }
-  for (let i = 0; i < positions.length; i++) {
-    if (!Number.isFinite(positions[i])) throw new PlanarMirrorError(`Mesh position ${i} is ${positions[i]}, not finite`);
-  }
-  let normals: Float32Array;
-  if (arrays.normals) {
-    normals = Float32Array.from(arrays.normals);
-    if (normals.length !== positions.length) {
-      throw new PlanarMirrorError(`Mesh normals (${normals.length}) must match positions (${positions.length})`);
-    }
-  } else {
-    normals = computeSmoothNormals(positions, indices);
-  }
-  return { positions, normals, indices };
 }

@@ -1,0 +1,151 @@
+import type { ReadonlyVec3, ReadonlyVec4, vec3, vec4 } from 'gl-matrix';
+import { parseChoice, parseDirection, parseNumberInRange, parseSwitch, parseVector3 } from '../element/attribute-parsers.js';
+import { describeValue, listValueText, numberValueText, stringValueText, switchValueText } from '../element/value-text.js';
+import { ERROR_PREFIX, PlanarMirrorError } from '../errors.js';
+import { parsePlane } from '../math/plane.js';
+import { parseSize } from '../math/size.js';
+import { parseColor } from '../scene/color.js';
+
+/** How geometry behind a mirror is kept out of its reflection. */
+export type ClippingMode = 'oblique' | 'discard' | 'none';
+export const CLIPPING_MODES: readonly ClippingMode[] = ['oblique', 'discard', 'none'];
+
+/**
+ * Everything that describes one mirror; every field is optional. Each takes its typed value or
+ * the text its attribute takes (`plane: '1 0 0 4'`, `fresnel: 'off'`, `alpha: '0.3'`), checked by
+ * the attribute's own parser; `null` restores the default (for `up` and `center`: no hint).
+ */
+export interface MirrorOptions {
+  /** Plane equation a, b, c, d (normal towards the reflecting side). Default (0, 1, 0, 0). */
+  plane?: ReadonlyVec4 | readonly number[] | string | null;
+  /** Width and height in scene units, each > 0. Default (8, 8). */
+  size?: readonly [number, number] | readonly number[] | string | null;
+  /** Opacity of the surface blended over the reflection, 0..1. Default 0.4. */
+  alpha?: number | string | null;
+  /** 'oblique', 'discard' or 'none'. Default 'oblique'. */
+  clipping?: ClippingMode | string | null;
+  /** Direction of the quad's "up" edge; default world +Y (world -Z for floors and ceilings). */
+  up?: ReadonlyVec3 | readonly number[] | string | null;
+  /**
+   * A point the quad is centred on, projected onto the plane (so one a little off it works);
+   * null or absent: the plane's point nearest the origin.
+   */
+  center?: ReadonlyVec3 | readonly number[] | string | null;
+  /** Opacity rises towards grazing angles (Schlick's approximation): a boolean or on/off. Default false. */
+  fresnel?: boolean | string | null;
+  /** Surface colour, '#rgb', '#rrggbb' or [r, g, b] in 0..1 (sRGB). Default '#9a9a9a'. */
+  color?: string | readonly [number, number, number] | null;
+}
+
+export type MirrorOptionName = keyof MirrorOptions;
+export const MIRROR_OPTION_NAMES: readonly MirrorOptionName[] = ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel', 'color'];
+
+/**
+ * Defaults, as attribute text: the floor y = 0, 8 x 8, 40% opaque, oblique clipping; no up or
+ * centre hint (null: world up, centred on the plane's point nearest the origin).
+ */
+export const MIRROR_DEFAULTS: Readonly<Record<MirrorOptionName, string | null>> = Object.freeze({
+  plane: '0 1 0 0',
+  size: '8 8',
+  alpha: '0.4',
+  clipping: 'oblique',
+  up: null,
+  center: null,
+  fresnel: 'off',
+  color: '#9a9a9a',
+});
+
+/** Options after validation: typed, normalised (the plane), ready to apply without a check. */
+export interface ResolvedMirrorOptions {
+  plane?: vec4;
+  size?: [number, number];
+  alpha?: number;
+  clipping?: ClippingMode;
+  up?: vec3 | null;
+  center?: vec3 | null;
+  fresnel?: boolean;
+  /** Linear RGB. */
+  color?: vec3;
+}
+
+/**
+ * Validates every option of `options` before anything is applied (so a bad one changes
+ * nothing), with the attribute parsers' rules. Unknown option names are refused too: a typo
+ * would otherwise be ignored in silence.
+ *
+ * @param where what was called, named first in messages (e.g. 'addMirror'); none for attributes
+ * @throws PlanarMirrorError naming the option, the value and what is allowed
+ */
+export function resolveMirrorOptions(options: unknown, where?: string): ResolvedMirrorOptions {
+  try {
+    return resolve(options);
+  } catch (error) {
+    if (!where || !(error instanceof PlanarMirrorError)) throw error;
+    throw new PlanarMirrorError(`${where}: ${error.message.slice(ERROR_PREFIX.length).trimStart()}`);
+  }
+}
+
+function resolve(options: unknown): ResolvedMirrorOptions {
+  if (typeof options !== 'object' || options === null || Array.isArray(options)) {
+    throw new PlanarMirrorError(
+      `mirror options must be an object such as { plane: [0, 1, 0, 0], size: [8, 8] }, got ${describeValue(options)}`,
+    );
+  }
+  const record = options as Record<string, unknown>;
+  for (const key of Object.keys(record)) {
+    if (!(MIRROR_OPTION_NAMES as readonly string[]).includes(key)) {
+      throw new PlanarMirrorError(`${JSON.stringify(key)} is not a mirror option (allowed: ${MIRROR_OPTION_NAMES.join(', ')})`);
+    }
+  }
+  const out: ResolvedMirrorOptions = {};
+  for (const name of MIRROR_OPTION_NAMES) {
+    const value = record[name];
+    if (value !== undefined) resolveOne(out, name, value);
+  }
+  return out;
+}
+
+/** Parses one option into `out`; null gives the default. */
+function resolveOne(out: ResolvedMirrorOptions, name: MirrorOptionName, value: unknown): void {
+  const text = (given: string | null) => given ?? MIRROR_DEFAULTS[name];
+  switch (name) {
+    case 'plane': {
+      const given = text(listValueText(value, 4, name)) ?? '';
+      const plane = parsePlane(given);
+      // R holds 2d (TECHNIQUE.md stage 1): past 1.7e38 it is Infinity in float32.
+      if (!Number.isFinite(Math.fround(2 * plane[3]))) {
+        throw new PlanarMirrorError(`plane ${describeValue(given)}: its distance from the origin (${plane[3]}) overflows the reflection matrix (float32)`);
+      }
+      out.plane = plane;
+      return;
+    }
+    case 'size':
+      out.size = parseSize(text(listValueText(value, 2, name)) ?? '');
+      return;
+    case 'alpha':
+      out.alpha = parseNumberInRange(text(numberValueText(value, name)) ?? '', name, 0, 1);
+      return;
+    case 'clipping':
+      out.clipping = parseChoice(text(stringValueText(value, name)) ?? '', name, CLIPPING_MODES);
+      return;
+    case 'up': {
+      const given = listValueText(value, 3, name);
+      out.up = given === null ? null : parseDirection(given, name);
+      return;
+    }
+    case 'center': {
+      const given = listValueText(value, 3, name);
+      out.center = given === null ? null : parseVector3(given, name);
+      return;
+    }
+    case 'fresnel':
+      out.fresnel = parseSwitch(text(switchValueText(value, name)) ?? '', name);
+      return;
+    case 'color':
+      if (value !== null && typeof value !== 'string' && !Array.isArray(value)) {
+        throw new PlanarMirrorError(`color must be '#rrggbb' or [r, g, b], got ${describeValue(value)}`);
+      }
+      out.color = parseColor(value ?? MIRROR_DEFAULTS.color ?? '');
+      return;
+  }
+}

@@ -1,0 +1,75 @@
+import { PlanarMirrorError } from '../errors.js';
+import { describe } from '../geometry/validate.js';
+
+/** Options shared by every built-in object. */
+export interface MeshObjectOptions {
+  /** World position. Default (0, 0, 0). */
+  position?: readonly [number, number, number];
+  /** Euler angles in radians, applied X, then Y, then Z. Default (0, 0, 0). */
+  rotation?: readonly [number, number, number];
+  /** Per-axis scale, each non-zero (hide an object with `visible = false`). Default (1, 1, 1). */
+  scale?: readonly [number, number, number];
+  /** '#rrggbb' or [r, g, b] in 0..1 (sRGB). Default '#c8a060'. */
+  color?: string | readonly [number, number, number];
+  /** Specular colour, same forms. Default '#444444'. */
+  specular?: string | readonly [number, number, number];
+  /** Specular exponent, finite and ≥ 0. Default 60. */
+  shininess?: number;
+  /** Opacity 0..1. Default 1. */
+  opacity?: number;
+  castsShadow?: boolean;
+  visible?: boolean;
+}
+
+/**
+ * Checks the options of a built-in object before it is made. Each field is refused (not
+ * clamped: a wrong number is a bug to see, not to hide) with a PlanarMirrorError naming it and
+ * its value: position and rotation must be three finite numbers (float32 range), scale three
+ * finite non-zero numbers (a zero flattens the object and leaves its normals undefined),
+ * opacity a number from 0 to 1, shininess a finite number ≥ 0, castsShadow and visible
+ * booleans. Colours are checked where they are parsed (color.ts).
+ */
+export function checkMeshObjectOptions(options: unknown): MeshObjectOptions {
+  if (options === undefined) return {};
+  if (typeof options !== 'object' || options === null) {
+    throw new PlanarMirrorError(`object options must be an object such as { position: [0, 1, 0] }, got ${describe(options)}`);
+  }
+  const o = options as Record<string, unknown>;
+  if (o.position !== undefined) checkVector('position', o.position, false);
+  if (o.rotation !== undefined) checkVector('rotation', o.rotation, false);
+  if (o.scale !== undefined) checkVector('scale', o.scale, true);
+  if (o.opacity !== undefined) checkNumber('opacity', o.opacity, 0, 1);
+  if (o.shininess !== undefined) checkNumber('shininess', o.shininess, 0, 3.4e38);
+  for (const name of ['castsShadow', 'visible'] as const) {
+    if (o[name] !== undefined && typeof o[name] !== 'boolean') {
+      throw new PlanarMirrorError(`${name} must be true or false, got ${describe(o[name])}`);
+    }
+  }
+  for (const name of ['color', 'specular'] as const) {
+    const value = o[name];
+    if (value !== undefined && typeof value !== 'string' && !Array.isArray(value)) {
+      throw new PlanarMirrorError(`${name} must be '#rrggbb' or [r, g, b], got ${describe(value)}`);
+    }
+  }
+  return o as MeshObjectOptions;
+}
+
+function checkVector(name: string, value: unknown, nonZero: boolean): void {
+  const length = typeof value === 'object' && value !== null ? (value as { length?: unknown }).length : undefined;
+  if (length !== 3) throw new PlanarMirrorError(`${name} must be three numbers [x, y, z], got ${describe(value)}`);
+  for (let i = 0; i < 3; i++) {
+    const v = (value as ArrayLike<unknown>)[i];
+    if (typeof v !== 'number' || !Number.isFinite(Math.fround(v))) {
+      throw new PlanarMirrorError(`${name}[${i}] is ${describe(v)}: each of x, y, z must be a finite number`);
+    }
+    if (nonZero && Math.fround(v) === 0) {
+      throw new PlanarMirrorError(`${name}[${i}] is ${v}: a scale must not be zero (use visible = false to hide an object)`);
+    }
+  }
+}
+
+function checkNumber(name: string, value: unknown, min: number, max: number): void {
+  if (typeof value !== 'number' || !(value >= min && value <= max)) {
+    throw new PlanarMirrorError(`${name} must be a number from ${min} to ${max}, got ${describe(value)}`);
+  }
+}
