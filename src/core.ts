@@ -9,7 +9,7 @@ export type { SceneObject } from './scene/scene-object.js';
 export type { DrawContext, PassKind } from './scene/draw-context.js';
 export { MeshObject, type MeshObjectOptions } from './scene/mesh-object.js';
 export { Teapot, Box, Sphere, Quad, Mesh, type MeshArrays } from './scene/shapes.js';
-export { loadOBJ } from './scene/load-obj.js';
+export { loadOBJ, type LoadOBJOptions } from './scene/load-obj.js';
 export type { LitMaterial } from './scene/lit-program.js';
 export type { FrameStats } from './gl/gl-device.js';
 export { PlanarMirrorError } from './errors.js';

@@ -20,4 +20,5 @@ export type { FrameStats } from './gl/gl-device.js';
 export { PlanarMirrorError } from './errors.js';
 export { WebGLUnavailableError } from './gl/webgl-unavailable-error.js';
 export type { ParseOBJOptions } from './geometry/obj.js';
+export type { LoadOBJOptions } from './scene/load-obj.js';
 export type { MeshData } from './geometry/mesh-data.js';

@@ -187,7 +187,8 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
 
   // ---- Typed properties (each mirrors an attribute; bad values warn and are ignored) ----
   // A property takes its typed value or the attribute's text, read as the attribute reads it
-  // (`shadows = 'off'` is off); null or undefined restores the default, as removing the
+  // (`shadows = 'off'` is off; the TypeScript types name only the typed value, so a typed page
+  // is told of a string where a number belongs, while plain JavaScript gets the tolerance); null or undefined restores the default, as removing the
   // attribute does; a value of another type warns, fires `error` and is ignored. Nothing
   // thrown reaches the page (property-values.ts).
 
@@ -204,7 +205,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   get alpha(): number {
     return this.firstMirror.alpha;
   }
-  set alpha(value: number | string | null | undefined) {
+  set alpha(value: number | null | undefined) {
     this.setFromProperty('alpha', value);
   }
 
@@ -249,7 +250,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   get fresnel(): boolean {
     return this.firstMirror.material.fresnel;
   }
-  set fresnel(value: boolean | string | null | undefined) {
+  set fresnel(value: boolean | null | undefined) {
     this.setFromProperty('fresnel', value);
   }
 
@@ -265,7 +266,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   get recursion(): number {
     return this.recursionValue;
   }
-  set recursion(value: number | string | null | undefined) {
+  set recursion(value: number | null | undefined) {
     this.setFromProperty('recursion', value);
   }
 
@@ -273,7 +274,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   get shadows(): boolean {
     return this.shadowsValue;
   }
-  set shadows(value: boolean | string | null | undefined) {
+  set shadows(value: boolean | null | undefined) {
     this.setFromProperty('shadows', value);
   }
 
@@ -281,7 +282,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   get shadowMapSize(): number {
     return this.shadowMapSizeValue;
   }
-  set shadowMapSize(value: number | string | null | undefined) {
+  set shadowMapSize(value: number | null | undefined) {
     this.setFromProperty('shadow-map-size', value);
   }
 
@@ -289,7 +290,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   get paused(): boolean {
     return this.pausedValue;
   }
-  set paused(value: boolean | string | null | undefined) {
+  set paused(value: boolean | null | undefined) {
     this.setFromProperty('paused', value);
   }
 
@@ -297,7 +298,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   get time(): number {
     return this.timeValue;
   }
-  set time(value: number | string | null | undefined) {
+  set time(value: number | null | undefined) {
     this.setFromProperty('time', value);
   }
 
@@ -321,7 +322,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   get cameraControls(): boolean {
     return this.cameraControlsValue;
   }
-  set cameraControls(value: boolean | string | null | undefined) {
+  set cameraControls(value: boolean | null | undefined) {
     this.setFromProperty('camera-controls', value);
   }
 

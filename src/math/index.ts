@@ -10,6 +10,6 @@ export {
   transformPlaneInverseTranspose,
 } from './plane.js';
 export { reflectionMatrix } from './reflection.js';
-export { OBLIQUE_MIN_EYE_DISTANCE, obliqueApplies, obliqueProjectionNO } from './oblique.js';
+export { farCornerDot, obliqueChoice, obliqueProjectionNO, type ObliqueChoice } from './oblique.js';
 export { UP_HINT_PARALLEL_COS, mirrorBasis, mirrorQuadCorners } from './mirror-quad.js';
 export { parseSize } from './size.js';

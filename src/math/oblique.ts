@@ -1,18 +1,6 @@
 import { mat4 } from 'gl-matrix';
 import type { ReadonlyMat4, ReadonlyVec4 } from 'gl-matrix';
 
-/** How far (eye-space units, for a normalised plane) the eye must be behind the clip plane. */
-export const OBLIQUE_MIN_EYE_DISTANCE = 1e-6;
-
-/**
- * Whether {@link obliqueProjectionNO} gives a valid frustum for this eye-space clip plane: the
- * eye (the origin) must be on its negative side, `C.w < -1e-6` for a normalised plane. A valid
- * frustum is not a good one: see {@link obliqueChoice}, which the renderer uses.
- */
-export function obliqueApplies(clipPlaneEye: ReadonlyVec4): boolean {
-  return clipPlaneEye[3] < -OBLIQUE_MIN_EYE_DISTANCE;
-}
-
 /**
  * How a pass clipped at an eye-space plane is best drawn: `'oblique'` (Lengyel's near plane),
  * `'discard'` (the standard projection and a discard plane in the shader) or `'skip'` (nothing

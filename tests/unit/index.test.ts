@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import * as math from '../../src/math';
 import { parseNumberList } from '../../src/math/number-list';
-import { obliqueApplies, obliqueProjectionNO } from '../../src/math/oblique';
+import { farCornerDot, obliqueChoice, obliqueProjectionNO } from '../../src/math/oblique';
 import { mirrorBasis, mirrorQuadCorners } from '../../src/math/mirror-quad';
 import * as plane from '../../src/math/plane';
 import { reflectionMatrix } from '../../src/math/reflection';
@@ -12,7 +12,8 @@ describe('src/math/index', () => {
     expect(math).toMatchObject({
       ...plane,
       parseNumberList,
-      obliqueApplies,
+      obliqueChoice,
+      farCornerDot,
       obliqueProjectionNO,
       mirrorBasis,
       mirrorQuadCorners,

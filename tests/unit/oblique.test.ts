@@ -2,7 +2,7 @@ import fc from 'fast-check';
 import { mat4, vec4 } from 'gl-matrix';
 import type { ReadonlyMat4, ReadonlyVec4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import { farCornerDot, obliqueApplies, obliqueChoice, obliqueProjectionNO } from '../../src/math/oblique';
+import { farCornerDot, obliqueChoice, obliqueProjectionNO } from '../../src/math/oblique';
 import { transformPlane } from '../../src/math/plane';
 import { plane as arbitraryPlane, RUNS, unitVector } from './helpers/arbitraries';
 import { expectNear } from './helpers/near';
@@ -59,7 +59,7 @@ describe('obliqueProjectionNO', () => {
     const l = Math.hypot(n[0]!, n[1]!, n[2]!);
     const p = [0.5, 1, -6];
     const c = [n[0]! / l, n[1]! / l, n[2]! / l, -(n[0]! * p[0]! + n[1]! * p[1]! + n[2]! * p[2]!) / l];
-    expect(obliqueApplies(c)).toBe(true);
+    expect(c[3]).toBeLessThan(0); // the eye is behind the plane: a valid oblique frustum
     const out = obliqueProjectionNO(new Float64Array(16), m, c);
     expectNear(project(out, [...p, 1]).z, -1, 1e-12);
     expectNear(project(out, farCorner(m, c)).z, 1, 1e-12);
@@ -112,7 +112,7 @@ describe('obliqueProjectionNO', () => {
       );
       fc.assert(
         fc.property(arb, offsets, ({ m, c, p, depth }, ab) => {
-          expect(obliqueApplies(c)).toBe(true);
+          expect(c[3]).toBeLessThan(0); // the eye is behind the plane: a valid oblique frustum
           const out = obliqueProjectionNO(new Float64Array(16), m, c);
           // An orthonormal basis (t1, t2) of the plane.
           const helper = Math.abs(c[0]!) < 0.9 ? [1, 0, 0] : [0, 1, 0];
@@ -184,19 +184,6 @@ describe('obliqueProjectionNO', () => {
       }),
       { numRuns: RUNS },
     );
-  });
-});
-
-describe('obliqueApplies', () => {
-  it.each([
-    [[0, 0, -1, -5], true],
-    [[0, 1, 0, -1e-5], true],
-    [[0, 1, 0, -1e-7], false],
-    [[0, 1, 0, -1e-6], false],
-    [[0, 1, 0, 0], false],
-    [[0, 1, 0, 2], false],
-  ])('%j → %s', (plane, expected) => {
-    expect(obliqueApplies(plane)).toBe(expected);
   });
 });
 
