@@ -17,6 +17,10 @@ export default defineConfig({
     // Library mode keeps whitespace in ES output (for bundlers downstream); this file is the end
     // of the line, so minify it fully, keeping lit's and gl-matrix's licence comments.
     rolldownOptions: {
+      // Code the lazily loaded chunks share with the entry (mesh helpers for the OBJ parser)
+      // stays in the entry, which may export it for them: the no-build embed is one file until
+      // a page loads a model.
+      preserveEntrySignatures: 'allow-extension',
       output: { minify: true, comments: { legal: true, annotation: false, jsdoc: false } },
     },
     lib: {

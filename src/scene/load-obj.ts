@@ -1,9 +1,5 @@
-import { resolveOBJLimits, type OBJLimitsAndBytes, type ParseOBJOptions } from '../geometry/obj.js';
-import { OBJParser } from '../geometry/obj-parser.js';
-import type { MeshData } from '../geometry/mesh-data.js';
+import type { ParseOBJOptions } from '../geometry/obj.js';
 import { PlanarMirrorError } from '../errors.js';
-import { readWithLimit } from '../loaders/read-with-limit.js';
-import { TaskSlicer } from '../loaders/task-slicer.js';
 import type { MeshObjectOptions } from './mesh-object.js';
 import { MeshObject } from './mesh-object.js';
 
@@ -17,12 +13,6 @@ export interface LoadOBJOptions extends MeshObjectOptions, ParseOBJOptions {
 }
 
 /**
- * Bytes decoded and parsed between looks at the clock (a millisecond or two of work): a body may
- * come in one 20 MB chunk (a Blob, a cache), and decoding that alone would be a long task.
- */
-const PIECE = 1 << 16;
-
-/**
  * Fetches an OBJ file and makes a scene object of it. The text is parsed while it downloads, in
  * slices of about 10 ms that give the page the main thread in between (a 21 MB file makes no
  * long task), and the limits hold as it streams: bytes are counted as they arrive (after any
@@ -33,6 +23,9 @@ const PIECE = 1 << 16;
  */
 export async function loadOBJ(url: string, options: LoadOBJOptions = {}): Promise<MeshObject> {
   const { signal } = options;
+  // The parser is a chunk of its own, fetched on the first load: pages without OBJ files do
+  // not download it (the no-build bundle loads it from beside itself).
+  const { parseOBJResponse, resolveOBJLimits } = await import('./obj-response.js');
   const limits = resolveOBJLimits('loadOBJ', options);
   signal?.throwIfAborted();
   const name = `OBJ ${JSON.stringify(url)}`;
@@ -56,37 +49,10 @@ export async function loadOBJ(url: string, options: LoadOBJOptions = {}): Promis
   if (declared > limits.maxBytes) refuse(`${name} is ${declared} bytes, over the ${limits.maxBytes}-byte limit (maxBytes)`);
 
   try {
-    return new MeshObject(await parseResponse(response, limits, signal), options);
+    return new MeshObject(await parseOBJResponse(response, limits, signal), options);
   } catch (error) {
     signal?.throwIfAborted();
     const message = error instanceof Error ? error.message.replace(/^planar-mirror:\s*/, '') : String(error);
     throw new PlanarMirrorError(`${name}: ${message}`);
-  }
-}
-
-/** Reads and parses the body as it arrives, yielding to the page between slices. */
-async function parseResponse(
-  response: Response,
-  limits: OBJLimitsAndBytes,
-  signal: AbortSignal | undefined,
-): Promise<MeshData> {
-  const parser = new OBJParser(limits);
-  const slicer = new TaskSlicer(signal);
-  const decoder = new TextDecoder();
-  if (response.body !== null) {
-    for await (const bytes of readWithLimit(response.body, { maxBytes: limits.maxBytes, signal })) {
-      for (let start = 0; start < bytes.byteLength; start += PIECE) {
-        // A UTF-8 sequence cut between two pieces waits in the decoder for the rest.
-        parser.push(decoder.decode(bytes.subarray(start, start + PIECE), { stream: true }));
-        if (slicer.due) await slicer.yield();
-      }
-    }
-  }
-  parser.push(decoder.decode());
-  const steps = parser.finishInSteps();
-  for (;;) {
-    const step = steps.next();
-    if (step.done === true) return step.value;
-    if (slicer.due) await slicer.yield();
   }
 }

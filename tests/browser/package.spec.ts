@@ -228,7 +228,13 @@ test.describe('the no-build bundle in a plain HTML page', () => {
   test.beforeAll(async () => {
     const site = join(work, 'site');
     mkdirSync(site);
-    copyFileSync(createRequire(join(consumer, 'package.json')).resolve('planar-mirror/bundle'), join(site, 'planar-mirror.bundle.js'));
+    const bundle = createRequire(join(consumer, 'package.json')).resolve('planar-mirror/bundle');
+    copyFileSync(bundle, join(site, 'planar-mirror.bundle.js'));
+    // The chunks the bundle loads on demand (the OBJ parser) lie beside it.
+    for (const chunk of readdirSync(dirname(bundle)).filter((name) => /^obj-response-[\w-]+\.js$/.test(name))) {
+      copyFileSync(join(dirname(bundle), chunk), join(site, chunk));
+    }
+    writeFileSync(join(site, 'triangle.obj'), 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n');
     const page = (scripts: string) => `<!doctype html>
 <html lang="en">
   <head><meta charset="utf-8"><link rel="icon" href="data:,"><title>bundle</title></head>
@@ -250,7 +256,11 @@ test.describe('the no-build bundle in a plain HTML page', () => {
       ),
     );
 
-    const types: Record<string, string> = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8' };
+    const types: Record<string, string> = {
+      '.html': 'text/html; charset=utf-8',
+      '.js': 'text/javascript; charset=utf-8',
+      '.obj': 'text/plain; charset=utf-8',
+    };
     server = createServer((request, response) => {
       const path = normalize(decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname));
       const file = join(site, path === '/' ? 'index.html' : path);
@@ -316,6 +326,23 @@ test.describe('the no-build bundle in a plain HTML page', () => {
     expect([...manifestAttributes['mirror-surface']].sort()).toEqual([...observed['mirror-surface']].sort());
     expect([...manifestAttributes['planar-mirror']].sort()).toEqual([...ELEMENT_ATTRIBUTES].sort());
     expect([...manifestAttributes['mirror-surface']].sort()).toEqual([...MIRROR_ATTRIBUTES].sort());
+    expect(log.errors).toEqual([]);
+  });
+
+  test('loadOBJ from the bundle fetches its parser chunk from beside it, on first use only', async ({ page }) => {
+    const log = listen(page);
+    const requested: string[] = [];
+    page.on('request', (request) => requested.push(new URL(request.url()).pathname));
+    await page.goto(`${origin}/index.html`);
+    await page.waitForFunction(() => (window as unknown as { planarMirrorLoaded?: boolean }).planarMirrorLoaded === true);
+    expect(requested.filter((path) => path.includes('obj-response'))).toEqual([]);
+    const triangles = await page.evaluate(async () => {
+      const { loadOBJ } = await import(`${location.origin}/planar-mirror.bundle.js`);
+      const object = await loadOBJ('./triangle.obj');
+      return object.geometry.indices.length / 3;
+    });
+    expect(triangles).toBe(1);
+    expect(requested.filter((path) => path.includes('obj-response'))).toHaveLength(1);
     expect(log.errors).toEqual([]);
   });
 
