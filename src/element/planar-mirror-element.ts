@@ -75,7 +75,7 @@ const DEFAULT_ORBIT: Orbit = Object.freeze({ azimuth: 30, elevation: 25, distanc
  *
  * @element planar-mirror
  * @attr {string} [plane=0 1 0 0] - The mirror's plane a b c d (a x + b y + c z + d = 0; the normal points to the reflecting side).
- * @attr {string} [size=8 8] - The mirror's width and height.
+ * @attr {string} [size=8 8] - The mirror's width and height, each above 0 and at most 10000.
  * @attr {number} [alpha=0.4] - Opacity of the surface over its reflection, 0..1: 0 a perfect mirror, 1 opaque.
  * @attr {'oblique' | 'discard' | 'none'} [clipping=oblique] - How geometry behind the mirror is kept out of the reflection.
  * @attr {string} up - The direction x y z of the mirror quad's up edge; unset: world +Y (world -Z for floors and ceilings).

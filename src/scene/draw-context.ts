@@ -23,7 +23,13 @@ export interface DrawContext {
   readonly viewProjection: ReadonlyMat4;
   /** World to rendered space: the product of the reflections of this pass (identity in the main view). */
   readonly reflection: ReadonlyMat4;
-  /** Rendered-space plane; a colour pass in `discard` mode drops fragments with a negative distance. */
+  /**
+   * Rendered-space plane; a colour pass drops fragments with a negative distance to it. Set in
+   * `discard` mode, and in `oblique` mode where the oblique near plane would resolve depth worse
+   * than the standard projection (the mirror plane passes within about the near distance of the
+   * eye). An object with a shader of its own must discard `dot(clipPlane, vec4(p, 1)) < 0`
+   * itself to stay out of those reflections; (0, 0, 0, 1) keeps everything.
+   */
   readonly clipPlane: ReadonlyVec4;
   readonly cameraPosition: ReadonlyVec3;
   /** Unit vector towards the light, in rendered space (reflected with the scene). */
