@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { mat4, vec4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { createFrustumPlanes, frustumPlanes, sphereInFrustum } from '../../src/math/frustum';
+import { expectNear } from './helpers/near';
 
 const projection = mat4.perspectiveNO(mat4.create(), Math.PI / 4, 16 / 9, 0.1, 100);
 const view = mat4.lookAt(mat4.create(), [6, 3, 6], [0, 0.5, 0], [0, 1, 0]);
@@ -71,5 +72,38 @@ describe('sphereInFrustum', () => {
     expect(distance).toBeLessThan(0);
     expect(sphereInFrustum(planes, outside, -distance * 0.99)).toBe(false);
     expect(sphereInFrustum(planes, outside, -distance * 1.01)).toBe(true);
+  });
+});
+
+// Cases that mutation testing (npm run mutate) showed missing: each fails with one mutant.
+describe('frustumPlanes: near, far and unit normals', () => {
+  const planes = frustumPlanes(createFrustumPlanes(), viewProjection);
+
+  it('drops points in front of the near plane and beyond the far plane', () => {
+    expect(sphereInFrustum(planes, unproject(0, 0, -0.999), 0)).toBe(true);
+    expect(sphereInFrustum(planes, unproject(0, 0, 0.999), 0)).toBe(true);
+    expect(sphereInFrustum(planes, unproject(0, 0, -1.001), 0)).toBe(false);
+    expect(sphereInFrustum(planes, unproject(0, 0, 1.001), 0)).toBe(false);
+  });
+
+  it('normalises every plane, so a radius is measured in world units', () => {
+    for (let k = 0; k < 24; k += 4) expectNear(Math.hypot(planes[k]!, planes[k + 1]!, planes[k + 2]!), 1, 1e-6);
+  });
+
+  it('a degenerate plane (zero normal) keeps everything rather than turning NaN', () => {
+    // Rows 0-2 zero, row 3 (0, 0, 0, 1): every plane is 0·p + 1 >= 0.
+    const degenerate = new Float32Array(16);
+    degenerate[15] = 1;
+    const out = frustumPlanes(createFrustumPlanes(), degenerate);
+    expect(Array.from(out)).toEqual([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1]);
+  });
+});
+
+describe('sphereInFrustum at the boundary', () => {
+  it('keeps a sphere that touches a plane from outside (distance exactly -radius)', () => {
+    // The identity's planes are the NDC cube's faces: x >= -1 is (1, 0, 0, 1).
+    const planes = frustumPlanes(createFrustumPlanes(), mat4.create());
+    expect(sphereInFrustum(planes, [-2, 0, 0], 1)).toBe(true);
+    expect(sphereInFrustum(planes, [-2, 0, 0], 0.999)).toBe(false);
   });
 });

@@ -3,7 +3,7 @@ import { vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
 import { mirrorBasis, mirrorQuadCorners } from '../../src/math/mirror-quad';
-import { planeDistance, planePoint } from '../../src/math/plane';
+import { MIN_NORMAL_LENGTH, planeDistance, planePoint } from '../../src/math/plane';
 import { plane as planeArb, point as pointArb, RUNS } from './helpers/arbitraries';
 import { expectNear } from './helpers/near';
 
@@ -237,5 +237,54 @@ describe('mirrorQuadCorners', () => {
       }),
       { numRuns: RUNS },
     );
+  });
+});
+
+// Cases that mutation testing (npm run mutate) showed missing: each fails with one mutant.
+describe('mirrorBasis and mirrorQuadCorners at their documented edges', () => {
+  const v = () => vec3.create();
+
+  it('a zero normal is refused with its own message, with or without a centre hint', () => {
+    // Without a centre, planePoint would throw too; the hint makes sure this check is the one.
+    expect(() => mirrorBasis(v(), v(), v(), [0, 0, 0, 1])).toThrow('mirror plane (0, 0, 0, 1) has a zero normal');
+    expect(() => mirrorBasis(v(), v(), v(), [0, 0, 0, 1], undefined, [1, 2, 3])).toThrow('has a zero normal');
+  });
+
+  it('a normal and a hint exactly MIN_NORMAL_LENGTH long are accepted', () => {
+    const [c, r, u] = [v(), v(), v()];
+    mirrorBasis(c, r, u, [MIN_NORMAL_LENGTH, 0, 0, 0], [0, 0, MIN_NORMAL_LENGTH]);
+    expectNear(u, [0, 0, 1]);
+    expectNear(r, [0, 1, 0]);
+  });
+
+  it('a scaled plane gives the frame and centre of the normalised one', () => {
+    const scale = fc.double({ min: 1e-3, max: 1e3, noNaN: true });
+    fc.assert(
+      fc.property(planeArb, pointArb, scale, (p, centre, k) => {
+        const expected = [v(), v(), v()];
+        mirrorBasis(expected[0]!, expected[1]!, expected[2]!, p, undefined, centre);
+        const actual = [v(), v(), v()];
+        mirrorBasis(actual[0]!, actual[1]!, actual[2]!, [k * p[0], k * p[1], k * p[2], k * p[3]], undefined, centre);
+        const eps = 1e-4 * (1 + Math.abs(p[3]) + Math.hypot(...centre));
+        for (let i = 0; i < 3; i++) expectNear(actual[i]!, expected[i]!, eps);
+      }),
+      { numRuns: RUNS },
+    );
+  });
+
+  it('a hint at |cos| = 0.999 exactly is still used; only above it is it parallel', () => {
+    const hint = [Math.sqrt(1 - 0.999 ** 2), 0.999, 0];
+    expect(hint[1]! / Math.hypot(...hint)).toBe(0.999);
+    const [c, r, u] = [v(), v(), v()];
+    mirrorBasis(c, r, u, [0, 1, 0, 0], hint);
+    expectNear(u, [1, 0, 0]);
+    mirrorBasis(c, r, u, [0, 1, 0, 0], [Math.sqrt(1 - 0.9991 ** 2), 0.9991, 0]);
+    expectNear(u, [0, 0, -1]);
+  });
+
+  it('a zero height is refused like a zero width', () => {
+    const call = () => mirrorQuadCorners(new Float32Array(12), [0, 1, 0, 0], 1, 0);
+    expect(call).toThrow(PlanarMirrorError);
+    expect(call).toThrow('mirror size 1 × 0');
   });
 });

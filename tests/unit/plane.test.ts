@@ -3,6 +3,7 @@ import { mat4, quat, vec3, vec4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
 import {
+  MIN_NORMAL_LENGTH,
   normalizePlane,
   parsePlane,
   planeDistance,
@@ -309,5 +310,31 @@ describe('transformPlaneInverseTranspose', () => {
       }),
       { numRuns: RUNS },
     );
+  });
+});
+
+// Cases that mutation testing (npm run mutate) showed missing: each fails with one mutant.
+describe('plane functions: messages and the MIN_NORMAL_LENGTH boundary', () => {
+  it('parsePlane says what is allowed', () => {
+    expect(() => parsePlane('0 0 0 1')).toThrow('it must be at least 1e-8 (e.g. "0 1 0 0" is the floor y = 0)');
+  });
+
+  it('normalizePlane names the length it found and the one it needs', () => {
+    expect(() => normalizePlane(vec4.create(), [0, 0, 0, 1])).toThrow('its normal has length 0, at least 1e-8 is needed');
+    expect(() => normalizePlane(vec4.create(), [Infinity, 0, 0, 0])).toThrow('its normal has length NaN');
+  });
+
+  it('a normal exactly MIN_NORMAL_LENGTH long is accepted; the length is the true one', () => {
+    expectNear(normalizePlane(vec4.create(), [MIN_NORMAL_LENGTH, 0, 0, MIN_NORMAL_LENGTH]), [1, 0, 0, 1]);
+    // Length √2 · 1e-8: accepted, although each component alone is at the limit.
+    expectNear(normalizePlane(vec4.create(), [MIN_NORMAL_LENGTH, MIN_NORMAL_LENGTH, 0, 0]), [Math.SQRT1_2, Math.SQRT1_2, 0, 0]);
+    expectNear(parsePlane('0 0.7e-8 0.72e-8 0'), [0, 0.6971, 0.7170, 0], 1e-4);
+  });
+
+  it('transformPlane and planePoint name their failures', () => {
+    expect(() => transformPlane(vec4.create(), [0, 1, 0, 0], mat4.fromScaling(mat4.create(), [1, 0, 1]))).toThrow(
+      'cannot transform a plane by a singular matrix (determinant 0)',
+    );
+    expect(() => planePoint(vec3.create(), [0, 0, 0, 1])).toThrow('plane (0, 0, 0, 1) has no point: its normal has length 0');
   });
 });
