@@ -1,6 +1,8 @@
 import { LitElement, css, html, type PropertyValues } from 'lit';
+import { PlanarMirrorError } from '../errors.js';
 import type { FrameStats } from '../gl/gl-device.js';
 import { SharedContext, type SharedContextUser } from '../gl/shared-context.js';
+import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { WebGLUnavailableError } from '../gl/webgl-unavailable-error.js';
 import { Mirror, type ClippingMode, type MirrorOptions } from '../render/mirror.js';
 import { resolveMirrorOptions } from '../render/mirror-options.js';
@@ -141,7 +143,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   private maskingValue: MaskingMode = 'stencil';
   private recursionValue = 1;
   private shadowsValue = true;
-  private shadowMapSizeValue = 1024;
+  private shadowMapSizeValue = DEFAULT_SHADOW_MAP_SIZE;
   private pausedValue = false;
   private timeValue = 0;
   private readonly orbit: Orbit = { ...DEFAULT_ORBIT };
@@ -490,7 +492,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
         this.shadowsValue = present ? parseSwitch(text, 'shadows') : true;
         return;
       case 'shadow-map-size':
-        this.shadowMapSizeValue = present ? parseShadowMapSize(text, 'shadow-map-size') : 1024;
+        this.shadowMapSizeValue = present ? parseShadowMapSize(text, 'shadow-map-size') : DEFAULT_SHADOW_MAP_SIZE;
         return;
       case 'paused':
         this.pausedValue = present ? parseSwitch(text, 'paused') : false;
@@ -500,8 +502,12 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
         this.timeValue = present ? parseNumberInRange(text, 'time', 0, MAX_TIME) : 0;
         return;
       case 'camera-orbit': {
-        const [azimuth, elevation, distance] = present ? parseCameraOrbit(text, 'camera-orbit') : [30, 25, 9];
-        Object.assign(this.orbit, { azimuth, elevation, distance });
+        if (present) {
+          const [azimuth, elevation, distance] = parseCameraOrbit(text, 'camera-orbit');
+          Object.assign(this.orbit, { azimuth, elevation, distance });
+        } else {
+          Object.assign(this.orbit, DEFAULT_ORBIT);
+        }
         return;
       }
       case 'camera-target': {
@@ -577,7 +583,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
     try {
       const shared = SharedContext.acquire();
       this.output ??= this.canvas.getContext('2d');
-      if (!this.output) throw new Error('the canvas has no 2D context to show frames in');
+      if (!this.output) throw new PlanarMirrorError('the canvas has no 2D context to show frames in');
       this.shared = shared;
       shared.add(this);
       PlanarMirrorElement.connectedCount++;

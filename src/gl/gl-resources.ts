@@ -1,3 +1,5 @@
+import { PlanarMirrorError } from '../errors.js';
+
 /**
  * Counts the GPU objects a context has created and deleted, so tests can prove that
  * connect/disconnect cycles and context restores leak nothing.
@@ -12,7 +14,7 @@ export class GLResources {
   }
 
   track<T>(object: T | null, what: string): T {
-    if (object === null) throw new Error(`planar-mirror: could not create ${what} (is the context lost?)`);
+    if (object === null) throw new PlanarMirrorError(`could not create ${what} (is the context lost?)`);
     this.created++;
     return object;
   }

@@ -1,5 +1,8 @@
 import type { GLDevice } from './gl-device.js';
 
+/** The shadow map's width and height in texels unless `shadow-map-size` says otherwise. */
+export const DEFAULT_SHADOW_MAP_SIZE = 1024;
+
 /**
  * The shadow map: a square depth texture behind a framebuffer with no colour attachment.
  * Compare mode is on, so shaders sample it through sampler2DShadow and get hardware 2x2 PCF

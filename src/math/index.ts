@@ -7,7 +7,8 @@ export {
   planeDistance,
   planePoint,
   transformPlane,
-  transformPlaneInverseTranspose,
+  keepsAll,
+  KEEP_ALL_PLANE,
 } from './plane.js';
 export { reflectionMatrix } from './reflection.js';
 export { farCornerDot, obliqueChoice, obliqueProjectionNO, type ObliqueChoice } from './oblique.js';

@@ -112,18 +112,6 @@ export function transformPlane(out: vec4, plane: ReadonlyVec4, matrix: ReadonlyM
 }
 
 /**
- * The cheap form of {@link transformPlane} when the caller already has `(M⁻¹)ᵀ`:
- * `out = inverseTranspose · plane` as a column vector. Not renormalised; `out` may be `plane`.
- */
-export function transformPlaneInverseTranspose(
-  out: vec4,
-  plane: ReadonlyVec4,
-  inverseTranspose: ReadonlyMat4,
-): vec4 {
-  return vec4.transformMat4(out, plane, inverseTranspose);
-}
-
-/**
  * The point of the plane closest to the origin: `-d·n / |n|²`, which is `-d·n` for a
  * normalised plane.
  *
@@ -144,4 +132,15 @@ export function planePoint(out: vec3, plane: ReadonlyVec4): vec3 {
   out[1] = b * s;
   out[2] = c * s;
   return out;
+}
+
+/**
+ * The plane that keeps everything, (0, 0, 0, 1): every point is at distance 1 on its kept
+ * side. A pass with it as its discard plane clips nothing in the shader.
+ */
+export const KEEP_ALL_PLANE: ReadonlyVec4 = Object.freeze([0, 0, 0, 1]) as ReadonlyVec4;
+
+/** Whether a discard plane keeps everything (no normal, non-negative offset). */
+export function keepsAll(plane: ReadonlyVec4): boolean {
+  return plane[0] === 0 && plane[1] === 0 && plane[2] === 0 && plane[3] >= 0;
 }

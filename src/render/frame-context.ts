@@ -1,10 +1,10 @@
-import { mat4, vec3, vec4, type ReadonlyMat4, type ReadonlyVec4 } from 'gl-matrix';
+import { mat4, vec3, type ReadonlyMat4, type ReadonlyVec4 } from 'gl-matrix';
+import { KEEP_ALL_PLANE } from '../math/plane.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import type { Program } from '../gl/program.js';
 import type { DrawContext, PassKind } from '../scene/draw-context.js';
 import type { LitProgram } from '../scene/lit-program.js';
 
-const NO_CLIP = vec4.fromValues(0, 0, 0, 1);
 
 /** The renderer's one mutable {@link DrawContext}, re-pointed at each pass (no per-frame objects). */
 export class FrameContext implements DrawContext {
@@ -12,7 +12,7 @@ export class FrameContext implements DrawContext {
   depth = 0;
   viewProjection: ReadonlyMat4 = mat4.create();
   reflection: ReadonlyMat4 = mat4.create();
-  clipPlane: ReadonlyVec4 = NO_CLIP;
+  clipPlane: ReadonlyVec4 = KEEP_ALL_PLANE;
   readonly cameraPosition = vec3.create();
   readonly lightDirection = vec3.create();
   readonly up = vec3.fromValues(0, 1, 0);
@@ -33,7 +33,7 @@ export class FrameContext implements DrawContext {
     this.depth = depth;
     this.viewProjection = viewProjection;
     this.reflection = reflection;
-    this.clipPlane = NO_CLIP;
+    this.clipPlane = KEEP_ALL_PLANE;
     this.pixelRadius = Infinity;
     this.passSerial++;
   }

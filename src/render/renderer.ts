@@ -1,8 +1,9 @@
 import { mat4, vec3, vec4, type ReadonlyMat4 } from 'gl-matrix';
+import { keepsAll } from '../math/plane.js';
 import { GLDevice, type FrameStats } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import type { RenderState } from '../gl/render-state.js';
-import { ShadowTarget } from '../gl/shadow-target.js';
+import { DEFAULT_SHADOW_MAP_SIZE, ShadowTarget } from '../gl/shadow-target.js';
 import { fitDepthRange, ViewContent } from '../math/depth-range.js';
 import { frustumPlanes, sphereInFrustum } from '../math/frustum.js';
 import { DEPTH_FRAGMENT, DEPTH_FRAGMENT_DISCARD, DEPTH_VERTEX, DEPTH_VERTEX_DISCARD } from '../shaders/depth-shader.js';
@@ -73,7 +74,7 @@ export class Renderer {
     masking: 'stencil',
     recursion: 1,
     shadows: true,
-    shadowMapSize: 1024,
+    shadowMapSize: DEFAULT_SHADOW_MAP_SIZE,
     clearColor: [0x20 / 255, 0x20 / 255, 0x20 / 255, 1],
     lighting: defaultLighting(),
     scissor: true,
@@ -430,9 +431,4 @@ function transformDirection(out: vec3, v: vec3, m: ReadonlyMat4): vec3 {
   out[1] = m[1] * x + m[5] * y + m[9] * z;
   out[2] = m[2] * x + m[6] * y + m[10] * z;
   return out;
-}
-
-/** Whether a discard plane keeps everything (the pass clips nothing in the shader). */
-function keepsAll(plane: vec4): boolean {
-  return plane[0] === 0 && plane[1] === 0 && plane[2] === 0 && plane[3] >= 0;
 }

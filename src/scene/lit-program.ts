@@ -1,4 +1,6 @@
 import { mat3, type ReadonlyMat4, type ReadonlyVec3, type ReadonlyVec4 } from 'gl-matrix';
+import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
+import { KEEP_ALL_PLANE, keepsAll } from '../math/plane.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import { LIT_FRAGMENT, LIT_FRAGMENT_DISCARD, LIT_VERTEX } from '../shaders/lit-shader.js';
@@ -20,8 +22,6 @@ export interface LightingSettings {
 export function defaultLighting(): LightingSettings {
   return { sky: [0.4, 0.4, 0.44], ground: [0.08, 0.08, 0.08], hemisphereIntensity: 1, directionalIntensity: 1.6 };
 }
-
-const NO_CLIP = new Float32Array([0, 0, 0, 1]);
 
 const normalMatrix = mat3.create();
 
@@ -79,7 +79,7 @@ export class LitProgram {
   private readonly plain: LitVariant;
   private clipping: LitVariant | null = null;
   private current: LitVariant;
-  private shadowTexel = 1 / 1024;
+  private shadowTexel = 1 / DEFAULT_SHADOW_MAP_SIZE;
   private readonly lightColor = new Float32Array([1.6, 1.6, 1.6]);
   private readonly skyColor = new Float32Array([0.4, 0.4, 0.44]);
   private readonly groundColor = new Float32Array([0.08, 0.08, 0.08]);
@@ -93,8 +93,7 @@ export class LitProgram {
   bindPass(context: DrawContext): void {
     const gl = this.device.gl;
     const plane = context.clipPlane;
-    const keepsAll = plane[0] === 0 && plane[1] === 0 && plane[2] === 0 && plane[3] >= 0;
-    const v = keepsAll
+    const v = keepsAll(plane)
       ? this.plain
       : (this.clipping ??= new LitVariant(this.device, new Program(this.device, 'lit (discard)', LIT_VERTEX, LIT_FRAGMENT_DISCARD)));
     this.current = v;
@@ -157,7 +156,7 @@ export class LitProgram {
     gl.uniform1f(v.shininess, material.shininess);
     gl.uniform1f(v.fresnel, material.fresnel ? 1 : 0);
     // The plain variant has no discard plane (its location is null).
-    if (v !== this.plain) gl.uniform4fv(v.clipPlane, material.clipped ? clipPlane : NO_CLIP);
+    if (v !== this.plain) gl.uniform4fv(v.clipPlane, material.clipped ? clipPlane : KEEP_ALL_PLANE);
   }
 
   dispose(): void {

@@ -1,3 +1,4 @@
+import { PlanarMirrorError } from '../errors.js';
 import type { SceneObject } from './scene-object.js';
 
 /**
@@ -16,7 +17,7 @@ export class Scene {
 
   add(object: SceneObject): this {
     if (!object || typeof object.draw !== 'function' || typeof object.getBoundingSphere !== 'function') {
-      throw new TypeError('planar-mirror: scene.add() takes a SceneObject (with draw() and getBoundingSphere())');
+      throw new PlanarMirrorError('scene.add() takes a SceneObject (with draw() and getBoundingSphere())');
     }
     if (!this.list.includes(object)) {
       this.list.push(object);

@@ -9,7 +9,8 @@ import {
   planeDistance,
   planePoint,
   transformPlane,
-  transformPlaneInverseTranspose,
+  keepsAll,
+  KEEP_ALL_PLANE,
 } from '../../src/math/plane';
 import { plane as planeArb, point as pointArb, RUNS, unitVector } from './helpers/arbitraries';
 import { expectNear } from './helpers/near';
@@ -275,41 +276,13 @@ describe('transformPlane', () => {
   });
 });
 
-describe('transformPlaneInverseTranspose', () => {
-  const m = mat4.fromTranslation(mat4.create(), [0, 3, 0]);
-  const it3 = mat4.transpose(mat4.create(), mat4.invert(mat4.create(), m)!);
-
-  it('separate output', () => {
-    const out = vec4.create();
-    expect(transformPlaneInverseTranspose(out, [0, 1, 0, 0], it3)).toBe(out);
-    expectNear(out, [0, 1, 0, -3]);
-  });
-
-  it('output aliases the plane', () => {
-    const p = vec4.fromValues(0, 1, 0, 0);
-    expect(transformPlaneInverseTranspose(p, p, it3)).toBe(p);
-    expectNear(p, [0, 1, 0, -3]);
-  });
-
-  it('inputs untouched', () => {
-    const p = [0, 1, 0, 0];
-    const copy = mat4.clone(it3);
-    transformPlaneInverseTranspose(vec4.create(), p, it3);
-    expect(p).toEqual([0, 1, 0, 0]);
-    expect(Array.from(it3)).toEqual(Array.from(copy));
-  });
-
-  it('property: agrees with transformPlane', () => {
-    fc.assert(
-      fc.property(planeArb, transform(true), (p, m) => {
-        const inv = mat4.invert(new Float64Array(16), m)!;
-        const invT = mat4.transpose(new Float64Array(16), inv);
-        const expected = transformPlane([0, 0, 0, 0], p, m);
-        const scale = 1 + Math.max(...Array.from(expected, Math.abs));
-        expectNear(transformPlaneInverseTranspose([0, 0, 0, 0], p, invT), expected, 1e-12 * scale);
-      }),
-      { numRuns: RUNS },
-    );
+describe('keepsAll', () => {
+  it('is true for KEEP_ALL_PLANE and planes without a normal and a non-negative offset only', () => {
+    expect(keepsAll(KEEP_ALL_PLANE)).toBe(true);
+    expect(keepsAll([0, 0, 0, 0])).toBe(true);
+    expect(keepsAll([0, 0, 0, -1])).toBe(false);
+    expect(keepsAll([0, 1, 0, 0])).toBe(false);
+    expect(keepsAll([1e-30, 0, 0, 1])).toBe(false);
   });
 });
 
