@@ -77,9 +77,10 @@ describe('sphereInFrustum', () => {
 
 // Cases that mutation testing (npm run mutate) showed missing: each fails with one mutant.
 describe('frustumPlanes: near, far and unit normals', () => {
-  const planes = frustumPlanes(createFrustumPlanes(), viewProjection);
-
+  // Planes made inside each test: Stryker activates a mutant for the tests, not for the
+  // describe body that collects them.
   it('drops points in front of the near plane and beyond the far plane', () => {
+    const planes = frustumPlanes(createFrustumPlanes(), viewProjection);
     expect(sphereInFrustum(planes, unproject(0, 0, -0.999), 0)).toBe(true);
     expect(sphereInFrustum(planes, unproject(0, 0, 0.999), 0)).toBe(true);
     expect(sphereInFrustum(planes, unproject(0, 0, -1.001), 0)).toBe(false);
@@ -87,6 +88,7 @@ describe('frustumPlanes: near, far and unit normals', () => {
   });
 
   it('normalises every plane, so a radius is measured in world units', () => {
+    const planes = frustumPlanes(createFrustumPlanes(), viewProjection);
     for (let k = 0; k < 24; k += 4) expectNear(Math.hypot(planes[k]!, planes[k + 1]!, planes[k + 2]!), 1, 1e-6);
   });
 

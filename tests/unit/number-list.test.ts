@@ -148,3 +148,15 @@ describe('parseDecimal', () => {
   });
 });
 
+
+// Cases that mutation testing (npm run mutate) showed missing: each fails with one mutant.
+describe('parseNumberList: a trailing comma, and a non-string, named', () => {
+  it('rejects a trailing comma followed by spaces, as it does one at the very end', () => {
+    expect(() => parseNumberList('0 1 0 0, ', 4, 'plane')).toThrow('plane "0 1 0 0, ": "" is not a finite number');
+    expect(() => parseNumberList('0 1 0 0 ,\t', 4, 'plane')).toThrow('"" is not a finite number');
+  });
+
+  it('names what it got instead of a string', () => {
+    expect(() => parseNumberList(null as unknown as string, 4, 'plane')).toThrow('plane must be a string of 4 numbers, got null');
+  });
+});

@@ -48,3 +48,10 @@ describe('parseSize at the edges of float32', () => {
     expect(() => parseSize('1e-50 2')).toThrow(/width 1e-50/);
   });
 });
+
+// Found by mutation testing (npm run mutate): the message names the number that is too large.
+describe('parseSize names the oversized side', () => {
+  it('a width of exactly MAX_MIRROR_SIZE is fine: the height is the one named', () => {
+    expect(() => parseSize(`${MAX_MIRROR_SIZE} 20000`)).toThrow('height 20000 is larger than 10000');
+  });
+});
