@@ -2,6 +2,7 @@ import { expect, test, type Page } from '@playwright/test';
 import {
   addShape,
   countPixels,
+  differingPixels,
   frameStats,
   isRed,
   mountElement,
@@ -26,16 +27,6 @@ async function recordErrorEvents(page: Page): Promise<void> {
 
 async function errorEvents(page: Page): Promise<{ type: string; attribute?: string }[]> {
   return page.evaluate(() => (window as unknown as { errorEvents: { type: string; attribute?: string }[] }).errorEvents);
-}
-
-/** Pixels differing by more than antialiasing could make them (24/255 in any channel). */
-function differingPixels(a: Pixels, b: Pixels): number {
-  let count = 0;
-  for (let i = 0; i < a.data.length; i += 4) {
-    const d = Math.max(Math.abs(a.data[i] - b.data[i]), Math.abs(a.data[i + 1] - b.data[i + 1]), Math.abs(a.data[i + 2] - b.data[i + 2]));
-    if (d > 24) count++;
-  }
-  return count;
 }
 
 /** The frame drawn with every mirror's clipping set to `clipping` (CLIPPING in the markup). */
@@ -109,7 +100,7 @@ test.describe('clipping and recursion', () => {
       const oblique = await renderWith(page, 'oblique', attributes, inner);
       const discard = await renderWith(page, 'discard', attributes, inner);
       // What remains is the one-pixel seam where a wall crosses the floor's plane: 0 to 21 px.
-      expect(differingPixels(oblique, discard), 'pixels differing by more than 24/255').toBeLessThanOrEqual(40);
+      expect(differingPixels(oblique, discard, 24), 'pixels differing by more than 24/255').toBeLessThanOrEqual(40);
     });
   }
 
@@ -141,7 +132,7 @@ test.describe('clipping and recursion', () => {
       expect(inside, 'pixels inside the small mirror').toBeGreaterThan(500);
       expect(changed, `pixels inside the small mirror changed by the mirror behind it (${clipping})`).toBe(0);
     }
-    expect(differingPixels(frames.oblique, frames.discard), 'pixels differing between the modes').toBeLessThanOrEqual(40);
+    expect(differingPixels(frames.oblique, frames.discard, 24), 'pixels differing between the modes').toBeLessThanOrEqual(40);
   });
 
   test('a mirror wholly behind the mirror it is seen in gets no reflection level', async ({ page }) => {
@@ -180,7 +171,7 @@ test.describe('clipping and recursion', () => {
     const unscissored = await readPixels(page);
     const off = await frameStats(page);
     expect(countPixels(scissored, isRed), 'red pixels (the real sphere)').toBeGreaterThan(30);
-    expect(differingPixels(scissored, unscissored), 'pixels changed by turning the scissor off').toBe(0);
+    expect(differingPixels(scissored, unscissored, 24), 'pixels changed by turning the scissor off').toBe(0);
     expect(on.objectsCulled - off.objectsCulled, 'objects culled only against the rectangle').toBeGreaterThan(0);
   });
 });

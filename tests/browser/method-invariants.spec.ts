@@ -3,6 +3,7 @@ import { expect, test, type Page, type TestInfo } from '@playwright/test';
 import {
   addShape,
   countPixels,
+  differingPixels,
   HEIGHT,
   isRed,
   isWarm,
@@ -13,7 +14,6 @@ import {
   readPixels,
   ScreenProjector,
   setAttributes,
-  type Pixels,
   WIDTH,
 } from './helpers/element-page';
 
@@ -43,20 +43,6 @@ async function attachFrame(page: Page, testInfo: TestInfo, name: string): Promis
   const path = testInfo.outputPath(`${name}.png`);
   writeFileSync(path, Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
   await testInfo.attach(name, { path, contentType: 'image/png' });
-}
-
-/** Pixels (where `where` holds) whose colours differ by more than `tolerance` in some channel. */
-function differingPixels(a: Pixels, b: Pixels, tolerance: number, where: (x: number, y: number) => boolean = () => true): number {
-  let count = 0;
-  for (let y = 0; y < a.height; y++) {
-    for (let x = 0; x < a.width; x++) {
-      if (!where(x, y)) continue;
-      const p = pixelAt(a, x, y);
-      const q = pixelAt(b, x, y);
-      if (Math.max(Math.abs(p[0] - q[0]), Math.abs(p[1] - q[1]), Math.abs(p[2] - q[2])) > tolerance) count++;
-    }
-  }
-  return count;
 }
 
 // Two facing wall mirrors, x = +1 (the element's, facing -x) and x = -1 (a child, facing +x),

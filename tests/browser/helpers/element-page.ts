@@ -161,3 +161,17 @@ export async function frameStats(page: Page): Promise<NonNullable<HTMLElementTag
     return element.stats!;
   });
 }
+
+/** Pixels (where `where` holds) whose colours differ by more than `tolerance` in some channel. */
+export function differingPixels(a: Pixels, b: Pixels, tolerance: number, where: (x: number, y: number) => boolean = () => true): number {
+  let count = 0;
+  for (let y = 0; y < a.height; y++) {
+    for (let x = 0; x < a.width; x++) {
+      if (!where(x, y)) continue;
+      const p = pixelAt(a, x, y);
+      const q = pixelAt(b, x, y);
+      if (Math.max(Math.abs(p[0] - q[0]), Math.abs(p[1] - q[1]), Math.abs(p[2] - q[2])) > tolerance) count++;
+    }
+  }
+  return count;
+}
