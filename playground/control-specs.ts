@@ -56,7 +56,9 @@ export const CONTROL_GROUPS: readonly { title: string; specs: readonly ControlSp
   {
     title: 'Mirror',
     specs: [
-      { kind: 'text', attribute: 'plane', label: 'plane', hint: 'a b c d: a·x + b·y + c·z + d = 0, normal to the reflecting side', fallback: '0 1 0 0', placeholder: 'a b c d' },
+      { kind: 'text', attribute: 'plane', label: 'plane', hint: 'a b c d: a·x + b·y + c·z + d = 0, normal to the reflecting side; none: no floor mirror', fallback: '0 1 0 0', placeholder: 'a b c d' },
+      { kind: 'select', attribute: 'shape', label: 'shape', hint: 'the outline: the size rectangle, its inscribed ellipse, or the points polygon', options: ['rectangle', 'ellipse', 'polygon'], fallback: 'rectangle' },
+      { kind: 'text', attribute: 'points', label: 'points', hint: 'polygon corners x y, x y, … in the mirror’s frame (or drag them in the view)', fallback: '', placeholder: 'the size rectangle' },
       { kind: 'text', attribute: 'size', label: 'size', hint: 'width height of the mirror quad', fallback: '8 8', placeholder: 'w h' },
       { kind: 'text', attribute: 'up', label: 'up', hint: 'the quad’s up edge (empty: +Y, or −Z for floors)', fallback: '', placeholder: 'default' },
       { kind: 'text', attribute: 'center', label: 'center', hint: 'x y z the quad is centred on, projected onto the plane (empty: nearest the origin)', fallback: '', placeholder: 'default' },

@@ -1,4 +1,5 @@
 import { Box, loadOBJ, Sphere, type PlanarMirrorElement, type SceneObject } from '../src/index';
+import { archPoints } from '../site/examples/arch-points';
 import type { StatusLine } from './status-line';
 
 /** What a demo needs from the page: set attributes (controls follow), and tell it the scene changed. */
@@ -22,6 +23,15 @@ const ROOM_WALLS: readonly Attributes[] = [
 const CORRIDOR_WALLS: readonly Attributes[] = [
   { plane: '1 0 0 3', size: '24 4', center: '-3 2 0', up: '0 1 0', alpha: '0.15' },
   { plane: '-1 0 0 3', size: '24 4', center: '3 2 0', up: '0 1 0', alpha: '0.15' },
+];
+
+/**
+ * A bathroom: no floor mirror (the teapot on an opaque floor), a round mirror on the wall
+ * x = -4 and an arched window mirror on the wall z = -4, standing on the floor.
+ */
+const SHAPED_WALLS: readonly Attributes[] = [
+  { plane: '1 0 0 4', size: '2.4 2.4', center: '-4 1.8 0.6', up: '0 1 0', shape: 'ellipse', alpha: '0.1' },
+  { plane: '0 0 1 4', center: '0.4 1.8 -4', up: '0 1 0', shape: 'polygon', points: archPoints(2.4, 3.4), alpha: '0.1' },
 ];
 
 /**
@@ -58,6 +68,14 @@ export class Demos {
       this.removeWalls();
       this.host.setAttributes({ preset: 'teapot', masking: null, recursion: '4', 'camera-orbit': '31 5 10.5', 'camera-target': '-3 1 0', plane: null, size: '6 24' });
       this.addWalls(CORRIDOR_WALLS);
+    });
+  }
+
+  shapedMirrors(): void {
+    this.run('Round and arched mirrors', () => {
+      this.removeWalls();
+      this.host.setAttributes({ preset: 'teapot', masking: null, recursion: '2', 'camera-orbit': '45 8 10', 'camera-target': '-1.5 1.5 -1.5', plane: 'none', size: null });
+      this.addWalls(SHAPED_WALLS);
     });
   }
 

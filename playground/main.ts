@@ -3,6 +3,7 @@ import type { PlanarMirrorElement } from '../src/index';
 import { applyAttribute } from './apply-attribute';
 import { AttributeControls } from './attribute-controls';
 import { Demos } from './demos';
+import { PolygonEditor } from './polygon-editor';
 import { copyText, elementSnippet } from './snippet';
 import { StageSelector } from './stage-selector';
 import { startStatsPanel } from './stats-panel';
@@ -67,6 +68,7 @@ demos = new Demos(
 );
 byId('demo-room').addEventListener('click', () => demos?.roomOfMirrors());
 byId('demo-corridor').addEventListener('click', () => demos?.infiniteCorridor());
+byId('demo-shapes').addEventListener('click', () => demos?.shapedMirrors());
 byId('demo-objects').addEventListener('click', () => demos?.customObjects());
 byId('demo-obj').addEventListener('click', () => void demos?.objModel());
 byId('demo-reset').addEventListener('click', () => demos?.reset());
@@ -97,6 +99,17 @@ copyButton.addEventListener('click', async () => {
 });
 
 startStatsPanel(element, byId('stats'));
+
+new PolygonEditor(
+  element,
+  (attribute, value) => {
+    const error = set(attribute, value);
+    controls.sync(attribute);
+    return error;
+  },
+  { add: byId('polygon-add'), remove: byId('polygon-remove'), arch: byId('polygon-arch') },
+  refreshSnippet,
+);
 
 function round(value: number, digits: number): number {
   const scale = 10 ** digits;

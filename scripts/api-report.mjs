@@ -22,7 +22,7 @@ for (const entry of ['planar-mirror', 'planar-mirror-core']) {
   const result = Extractor.invoke(config, { localBuild: !check, showVerboseMessages: false });
   if (!result.succeeded) {
     failed = true;
-    console.error(`api: ${entry}: the public API changed; run \`npm run api\` and commit api/${entry}.api.md` +
+    console.error(`api: ${entry}: the public API changed, or a public signature names a type the entry does not export; run \`npm run api\` and commit api/${entry}.api.md` +
       ` (${result.errorCount} errors, ${result.warningCount} warnings)`);
   } else if (result.apiReportChanged) {
     console.log(`api: ${entry}: report updated (api/${entry}.api.md): review the diff`);

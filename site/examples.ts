@@ -1,6 +1,7 @@
 import '../src/index';
 import { loadOBJ, type PlanarMirrorElement } from '../src/index';
 import { byId, reportStatus, showCode } from './docs-page';
+import { archPoints } from './examples/arch-points';
 import { OrbitingGem } from './examples/orbiting-gem';
 import gemSource from './examples/orbiting-gem.ts?raw';
 import plainSample from './samples/plain.html?raw';
@@ -23,6 +24,14 @@ const CORRIDOR = `<planar-mirror camera-controls recursion="4" size="6 24"
     ${SIZE}>
   <mirror-surface plane="1 0 0 3" size="24 4" center="-3 2 0" up="0 1 0" alpha="0.15"></mirror-surface>
   <mirror-surface plane="-1 0 0 3" size="24 4" center="3 2 0" up="0 1 0" alpha="0.15"></mirror-surface>
+</planar-mirror>`;
+
+const SHAPES = `<planar-mirror camera-controls plane="none" recursion="2"
+    camera-orbit="45 8 10" camera-target="-1.5 1.5 -1.5" ${SIZE}>
+  <mirror-surface plane="1 0 0 4" size="2.4 2.4" center="-4 1.8 0.6" up="0 1 0"
+      shape="ellipse" alpha="0.1"></mirror-surface>
+  <mirror-surface plane="0 0 1 4" center="0.4 1.8 -4" up="0 1 0" alpha="0.1"
+      shape="polygon" points="${archPoints(2.4, 3.4, 12)}"></mirror-surface>
 </planar-mirror>`;
 
 const CUSTOM = `<planar-mirror camera-controls alpha="0.3" ${SIZE}></planar-mirror>`;
@@ -66,6 +75,9 @@ mount('room-live', ROOM).dataset.exampleReady = '';
 
 showCode('corridor-code', CORRIDOR);
 mount('corridor-live', CORRIDOR).dataset.exampleReady = '';
+
+showCode('shapes-code', SHAPES);
+mount('shapes-live', SHAPES).dataset.exampleReady = '';
 
 showCode('custom-code', `// orbiting-gem.ts\n${asPackage(gemSource)}`);
 showCode('custom-use', CUSTOM_USE);

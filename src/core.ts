@@ -3,16 +3,21 @@
 // projections, mirror quads) and the geometry builders. Importing it defines no element and
 // touches no DOM.
 export { Renderer, MAX_RECURSION, MASKING_MODES, type MaskingMode, type RendererSettings } from './render/renderer.js';
-export { Mirror, CLIPPING_MODES, type ClippingMode, type MirrorOptions } from './render/mirror.js';
-export { Scene } from './scene/scene.js';
+export { Mirror, CLIPPING_MODES, MIRROR_SHAPES, type ClippingMode, type MirrorOptions, type MirrorMaterial, type MirrorShape, type MirrorSurfaceKind } from './render/mirror.js';
+export { MESH_PLANARITY_TOLERANCE } from './geometry/planar-mesh.js';
+export { OrbitCamera } from './render/orbit-camera.js';
+export { DirectionalLight } from './render/directional-light.js';
+export { defaultLighting, type LightingSettings } from './scene/lighting.js';
+export { Scene, type SceneListener } from './scene/scene.js';
 export type { SceneObject } from './scene/scene-object.js';
 export type { DrawContext, PassKind } from './scene/draw-context.js';
 export { MeshObject, type MeshObjectOptions } from './scene/mesh-object.js';
 export { Teapot, Box, Sphere, Quad, Mesh, type MeshArrays } from './scene/shapes.js';
 export { loadOBJ, type LoadOBJOptions } from './scene/load-obj.js';
-export type { LitMaterial } from './scene/lit-program.js';
+export type { MeshMaterial } from './scene/material.js';
 export type { FrameStats } from './gl/gl-device.js';
 export { PlanarMirrorError } from './errors.js';
 export { WebGLUnavailableError } from './gl/webgl-unavailable-error.js';
 export * from './math/index.js';
+export * from './text/index.js';
 export * from './geometry/index.js';

@@ -41,11 +41,11 @@ export class OrbitingGem implements SceneObject {
     return this.mesh.getBoundingSphere(out);
   }
 
+  /**
+   * Lit, shadowed, reflected and clipped by the built-in shader: drawMesh uploads the triangles
+   * on first use, and the renderer frees them when the gem leaves the scene.
+   */
   draw(context: DrawContext): void {
-    this.mesh.draw(context);
-  }
-
-  releaseGPU(device: DrawContext['device']): void {
-    this.mesh.releaseGPU(device);
+    context.drawMesh(this.mesh.geometry, this.mesh.modelMatrix(), this.mesh.material);
   }
 }

@@ -1,4 +1,4 @@
-import { MAX_CAMERA_DISTANCE } from '../render/orbit-camera.js';
+import { MAX_CAMERA_DISTANCE } from '../limits.js';
 
 /** The orbit the controls move: degrees, degrees, units. */
 export interface Orbit {

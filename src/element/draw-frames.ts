@@ -1,5 +1,5 @@
 import { PlanarMirrorError } from '../errors.js';
-import { describeValue } from './value-text.js';
+import { describeValue } from '../text/value-text.js';
 
 /** The animation clock's range in seconds (the `time` attribute's). */
 export const MAX_TIME = 1e9;

@@ -1,8 +1,8 @@
-import type { Mirror } from '../render/mirror.js';
+import { applyMirrorOptions, type Mirror } from '../render/mirror.js';
 import { resolveMirrorOptions } from '../render/mirror-options.js';
 
 /** The attributes that describe a mirror, on `<planar-mirror>` (its first mirror) and `<mirror-surface>`. */
-export const MIRROR_ATTRIBUTES = ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel'] as const;
+export const MIRROR_ATTRIBUTES = ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel', 'shape', 'points'] as const;
 export type MirrorAttribute = (typeof MIRROR_ATTRIBUTES)[number];
 
 export function isMirrorAttribute(name: string): name is MirrorAttribute {
@@ -15,5 +15,5 @@ export function isMirrorAttribute(name: string): name is MirrorAttribute {
  * and the script options (`addMirror`, `Mirror.set`) share one validator.
  */
 export function applyMirrorAttribute(mirror: Mirror, name: MirrorAttribute, text: string | null): void {
-  mirror.apply(resolveMirrorOptions({ [name]: text }));
+  applyMirrorOptions(mirror, resolveMirrorOptions({ [name]: text }));
 }

@@ -1,14 +1,14 @@
 import { LitElement, css, html, type PropertyValues } from 'lit';
 import { PlanarMirrorError } from '../errors.js';
 import type { FrameStats } from '../gl/gl-device.js';
-import { SharedContext, type SharedContextUser } from '../gl/shared-context.js';
+import { SharedContext } from '../gl/shared-context.js';
 import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { WebGLUnavailableError } from '../gl/webgl-unavailable-error.js';
-import { Mirror, type ClippingMode, type MirrorOptions } from '../render/mirror.js';
+import { applyMirrorOptions, Mirror, type ClippingMode, type MirrorOptions, type MirrorShape } from '../render/mirror.js';
 import { resolveMirrorOptions } from '../render/mirror-options.js';
 import { MASKING_MODES, MAX_RECURSION, Renderer, type MaskingMode } from '../render/renderer.js';
 import { Scene } from '../scene/scene.js';
-import { BobbingTeapot } from '../scene/teapot-preset.js';
+import { BobbingTeapot, PresetFloor } from '../scene/teapot-preset.js';
 import {
   parseCameraOrbit,
   parseChoice,
@@ -17,14 +17,14 @@ import {
   parseShadowMapSize,
   parseSwitch,
   parseVector3,
-} from './attribute-parsers.js';
+} from '../text/attribute-parsers.js';
 import { CameraControls, type Orbit } from './camera-controls.js';
 import { checkDrawFrames, MAX_TIME } from './draw-frames.js';
 import { FrameGuard } from './frame-guard.js';
 import { applyMirrorAttribute, isMirrorAttribute, MIRROR_ATTRIBUTES, type MirrorAttribute } from './mirror-attributes.js';
 import { propertyText } from './property-values.js';
 import { messageOf, reportError } from './report-error.js';
-import { describeValue } from './value-text.js';
+import { describeValue } from '../text/value-text.js';
 
 /** Scene presets: the built-in teapot scene, or an empty stage for the page to fill. */
 export type ScenePreset = 'teapot' | 'none';
@@ -76,13 +76,15 @@ const DEFAULT_ORBIT: Orbit = Object.freeze({ azimuth: 30, elevation: 25, distanc
  * `<mirror-surface>` children.
  *
  * @element planar-mirror
- * @attr {string} [plane=0 1 0 0] - The mirror's plane a b c d (a x + b y + c z + d = 0; the normal points to the reflecting side).
+ * @attr {string} [plane=0 1 0 0] - The mirror's plane a b c d (a x + b y + c z + d = 0; the normal points to the reflecting side), or none: the stage has no mirror of its own (only its <mirror-surface> children and script mirrors), and the teapot preset stands on an opaque floor.
  * @attr {string} [size=8 8] - The mirror's width and height, each above 0 and at most 10000.
  * @attr {number} [alpha=0.4] - Opacity of the surface over its reflection, 0..1: 0 a perfect mirror, 1 opaque.
  * @attr {'oblique' | 'discard' | 'none'} [clipping=oblique] - How geometry behind the mirror is kept out of the reflection.
  * @attr {string} up - The direction x y z of the mirror quad's up edge; unset: world +Y (world -Z for floors and ceilings).
  * @attr {string} center - A point x y z the mirror quad is centred on, projected onto the plane (so one slightly off it works); unset: the plane's point nearest the origin.
  * @attr {boolean} [fresnel=off] - A switch (present, on or off): opacity rises towards grazing angles.
+ * @attr {'rectangle' | 'ellipse' | 'polygon'} [shape=rectangle] - The mirror's outline: the size rectangle, the ellipse inscribed in it, or the polygon of points.
+ * @attr {string} points - The polygon's corners "x y, x y, …" (3 to 1024) in the mirror's frame: x along its right edge, y along up, from its centre; either winding, not crossing itself. Used with shape="polygon"; unset: the size rectangle.
  * @attr {'stencil' | 'none'} [masking=stencil] - 'stencil' keeps reflections inside their mirrors; 'none' shows the leak.
  * @attr {number} [recursion=1] - Bounces drawn, 1..8: 2 or more shows mirrors inside mirrors; a mirror seen past the last bounce is drawn as a plain panel of its colour.
  * @attr {boolean} [shadows=on] - A switch (present, on or off): shadow mapping.
@@ -102,7 +104,7 @@ const DEFAULT_ORBIT: Orbit = Object.freeze({ azimuth: 30, elevation: 25, distanc
  * @csspart canvas - The canvas the scene is drawn in.
  * @cssprop [--planar-mirror-focus-ring=2px solid #4c9ffe] - The focus ring with camera-controls.
  */
-export class PlanarMirrorElement extends LitElement implements SharedContextUser {
+export class PlanarMirrorElement extends LitElement {
   static override styles = css`
     :host {
       display: inline-block;
@@ -138,6 +140,10 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   readonly scene = new Scene();
 
   private readonly firstMirror = new Mirror();
+  /** False with plane="none": the stage draws only its children's and script's mirrors. */
+  private hasOwnMirror = true;
+  /** The teapot preset's opaque floor, in the scene while the stage has no mirror of its own. */
+  private readonly presetFloor = new PresetFloor();
   private readonly childMirrors = new Map<Element, Mirror>();
   private mirrorList: Mirror[] = [this.firstMirror];
   private maskingValue: MaskingMode = 'stencil';
@@ -180,10 +186,8 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
 
   constructor() {
     super();
-    this.scene.onChange = (removed) => {
-      if (removed && this.renderer) removed.releaseGPU?.(this.renderer.device);
-      this.requestRender();
-    };
+    // The renderer frees what a removed object used; the element only draws again.
+    this.scene.subscribe(() => this.requestRender());
     this.applyPreset();
   }
 
@@ -194,8 +198,12 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   // attribute does; a value of another type warns, fires `error` and is ignored. Nothing
   // thrown reaches the page (property-values.ts).
 
-  /** The first mirror's plane a, b, c, d (normal towards the reflecting side). */
-  get plane(): [number, number, number, number] {
+  /**
+   * The first mirror's plane a, b, c, d (normal towards the reflecting side), or null after
+   * `plane = 'none'`: the stage has no mirror of its own.
+   */
+  get plane(): [number, number, number, number] | null {
+    if (!this.hasOwnMirror) return null;
     const p = this.firstMirror.plane;
     return [p[0], p[1], p[2], p[3]];
   }
@@ -246,6 +254,25 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   }
   set center(value: readonly number[] | string | null | undefined) {
     this.setFromProperty('center', value);
+  }
+
+  /** The first mirror's outline: 'rectangle' (its size), 'ellipse' (inscribed in it) or 'polygon' (its points). */
+  get shape(): MirrorShape {
+    return this.firstMirror.shape as MirrorShape;
+  }
+  set shape(value: MirrorShape | null | undefined) {
+    this.setFromProperty('shape', value);
+  }
+
+  /**
+   * The first mirror's polygon corners `[x, y]` in its own frame (right, up, from its centre), or
+   * null when unset; takes `'x y, x y, …'`, pairs or a flat list of numbers.
+   */
+  get points(): [number, number][] | null {
+    return this.firstMirror.points;
+  }
+  set points(value: readonly (readonly [number, number])[] | readonly number[] | string | null | undefined) {
+    this.setFromProperty('points', value);
   }
 
   /** Whether the first mirror's opacity rises towards grazing angles. */
@@ -362,15 +389,15 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
       created: resources.created,
       deleted: resources.deleted,
       live: resources.live,
-      meshes: shared.device.meshes.size,
+      meshes: shared.meshCount,
       elements: PlanarMirrorElement.connectedCount,
-      sharedObjects: shared.device.sharedCount,
+      sharedObjects: shared.sharedObjectCount,
     };
   }
 
   private static connectedCount = 0;
 
-  /** Every mirror drawn: the element's own first, then the `<mirror-surface>` children and script-added ones. */
+  /** Every mirror drawn: the element's own first (unless plane="none"), then the `<mirror-surface>` children and script-added ones. */
   get mirrors(): readonly Mirror[] {
     return this.mirrorList;
   }
@@ -383,7 +410,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
    */
   addMirror(options: MirrorOptions = {}): Mirror {
     const mirror = new Mirror();
-    mirror.apply(resolveMirrorOptions(options, 'addMirror'));
+    applyMirrorOptions(mirror, resolveMirrorOptions(options, 'addMirror'));
     this.mirrorList = [...this.mirrorList, mirror];
     this.requestRender();
     return mirror;
@@ -402,7 +429,6 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
     }
     if (!this.mirrorList.includes(mirror)) return;
     this.mirrorList = this.mirrorList.filter((m) => m !== mirror);
-    if (this.renderer) mirror.releaseGPU(this.renderer.device);
     this.requestRender();
   }
 
@@ -460,8 +486,11 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   /** Parses and applies a value; a bad one is reported and the last good value kept. */
   private applyAttribute(name: MirrorAttribute | ElementAttribute, text: string | null, label: string): void {
     try {
-      if (isMirrorAttribute(name)) applyMirrorAttribute(this.firstMirror, name, text);
-      else this.applyElementAttribute(name, text);
+      if (name === 'plane' && text !== null && text.trim().toLowerCase() === 'none') this.setOwnMirror(false);
+      else if (isMirrorAttribute(name)) {
+        applyMirrorAttribute(this.firstMirror, name, text);
+        if (name === 'plane') this.setOwnMirror(true);
+      } else this.applyElementAttribute(name, text);
     } catch (error) {
       reportError(this, { type: 'attribute', message: messageOf(error), attribute: label, value: text ?? '' });
       return;
@@ -591,7 +620,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
         // Lost before this element came: it is told now, and drawn if the context comes back.
         reportError(this, { type: 'context-lost', message: CONTEXT_LOST_MESSAGE });
       } else {
-        this.renderer = new Renderer(shared.device, this.scene);
+        this.renderer = new Renderer(shared.device.gl, this.scene);
       }
     } catch (error) {
       this.failed = error instanceof WebGLUnavailableError;
@@ -629,7 +658,6 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
     // The shared context stays (other elements, a reconnect); what this element made on it
     // goes, at once or, when a draw() removed the element mid-frame, as that frame ends.
     if (this.renderer) {
-      this.renderer.mirrors = this.mirrorList;
       if (!this.drawing) this.renderer.dispose();
       this.renderer = null;
     }
@@ -734,13 +762,10 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   contextLost(): void {
     if (this.frameHandle) cancelAnimationFrame(this.frameHandle);
     this.frameHandle = 0;
-    const renderer = this.renderer;
-    if (renderer) {
-      // GPU objects are gone with the context; forget them so they are rebuilt on restore.
-      for (const object of this.scene.objects) object.releaseGPU?.(renderer.device);
-      for (const mirror of this.mirrorList) mirror.releaseGPU(renderer.device);
-      this.renderer = null;
-    }
+    // GPU objects are gone with the context; the renderer forgets them (deleting on a lost
+    // context does nothing) and a new one is made on restore.
+    this.renderer?.dispose();
+    this.renderer = null;
     reportError(this, { type: 'context-lost', message: CONTEXT_LOST_MESSAGE });
   }
 
@@ -751,7 +776,7 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
   contextRestored(): void {
     if (!this.shared || this.renderer) return;
     try {
-      this.renderer = new Renderer(this.shared.device, this.scene);
+      this.renderer = new Renderer(this.shared.device.gl, this.scene);
     } catch (error) {
       reportError(this, { type: 'render', message: messageOf(error) });
       return;
@@ -779,7 +804,20 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
 
   private applyPreset(): void {
     for (const object of this.presetObjects) this.scene.remove(object);
-    if (this.presetValue === 'teapot') for (const object of this.presetObjects) this.scene.add(object);
+    this.scene.remove(this.presetFloor);
+    if (this.presetValue !== 'teapot') return;
+    for (const object of this.presetObjects) this.scene.add(object);
+    // Without its floor mirror the teapot stands on an opaque floor, drawn before it.
+    if (!this.hasOwnMirror) this.scene.add(this.presetFloor);
+  }
+
+  /** plane="none" takes the element's own mirror out of the list (and lays the preset's floor); a plane puts it back. */
+  private setOwnMirror(own: boolean): void {
+    if (own === this.hasOwnMirror) return;
+    this.hasOwnMirror = own;
+    const others = this.mirrorList.filter((m) => m !== this.firstMirror);
+    this.mirrorList = own ? [this.firstMirror, ...others] : others;
+    this.applyPreset();
   }
 
   // ---- <mirror-surface> children ----
@@ -802,12 +840,9 @@ export class PlanarMirrorElement extends LitElement implements SharedContextUser
       const mirror = (child as { mirror?: unknown }).mirror;
       if (child.localName === 'mirror-surface' && mirror instanceof Mirror) seen.set(child, mirror);
     }
-    for (const [child, mirror] of this.childMirrors) {
-      if (!seen.has(child) && this.renderer) mirror.releaseGPU(this.renderer.device);
-    }
     this.childMirrors.clear();
     for (const [child, mirror] of seen) this.childMirrors.set(child, mirror);
-    this.mirrorList = [this.firstMirror, ...seen.values(), ...scriptMirrors];
+    this.mirrorList = [...(this.hasOwnMirror ? [this.firstMirror] : []), ...seen.values(), ...scriptMirrors];
     this.requestRender();
   }
 }

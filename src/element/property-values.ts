@@ -1,4 +1,5 @@
-import { listValueText, numberValueText, stringValueText, switchValueText } from './value-text.js';
+import { pointsValueText } from '../text/points-text.js';
+import { listValueText, numberValueText, stringValueText, switchValueText } from '../text/value-text.js';
 
 /** How a typed property's value becomes its attribute's text (then parsed by the attribute's parser). */
 type Converter = (value: unknown, name: string) => string | null;
@@ -21,6 +22,7 @@ const CONVERTERS: Readonly<Record<string, Converter>> = {
   center: list(3),
   'camera-orbit': list(3),
   'camera-target': list(3),
+  points: pointsValueText,
   alpha: numberValueText,
   recursion: numberValueText,
   'shadow-map-size': numberValueText,
@@ -30,6 +32,7 @@ const CONVERTERS: Readonly<Record<string, Converter>> = {
   paused: switchValueText,
   'camera-controls': switchValueText,
   clipping: stringValueText,
+  shape: stringValueText,
   masking: stringValueText,
   preset: stringValueText,
   alt: stringValueText,

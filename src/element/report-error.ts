@@ -1,5 +1,5 @@
 import { ERROR_PREFIX } from '../errors.js';
-import { clipText, quoteText } from '../quote-text.js';
+import { clipText, quoteText } from '../text/quote-text.js';
 
 /** What an `error` event carries in its `detail`. */
 export interface PlanarMirrorErrorDetail {

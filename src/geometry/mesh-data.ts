@@ -1,3 +1,5 @@
+import { PlanarMirrorError } from '../errors.js';
+
 /** Indexed triangle geometry on the CPU, ready for upload. Counter-clockwise front faces. */
 export interface MeshData {
   /** xyz per vertex. */
@@ -111,4 +113,26 @@ export function computeSmoothNormals(positions: ArrayLike<number>, indices: Arra
   accumulateFaceNormals(sum, positions, indices);
   normalizeNormals(sum);
   return Float32Array.from(sum);
+}
+
+/**
+ * Throws unless `data` is drawable: Float32Array positions and normals of equal length, a
+ * multiple of 3, and Uint16Array or Uint32Array indices, three per triangle, each naming a
+ * vertex. Checked once per upload, for MeshData a page builds by hand.
+ */
+export function checkMeshData(data: MeshData, where: string): void {
+  const fail = (what: string): never => {
+    throw new PlanarMirrorError(`${where}: ${what}`);
+  };
+  if (!data || typeof data !== 'object') fail('a MeshData object { positions, normals, indices } is needed');
+  const { positions, normals, indices } = data;
+  if (!(positions instanceof Float32Array) || positions.length % 3 !== 0) fail('positions must be a Float32Array of xyz triples');
+  if (!(normals instanceof Float32Array) || normals.length !== positions.length) fail('normals must be a Float32Array as long as positions');
+  if (!(indices instanceof Uint16Array || indices instanceof Uint32Array) || indices.length % 3 !== 0) {
+    fail('indices must be a Uint16Array or Uint32Array, three per triangle');
+  }
+  const vertexCount = positions.length / 3;
+  for (let i = 0; i < indices.length; i++) {
+    if (indices[i] >= vertexCount) fail(`index ${indices[i]} (at ${i}) names no vertex (there are ${vertexCount})`);
+  }
 }

@@ -1,5 +1,5 @@
 import { PlanarMirrorError } from '../errors.js';
-import { isInteger, isSpace, parseDecimal } from '../math/decimal-syntax.js';
+import { isInteger, isSpace, parseDecimal } from '../text/decimal-syntax.js';
 import { GrowableArray } from './growable-array.js';
 import type { MeshData } from './mesh-data.js';
 import { buildOBJMeshInSteps } from './obj-mesh.js';

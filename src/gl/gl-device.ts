@@ -1,6 +1,6 @@
 import { GLResources } from './gl-resources.js';
 import { GLState } from './gl-state.js';
-import { MeshCache } from './mesh-cache.js';
+import { GpuCache } from './gpu-cache.js';
 
 /** What one frame cost: read by the element's public `stats`. */
 export interface FrameStats {
@@ -16,50 +16,42 @@ export interface FrameStats {
   shadowPasses: number;
 }
 
-/** A WebGL2 context with its state cache, resource counter and per-frame statistics. */
+/** The device of each context: renderers on one context share it (and its cache). */
+const devices = new WeakMap<WebGL2RenderingContext, GLDevice>();
+
+/**
+ * A WebGL2 context with its state cache, its GPU cache (the one owner of every GPU object made
+ * on it), a resource counter and per-frame statistics.
+ */
 export class GLDevice {
   readonly state: GLState;
   readonly resources = new GLResources();
-  /** Geometry on the GPU, shared by every object (and element) that draws the same MeshData. */
-  readonly meshes: MeshCache = new MeshCache(this);
+  readonly cache: GpuCache = new GpuCache(this);
   readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, shadowPasses: 0 };
 
-  /** GPU objects shared by every renderer on this context (programs, shadow maps), by key. */
-  private readonly sharedObjects = new Map<string, { dispose(): void }>();
-
-  constructor(readonly gl: WebGL2RenderingContext) {
+  private constructor(readonly gl: WebGL2RenderingContext) {
     this.state = new GLState(gl);
   }
 
-  /**
-   * The object shared under `key` on this context, created by `create` on first use. Several
-   * renderers (one per element) draw in turn on one context, so each program or shadow map is
-   * made once; {@link disposeShared} frees them.
-   */
-  shared<T extends { dispose(): void }>(key: string, create: () => T): T {
-    let object = this.sharedObjects.get(key);
-    if (object === undefined) {
-      object = create();
-      this.sharedObjects.set(key, object);
-    }
-    return object as T;
+  /** The device of `gl`, or undefined when none was made. */
+  static of(gl: WebGL2RenderingContext): GLDevice | undefined {
+    return devices.get(gl);
   }
 
   /**
-   * Frees the shared objects that `which` selects, every one when it is omitted (the
-   * context's last user is gone, or it was lost).
+   * A new device for `gl`, replacing its old one (a restored context has none of the old
+   * objects: fresh state, cache and counters).
    */
-  disposeShared(which?: (object: { dispose(): void }) => boolean): void {
-    for (const [key, object] of this.sharedObjects) {
-      if (which && !which(object)) continue;
-      object.dispose();
-      this.sharedObjects.delete(key);
-    }
+  static create(gl: WebGL2RenderingContext): GLDevice {
+    const device = new GLDevice(gl);
+    devices.set(gl, device);
+    return device;
   }
 
-  /** How many shared objects (programs, shadow maps) live on this context. */
-  get sharedCount(): number {
-    return this.sharedObjects.size;
+  /** Frees every GPU object on the device and forgets it; safe to call twice. */
+  dispose(): void {
+    this.cache.dispose();
+    if (devices.get(this.gl) === this) devices.delete(this.gl);
   }
 
   resetStats(): void {

@@ -8,6 +8,7 @@ export class GpuMesh {
   private readonly vertexArray: WebGLVertexArrayObject;
   private readonly buffers: WebGLBuffer[] = [];
   private readonly indexType: number;
+  private disposed = false;
 
   constructor(
     private readonly device: GLDevice,
@@ -36,7 +37,10 @@ export class GpuMesh {
     this.device.stats.triangles += this.indexCount / 3;
   }
 
+  /** Deletes the buffers and the vertex array; safe to call twice. */
   dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
     const gl = this.device.gl;
     this.device.state.forget(this.vertexArray);
     gl.deleteVertexArray(this.vertexArray);

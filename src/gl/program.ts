@@ -10,6 +10,7 @@ export const ATTRIBUTE_NORMAL = 1;
 export class Program {
   readonly program: WebGLProgram;
   private readonly locations = new Map<string, WebGLUniformLocation | null>();
+  private disposed = false;
 
   constructor(
     private readonly device: GLDevice,
@@ -51,7 +52,10 @@ export class Program {
     this.device.state.useProgram(this.program);
   }
 
+  /** Deletes the program; safe to call twice. */
   dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
     this.device.state.forget(this.program);
     this.device.gl.deleteProgram(this.program);
     this.device.resources.release();

@@ -1,7 +1,31 @@
 import type { GLDevice } from './gl-device.js';
+// For the TSDoc link only.
+import type { GpuCache } from './gpu-cache.js';
 
 /** The shadow map's width and height in texels unless `shadow-map-size` says otherwise. */
 export const DEFAULT_SHADOW_MAP_SIZE = 1024;
+
+/** What a shadow map is made from: its size. One key object per size, so the GPU cache can count its users. */
+export interface ShadowMapKey {
+  readonly size: number;
+}
+
+const shadowMapKeys = new Map<number, ShadowMapKey>();
+
+/** The key of the shadow map of `size` texels (the same object for the same size). */
+export function shadowMapKey(size: number): ShadowMapKey {
+  let key = shadowMapKeys.get(size);
+  if (key === undefined) {
+    key = Object.freeze({ size });
+    shadowMapKeys.set(size, key);
+  }
+  return key;
+}
+
+/** Makes the shadow map of `key` (for {@link GpuCache.acquire}). */
+export function createShadowTarget(device: GLDevice, key: ShadowMapKey): ShadowTarget {
+  return new ShadowTarget(device, key.size);
+}
 
 /**
  * The shadow map: a square depth texture behind a framebuffer with no colour attachment.
@@ -16,6 +40,7 @@ export class ShadowTarget {
    * its map from the last frame only if nobody drew into it since.
    */
   drawnBy: object | null = null;
+  private disposed = false;
 
   constructor(
     private readonly device: GLDevice,
@@ -37,7 +62,10 @@ export class ShadowTarget {
     device.state.bindFramebuffer(null);
   }
 
+  /** Deletes the texture and the framebuffer; safe to call twice. */
   dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
     const gl = this.device.gl;
     this.device.state.forget(this.framebuffer);
     this.device.state.forget(this.texture);

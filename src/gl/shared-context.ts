@@ -1,5 +1,6 @@
 import { createWebGL2Context } from './context.js';
 import { GLDevice } from './gl-device.js';
+import { GpuMesh } from './gpu-mesh.js';
 import { ShadowTarget } from './shadow-target.js';
 
 /** What an element does when the shared context goes away and comes back. */
@@ -17,7 +18,7 @@ let failure: Error | null = null;
  * The one WebGL2 context every `<planar-mirror>` on the page draws with, as model-viewer does:
  * browsers keep only a few live contexts (Chromium 16), so each element renders its frame here
  * in turn and copies it into its own canvas. The canvas is never in the document. Programs,
- * meshes and shadow maps are shared through {@link device}.
+ * meshes and shadow maps are shared through {@link device}'s cache.
  */
 export class SharedContext {
   /** The device of the current context (a new one after each restore: fresh state and counters). */
@@ -25,7 +26,7 @@ export class SharedContext {
   private readonly users = new Set<SharedContextUser>();
 
   private constructor(readonly canvas: HTMLCanvasElement) {
-    this.device = new GLDevice(createWebGL2Context(canvas));
+    this.device = GLDevice.create(createWebGL2Context(canvas));
     canvas.addEventListener('webglcontextlost', this.onLost);
     canvas.addEventListener('webglcontextrestored', this.onRestored);
   }
@@ -51,6 +52,16 @@ export class SharedContext {
     return instance;
   }
 
+  /** Meshes on the GPU now (diagnostics). */
+  get meshCount(): number {
+    return this.device.cache.countOf(GpuMesh);
+  }
+
+  /** Programs and shadow maps on the GPU now (diagnostics). */
+  get sharedObjectCount(): number {
+    return this.device.cache.sharedCount + this.device.cache.countOf(ShadowTarget);
+  }
+
   get lost(): boolean {
     return this.device.gl.isContextLost();
   }
@@ -60,15 +71,14 @@ export class SharedContext {
   }
 
   /**
-   * Forgets `user`. After the last one, what only drawing needs is freed: the shadow maps
-   * (one per size ever used: a 4096² map alone is 64 MiB) and the drawing buffer, shrunk to
-   * 1 x 1 (the next frame grows it again). Programs stay: they are small, and a reconnect
-   * (an element moved in the page) would otherwise compile them again.
+   * Forgets `user`. After the last one the drawing buffer shrinks to 1 x 1 (the next frame
+   * grows it again). The shadow maps went with the renderers that used them (the device's
+   * cache counts their users); programs stay: they are small, and a reconnect (an element
+   * moved in the page) would otherwise compile them again.
    */
   remove(user: SharedContextUser): void {
     this.users.delete(user);
     if (this.users.size > 0) return;
-    this.device.disposeShared((object) => object instanceof ShadowTarget);
     this.canvas.width = 1;
     this.canvas.height = 1;
   }
@@ -91,7 +101,7 @@ export class SharedContext {
   };
 
   private readonly onRestored = (): void => {
-    this.device = new GLDevice(this.device.gl);
+    this.device = GLDevice.create(this.device.gl);
     for (const user of this.users) user.contextRestored();
   };
 }

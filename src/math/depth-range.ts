@@ -38,18 +38,23 @@ export class ViewContent {
 
   /** Adds a sphere `(x, y, z, radius)`. */
   addSphere(sphere: ReadonlyVec4): void {
+    // Stryker disable next-line EqualityOperator: growing one sphere early only allocates sooner.
     if (4 * (this.sphereCount + 1) > this.spheres.length) this.spheres = grow(this.spheres);
     this.spheres.set(sphere as ArrayLike<number>, 4 * this.sphereCount++);
   }
 
   /** Adds a rectangular mirror: its corners (12 floats, in order round the quad) and its plane. */
   addMirror(corners: ArrayLike<number>, plane: ReadonlyVec4): void {
+    // Stryker disable next-line EqualityOperator: growing one mirror early only allocates sooner.
     if (12 * (this.mirrorCount + 1) > this.corners.length) {
       this.corners = grow(this.corners);
       this.planes = grow(this.planes);
     }
+    // Stryker disable EqualityOperator: one more value lands in the next mirror's first slot, which
+    // is read only once that mirror is added, writing over it (or past the end, where it is dropped).
     for (let i = 0; i < 12; i++) this.corners[12 * this.mirrorCount + i] = corners[i];
     for (let i = 0; i < 4; i++) this.planes[4 * this.mirrorCount + i] = plane[i];
+    // Stryker restore EqualityOperator
     this.mirrorCount++;
   }
 }

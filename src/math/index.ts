@@ -1,9 +1,10 @@
-/** The pure math layer: planes, reflections, oblique projections and mirror quads. */
-export { parseNumberList } from './number-list.js';
+/**
+ * The pure math layer: planes, reflections, oblique projections and mirror quads. Numbers only:
+ * the text parsers (parsePlane, parseSize, parseNumberList) live in src/text/.
+ */
 export {
   MIN_NORMAL_LENGTH,
   normalizePlane,
-  parsePlane,
   planeDistance,
   planePoint,
   transformPlane,
@@ -13,4 +14,3 @@ export {
 export { reflectionMatrix } from './reflection.js';
 export { farCornerDot, obliqueChoice, obliqueProjectionNO, type ObliqueChoice } from './oblique.js';
 export { UP_HINT_PARALLEL_COS, mirrorBasis, mirrorQuadCorners } from './mirror-quad.js';
-export { parseSize } from './size.js';

@@ -1,7 +1,6 @@
 import { mat4, vec4 } from 'gl-matrix';
 import type { ReadonlyMat4, ReadonlyVec3, ReadonlyVec4, vec3 } from 'gl-matrix';
 import { PlanarMirrorError } from '../errors.js';
-import { parseNumberList } from './number-list.js';
 
 /**
  * A plane is a vec4 `(a, b, c, d)` with `a·x + b·y + c·z + d = 0`; the normal `(a, b, c)`
@@ -14,29 +13,6 @@ const inverse = new Float64Array(16);
 
 /** Scratch for a normalised plane before it is stored (float32 in a vec4). */
 const scratch = new Float64Array(4);
-
-/**
- * Parses "a b c d" (spaces and/or commas) into a normalised plane.
- *
- * @param out receives the plane; a new vec4 when omitted
- * @throws PlanarMirrorError on a bad number list, a (near-)zero normal, or an offset too large
- */
-export function parsePlane(text: string, out: vec4 = vec4.create()): vec4 {
-  const [a, b, c, d] = parseNumberList(text, 4, 'plane') as [number, number, number, number];
-  const length = normalizeComponents(scratch, a, b, c, d);
-  if (!(length >= MIN_NORMAL_LENGTH)) {
-    throw new PlanarMirrorError(
-      `plane ${JSON.stringify(text)}: the normal (${a}, ${b}, ${c}) has length ${length}; ` +
-        `it must be at least ${MIN_NORMAL_LENGTH} (e.g. "0 1 0 0" is the floor y = 0)`,
-    );
-  }
-  if (!Number.isFinite(Math.fround(scratch[3]))) {
-    throw new PlanarMirrorError(
-      `plane ${JSON.stringify(text)}: its distance from the origin (${scratch[3]}) is too large`,
-    );
-  }
-  return vec4.set(out, scratch[0], scratch[1], scratch[2], scratch[3]);
-}
 
 /**
  * Scales a plane so that its normal has unit length (all four components divided by |n|).
@@ -59,9 +35,10 @@ export function normalizePlane(out: vec4, plane: ReadonlyVec4): vec4 {
  * Writes `(a, b, c, d) / |(a, b, c)|` into `out` (double precision) and returns `|(a, b, c)|`.
  * The components are first scaled by the largest of them: `Math.hypot(1e308, 0, 1.5e308)`
  * overflows to Infinity, and dividing by it would silently give a zero normal. The returned
- * length may still be Infinity (or 0, or NaN for non-finite input); callers check it.
+ * length may still be Infinity (or 0, or NaN for non-finite input); callers check it
+ * (normalizePlane here, parsePlane in text/plane-text.ts, each with its own message).
  */
-function normalizeComponents(out: Float64Array, a: number, b: number, c: number, d: number): number {
+export function normalizeComponents(out: Float64Array, a: number, b: number, c: number, d: number): number {
   const largest = Math.max(Math.abs(a), Math.abs(b), Math.abs(c));
   if (!(largest > 0) || !Number.isFinite(largest)) {
     out.fill(0);

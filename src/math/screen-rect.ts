@@ -34,10 +34,12 @@ export function polygonScreenRect(
 ): boolean {
   const m = viewProjection;
   const count = Math.floor(corners.length / 3);
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: growing more often than needed only allocates more.
   if (polygonA.length < 4 * (count + 3)) {
     polygonA = new Float64Array(4 * (count + 3));
     polygonB = new Float64Array(4 * (count + 3));
   }
+  // Stryker disable next-line EqualityOperator: one more vertex (NaN, or a stray coordinate) lands past `count`, which is never read.
   for (let i = 0; i < count; i++) {
     const x = corners[3 * i];
     const y = corners[3 * i + 1];
@@ -61,10 +63,12 @@ export function polygonScreenRect(
     const w = polygonB[i + 3];
     const sx = ((polygonB[i] / w) * 0.5 + 0.5) * width;
     const sy = ((polygonB[i + 1] / w) * 0.5 + 0.5) * height;
+    // Stryker disable EqualityOperator: on a tie either value is the same bound.
     if (sx < minX) minX = sx;
     if (sy < minY) minY = sy;
     if (sx > maxX) maxX = sx;
     if (sy > maxY) maxY = sy;
+    // Stryker restore EqualityOperator
   }
   const x0 = Math.max(clip[0], Math.floor(minX));
   const y0 = Math.max(clip[1], Math.floor(minY));
@@ -106,6 +110,7 @@ function clipPolygon(
     const b = 4 * ((i + 1) % count);
     const da = zSign * input[a + 2] + wSign * input[a + 3] + offset;
     const db = zSign * input[b + 2] + wSign * input[b + 3] + offset;
+    // Stryker disable next-line EqualityOperator: a vertex on the plane is added anyway as the crossing of an edge to it from the kept side (t = 0 or 1); of a convex polygon whose both neighbours are cut, it is all that is left, under 3 vertices either way.
     if (da > 0) {
       output[4 * n] = input[a];
       output[4 * n + 1] = input[a + 1];
@@ -115,6 +120,7 @@ function clipPolygon(
     }
     if ((da > 0) !== (db > 0)) {
       const t = da / (da - db);
+      // Stryker disable next-line EqualityOperator: a fifth value lands in the next vertex's slot, written over before it is read, or past the end.
       for (let j = 0; j < 4; j++) output[4 * n + j] = input[a + j] + t * (input[b + j] - input[a + j]);
       n++;
     }

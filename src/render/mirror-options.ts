@@ -1,14 +1,22 @@
 import type { ReadonlyVec3, ReadonlyVec4, vec3, vec4 } from 'gl-matrix';
-import { parseChoice, parseDirection, parseNumberInRange, parseSwitch, parseVector3 } from '../element/attribute-parsers.js';
-import { describeValue, listValueText, numberValueText, stringValueText, switchValueText } from '../element/value-text.js';
+import { parseChoice, parseDirection, parseNumberInRange, parseSwitch, parseVector3 } from '../text/attribute-parsers.js';
+import { describeValue, listValueText, numberValueText, stringValueText, switchValueText } from '../text/value-text.js';
 import { ERROR_PREFIX, PlanarMirrorError } from '../errors.js';
-import { parsePlane } from '../math/plane.js';
-import { parseSize } from '../math/size.js';
+import { quoteText } from '../text/quote-text.js';
+import { parsePlane } from '../text/plane-text.js';
+import { parseSize } from '../text/size-text.js';
 import { parseColor } from '../scene/color.js';
+import type { MeshArrays } from '../geometry/mesh-arrays.js';
+import { MIRROR_SHAPES, type MirrorShape } from '../geometry/mirror-shape.js';
+import { checkPlanarMesh, type PlanarMesh } from '../geometry/planar-mesh.js';
+import { checkPolygon } from '../geometry/polygon-outline.js';
+import { parsePoints, pointsValueText } from '../text/points-text.js';
 
 /** How geometry behind a mirror is kept out of its reflection. */
 export type ClippingMode = 'oblique' | 'discard' | 'none';
 export const CLIPPING_MODES: readonly ClippingMode[] = ['oblique', 'discard', 'none'];
+
+export { MIRROR_SHAPES, type MirrorShape } from '../geometry/mirror-shape.js';
 
 /**
  * Everything that describes one mirror; every field is optional. Each takes its typed value or
@@ -35,10 +43,41 @@ export interface MirrorOptions {
   fresnel?: boolean | string | null;
   /** Surface colour, '#rgb', '#rrggbb' or [r, g, b] in 0..1 (sRGB). Default '#9a9a9a'. */
   color?: string | readonly [number, number, number] | null;
+  /**
+   * The outline: 'rectangle' (`size`), 'ellipse' (inscribed in `size`) or 'polygon' (`points`).
+   * Default 'rectangle'.
+   */
+  shape?: MirrorShape | string | null;
+  /**
+   * A polygon's corners in the mirror's own frame (x along its right edge, y along `up`, from
+   * its centre): 'x y, x y, …', [[x, y], …] or [x0, y0, x1, y1, …]; 3 to 1024 corners, either
+   * winding, not crossing itself. Used when `shape` is 'polygon'; null: the `size` rectangle.
+   */
+  points?: string | readonly (readonly [number, number])[] | readonly number[] | null;
+  /**
+   * Script only: any flat mesh, in world space, as `Mesh` takes it (`{ positions, indices }`),
+   * instead of `shape`. Its plane is its own (the side its triangles wind counter-clockwise
+   * from reflects), so `plane` is not given with it; every vertex must be within 1e-4 of the
+   * mesh's extent of that plane (MESH_PLANARITY_TOLERANCE). null: back to `shape` (on the
+   * mesh's plane).
+   */
+  mesh?: MeshArrays | null;
 }
 
 export type MirrorOptionName = keyof MirrorOptions;
-export const MIRROR_OPTION_NAMES: readonly MirrorOptionName[] = ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel', 'color'];
+export const MIRROR_OPTION_NAMES: readonly MirrorOptionName[] = [
+  'plane',
+  'size',
+  'alpha',
+  'clipping',
+  'up',
+  'center',
+  'fresnel',
+  'color',
+  'shape',
+  'points',
+  'mesh',
+];
 
 /**
  * Defaults, as attribute text: the floor y = 0, 8 x 8, 40% opaque, oblique clipping; no up or
@@ -53,6 +92,9 @@ export const MIRROR_DEFAULTS: Readonly<Record<MirrorOptionName, string | null>> 
   center: null,
   fresnel: 'off',
   color: '#9a9a9a',
+  shape: 'rectangle',
+  points: null,
+  mesh: null,
 });
 
 /** Options after validation: typed, normalised (the plane), ready to apply without a check. */
@@ -66,6 +108,11 @@ export interface ResolvedMirrorOptions {
   fresnel?: boolean;
   /** Linear RGB. */
   color?: vec3;
+  shape?: MirrorShape;
+  /** The corners as given (flat x, y) and the outline drawn (checked: simple, counter-clockwise); null: none. */
+  points?: { given: Float64Array; outline: Float64Array } | null;
+  /** null: no mesh (the shape is `shape`'s). */
+  mesh?: PlanarMesh | null;
 }
 
 /**
@@ -101,6 +148,14 @@ function resolve(options: unknown): ResolvedMirrorOptions {
   for (const name of MIRROR_OPTION_NAMES) {
     const value = record[name];
     if (value !== undefined) resolveOne(out, name, value);
+  }
+  if (out.mesh) {
+    // A mesh is a shape and a plane at once: giving either beside it says two things.
+    for (const other of ['plane', 'shape'] as const) {
+      if (out[other] !== undefined) {
+        throw new PlanarMirrorError(`mesh and ${other} were both given: a mesh mirror's ${other === 'plane' ? 'plane is its mesh\'s' : 'shape is its mesh'} (give one of them)`);
+      }
+    }
   }
   return out;
 }
@@ -146,6 +201,25 @@ function resolveOne(out: ResolvedMirrorOptions, name: MirrorOptionName, value: u
         throw new PlanarMirrorError(`color must be '#rrggbb' or [r, g, b], got ${describeValue(value)}`);
       }
       out.color = parseColor(value ?? MIRROR_DEFAULTS.color ?? '');
+      return;
+    case 'shape':
+      out.shape = parseChoice(text(stringValueText(value, name)) ?? '', name, MIRROR_SHAPES);
+      return;
+    case 'points': {
+      const given = pointsValueText(value, name);
+      if (given === null) {
+        out.points = null;
+        return;
+      }
+      const points = parsePoints(given);
+      out.points = { given: points, outline: checkPolygon(points, `points ${quoteText(given, 80)}`) };
+      return;
+    }
+    case 'mesh':
+      if (value !== null && (typeof value !== 'object' || Array.isArray(value))) {
+        throw new PlanarMirrorError(`mesh must be { positions, indices } (as Mesh takes), got ${describeValue(value)}`);
+      }
+      out.mesh = value === null ? null : checkPlanarMesh(value as MeshArrays, 'mesh');
       return;
   }
 }

@@ -1,17 +1,38 @@
-import { mat4, vec3, vec4 } from 'gl-matrix';
-import type { GLDevice } from '../gl/gl-device.js';
-import { GpuMesh } from '../gl/gpu-mesh.js';
-import { mirrorQuadCorners } from '../math/mirror-quad.js';
+import { mat4, vec3, vec4, type ReadonlyVec3 } from 'gl-matrix';
+import { PlanarMirrorError } from '../errors.js';
+import type { MeshData } from '../geometry/mesh-data.js';
+import { ellipseOutline, ellipseSegments, outlineBounds, outlineIndices, placeOutline, rectangleOutline, type MirrorShape } from '../geometry/mirror-shape.js';
+import type { PlanarMesh } from '../geometry/planar-mesh.js';
+import { mirrorBasis } from '../math/mirror-quad.js';
 import { reflectionMatrix } from '../math/reflection.js';
 import { parseColor } from '../scene/color.js';
-import type { LitMaterial } from '../scene/lit-program.js';
+import type { MeshMaterial } from '../scene/material.js';
 import { resolveMirrorOptions, type ClippingMode, type MirrorOptions, type ResolvedMirrorOptions } from './mirror-options.js';
 
-export { CLIPPING_MODES, type ClippingMode, type MirrorOptions } from './mirror-options.js';
+export { CLIPPING_MODES, MIRROR_SHAPES, type ClippingMode, type MirrorOptions, type MirrorShape } from './mirror-options.js';
+
+/** A mirror's surface: lit like a mesh, blended over its reflection with `opacity` (alpha). */
+export interface MirrorMaterial extends MeshMaterial {
+  readonly color: vec3;
+  opacity: number;
+  /** Opacity rises towards grazing angles (Schlick). */
+  fresnel: boolean;
+}
+
+/** What a mirror's outline is: one of the `shape` option's, or a script's planar mesh. */
+export type MirrorSurfaceKind = MirrorShape | 'mesh';
+
+/** The segments an ellipse is drawn with before a frame has measured it on screen. */
+const FIRST_ELLIPSE_SEGMENTS = 64;
+
+const bounds = new Float64Array(4);
+const offset = vec3.create();
 
 /**
- * One planar mirror: a rectangle on a plane, its reflection matrix and its surface. Derived
- * data (R, the corners, the quad on the GPU) is rebuilt only when the shape changes.
+ * One planar mirror: an outline on a plane (a rectangle, an ellipse, a polygon or a flat mesh),
+ * its reflection matrix and its surface. Derived data (R, the bounding corners, the surface
+ * mesh) is rebuilt only when the shape changes; an ellipse's segment count follows its size on
+ * screen ({@link updateDetail}).
  */
 export class Mirror {
   readonly plane = vec4.fromValues(0, 1, 0, 0);
@@ -23,12 +44,26 @@ export class Mirror {
   hasCenter = false;
   clipping: ClippingMode = 'oblique';
   readonly reflection = mat4.create();
-  /** Four corners, xyz each, counter-clockwise seen from the reflecting side. */
+  /**
+   * Four corners, xyz each, counter-clockwise seen from the reflecting side: the rectangle for
+   * `rectangle`, the bounding rectangle of the outline otherwise (in the mirror's right / up
+   * frame), which culling, the screen rectangle and the depth range use (conservative).
+   */
   readonly corners = new Float32Array(12);
-  readonly material: LitMaterial & { color: vec3; opacity: number; fresnel: boolean };
-  private readonly meshes = new Map<GLDevice, GpuMesh>();
-  private shapeVersion = 0;
-  private readonly meshVersions = new Map<GLDevice, number>();
+  readonly material: MirrorMaterial;
+  /** The mirror's frame: the centre on the plane, the right and up directions (mirrorBasis). */
+  private readonly frameCenter = vec3.create();
+  private readonly frameRight = vec3.create();
+  private readonly frameUp = vec3.create();
+  private shapeValue: MirrorShape = 'rectangle';
+  private pointsGiven: Float64Array | null = null;
+  private outline: Float64Array | null = null;
+  private planarMesh: PlanarMesh | null = null;
+  private shaped = false;
+  private surface: MeshData | null = null;
+  private segments = FIRST_ELLIPSE_SEGMENTS;
+  /** An ellipse's surfaces by segment count, kept until the shape changes. */
+  private readonly ellipses = new Map<number, MeshData>();
 
   /**
    * @throws PlanarMirrorError on a bad option, as {@link set}
@@ -40,7 +75,6 @@ export class Mirror {
       specular: vec3.fromValues(0.02, 0.02, 0.02),
       shininess: 80,
       fresnel: false,
-      clipped: true,
     };
     this.apply(resolveMirrorOptions(options, 'new Mirror'));
   }
@@ -49,22 +83,42 @@ export class Mirror {
     return this.material.opacity;
   }
 
+  /** The outline drawn: the `shape` option's, or 'mesh' while a mesh is set. */
+  get shape(): MirrorSurfaceKind {
+    return this.planarMesh ? 'mesh' : this.shapeValue;
+  }
+
+  /** The polygon's corners as given (x, y in the mirror's frame), or null when none were. */
+  get points(): [number, number][] | null {
+    const p = this.pointsGiven;
+    if (!p) return null;
+    const out: [number, number][] = [];
+    for (let i = 0; i < p.length; i += 2) out.push([p[i], p[i + 1]]);
+    return out;
+  }
+
   /**
    * Changes any subset of the options. Every option is checked first, with the rules of its
    * attribute (strings are read as the attribute reads them: `plane: '1 0 0 4'`); one bad
-   * value throws and changes nothing. `null` restores an option's default.
+   * value throws and changes nothing. `null` restores an option's default. While a mesh is the
+   * shape, `plane` and `shape` are refused (the mesh is both): set `mesh: null` first.
    *
    * @throws PlanarMirrorError naming the option, the value and what is allowed
    */
   set(options: MirrorOptions): void {
-    this.apply(resolveMirrorOptions(options, 'Mirror.set'));
+    const resolved = resolveMirrorOptions(options, 'Mirror.set');
+    if (this.planarMesh && resolved.mesh === undefined) {
+      for (const name of ['plane', 'shape'] as const) {
+        if (resolved[name] !== undefined) {
+          throw new PlanarMirrorError(`Mirror.set: ${name}: this mirror is a mesh, which gives its ${name}; set mesh: null first, or give a new mesh`);
+        }
+      }
+    }
+    this.apply(resolved);
   }
 
-  /**
-   * Applies options that {@link resolveMirrorOptions} checked (it cannot fail).
-   * @internal
-   */
-  apply(options: ResolvedMirrorOptions): void {
+  /** Applies options that resolveMirrorOptions checked (it cannot fail); see {@link applyMirrorOptions}. */
+  private apply(options: ResolvedMirrorOptions): void {
     let shapeChanged = false;
     if (options.plane) {
       vec4.copy(this.plane, options.plane);
@@ -85,41 +139,133 @@ export class Mirror {
       if (options.center) vec3.copy(this.center, options.center);
       shapeChanged = true;
     }
+    if (options.shape) {
+      this.shapeValue = options.shape;
+      shapeChanged = true;
+    }
+    if (options.points !== undefined) {
+      this.pointsGiven = options.points?.given ?? null;
+      this.outline = options.points?.outline ?? null;
+      shapeChanged = true;
+    }
+    if (options.mesh !== undefined) {
+      this.planarMesh = options.mesh;
+      // The mesh's plane stays the mirror's when the mesh is taken away (mesh: null).
+      if (options.mesh) vec4.copy(this.plane, options.mesh.plane);
+      shapeChanged = true;
+    }
     if (options.alpha !== undefined) this.material.opacity = options.alpha;
     if (options.clipping) this.clipping = options.clipping;
     if (options.fresnel !== undefined) this.material.fresnel = options.fresnel;
     if (options.color) vec3.copy(this.material.color, options.color);
-    if (shapeChanged || this.shapeVersion === 0) {
+    if (shapeChanged || !this.shaped) {
       reflectionMatrix(this.reflection, this.plane);
-      mirrorQuadCorners(
-        this.corners,
-        this.plane,
-        this.size[0],
-        this.size[1],
-        this.hasUpHint ? this.up : undefined,
-        this.hasCenter ? this.center : undefined,
-      );
-      this.shapeVersion++;
+      this.reshape();
+      this.shaped = true;
+      this.surface = null;
+      this.ellipses.clear();
     }
   }
 
-  /** The quad on the GPU of `device`, rebuilt after a change of shape. */
-  quad(device: GLDevice): GpuMesh {
-    let mesh = this.meshes.get(device);
-    if (mesh && this.meshVersions.get(device) === this.shapeVersion) return mesh;
-    mesh?.dispose();
-    const n = this.plane;
-    const normals = new Float32Array(12);
-    for (let i = 0; i < 12; i += 3) normals.set([n[0], n[1], n[2]], i);
-    mesh = new GpuMesh(device, { positions: this.corners.slice(), normals, indices: new Uint16Array([0, 1, 2, 0, 2, 3]) });
-    this.meshes.set(device, mesh);
-    this.meshVersions.set(device, this.shapeVersion);
-    return mesh;
+  /** The frame and the bounding corners of the current outline. */
+  private reshape(): void {
+    const mesh = this.planarMesh;
+    // A mesh is placed already: the frame (about the plane's point nearest the origin) only
+    // measures its bounds.
+    mirrorBasis(this.frameCenter, this.frameRight, this.frameUp, this.plane, this.hasUpHint ? this.up : undefined, this.hasCenter && !mesh ? this.center : undefined);
+    if (mesh) {
+      meshBounds(bounds, mesh.data.positions, this.frameCenter, this.frameRight, this.frameUp);
+    } else if (this.shapeValue === 'polygon' && this.outline) {
+      outlineBounds(bounds, this.outline);
+    } else {
+      bounds[0] = -this.size[0] / 2;
+      bounds[1] = -this.size[1] / 2;
+      bounds[2] = this.size[0] / 2;
+      bounds[3] = this.size[1] / 2;
+    }
+    for (let corner = 0; corner < 4; corner++) {
+      // bottom-left, bottom-right, top-right, top-left: counter-clockwise from the reflecting side
+      const x = corner === 1 || corner === 2 ? bounds[2] : bounds[0];
+      const y = corner >= 2 ? bounds[3] : bounds[1];
+      for (let axis = 0; axis < 3; axis++) {
+        this.corners[3 * corner + axis] = this.frameCenter[axis] + x * this.frameRight[axis] + y * this.frameUp[axis];
+      }
+    }
   }
 
-  releaseGPU(device: GLDevice): void {
-    this.meshes.get(device)?.dispose();
-    this.meshes.delete(device);
-    this.meshVersions.delete(device);
+  /**
+   * Fits an ellipse's segment count to the largest it can appear this frame
+   * ({@link ellipseSegments}): `eye` is the camera, `pixelsPerUnit` the pixels one scene unit
+   * spans at distance 1 (projection[5] · height / 2). Reflections never bring the mirror
+   * closer: an image's distance is a path through mirrors, at least the straight one. The
+   * nearest point of the bounding rectangle stands for the mirror. Other shapes: nothing to do.
+   * Allocates only the first time a count is used.
+   */
+  updateDetail(eye: ReadonlyVec3, pixelsPerUnit: number): void {
+    if (this.planarMesh || this.shapeValue !== 'ellipse') return;
+    vec3.subtract(offset, eye, this.frameCenter);
+    const u = Math.abs(vec3.dot(offset, this.frameRight)) - this.size[0] / 2;
+    const v = Math.abs(vec3.dot(offset, this.frameUp)) - this.size[1] / 2;
+    const h = this.plane[0] * eye[0] + this.plane[1] * eye[1] + this.plane[2] * eye[2] + this.plane[3];
+    const distance = Math.hypot(Math.max(u, 0), Math.max(v, 0), h);
+    const segments = ellipseSegments(Math.max(this.size[0], this.size[1]) / 2, pixelsPerUnit / distance);
+    if (segments === this.segments) return;
+    this.segments = segments;
+    this.surface = this.ellipses.get(segments) ?? null;
   }
+
+  /**
+   * The surface as triangles (the outline on the plane, every normal the plane's,
+   * counter-clockwise seen from the reflecting side), drawn by the mask, the depth reset, the
+   * surface and the panel passes: a new object after each change of shape (or of an ellipse's
+   * segment count), so the GPU cache, keyed by it, uploads the new one.
+   */
+  get surfaceData(): MeshData {
+    if (this.surface) return this.surface;
+    if (this.planarMesh) {
+      this.surface = this.planarMesh.data;
+      return this.surface;
+    }
+    let outline: Float64Array;
+    let convex = true;
+    if (this.shapeValue === 'ellipse') {
+      outline = ellipseOutline(this.size[0], this.size[1], this.segments);
+    } else if (this.shapeValue === 'polygon' && this.outline) {
+      outline = this.outline;
+      convex = false;
+    } else {
+      outline = rectangleOutline(this.size[0], this.size[1]);
+    }
+    const normal = vec3.fromValues(this.plane[0], this.plane[1], this.plane[2]);
+    this.surface = placeOutline(outline, outlineIndices(outline, convex), this.frameCenter, this.frameRight, this.frameUp, normal);
+    if (this.shapeValue === 'ellipse') this.ellipses.set(this.segments, this.surface);
+    return this.surface;
+  }
+}
+
+/** The bounds `[minX, minY, maxX, maxY]` of world positions in the frame (center, right, up). */
+function meshBounds(out: Float64Array, positions: Float32Array, center: ReadonlyVec3, right: ReadonlyVec3, up: ReadonlyVec3): void {
+  out[0] = out[1] = Infinity;
+  out[2] = out[3] = -Infinity;
+  for (let i = 0; i < positions.length; i += 3) {
+    const dx = positions[i] - center[0];
+    const dy = positions[i + 1] - center[1];
+    const dz = positions[i + 2] - center[2];
+    const x = dx * right[0] + dy * right[1] + dz * right[2];
+    const y = dx * up[0] + dy * up[1] + dz * up[2];
+    out[0] = Math.min(out[0], x);
+    out[1] = Math.min(out[1], y);
+    out[2] = Math.max(out[2], x);
+    out[3] = Math.max(out[3], y);
+  }
+}
+
+/**
+ * Applies options that resolveMirrorOptions checked to `mirror`: for the elements, which check
+ * attribute text and script options themselves and name their own caller in errors. (A module
+ * function, so Mirror's public surface keeps only {@link Mirror.set}.)
+ */
+export function applyMirrorOptions(mirror: Mirror, options: ResolvedMirrorOptions): void {
+  // The one caller allowed past `private`: TypeScript permits the bracket form for this.
+  mirror['apply'](options);
 }

@@ -4,13 +4,6 @@ import { frustumCornerCos } from '../math/depth-range.js';
 const DEG = Math.PI / 180;
 
 /**
- * The furthest the camera orbits from its target, in units: `camera-orbit` accepts up to this
- * and the controls zoom out to it. The depth range follows the scene (math/depth-range.ts), so
- * the scene stays drawn out here; the limit only keeps a typo or a long scroll finite.
- */
-export const MAX_CAMERA_DISTANCE = 1000;
-
-/**
  * A perspective camera orbiting a target: azimuth about +Y from +Z (degrees), elevation above
  * the XZ plane (degrees), distance (units). Matrices are recomputed by {@link update}; the
  * renderer then fits the depth range to the scene with {@link setDepthRange}.

@@ -1,20 +1,23 @@
 import { mat4, vec3, vec4, type ReadonlyMat4 } from 'gl-matrix';
 import { keepsAll } from '../math/plane.js';
 import { GLDevice, type FrameStats } from '../gl/gl-device.js';
-import { Program } from '../gl/program.js';
 import type { RenderState } from '../gl/render-state.js';
-import { DEFAULT_SHADOW_MAP_SIZE, ShadowTarget } from '../gl/shadow-target.js';
+import { createShadowTarget, DEFAULT_SHADOW_MAP_SIZE, shadowMapKey, type ShadowMapKey, type ShadowTarget } from '../gl/shadow-target.js';
 import { fitDepthRange, ViewContent } from '../math/depth-range.js';
 import { frustumPlanes, sphereInFrustum } from '../math/frustum.js';
-import { DEPTH_FRAGMENT, DEPTH_FRAGMENT_DISCARD, DEPTH_VERTEX, DEPTH_VERTEX_DISCARD } from '../shaders/depth-shader.js';
-import { defaultLighting, LitProgram, type LightingSettings } from '../scene/lit-program.js';
+import { DepthProgram } from '../programs/depth-program.js';
+import { LitProgram } from '../programs/lit-program.js';
+import { PanelProgram } from '../programs/panel-program.js';
+import { defaultLighting, type LightingSettings } from '../scene/lighting.js';
+import { MeshObject } from '../scene/mesh-object.js';
 import type { Scene } from '../scene/scene.js';
+import type { SceneObject } from '../scene/scene-object.js';
 import { examineChild, setUpChild } from './child-level.js';
 import { DirectionalLight } from './directional-light.js';
 import { FrameContext } from './frame-context.js';
+import { GpuUses } from './gpu-uses.js';
 import type { Mirror } from './mirror.js';
 import { OrbitCamera } from './orbit-camera.js';
-import { PanelProgram } from './panel-program.js';
 import {
   CLEAR_PASS,
   DEPTH_RESET_PASS,
@@ -67,7 +70,6 @@ const depthRange = new Float64Array(2);
  * the reflected scene (recursively) and the blended surface (TECHNIQUE.md, stages 1-4).
  */
 export class Renderer {
-  readonly device: GLDevice;
   readonly camera = new OrbitCamera();
   readonly light = new DirectionalLight();
   readonly settings: RendererSettings = {
@@ -79,42 +81,62 @@ export class Renderer {
     lighting: defaultLighting(),
     scissor: true,
   };
-  mirrors: readonly Mirror[] = [];
   width = 1;
   height = 1;
 
+  private readonly device: GLDevice;
+  private mirrorList: readonly Mirror[] = [];
+  /** The list whose removed mirrors' quads were last let go of. */
+  private heldMirrors: readonly Mirror[] = [];
   private readonly lit: LitProgram;
-  private readonly depthProgram: Program;
-  /** The depth program that honours a discard plane; made on first use (clipping="discard"). */
-  private depthDiscardProgram: Program | null = null;
+  private readonly depthProgram: DepthProgram;
   private readonly panels: PanelProgram;
   private shadowTarget: ShadowTarget | null = null;
+  private shadowKey: ShadowMapKey | null = null;
   private readonly shadowCache = new ShadowCache();
+  private readonly uses: GpuUses;
   private readonly context: FrameContext;
   private readonly levels: ReflectionLevel[] = [];
   private readonly viewContent = new ViewContent();
+  private readonly unsubscribe: () => void;
+  private disposed = false;
 
-  /** Whether this renderer made its device (and so frees the device's shared objects). */
+  /** Whether this renderer made its context's device (and so frees everything on it). */
   private readonly ownsDevice: boolean;
 
   /**
-   * Renders on a context of its own (`gl`), or on a device shared with other renderers, which
-   * then share its programs, meshes and shadow maps (elements on one page share one context).
+   * Renders `scene` on `gl`. Renderers on one context share its programs, meshes and shadow
+   * maps (every `<planar-mirror>` on a page draws on one context this way).
    */
   constructor(
-    gl: WebGL2RenderingContext | GLDevice,
+    gl: WebGL2RenderingContext,
     readonly scene: Scene,
   ) {
-    this.ownsDevice = !(gl instanceof GLDevice);
-    const device = gl instanceof GLDevice ? gl : new GLDevice(gl);
+    const existing = GLDevice.of(gl);
+    this.ownsDevice = existing === undefined;
+    const device = existing ?? GLDevice.create(gl);
     this.device = device;
-    this.lit = device.shared('lit-program', () => new LitProgram(device));
-    this.depthProgram = device.shared('depth-program', () => new Program(device, 'depth', DEPTH_VERTEX, DEPTH_FRAGMENT));
-    this.panels = device.shared('panel-program', () => new PanelProgram(device));
-    this.context = new FrameContext(this.device, this.lit, this.depthProgram);
+    this.lit = device.cache.shared(LitProgram);
+    this.depthProgram = device.cache.shared(DepthProgram);
+    this.panels = device.cache.shared(PanelProgram);
+    this.uses = new GpuUses(device);
+    this.context = new FrameContext(device, this.uses);
+    // What an object that leaves the scene held on the GPU goes with it.
+    this.unsubscribe = scene.subscribe((removed) => {
+      if (removed) this.uses.releaseObject(removed);
+    });
     // Levels 0..MAX_RECURSION are drawn; one more receives the examination of the mirrors seen
     // at the deepest level (drawn there as panels).
     for (let i = 0; i <= MAX_RECURSION + 1; i++) this.levels.push(new ReflectionLevel());
+  }
+
+  /** The mirrors drawn, in order; a mirror left out of a new list frees its quad on the GPU. */
+  get mirrors(): readonly Mirror[] {
+    return this.mirrorList;
+  }
+
+  set mirrors(mirrors: readonly Mirror[]) {
+    this.mirrorList = mirrors;
   }
 
   /** The last frame's costs. */
@@ -129,11 +151,19 @@ export class Renderer {
 
   /** Draws one frame. */
   render(): void {
+    if (this.disposed) return;
+    if (this.heldMirrors !== this.mirrorList) {
+      this.uses.keepQuadsOf(this.mirrorList);
+      this.heldMirrors = this.mirrorList;
+    }
     const device = this.device;
     const state = device.state;
     const gl = device.gl;
     device.resetStats();
     this.camera.update(this.width / this.height);
+    // An ellipse's segments follow its size on screen (one count per frame, for every pass).
+    const pixelsPerUnit = (this.camera.projection[5] * this.height) / 2;
+    for (let i = 0; i < this.mirrorList.length; i++) this.mirrorList[i].updateDetail(this.camera.position, pixelsPerUnit);
     this.fitDepthRange();
     this.light.update();
     this.lit.setLighting(this.settings.lighting);
@@ -194,21 +224,32 @@ export class Renderer {
     camera.setDepthRange(depthRange[0], depthRange[1]);
   }
 
-  /** Frees every GPU resource this renderer and the scene's objects made on its context. */
+  /**
+   * Lets go of every GPU resource this renderer held (what no other renderer holds is freed)
+   * and stops drawing. A renderer that made its context's device frees the device's programs
+   * too. Safe to call twice.
+   */
   dispose(): void {
-    for (const object of this.scene.objects) object.releaseGPU?.(this.device);
-    for (const mirror of this.mirrors) mirror.releaseGPU(this.device);
+    if (this.disposed) return;
+    this.disposed = true;
+    this.unsubscribe();
+    this.uses.releaseAll();
+    if (this.shadowKey) this.device.cache.release(this.shadowKey);
+    this.shadowKey = null;
     this.shadowTarget = null;
-    // Programs and shadow maps are the device's; they go with the device's last renderer.
-    if (this.ownsDevice) this.device.disposeShared();
+    if (this.ownsDevice) this.device.dispose();
   }
 
   private renderShadowMap(): void {
     const size = this.settings.shadowMapSize;
     if (!this.shadowTarget || this.shadowTarget.size !== size) {
-      // One map per size per device: renderers draw in turn, so each can reuse it.
-      const device = this.device;
-      this.shadowTarget = device.shared(`shadow-map-${size}`, () => new ShadowTarget(device, size));
+      // One map per size per device: renderers draw in turn, so each can reuse it. The map of
+      // the old size goes when no renderer uses it.
+      const cache = this.device.cache;
+      const key = shadowMapKey(size);
+      this.shadowTarget = cache.acquire(key, createShadowTarget);
+      if (this.shadowKey) cache.release(this.shadowKey);
+      this.shadowKey = key;
     }
     this.lit.setShadowMapSize(size);
     // A paused scene seen from a moving camera keeps last frame's map: same light, same casters.
@@ -226,12 +267,29 @@ export class Renderer {
     gl.clear(gl.DEPTH_BUFFER_BIT);
     const context = this.context;
     context.beginPass('shadow', 0, this.light.viewProjection, identity);
-    this.depthProgram.use();
-    gl.uniformMatrix4fv(this.depthProgram.uniform('uViewProjection'), false, this.light.viewProjection);
     const objects = this.scene.objects;
     for (let i = 0; i < objects.length; i++) {
       const object = objects[i];
-      if (object.visible && object.castsShadow) object.draw(context);
+      if (object.visible && object.castsShadow) this.drawObject(object);
+    }
+  }
+
+  /**
+   * Draws one object in the current pass. An object other than a MeshObject may use raw GL: it
+   * gets no vertex array bound (so its buffer bindings cannot land in one of ours), and the
+   * state cache forgets what it knew afterwards (DrawContext's rules).
+   */
+  private drawObject(object: SceneObject): void {
+    const context = this.context;
+    const foreign = !(object instanceof MeshObject);
+    this.uses.hold(object);
+    context.object = object;
+    if (foreign) this.device.state.bindVertexArray(null);
+    try {
+      object.draw(context);
+    } finally {
+      context.object = null;
+      if (foreign) this.device.state.reset();
     }
   }
 
@@ -340,7 +398,7 @@ export class Renderer {
       this.context.pixelRadius = pixelRadius;
       // Objects may bind programs; the pass's fixed-function state is re-applied per object.
       this.device.state.apply(pass, depth);
-      object.draw(this.context);
+      this.drawObject(object);
     }
   }
 
@@ -362,37 +420,20 @@ export class Renderer {
    */
   private drawQuadDepthOnly(depth: number, mirror: Mirror, pass: RenderState, stencilRef: number): void {
     const level = this.levels[depth];
-    const gl = this.device.gl;
-    const discards = !keepsAll(level.discardPlane);
-    const program = discards ? this.depthDiscard() : this.depthProgram;
+    const program = this.depthProgram;
     this.device.state.apply(pass, stencilRef);
-    program.use();
-    gl.uniformMatrix4fv(program.uniform('uViewProjection'), false, level.viewProjection);
-    gl.uniformMatrix4fv(program.uniform('uModel'), false, level.reflection);
-    if (discards) gl.uniform4fv(program.uniform('uClipPlane'), level.discardPlane);
-    const c = this.settings.clearColor;
-    gl.uniform4f(program.uniform('uColor'), c[0], c[1], c[2], c[3]);
-    mirror.quad(this.device).draw();
-  }
-
-  /** The depth program with a discard plane, shared by the device's renderers. */
-  private depthDiscard(): Program {
-    if (!this.depthDiscardProgram) {
-      const device = this.device;
-      this.depthDiscardProgram = device.shared(
-        'depth-program-discard',
-        () => new Program(device, 'depth (discard)', DEPTH_VERTEX_DISCARD, DEPTH_FRAGMENT_DISCARD),
-      );
-    }
-    return this.depthDiscardProgram;
+    program.bind(level.viewProjection, level.discardPlane);
+    program.setModel(level.reflection);
+    program.setColor(this.settings.clearColor);
+    this.uses.quad(mirror).draw();
   }
 
   /** The mirror's lit surface, blended with its alpha, at the context's current level. */
   private drawSurface(mirror: Mirror, pass: RenderState, stencilRef: number): void {
     this.device.state.apply(pass, stencilRef);
     this.lit.bindPass(this.context);
-    this.lit.setDraw(identity, mirror.material, this.context.clipPlane);
-    mirror.quad(this.device).draw();
+    this.lit.setDraw(identity, mirror.material, mirror.material.fresnel);
+    this.uses.quad(mirror).draw();
   }
 
   /**
@@ -406,7 +447,7 @@ export class Renderer {
     this.device.state.apply(PANEL_PASS, depth);
     // The next level's plane is the mirror's in this level's rendered space (examineChild), its
     // normal towards the eye since the mirror was seen from the front.
-    this.panels.draw(mirror.quad(this.device), level, this.levels[depth + 1].plane, mirror.material.color, this.settings.lighting, context.shadowMatrix, context.shadowMap);
+    this.panels.draw(this.uses.quad(mirror), level, this.levels[depth + 1].plane, mirror.material.color, this.settings.lighting, context.shadowMatrix, context.shadowMap);
   }
 
   /**

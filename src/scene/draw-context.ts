@@ -1,21 +1,27 @@
 import type { ReadonlyMat4, ReadonlyVec3, ReadonlyVec4 } from 'gl-matrix';
-import type { GLDevice } from '../gl/gl-device.js';
-import type { Program } from '../gl/program.js';
-import type { LitProgram } from './lit-program.js';
-// For the TSDoc link only.
-import type { COARSE_BELOW_PIXEL_RADIUS } from './mesh-object.js';
+import type { MeshData } from '../geometry/mesh-data.js';
+import type { MeshMaterial } from './material.js';
+// For the TSDoc links only.
+import type { COARSE_BELOW_PIXEL_RADIUS, MeshObject } from './mesh-object.js';
+import type { SceneObject } from './scene-object.js';
 
 /** Which kind of pass is drawing: the light's depth pass, or a colour pass (main or reflected). */
 export type PassKind = 'shadow' | 'color';
 
 /**
- * What the renderer hands a {@link SceneObject} for each pass. The render state (depth, stencil,
- * blending, winding, scissor) is already applied; objects only bind programs, set uniforms and
- * draw. An object that must change GL state does it through `device.state`, never `gl` directly,
- * so the state cache stays true.
+ * What the renderer hands a {@link SceneObject} for each pass: the pass's matrices and light,
+ * {@link DrawContext.drawMesh} for lit triangles, and the raw `gl` for objects with a shader of
+ * their own.
+ *
+ * The pass has set the render state (framebuffer, viewport, scissor, depth, stencil, blending,
+ * culling and winding). With `gl` an object may bind programs, vertex arrays, buffers and
+ * textures and set uniforms as it likes; it must leave that fixed-function state as it found
+ * it. After the draw of an object other than a {@link MeshObject}, the renderer forgets the GL
+ * bindings it had cached, so nothing an object binds confuses it.
  */
 export interface DrawContext {
-  readonly device: GLDevice;
+  /** The WebGL2 context of this pass (shared by every element on the page). */
+  readonly gl: WebGL2RenderingContext;
   readonly pass: PassKind;
   /** 0 for the main view, k for the scene seen through k mirrors. */
   readonly depth: number;
@@ -38,14 +44,9 @@ export interface DrawContext {
   readonly up: ReadonlyVec3;
   /** World (unreflected) position to shadow-map coordinates. */
   readonly shadowMatrix: ReadonlyMat4;
+  /** The shadow map (a depth texture with compare mode on), or null when shadows are off. */
   readonly shadowMap: WebGLTexture | null;
   readonly shadows: boolean;
-  /** The shared lit program the built-in objects use. */
-  readonly lit: LitProgram;
-  /** The shared position-only program, for shadow passes. */
-  readonly depthProgram: Program;
-  /** Increases with every pass, so programs upload per-pass uniforms once per pass. */
-  readonly passSerial: number;
   /**
    * The radius, in drawing-buffer pixels, of the object's bounding sphere as this colour pass
    * projects it (Infinity in the shadow pass, when the sphere is unknown, or when the camera is
@@ -53,4 +54,12 @@ export interface DrawContext {
    * to a coarse mesh below {@link COARSE_BELOW_PIXEL_RADIUS}.
    */
   readonly pixelRadius: number;
+  /**
+   * Draws `mesh` with the built-in lit shader (colour passes: lit, shadowed, clipped as the
+   * pass says) or into the shadow map (shadow pass), `model` placing it in the world. The mesh
+   * is uploaded on first use and shared with every object and element that draws the same
+   * MeshData; it is freed when no object in any scene uses it any more (the object left its
+   * scene, or the element went).
+   */
+  drawMesh(mesh: MeshData, model: ReadonlyMat4, material: MeshMaterial): void;
 }

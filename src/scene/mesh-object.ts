@@ -1,11 +1,9 @@
 import { mat4, quat, vec3, vec4 } from 'gl-matrix';
 import { PlanarMirrorError } from '../errors.js';
 import type { MeshData } from '../geometry/mesh-data.js';
-import type { GLDevice } from '../gl/gl-device.js';
-import type { GpuMesh } from '../gl/gpu-mesh.js';
 import { parseColor } from './color.js';
 import type { DrawContext } from './draw-context.js';
-import type { LitMaterial } from './lit-program.js';
+import type { MeshMaterial } from './material.js';
 import { checkMeshObjectOptions, type MeshObjectOptions } from './mesh-object-options.js';
 import type { SceneObject } from './scene-object.js';
 
@@ -37,14 +35,13 @@ export class MeshObject implements SceneObject {
   readonly scale = vec3.fromValues(1, 1, 1);
   visible = true;
   castsShadow = true;
-  readonly material: LitMaterial & { color: vec3; specular: vec3; opacity: number; shininess: number };
+  /** Colours are linear RGB (setColor converts sRGB); change them in place. */
+  readonly material: MeshMaterial & { color: vec3; specular: vec3; opacity: number; shininess: number };
   /** The local-space bounding sphere of the geometry (x, y, z, r). */
   protected readonly localBounds = vec4.create();
   private readonly model = mat4.create();
   /** The position, rotation and scale `model` was built from (NaN: not built yet). */
   private readonly modelKey = new Float64Array(9).fill(Number.NaN);
-  private readonly meshes = new Map<GLDevice, GpuMesh>();
-  private readonly coarseMeshes = new Map<GLDevice, GpuMesh>();
 
   /**
    * @param geometry the triangles
@@ -65,8 +62,6 @@ export class MeshObject implements SceneObject {
       specular: parseColor(options.specular ?? '#444444'),
       shininess: options.shininess ?? 60,
       opacity: options.opacity ?? 1,
-      fresnel: false,
-      clipped: true,
     };
     this.castsShadow = options.castsShadow ?? true;
     this.visible = options.visible ?? true;
@@ -123,38 +118,12 @@ export class MeshObject implements SceneObject {
     return true;
   }
 
+  /** Draws the geometry (the coarse one where it is small) with the public drawing API. */
   draw(context: DrawContext): void {
-    const model = this.modelMatrix();
-    if (context.pass === 'shadow') {
-      const program = context.depthProgram;
-      program.use();
-      context.device.gl.uniformMatrix4fv(program.uniform('uModel'), false, model);
-      this.gpuMesh(context.device, this.geometry, this.meshes).draw();
-      return;
-    }
+    // pixelRadius is Infinity in the shadow pass: the map gets the full mesh.
     const coarse = this.coarseGeometry;
-    const mesh =
-      coarse && context.pixelRadius < COARSE_BELOW_PIXEL_RADIUS
-        ? this.gpuMesh(context.device, coarse, this.coarseMeshes)
-        : this.gpuMesh(context.device, this.geometry, this.meshes);
-    context.lit.bindPass(context);
-    context.lit.setDraw(model, this.material, context.clipPlane);
-    mesh.draw();
-  }
-
-  releaseGPU(device: GLDevice): void {
-    if (this.meshes.delete(device)) device.meshes.release(this.geometry);
-    if (this.coarseGeometry && this.coarseMeshes.delete(device)) device.meshes.release(this.coarseGeometry);
-  }
-
-  private gpuMesh(device: GLDevice, geometry: MeshData, meshes: Map<GLDevice, GpuMesh>): GpuMesh {
-    let mesh = meshes.get(device);
-    if (!mesh) {
-      // Objects with the same geometry (every element's teapot) share one copy on the GPU.
-      mesh = device.meshes.acquire(geometry);
-      meshes.set(device, mesh);
-    }
-    return mesh;
+    const mesh = coarse !== null && context.pixelRadius < COARSE_BELOW_PIXEL_RADIUS ? coarse : this.geometry;
+    context.drawMesh(mesh, this.modelMatrix(), this.material);
   }
 }
 

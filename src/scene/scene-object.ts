@@ -1,5 +1,4 @@
 import type { vec4 } from 'gl-matrix';
-import type { GLDevice } from '../gl/gl-device.js';
 import type { DrawContext } from './draw-context.js';
 
 /**
@@ -9,7 +8,8 @@ import type { DrawContext } from './draw-context.js';
  * The renderer calls {@link SceneObject.draw} once per pass in which the object is visible; the
  * context carries the matrices and the lighting of that pass. Reflected passes already flip the
  * winding and set the oblique projection, so an object that uses `context.viewProjection` and
- * `context.reflection` is reflected and clipped correctly without knowing it.
+ * `context.reflection` (or just `context.drawMesh`) is reflected and clipped correctly without
+ * knowing it.
  */
 export interface SceneObject {
   /** Hidden objects are skipped in every pass. */
@@ -28,6 +28,12 @@ export interface SceneObject {
   draw(context: DrawContext): void;
   /** Advances an animation to `time` seconds; return true when anything changed. */
   update?(time: number): boolean;
-  /** Frees the GPU resources this object created on `device` (context loss, removal, disconnect). */
-  releaseGPU?(device: GLDevice): void;
+  /**
+   * Frees what the object made itself with `gl` (programs, buffers). Called once when no
+   * element on that context draws the object any more: it left every scene it was in, its
+   * elements went, or the context was lost (then the objects are gone already; drop them).
+   * It may be drawn on `gl` again later: make things again on the next draw. Meshes drawn with
+   * {@link DrawContext.drawMesh} are freed for you.
+   */
+  releaseGPU?(gl: WebGL2RenderingContext): void;
 }

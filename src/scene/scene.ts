@@ -1,14 +1,25 @@
 import { PlanarMirrorError } from '../errors.js';
 import type { SceneObject } from './scene-object.js';
 
+/** Told of every add (`removed` null) and remove (the object that left). */
+export type SceneListener = (removed: SceneObject | null) => void;
+
 /**
  * The objects the renderer draws. `element.scene` is one: add and remove objects from script;
- * the element re-renders on every change.
+ * the element re-renders on every change, and what a removed object had on the GPU is freed.
  */
 export class Scene {
   private readonly list: SceneObject[] = [];
-  /** Called after every add or remove (the element schedules a frame). */
-  onChange: ((removed: SceneObject | null) => void) | null = null;
+  private readonly listeners = new Set<SceneListener>();
+
+  /**
+   * Calls `listener` after every add or remove (the element schedules a frame; its renderer
+   * frees what a removed object used). Returns the function that stops it.
+   */
+  subscribe(listener: SceneListener): () => void {
+    this.listeners.add(listener);
+    return () => this.listeners.delete(listener);
+  }
 
   /** The objects, in drawing order. */
   get objects(): readonly SceneObject[] {
@@ -21,7 +32,7 @@ export class Scene {
     }
     if (!this.list.includes(object)) {
       this.list.push(object);
-      this.onChange?.(null);
+      this.notify(null);
     }
     return this;
   }
@@ -30,7 +41,7 @@ export class Scene {
     const index = this.list.indexOf(object);
     if (index >= 0) {
       this.list.splice(index, 1);
-      this.onChange?.(object);
+      this.notify(object);
     }
     return this;
   }
@@ -60,5 +71,9 @@ export class Scene {
     }
     if (failed) throw failure;
     return changed;
+  }
+
+  private notify(removed: SceneObject | null): void {
+    for (const listener of this.listeners) listener(removed);
   }
 }

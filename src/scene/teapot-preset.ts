@@ -1,4 +1,4 @@
-import { Teapot } from './shapes.js';
+import { Quad, Teapot } from './shapes.js';
 
 /**
  * The default scene's teapot (the benchmark scene's): bobs through the floor's height,
@@ -18,5 +18,16 @@ export class BobbingTeapot extends Teapot {
     this.position[1] = 1 + 0.5 * Math.sin(time);
     this.rotation[1] = 0.8 * time;
     return true;
+  }
+}
+
+/**
+ * The preset's opaque floor, for a stage without its own mirror (`plane="none"`): where the
+ * default floor mirror would be (y = 0, 8 x 8), in the mirror's grey, lit and shadowed. It
+ * casts no shadow (nothing is below it).
+ */
+export class PresetFloor extends Quad {
+  constructor() {
+    super({ width: 8, height: 8, color: '#9a9a9a', specular: '#050505', shininess: 80, castsShadow: false });
   }
 }

@@ -8,11 +8,12 @@ import { countPixels, isWarm, mountElement, openBlankPage, readPixels } from './
 
 const ELEMENT_ATTRIBUTES: Record<string, string> = {
   plane: 'plane', size: 'size', alpha: 'alpha', clipping: 'clipping', up: 'up', center: 'center', fresnel: 'fresnel',
+  shape: 'shape', points: 'points',
   masking: 'masking', recursion: 'recursion', shadows: 'shadows', 'shadow-map-size': 'shadowMapSize',
   paused: 'paused', time: 'time', 'camera-orbit': 'cameraOrbit', 'camera-target': 'cameraTarget',
   'camera-controls': 'cameraControls', preset: 'preset', alt: 'alt',
 };
-const MIRROR_ATTRIBUTES = ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel'];
+const MIRROR_ATTRIBUTES = ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel', 'shape', 'points'];
 const PER_ATTRIBUTE = 18;
 
 const number = fc.oneof(fc.double(), fc.integer({ min: -5000, max: 5000 }), fc.constantFrom(0, -0, 1e308, 5e-324, 2 ** 53));

@@ -32,7 +32,7 @@ test('a 40,000-character or 1 MB attribute value is refused in milliseconds, its
       };
     });
     console.warn = warn;
-    return { out, warnings: warnings.length, events: details.length, plane: Array.from(element.plane) };
+    return { out, warnings: warnings.length, events: details.length, plane: Array.from(element.plane!) };
   });
   expect(results.warnings).toBe(4);
   expect(results.events).toBe(4);

@@ -41,8 +41,9 @@ test.describe('many elements', () => {
     // One context: the programs and the teapot's meshes are made once for all of them.
     const objects = await gpuObjects(page);
     expect(objects?.elements).toBe(COUNT);
-    // The full teapot (shadow pass) and its coarse mesh (images this small), each once.
-    expect(objects?.meshes, 'one full and one coarse teapot mesh for every element (mirror quads are per mirror)').toBe(2);
+    // The full teapot (shadow pass) and its coarse mesh (images this small), each once, and
+    // each element's mirror quad (its own shape data).
+    expect(objects?.meshes, 'one full and one coarse teapot mesh for every element, and a quad per mirror').toBe(2 + COUNT);
     // Programs, the shadow map and the teapots are there once; each more element adds only its
     // mirror's quad (a vertex array and 3 buffers).
     expect(objects!.live - single.live).toBe(4 * (COUNT - 1));

@@ -154,7 +154,8 @@ test.describe('mirrors', () => {
   test('a custom SceneObject is drawn in the main view and in its reflection', async ({ page }) => {
     await mountElement(page, 'paused preset="none" alpha="0" shadows="off" camera-orbit="0 30 8"');
     await page.evaluate(() => {
-      // A flat green triangle with its own program: it only uses what the DrawContext gives it.
+      // A flat green triangle with its own program: it only uses what the DrawContext gives it
+      // (raw gl and the pass matrices), with no access to the renderer's state cache.
       const vertex = `#version 300 es
         layout(location = 0) in vec3 position;
         uniform mat4 uViewProjection; uniform mat4 uReflection;
@@ -170,7 +171,7 @@ test.describe('mirrors', () => {
         getBoundingSphere: () => false,
         draw(context: import('../../src/index').DrawContext) {
           if (context.pass !== 'color') return;
-          const gl = context.device.gl;
+          const gl = context.gl;
           if (!program) {
             program = gl.createProgram()!;
             for (const [type, source] of [[gl.VERTEX_SHADER, vertex], [gl.FRAGMENT_SHADER, fragment]] as const) {
@@ -181,15 +182,15 @@ test.describe('mirrors', () => {
             }
             gl.linkProgram(program);
             vao = gl.createVertexArray();
-            context.device.state.bindVertexArray(vao);
+            gl.bindVertexArray(vao);
             const buffer = gl.createBuffer();
             gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
             gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([-1, 0.5, 0, 1, 0.5, 0, 0, 2, 0]), gl.STATIC_DRAW);
             gl.enableVertexAttribArray(0);
             gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
           }
-          context.device.state.useProgram(program);
-          context.device.state.bindVertexArray(vao);
+          gl.useProgram(program);
+          gl.bindVertexArray(vao);
           gl.uniformMatrix4fv(gl.getUniformLocation(program, 'uViewProjection'), false, context.viewProjection);
           gl.uniformMatrix4fv(gl.getUniformLocation(program, 'uReflection'), false, context.reflection);
           gl.drawArrays(gl.TRIANGLES, 0, 3);

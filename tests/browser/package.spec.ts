@@ -19,7 +19,7 @@ const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const tsc = join(root, 'node_modules/.bin/tsc');
 const vite = join(root, 'node_modules/.bin/vite');
 
-const MIRROR_ATTRIBUTES = ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel'];
+const MIRROR_ATTRIBUTES = ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel', 'shape', 'points'];
 const ELEMENT_ATTRIBUTES = [
   ...MIRROR_ATTRIBUTES,
   'masking',

@@ -6,7 +6,7 @@ import { servePolicyPages, type PolicyServer } from './helpers/policy-server';
 // context is told, and the Trusted Types policy names a page must allow.
 
 test.describe('resources', () => {
-  test('15: after the last element goes, every shadow map is freed and the shared canvas shrinks', async ({ page }) => {
+  test('15: a shadow map no element uses is freed (after a resize of the map, after the last element) and the shared canvas shrinks', async ({ page }) => {
     const problems = await openBlankPage(page);
     await mountElement(page, 'paused time="1" shadow-map-size="128"');
     const result = await page.evaluate(async () => {
@@ -42,8 +42,9 @@ test.describe('resources', () => {
       el.toDataURL();
       return { oneSize, whileDrawing, oneOfTwoGone, allGone, back: { shared: debug().sharedObjects, canvas: canvas() } };
     });
-    // Programs stay (3: lit, depth, panel); the maps of every size used go.
-    expect(result.whileDrawing.shared, 'programs and 4 shadow maps').toBe(result.oneSize.shared + 4);
+    // Programs stay (3: lit, depth, panel); a map goes when no renderer uses its size, so of
+    // the five sizes used one after another only the last is kept.
+    expect(result.whileDrawing.shared, 'programs and the one shadow map in use').toBe(result.oneSize.shared + 1);
     expect(result.whileDrawing.canvas).toBe('320x240');
     expect(result.oneOfTwoGone, 'one element still drawing: the maps stay').toBe(result.whileDrawing.shared);
     expect(result.allGone).toEqual({ live: result.oneSize.live, shared: result.oneSize.shared, canvas: '1x1', elements: 0 });

@@ -294,6 +294,11 @@ describe('fitDepthRange: edge cases', () => {
     expect(Array.from(c.spheres.subarray(4 * 99, 4 * 100))).toEqual([99, 0, 0, 1]);
     expect(c.corners[12 * 19 + 11]).toBe(19);
     expect(c.planes[4 * 19 + 3]).toBe(-19);
+    // Every mirror kept, across each growth (4 fit at first, then 8, 16, 32).
+    for (let i = 0; i < 20; i++) {
+      expect(Array.from(c.corners.subarray(12 * i, 12 * i + 12))).toEqual(new Array(12).fill(i));
+      expect(Array.from(c.planes.subarray(4 * i, 4 * i + 4))).toEqual([0, 1, 0, -i]);
+    }
     c.unbounded = true;
     c.clear();
     expect([c.sphereCount, c.mirrorCount, c.unbounded]).toEqual([0, 0, false]);
@@ -302,5 +307,89 @@ describe('fitDepthRange: edge cases', () => {
   it('writes into out and returns it', () => {
     const out = new Float64Array(2);
     expect(fitDepthRange(out, content([[0, 0, 0, 1]], []), eye, forward, cos, 0)).toBe(out);
+  });
+});
+
+// Exact ranges, worked by hand from the formulas in fitDepthRange's TSDoc: the property tests
+// above check that the range holds everything, these that it is no looser than it should be.
+// Eye at the origin looking down -z, corner cosine 0.8 (a 36.87° half-angle).
+describe('fitDepthRange: exact ranges', () => {
+  const eye = vec3.fromValues(0, 0, 0);
+  const forward = vec3.fromValues(0, 0, -1);
+  const COS = 0.8;
+  const fit = (c: ViewContent, bounces: number) => Array.from(fitDepthRange(new Float64Array(2), c, eye, forward, COS, bounces));
+  const build = (spheres: readonly number[][], mirrors: readonly [readonly number[][], readonly number[]][]) => {
+    const c = new ViewContent();
+    for (const s of spheres) c.addSphere(s as unknown as vec4);
+    for (const [corners, plane] of mirrors) c.addMirror(corners.flat(), plane as unknown as vec4);
+    return c;
+  };
+  // 4 × 4 at z = -20 facing the eye, its plane given unnormalised (0, 0, 2, 40).
+  const AHEAD: [number[][], number[]] = [[[1, 0, -20], [5, 0, -20], [5, 4, -20], [1, 4, -20]], [0, 0, 2, 40]];
+  // A √5 × √45 rectangle on the tilted plane x + 2y + 2z + 30 = 0 (|n| = 3), sides (2, -1, 0), (2, 4, -5).
+  const TILTED: [number[][], number[]] = [[[-6, 0, -12], [-4, -1, -12], [-2, 3, -17], [-4, 4, -17]], [1, 2, 2, 30]];
+  const SPHERE = [3, 2, -10, 1]; // depth 10, distance 10.677: nearest max(10 - 1, 9.677 · 0.8) = 9
+
+  it('two mirrors at recursion 2: far is the enclosing sphere\'s depth + radius + 2 · 2 · D', () => {
+    // Bounding box x -6..5, y -1..4, z -20..-9: centre (-0.5, 1.5, -14.5). Radius: the farthest
+    // corner, (5, 4, -20): √(5.5² + 2.5² + 5.5²) = 8.17007. D: the centre's distance to the
+    // planes, |2 · -14.5 + 40| / 2 = 5.5 and |-0.5 + 3 - 29 + 30| / 3 = 1.1667. Far: (14.5 +
+    // 8.17007 + 4 · 5.5) · 1.001; near: the sphere's 9 · 0.999.
+    const [near, far] = fit(build([SPHERE], [TILTED, AHEAD]), 2);
+    expect(near).toBeCloseTo(9 * 0.999, 12);
+    expect(far).toBeCloseTo((14.5 + Math.hypot(5.5, 2.5, 5.5) + 22) * 1.001, 12);
+    expect(far).toBeCloseTo(44.714737, 6);
+  });
+
+  it('at recursion 0, or with no mirror, far is the farthest thing itself', () => {
+    // The mirror at depth 20; the images' bound (14.5 + 8.17 = 22.67) must not count.
+    expect(fit(build([SPHERE], [TILTED, AHEAD]), 0)).toEqual([9 * 0.999, 20 * 1.001]);
+    // Two spheres, far sides at 11 and 21; their enclosing sphere reaches 15 + √29 + 1 = 21.39.
+    expect(fit(build([[0, 0, -10, 1], [4, 0, -20, 1]], []), 2)).toEqual([9 * 0.999, 21 * 1.001]);
+  });
+
+  it('a mirror straight ahead: near is its nearest corner\'s depth, 20, not its distance · 0.8', () => {
+    const [near, far] = fit(build([], [AHEAD]), 1);
+    expect(near).toBe(20 * 0.999);
+    // The enclosing sphere: centre (3, 2, -20), radius √8, on the plane (D = 0).
+    expect(far).toBeCloseTo((20 + Math.SQRT2 * 2) * 1.001, 12);
+  });
+
+  it('a tilted mirror the eye is 10 from, its foot inside the quad: near is 10 · 0.8', () => {
+    // Plane x + 2y - 2z - 30 = 0, foot of the eye 10 · (1, 2, -2) / 3; sides u = (2, -2, -1),
+    // v = (-2, -1, -2), the foot at 0.3 u + 0.6 v from the first corner. Corner depths 5.17 to 8.17.
+    const foot = [10 / 3, 20 / 3, -20 / 3];
+    const u = [2, -2, -1];
+    const v = [-2, -1, -2];
+    const c0 = foot.map((f, i) => f - 0.3 * u[i] - 0.6 * v[i]);
+    const corners = [c0, c0.map((x, i) => x + u[i]), c0.map((x, i) => x + u[i] + v[i]), c0.map((x, i) => x + v[i])];
+    const [near, far] = fit(build([], [[corners, [1, 2, -2, -30]]]), 0);
+    expect(near).toBeCloseTo(8 * 0.999, 12);
+    expect(far).toBeCloseTo((8 + 1 / 6) * 1.001, 12);
+  });
+
+  it('a mirror shrunk to a point counts as that point', () => {
+    const point = [0, 0, -10];
+    expect(fit(build([], [[[point, point, point, point], [0, 0, 1, 10]]]), 1)).toEqual([10 * 0.999, 10 * 1.001]);
+  });
+
+  it('a sphere whose centre is 33° off the axis, inside the 36.87° cone, counts', () => {
+    // 33° less its own half-angle asin(1 / 10) = 5.74° is inside; 33° + 5.74° would not be.
+    const angle = (33 * Math.PI) / 180;
+    const [near] = fit(build([[10 * Math.sin(angle), 0, -10 * Math.cos(angle), 1]], []), 0);
+    expect(near).toBeCloseTo((10 * Math.cos(angle) - 1) * 0.999, 12);
+  });
+
+  it('what touches the eye plane from behind does not count', () => {
+    // A sphere behind, its surface through the eye (depth -5, radius 5): not "eye inside".
+    expect(fit(build([[0, 0, 5, 5], [0, 0, -10, 1]], []), 0)).toEqual([9 * 0.999, 11 * 1.001]);
+    // A mirror behind, 4 × 4 at depth -5 (its distance · 0.8 would be 4.08).
+    expect(fit(build([[0, 0, -10, 1]], [[[[1, 0, 5], [5, 0, 5], [5, 4, 5], [1, 4, 5]], [0, 0, 1, -5]]]), 0)).toEqual([9 * 0.999, 11 * 1.001]);
+    // A floor piece 3 below from depth 0 back to -2 (its distance · 0.8 would be 2.4).
+    expect(fit(build([[0, 0, -10, 1]], [[[[-1, -3, 0], [1, -3, 0], [1, -3, 2], [-1, -3, 2]], [0, 1, 0, 3]]]), 0)).toEqual([9 * 0.999, 11 * 1.001]);
+    // Only a sphere whose far side is the eye plane: nothing in front, the default range.
+    expect(fit(build([[0, 0, 1, 1]], []), 0)).toEqual([DEFAULT_NEAR, DEFAULT_FAR]);
+    // The same with a mirror ahead: the mirror sets the range (objects' far 0 is no ratio).
+    expect(fit(build([[0, 0, 1, 1]], [AHEAD]), 0)).toEqual([20 * 0.999, 20 * 1.001]);
   });
 });

@@ -1,24 +1,35 @@
 import { describe, expect, it } from 'vitest';
 import * as math from '../../src/math';
-import { parseNumberList } from '../../src/math/number-list';
 import { farCornerDot, obliqueChoice, obliqueProjectionNO } from '../../src/math/oblique';
 import { mirrorBasis, mirrorQuadCorners } from '../../src/math/mirror-quad';
 import * as plane from '../../src/math/plane';
 import { reflectionMatrix } from '../../src/math/reflection';
-import { parseSize } from '../../src/math/size';
+import * as text from '../../src/text';
+import { parseNumberList } from '../../src/text/number-list';
+import { parsePlane } from '../../src/text/plane-text';
+import { parseSize } from '../../src/text/size-text';
 
 describe('src/math/index', () => {
   it('re-exports every module', () => {
+    const { normalizeComponents: _internal, ...publicPlane } = plane;
     expect(math).toMatchObject({
-      ...plane,
-      parseNumberList,
+      ...publicPlane,
       obliqueChoice,
       farCornerDot,
       obliqueProjectionNO,
       mirrorBasis,
       mirrorQuadCorners,
       reflectionMatrix,
-      parseSize,
     });
+  });
+
+  it('keeps numbers only: no text parser', () => {
+    expect(Object.keys(math).filter((name) => name.startsWith('parse'))).toEqual([]);
+  });
+});
+
+describe('src/text/index', () => {
+  it('re-exports the parse functions core exported from math before', () => {
+    expect({ ...text }).toEqual({ parseNumberList, parsePlane, parseSize });
   });
 });

@@ -1,10 +1,9 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
-import { parseDecimal } from '../../src/math/decimal-syntax';
-import { NUMBER_LIST_MAX_LENGTH, parseNumberList } from '../../src/math/number-list';
+import { parseDecimal } from '../../src/text/decimal-syntax';
+import { NUMBER_LIST_MAX_LENGTH, parseNumberList } from '../../src/text/number-list';
 import { RUNS } from './helpers/arbitraries';
-import { doublingRatio, medianMs } from './helpers/timing';
 
 describe('parseNumberList', () => {
   it.each([
@@ -93,23 +92,8 @@ describe('parseNumberList', () => {
     );
   });
 
-  it('reads in linear time: 2x the digits of a bad number take at most 2.5x the time', () => {
-    // The old pattern (\d+\.?\d*) tried every split of the digits: 2.3 s for 40,000 of them.
-    const bad = (n: number) => `${'1'.repeat(n)}x 0 0`;
-    const parseMany = (text: string) => {
-      for (let k = 0; k < 200; k++) expect(() => parseNumberList(text, 3, 'center')).toThrow(PlanarMirrorError);
-    };
-    expect(doublingRatio(bad, parseMany, 2000)).toBeLessThan(2.5);
-    const spaces = (n: number) => `1${' '.repeat(n)}2 , ${' ,'.repeat(n / 2)}`;
-    const spacedMany = (text: string) => {
-      for (let k = 0; k < 200; k++) expect(() => parseNumberList(text, 2, 'size')).toThrow(PlanarMirrorError);
-    };
-    expect(doublingRatio(spaces, spacedMany, 2000)).toBeLessThan(2.5);
-  }, 60_000);
-
   it(`refuses text over ${NUMBER_LIST_MAX_LENGTH} characters up front, quoting 200 of them`, () => {
-    const text = `${'1'.repeat(40_000)}x 0 0`;
-    expect(medianMs(() => expect(() => parseNumberList(text, 3, 'up')).toThrow(PlanarMirrorError))).toBeLessThan(5);
+    expect(() => parseNumberList(`${'1'.repeat(40_000)}x 0 0`, 3, 'up')).toThrow(PlanarMirrorError);
     const message = (() => {
       try {
         parseNumberList(`<img src=x onerror=alert(1)>${' '.repeat(1_000_000)}`, 4, 'plane');

@@ -1,8 +1,8 @@
 import fc from 'fast-check';
 import { vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import { panelLighting } from '../../src/render/panel-lighting';
-import type { LightingSettings } from '../../src/scene/lit-program';
+import { panelLighting } from '../../src/programs/panel-lighting';
+import type { LightingSettings } from '../../src/scene/lighting';
 import { unitVector } from './helpers/arbitraries';
 
 const light = (sky: number[], ground: number[], hemisphereIntensity: number, directionalIntensity: number): LightingSettings => ({

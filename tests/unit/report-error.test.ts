@@ -1,6 +1,6 @@
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { type PlanarMirrorErrorDetail, reportError } from '../../src/element/report-error';
-import { clipText, quoteText } from '../../src/quote-text';
+import { clipText, quoteText } from '../../src/text/quote-text';
 
 /** Just enough of an element for reportError: a name and an event target. */
 function fakeHost(): { host: HTMLElement; events: CustomEvent<PlanarMirrorErrorDetail>[] } {
@@ -44,5 +44,15 @@ describe('quoteText and clipText', () => {
     expect(clipText('x'.repeat(200))).toBe('x'.repeat(200));
     expect(quoteText('abcdef', 3)).toBe('"abc…" (6 characters)');
     expect(clipText('ab🫖cd', 3)).toBe('ab… (6 characters)');
+  });
+
+  it('cut before a high surrogate only (0xd800 to 0xdbff), keeping any other last character', () => {
+    expect(clipText('abcd', 3)).toBe('abc… (4 characters)');
+    expect(clipText('ab\ud800\udc00', 3)).toBe('ab… (4 characters)');
+    expect(clipText('ab\udbff\udfff', 3)).toBe('ab… (4 characters)');
+    // A lone low surrogate or the character below the range is no pair's first half.
+    expect(clipText('ab\udc00d', 3)).toBe('ab\udc00… (4 characters)');
+    expect(clipText('ab\ud7ffd', 3)).toBe('ab\ud7ff… (4 characters)');
+    expect(quoteText('ab\ud800\udc00', 3)).toBe('"ab…" (4 characters)');
   });
 });

@@ -197,3 +197,57 @@ describe('polygonScreenRect', () => {
     );
   });
 });
+
+// Cases that mutation testing (npm run mutate) showed missing: each fails with one mutant.
+describe('polygonScreenRect: clipping edge cases', () => {
+  /** Clip space = (x, y, z, 1): NDC is the point itself, z inside -1..1 passes near and far. */
+  const IDENTITY = mat4.create();
+
+  it('a polygon of 20 corners: every corner counts, the leftmost being the 19th', () => {
+    // A regular 20-gon of radius 0.5 in NDC, corner 18 at angle π (x = -0.5, pixel 80), corner 8
+    // at 0 (x = 0.5, pixel 240), corners 13 and 3 at y = ±0.5 (pixels 180 and 60).
+    const corners: number[] = [];
+    for (let i = 0; i < 20; i++) {
+      const angle = Math.PI + ((i - 18) * 2 * Math.PI) / 20;
+      corners.push(0.5 * Math.cos(angle), 0.5 * Math.sin(angle), 0);
+    }
+    const result = rect(corners, IDENTITY);
+    expect(result.visible).toBe(true);
+    expectRectNear(result.rect, [80, 60, 160, 120]);
+    // Without corners 17 to 19 the left edge would be corner 16's: 0.5 cos 144° → pixel 95.
+    expect(result.rect[0]).toBeLessThanOrEqual(81);
+  });
+
+  it('a rolled camera: x on screen depends on y in the scene', () => {
+    // A 30° roll: screen x = x cos 30° - y sin 30°. The square ±0.4 spans ±0.4 (cos 30° + sin 30°)
+    // = ±0.5464 in NDC: pixels 72.57 to 247.43 across, 54.43 to 185.57 up.
+    const roll = mat4.fromZRotation(new Float64Array(16), Math.PI / 6);
+    const corners = [-0.4, -0.4, 0, 0.4, -0.4, 0, 0.4, 0.4, 0, -0.4, 0.4, 0];
+    expect(rect(corners, roll)).toEqual({ visible: true, rect: [72, 54, 176, 132] });
+  });
+
+  it('a corner nearly at the eye (w = 1e-7) is cut at w = 1e-6, as the rasterizer would', () => {
+    // This matrix makes clip space (x, y, 0, z): the third coordinate of a corner is its w.
+    // Corner B = (6e-8, 0, w 1e-7) projects to x = 0.6 (pixel 256); the edges to it are cut at
+    // w = 1e-6, where x / w is about 0.06: pixel 169.6. A = (0, 0, 1), C = (0, 0.5, 1).
+    const m = mat4.fromValues(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0);
+    expect(rect([0, 0, 1, 6e-8, 0, 1e-7, 0, 0.5, 1], m)).toEqual({ visible: true, rect: [160, 120, 10, 60] });
+  });
+
+  it('fewer than three corners have no area', () => {
+    expect(rect([-0.5, -0.5, 0, 0.5, 0.5, 0], IDENTITY)).toEqual({ visible: false, rect: [0, 0, 0, 0] });
+    expect(rect([0.5, 0.5, 0], IDENTITY)).toEqual({ visible: false, rect: [0, 0, 0, 0] });
+  });
+
+  it('a corner exactly on the near plane is kept, whichever way round the polygon runs', () => {
+    // A (-0.75, 0) at z = -1, on the near plane; P (0, 0.5) at z = -1.5 beyond it; B (0.5, -0.5)
+    // at z = 0. The edge B-P is cut at z = -1, two thirds along: (1/6, 1/6). Pixels: A 40,
+    // B 240 across; B 60, the cut 140 up.
+    const P = [0, 0.5, -1.5];
+    const A = [-0.75, 0, -1];
+    const B = [0.5, -0.5, 0];
+    const expected = { visible: true, rect: [40, 60, 200, 80] };
+    expect(rect([...P, ...A, ...B], IDENTITY)).toEqual(expected);
+    expect(rect([...B, ...A, ...P], IDENTITY)).toEqual(expected);
+  });
+});

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { checkDrawFrames, MAX_DRAW_FRAMES } from '../../src/element/draw-frames';
 import { propertyText } from '../../src/element/property-values';
-import { describeValue, listValueText } from '../../src/element/value-text';
+import { describeValue, listValueText } from '../../src/text/value-text';
 import { PlanarMirrorError } from '../../src/errors';
 
 // Property values become attribute text (then parsed as the attribute is); drawFrames checks
@@ -73,5 +73,27 @@ describe('checkDrawFrames', () => {
       expect(() => checkDrawFrames(count, 0.1, 0)).toThrow(/drawFrames: count .* must be a whole number from 0 to 100000/);
     }
     expect(() => checkDrawFrames(10, 2e8, 0)).toThrow(/past 1000000000 s/);
+  });
+});
+
+// Cases that mutation testing (npm run mutate) showed missing: each fails with one mutant.
+describe('listValueText and describeValue: exact messages', () => {
+  it('a value that is not a list is named with what a list must hold', () => {
+    expect(() => listValueText(5, 3, 'up')).toThrow('up must be 3 numbers, got 5');
+    expect(() => listValueText(true, 2, 'size')).toThrow('size must be 2 numbers, got true');
+    expect(() => listValueText({}, 4, 'plane')).toThrow('plane must be 4 numbers, got an object');
+  });
+
+  it('describes every kind of value', () => {
+    expect(describeValue(10n)).toBe('10');
+    expect(describeValue(() => 0)).toBe('a function');
+    expect(describeValue(Symbol('s'))).toBe('a symbol');
+    expect(describeValue(undefined)).toBe('undefined');
+    expect(describeValue([])).toBe('[]');
+    expect(describeValue([{}, null, 'a', [1]])).toBe('[an object, null, "a", an object]');
+    expect(describeValue([1, 2, 3, 4, 5, 6, 7, 8])).toBe('[1, 2, 3, 4, 5, 6, 7, 8]');
+    expect(describeValue([1, 2, 3, 4, 5, 6, 7, 8, 9])).toBe('an array-like of length 9');
+    expect(describeValue({ length: 2.5 })).toBe('an array-like of length 2.5');
+    expect(describeValue({ length: -1 })).toBe('an array-like of length -1');
   });
 });

@@ -1,9 +1,9 @@
 import { PlanarMirrorError } from '../errors.js';
-import { quoteText } from '../quote-text.js';
+import { quoteText } from './quote-text.js';
 
 // Script values (property sets, addMirror / Mirror.set options) turned into the text an
-// attribute would hold, so that one set of parsers (attribute-parsers.ts, math/plane.ts,
-// math/size.ts) decides what is valid, whichever way a value arrives. Each function returns the
+// attribute would hold, so that one set of parsers (attribute-parsers.ts, plane-text.ts,
+// size-text.ts) decides what is valid, whichever way a value arrives. Each function returns the
 // text, or null for null / undefined (the caller restores the default, as removing the
 // attribute does), or throws a PlanarMirrorError naming `name` and the value. None of them
 // allocates in proportion to a length it was handed: `{ length: 2 ** 32 }` is refused by its
@@ -16,7 +16,7 @@ import { quoteText } from '../quote-text.js';
 export function listValueText(value: unknown, count: number, name: string): string | null {
   if (value === null || value === undefined) return null;
   if (typeof value === 'string') return value;
-  if (typeof value !== 'object' && typeof value !== 'function') throw wrongType(name, value, `${count} numbers`);
+  // A number, boolean, symbol or bigint has no length, so the next line refuses it too.
   const length = (value as { length?: unknown }).length;
   if (typeof length !== 'number') throw wrongType(name, value, `${count} numbers`);
   if (length !== count) {

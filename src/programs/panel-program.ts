@@ -2,7 +2,7 @@ import { vec3, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
 import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
-import type { LightingSettings } from '../scene/lit-program.js';
+import type { LightingSettings } from '../scene/lighting.js';
 import { PANEL_FRAGMENT, PANEL_VERTEX } from '../shaders/panel-shader.js';
 import { panelLighting } from './panel-lighting.js';
 

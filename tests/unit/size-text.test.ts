@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
-import { MAX_MIRROR_SIZE, parseSize } from '../../src/math/size';
+import { MAX_CAMERA_DISTANCE, MAX_MIRROR_SIZE } from '../../src/limits';
+import { parseSize } from '../../src/text/size-text';
 
 describe('parseSize', () => {
   it.each([
@@ -36,9 +37,9 @@ describe('parseSize', () => {
 });
 
 describe('MAX_MIRROR_SIZE', () => {
-  it('is ten times the farthest camera distance', async () => {
-    const { MAX_CAMERA_DISTANCE } = await import('../../src/render/orbit-camera');
+  it('is ten times the farthest camera distance', () => {
     expect(MAX_MIRROR_SIZE).toBe(10 * MAX_CAMERA_DISTANCE);
+    expect(MAX_MIRROR_SIZE).toBe(10000);
   });
 });
 

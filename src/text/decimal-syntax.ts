@@ -55,6 +55,9 @@ export function parseDecimal(text: string, start = 0, end = text.length): number
     for (; i < end; i++) {
       const d = text.charCodeAt(i) - 0x30;
       if (d < 0 || d > 9) break;
+      // The cap keeps the exponent a small integer; any exponent past ±22 goes to Number() below,
+      // so where it stops (or whether it runs on to Infinity) never shows in the value.
+      // Stryker disable next-line ConditionalExpression,EqualityOperator: see above
       if (exponent < 1e6) exponent = exponent * 10 + d;
     }
     if (i === exponentStart) return NaN;

@@ -1,5 +1,5 @@
 import type { ReadonlyVec3, vec3 } from 'gl-matrix';
-import type { LightingSettings } from '../scene/lit-program.js';
+import type { LightingSettings } from '../scene/lighting.js';
 
 /**
  * The light on a flat panel, in the lit shader's model (LIT_FRAGMENT): `ambient` is

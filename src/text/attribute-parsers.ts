@@ -1,7 +1,7 @@
 import { PlanarMirrorError } from '../errors.js';
-import { parseNumberList } from '../math/number-list.js';
-import { quoteText } from '../quote-text.js';
-import { MAX_CAMERA_DISTANCE } from '../render/orbit-camera.js';
+import { MAX_CAMERA_DISTANCE } from '../limits.js';
+import { parseNumberList } from './number-list.js';
+import { quoteText } from './quote-text.js';
 
 // Parsers for the element's attribute text. Each returns the typed value or throws a
 // PlanarMirrorError naming the attribute, the value and what is allowed; the element turns

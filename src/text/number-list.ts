@@ -1,6 +1,6 @@
 import { PlanarMirrorError } from '../errors.js';
-import { quoteText } from '../quote-text.js';
 import { isSpace, parseDecimal } from './decimal-syntax.js';
+import { quoteText } from './quote-text.js';
 
 /**
  * The longest text a number list may be: no list of a few numbers needs more, and a longer
@@ -33,9 +33,12 @@ export function parseNumberList(text: string, count: number, what: string): numb
       `${what} ${quoted} is longer than ${NUMBER_LIST_MAX_LENGTH} characters (allowed: ${count} ${ALLOWED})`,
     );
   }
-  let end = text.length;
-  while (end > 0 && isSpace(text.charCodeAt(end - 1))) end--;
+  // Trailing spaces need no trimming: the loop below skips the spaces after each entry. Past the
+  // end, charCodeAt gives NaN, neither a space nor a comma, so the `i < end` guards of the space
+  // and comma tests only save a call.
+  const end = text.length;
   let i = 0;
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: see above
   while (i < end && isSpace(text.charCodeAt(i))) i++;
   const values: number[] = [];
   // Entries and separators alternate: an entry (possibly empty, which is an error) runs to the
@@ -50,7 +53,9 @@ export function parseNumberList(text: string, count: number, what: string): numb
       );
     }
     values.push(value);
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: see above
     while (i < end && isSpace(text.charCodeAt(i))) i++;
+    // Stryker disable next-line ConditionalExpression: see above
     if (i < end && text.charCodeAt(i) === COMMA) {
       i++;
       while (i < end && isSpace(text.charCodeAt(i))) i++;

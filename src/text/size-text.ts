@@ -1,15 +1,7 @@
 import { PlanarMirrorError } from '../errors.js';
-import { quoteText } from '../quote-text.js';
+import { MAX_MIRROR_SIZE } from '../limits.js';
 import { parseNumberList } from './number-list.js';
-
-/**
- * The largest mirror width or height, in scene units: ten times the farthest camera distance,
- * so a floor this size reaches the horizon from every orbit. Larger quads break in float32 on
- * the GPU: positions interpolated across them drift (at 1e5 the shadows on the floor move), at
- * about 3e5 SwiftShader draws the floor over the whole frame, the teapot gone, and at 1e9 the
- * mirror vanishes. So larger sizes are refused, with a warning, rather than drawn wrong.
- */
-export const MAX_MIRROR_SIZE = 1e4;
+import { quoteText } from './quote-text.js';
 
 /**
  * Parses a mirror size "width height" (spaces and/or commas) into two positive numbers, each at

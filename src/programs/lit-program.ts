@@ -1,0 +1,189 @@
+import { mat3, type ReadonlyMat4, type ReadonlyVec3, type ReadonlyVec4 } from 'gl-matrix';
+import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
+import { keepsAll } from '../math/plane.js';
+import type { GLDevice } from '../gl/gl-device.js';
+import { Program } from '../gl/program.js';
+import type { LightingSettings } from '../scene/lighting.js';
+import type { MeshMaterial } from '../scene/material.js';
+import { LIT_FRAGMENT, LIT_FRAGMENT_DISCARD, LIT_VERTEX } from '../shaders/lit-shader.js';
+
+/** What the lit program takes from a pass (the renderer's frame context is one). */
+export interface LitPass {
+  readonly viewProjection: ReadonlyMat4;
+  readonly reflection: ReadonlyMat4;
+  readonly shadowMatrix: ReadonlyMat4;
+  readonly shadowMap: WebGLTexture | null;
+  readonly shadows: boolean;
+  readonly cameraPosition: ReadonlyVec3;
+  readonly lightDirection: ReadonlyVec3;
+  readonly up: ReadonlyVec3;
+  /** The discard plane in rendered space ((0, 0, 0, 1): none). */
+  readonly clipPlane: ReadonlyVec4;
+  /** Increases with every pass: per-pass uniforms are uploaded once per serial. */
+  readonly passSerial: number;
+}
+
+const normalMatrix = mat3.create();
+
+/** One compiled variant of the lit program, with its uniform locations. */
+class LitVariant {
+  uploadedPass = -1;
+  uploadedFrom: LitPass | null = null;
+  readonly model: WebGLUniformLocation | null;
+  readonly normal: WebGLUniformLocation | null;
+  readonly color: WebGLUniformLocation | null;
+  readonly specular: WebGLUniformLocation | null;
+  readonly shininess: WebGLUniformLocation | null;
+  readonly fresnel: WebGLUniformLocation | null;
+  readonly clipPlane: WebGLUniformLocation | null;
+  readonly reflection: WebGLUniformLocation | null;
+  readonly viewProjection: WebGLUniformLocation | null;
+  readonly shadowMatrix: WebGLUniformLocation | null;
+  readonly cameraPosition: WebGLUniformLocation | null;
+  readonly lightDirection: WebGLUniformLocation | null;
+  readonly up: WebGLUniformLocation | null;
+  readonly lightColor: WebGLUniformLocation | null;
+  readonly skyColor: WebGLUniformLocation | null;
+  readonly groundColor: WebGLUniformLocation | null;
+  readonly shadows: WebGLUniformLocation | null;
+  readonly shadowTexel: WebGLUniformLocation | null;
+
+  constructor(
+    device: GLDevice,
+    readonly program: Program,
+  ) {
+    const p = program;
+    this.model = p.uniform('uModel');
+    this.normal = p.uniform('uNormalMatrix');
+    this.color = p.uniform('uColor');
+    this.specular = p.uniform('uSpecular');
+    this.shininess = p.uniform('uShininess');
+    this.fresnel = p.uniform('uFresnel');
+    this.clipPlane = p.uniform('uClipPlane');
+    this.reflection = p.uniform('uReflection');
+    this.viewProjection = p.uniform('uViewProjection');
+    this.shadowMatrix = p.uniform('uShadowMatrix');
+    this.cameraPosition = p.uniform('uCameraPosition');
+    this.lightDirection = p.uniform('uLightDirection');
+    this.up = p.uniform('uUp');
+    this.lightColor = p.uniform('uLightColor');
+    this.skyColor = p.uniform('uSkyColor');
+    this.groundColor = p.uniform('uGroundColor');
+    this.shadows = p.uniform('uShadows');
+    this.shadowTexel = p.uniform('uShadowTexel');
+    p.use();
+    device.gl.uniform1i(p.uniform('uShadowMap'), 1);
+  }
+}
+
+/**
+ * The lit program (one per device, from its GPU cache), with per-pass uniforms uploaded once
+ * per pass. Two variants: one that never discards (so the rasterizer keeps its early depth and
+ * stencil tests) for every pass without a discard plane, and one compiled on first use for the
+ * passes that have one.
+ */
+export class LitProgram {
+  private readonly plain: LitVariant;
+  private clipping: LitVariant | null = null;
+  private current: LitVariant;
+  private shadowTexel = 1 / DEFAULT_SHADOW_MAP_SIZE;
+  private readonly lightColor = new Float32Array([1.6, 1.6, 1.6]);
+  private readonly skyColor = new Float32Array([0.4, 0.4, 0.44]);
+  private readonly groundColor = new Float32Array([0.08, 0.08, 0.08]);
+
+  constructor(private readonly device: GLDevice) {
+    this.plain = new LitVariant(device, new Program(device, 'lit', LIT_VERTEX, LIT_FRAGMENT));
+    this.current = this.plain;
+  }
+
+  /** Binds the program and, once per pass, the pass's matrices, camera and light. */
+  bindPass(pass: LitPass): void {
+    const gl = this.device.gl;
+    const v = keepsAll(pass.clipPlane)
+      ? this.plain
+      : (this.clipping ??= new LitVariant(this.device, new Program(this.device, 'lit (discard)', LIT_VERTEX, LIT_FRAGMENT_DISCARD)));
+    this.current = v;
+    v.program.use();
+    // Through the state cache, so cheap when bound: a custom object may have used unit 1.
+    this.device.state.bindTexture(1, gl.TEXTURE_2D, pass.shadowMap);
+    // Renderers of several elements share this program: a pass is theirs and its serial.
+    if (v.uploadedPass === pass.passSerial && v.uploadedFrom === pass) return;
+    v.uploadedPass = pass.passSerial;
+    v.uploadedFrom = pass;
+    gl.uniformMatrix4fv(v.reflection, false, pass.reflection);
+    gl.uniformMatrix4fv(v.viewProjection, false, pass.viewProjection);
+    gl.uniformMatrix4fv(v.shadowMatrix, false, pass.shadowMatrix);
+    gl.uniform3fv(v.cameraPosition, pass.cameraPosition);
+    gl.uniform3fv(v.lightDirection, pass.lightDirection);
+    gl.uniform3fv(v.up, pass.up);
+    gl.uniform3fv(v.lightColor, this.lightColor);
+    gl.uniform3fv(v.skyColor, this.skyColor);
+    gl.uniform3fv(v.groundColor, this.groundColor);
+    gl.uniform1f(v.shadows, pass.shadows && pass.shadowMap ? 1 : 0);
+    gl.uniform1f(v.shadowTexel, this.shadowTexel);
+    // The plain variant has no discard plane (its location is null). Every draw of a pass
+    // honours it, mirror surfaces and panels included: it is the plane of the mirror the pass
+    // is seen through, and any other mirror may reach behind it.
+    if (v !== this.plain) gl.uniform4fv(v.clipPlane, pass.clipPlane);
+  }
+
+  /** Takes the light rig's colours; re-uploads them on the next pass only when they changed. */
+  setLighting(lighting: LightingSettings): void {
+    const h = lighting.hemisphereIntensity;
+    const d = lighting.directionalIntensity;
+    if (
+      setChanged(this.skyColor, lighting.sky[0] * h, lighting.sky[1] * h, lighting.sky[2] * h) |
+      setChanged(this.groundColor, lighting.ground[0] * h, lighting.ground[1] * h, lighting.ground[2] * h) |
+      setChanged(this.lightColor, d, d, d)
+    ) {
+      this.invalidate();
+    }
+  }
+
+  /** Sets the shadow map's texel size (after a resize of the map). */
+  setShadowMapSize(size: number): void {
+    if (this.shadowTexel === 1 / size) return;
+    this.shadowTexel = 1 / size;
+    this.invalidate();
+  }
+
+  /**
+   * Sets one draw's model matrix and material; call after {@link bindPass}.
+   *
+   * @param fresnel opacity rises towards grazing angles (mirror surfaces)
+   */
+  setDraw(model: ReadonlyMat4, material: MeshMaterial, fresnel = false): void {
+    const gl = this.device.gl;
+    const v = this.current;
+    gl.uniformMatrix4fv(v.model, false, model);
+    mat3.normalFromMat4(normalMatrix, model);
+    gl.uniformMatrix3fv(v.normal, false, normalMatrix);
+    const c = material.color;
+    gl.uniform4f(v.color, c[0], c[1], c[2], material.opacity);
+    gl.uniform3fv(v.specular, material.specular);
+    gl.uniform1f(v.shininess, material.shininess);
+    gl.uniform1f(v.fresnel, fresnel ? 1 : 0);
+  }
+
+  /** Deletes both variants; safe to call twice. */
+  dispose(): void {
+    this.plain.program.dispose();
+    this.clipping?.program.dispose();
+    this.clipping = null;
+  }
+
+  /** Makes the next {@link bindPass} of each variant upload its per-pass uniforms. */
+  private invalidate(): void {
+    this.plain.uploadedPass = -1;
+    if (this.clipping) this.clipping.uploadedPass = -1;
+  }
+}
+
+/** Writes (x, y, z) into `out`; 1 when a value changed (as float32), else 0. */
+function setChanged(out: Float32Array, x: number, y: number, z: number): number {
+  if (out[0] === Math.fround(x) && out[1] === Math.fround(y) && out[2] === Math.fround(z)) return 0;
+  out[0] = x;
+  out[1] = y;
+  out[2] = z;
+  return 1;
+}

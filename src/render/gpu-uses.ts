@@ -1,0 +1,92 @@
+import { checkMeshData, type MeshData } from '../geometry/mesh-data.js';
+import type { GLDevice } from '../gl/gl-device.js';
+import type { GpuResource } from '../gl/gpu-cache.js';
+import { GpuMesh } from '../gl/gpu-mesh.js';
+import type { SceneObject } from '../scene/scene-object.js';
+import type { Mirror } from './mirror.js';
+
+function createGpuMesh(device: GLDevice, data: MeshData): GpuMesh {
+  checkMeshData(data, 'drawMesh');
+  return new GpuMesh(device, data);
+}
+
+/** A scene object's hold on the device: the last one lets the object free what it made. */
+function createObjectHold(device: GLDevice, object: SceneObject): GpuResource {
+  return { dispose: () => object.releaseGPU?.(device.gl) };
+}
+
+/** What one scene object drew with: its meshes, by data. */
+type ObjectMeshes = Map<MeshData, GpuMesh>;
+
+/**
+ * What one renderer holds in its device's GPU cache, and for whom: each scene object it drew
+ * (and the meshes that object drew), and each mirror's quad. The renderer lets go of an object's
+ * share when the object leaves the scene, of a quad when its mirror leaves or changes shape,
+ * and of everything when it is disposed; the cache frees a resource when its last holder, in any
+ * renderer on the context, lets go.
+ */
+export class GpuUses {
+  private readonly objects = new Map<SceneObject, ObjectMeshes>();
+  private readonly quads = new Map<Mirror, { data: MeshData; mesh: GpuMesh }>();
+
+  constructor(private readonly device: GLDevice) {}
+
+  /** Records that `object` is drawn by this renderer (once; the first time it holds the object). */
+  hold(object: SceneObject): void {
+    if (this.objects.has(object)) return;
+    this.objects.set(object, new Map());
+    this.device.cache.acquire(object, createObjectHold);
+  }
+
+  /** The GPU copy of `data`, drawn by `object` (which {@link hold} recorded). */
+  mesh(object: SceneObject, data: MeshData): GpuMesh {
+    let meshes = this.objects.get(object);
+    if (meshes === undefined) {
+      this.hold(object);
+      meshes = this.objects.get(object) as ObjectMeshes;
+    }
+    let mesh = meshes.get(data);
+    if (mesh === undefined) {
+      // Objects with the same geometry (every element's teapot) share one copy on the GPU.
+      mesh = this.device.cache.acquire(data, createGpuMesh);
+      meshes.set(data, mesh);
+    }
+    return mesh;
+  }
+
+  /** Lets go of everything `object` held (it left the scene). */
+  releaseObject(object: SceneObject): void {
+    const meshes = this.objects.get(object);
+    if (meshes === undefined) return;
+    this.objects.delete(object);
+    const cache = this.device.cache;
+    for (const data of meshes.keys()) cache.release(data);
+    cache.release(object);
+  }
+
+  /** The surface of `mirror` (its quad, or any outline) on the GPU, uploaded again after a change of its shape. */
+  quad(mirror: Mirror): GpuMesh {
+    const data = mirror.surfaceData;
+    const held = this.quads.get(mirror);
+    if (held !== undefined && held.data === data) return held.mesh;
+    if (held !== undefined) this.device.cache.release(held.data);
+    const mesh = this.device.cache.acquire(data, createGpuMesh);
+    this.quads.set(mirror, { data, mesh });
+    return mesh;
+  }
+
+  /** Lets go of the quads of mirrors not in `mirrors` (they were removed). */
+  keepQuadsOf(mirrors: readonly Mirror[]): void {
+    for (const [mirror, held] of this.quads) {
+      if (mirrors.includes(mirror)) continue;
+      this.quads.delete(mirror);
+      this.device.cache.release(held.data);
+    }
+  }
+
+  /** Lets go of everything (the renderer is disposed); safe to call twice. */
+  releaseAll(): void {
+    for (const object of [...this.objects.keys()]) this.releaseObject(object);
+    this.keepQuadsOf([]);
+  }
+}
