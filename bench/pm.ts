@@ -20,19 +20,12 @@ import {
 const DEG = 180 / Math.PI;
 
 /**
- * BENCH-SCENE's lights in our shading model. three.js r187 (physically based units, no legacy
- * lights) shades Phong as  albedo / pi * (hemisphere + 2.5 * N.L * shadow) + specular, with the
- * hemisphere mix(ground, sky) times its intensity 1. Our shader computes
- * albedo * (hemisphere + light * N.L * shadow), so: directional 2.5 / pi, hemisphere 1 / pi,
- * sky white, ground #404040 = 0.0513 linear. The specular lobe (three: normalised Blinn-Phong
- * with Schlick Fresnel) and our mild tone curve are not matched.
+ * BENCH-SCENE's lights in our shading model (glTF metallic-roughness since #10). three.js
+ * r187 shades with albedo / pi * (hemisphere + 2.5 * N.L * shadow); our Lambert divides by pi
+ * too, so the sun is 2.5. Our ambient light is the built-in studio environment (image-based),
+ * three's the hemisphere light: the images are alike, not equal (docs/BENCHMARKS.md).
  */
-const LIGHTING = {
-  sky: [1, 1, 1] as [number, number, number],
-  ground: [0.0513, 0.0513, 0.0513] as [number, number, number],
-  hemisphereIntensity: 1 / Math.PI,
-  directionalIntensity: 2.5 / Math.PI,
-};
+const LIGHTING = { sunColor: [1, 1, 1] as [number, number, number], sunIntensity: 2.5, shadowIntensity: 1, environmentIntensity: 1, exposure: 1 };
 
 /** An 8 x 4 wall mirror standing on the floor: `center` is 2 up (BENCH-SCENE.md). */
 function wall(plane: [number, number, number, number], center: [number, number, number]): Mirror {
@@ -50,7 +43,7 @@ export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
   const gl = createWebGL2Context(canvas, { antialias: false });
   const scene = new Scene();
   const teapots: Teapot[] = [];
-  const teapotOptions = { color: '#c8a060', specular: '#444444', shininess: 60 } as const;
+  const teapotOptions = { color: '#c8a060' } as const;
   if (variant.teapots === 1) {
     teapots.push(new Teapot(teapotOptions));
   } else {
@@ -65,7 +58,7 @@ export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
     else mirrors.push(wall([-1, 0, 0, 7], [7, 2, 0]));
   }
   if (!variant.mirrors.includes('floor')) {
-    scene.add(new Quad({ width: 8, height: 8, color: '#9a9a9a', specular: '#000000', castsShadow: false }));
+    scene.add(new Quad({ width: 8, height: 8, color: '#9a9a9a', roughness: 1, castsShadow: false }));
   }
   const renderer = new Renderer(gl, scene);
   renderer.setSize(canvas.width, canvas.height);
@@ -74,6 +67,8 @@ export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
   settings.recursion = variant.recursion;
   settings.shadowMapSize = 1024;
   settings.lighting = LIGHTING;
+  // BENCH-SCENE's clear colour (the element's default is transparent).
+  settings.clearColor = [0x20 / 255, 0x20 / 255, 0x20 / 255, 1];
   if ((variant as { shadows?: boolean }).shadows === false) settings.shadows = false;
   const light = renderer.light;
   light.position.set([3, 8, 4]);

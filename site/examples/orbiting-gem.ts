@@ -22,7 +22,7 @@ export class OrbitingGem implements SceneObject {
     // Three vertices per face (none shared), so the computed normals are flat: facets.
     const positions = FACES.flatMap((face) => face.flatMap((corner) => CORNERS[corner]));
     const indices = Array.from({ length: positions.length / 3 }, (_, i) => i);
-    this.mesh = new Mesh({ positions, indices }, { color: '#50c8a0', scale: [0.4, 0.65, 0.4], shininess: 90 });
+    this.mesh = new Mesh({ positions, indices }, { color: '#50c8a0', scale: [0.4, 0.65, 0.4], metalness: 0.2, roughness: 0.15 });
   }
 
   /** Called with the element's clock before each frame; true means "draw again". */

@@ -21,6 +21,7 @@ import {
 import { CameraControls, type Orbit } from './camera-controls.js';
 import { checkDrawFrames, MAX_TIME } from './draw-frames.js';
 import { FrameGuard } from './frame-guard.js';
+import { applyLookAttribute, DEFAULT_BACKGROUND, defaultLook, isLookAttribute, LOOK_ATTRIBUTES, type LookAttribute, type SceneLook } from './look-attributes.js';
 import { applyMirrorAttribute, isMirrorAttribute, MIRROR_ATTRIBUTES, type MirrorAttribute } from './mirror-attributes.js';
 import { propertyText } from './property-values.js';
 import { messageOf, reportError } from './report-error.js';
@@ -60,7 +61,7 @@ export interface PlanarMirrorDebugInfo {
   meshes: number;
   /** Elements drawing with it now. */
   elements: number;
-  /** Objects shared by every element on it: programs and shadow maps (one per size in use). */
+  /** Objects shared by every element on it: programs, the environment maps and shadow maps (one per size in use). */
   sharedObjects: number;
 }
 
@@ -96,6 +97,13 @@ const DEFAULT_ORBIT: Orbit = Object.freeze({ azimuth: 30, elevation: 25, distanc
  * @attr {boolean} [camera-controls=off] - A switch (present, on or off): orbit with pointer, touch and keyboard.
  * @attr {'teapot' | 'none'} [preset=teapot] - The built-in scene, or an empty stage for the page to fill.
  * @attr {string} [alt=A 3D scene with a mirror] - The text alternative of the rendered image.
+ * @attr {string} [background=transparent] - transparent (the page shows through), environment (the studio drawn as the sky, in mirrors too) or any CSS colour.
+ * @attr {number} [exposure=1] - Scales the light before tone mapping (Khronos PBR Neutral), 0..100.
+ * @attr {number} [environment-intensity=1] - Scales the environment's light (the built-in studio), 0..100.
+ * @attr {number} [sun-intensity=4] - The sun's irradiance, 0..1000 (a white matte surface facing it shows intensity / π of its colour).
+ * @attr {string} [sun-color=white] - The sun's colour, any CSS colour (its alpha is ignored).
+ * @attr {string} [sun-direction=3 8 4] - The direction x y z towards the sun (not zero); it casts the shadows.
+ * @attr {number} [shadow-intensity=1] - How dark the sun's shadows are, 0 (none) to 1.
  * @slot - Fallback content, shown when WebGL2 is unavailable.
  * @fires load - Once, when the first frame is on screen.
  * @fires error - A CustomEvent whose detail is {@link PlanarMirrorErrorDetail}: a bad attribute value, no WebGL2, a lost context.
@@ -133,13 +141,17 @@ export class PlanarMirrorElement extends LitElement {
   `;
 
   static override get observedAttributes(): string[] {
-    return [...super.observedAttributes, ...MIRROR_ATTRIBUTES, ...ELEMENT_ATTRIBUTES];
+    return [...super.observedAttributes, ...MIRROR_ATTRIBUTES, ...ELEMENT_ATTRIBUTES, ...LOOK_ATTRIBUTES];
   }
 
   /** The objects drawn: add and remove your own {@link SceneObject}s. */
   readonly scene = new Scene();
 
   private readonly firstMirror = new Mirror();
+  /** The background, the light and the exposure, as the look attributes set them. */
+  private readonly look = defaultLook();
+  /** The look attributes' texts as last applied (null: the default), for their properties. */
+  private readonly lookText: Partial<Record<LookAttribute, string | null>> = {};
   /** False with plane="none": the stage draws only its children's and script's mirrors. */
   private hasOwnMirror = true;
   /** The teapot preset's opaque floor, in the scene while the stage has no mirror of its own. */
@@ -339,6 +351,62 @@ export class PlanarMirrorElement extends LitElement {
     this.setFromProperty('camera-orbit', value);
   }
 
+  /** 'transparent' (the default: the page shows through), 'environment' or a CSS colour. */
+  get background(): string {
+    return this.lookText.background ?? DEFAULT_BACKGROUND;
+  }
+  set background(value: string | null | undefined) {
+    this.setFromProperty('background', value);
+  }
+
+  /** Scales the light before tone mapping (default 1). */
+  get exposure(): number {
+    return this.look.lighting.exposure;
+  }
+  set exposure(value: number | null | undefined) {
+    this.setFromProperty('exposure', value);
+  }
+
+  /** Scales the environment's light (default 1). */
+  get environmentIntensity(): number {
+    return this.look.lighting.environmentIntensity;
+  }
+  set environmentIntensity(value: number | null | undefined) {
+    this.setFromProperty('environment-intensity', value);
+  }
+
+  /** The sun's irradiance (default 4). */
+  get sunIntensity(): number {
+    return this.look.lighting.sunIntensity;
+  }
+  set sunIntensity(value: number | null | undefined) {
+    this.setFromProperty('sun-intensity', value);
+  }
+
+  /** The sun's colour as given (a CSS colour; default 'white'). */
+  get sunColor(): string {
+    return this.lookText['sun-color'] ?? 'white';
+  }
+  set sunColor(value: string | null | undefined) {
+    this.setFromProperty('sun-color', value);
+  }
+
+  /** The unit direction towards the sun. */
+  get sunDirection(): [number, number, number] {
+    return [...this.look.sunDirection];
+  }
+  set sunDirection(value: readonly number[] | string | null | undefined) {
+    this.setFromProperty('sun-direction', value);
+  }
+
+  /** How dark the sun's shadows are, 0..1 (default 1). */
+  get shadowIntensity(): number {
+    return this.look.lighting.shadowIntensity;
+  }
+  set shadowIntensity(value: number | null | undefined) {
+    this.setFromProperty('shadow-intensity', value);
+  }
+
   /** The point the camera orbits and looks at. */
   get cameraTarget(): [number, number, number] {
     return [...this.target];
@@ -463,16 +531,16 @@ export class PlanarMirrorElement extends LitElement {
   // ---- Attributes ----
 
   override attributeChangedCallback(name: string, old: string | null, value: string | null): void {
-    if (isMirrorAttribute(name) || (ELEMENT_ATTRIBUTES as readonly string[]).includes(name)) {
+    if (isMirrorAttribute(name) || isLookAttribute(name) || (ELEMENT_ATTRIBUTES as readonly string[]).includes(name)) {
       // Applied even when the text is unchanged: a property set since then may have replaced
       // the value without touching the attribute.
-      this.applyAttribute(name as MirrorAttribute | ElementAttribute, value, name);
+      this.applyAttribute(name as MirrorAttribute | ElementAttribute | LookAttribute, value, name);
       return;
     }
     super.attributeChangedCallback(name, old, value);
   }
 
-  private setFromProperty(attribute: MirrorAttribute | ElementAttribute, value: unknown): void {
+  private setFromProperty(attribute: MirrorAttribute | ElementAttribute | LookAttribute, value: unknown): void {
     let text: string | null;
     try {
       text = propertyText(attribute, value);
@@ -484,9 +552,12 @@ export class PlanarMirrorElement extends LitElement {
   }
 
   /** Parses and applies a value; a bad one is reported and the last good value kept. */
-  private applyAttribute(name: MirrorAttribute | ElementAttribute, text: string | null, label: string): void {
+  private applyAttribute(name: MirrorAttribute | ElementAttribute | LookAttribute, text: string | null, label: string): void {
     try {
-      if (name === 'plane' && text !== null && text.trim().toLowerCase() === 'none') this.setOwnMirror(false);
+      if (isLookAttribute(name)) {
+        applyLookAttribute(this.look, name, text);
+        this.lookText[name] = text;
+      } else if (name === 'plane' && text !== null && text.trim().toLowerCase() === 'none') this.setOwnMirror(false);
       else if (isMirrorAttribute(name)) {
         applyMirrorAttribute(this.firstMirror, name, text);
         if (name === 'plane') this.setOwnMirror(true);
@@ -705,6 +776,7 @@ export class PlanarMirrorElement extends LitElement {
     settings.recursion = this.recursionValue;
     settings.shadows = this.shadowsValue;
     settings.shadowMapSize = this.shadowMapSizeValue;
+    copyLook(renderer, this.look);
     const camera = renderer.camera;
     camera.azimuth = this.orbit.azimuth;
     camera.elevation = this.orbit.elevation;
@@ -845,6 +917,21 @@ export class PlanarMirrorElement extends LitElement {
     this.mirrorList = [...(this.hasOwnMirror ? [this.firstMirror] : []), ...seen.values(), ...scriptMirrors];
     this.requestRender();
   }
+}
+
+/** The element's background and light into the renderer (no allocation: frame loop). */
+function copyLook(renderer: Renderer, look: SceneLook): void {
+  const settings = renderer.settings;
+  const from = look.lighting;
+  const to = settings.lighting;
+  for (let i = 0; i < 4; i++) settings.clearColor[i] = look.clearColor[i];
+  settings.sky = look.sky;
+  for (let i = 0; i < 3; i++) to.sunColor[i] = from.sunColor[i];
+  to.sunIntensity = from.sunIntensity;
+  to.shadowIntensity = from.shadowIntensity;
+  to.environmentIntensity = from.environmentIntensity;
+  to.exposure = from.exposure;
+  renderer.light.setDirection(look.sunDirection);
 }
 
 function copyStats(out: FrameStats, from: Readonly<FrameStats>): void {

@@ -36,6 +36,13 @@ const CONVERTERS: Readonly<Record<string, Converter>> = {
   masking: stringValueText,
   preset: stringValueText,
   alt: stringValueText,
+  background: stringValueText,
+  'sun-color': stringValueText,
+  exposure: numberValueText,
+  'environment-intensity': numberValueText,
+  'sun-intensity': numberValueText,
+  'shadow-intensity': numberValueText,
+  'sun-direction': list(3),
 };
 
 /**

@@ -2,6 +2,7 @@
 // (WebGL2RenderingContext's static constants do not exist in Node or before a context exists).
 export const GL_LESS = 0x0201;
 export const GL_EQUAL = 0x0202;
+export const GL_LEQUAL = 0x0203;
 export const GL_ALWAYS = 0x0207;
 
 export const GL_KEEP = 0x1e00;

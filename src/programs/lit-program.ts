@@ -1,4 +1,5 @@
 import { mat3, type ReadonlyMat4, type ReadonlyVec3, type ReadonlyVec4 } from 'gl-matrix';
+import { BRDF_TABLE_UNIT, ENVIRONMENT_UNIT, EnvironmentMaps } from './environment-maps.js';
 import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { keepsAll } from '../math/plane.js';
 import type { GLDevice } from '../gl/gl-device.js';
@@ -16,7 +17,6 @@ export interface LitPass {
   readonly shadows: boolean;
   readonly cameraPosition: ReadonlyVec3;
   readonly lightDirection: ReadonlyVec3;
-  readonly up: ReadonlyVec3;
   /** The discard plane in rendered space ((0, 0, 0, 1): none). */
   readonly clipPlane: ReadonlyVec4;
   /** Increases with every pass: per-pass uniforms are uploaded once per serial. */
@@ -24,6 +24,7 @@ export interface LitPass {
 }
 
 const normalMatrix = mat3.create();
+const worldFromRendered = mat3.create();
 
 /** One compiled variant of the lit program, with its uniform locations. */
 class LitVariant {
@@ -32,19 +33,22 @@ class LitVariant {
   readonly model: WebGLUniformLocation | null;
   readonly normal: WebGLUniformLocation | null;
   readonly color: WebGLUniformLocation | null;
-  readonly specular: WebGLUniformLocation | null;
-  readonly shininess: WebGLUniformLocation | null;
+  readonly metalness: WebGLUniformLocation | null;
+  readonly roughness: WebGLUniformLocation | null;
+  readonly emissive: WebGLUniformLocation | null;
   readonly fresnel: WebGLUniformLocation | null;
+  readonly mirrorSurface: WebGLUniformLocation | null;
   readonly clipPlane: WebGLUniformLocation | null;
   readonly reflection: WebGLUniformLocation | null;
   readonly viewProjection: WebGLUniformLocation | null;
   readonly shadowMatrix: WebGLUniformLocation | null;
   readonly cameraPosition: WebGLUniformLocation | null;
   readonly lightDirection: WebGLUniformLocation | null;
-  readonly up: WebGLUniformLocation | null;
-  readonly lightColor: WebGLUniformLocation | null;
-  readonly skyColor: WebGLUniformLocation | null;
-  readonly groundColor: WebGLUniformLocation | null;
+  readonly sunRadiance: WebGLUniformLocation | null;
+  readonly shadowIntensity: WebGLUniformLocation | null;
+  readonly environmentIntensity: WebGLUniformLocation | null;
+  readonly exposure: WebGLUniformLocation | null;
+  readonly worldFromRendered: WebGLUniformLocation | null;
   readonly shadows: WebGLUniformLocation | null;
   readonly shadowTexel: WebGLUniformLocation | null;
 
@@ -56,23 +60,30 @@ class LitVariant {
     this.model = p.uniform('uModel');
     this.normal = p.uniform('uNormalMatrix');
     this.color = p.uniform('uColor');
-    this.specular = p.uniform('uSpecular');
-    this.shininess = p.uniform('uShininess');
+    this.metalness = p.uniform('uMetalness');
+    this.roughness = p.uniform('uRoughness');
+    this.emissive = p.uniform('uEmissive');
     this.fresnel = p.uniform('uFresnel');
+    this.mirrorSurface = p.uniform('uMirrorSurface');
     this.clipPlane = p.uniform('uClipPlane');
     this.reflection = p.uniform('uReflection');
     this.viewProjection = p.uniform('uViewProjection');
     this.shadowMatrix = p.uniform('uShadowMatrix');
     this.cameraPosition = p.uniform('uCameraPosition');
     this.lightDirection = p.uniform('uLightDirection');
-    this.up = p.uniform('uUp');
-    this.lightColor = p.uniform('uLightColor');
-    this.skyColor = p.uniform('uSkyColor');
-    this.groundColor = p.uniform('uGroundColor');
+    this.sunRadiance = p.uniform('uSunRadiance');
+    this.shadowIntensity = p.uniform('uShadowIntensity');
+    this.environmentIntensity = p.uniform('uEnvironmentIntensity');
+    this.exposure = p.uniform('uExposure');
+    this.worldFromRendered = p.uniform('uWorldFromRendered');
     this.shadows = p.uniform('uShadows');
     this.shadowTexel = p.uniform('uShadowTexel');
     p.use();
-    device.gl.uniform1i(p.uniform('uShadowMap'), 1);
+    const gl = device.gl;
+    gl.uniform1i(p.uniform('uShadowMap'), 1);
+    gl.uniform1i(p.uniform('uEnvironment'), ENVIRONMENT_UNIT);
+    gl.uniform1i(p.uniform('uBRDFTable'), BRDF_TABLE_UNIT);
+    gl.uniform1f(p.uniform('uEnvironmentMaxLod'), device.cache.shared(EnvironmentMaps).maxLod);
   }
 }
 
@@ -87,11 +98,12 @@ export class LitProgram {
   private clipping: LitVariant | null = null;
   private current: LitVariant;
   private shadowTexel = 1 / DEFAULT_SHADOW_MAP_SIZE;
-  private readonly lightColor = new Float32Array([1.6, 1.6, 1.6]);
-  private readonly skyColor = new Float32Array([0.4, 0.4, 0.44]);
-  private readonly groundColor = new Float32Array([0.08, 0.08, 0.08]);
+  private readonly sunRadiance = new Float32Array([3, 3, 3]);
+  private readonly scalars = new Float32Array([1, 1, 1]);
+  private readonly environment: EnvironmentMaps;
 
   constructor(private readonly device: GLDevice) {
+    this.environment = device.cache.shared(EnvironmentMaps);
     this.plain = new LitVariant(device, new Program(device, 'lit', LIT_VERTEX, LIT_FRAGMENT));
     this.current = this.plain;
   }
@@ -104,8 +116,9 @@ export class LitProgram {
       : (this.clipping ??= new LitVariant(this.device, new Program(this.device, 'lit (discard)', LIT_VERTEX, LIT_FRAGMENT_DISCARD)));
     this.current = v;
     v.program.use();
-    // Through the state cache, so cheap when bound: a custom object may have used unit 1.
+    // Through the state cache, so cheap when bound: a custom object may have used the units.
     this.device.state.bindTexture(1, gl.TEXTURE_2D, pass.shadowMap);
+    this.environment.bind();
     // Renderers of several elements share this program: a pass is theirs and its serial.
     if (v.uploadedPass === pass.passSerial && v.uploadedFrom === pass) return;
     v.uploadedPass = pass.passSerial;
@@ -115,10 +128,14 @@ export class LitProgram {
     gl.uniformMatrix4fv(v.shadowMatrix, false, pass.shadowMatrix);
     gl.uniform3fv(v.cameraPosition, pass.cameraPosition);
     gl.uniform3fv(v.lightDirection, pass.lightDirection);
-    gl.uniform3fv(v.up, pass.up);
-    gl.uniform3fv(v.lightColor, this.lightColor);
-    gl.uniform3fv(v.skyColor, this.skyColor);
-    gl.uniform3fv(v.groundColor, this.groundColor);
+    gl.uniform3fv(v.sunRadiance, this.sunRadiance);
+    gl.uniform1f(v.shadowIntensity, this.scalars[0]);
+    gl.uniform1f(v.environmentIntensity, this.scalars[1]);
+    gl.uniform1f(v.exposure, this.scalars[2]);
+    // The reflection product is orthogonal: its inverse is its transpose.
+    mat3.fromMat4(worldFromRendered, pass.reflection);
+    mat3.transpose(worldFromRendered, worldFromRendered);
+    gl.uniformMatrix3fv(v.worldFromRendered, false, worldFromRendered);
     gl.uniform1f(v.shadows, pass.shadows && pass.shadowMap ? 1 : 0);
     gl.uniform1f(v.shadowTexel, this.shadowTexel);
     // The plain variant has no discard plane (its location is null). Every draw of a pass
@@ -127,14 +144,13 @@ export class LitProgram {
     if (v !== this.plain) gl.uniform4fv(v.clipPlane, pass.clipPlane);
   }
 
-  /** Takes the light rig's colours; re-uploads them on the next pass only when they changed. */
+  /** Takes the scene's light; re-uploads it on the next pass only when it changed. */
   setLighting(lighting: LightingSettings): void {
-    const h = lighting.hemisphereIntensity;
-    const d = lighting.directionalIntensity;
+    const c = lighting.sunColor;
+    const i = lighting.sunIntensity;
     if (
-      setChanged(this.skyColor, lighting.sky[0] * h, lighting.sky[1] * h, lighting.sky[2] * h) |
-      setChanged(this.groundColor, lighting.ground[0] * h, lighting.ground[1] * h, lighting.ground[2] * h) |
-      setChanged(this.lightColor, d, d, d)
+      setChanged(this.sunRadiance, c[0] * i, c[1] * i, c[2] * i) |
+      setChanged(this.scalars, lighting.shadowIntensity, lighting.environmentIntensity, lighting.exposure)
     ) {
       this.invalidate();
     }
@@ -150,9 +166,10 @@ export class LitProgram {
   /**
    * Sets one draw's model matrix and material; call after {@link bindPass}.
    *
-   * @param fresnel opacity rises towards grazing angles (mirror surfaces)
+   * @param surface for a mirror's surface: 'film' (diffuse only: its reflection pass is its
+   *   specular), 'fresnel' (the same, its opacity rising towards grazing angles); null for a mesh
    */
-  setDraw(model: ReadonlyMat4, material: MeshMaterial, fresnel = false): void {
+  setDraw(model: ReadonlyMat4, material: MeshMaterial, surface: 'film' | 'fresnel' | null = null): void {
     const gl = this.device.gl;
     const v = this.current;
     gl.uniformMatrix4fv(v.model, false, model);
@@ -160,9 +177,11 @@ export class LitProgram {
     gl.uniformMatrix3fv(v.normal, false, normalMatrix);
     const c = material.color;
     gl.uniform4f(v.color, c[0], c[1], c[2], material.opacity);
-    gl.uniform3fv(v.specular, material.specular);
-    gl.uniform1f(v.shininess, material.shininess);
-    gl.uniform1f(v.fresnel, fresnel ? 1 : 0);
+    gl.uniform1f(v.metalness, material.metalness);
+    gl.uniform1f(v.roughness, material.roughness);
+    gl.uniform3fv(v.emissive, material.emissive);
+    gl.uniform1f(v.fresnel, surface === 'fresnel' ? 1 : 0);
+    gl.uniform1f(v.mirrorSurface, surface === null ? 0 : 1);
   }
 
   /** Deletes both variants; safe to call twice. */

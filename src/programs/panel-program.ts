@@ -1,20 +1,21 @@
-import { vec3, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
+import { mat3, vec3, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
 import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
 import type { LightingSettings } from '../scene/lighting.js';
 import { PANEL_FRAGMENT, PANEL_VERTEX } from '../shaders/panel-shader.js';
+import { ENVIRONMENT_UNIT, EnvironmentMaps } from './environment-maps.js';
 import { panelLighting } from './panel-lighting.js';
 
-const ambient = vec3.create();
 const direct = vec3.create();
+const panelNormal = vec3.create();
+const worldFromRendered = mat3.create();
 
 /** Where and how a panel is seen: one recursion level's matrices and light. */
 export interface PanelView {
   readonly viewProjection: ReadonlyMat4;
   readonly reflection: ReadonlyMat4;
   readonly lightDirection: ReadonlyVec3;
-  readonly up: ReadonlyVec3;
 }
 
 /**
@@ -24,11 +25,16 @@ export interface PanelView {
  */
 export class PanelProgram {
   private readonly program: Program;
+  private readonly environment: EnvironmentMaps;
 
   constructor(private readonly device: GLDevice) {
-    this.program = new Program(device, 'panel', PANEL_VERTEX, PANEL_FRAGMENT);
-    this.program.use();
-    device.gl.uniform1i(this.program.uniform('uShadowMap'), 1);
+    this.environment = device.cache.shared(EnvironmentMaps);
+    const p = (this.program = new Program(device, 'panel', PANEL_VERTEX, PANEL_FRAGMENT));
+    p.use();
+    const gl = device.gl;
+    gl.uniform1i(p.uniform('uShadowMap'), 1);
+    gl.uniform1i(p.uniform('uEnvironment'), ENVIRONMENT_UNIT);
+    gl.uniform1f(p.uniform('uEnvironmentMaxLod'), this.environment.maxLod);
   }
 
   /**
@@ -48,18 +54,29 @@ export class PanelProgram {
   ): void {
     const gl = this.device.gl;
     const p = this.program;
-    panelLighting(ambient, direct, color, normal, view.lightDirection, view.up, lighting);
+    panelLighting(direct, color, normal, view.lightDirection, lighting);
     p.use();
     gl.uniformMatrix4fv(p.uniform('uViewProjection'), false, view.viewProjection);
     gl.uniformMatrix4fv(p.uniform('uReflection'), false, view.reflection);
     gl.uniformMatrix4fv(p.uniform('uShadowMatrix'), false, shadowMatrix);
-    gl.uniform3fv(p.uniform('uAmbient'), ambient);
+    mat3.fromMat4(worldFromRendered, view.reflection);
+    mat3.transpose(worldFromRendered, worldFromRendered);
+    gl.uniformMatrix3fv(p.uniform('uWorldFromRendered'), false, worldFromRendered);
     gl.uniform3fv(p.uniform('uDirect'), direct);
+    gl.uniform3fv(p.uniform('uDiffuseColor'), color);
+    // The caller may pass a plane (a, b, c, d): only its normal goes up.
+    vec3.set(panelNormal, normal[0], normal[1], normal[2]);
+    gl.uniform3fv(p.uniform('uNormal'), panelNormal);
     gl.uniform1f(p.uniform('uShadows'), shadowMap ? 1 : 0);
+    gl.uniform1f(p.uniform('uShadowIntensity'), lighting.shadowIntensity);
+    gl.uniform1f(p.uniform('uEnvironmentIntensity'), lighting.environmentIntensity);
+    gl.uniform1f(p.uniform('uExposure'), lighting.exposure);
     this.device.state.bindTexture(1, gl.TEXTURE_2D, shadowMap);
+    this.environment.bind();
     quad.draw();
   }
 
+  /** Deletes the program; safe to call twice. */
   dispose(): void {
     this.program.dispose();
   }

@@ -22,6 +22,17 @@ export class DirectionalLight {
   private readonly projection = mat4.create();
   private static readonly UP = vec3.fromValues(0, 1, 0);
 
+  /**
+   * Puts the sun in unit direction `towards` from the target, at its current distance (so the
+   * shadow frustum's near and far planes still enclose the scene).
+   */
+  setDirection(towards: ArrayLike<number>): void {
+    const p = this.position;
+    const t = this.target;
+    const distance = Math.hypot(p[0] - t[0], p[1] - t[1], p[2] - t[2]);
+    vec3.set(p, t[0] + towards[0] * distance, t[1] + towards[1] * distance, t[2] + towards[2] * distance);
+  }
+
   update(): void {
     vec3.subtract(this.direction, this.position, this.target);
     vec3.normalize(this.direction, this.direction);

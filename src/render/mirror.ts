@@ -72,8 +72,11 @@ export class Mirror {
     this.material = {
       color: parseColor('#9a9a9a'),
       opacity: 0.4,
-      specular: vec3.fromValues(0.02, 0.02, 0.02),
-      shininess: 80,
+      // The surface is a diffuse film over the reflection (the lit shader leaves out its
+      // specular: the reflection pass is the mirror's specular); these are for custom use.
+      metalness: 0,
+      roughness: 1,
+      emissive: vec3.create(),
       fresnel: false,
     };
     this.apply(resolveMirrorOptions(options, 'new Mirror'));

@@ -1,4 +1,4 @@
-import { GL_ALWAYS, GL_DECR, GL_EQUAL, GL_INCR } from '../gl/gl-constants.js';
+import { GL_ALWAYS, GL_DECR, GL_EQUAL, GL_INCR, GL_LEQUAL } from '../gl/gl-constants.js';
 import { renderState } from '../gl/render-state.js';
 
 // The render state of every pass, as data (TECHNIQUE.md, stage 3). Colour passes test the
@@ -57,3 +57,16 @@ export const SURFACE_PASS = renderState({
 /** The surface when masking is off: blended over whatever is there, depth-tested. */
 export const SURFACE_UNMASKED_PASS = renderState({ blend: true, cullBackFaces: false });
 
+
+/**
+ * background="environment": the sky at the far plane of each level, after its objects, only on
+ * pixels still at far depth (nothing drawn there) and inside the level's mirror.
+ */
+export const SKY_PASS = renderState({
+  depthFunc: GL_LEQUAL,
+  depthWrite: false,
+  depthAtFar: true,
+  cullBackFaces: false,
+  stencilTest: true,
+  stencilFunc: GL_EQUAL,
+});

@@ -8,6 +8,7 @@ import { frustumPlanes, sphereInFrustum } from '../math/frustum.js';
 import { DepthProgram } from '../programs/depth-program.js';
 import { LitProgram } from '../programs/lit-program.js';
 import { PanelProgram } from '../programs/panel-program.js';
+import { SkyProgram } from '../programs/sky-program.js';
 import { defaultLighting, type LightingSettings } from '../scene/lighting.js';
 import { MeshObject } from '../scene/mesh-object.js';
 import type { Scene } from '../scene/scene.js';
@@ -26,6 +27,7 @@ import {
   OPAQUE_UNMASKED_PASS,
   PANEL_PASS,
   SHADOW_PASS,
+  SKY_PASS,
   SURFACE_PASS,
   SURFACE_UNMASKED_PASS,
 } from './pass-states.js';
@@ -46,9 +48,15 @@ export interface RendererSettings {
   recursion: number;
   shadows: boolean;
   shadowMapSize: number;
-  /** Linear-light clear colour is not needed: this is the sRGB colour written as is. */
+  /**
+   * The background: the canvas's clear colour, sRGB premultiplied by its alpha (as the canvas
+   * holds it); (0, 0, 0, 0), the default, is transparent. Mirrors paint it behind their
+   * reflections too.
+   */
   clearColor: [number, number, number, number];
-  /** The lit shader's light rig (hemisphere and directional intensities and colours). */
+  /** Draws the environment behind everything, in the main view and every reflection. */
+  sky: boolean;
+  /** The sun, the environment's intensity and the exposure. */
   lighting: LightingSettings;
   /**
    * Scissor each reflection to its mirror's screen rectangle (and cull objects against it).
@@ -77,7 +85,8 @@ export class Renderer {
     recursion: 1,
     shadows: true,
     shadowMapSize: DEFAULT_SHADOW_MAP_SIZE,
-    clearColor: [0x20 / 255, 0x20 / 255, 0x20 / 255, 1],
+    clearColor: [0, 0, 0, 0],
+    sky: false,
     lighting: defaultLighting(),
     scissor: true,
   };
@@ -300,6 +309,7 @@ export class Renderer {
     const stats = this.device.stats;
     this.beginLevel(depth);
     this.drawObjects(depth, OPAQUE_PASS);
+    if (this.settings.sky) this.drawSky(depth);
     const mirrors = this.mirrors;
     for (let i = 0; i < mirrors.length; i++) {
       const mirror = mirrors[i];
@@ -330,6 +340,13 @@ export class Renderer {
       this.setScissor(child.rect);
       this.drawSurface(mirror, SURFACE_PASS, depth + 1);
     }
+  }
+
+  /** The environment behind what level `depth` drew, inside its mirror (background="environment"). */
+  private drawSky(depth: number): void {
+    const level = this.levels[depth];
+    this.device.state.apply(SKY_PASS, depth);
+    this.device.cache.shared(SkyProgram).draw(level.viewProjection, level.reflection, this.context.cameraPosition, this.settings.lighting);
   }
 
   /** Without the stencil mask (the method's stage 2): reflections first, wherever they project. */
@@ -432,7 +449,7 @@ export class Renderer {
   private drawSurface(mirror: Mirror, pass: RenderState, stencilRef: number): void {
     this.device.state.apply(pass, stencilRef);
     this.lit.bindPass(this.context);
-    this.lit.setDraw(identity, mirror.material, mirror.material.fresnel);
+    this.lit.setDraw(identity, mirror.material, mirror.material.fresnel ? 'fresnel' : 'film');
     this.uses.quad(mirror).draw();
   }
 

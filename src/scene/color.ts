@@ -1,5 +1,6 @@
 import { vec3 } from 'gl-matrix';
 import { PlanarMirrorError } from '../errors.js';
+import { srgbToLinear } from '../math/brdf.js';
 
 /**
  * Parses a CSS hex colour (#rgb or #rrggbb) or an [r, g, b] triple of 0..1 sRGB values into
@@ -28,6 +29,3 @@ export function parseColor(value: string | readonly number[], out: vec3 = vec3.c
   return out;
 }
 
-function srgbToLinear(c: number): number {
-  return Math.pow(c, 2.2);
-}

@@ -1,16 +1,22 @@
 /**
- * The light rig of the lit shader: a hemisphere light (sky and ground colours, linear RGB,
- * times `hemisphereIntensity`) and the directional light (white times `directionalIntensity`,
- * also scaling the specular highlight).
+ * The scene's light: the sun (a directional light that casts the shadow map) and the
+ * image-based light of the environment, and the exposure both are seen at. Colours are linear
+ * RGB. The lit shader's BRDF divides Lambert by π, so a white matte surface facing the sun
+ * shows `sunIntensity / π` of its colour from the sun, plus the environment's share.
  */
 export interface LightingSettings {
-  sky: [number, number, number];
-  ground: [number, number, number];
-  hemisphereIntensity: number;
-  directionalIntensity: number;
+  sunColor: [number, number, number];
+  /** Irradiance of the sun (times `sunColor`), ≥ 0. */
+  sunIntensity: number;
+  /** How dark the sun's shadows are: 0 none, 1 full. */
+  shadowIntensity: number;
+  /** Scales the environment's light (diffuse and reflections), ≥ 0. */
+  environmentIntensity: number;
+  /** Scales everything before tone mapping, > 0. */
+  exposure: number;
 }
 
-/** The default rig (the values the shader always used). */
+/** The default light: a white sun of intensity 4 with full shadows, the studio at 1, exposure 1. */
 export function defaultLighting(): LightingSettings {
-  return { sky: [0.4, 0.4, 0.44], ground: [0.08, 0.08, 0.08], hemisphereIntensity: 1, directionalIntensity: 1.6 };
+  return { sunColor: [1, 1, 1], sunIntensity: 4, shadowIntensity: 1, environmentIntensity: 1, exposure: 1 };
 }

@@ -9,12 +9,14 @@ export interface MeshObjectOptions {
   rotation?: readonly [number, number, number];
   /** Per-axis scale, each non-zero (hide an object with `visible = false`). Default (1, 1, 1). */
   scale?: readonly [number, number, number];
-  /** '#rrggbb' or [r, g, b] in 0..1 (sRGB). Default '#c8a060'. */
+  /** Base colour: '#rrggbb' or [r, g, b] in 0..1 (sRGB). Default '#c8a060'. */
   color?: string | readonly [number, number, number];
-  /** Specular colour, same forms. Default '#444444'. */
-  specular?: string | readonly [number, number, number];
-  /** Specular exponent, finite and ≥ 0. Default 60. */
-  shininess?: number;
+  /** 0 a dielectric (plastic, paint, wood) .. 1 a metal. Default 0. */
+  metalness?: number;
+  /** 0 polished (sharp reflections) .. 1 matte. Default 0.5 (the teapot: 0.35). */
+  roughness?: number;
+  /** Light given off, same forms as `color`. Default '#000000' (none). */
+  emissive?: string | readonly [number, number, number];
   /** Opacity 0..1. Default 1. */
   opacity?: number;
   castsShadow?: boolean;
@@ -26,7 +28,7 @@ export interface MeshObjectOptions {
  * clamped: a wrong number is a bug to see, not to hide) with a PlanarMirrorError naming it and
  * its value: position and rotation must be three finite numbers (float32 range), scale three
  * finite non-zero numbers (a zero flattens the object and leaves its normals undefined),
- * opacity a number from 0 to 1, shininess a finite number ≥ 0, castsShadow and visible
+ * opacity, metalness and roughness numbers from 0 to 1, castsShadow and visible
  * booleans. Colours are checked where they are parsed (color.ts).
  */
 export function checkMeshObjectOptions(options: unknown): MeshObjectOptions {
@@ -39,13 +41,20 @@ export function checkMeshObjectOptions(options: unknown): MeshObjectOptions {
   if (o.rotation !== undefined) checkVector('rotation', o.rotation, false);
   if (o.scale !== undefined) checkVector('scale', o.scale, true);
   if (o.opacity !== undefined) checkNumber('opacity', o.opacity, 0, 1);
-  if (o.shininess !== undefined) checkNumber('shininess', o.shininess, 0, 3.4e38);
+  if (o.metalness !== undefined) checkNumber('metalness', o.metalness, 0, 1);
+  if (o.roughness !== undefined) checkNumber('roughness', o.roughness, 0, 1);
+  // The Phong options of earlier versions: say what replaced them rather than ignore them.
+  for (const [old, replacement] of [['specular', 'metalness'], ['shininess', 'roughness']] as const) {
+    if (o[old] !== undefined) {
+      throw new PlanarMirrorError(`${old} is not an option any more: materials are metallic-roughness (use ${replacement}, 0..1)`);
+    }
+  }
   for (const name of ['castsShadow', 'visible'] as const) {
     if (o[name] !== undefined && typeof o[name] !== 'boolean') {
       throw new PlanarMirrorError(`${name} must be true or false, got ${describe(o[name])}`);
     }
   }
-  for (const name of ['color', 'specular'] as const) {
+  for (const name of ['color', 'emissive'] as const) {
     const value = o[name];
     if (value !== undefined && typeof value !== 'string' && !Array.isArray(value)) {
       throw new PlanarMirrorError(`${name} must be '#rrggbb' or [r, g, b], got ${describe(value)}`);

@@ -17,6 +17,9 @@ export type { MeshObjectOptions } from './mesh-object-options.js';
  */
 export const COARSE_BELOW_PIXEL_RADIUS = 50;
 
+/** The roughness of a built-in object unless its options say otherwise: a satin finish. */
+export const DEFAULT_ROUGHNESS = 0.5;
+
 /** The smallest scale drawn (a zero one set at run time is drawn at this). */
 export const MIN_SCALE = 1e-6;
 
@@ -35,8 +38,8 @@ export class MeshObject implements SceneObject {
   readonly scale = vec3.fromValues(1, 1, 1);
   visible = true;
   castsShadow = true;
-  /** Colours are linear RGB (setColor converts sRGB); change them in place. */
-  readonly material: MeshMaterial & { color: vec3; specular: vec3; opacity: number; shininess: number };
+  /** Colours are linear RGB (setColor converts sRGB); change the values in place. */
+  readonly material: MeshMaterial & { color: vec3; emissive: vec3; opacity: number; metalness: number; roughness: number };
   /** The local-space bounding sphere of the geometry (x, y, z, r). */
   protected readonly localBounds = vec4.create();
   private readonly model = mat4.create();
@@ -59,9 +62,10 @@ export class MeshObject implements SceneObject {
     if (options.scale) vec3.copy(this.scale, options.scale as vec3);
     this.material = {
       color: parseColor(options.color ?? '#c8a060'),
-      specular: parseColor(options.specular ?? '#444444'),
-      shininess: options.shininess ?? 60,
       opacity: options.opacity ?? 1,
+      metalness: options.metalness ?? 0,
+      roughness: options.roughness ?? DEFAULT_ROUGHNESS,
+      emissive: parseColor(options.emissive ?? '#000000'),
     };
     this.castsShadow = options.castsShadow ?? true;
     this.visible = options.visible ?? true;

@@ -11,13 +11,17 @@ import { MeshObject, type MeshObjectOptions } from './mesh-object.js';
 let teapotGeometry: MeshData | null = null;
 let coarseTeapotGeometry: MeshData | null = null;
 
+/** The teapot's roughness unless its options say otherwise. */
+export const TEAPOT_ROUGHNESS = 0.35;
+
 /** The Utah teapot (Newell's patches, size 1: local y from -1 to 1), shared geometry. */
 export class Teapot extends MeshObject {
   constructor(options: MeshObjectOptions = {}) {
     teapotGeometry ??= createTeapotGeometry(1, 8);
     // 992 triangles instead of 4,032, for small images (deep reflections): COARSE_BELOW_PIXEL_RADIUS.
     coarseTeapotGeometry ??= createTeapotGeometry(1, 4);
-    super(teapotGeometry, options, coarseTeapotGeometry);
+    // A warm, fairly glossy glaze unless the options say otherwise.
+    super(teapotGeometry, { roughness: TEAPOT_ROUGHNESS, ...options }, coarseTeapotGeometry);
   }
 }
 

@@ -9,7 +9,7 @@ export class BobbingTeapot extends Teapot {
   private time = Number.NaN;
 
   constructor() {
-    super({ color: '#c8a060', specular: '#444444', shininess: 60 });
+    super({ color: '#c8a060' });
   }
 
   update(time: number): boolean {
@@ -28,6 +28,6 @@ export class BobbingTeapot extends Teapot {
  */
 export class PresetFloor extends Quad {
   constructor() {
-    super({ width: 8, height: 8, color: '#9a9a9a', specular: '#050505', shininess: 80, castsShadow: false });
+    super({ width: 8, height: 8, color: '#9a9a9a', roughness: 0.8, castsShadow: false });
   }
 }

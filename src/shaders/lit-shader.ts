@@ -3,6 +3,8 @@
 // lookup uses it) -> rendered (after the product of reflections: lighting and discard clipping
 // use it, since the pass's discard plane is the mirror's plane in rendered space) -> clip.
 
+import { BRDF_CHUNK, ENVIRONMENT_CHUNK, OUTPUT_CHUNK } from './pbr-chunks.js';
+
 export const LIT_VERTEX = /* glsl */ `#version 300 es
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
@@ -37,21 +39,26 @@ in vec3 vRendered;
 in vec3 vNormal;
 in vec4 vShadow;
 
-uniform vec4 uColor;          // linear rgb, alpha = surface opacity
-uniform vec3 uSpecular;
-uniform float uShininess;
-uniform float uFresnel;       // 1: opacity rises towards grazing angles
+uniform vec4 uColor;          // base colour, linear rgb; alpha = opacity
+uniform float uMetalness;
+uniform float uRoughness;     // perceptual: GGX alpha = roughness²
+uniform vec3 uEmissive;       // linear rgb
+uniform float uFresnel;       // 1: opacity rises towards grazing angles (mirror surfaces)
+// 1 for a mirror's surface: a diffuse film (tint, dust) over the reflection, with no specular
+// term of its own, since a mirror's specular reflection is its reflection pass.
+uniform float uMirrorSurface;
 uniform vec3 uCameraPosition; // rendered space
-uniform vec3 uLightDirection; // towards the light, rendered space (reflected with the scene)
-uniform vec3 uLightColor;
-uniform vec3 uSkyColor;
-uniform vec3 uGroundColor;
-uniform vec3 uUp;             // rendered-space up, for the hemisphere light
+uniform vec3 uLightDirection; // towards the sun, rendered space (reflected with the scene)
+uniform vec3 uSunRadiance;    // the sun's colour times its intensity
+uniform float uShadowIntensity;
 uniform vec4 uClipPlane;      // rendered space; fragments with dot < 0 are discarded
 uniform float uShadows;
 uniform float uShadowTexel;
 uniform sampler2DShadow uShadowMap;
-
+uniform sampler2D uBRDFTable; // the split sum's (scale, bias) of f0 by (n.v, roughness)
+${BRDF_CHUNK}
+${ENVIRONMENT_CHUNK}
+${OUTPUT_CHUNK}
 out vec4 outColor;
 
 float shadowFactor() {
@@ -81,21 +88,39 @@ void main() {
   if (dot(uClipPlane, vec4(vRendered, 1.0)) < 0.0) discard;
 #endif
   vec3 n = normalize(vNormal);
-  vec3 toEye = normalize(uCameraPosition - vRendered);
+  vec3 v = normalize(uCameraPosition - vRendered);
   // Two-sided: a back face seen through an opening is lit from its visible side.
   if (!gl_FrontFacing) n = -n;
-  float diffuse = max(dot(n, uLightDirection), 0.0);
-  vec3 halfway = normalize(uLightDirection + toEye);
-  float specular = diffuse > 0.0 ? pow(max(dot(n, halfway), 0.0), uShininess) : 0.0;
-  // Faces turned from the light get neither diffuse nor specular: skip the nine shadow taps.
-  float lit = diffuse > 0.0 ? shadowFactor() : 1.0;
-  vec3 hemisphere = mix(uGroundColor, uSkyColor, 0.5 + 0.5 * dot(n, uUp));
-  vec3 color = uColor.rgb * (hemisphere + uLightColor * diffuse * lit) + uSpecular * uLightColor * specular * lit;
-  float alpha = uColor.a;
-  if (uFresnel > 0.5) alpha += (1.0 - alpha) * pow(1.0 - clamp(abs(dot(n, toEye)), 0.0, 1.0), 5.0);
-  // Linear to sRGB with a simple tone curve, so bright highlights do not clip harshly.
-  color = color / (1.0 + color * 0.15);
-  outColor = vec4(pow(color, vec3(1.0 / 2.2)), alpha);
+  float nDotV = clamp(abs(dot(n, v)), 1e-4, 1.0);
+  float roughness = clamp(uRoughness, 0.0, 1.0);
+  float alpha = max(roughness * roughness, MIN_ALPHA);
+  vec3 diffuseColor = uColor.rgb * (1.0 - uMetalness);
+  vec3 f0 = mix(vec3(0.04), uColor.rgb, uMetalness) * (1.0 - uMirrorSurface);
+
+  vec3 color = uEmissive;
+  // The sun: Lambert diffuse and GGX specular (glTF appendix B), shadowed.
+  float nDotL = dot(n, uLightDirection);
+  // Faces turned from the sun get none of it: skip the four shadow taps.
+  if (nDotL > 0.0) {
+    vec3 h = normalize(uLightDirection + v);
+    float nDotH = max(dot(n, h), 0.0);
+    float vDotH = max(dot(v, h), 0.0);
+    vec3 fresnel = fresnelSchlick(f0, vDotH);
+    // f0 = 0 (a mirror's surface) makes Schlick's term (1 - vh)^5, not 0: weigh it out too.
+    vec3 specular = fresnel * (1.0 - uMirrorSurface) * (distributionGGX(nDotH, alpha) * visibilitySmithGGX(nDotL, nDotV, alpha));
+    vec3 diffuse = (1.0 - fresnel * (1.0 - uMirrorSurface)) * diffuseColor / PI;
+    float shadow = mix(1.0, shadowFactor(), uShadowIntensity);
+    color += (diffuse + specular) * uSunRadiance * (nDotL * shadow);
+  }
+  // The environment: the split sum for specular, its roughest level for diffuse.
+  vec2 brdf = texture(uBRDFTable, vec2(nDotV, roughness)).rg;
+  vec3 specularWeight = (f0 * brdf.x + brdf.y) * (1.0 - uMirrorSurface);
+  color += environmentRadiance(reflect(-v, n), roughness) * specularWeight;
+  color += environmentIrradiance(n) * diffuseColor * (1.0 - specularWeight);
+
+  float opacity = uColor.a;
+  if (uFresnel > 0.5) opacity += (1.0 - opacity) * pow(1.0 - nDotV, 5.0);
+  outColor = vec4(outputColor(color), opacity);
 }
 `;
 

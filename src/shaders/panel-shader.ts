@@ -1,8 +1,11 @@
 // A mirror past the recursion limit, drawn as a plain panel inside a reflection (see
-// src/render/panel-program.ts). A plane's diffuse and hemisphere light are constant across it,
-// so the CPU works them out once (panelLighting) and the shader adds only the shadow, from one
-// hardware-filtered tap where the lit shader takes four, and the lit shader's tone curve and
-// gamma. It never discards, so early depth and stencil tests stay on.
+// src/programs/panel-program.ts). A plane's diffuse light is constant across it, so the CPU
+// works the sun's out once (panelLighting) and the shader adds the shadow, from one
+// hardware-filtered tap where the lit shader takes four, and the environment's diffuse light in
+// the one direction of its normal; specular is left out. Then the lit shader's output transform.
+// It never discards, so early depth and stencil tests stay on.
+
+import { ENVIRONMENT_CHUNK, OUTPUT_CHUNK } from './pbr-chunks.js';
 
 export const PANEL_VERTEX = /* glsl */ `#version 300 es
 layout(location = 0) in vec3 position;
@@ -26,21 +29,22 @@ precision highp sampler2DShadow;
 
 in vec4 vShadow;
 
-uniform vec3 uAmbient;  // linear: colour x hemisphere light
-uniform vec3 uDirect;   // linear: colour x directional light x N.L (0 when turned away)
+uniform vec3 uDirect;        // linear: diffuse colour x sun radiance x n.l / pi (0 when turned away)
+uniform vec3 uDiffuseColor;  // linear, for the environment's diffuse light
+uniform vec3 uNormal;        // the panel's normal, rendered space, towards the eye
 uniform float uShadows;
+uniform float uShadowIntensity;
 uniform sampler2DShadow uShadowMap;
-
+${ENVIRONMENT_CHUNK}
+${OUTPUT_CHUNK}
 out vec4 outColor;
 
 void main() {
   float lit = 1.0;
   vec3 coord = vShadow.xyz / vShadow.w;
   bool inMap = coord.x >= 0.0 && coord.x <= 1.0 && coord.y >= 0.0 && coord.y <= 1.0 && coord.z <= 1.0;
-  if (uShadows > 0.5 && inMap) lit = texture(uShadowMap, vec3(coord.xy, coord.z - 0.0015));
-  vec3 color = uAmbient + uDirect * lit;
-  // The lit shader's tone curve and gamma (LIT_FRAGMENT).
-  color = color / (1.0 + color * 0.15);
-  outColor = vec4(pow(color, vec3(1.0 / 2.2)), 1.0);
+  if (uShadows > 0.5 && inMap) lit = mix(1.0, texture(uShadowMap, vec3(coord.xy, coord.z - 0.0015)), uShadowIntensity);
+  vec3 color = uDirect * lit + environmentIrradiance(uNormal) * uDiffuseColor;
+  outColor = vec4(outputColor(color), 1.0);
 }
 `;

@@ -12,6 +12,9 @@ const ELEMENT_ATTRIBUTES: Record<string, string> = {
   masking: 'masking', recursion: 'recursion', shadows: 'shadows', 'shadow-map-size': 'shadowMapSize',
   paused: 'paused', time: 'time', 'camera-orbit': 'cameraOrbit', 'camera-target': 'cameraTarget',
   'camera-controls': 'cameraControls', preset: 'preset', alt: 'alt',
+  background: 'background', exposure: 'exposure', 'environment-intensity': 'environmentIntensity',
+  'sun-intensity': 'sunIntensity', 'sun-color': 'sunColor', 'sun-direction': 'sunDirection',
+  'shadow-intensity': 'shadowIntensity',
 };
 const MIRROR_ATTRIBUTES = ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel', 'shape', 'points'];
 const PER_ATTRIBUTE = 18;

@@ -49,7 +49,7 @@ async function attachFrame(page: Page, testInfo: TestInfo, name: string): Promis
 // seen from x = -0.9 looking down the corridor along +x (mirrors.spec.ts has the same set-up).
 const CORRIDOR_ORBIT: [number, number, number] = [270, 0, 0.9];
 function corridor(target: readonly number[] = [0, 0, 0]): string {
-  return `paused preset="none" plane="-1 0 0 1" size="8 4" shadows="off" camera-target="${target.join(' ')}" camera-orbit="${CORRIDOR_ORBIT.join(' ')}"`;
+  return `background="#202020" paused preset="none" plane="-1 0 0 1" size="8 4" shadows="off" camera-target="${target.join(' ')}" camera-orbit="${CORRIDOR_ORBIT.join(' ')}"`;
 }
 
 test.describe('method invariants', () => {
@@ -135,7 +135,7 @@ test.describe('method invariants', () => {
       page,
       `paused preset="none" plane="0 0 1 3" size="8 4" center="0 2 -3" up="0 1 0" alpha="0" shadows="off" camera-target="${target.join(' ')}" camera-orbit="${orbit.join(' ')}"`,
     );
-    await addShape(page, 'Box', { position: [0, -0.05, 0], scale: [8, 0.1, 6], color: '#b0b0b0', specular: '#000000' });
+    await addShape(page, 'Box', { position: [0, -0.05, 0], scale: [8, 0.1, 6], color: '#b0b0b0', roughness: 1 });
     await addShape(page, 'Box', { position: [0, boxY, 0], scale: [0.8, 0.8, 0.8], color: '#4060ff' });
     const off = await readPixels(page);
     await setAttributes(page, { shadows: null });
@@ -162,7 +162,7 @@ test.describe('method invariants', () => {
       `${corridor(target)} alpha="0" recursion="3"`,
       '<mirror-surface plane="1 0 0 1" size="8 4" alpha="0"></mirror-surface>',
     );
-    await addShape(page, 'Box', { position: box, scale: [2 * half, 2 * half, 2 * half], color: '#d08040', specular: '#000000' });
+    await addShape(page, 'Box', { position: box, scale: [2 * half, 2 * half, 2 * half], color: '#d08040', roughness: 1 });
     const nested = await readPixels(page);
     await attachFrame(page, testInfo, 'nested');
     const images = [1, 2, 3].map((k) => pixelAt(nested, ...projector.project([box[0] + 2 * k - half, box[1], box[2]])));
@@ -191,7 +191,8 @@ test.describe('method invariants', () => {
     const orbit: [number, number, number] = [30, 25, 9];
     const projector = new ScreenProjector(orbit);
     const corners = [[-4, 0, 4], [4, 0, 4], [4, 0, -4], [-4, 0, -4]] as const;
-    await mountElement(page, `paused time="1" alpha="0" camera-orbit="${orbit.join(' ')}"`);
+    // Over an opaque background: the blend is checked against colours, not transparency.
+    await mountElement(page, `background="#202020" paused time="1" alpha="0" camera-orbit="${orbit.join(' ')}"`);
     const reflection = await readPixels(page);
     await setAttributes(page, { alpha: '1' });
     const surface = await readPixels(page);
@@ -234,7 +235,9 @@ test.describe('method invariants', () => {
     ] as const;
     await mountElement(
       page,
-      `paused preset="none" masking="none" plane="1 0 0 -2" size="6 4" center="2 1 0" up="0 1 0" alpha="0" shadows="off" camera-target="${target.join(' ')}" camera-orbit="${orbit.join(' ')}"`,
+      // The sun only: the studio environment is not mirror-symmetric, so a twin mirrored by hand
+      // would need the environment mirrored too (the reflection pass mirrors it for its light).
+      `background="#202020" environment-intensity="0" paused preset="none" masking="none" plane="1 0 0 -2" size="6 4" center="2 1 0" up="0 1 0" alpha="0" shadows="off" camera-target="${target.join(' ')}" camera-orbit="${orbit.join(' ')}"`,
     );
     await page.evaluate((boxes) => {
       const { Box } = window.planarMirror;
@@ -250,17 +253,12 @@ test.describe('method invariants', () => {
     await setAttributes(page, { plane: '-1 0 0 2' });
     const reflected = await readPixels(page);
     await attachFrame(page, testInfo, 'reflected');
-    await setAttributes(page, { plane: '1 0 0 -2' });
+    // The sun reflected through x = 2 with the boxes: (3, 8, 4) towards it becomes (-3, 8, 4).
+    await setAttributes(page, { plane: '1 0 0 -2', 'sun-direction': '-3 8 4' });
     await page.evaluate(() => {
-      const element = document.querySelector('planar-mirror') as unknown as {
-        renderer: { light: { position: Float32Array; target: Float32Array } };
-      };
       const { boxes } = window as unknown as { boxes: { real: { visible: boolean }[]; twins: { visible: boolean }[] } };
       for (const box of boxes.real) box.visible = false;
       for (const box of boxes.twins) box.visible = true;
-      const light = element.renderer.light;
-      light.position.set([4 - light.position[0], light.position[1], light.position[2]]);
-      light.target.set([4 - light.target[0], light.target[1], light.target[2]]);
     });
     const twin = await readPixels(page);
     await attachFrame(page, testInfo, 'twin');

@@ -207,7 +207,7 @@ test.describe('mirror shapes', () => {
     const [squareA, squareB, squareDeep] = [square(1, 0.5), square(3, 0.6), square(5, 0.5)];
     await mountElement(
       page,
-      `paused preset="none" plane="-1 0 0 1" size="1 1" shape="ellipse" alpha="0.3" shadows="off" camera-target="0 0 0" camera-orbit="${orbit.join(' ')}" recursion="2"`,
+      `background="#202020" paused preset="none" plane="-1 0 0 1" size="1 1" shape="ellipse" alpha="0.3" shadows="off" camera-target="0 0 0" camera-orbit="${orbit.join(' ')}" recursion="2"`,
       '<mirror-surface plane="1 0 0 1" size="1.2 1.2" shape="ellipse" alpha="0.3"></mirror-surface>',
     );
     const pixels = await readPixels(page);

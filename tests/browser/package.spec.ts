@@ -33,6 +33,13 @@ const ELEMENT_ATTRIBUTES = [
   'camera-controls',
   'preset',
   'alt',
+  'background',
+  'exposure',
+  'environment-intensity',
+  'sun-intensity',
+  'sun-color',
+  'sun-direction',
+  'shadow-intensity',
 ];
 
 let work = '';
@@ -240,7 +247,7 @@ test.describe('the no-build bundle in a plain HTML page', () => {
   <head><meta charset="utf-8"><link rel="icon" href="data:,"><title>bundle</title></head>
   <body style="margin:0">
     ${scripts}
-    <planar-mirror paused time="1" style="width:160px;height:120px"></planar-mirror>
+    <planar-mirror paused time="1" background="#202020" style="width:160px;height:120px"></planar-mirror>
     <script>
       // Before the module scripts run: the element's first load event is not missed.
       document.querySelector('planar-mirror').addEventListener('load', () => { window.planarMirrorLoaded = true; });

@@ -16,7 +16,8 @@ for (const [name, attributes] of STAGES) {
   test(`reference image: ${name}`, async ({ page }) => {
     await openBlankPage(page);
     // t = 4.4: the teapot is low, its base below the floor, so clipping has something to remove.
-    await mountElement(page, `paused time="4.4" camera-orbit="30 14 8" ${attributes}`);
+    // On the seed's dark background, where the mirror's 40% grey surface and edges show.
+    await mountElement(page, `paused time="4.4" camera-orbit="30 14 8" background="#202020" ${attributes}`);
     await expect(page.locator('planar-mirror')).toHaveScreenshot(`${name}.png`, {
       maxDiffPixelRatio: 0.02,
       threshold: 0.25,

@@ -56,7 +56,10 @@ test.describe('context loss', () => {
     const after = await readPixels(page);
     const objects = (await gpuObjects(page))!;
     expect(objects.live, 'the same GPU objects, rebuilt on the new context').toBe(liveBefore);
-    expect(objects.created, 'counted from the restore').toBe(objects.live);
+    // Counted from the restore: all that was deleted since are the environment's 4 set-up
+    // temporaries (the studio and prefilter programs, their framebuffer and the source cube).
+    expect(objects.deleted, 'deleted since the restore').toBe(4);
+    expect(objects.created, 'created since the restore').toBe(objects.live + 4);
     expect(meanDifference(before, after), 'the image after the restore').toBeLessThan(1);
     expect(await page.evaluate(() => window.planarMirror.PlanarMirrorElement.debug()!.gl.getError())).toBe(0);
     expect(problems).toEqual([]);

@@ -15,7 +15,7 @@ import {
 // The depth range follows the scene (src/math/depth-range.ts): the scene stays drawn from far
 // away (the far plane was fixed at 100), close up, and in reflections that lie far out.
 
-/** Not the clear colour (#202020): something was drawn there. */
+/** Not the clear colour (#202020, set on every element here): something was drawn there. */
 const drawn = ([r, g, b]: [number, number, number]) => Math.max(Math.abs(r - 32), Math.abs(g - 32), Math.abs(b - 32)) > 6;
 const FLOOR = [[-4, 0, 4], [4, 0, 4], [4, 0, -4], [-4, 0, -4]] as const;
 
@@ -36,7 +36,7 @@ test.describe('view depth range', () => {
   test('camera-orbit="30 25 150": the teapot and the floor are drawn', async ({ page }) => {
     const orbit: [number, number, number] = [30, 25, 150];
     const projector = new ScreenProjector(orbit);
-    await mountElement(page, `paused time="1.5" shadows="off" camera-orbit="${orbit.join(' ')}"`);
+    await mountElement(page, `background="#202020" paused time="1.5" shadows="off" camera-orbit="${orbit.join(' ')}"`);
     const pixels = await readPixels(page);
     const onFloor = countPixels(pixels, drawn, (x, y) => projector.insidePolygon(FLOOR, x, y));
     const floorArea = countPixels(pixels, () => true, (x, y) => projector.insidePolygon(FLOOR, x, y));
@@ -48,7 +48,7 @@ test.describe('view depth range', () => {
   });
 
   test('camera-orbit="30 25 1.5": close up, the teapot fills the view and nothing is cut away', async ({ page }) => {
-    await mountElement(page, 'paused time="1.5" shadows="off" camera-orbit="30 25 1.5"');
+    await mountElement(page, 'background="#202020" paused time="1.5" shadows="off" camera-orbit="30 25 1.5"');
     const pixels = await readPixels(page);
     // The eye is about 0.1 units off the body: a near plane past that opens a hole in it (the
     // fixed near plane, 0.1, showed the floor and the background through half of the view).
@@ -59,7 +59,7 @@ test.describe('view depth range', () => {
   });
 
   test('zooming out with 20 wheel notches (camera-controls) keeps the scene drawn', async ({ page }) => {
-    await mountElement(page, 'paused time="1.5" shadows="off" camera-controls');
+    await mountElement(page, 'background="#202020" paused time="1.5" shadows="off" camera-controls');
     await page.mouse.move(WIDTH / 2, HEIGHT / 2);
     for (let i = 0; i < 20; i++) await page.mouse.wheel(0, 100);
     const distance = await page.evaluate(() => document.querySelector('planar-mirror')!.cameraOrbit[2]);
@@ -94,7 +94,7 @@ test.describe('view depth range', () => {
   });
 
   test('huge mirrors: 1e4 is drawn right; 1e6 and 1e9 are refused with a warning, the frame kept right', async ({ page }) => {
-    await mountElement(page, 'paused time="1.5" shadows="off"');
+    await mountElement(page, 'background="#202020" paused time="1.5" shadows="off"');
     const small = countPixels(await readPixels(page), isWarm);
     const result = await page.evaluate(() => {
       const element = document.querySelector('planar-mirror')!;

@@ -53,7 +53,12 @@ describe('object options and transforms', () => {
       [{ scale: [1, 1] }, /scale must be three numbers/],
       [{ opacity: 5 }, /opacity must be a number from 0 to 1, got 5/],
       [{ opacity: Number.NaN }, /opacity must be a number from 0 to 1, got NaN/],
-      [{ shininess: -1 }, /shininess/],
+      [{ shininess: 60 }, /shininess is not an option any more: .*use roughness/],
+      [{ specular: '#444444' }, /specular is not an option any more: .*use metalness/],
+      [{ metalness: 1.5 }, /metalness must be a number from 0 to 1, got 1.5/],
+      [{ roughness: -0.1 }, /roughness must be a number from 0 to 1, got -0.1/],
+      [{ roughness: Number.NaN }, /roughness must be a number from 0 to 1, got NaN/],
+      [{ emissive: 3 }, /emissive must be/],
       [{ visible: 'no' }, /visible must be true or false/],
       [{ color: 5 }, /color must be/],
     ];

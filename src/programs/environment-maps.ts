@@ -1,0 +1,139 @@
+import type { GLDevice } from '../gl/gl-device.js';
+import type { GpuResource } from '../gl/gpu-cache.js';
+import { Program } from '../gl/program.js';
+import { environmentBRDFTable } from '../math/brdf.js';
+import { renderState } from '../gl/render-state.js';
+import { FULLSCREEN_VERTEX, PREFILTER_FRAGMENT, STUDIO_FRAGMENT } from '../shaders/environment-shaders.js';
+
+/** Face size of the cube the studio is drawn into before prefiltering (mips down to 1). */
+export const ENVIRONMENT_SOURCE_SIZE = 128;
+/** Face size of the prefiltered cube's sharpest level. */
+export const ENVIRONMENT_SIZE = 64;
+/** Prefiltered levels: 64² (roughness 0) down to 4² (roughness 1). */
+export const ENVIRONMENT_LEVELS = 5;
+/** The split sum's table: 32 x 32 (n·v, roughness) pairs of 128 samples. */
+export const BRDF_TABLE_SIZE = 32;
+const BRDF_TABLE_SAMPLES = 128;
+
+/** The set-up passes' state: full-screen triangles, no depth, no culling, no blending. */
+const ENVIRONMENT_PASS = renderState({ depthTest: false, depthWrite: false, cullBackFaces: false });
+
+/** The texture units the lit and panel programs read the image-based light from. */
+export const ENVIRONMENT_UNIT = 2;
+export const BRDF_TABLE_UNIT = 3;
+
+/**
+ * The image-based light of a context (one, from its GPU cache): the built-in neutral studio,
+ * prefiltered on the GPU into a cube whose mip k is the GGX lobe of roughness k / maxLod (as
+ * three.js's PMREM does), and the split sum's BRDF table. Made once per context, in about
+ * 0.4 M texture reads; rebuilt with the context after a loss. Float (RGBA16F) targets where
+ * EXT_color_buffer_float allows, so the studio's panels keep their brightness; else RGBA8
+ * (values clamped at 1: highlights dimmer, nothing else changes).
+ */
+export class EnvironmentMaps implements GpuResource {
+  /** The prefiltered cube. */
+  readonly environment: WebGLTexture;
+  readonly brdfTable: WebGLTexture;
+  readonly maxLod = ENVIRONMENT_LEVELS - 1;
+  /** Whether the cubes hold half floats (false: 8-bit, clamped). */
+  readonly highDynamicRange: boolean;
+  private disposed = false;
+
+  constructor(private readonly device: GLDevice) {
+    const gl = device.gl;
+    this.highDynamicRange = gl.getExtension('EXT_color_buffer_float') !== null;
+    this.brdfTable = this.createBRDFTable();
+    const framebuffer = device.resources.track(gl.createFramebuffer(), 'the environment framebuffer');
+    const source = this.createCube(ENVIRONMENT_SOURCE_SIZE, Math.log2(ENVIRONMENT_SOURCE_SIZE) + 1);
+    this.environment = this.createCube(ENVIRONMENT_SIZE, ENVIRONMENT_LEVELS);
+    const studio = new Program(device, 'studio environment', FULLSCREEN_VERTEX, STUDIO_FRAGMENT);
+    const prefilter = new Program(device, 'environment prefilter', FULLSCREEN_VERTEX, PREFILTER_FRAGMENT);
+    try {
+      const state = device.state;
+      state.bindFramebuffer(framebuffer);
+      state.disableScissor();
+      state.apply(ENVIRONMENT_PASS);
+      state.bindVertexArray(null);
+      this.drawFaces(studio, source, ENVIRONMENT_SOURCE_SIZE, 0, () => {});
+      state.bindTexture(0, gl.TEXTURE_CUBE_MAP, source);
+      gl.generateMipmap(gl.TEXTURE_CUBE_MAP);
+      prefilter.use();
+      gl.uniform1i(prefilter.uniform('uSource'), 0);
+      gl.uniform1f(prefilter.uniform('uSourceSize'), ENVIRONMENT_SOURCE_SIZE);
+      for (let level = 0; level < ENVIRONMENT_LEVELS; level++) {
+        const roughness = level / this.maxLod;
+        this.drawFaces(prefilter, this.environment, ENVIRONMENT_SIZE >> level, level, () => {
+          gl.uniform1f(prefilter.uniform('uRoughness'), roughness);
+        });
+      }
+      state.bindFramebuffer(null);
+    } finally {
+      studio.dispose();
+      prefilter.dispose();
+      device.state.forget(framebuffer);
+      gl.deleteFramebuffer(framebuffer);
+      device.resources.release();
+      device.state.forget(source);
+      gl.deleteTexture(source);
+      device.resources.release();
+    }
+  }
+
+  /** Binds the cube and the table to their units (through the state cache: cheap when bound). */
+  bind(): void {
+    const gl = this.device.gl;
+    this.device.state.bindTexture(ENVIRONMENT_UNIT, gl.TEXTURE_CUBE_MAP, this.environment);
+    this.device.state.bindTexture(BRDF_TABLE_UNIT, gl.TEXTURE_2D, this.brdfTable);
+  }
+
+  /** Deletes both textures; safe to call twice. */
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    const gl = this.device.gl;
+    for (const texture of [this.environment, this.brdfTable]) {
+      this.device.state.forget(texture);
+      gl.deleteTexture(texture);
+      this.device.resources.release();
+    }
+  }
+
+  /** Draws `program` into the six faces of `cube` at `level` (`size` texels a side). */
+  private drawFaces(program: Program, cube: WebGLTexture, size: number, level: number, setUniforms: () => void): void {
+    const gl = this.device.gl;
+    program.use();
+    setUniforms();
+    gl.uniform1f(program.uniform('uFaceSize'), size);
+    this.device.state.setViewport(0, 0, size, size);
+    for (let face = 0; face < 6; face++) {
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_CUBE_MAP_POSITIVE_X + face, cube, level);
+      gl.uniform1i(program.uniform('uFace'), face);
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
+  }
+
+  private createCube(size: number, levels: number): WebGLTexture {
+    const gl = this.device.gl;
+    const texture = this.device.resources.track(gl.createTexture(), 'an environment cube map');
+    this.device.state.bindTexture(0, gl.TEXTURE_CUBE_MAP, texture);
+    gl.texStorage2D(gl.TEXTURE_CUBE_MAP, levels, this.highDynamicRange ? gl.RGBA16F : gl.RGBA8, size, size);
+    gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
+    gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    return texture;
+  }
+
+  private createBRDFTable(): WebGLTexture {
+    const gl = this.device.gl;
+    const texture = this.device.resources.track(gl.createTexture(), 'the environment BRDF table');
+    this.device.state.bindTexture(0, gl.TEXTURE_2D, texture);
+    const table = environmentBRDFTable(BRDF_TABLE_SIZE, BRDF_TABLE_SAMPLES);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RG16F, BRDF_TABLE_SIZE, BRDF_TABLE_SIZE, 0, gl.RG, gl.FLOAT, table);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    return texture;
+  }
+}

@@ -1,0 +1,50 @@
+import { mat3, mat4, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
+import type { GLDevice } from '../gl/gl-device.js';
+import { Program } from '../gl/program.js';
+import type { LightingSettings } from '../scene/lighting.js';
+import { SKY_FRAGMENT, SKY_VERTEX } from '../shaders/sky-shader.js';
+import { ENVIRONMENT_UNIT, EnvironmentMaps } from './environment-maps.js';
+
+const renderedFromClip = mat4.create();
+const worldFromRendered = mat3.create();
+
+/** The environment as the background (background="environment"), one per device. */
+export class SkyProgram {
+  private readonly program: Program;
+  private readonly environment: EnvironmentMaps;
+
+  constructor(private readonly device: GLDevice) {
+    this.environment = device.cache.shared(EnvironmentMaps);
+    const p = (this.program = new Program(device, 'sky', SKY_VERTEX, SKY_FRAGMENT));
+    p.use();
+    device.gl.uniform1i(p.uniform('uEnvironment'), ENVIRONMENT_UNIT);
+  }
+
+  /**
+   * Draws the sky over the whole viewport at the far plane, with the render state applied (the
+   * depth test keeps it behind what was drawn, the stencil inside the pass's mirror).
+   */
+  draw(viewProjection: ReadonlyMat4, reflection: ReadonlyMat4, cameraPosition: ReadonlyVec3, lighting: LightingSettings): void {
+    const gl = this.device.gl;
+    const p = this.program;
+    p.use();
+    mat4.invert(renderedFromClip, viewProjection);
+    mat3.fromMat4(worldFromRendered, reflection);
+    mat3.transpose(worldFromRendered, worldFromRendered);
+    gl.uniformMatrix4fv(p.uniform('uRenderedFromClip'), false, renderedFromClip);
+    gl.uniformMatrix3fv(p.uniform('uWorldFromRendered'), false, worldFromRendered);
+    gl.uniform3fv(p.uniform('uCameraPosition'), cameraPosition);
+    gl.uniform1f(p.uniform('uEnvironmentIntensity'), lighting.environmentIntensity);
+    gl.uniform1f(p.uniform('uExposure'), lighting.exposure);
+    // A touch of blur: the sharpest level is 64² a face, softer blurred than aliased.
+    gl.uniform1f(p.uniform('uBlur'), 0.5);
+    this.environment.bind();
+    this.device.state.bindVertexArray(null);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+  }
+
+  /** Deletes the program; safe to call twice. */
+  dispose(): void {
+    this.program.dispose();
+  }
+}

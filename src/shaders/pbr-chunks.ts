@@ -1,0 +1,81 @@
+// GLSL shared by the lit and panel shaders: the glTF metallic-roughness BRDF (appendix B of the
+// glTF 2.0 specification; the same terms as src/math/brdf.ts, which the unit tests check), the
+// image-based light's lookups and the output transform (exposure, Khronos PBR Neutral, sRGB).
+
+export const BRDF_CHUNK = /* glsl */ `
+const float PI = 3.14159265359;
+const float MIN_ALPHA = 0.002;
+
+// GGX normal distribution.
+float distributionGGX(float nDotH, float alpha) {
+  float a2 = alpha * alpha;
+  float f = nDotH * nDotH * (a2 - 1.0) + 1.0;
+  return a2 / (PI * f * f);
+}
+
+// Height-correlated Smith visibility, G / (4 n.l n.v).
+float visibilitySmithGGX(float nDotL, float nDotV, float alpha) {
+  float a2 = alpha * alpha;
+  float ggxV = nDotL * sqrt(nDotV * nDotV * (1.0 - a2) + a2);
+  float ggxL = nDotV * sqrt(nDotL * nDotL * (1.0 - a2) + a2);
+  float sum = ggxV + ggxL;
+  return sum > 0.0 ? 0.5 / sum : 0.0;
+}
+
+vec3 fresnelSchlick(vec3 f0, float vDotH) {
+  float m = clamp(1.0 - vDotH, 0.0, 1.0);
+  float m2 = m * m;
+  return f0 + (1.0 - f0) * (m2 * m2 * m);
+}
+`;
+
+export const OUTPUT_CHUNK = /* glsl */ `
+uniform float uExposure;
+
+// Khronos PBR Neutral: colours below 0.76 pass (less a small toe), brighter ones roll off to white.
+vec3 toneMapPBRNeutral(vec3 color) {
+  const float startCompression = 0.8 - 0.04;
+  const float desaturation = 0.15;
+  float x = min(color.r, min(color.g, color.b));
+  float offset = x < 0.08 ? x - 6.25 * x * x : 0.04;
+  color -= offset;
+  float peak = max(color.r, max(color.g, color.b));
+  if (peak < startCompression) return color;
+  const float d = 1.0 - startCompression;
+  float newPeak = 1.0 - d * d / (peak + d - startCompression);
+  color *= newPeak / peak;
+  float g = 1.0 - 1.0 / (desaturation * (peak - newPeak) + 1.0);
+  return mix(color, vec3(newPeak), g);
+}
+
+vec3 linearToSRGB(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+
+// Linear scene colour to what the canvas holds: exposed, tone mapped, sRGB encoded.
+vec3 outputColor(vec3 linear) {
+  return linearToSRGB(toneMapPBRNeutral(linear * uExposure));
+}
+`;
+
+export const ENVIRONMENT_CHUNK = /* glsl */ `
+// The prefiltered environment: mip level k holds the GGX lobe of roughness k / uEnvironmentMaxLod.
+uniform samplerCube uEnvironment;
+uniform float uEnvironmentMaxLod;
+uniform float uEnvironmentIntensity;
+// World from rendered space: the transposed linear part of the reflection product (orthogonal),
+// so a reflected pass looks the environment up where the mirror sends the ray.
+uniform mat3 uWorldFromRendered;
+
+vec3 environmentRadiance(vec3 renderedDirection, float roughness) {
+  vec3 d = uWorldFromRendered * renderedDirection;
+  return textureLod(uEnvironment, d, roughness * uEnvironmentMaxLod).rgb * uEnvironmentIntensity;
+}
+
+// Diffuse light from the environment: its roughest level, a cosine-like average of the sphere
+// (as three.js reads its PMREM for irradiance).
+vec3 environmentIrradiance(vec3 renderedNormal) {
+  return environmentRadiance(renderedNormal, 1.0);
+}
+`;
