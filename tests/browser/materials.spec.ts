@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { mountElement, openBlankPage, readPixels, WIDTH, HEIGHT, type Pixels } from './helpers/element-page';
+import { mountElement, openBlankPage, readPixels, ScreenProjector, WIDTH, HEIGHT, type Pixels } from './helpers/element-page';
 
 // Physically based materials (#10): metallic-roughness under the built-in studio environment
 // and the sun, the look attributes (background, exposure, sun, shadow and environment
@@ -141,4 +141,38 @@ test('background takes any CSS colour; bad look values warn, fire error and keep
   expect(result.kept.sunDirection.map((v) => Math.round(v * 1000) / 1000)).toEqual([0.318, 0.848, 0.424]);
   expect(result.restored).toBe('transparent');
   expect(problems.filter((p) => !p.startsWith('console.'))).toEqual([]);
+});
+
+test('background="environment" draws the studio behind everything, and the floor mirror reflects it', async ({ page }) => {
+  const problems = await openBlankPage(page);
+  // Looking down at a perfect floor mirror (alpha 0) with nothing on it: every pixel of the
+  // floor shows the reflected sky, every other pixel the sky itself.
+  const frame = async (background: string) => {
+    await mountElement(page, `paused preset="none" alpha="0" shadows="off" camera-orbit="0 40 6" camera-target="0 0 0" background="${background}"`);
+    return readPixels(page);
+  };
+  const sky = await frame('environment');
+  const black = await frame('#000000');
+  let opaque = 0;
+  let lit = 0;
+  for (let i = 0; i < sky.data.length; i += 4) {
+    if (sky.data[i + 3] === 255) opaque++;
+    if (luminance(sky, i) > 10) lit++;
+  }
+  const pixels = sky.data.length / 4;
+  expect(opaque, 'opaque pixels with the sky').toBe(pixels);
+  expect(lit, 'pixels brighter than black: the room and its panels').toBeGreaterThan(pixels * 0.9);
+  // Points on the (empty, perfect) floor mirror: black over a black background, the mirrored
+  // sky with the environment.
+  const projector = new ScreenProjector([0, 40, 6], [0, 0, 0]);
+  for (const point of [[0, 0, 2], [-2, 0, 0], [2, 0, -2]] as [number, number, number][]) {
+    const [x, y] = projector.project(point);
+    const i = (Math.round(y) * sky.width + Math.round(x)) * 4;
+    expect(luminance(black, i), `floor at ${point} over black`).toBeLessThan(2);
+    expect(luminance(sky, i), `floor at ${point} with the sky`).toBeGreaterThan(10);
+  }
+  const distinct = new Set<number>();
+  for (let i = 0; i < sky.data.length; i += 4) distinct.add(Math.round(luminance(sky, i) / 8));
+  expect(distinct.size, 'luminance levels (a room, not a flat colour)').toBeGreaterThan(6);
+  expect(problems).toEqual([]);
 });
