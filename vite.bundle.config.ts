@@ -1,11 +1,14 @@
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
+import { glslMinify } from './scripts/glsl-minify.ts';
 
 // The no-build embed: ONE minified ES module with lit and gl-matrix inside, for a plain
 // <script type="module" src=".../planar-mirror.bundle.js">. It joins tsc's output in dist/
 // (the npm build keeps lit and gl-matrix as dependencies), so dist/ is not emptied here.
 export default defineConfig({
   publicDir: false,
+  // The shaders' comments explain the method in the source; the bundle need not carry them.
+  plugins: [glslMinify()],
   build: {
     target: 'es2022',
     outDir: 'dist',
