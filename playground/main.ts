@@ -3,6 +3,7 @@ import type { PlanarMirrorElement } from '../src/index';
 import { applyAttribute } from './apply-attribute';
 import { AttributeControls } from './attribute-controls';
 import { Demos } from './demos';
+import { MaterialControls } from './material-controls';
 import { PolygonEditor } from './polygon-editor';
 import { copyText, elementSnippet } from './snippet';
 import { StageSelector } from './stage-selector';
@@ -26,8 +27,9 @@ for (const attribute of Array.from(element.attributes)) initialAttributes[attrib
 
 const snippetCode = byId<HTMLElement>('snippet-code');
 let demos: Demos | null = null;
+let material: MaterialControls | null = null;
 const refreshSnippet = (): void => {
-  snippetCode.textContent = elementSnippet(element, demos?.notes ?? []);
+  snippetCode.textContent = elementSnippet(element, [...(demos?.notes ?? []), ...(material?.notes ?? [])]);
 };
 
 /** Applies one attribute; a rejected value is shown by the status line (the element's error event). */
@@ -71,7 +73,16 @@ byId('demo-corridor').addEventListener('click', () => demos?.infiniteCorridor())
 byId('demo-shapes').addEventListener('click', () => demos?.shapedMirrors());
 byId('demo-objects').addEventListener('click', () => demos?.customObjects());
 byId('demo-obj').addEventListener('click', () => void demos?.objModel());
-byId('demo-reset').addEventListener('click', () => demos?.reset());
+byId('demo-reset').addEventListener('click', () => {
+  demos?.reset();
+  material?.reset();
+});
+
+material = new MaterialControls(
+  element,
+  { color: byId('material-color'), metalness: byId('material-metalness'), roughness: byId('material-roughness') },
+  refreshSnippet,
+);
 
 // Dragging the camera changes the orbit inside the element: write it back to the attribute so
 // that the sliders and the snippet follow.

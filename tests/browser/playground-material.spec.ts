@@ -1,0 +1,44 @@
+import { expect, test } from '@playwright/test';
+import { readPixels, type Pixels } from './helpers/element-page';
+import { openPlayground } from './helpers/playground-page';
+
+// The playground's Material card edits the teapot's metallic-roughness material live, and the
+// snippet says how to do the same from script.
+
+function meanRGB(pixels: Pixels): number[] {
+  const sum = [0, 0, 0];
+  for (let i = 0; i < pixels.data.length; i += 4) for (let c = 0; c < 3; c++) sum[c] += pixels.data[i + c];
+  return sum.map((v) => v / (pixels.data.length / 4));
+}
+
+test('the Material card turns the teapot into chrome, says so in the snippet, and Reset restores it', async ({ page }) => {
+  const problems = await openPlayground(page, 200, 150);
+  const glaze = meanRGB(await readPixels(page));
+  await page.evaluate(() => {
+    const set = (id: string, value: string) => {
+      const input = document.getElementById(id) as HTMLInputElement;
+      input.value = value;
+      input.dispatchEvent(new Event('input'));
+    };
+    set('material-color', '#e0e0e0');
+    set('material-metalness', '1');
+    set('material-roughness', '0.1');
+  });
+  const chrome = meanRGB(await readPixels(page));
+  const snippet = await page.locator('#snippet-code').textContent();
+  // The warm glaze (red well above blue) becomes a neutral metal.
+  expect(glaze[0] - glaze[2], `glaze mean ${glaze.map(Math.round)}`).toBeGreaterThan(8);
+  expect(Math.abs(chrome[0] - chrome[2]), `chrome mean ${chrome.map(Math.round)}`).toBeLessThan(glaze[0] - glaze[2] - 4);
+  expect(snippet).toContain("teapot.setColor('#e0e0e0'); teapot.material.metalness = 1; teapot.material.roughness = 0.1;");
+  // Reset (which also restores the page's attributes, the running clock included) gives the
+  // teapot its own material back.
+  await page.locator('#demo-reset').click();
+  const material = await page.evaluate(() => {
+    const teapot = document.querySelector('planar-mirror')!.scene.objects[0] as unknown as { material: { metalness: number; roughness: number; color: ArrayLike<number> } };
+    return { metalness: teapot.material.metalness, roughness: teapot.material.roughness, red: Math.round(teapot.material.color[0] * 1000) };
+  });
+  // #c8a060's red, 200/255, is 0.578 in linear light.
+  expect(material).toEqual({ metalness: 0, roughness: 0.35, red: 578 });
+  expect(await page.locator('#snippet-code').textContent()).not.toContain('metalness');
+  expect(problems).toEqual([]);
+});
