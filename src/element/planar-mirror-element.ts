@@ -19,6 +19,7 @@ import {
   parseVector3,
 } from '../text/attribute-parsers.js';
 import { CameraControls, type Orbit } from './camera-controls.js';
+import { EnvironmentAttribute } from './environment-attribute.js';
 import { checkDrawFrames, MAX_TIME } from './draw-frames.js';
 import { FrameGuard } from './frame-guard.js';
 import { applyLookAttribute, DEFAULT_BACKGROUND, defaultLook, isLookAttribute, LOOK_ATTRIBUTES, type LookAttribute, type SceneLook } from './look-attributes.js';
@@ -46,6 +47,7 @@ const ELEMENT_ATTRIBUTES = [
   'camera-controls',
   'preset',
   'alt',
+  'environment-image',
 ] as const;
 type ElementAttribute = (typeof ELEMENT_ATTRIBUTES)[number];
 
@@ -100,6 +102,7 @@ const DEFAULT_ORBIT: Orbit = Object.freeze({ azimuth: 30, elevation: 25, distanc
  * @attr {string} [background=transparent] - transparent (the page shows through), environment (the studio drawn as the sky, in mirrors too) or any CSS colour.
  * @attr {number} [exposure=1] - Scales the light before tone mapping (Khronos PBR Neutral), 0..100.
  * @attr {number} [environment-intensity=1] - Scales the environment's light (the built-in studio), 0..100.
+ * @attr {string} environment-image - The URL of an equirectangular image (.hdr, PNG, JPEG; at most 4096 x 2048) to light the scene with instead of the studio; shared by every element on the page, the last one set wins.
  * @attr {number} [sun-intensity=4] - The sun's irradiance, 0..1000 (a white matte surface facing it shows intensity / π of its colour).
  * @attr {string} [sun-color=white] - The sun's colour, any CSS colour (its alpha is ignored).
  * @attr {string} [sun-direction=3 8 4] - The direction x y z towards the sun (not zero); it casts the shadows.
@@ -170,6 +173,7 @@ export class PlanarMirrorElement extends LitElement {
   private presetValue: ScenePreset = 'teapot';
   private altValue = 'A 3D scene with a mirror';
   private readonly presetObjects = [new BobbingTeapot()];
+  private readonly environmentLight = new EnvironmentAttribute(this, () => this.requestRender());
 
   private canvas: HTMLCanvasElement | null = null;
   /** The element's canvas shows frames drawn on the page's shared WebGL context. */
@@ -407,6 +411,14 @@ export class PlanarMirrorElement extends LitElement {
     this.setFromProperty('shadow-intensity', value);
   }
 
+  /** The URL of the environment image in use, or null for the studio (a load in progress or failed leaves it). */
+  get environmentImage(): string | null {
+    return this.environmentLight.url;
+  }
+  set environmentImage(value: string | null | undefined) {
+    this.setFromProperty('environment-image', value);
+  }
+
   /** The point the camera orbits and looks at. */
   get cameraTarget(): [number, number, number] {
     return [...this.target];
@@ -627,6 +639,9 @@ export class PlanarMirrorElement extends LitElement {
         this.altValue = text ?? 'A 3D scene with a mirror';
         this.requestUpdate();
         return;
+      case 'environment-image':
+        this.environmentLight.set(text);
+        return;
     }
   }
 
@@ -692,6 +707,7 @@ export class PlanarMirrorElement extends LitElement {
         reportError(this, { type: 'context-lost', message: CONTEXT_LOST_MESSAGE });
       } else {
         this.renderer = new Renderer(shared.device.gl, this.scene);
+        this.environmentLight.renew();
       }
     } catch (error) {
       this.failed = error instanceof WebGLUnavailableError;
@@ -777,6 +793,7 @@ export class PlanarMirrorElement extends LitElement {
     settings.shadows = this.shadowsValue;
     settings.shadowMapSize = this.shadowMapSizeValue;
     copyLook(renderer, this.look);
+    this.environmentLight.apply(shared.device);
     const camera = renderer.camera;
     camera.azimuth = this.orbit.azimuth;
     camera.elevation = this.orbit.elevation;
@@ -849,6 +866,7 @@ export class PlanarMirrorElement extends LitElement {
     if (!this.shared || this.renderer) return;
     try {
       this.renderer = new Renderer(this.shared.device.gl, this.scene);
+      this.environmentLight.renew();
     } catch (error) {
       reportError(this, { type: 'render', message: messageOf(error) });
       return;

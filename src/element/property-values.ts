@@ -40,6 +40,7 @@ const CONVERTERS: Readonly<Record<string, Converter>> = {
   'sun-color': stringValueText,
   exposure: numberValueText,
   'environment-intensity': numberValueText,
+  'environment-image': stringValueText,
   'sun-intensity': numberValueText,
   'shadow-intensity': numberValueText,
   'sun-direction': list(3),

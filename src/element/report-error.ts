@@ -3,8 +3,8 @@ import { clipText, quoteText } from '../text/quote-text.js';
 
 /** What an `error` event carries in its `detail`. */
 export interface PlanarMirrorErrorDetail {
-  /** 'attribute' (a bad attribute or property value), 'webgl-unavailable', 'context-lost', 'render', 'scene'. */
-  type: 'attribute' | 'webgl-unavailable' | 'context-lost' | 'render' | 'scene';
+  /** 'attribute' (a bad attribute or property value), 'webgl-unavailable', 'context-lost', 'render', 'scene', 'environment' (an environment-image that did not load). */
+  type: 'attribute' | 'webgl-unavailable' | 'context-lost' | 'render' | 'scene' | 'environment';
   message: string;
   /** For type 'attribute': the attribute (or property) name. */
   attribute?: string;

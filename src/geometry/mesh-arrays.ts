@@ -7,6 +7,8 @@ export interface MeshArrays {
   positions: Float32Array | readonly number[];
   normals?: Float32Array | readonly number[];
   indices: Uint16Array | Uint32Array | readonly number[];
+  /** Optional texture coordinates, (u, v) per vertex, (0, 0) the image's top-left corner. */
+  uvs?: Float32Array | readonly number[];
 }
 
 /** The largest index a WebGL2 index buffer holds (UNSIGNED_INT). */
@@ -49,7 +51,15 @@ export function meshDataFrom(arrays: MeshArrays): MeshData {
   } else {
     normals = computeSmoothNormals(positions, indices);
   }
-  return { positions, normals, indices };
+  if (arrays.uvs === undefined || arrays.uvs === null) return { positions, normals, indices };
+  const uvs = floats(arrays.uvs, 'uvs');
+  if (uvs.length !== (positions.length / 3) * 2) {
+    throw new PlanarMirrorError(`Mesh uvs (${uvs.length}) must be two per vertex (${(positions.length / 3) * 2})`);
+  }
+  for (let i = 0; i < uvs.length; i++) {
+    if (!Number.isFinite(uvs[i])) throw new PlanarMirrorError(`Mesh uv ${i} is ${describe(arrayLike(arrays.uvs, 'uvs')[i])}, not finite`);
+  }
+  return { positions, normals, indices, uvs };
 }
 
 function arrayLike(value: unknown, name: string): ArrayLike<unknown> {

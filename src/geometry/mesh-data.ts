@@ -8,6 +8,11 @@ export interface MeshData {
   readonly normals: Float32Array;
   /** Three per triangle, counter-clockwise seen from the side the normals point to. */
   readonly indices: Uint16Array | Uint32Array;
+  /**
+   * Texture coordinates (u, v) per vertex, glTF's convention: (0, 0) is the image's top-left
+   * corner, v grows downwards. Absent: textures are not applied (the material's colour only).
+   */
+  readonly uvs?: Float32Array;
 }
 
 /** Axis-aligned bounds of a mesh's positions. */
@@ -132,6 +137,9 @@ export function checkMeshData(data: MeshData, where: string): void {
     fail('indices must be a Uint16Array or Uint32Array, three per triangle');
   }
   const vertexCount = positions.length / 3;
+  if (data.uvs !== undefined && (!(data.uvs instanceof Float32Array) || data.uvs.length !== vertexCount * 2)) {
+    fail(`uvs must be a Float32Array of (u, v) pairs, one per vertex (${vertexCount * 2} numbers)`);
+  }
   for (let i = 0; i < indices.length; i++) {
     if (indices[i] >= vertexCount) fail(`index ${indices[i]} (at ${i}) names no vertex (there are ${vertexCount})`);
   }

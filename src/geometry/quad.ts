@@ -13,5 +13,7 @@ export function createQuadGeometry(width = 1, height = 1): MeshData {
   const positions = new Float32Array([-hx, 0, hz, hx, 0, hz, hx, 0, -hz, -hx, 0, -hz]);
   const normals = new Float32Array([0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0]);
   const indices = new Uint16Array([0, 1, 2, 0, 2, 3]);
-  return { positions, normals, indices };
+  // Seen from above: the image upright with its top towards -z (away from a default camera).
+  const uvs = new Float32Array([0, 1, 1, 1, 1, 0, 0, 0]);
+  return { positions, normals, indices, uvs };
 }

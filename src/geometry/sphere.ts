@@ -17,6 +17,8 @@ export function createSphereGeometry(radius = 1, widthSegments = 24, heightSegme
   const vertexCount = (w + 1) * (h + 1);
   const positions = new Float32Array(vertexCount * 3);
   const normals = new Float32Array(vertexCount * 3);
+  // Equirectangular: u follows the longitude, v from the north pole (0) to the south (1).
+  const uvs = new Float32Array(vertexCount * 2);
   let o = 0;
   for (let iy = 0; iy <= h; iy++) {
     const theta = (iy / h) * Math.PI; // from the north pole (+y) down
@@ -34,6 +36,8 @@ export function createSphereGeometry(radius = 1, widthSegments = 24, heightSegme
       positions[o] = nx * radius;
       positions[o + 1] = y * radius;
       positions[o + 2] = nz * radius;
+      uvs[(o / 3) * 2] = ix / w;
+      uvs[(o / 3) * 2 + 1] = iy / h;
       o += 3;
     }
   }
@@ -57,5 +61,5 @@ export function createSphereGeometry(radius = 1, widthSegments = 24, heightSegme
       }
     }
   }
-  return { positions, normals, indices };
+  return { positions, normals, indices, uvs };
 }

@@ -40,6 +40,8 @@ export function createTeapotGeometry(size = 1, segments = 8): MeshData {
   const perPatch = (n + 1) * (n + 1);
   const positions = new Float64Array(TEAPOT_PATCH_COUNT * perPatch * 3);
   const normals = new Float64Array(positions.length);
+  // Each patch maps the whole image, (u, v) its Bézier parameters (as three.js's TeapotGeometry).
+  const uvs = new Float64Array(TEAPOT_PATCH_COUNT * perPatch * 2);
   const indices = new Uint32Array(TEAPOT_PATCH_COUNT * n * n * 6);
   const control = new Float64Array(48);
   const sample = new Float64Array(9);
@@ -65,6 +67,8 @@ export function createTeapotGeometry(size = 1, segments = 8): MeshData {
         positions[o] = sample[0];
         positions[o + 1] = sample[1];
         positions[o + 2] = sample[2];
+        uvs[(o / 3) * 2] = u;
+        uvs[(o / 3) * 2 + 1] = 1 - v;
         patchNormal(normals, o, sample, control, u, v);
         o += 3;
       }
@@ -87,7 +91,7 @@ export function createTeapotGeometry(size = 1, segments = 8): MeshData {
       }
     }
   }
-  return weldVertices(positions, normals, indices, { tolerance: size * 1e-6, creaseAngle: CREASE_ANGLE });
+  return weldVertices(positions, normals, indices, { tolerance: size * 1e-6, creaseAngle: CREASE_ANGLE, uvs });
 }
 
 /**

@@ -6,6 +6,11 @@ export interface WeldOptions {
   readonly tolerance: number;
   /** Coincident vertices whose normals differ by more than this (radians) stay separate: a crease. */
   readonly creaseAngle: number;
+  /**
+   * Texture coordinates per input vertex, if any: merged vertices with different (u, v) (a
+   * texture seam) stay separate vertices, sharing the merged normal, so the seam shades smooth.
+   */
+  readonly uvs?: Float64Array;
 }
 
 /**
@@ -71,25 +76,36 @@ export function weldVertices(
   }
 
   // Remap the triangles, dropping the degenerate ones, and number the used clusters in order.
-  const newIndex = new Int32Array(clusterPosition.length / 3).fill(-1);
+  // Output vertices: one per cluster used, or per (cluster, uv) pair with texture coordinates.
+  const uvs = options.uvs;
+  const outputOf = new Map<string, number>();
+  const outputCluster: number[] = [];
+  const outputUv: number[] = [];
   const kept: number[] = [];
-  let used = 0;
+  const output = (vertex: number, cluster: number): number => {
+    const key = uvs ? `${cluster},${uvs[vertex * 2]},${uvs[vertex * 2 + 1]}` : `${cluster}`;
+    let index = outputOf.get(key);
+    if (index === undefined) {
+      index = outputCluster.length;
+      outputOf.set(key, index);
+      outputCluster.push(cluster);
+      if (uvs) outputUv.push(uvs[vertex * 2], uvs[vertex * 2 + 1]);
+    }
+    return index;
+  };
   for (let t = 0; t + 2 < indices.length; t += 3) {
     const a = clusterOf[indices[t]];
     const b = clusterOf[indices[t + 1]];
     const c = clusterOf[indices[t + 2]];
     if (a === b || b === c || a === c || hasNoArea(clusterPosition, a, b, c)) continue;
-    if (newIndex[a] < 0) newIndex[a] = used++;
-    if (newIndex[b] < 0) newIndex[b] = used++;
-    if (newIndex[c] < 0) newIndex[c] = used++;
-    kept.push(newIndex[a], newIndex[b], newIndex[c]);
+    kept.push(output(indices[t], a), output(indices[t + 1], b), output(indices[t + 2], c));
   }
 
+  const used = outputCluster.length;
   const outPositions = new Float32Array(used * 3);
   const sums = new Float64Array(used * 3);
-  for (let k = 0; k < newIndex.length; k++) {
-    const n = newIndex[k];
-    if (n < 0) continue;
+  for (let n = 0; n < used; n++) {
+    const k = outputCluster[n];
     for (let i = 0; i < 3; i++) {
       outPositions[n * 3 + i] = clusterPosition[k * 3 + i];
       sums[n * 3 + i] = clusterNormalSum[k * 3 + i];
@@ -97,7 +113,8 @@ export function weldVertices(
   }
   fillUnknownNormals(sums, outPositions, kept);
   normalizeNormals(sums);
-  return { positions: outPositions, normals: Float32Array.from(sums), indices: toIndexArray(used, kept) };
+  const mesh = { positions: outPositions, normals: Float32Array.from(sums), indices: toIndexArray(used, kept) };
+  return uvs ? { ...mesh, uvs: Float32Array.from(outputUv) } : mesh;
 }
 
 /** True when the triangle's area is zero up to rounding (collinear or coincident corners). */

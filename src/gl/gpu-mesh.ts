@@ -1,10 +1,12 @@
 import type { MeshData } from '../geometry/mesh-data.js';
 import type { GLDevice } from './gl-device.js';
-import { ATTRIBUTE_NORMAL, ATTRIBUTE_POSITION } from './program.js';
+import { ATTRIBUTE_NORMAL, ATTRIBUTE_POSITION, ATTRIBUTE_UV } from './program.js';
 
 /** Indexed triangles on the GPU: one vertex array with positions, normals and indices. */
 export class GpuMesh {
   readonly indexCount: number;
+  /** Whether the mesh has texture coordinates (without, textures are not applied). */
+  readonly hasUvs: boolean;
   private readonly vertexArray: WebGLVertexArrayObject;
   private readonly buffers: WebGLBuffer[] = [];
   private readonly indexType: number;
@@ -20,6 +22,9 @@ export class GpuMesh {
     device.state.bindVertexArray(this.vertexArray);
     this.attribute(ATTRIBUTE_POSITION, data.positions);
     this.attribute(ATTRIBUTE_NORMAL, data.normals);
+    // Without uvs the attribute stays disabled: the shader reads the constant (0, 0).
+    this.hasUvs = data.uvs !== undefined;
+    if (data.uvs) this.attribute(ATTRIBUTE_UV, data.uvs, 2);
     const indexBuffer = resources.track(gl.createBuffer(), 'an index buffer');
     this.buffers.push(indexBuffer);
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, indexBuffer);
@@ -52,13 +57,13 @@ export class GpuMesh {
     this.buffers.length = 0;
   }
 
-  private attribute(location: number, values: Float32Array): void {
+  private attribute(location: number, values: Float32Array, size = 3): void {
     const gl = this.device.gl;
     const buffer = this.device.resources.track(gl.createBuffer(), 'a vertex buffer');
     this.buffers.push(buffer);
     gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
     gl.bufferData(gl.ARRAY_BUFFER, values, gl.STATIC_DRAW);
     gl.enableVertexAttribArray(location);
-    gl.vertexAttribPointer(location, 3, gl.FLOAT, false, 0, 0);
+    gl.vertexAttribPointer(location, size, gl.FLOAT, false, 0, 0);
   }
 }

@@ -5,6 +5,7 @@ import { formatShaderError } from './shader-source-error.js';
 /** Attribute locations shared by every program, so one vertex array works with all of them. */
 export const ATTRIBUTE_POSITION = 0;
 export const ATTRIBUTE_NORMAL = 1;
+export const ATTRIBUTE_UV = 2;
 
 /** A linked program with its uniform locations looked up once. */
 export class Program {
@@ -27,6 +28,7 @@ export class Program {
     gl.attachShader(program, fragment);
     gl.bindAttribLocation(program, ATTRIBUTE_POSITION, 'position');
     gl.bindAttribLocation(program, ATTRIBUTE_NORMAL, 'normal');
+    gl.bindAttribLocation(program, ATTRIBUTE_UV, 'uv');
     gl.linkProgram(program);
     gl.deleteShader(vertex);
     gl.deleteShader(fragment);

@@ -3,7 +3,9 @@ import type { GpuResource } from '../gl/gpu-cache.js';
 import { Program } from '../gl/program.js';
 import { environmentBRDFTable } from '../math/brdf.js';
 import { renderState } from '../gl/render-state.js';
-import { FULLSCREEN_VERTEX, PREFILTER_FRAGMENT, STUDIO_FRAGMENT } from '../shaders/environment-shaders.js';
+import { EQUIRECT_FRAGMENT, FULLSCREEN_VERTEX, PREFILTER_FRAGMENT, STUDIO_FRAGMENT } from '../shaders/environment-shaders.js';
+import { PlanarMirrorError } from '../errors.js';
+import type { EnvironmentImage } from '../loaders/load-environment.js';
 
 /** Face size of the cube the studio is drawn into before prefiltering (mips down to 1). */
 export const ENVIRONMENT_SOURCE_SIZE = 128;
@@ -21,10 +23,13 @@ const ENVIRONMENT_PASS = renderState({ depthTest: false, depthWrite: false, cull
 /** The texture units the lit and panel programs read the image-based light from. */
 export const ENVIRONMENT_UNIT = 2;
 export const BRDF_TABLE_UNIT = 3;
+/** The unit the equirectangular image is read from while the source cube is drawn. */
+const IMAGE_UNIT = 1;
 
 /**
- * The image-based light of a context (one, from its GPU cache): the built-in neutral studio,
- * prefiltered on the GPU into a cube whose mip k is the GGX lobe of roughness k / maxLod (as
+ * The image-based light of a context (one, from its GPU cache): the built-in neutral studio or
+ * an equirectangular image ({@link setImage}; shared by every element on the context, so the
+ * last image set wins), prefiltered on the GPU into a cube whose mip k is the GGX lobe of roughness k / maxLod (as
  * three.js's PMREM does), and the split sum's BRDF table. Made once per context, in about
  * 0.4 M texture reads; rebuilt with the context after a loss. Float (RGBA16F) targets where
  * EXT_color_buffer_float allows, so the studio's panels keep their brightness; else RGBA8
@@ -43,10 +48,38 @@ export class EnvironmentMaps implements GpuResource {
     const gl = device.gl;
     this.highDynamicRange = gl.getExtension('EXT_color_buffer_float') !== null;
     this.brdfTable = this.createBRDFTable();
+    this.environment = this.createCube(ENVIRONMENT_SIZE, ENVIRONMENT_LEVELS);
+    this.build(null);
+  }
+
+  /**
+   * Makes `image` (an equirectangular panorama, linear RGB) the light, or the built-in studio
+   * again for null: the prefiltered cube is redrawn in place (the same texture, so programs that
+   * hold it need not know), through a source cube and the image's texture that live only while
+   * it is drawn. About the cost of the first build plus the image's upload.
+   *
+   * @throws PlanarMirrorError when the image is larger than the GPU's largest texture (nothing changes)
+   */
+  setImage(image: EnvironmentImage | null): void {
+    const gl = this.device.gl;
+    const largest = gl.getParameter(gl.MAX_TEXTURE_SIZE) as number;
+    if (image && (image.width > largest || image.height > largest)) {
+      throw new PlanarMirrorError(
+        `the environment image is ${image.width} x ${image.height}, over this GPU's largest texture (${largest} pixels a side)`);
+    }
+    this.build(image);
+  }
+
+  /** Draws the source cube (studio or image), its mips, then the prefiltered levels from it. */
+  private build(image: EnvironmentImage | null): void {
+    const device = this.device;
+    const gl = device.gl;
     const framebuffer = device.resources.track(gl.createFramebuffer(), 'the environment framebuffer');
     const source = this.createCube(ENVIRONMENT_SOURCE_SIZE, Math.log2(ENVIRONMENT_SOURCE_SIZE) + 1);
-    this.environment = this.createCube(ENVIRONMENT_SIZE, ENVIRONMENT_LEVELS);
-    const studio = new Program(device, 'studio environment', FULLSCREEN_VERTEX, STUDIO_FRAGMENT);
+    const picture = image ? this.createImageTexture(image) : null;
+    const draw = picture
+      ? new Program(device, 'equirectangular environment', FULLSCREEN_VERTEX, EQUIRECT_FRAGMENT)
+      : new Program(device, 'studio environment', FULLSCREEN_VERTEX, STUDIO_FRAGMENT);
     const prefilter = new Program(device, 'environment prefilter', FULLSCREEN_VERTEX, PREFILTER_FRAGMENT);
     try {
       const state = device.state;
@@ -54,7 +87,13 @@ export class EnvironmentMaps implements GpuResource {
       state.disableScissor();
       state.apply(ENVIRONMENT_PASS);
       state.bindVertexArray(null);
-      this.drawFaces(studio, source, ENVIRONMENT_SOURCE_SIZE, 0, () => {});
+      this.drawFaces(draw, source, ENVIRONMENT_SOURCE_SIZE, 0, () => {
+        if (picture) gl.uniform1i(draw.uniform('uImage'), IMAGE_UNIT);
+      });
+      // generateMipmap acts on the active unit: unbinding first makes the cache select unit 0
+      // (it skips a bind it has made already, so the image's upload on unit 1 or the frame
+      // before a rebuild would leave another unit active).
+      state.bindTexture(0, gl.TEXTURE_CUBE_MAP, null);
       state.bindTexture(0, gl.TEXTURE_CUBE_MAP, source);
       gl.generateMipmap(gl.TEXTURE_CUBE_MAP);
       prefilter.use();
@@ -68,14 +107,16 @@ export class EnvironmentMaps implements GpuResource {
       }
       state.bindFramebuffer(null);
     } finally {
-      studio.dispose();
+      draw.dispose();
       prefilter.dispose();
       device.state.forget(framebuffer);
       gl.deleteFramebuffer(framebuffer);
       device.resources.release();
-      device.state.forget(source);
-      gl.deleteTexture(source);
-      device.resources.release();
+      for (const texture of picture ? [source, picture] : [source]) {
+        device.state.forget(texture);
+        gl.deleteTexture(texture);
+        device.resources.release();
+      }
     }
   }
 
@@ -121,6 +162,19 @@ export class EnvironmentMaps implements GpuResource {
     gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
     gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    return texture;
+  }
+
+  /** The panorama as a float texture (RGB16F from floats, which WebGL2 converts), wrapping round in u. */
+  private createImageTexture(image: EnvironmentImage): WebGLTexture {
+    const gl = this.device.gl;
+    const texture = this.device.resources.track(gl.createTexture(), 'the environment image');
+    this.device.state.bindTexture(IMAGE_UNIT, gl.TEXTURE_2D, texture);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGB16F, image.width, image.height, 0, gl.RGB, gl.FLOAT, image.data);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.REPEAT);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
     return texture;
   }
 

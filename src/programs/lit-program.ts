@@ -1,5 +1,9 @@
 import { mat3, type ReadonlyMat4, type ReadonlyVec3, type ReadonlyVec4 } from 'gl-matrix';
+import type { GpuTexture } from '../gl/gpu-texture.js';
 import { BRDF_TABLE_UNIT, ENVIRONMENT_UNIT, EnvironmentMaps } from './environment-maps.js';
+
+/** The texture unit of a draw's base colour map. */
+const BASE_COLOR_UNIT = 4;
 import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { keepsAll } from '../math/plane.js';
 import type { GLDevice } from '../gl/gl-device.js';
@@ -38,6 +42,7 @@ class LitVariant {
   readonly emissive: WebGLUniformLocation | null;
   readonly fresnel: WebGLUniformLocation | null;
   readonly mirrorSurface: WebGLUniformLocation | null;
+  readonly hasBaseColorMap: WebGLUniformLocation | null;
   readonly clipPlane: WebGLUniformLocation | null;
   readonly reflection: WebGLUniformLocation | null;
   readonly viewProjection: WebGLUniformLocation | null;
@@ -65,6 +70,7 @@ class LitVariant {
     this.emissive = p.uniform('uEmissive');
     this.fresnel = p.uniform('uFresnel');
     this.mirrorSurface = p.uniform('uMirrorSurface');
+    this.hasBaseColorMap = p.uniform('uHasBaseColorMap');
     this.clipPlane = p.uniform('uClipPlane');
     this.reflection = p.uniform('uReflection');
     this.viewProjection = p.uniform('uViewProjection');
@@ -83,6 +89,7 @@ class LitVariant {
     gl.uniform1i(p.uniform('uShadowMap'), 1);
     gl.uniform1i(p.uniform('uEnvironment'), ENVIRONMENT_UNIT);
     gl.uniform1i(p.uniform('uBRDFTable'), BRDF_TABLE_UNIT);
+    gl.uniform1i(p.uniform('uBaseColorMap'), BASE_COLOR_UNIT);
     gl.uniform1f(p.uniform('uEnvironmentMaxLod'), device.cache.shared(EnvironmentMaps).maxLod);
   }
 }
@@ -168,8 +175,9 @@ export class LitProgram {
    *
    * @param surface for a mirror's surface: 'film' (diffuse only: its reflection pass is its
    *   specular), 'fresnel' (the same, its opacity rising towards grazing angles); null for a mesh
+   * @param baseColorMap the material's map on the GPU, null for none (or no texture coordinates)
    */
-  setDraw(model: ReadonlyMat4, material: MeshMaterial, surface: 'film' | 'fresnel' | null = null): void {
+  setDraw(model: ReadonlyMat4, material: MeshMaterial, surface: 'film' | 'fresnel' | null = null, baseColorMap: GpuTexture | null = null): void {
     const gl = this.device.gl;
     const v = this.current;
     gl.uniformMatrix4fv(v.model, false, model);
@@ -182,6 +190,8 @@ export class LitProgram {
     gl.uniform3fv(v.emissive, material.emissive);
     gl.uniform1f(v.fresnel, surface === 'fresnel' ? 1 : 0);
     gl.uniform1f(v.mirrorSurface, surface === null ? 0 : 1);
+    gl.uniform1f(v.hasBaseColorMap, baseColorMap ? 1 : 0);
+    if (baseColorMap) this.device.state.bindTexture(BASE_COLOR_UNIT, gl.TEXTURE_2D, baseColorMap.texture);
   }
 
   /** Deletes both variants; safe to call twice. */

@@ -58,8 +58,9 @@ export class FrameContext implements DrawContext, LitPass {
       this.depthProgram.bind(this.viewProjection);
       this.depthProgram.setModel(model);
     } else {
+      const map = material.map && mesh.hasUvs ? this.uses.texture(object, material.map) : null;
       this.lit.bindPass(this);
-      this.lit.setDraw(model, material);
+      this.lit.setDraw(model, material, null, map);
     }
     mesh.draw();
   }

@@ -2,6 +2,8 @@ import { checkMeshData, type MeshData } from '../geometry/mesh-data.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import type { GpuResource } from '../gl/gpu-cache.js';
 import { GpuMesh } from '../gl/gpu-mesh.js';
+import { GpuTexture } from '../gl/gpu-texture.js';
+import type { Texture } from '../scene/texture.js';
 import type { SceneObject } from '../scene/scene-object.js';
 import type { Mirror } from './mirror.js';
 
@@ -15,8 +17,12 @@ function createObjectHold(device: GLDevice, object: SceneObject): GpuResource {
   return { dispose: () => object.releaseGPU?.(device.gl) };
 }
 
-/** What one scene object drew with: its meshes, by data. */
-type ObjectMeshes = Map<MeshData, GpuMesh>;
+function createGpuTexture(device: GLDevice, texture: Texture): GpuTexture {
+  return new GpuTexture(device, texture);
+}
+
+/** What one scene object drew with: its meshes and textures, by their data. */
+type ObjectMeshes = Map<object, GpuResource>;
 
 /**
  * What one renderer holds in its device's GPU cache, and for whom: each scene object it drew
@@ -40,18 +46,27 @@ export class GpuUses {
 
   /** The GPU copy of `data`, drawn by `object` (which {@link hold} recorded). */
   mesh(object: SceneObject, data: MeshData): GpuMesh {
-    let meshes = this.objects.get(object);
-    if (meshes === undefined) {
+    // Objects with the same geometry (every element's teapot) share one copy on the GPU.
+    return this.resource(object, data, createGpuMesh);
+  }
+
+  /** The GPU copy of `texture`, drawn by `object`. */
+  texture(object: SceneObject, texture: Texture): GpuTexture {
+    return this.resource(object, texture, createGpuTexture);
+  }
+
+  private resource<K extends object, T extends GpuResource>(object: SceneObject, key: K, create: (device: GLDevice, key: K) => T): T {
+    let held = this.objects.get(object);
+    if (held === undefined) {
       this.hold(object);
-      meshes = this.objects.get(object) as ObjectMeshes;
+      held = this.objects.get(object) as ObjectMeshes;
     }
-    let mesh = meshes.get(data);
-    if (mesh === undefined) {
-      // Objects with the same geometry (every element's teapot) share one copy on the GPU.
-      mesh = this.device.cache.acquire(data, createGpuMesh);
-      meshes.set(data, mesh);
+    let resource = held.get(key) as T | undefined;
+    if (resource === undefined) {
+      resource = this.device.cache.acquire(key, create);
+      held.set(key, resource);
     }
-    return mesh;
+    return resource;
   }
 
   /** Lets go of everything `object` held (it left the scene). */

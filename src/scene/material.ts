@@ -1,4 +1,5 @@
 import type { ReadonlyVec3 } from 'gl-matrix';
+import type { Texture } from './texture.js';
 
 /**
  * How a lit mesh looks ({@link DrawContext.drawMesh}): glTF's metallic-roughness model, lit by
@@ -16,4 +17,9 @@ export interface MeshMaterial {
   readonly roughness: number;
   /** Light the surface gives off, linear RGB (0, 0, 0 for none). */
   readonly emissive: ReadonlyVec3;
+  /**
+   * The base colour texture (sRGB), multiplying `color` and `opacity`; applied where the mesh
+   * has texture coordinates. Absent or null: none.
+   */
+  readonly map?: Texture | null;
 }

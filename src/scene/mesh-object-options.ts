@@ -1,5 +1,6 @@
 import { PlanarMirrorError } from '../errors.js';
 import { describe } from '../geometry/validate.js';
+import { Texture } from './texture.js';
 
 /** Options shared by every built-in object. */
 export interface MeshObjectOptions {
@@ -15,6 +16,8 @@ export interface MeshObjectOptions {
   metalness?: number;
   /** 0 polished (sharp reflections) .. 1 matte. Default 0.5 (the teapot: 0.35). */
   roughness?: number;
+  /** The base colour texture (from {@link loadTexture}), times `color`; needs texture coordinates. */
+  map?: Texture | null;
   /** Light given off, same forms as `color`. Default '#000000' (none). */
   emissive?: string | readonly [number, number, number];
   /** Opacity 0..1. Default 1. */
@@ -42,6 +45,9 @@ export function checkMeshObjectOptions(options: unknown): MeshObjectOptions {
   if (o.scale !== undefined) checkVector('scale', o.scale, true);
   if (o.opacity !== undefined) checkNumber('opacity', o.opacity, 0, 1);
   if (o.metalness !== undefined) checkNumber('metalness', o.metalness, 0, 1);
+  if (o.map !== undefined && o.map !== null && !(o.map instanceof Texture)) {
+    throw new PlanarMirrorError(`map must be a Texture (from loadTexture), got ${describe(o.map)}`);
+  }
   if (o.roughness !== undefined) checkNumber('roughness', o.roughness, 0, 1);
   // The Phong options of earlier versions: say what replaced them rather than ignore them.
   for (const [old, replacement] of [['specular', 'metalness'], ['shininess', 'roughness']] as const) {

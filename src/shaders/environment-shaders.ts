@@ -1,6 +1,6 @@
 // The image-based light's set-up passes, each drawn once per context (and again when the
 // environment changes) into one face and mip level of a cube map by a full-screen triangle:
-// the built-in neutral studio, and the GGX prefilter that turns a cube into the mip chain the
+// the built-in neutral studio or an equirectangular image, and the GGX prefilter that turns a cube into the mip chain the
 // lit shader reads (mip k: roughness k / maxLod), as three.js's PMREM does.
 
 /** A triangle covering the viewport, from gl_VertexID (no vertex buffer). */
@@ -66,6 +66,28 @@ void main() {
   color += panel(d, vec3(0.0, 1.0, 0.0), vec3(0.0, 0.0, 1.0), vec2(0.6, 0.6), 0.15, 2.0);
   color += panel(d, normalize(vec3(0.1, 0.35, -1.0)), up, vec2(0.6, 0.15), 0.05, 3.0);
   outColor = vec4(color, 1.0);
+}
+`;
+
+/**
+ * An equirectangular image as the source cube: direction d reads the image at
+ * u = 0.5 + atan(d.x, -d.z) / 2π (the image's centre column lies towards -Z, +X a quarter to its
+ * right), v = 0.5 - asin(d.y) / π (the top row is +Y, straight up). Read at its full-size level
+ * (the image has no mips: RGB16F cannot be rendered to, so not mipmapped); the cube's own mips,
+ * made after, do the averaging.
+ */
+export const EQUIRECT_FRAGMENT = /* glsl */ `#version 300 es
+precision highp float;
+${FACE_DIRECTION}
+uniform sampler2D uImage;
+out vec4 outColor;
+
+const float PI = 3.14159265359;
+
+void main() {
+  vec3 d = faceDirection();
+  vec2 uv = vec2(0.5 + atan(d.x, -d.z) / (2.0 * PI), 0.5 - asin(clamp(d.y, -1.0, 1.0)) / PI);
+  outColor = vec4(textureLod(uImage, uv, 0.0).rgb, 1.0);
 }
 `;
 

@@ -8,6 +8,7 @@ import { BRDF_CHUNK, ENVIRONMENT_CHUNK, OUTPUT_CHUNK } from './pbr-chunks.js';
 export const LIT_VERTEX = /* glsl */ `#version 300 es
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 uv;
 
 uniform mat4 uModel;
 uniform mat3 uNormalMatrix;
@@ -18,8 +19,10 @@ uniform mat4 uShadowMatrix;
 out vec3 vRendered;
 out vec3 vNormal;
 out vec4 vShadow;
+out vec2 vUv;
 
 void main() {
+  vUv = uv;
   vec4 world = uModel * vec4(position, 1.0);
   vec4 rendered = uReflection * world;
   vRendered = rendered.xyz;
@@ -38,8 +41,11 @@ precision highp sampler2DShadow;
 in vec3 vRendered;
 in vec3 vNormal;
 in vec4 vShadow;
+in vec2 vUv;
 
 uniform vec4 uColor;          // base colour, linear rgb; alpha = opacity
+uniform sampler2D uBaseColorMap; // sRGB texture (sampled as linear), times uColor
+uniform float uHasBaseColorMap;
 uniform float uMetalness;
 uniform float uRoughness;     // perceptual: GGX alpha = roughness²
 uniform vec3 uEmissive;       // linear rgb
@@ -94,8 +100,10 @@ void main() {
   float nDotV = clamp(abs(dot(n, v)), 1e-4, 1.0);
   float roughness = clamp(uRoughness, 0.0, 1.0);
   float alpha = max(roughness * roughness, MIN_ALPHA);
-  vec3 diffuseColor = uColor.rgb * (1.0 - uMetalness);
-  vec3 f0 = mix(vec3(0.04), uColor.rgb, uMetalness) * (1.0 - uMirrorSurface);
+  vec4 baseColor = uColor;
+  if (uHasBaseColorMap > 0.5) baseColor *= texture(uBaseColorMap, vUv);
+  vec3 diffuseColor = baseColor.rgb * (1.0 - uMetalness);
+  vec3 f0 = mix(vec3(0.04), baseColor.rgb, uMetalness) * (1.0 - uMirrorSurface);
 
   vec3 color = uEmissive;
   // The sun: Lambert diffuse and GGX specular (glTF appendix B), shadowed.
@@ -118,7 +126,7 @@ void main() {
   color += environmentRadiance(reflect(-v, n), roughness) * specularWeight;
   color += environmentIrradiance(n) * diffuseColor * (1.0 - specularWeight);
 
-  float opacity = uColor.a;
+  float opacity = baseColor.a;
   if (uFresnel > 0.5) opacity += (1.0 - opacity) * pow(1.0 - nDotV, 5.0);
   outColor = vec4(outputColor(color), opacity);
 }

@@ -36,6 +36,7 @@ const ELEMENT_ATTRIBUTES = [
   'background',
   'exposure',
   'environment-intensity',
+  'environment-image',
   'sun-intensity',
   'sun-color',
   'sun-direction',

@@ -112,11 +112,18 @@ describe('TEAPOT_VERTICES and TEAPOT_PATCHES (Newell data)', () => {
 describe('createTeapotGeometry', () => {
   const teapot = createTeapotGeometry();
 
-  it('has 4032 triangles and 2082 vertices at the default 8 segments', () => {
+  it('has 4032 triangles and 2082 distinct positions at the default 8 segments', () => {
     // 32 patches · 8² quads · 2, less the 8 · 8 that collapse at the lid's and the bottom's poles
     // (three.js's TeapotGeometry gives 4032 too).
     expect(teapot.indices.length / 3).toBe(4032);
-    expect(teapot.positions.length / 3).toBe(2082);
+    const distinct = new Set<string>();
+    for (let i = 0; i < teapot.positions.length; i += 3) distinct.add(Array.from(teapot.positions.subarray(i, i + 3)).join());
+    // (2082 before texture coordinates: 2081 positions, one twice at the handle's crease.)
+    expect(distinct.size).toBe(2081);
+    // Each patch maps the whole texture, so vertices on the seams between patches (and the
+    // poles) are split by their (u, v): 2524 vertices in all.
+    expect(teapot.positions.length / 3).toBe(2524);
+    expect(teapot.uvs?.length).toBe(2524 * 2);
     expect(teapot.indices).toBeInstanceOf(Uint16Array);
   });
 
@@ -236,7 +243,7 @@ describe('createTeapotGeometry', () => {
     expect(teapot.normals[bottom * 3 + 1]).toBeLessThan(-0.9999);
   });
 
-  it('welds the seams: coincident vertices remain only where the normals form a crease', () => {
+  it('welds the seams: coincident vertices remain only at a crease or a texture seam, and a texture seam shades smooth', () => {
     const cells = new Map<string, number[]>();
     const p = teapot.positions;
     for (let i = 0; i < p.length / 3; i++) {
@@ -244,18 +251,30 @@ describe('createTeapotGeometry', () => {
       cells.set(key, [...(cells.get(key) ?? []), i]);
     }
     let creases = 0;
+    const creasePositions = new Set<string>();
     for (const ids of cells.values()) {
       for (let a = 0; a < ids.length; a++) {
         for (let b = a + 1; b < ids.length; b++) {
           const n = teapot.normals;
+          const uv = teapot.uvs!;
           const dot = n[ids[a] * 3] * n[ids[b] * 3] + n[ids[a] * 3 + 1] * n[ids[b] * 3 + 1] + n[ids[a] * 3 + 2] * n[ids[b] * 3 + 2];
-          expect(dot).toBeLessThan(0.5);
-          creases++;
+          const sameUv = uv[ids[a] * 2] === uv[ids[b] * 2] && uv[ids[a] * 2 + 1] === uv[ids[b] * 2 + 1];
+          if (sameUv || dot < 0.5) {
+            expect(dot).toBeLessThan(0.5);
+            creases++;
+            creasePositions.add(Array.from(p.subarray(ids[a] * 3, ids[a] * 3 + 3)).join());
+          } else {
+            // A texture seam only: the two copies share the welded normal.
+            expect(dot).toBeGreaterThan(0.999999);
+          }
         }
       }
     }
-    // Only where the handle's lower end touches the body, at the data's vertex (-2, 0, 0.9).
-    expect(creases).toBe(1);
+    // Only where the handle's lower end touches the body, at the data's vertex (-2, 0, 0.9):
+    // the body's 4 patch corners meet the handle's 2 there, each with its own (u, v), so 8 pairs
+    // of copies face across the crease.
+    expect(creasePositions.size).toBe(1);
+    expect(creases).toBe(8);
   });
 
   it('shades smoothly: finely tessellated, neighbouring vertex normals differ by less than 60°', () => {

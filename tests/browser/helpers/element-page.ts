@@ -142,7 +142,8 @@ declare global {
 export async function addShape(
   page: Page,
   shape: 'Box' | 'Sphere',
-  options: import('../../../src/index').MeshObjectOptions & { radius?: number },
+  // Without `map`: a Texture holds an image, which cannot cross into the page.
+  options: Omit<import('../../../src/index').MeshObjectOptions, 'map'> & { radius?: number },
 ): Promise<void> {
   await page.evaluate(
     ([shape, options]) => {

@@ -1,0 +1,88 @@
+// Writes public/environments/sunset.hdr: a 256 x 128 equirectangular sunset (Radiance RGBE,
+// run-length encoded), the sample environment-image of the playground and the browser tests.
+// A deep blue zenith fading to an orange horizon, a dark warm ground, and a sun disc about
+// 3° across, 11° up, behind and to the right of the default camera (radiance ~60: it shows as a
+// highlight on metals). Direction d <-> pixel as the renderer reads it
+// (src/shaders/environment-shaders.ts): u = 0.5 + atan(d.x, -d.z) / 2π, v = 0.5 - asin(d.y) / π.
+// Run: node scripts/make-sample-hdr.mjs
+import { writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+
+const WIDTH = 256;
+const HEIGHT = 128;
+const SUN = normalize([0.5, 0.2, 0.85]);
+
+function normalize([x, y, z]) {
+  const length = Math.hypot(x, y, z);
+  return [x / length, y / length, z / length];
+}
+
+const mix = (a, b, t) => a.map((v, i) => v + (b[i] - v) * t);
+const smoothstep = (a, b, x) => {
+  const t = Math.min(1, Math.max(0, (x - a) / (b - a)));
+  return t * t * (3 - 2 * t);
+};
+
+/** Linear radiance seen in direction d. */
+function radiance(d) {
+  const horizon = [1.6, 0.6, 0.2];
+  const zenith = [0.08, 0.12, 0.35];
+  const ground = [0.12, 0.07, 0.05];
+  let color = d[1] >= 0 ? mix(horizon, zenith, smoothstep(0, 0.6, d[1]) ** 0.7) : mix(horizon, ground, smoothstep(0, 0.08, -d[1]));
+  const cosine = d[0] * SUN[0] + d[1] * SUN[1] + d[2] * SUN[2];
+  const angle = Math.acos(Math.min(1, cosine));
+  const disc = smoothstep(0.03, 0.024, angle);
+  const glow = Math.exp(-angle * 6) * 0.8;
+  color = color.map((v, i) => v + [60, 42, 20][i] * disc + [1.2, 0.6, 0.2][i] * glow);
+  return color;
+}
+
+function rgbe([r, g, b]) {
+  const m = Math.max(r, g, b);
+  if (m < 1e-32) return [0, 0, 0, 0];
+  // m = f * 2^exponent with f in [0.5, 1): the largest channel keeps 8 bits.
+  const exponent = Math.floor(Math.log2(m)) + 1;
+  const scale = 2 ** (8 - exponent);
+  return [Math.min(255, Math.floor(r * scale)), Math.min(255, Math.floor(g * scale)), Math.min(255, Math.floor(b * scale)), exponent + 128];
+}
+
+/** One channel of a scanline as new-style runs: repeats of 3 or more as runs, the rest literal. */
+function encodeChannel(values, out) {
+  let x = 0;
+  while (x < values.length) {
+    let run = 1;
+    while (x + run < values.length && run < 127 && values[x + run] === values[x]) run++;
+    if (run >= 3) {
+      out.push(128 + run, values[x]);
+      x += run;
+      continue;
+    }
+    const start = x;
+    while (x < values.length && x - start < 128) {
+      if (x + 2 < values.length && values[x] === values[x + 1] && values[x] === values[x + 2]) break;
+      x++;
+    }
+    out.push(x - start, ...values.slice(start, x));
+  }
+}
+
+export function makeSunset() {
+  const out = [...Buffer.from(`#?RADIANCE\n# planar-mirror sample: a sunset\nFORMAT=32-bit_rle_rgbe\n\n-Y ${HEIGHT} +X ${WIDTH}\n`, 'ascii')];
+  for (let y = 0; y < HEIGHT; y++) {
+    const pixels = [];
+    for (let x = 0; x < WIDTH; x++) {
+      const azimuth = ((x + 0.5) / WIDTH - 0.5) * 2 * Math.PI;
+      const elevation = (0.5 - (y + 0.5) / HEIGHT) * Math.PI;
+      const d = [Math.cos(elevation) * Math.sin(azimuth), Math.sin(elevation), -Math.cos(elevation) * Math.cos(azimuth)];
+      pixels.push(rgbe(radiance(d)));
+    }
+    out.push(2, 2, WIDTH >> 8, WIDTH & 255);
+    for (let channel = 0; channel < 4; channel++) encodeChannel(pixels.map((p) => p[channel]), out);
+  }
+  return Uint8Array.from(out);
+}
+
+const target = fileURLToPath(new URL('../public/environments/sunset.hdr', import.meta.url));
+const bytes = makeSunset();
+writeFileSync(target, bytes);
+console.log(`wrote ${target}: ${bytes.length} bytes`);

@@ -1,0 +1,80 @@
+import type { GLDevice } from '../gl/gl-device.js';
+import { loadEnvironmentImage, type EnvironmentImage } from '../loaders/load-environment.js';
+import { EnvironmentMaps } from '../programs/environment-maps.js';
+import { messageOf, reportError } from './report-error.js';
+
+/**
+ * The `environment-image` attribute: loads the URL (a newer value aborts an older load), keeps
+ * the image once decoded and hands it to the context's {@link EnvironmentMaps} on the next frame.
+ * A failed load is reported (an `error` event of type 'environment' naming the URL and the
+ * reason) and the light before it stays. No value (or an empty one) is the built-in studio.
+ * The maps are shared by every element on the page's context: the last element to set an
+ * image (or to remove its own) wins.
+ */
+export class EnvironmentAttribute {
+  /** The URL of the image in use (null: the studio); a load in progress or failed leaves it. */
+  url: string | null = null;
+  private image: EnvironmentImage | null = null;
+  /** The maps do not yet show {@link image}. */
+  private stale = false;
+  private loading: AbortController | null = null;
+
+  /** `changed` is called when a new light is ready to apply (the element asks for a frame). */
+  constructor(private readonly host: HTMLElement, private readonly changed: () => void) {}
+
+  /** Starts using `text`: a URL to load, or null / blank for the studio. */
+  set(text: string | null): void {
+    this.loading?.abort();
+    this.loading = null;
+    const url = text?.trim() || null;
+    if (url === null) {
+      this.use(null, null);
+      return;
+    }
+    const loading = new AbortController();
+    this.loading = loading;
+    loadEnvironmentImage(url, { signal: loading.signal }).then(
+      (image) => {
+        if (loading.signal.aborted) return;
+        this.loading = null;
+        this.use(url, image);
+      },
+      (error: unknown) => {
+        if (loading.signal.aborted) return;
+        this.loading = null;
+        reportError(this.host, {
+          type: 'environment',
+          message: `environment-image ${JSON.stringify(url)} was not loaded, the light before it stays: ${messageOf(error)}`,
+        });
+      },
+    );
+  }
+
+  /** The element's renderer is new (first connect, a restored context): apply an image again. */
+  renew(): void {
+    if (this.image) this.stale = true;
+  }
+
+  /** Gives the maps of `device` the new light, if one is waiting (a no-op on most frames). */
+  apply(device: GLDevice): void {
+    if (!this.stale) return;
+    this.stale = false;
+    try {
+      device.cache.shared(EnvironmentMaps).setImage(this.image);
+    } catch (error) {
+      reportError(this.host, { type: 'environment', message: `environment-image ${JSON.stringify(this.url)}: ${messageOf(error)}` });
+    }
+  }
+
+  private use(url: string | null, image: EnvironmentImage | null): void {
+    // Removing the attribute before any image was shown leaves the maps as they are.
+    if (image === null && this.image === null) {
+      this.url = null;
+      return;
+    }
+    this.url = url;
+    this.image = image;
+    this.stale = true;
+    this.changed();
+  }
+}

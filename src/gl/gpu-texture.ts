@@ -1,0 +1,50 @@
+import type { Texture } from '../scene/texture.js';
+import type { GLDevice } from './gl-device.js';
+import type { GpuResource } from './gpu-cache.js';
+
+const MAX_ANISOTROPY = 8;
+
+/**
+ * A {@link Texture} on the GPU: mipmapped, trilinear, anisotropic (up to 8x) where
+ * EXT_texture_filter_anisotropic exists; sRGB images in SRGB8_ALPHA8, so sampling returns
+ * linear light. Not premultiplied: the lit shader multiplies alpha itself.
+ */
+export class GpuTexture implements GpuResource {
+  readonly texture: WebGLTexture;
+  private disposed = false;
+
+  constructor(
+    private readonly device: GLDevice,
+    source: Texture,
+  ) {
+    const gl = device.gl;
+    this.texture = device.resources.track(gl.createTexture(), 'a texture');
+    device.state.bindTexture(0, gl.TEXTURE_2D, this.texture);
+    // Uploads only: restored below, so nothing else sees them.
+    gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+    gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.NONE);
+    const internal = source.colorSpace === 'srgb' ? gl.SRGB8_ALPHA8 : gl.RGBA8;
+    gl.texImage2D(gl.TEXTURE_2D, 0, internal, gl.RGBA, gl.UNSIGNED_BYTE, source.image as TexImageSource);
+    gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.BROWSER_DEFAULT_WEBGL);
+    gl.generateMipmap(gl.TEXTURE_2D);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    const wrap = source.wrap === 'clamp' ? gl.CLAMP_TO_EDGE : source.wrap === 'mirror' ? gl.MIRRORED_REPEAT : gl.REPEAT;
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, wrap);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, wrap);
+    const anisotropic = gl.getExtension('EXT_texture_filter_anisotropic');
+    if (anisotropic) {
+      const most = gl.getParameter(anisotropic.MAX_TEXTURE_MAX_ANISOTROPY_EXT) as number;
+      gl.texParameterf(gl.TEXTURE_2D, anisotropic.TEXTURE_MAX_ANISOTROPY_EXT, Math.min(MAX_ANISOTROPY, most));
+    }
+  }
+
+  /** Deletes the texture; safe to call twice. */
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    this.device.state.forget(this.texture);
+    this.device.gl.deleteTexture(this.texture);
+    this.device.resources.release();
+  }
+}

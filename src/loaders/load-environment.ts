@@ -1,0 +1,120 @@
+import { ERROR_PREFIX, PlanarMirrorError } from '../errors.js';
+import { decodeHdr, isHdr, type FloatImage } from './hdr-decoder.js';
+import { readWithLimit } from './read-with-limit.js';
+
+/** An equirectangular environment: linear RGB triples, rows top (+Y) to bottom. */
+export type EnvironmentImage = FloatImage;
+
+/** The widest environment image accepted: 4096 pixels (a 2:1 panorama 4096 x 2048). */
+export const MAX_ENVIRONMENT_WIDTH = 4096;
+/** The tallest environment image accepted: 2048 pixels. */
+export const MAX_ENVIRONMENT_HEIGHT = 2048;
+/** The default byte limit: an uncompressed 4096 x 2048 RGBE file (32 MB) and some. */
+export const DEFAULT_ENVIRONMENT_MAX_BYTES = 40 * 1024 * 1024;
+
+const LIMITS = { maxWidth: MAX_ENVIRONMENT_WIDTH, maxHeight: MAX_ENVIRONMENT_HEIGHT };
+
+/** How {@link loadEnvironmentImage} loads. */
+export interface LoadEnvironmentOptions {
+  /** Cancels the load: the promise rejects with `signal.reason`. */
+  readonly signal?: AbortSignal | undefined;
+  /** Most bytes read (default {@link DEFAULT_ENVIRONMENT_MAX_BYTES}). */
+  readonly maxBytes?: number | undefined;
+}
+
+/**
+ * Fetches an equirectangular image and decodes it to linear floats: a Radiance .hdr (told by its
+ * `.hdr` extension or its `#?` header) as it is, a PNG or JPEG (anything the browser decodes)
+ * from sRGB. Images wider than {@link MAX_ENVIRONMENT_WIDTH} or taller than
+ * {@link MAX_ENVIRONMENT_HEIGHT} are refused.
+ *
+ * @throws PlanarMirrorError naming the reason (HTTP status, size, decoding); `signal.reason` on abort
+ */
+export async function loadEnvironmentImage(url: string, options: LoadEnvironmentOptions = {}): Promise<EnvironmentImage> {
+  const { signal, maxBytes = DEFAULT_ENVIRONMENT_MAX_BYTES } = options;
+  signal?.throwIfAborted();
+  try {
+    return await load(url, maxBytes, signal);
+  } catch (error) {
+    signal?.throwIfAborted();
+    throw new PlanarMirrorError(`environment image ${JSON.stringify(url)}: ${messageOf(error)}`);
+  }
+}
+
+async function load(url: string, maxBytes: number, signal: AbortSignal | undefined): Promise<EnvironmentImage> {
+  let response: Response;
+  try {
+    response = await fetch(url, { signal });
+  } catch (error) {
+    signal?.throwIfAborted();
+    throw new PlanarMirrorError(`could not fetch it: ${String(error)}`);
+  }
+  if (!response.ok || !response.body) {
+    response.body?.cancel().catch(() => { /* already closed */ });
+    throw new PlanarMirrorError(`could not fetch it: HTTP ${response.status}`);
+  }
+  const chunks: Uint8Array[] = [];
+  let length = 0;
+  for await (const chunk of readWithLimit(response.body, { maxBytes, signal })) {
+    chunks.push(chunk);
+    length += chunk.byteLength;
+  }
+  const bytes = new Uint8Array(length);
+  let offset = 0;
+  for (const chunk of chunks) {
+    bytes.set(chunk, offset);
+    offset += chunk.byteLength;
+  }
+  if (isHdr(bytes) || /\.hdr$/i.test(new URL(url, location.href).pathname)) return decodeHdr(bytes, LIMITS);
+  return decodeBitmap(bytes, signal);
+}
+
+/** sRGB byte -> linear, once for the 256 values. */
+let srgbTable: Float32Array | null = null;
+
+function linearFromSRGB(): Float32Array {
+  if (srgbTable) return srgbTable;
+  srgbTable = new Float32Array(256);
+  for (let i = 0; i < 256; i++) {
+    const c = i / 255;
+    srgbTable[i] = c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4;
+  }
+  return srgbTable;
+}
+
+/** A PNG or JPEG through the browser's decoder, its sRGB bytes made linear. */
+async function decodeBitmap(bytes: Uint8Array<ArrayBuffer>, signal: AbortSignal | undefined): Promise<EnvironmentImage> {
+  let bitmap: ImageBitmap;
+  try {
+    bitmap = await createImageBitmap(new Blob([bytes]), { premultiplyAlpha: 'none' });
+  } catch (error) {
+    throw new PlanarMirrorError(`it is neither a Radiance .hdr nor an image the browser decodes (${messageOf(error)})`);
+  }
+  try {
+    signal?.throwIfAborted();
+    const { width, height } = bitmap;
+    if (width > MAX_ENVIRONMENT_WIDTH || height > MAX_ENVIRONMENT_HEIGHT) {
+      throw new PlanarMirrorError(`the image is ${width} x ${height}, over the ${MAX_ENVIRONMENT_WIDTH} x ${MAX_ENVIRONMENT_HEIGHT} limit`);
+    }
+    const context = new OffscreenCanvas(width, height).getContext('2d');
+    if (!context) throw new PlanarMirrorError('no 2D canvas to read the image with');
+    context.drawImage(bitmap, 0, 0);
+    const pixels = context.getImageData(0, 0, width, height).data;
+    const table = linearFromSRGB();
+    const data = new Float32Array(width * height * 3);
+    for (let i = 0, o = 0; i < pixels.length; i += 4, o += 3) {
+      data[o] = table[pixels[i]];
+      data[o + 1] = table[pixels[i + 1]];
+      data[o + 2] = table[pixels[i + 2]];
+    }
+    return { width, height, data };
+  } finally {
+    bitmap.close();
+  }
+}
+
+/** An error's message without our prefix (the caller adds its own). */
+function messageOf(error: unknown): string {
+  const message = error instanceof Error ? error.message : String(error);
+  return message.startsWith(ERROR_PREFIX) ? message.slice(ERROR_PREFIX.length).trimStart() : message;
+}

@@ -1,0 +1,112 @@
+import { expect, test, type Page } from '@playwright/test';
+import { mountElement, openBlankPage, pixelAt, readPixels, ScreenProjector } from './helpers/element-page';
+
+// Base colour textures (#10): loadTexture, the material's `map`, texture coordinates on the
+// built-in shapes, and the texture freed with its object.
+
+const ORBIT: [number, number, number] = [0, 15, 7];
+const TARGET: [number, number, number] = [0, 0.5, 0];
+
+/** A 2 x 2 wall at z = -1 facing the camera, its bottom edge 0.5 above the floor mirror, showing a 64² canvas: red left, blue right, a green band on top. */
+async function texturedWall(page: Page): Promise<void> {
+  await mountElement(page, `background="#202020" paused preset="none" alpha="0" shadows="off" camera-orbit="${ORBIT.join(' ')}" camera-target="${TARGET.join(' ')}"`);
+  await page.evaluate(async () => {
+    const canvas = document.createElement('canvas');
+    canvas.width = canvas.height = 64;
+    const context = canvas.getContext('2d')!;
+    context.fillStyle = '#ff0000';
+    context.fillRect(0, 0, 32, 64);
+    context.fillStyle = '#0000ff';
+    context.fillRect(32, 0, 32, 64);
+    context.fillStyle = '#00ff00';
+    context.fillRect(0, 0, 64, 16);
+    const { Quad, loadTexture } = window.planarMirror;
+    const map = await loadTexture(canvas);
+    // The quad faces +y; turned 90° about x it faces +z, the image upright.
+    const wall = new Quad({ width: 2, height: 2, position: [0, 1.5, -1], rotation: [Math.PI / 2, 0, 0], color: '#ffffff', roughness: 1, map });
+    document.querySelector('planar-mirror')!.scene.add(wall);
+  });
+}
+
+const red = ([r, g, b]: number[]) => r > g + 60 && r > b + 60;
+const blue = ([r, g, b]: number[]) => b > r + 60 && b > g + 40;
+const green = ([r, g, b]: number[]) => g > r + 60 && g > b + 60;
+
+test('a texture with an asymmetric pattern shows on the object, and mirrored in its reflection', async ({ page }) => {
+  const problems = await openBlankPage(page);
+  await texturedWall(page);
+  const pixels = await readPixels(page);
+  const projector = new ScreenProjector(ORBIT, TARGET);
+  const at = (point: [number, number, number]) => {
+    const [x, y] = projector.project(point);
+    return pixelAt(pixels, x, y);
+  };
+  // The wall spans y 0.5..2.5; the band is its top quarter (y 2..2.5).
+  const checks: [string, [number, number, number], (rgb: number[]) => boolean][] = [
+    ['left half', [-0.5, 1.2, -1], red],
+    ['right half', [0.5, 1.2, -1], blue],
+    ['top band', [0, 2.25, -1], green],
+    // The floor mirror (y = 0) shows it upside down: the band at the bottom, left still left.
+    ['reflected left half', [-0.5, -1.2, -1], red],
+    ['reflected right half', [0.5, -1.2, -1], blue],
+    ['reflected band', [0, -2.25, -1], green],
+  ];
+  for (const [name, point, test] of checks) expect(test(at(point)), `${name} at ${point}: ${at(point)}`).toBe(true);
+  expect(problems).toEqual([]);
+});
+
+test("an object's texture is freed with it; loadTexture and map refuse bad input with errors that name it", async ({ page }) => {
+  const problems = await openBlankPage(page);
+  await mountElement(page, 'paused preset="none" shadows="off"');
+  // The dev server answers unknown paths with its index page: a real 404 for this one.
+  await page.route('**/textures/missing.png', (route) => route.fulfill({ status: 404, body: 'not found' }));
+  const result = await page.evaluate(async () => {
+    const { Box, Texture, loadTexture, PlanarMirrorElement } = window.planarMirror;
+    const element = document.querySelector('planar-mirror')!;
+    const live = () => PlanarMirrorElement.debug()!.live;
+    element.toDataURL();
+    const baseline = live();
+    const canvas = document.createElement('canvas');
+    canvas.width = 8;
+    canvas.height = 4;
+    const map = await loadTexture(canvas.toDataURL('image/png'));
+    const box = new Box({ map });
+    element.scene.add(box);
+    element.toDataURL();
+    const withBox = live();
+    element.scene.remove(box);
+    element.toDataURL();
+    const removed = live();
+    const failure = async (run: () => unknown) => {
+      try {
+        await run();
+        return 'no error';
+      } catch (error) {
+        return String(error);
+      }
+    };
+    return {
+      size: [map.width, map.height],
+      baseline,
+      withBox,
+      removed,
+      missing: await failure(() => loadTexture('/textures/missing.png')),
+      notImage: await failure(() => loadTexture('/models/pyramid.obj')),
+      badWrap: await failure(() => new Texture(canvas, { wrap: 'tile' as 'repeat' })),
+      empty: await failure(() => new Texture(new OffscreenCanvas(0, 0))),
+      badMap: await failure(() => new Box({ map: 'wood.png' as unknown as InstanceType<typeof Texture> })),
+      glError: PlanarMirrorElement.debug()!.gl.getError(),
+    };
+  });
+  expect(result.size).toEqual([8, 4]);
+  // A box: a vertex array and four buffers (positions, normals, uvs, indices); its texture: 1.
+  expect(result.withBox - result.baseline, 'GPU objects of the box and its texture').toBe(6);
+  expect(result.removed, 'all freed with the object').toBe(result.baseline);
+  expect(result.missing).toMatch(/PlanarMirrorError: .*loadTexture: "\/textures\/missing.png": HTTP 404/);
+  expect(result.notImage).toMatch(/loadTexture: "\/models\/pyramid.obj" is not an image this browser can decode/);
+  expect(result.badWrap).toMatch(/texture wrap "tile" is not one of "repeat", "clamp", "mirror"/);
+  expect(result.empty).toMatch(/a texture image must have pixels/);
+  expect(result.badMap).toMatch(/map must be a Texture/);
+  expect(result.glError).toBe(0);
+  expect(problems.filter((p) => !p.includes('404'))).toEqual([]);
+});
