@@ -1,5 +1,5 @@
 import type { GLDevice } from '../gl/gl-device.js';
-import { loadEnvironmentImage, type EnvironmentImage } from '../loaders/load-environment.js';
+import type { EnvironmentImage } from '../loaders/load-environment.js';
 import { EnvironmentMaps } from '../programs/environment-maps.js';
 import { messageOf, reportError } from './report-error.js';
 
@@ -33,7 +33,10 @@ export class EnvironmentAttribute {
     }
     const loading = new AbortController();
     this.loading = loading;
-    loadEnvironmentImage(url, { signal: loading.signal }).then(
+    // The decoders load with the first environment image: a page without one never fetches them.
+    import('../loaders/load-environment.js')
+      .then(({ loadEnvironmentImage }) => loadEnvironmentImage(url, { signal: loading.signal }))
+      .then(
       (image) => {
         if (loading.signal.aborted) return;
         this.loading = null;

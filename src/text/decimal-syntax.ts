@@ -22,6 +22,7 @@ const MAX_EXACT_DIGITS = 15;
  */
 export function parseDecimal(text: string, start = 0, end = text.length): number {
   let i = start;
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: a sign read past an empty range is followed by no digit: NaN either way.
   const sign = i < end ? text.charCodeAt(i) : 0;
   if (isSign(sign)) i++;
   let mantissa = 0;
@@ -49,6 +50,7 @@ export function parseDecimal(text: string, start = 0, end = text.length): number
   let exponent = 0;
   if (i < end && (text.charCodeAt(i) | 0x20) === 0x65 /* e or E */) {
     i++;
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: a sign read past the end leaves no exponent digit: NaN either way.
     const exponentSign = i < end ? text.charCodeAt(i) : 0;
     if (isSign(exponentSign)) i++;
     const exponentStart = i;
@@ -66,6 +68,7 @@ export function parseDecimal(text: string, start = 0, end = text.length): number
   if (i !== end) return NaN;
   const power = exponent - scale;
   if (significant > MAX_EXACT_DIGITS || power < -22 || power > 22) return Number(text.slice(start, end));
+  // Stryker disable next-line EqualityOperator: at power 0 dividing and multiplying by 1 agree.
   const magnitude = power < 0 ? mantissa / EXACT_POWERS_OF_TEN[-power] : mantissa * EXACT_POWERS_OF_TEN[power];
   return sign === 0x2d ? -magnitude : magnitude;
 }
@@ -82,6 +85,7 @@ export function isInteger(text: string, start = 0, end = text.length): boolean {
 /** Whether a UTF-16 code unit is one that JavaScript's `\s` matches and `trim()` removes. */
 export function isSpace(code: number): boolean {
   if (code <= 0x20) return code === 0x20 || (code >= 0x09 && code <= 0x0d);
+  // Stryker disable next-line ConditionalExpression: a shortcut; no code from 0x21 to 0x9f passes the tests below either.
   if (code < 0xa0) return false;
   return code === 0xa0 || code === 0x1680 || (code >= 0x2000 && code <= 0x200a) || code === 0x2028
     || code === 0x2029 || code === 0x202f || code === 0x205f || code === 0x3000 || code === 0xfeff;

@@ -55,9 +55,10 @@ export function parseNumberList(text: string, count: number, what: string): numb
     values.push(value);
     // Stryker disable next-line ConditionalExpression,EqualityOperator: see above
     while (i < end && isSpace(text.charCodeAt(i))) i++;
-    // Stryker disable next-line ConditionalExpression: see above
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: see above
     if (i < end && text.charCodeAt(i) === COMMA) {
       i++;
+      // Stryker disable next-line ConditionalExpression,EqualityOperator: see above
       while (i < end && isSpace(text.charCodeAt(i))) i++;
       if (i === end) {
         throw new PlanarMirrorError(`${what} ${quoted}: "" is not a finite number (allowed: ${ALLOWED})`);

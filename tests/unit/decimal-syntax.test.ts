@@ -112,6 +112,8 @@ describe('isInteger', () => {
     ['-7', true],
     ['+7', true],
     ['007', true],
+    ['9', true],
+    ['1234567890', true],
     ['', false],
     ['+', false],
     ['-', false],
@@ -135,6 +137,7 @@ describe('isInteger', () => {
     expect(isInteger('f 12/3', 5)).toBe(true);
     expect(isInteger('f -/3', 2, 3)).toBe(false);
     expect(isInteger('12', 1, 1)).toBe(false);
+    expect(isInteger('1-', 1, 1)).toBe(false); // a sign just past an empty range is not read
   });
 });
 

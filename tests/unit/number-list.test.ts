@@ -108,6 +108,7 @@ describe('parseNumberList', () => {
     const longest = `${'0 '.repeat(NUMBER_LIST_MAX_LENGTH / 2 - 2)}0 1`;
     expect(longest.length).toBe(NUMBER_LIST_MAX_LENGTH - 1);
     expect(parseNumberList(longest, NUMBER_LIST_MAX_LENGTH / 2, 'list').at(-1)).toBe(1);
+    expect(parseNumberList(`${longest} `, NUMBER_LIST_MAX_LENGTH / 2, 'list')).toHaveLength(NUMBER_LIST_MAX_LENGTH / 2); // exactly the limit
   });
 });
 

@@ -48,6 +48,7 @@ describe('quoteText and clipText', () => {
 
   it('cut before a high surrogate only (0xd800 to 0xdbff), keeping any other last character', () => {
     expect(clipText('abcd', 3)).toBe('abc… (4 characters)');
+    expect(quoteText('abc', 3)).toBe('"abc"');
     expect(clipText('ab\ud800\udc00', 3)).toBe('ab… (4 characters)');
     expect(clipText('ab\udbff\udfff', 3)).toBe('ab… (4 characters)');
     // A lone low surrogate or the character below the range is no pair's first half.

@@ -203,35 +203,46 @@ describe('polygonScreenRect: clipping edge cases', () => {
   /** Clip space = (x, y, z, 1): NDC is the point itself, z inside -1..1 passes near and far. */
   const IDENTITY = mat4.create();
 
-  it('a polygon of 20 corners: every corner counts, the leftmost being the 19th', () => {
-    // A regular 20-gon of radius 0.5 in NDC, corner 18 at angle π (x = -0.5, pixel 80), corner 8
-    // at 0 (x = 0.5, pixel 240), corners 13 and 3 at y = ±0.5 (pixels 180 and 60).
+  it('a polygon of 11 corners, more than the first scratch holds: every corner counts', () => {
+    // A regular 11-gon of radius 0.5 in NDC, corner 9 at angle π: x = -0.5, pixel 80. (The
+    // scratch first holds 8 vertices: without growing, corners 8 to 10 would be lost and the
+    // left edge be corner 7's, 0.5 cos(π - 4π/11) → pixel 112.)
     const corners: number[] = [];
-    for (let i = 0; i < 20; i++) {
-      const angle = Math.PI + ((i - 18) * 2 * Math.PI) / 20;
+    const xs: number[] = [];
+    const ys: number[] = [];
+    for (let i = 0; i < 11; i++) {
+      const angle = Math.PI + ((i - 9) * 2 * Math.PI) / 11;
       corners.push(0.5 * Math.cos(angle), 0.5 * Math.sin(angle), 0);
+      const [x, y] = pixel(IDENTITY, corners.slice(-3));
+      xs.push(x);
+      ys.push(y);
     }
     const result = rect(corners, IDENTITY);
     expect(result.visible).toBe(true);
-    expectRectNear(result.rect, [80, 60, 160, 120]);
-    // Without corners 17 to 19 the left edge would be corner 16's: 0.5 cos 144° → pixel 95.
-    expect(result.rect[0]).toBeLessThanOrEqual(81);
+    expect(result.rect[0]).toBe(80);
+    const x0 = Math.floor(Math.min(...xs));
+    const y0 = Math.floor(Math.min(...ys));
+    expectRectNear(result.rect, [x0, y0, Math.ceil(Math.max(...xs)) - x0, Math.ceil(Math.max(...ys)) - y0]);
   });
 
   it('a rolled camera: x on screen depends on y in the scene', () => {
-    // A 30° roll: screen x = x cos 30° - y sin 30°. The square ±0.4 spans ±0.4 (cos 30° + sin 30°)
-    // = ±0.5464 in NDC: pixels 72.57 to 247.43 across, 54.43 to 185.57 up.
+    // A 30° roll: screen x = x cos 30° - y sin 30°, y = x sin 30° + y cos 30°. The rectangle
+    // x -0.4..0.4, y 0..0.4 spans x -0.5464..0.3464 (pixels 72.6 to 215.4) and y -0.2..0.5464
+    // (pixels 96 to 185.6); were y added to x, it would span -0.3464..0.5464 instead.
     const roll = mat4.fromZRotation(new Float64Array(16), Math.PI / 6);
-    const corners = [-0.4, -0.4, 0, 0.4, -0.4, 0, 0.4, 0.4, 0, -0.4, 0.4, 0];
-    expect(rect(corners, roll)).toEqual({ visible: true, rect: [72, 54, 176, 132] });
+    const corners = [-0.4, 0, 0, 0.4, 0, 0, 0.4, 0.4, 0, -0.4, 0.4, 0];
+    const result = rect(corners, roll);
+    expect(result.visible).toBe(true);
+    expectRectNear(result.rect, [72, 96, 216 - 72, 186 - 96]);
   });
 
   it('a corner nearly at the eye (w = 1e-7) is cut at w = 1e-6, as the rasterizer would', () => {
     // This matrix makes clip space (x, y, 0, z): the third coordinate of a corner is its w.
-    // Corner B = (6e-8, 0, w 1e-7) projects to x = 0.6 (pixel 256); the edges to it are cut at
-    // w = 1e-6, where x / w is about 0.06: pixel 169.6. A = (0, 0, 1), C = (0, 0.5, 1).
+    // Corner B = (6e-8, 0, w 1e-7) projects to x = 0.6 (pixel 256); the edge A-B to it is cut at
+    // w = 1e-6, where x / w is about 0.06: pixel 169.6, the right edge. The edge B-C is cut at
+    // x / w = -0.39, y / w = 0.45. A = (0, 0, 1): pixel (160, 120); C = (-0.5, 0.5, 1): (80, 180).
     const m = mat4.fromValues(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0);
-    expect(rect([0, 0, 1, 6e-8, 0, 1e-7, 0, 0.5, 1], m)).toEqual({ visible: true, rect: [160, 120, 10, 60] });
+    expect(rect([0, 0, 1, 6e-8, 0, 1e-7, -0.5, 0.5, 1], m)).toEqual({ visible: true, rect: [80, 120, 90, 60] });
   });
 
   it('fewer than three corners have no area', () => {
