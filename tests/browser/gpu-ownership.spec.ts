@@ -44,8 +44,8 @@ test('an object two elements share keeps its mesh until both let it go; then it 
     const oneLeft = snapshot();
     return { before, shared, oneLeft };
   });
-  // A box is one vertex array and three buffers, uploaded once for both elements.
-  expect(counts.shared).toEqual({ meshes: counts.before.meshes + 1, live: counts.before.live + 4, deleted: counts.before.deleted });
+  // A box is one vertex array and four buffers (positions, normals, uvs, indices), uploaded once for both elements.
+  expect(counts.shared).toEqual({ meshes: counts.before.meshes + 1, live: counts.before.live + 5, deleted: counts.before.deleted });
   // Not freed and uploaded again: nothing was deleted.
   expect(counts.oneLeft, 'b still draws the box: its mesh stays').toEqual(counts.shared);
   const [redA, redB] = [await readPixels(page, '#a'), await readPixels(page, '#b')].map((pixels: Pixels) => countPixels(pixels, isRed));
@@ -95,10 +95,11 @@ test('a removed object frees its meshes, the coarse one too; removing the elemen
     return { baseline, drawn, teapotGone, bothGone, elementGone, error: debug().gl.getError() };
   });
   expect(result.drawn.meshes, 'full and coarse teapot, sphere').toBe(result.baseline.meshes + 3);
-  expect(result.drawn.live).toBe(result.baseline.live + 12);
-  expect(result.teapotGone).toEqual({ meshes: result.baseline.meshes + 1, live: result.baseline.live + 4 });
+  // Each mesh: a vertex array and four buffers (positions, normals, uvs, indices).
+  expect(result.drawn.live).toBe(result.baseline.live + 15);
+  expect(result.teapotGone).toEqual({ meshes: result.baseline.meshes + 1, live: result.baseline.live + 5 });
   expect(result.bothGone).toEqual(result.baseline);
-  // Element a's own mirror quad (4 objects) went with it; b's stays, and so do the programs.
+  // Element a's own mirror quad (4 objects: no uvs) went with it; b's stays, and so do the programs.
   expect(result.elementGone).toEqual({ meshes: result.baseline.meshes - 1, live: result.baseline.live - 4 });
   expect(result.error).toBe(0);
   expect(problems).toEqual([]);
