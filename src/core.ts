@@ -14,7 +14,7 @@ export type { DrawContext, PassKind } from './scene/draw-context.js';
 export { MeshObject, type MeshObjectOptions } from './scene/mesh-object.js';
 export { Teapot, Box, Sphere, Quad, Mesh, type MeshArrays } from './scene/shapes.js';
 export { loadOBJ, type LoadOBJOptions } from './scene/load-obj.js';
-export type { MeshMaterial } from './scene/material.js';
+export type { MeshMaterial, AlphaMode } from './scene/material.js';
 export { loadTexture, Texture, MAX_TEXTURE_SIZE, type TextureOptions, type LoadTextureOptions, type TextureWrap, type TextureColorSpace, type TextureImage } from './scene/texture.js';
 export type { FrameStats } from './gl/gl-device.js';
 export { PlanarMirrorError } from './errors.js';

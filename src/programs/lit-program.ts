@@ -43,6 +43,8 @@ class LitVariant {
   readonly fresnel: WebGLUniformLocation | null;
   readonly mirrorSurface: WebGLUniformLocation | null;
   readonly hasBaseColorMap: WebGLUniformLocation | null;
+  readonly alphaMode: WebGLUniformLocation | null;
+  readonly alphaCutoff: WebGLUniformLocation | null;
   readonly clipPlane: WebGLUniformLocation | null;
   readonly reflection: WebGLUniformLocation | null;
   readonly viewProjection: WebGLUniformLocation | null;
@@ -71,6 +73,8 @@ class LitVariant {
     this.fresnel = p.uniform('uFresnel');
     this.mirrorSurface = p.uniform('uMirrorSurface');
     this.hasBaseColorMap = p.uniform('uHasBaseColorMap');
+    this.alphaMode = p.uniform('uAlphaMode');
+    this.alphaCutoff = p.uniform('uAlphaCutoff');
     this.clipPlane = p.uniform('uClipPlane');
     this.reflection = p.uniform('uReflection');
     this.viewProjection = p.uniform('uViewProjection');
@@ -115,10 +119,15 @@ export class LitProgram {
     this.current = this.plain;
   }
 
-  /** Binds the program and, once per pass, the pass's matrices, camera and light. */
-  bindPass(pass: LitPass): void {
+  /**
+   * Binds the program and, once per pass, the pass's matrices, camera and light.
+   *
+   * @param discards take the variant that can discard (an alpha-masked draw) even where the pass
+   *   has no discard plane
+   */
+  bindPass(pass: LitPass, discards = false): void {
     const gl = this.device.gl;
-    const v = keepsAll(pass.clipPlane)
+    const v = !discards && keepsAll(pass.clipPlane)
       ? this.plain
       : (this.clipping ??= new LitVariant(this.device, new Program(this.device, 'lit (discard)', LIT_VERTEX, LIT_FRAGMENT_DISCARD)));
     this.current = v;
@@ -191,6 +200,10 @@ export class LitProgram {
     gl.uniform1f(v.fresnel, surface === 'fresnel' ? 1 : 0);
     gl.uniform1f(v.mirrorSurface, surface === null ? 0 : 1);
     gl.uniform1f(v.hasBaseColorMap, baseColorMap ? 1 : 0);
+    // A mirror's surface is blended with its own alpha.
+    const mode = surface !== null ? 'blend' : (material.alphaMode ?? 'opaque');
+    gl.uniform1i(v.alphaMode, mode === 'opaque' ? 0 : mode === 'mask' ? 1 : 2);
+    gl.uniform1f(v.alphaCutoff, material.alphaCutoff ?? 0.5);
     if (baseColorMap) this.device.state.bindTexture(BASE_COLOR_UNIT, gl.TEXTURE_2D, baseColorMap.texture);
   }
 

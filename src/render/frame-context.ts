@@ -59,7 +59,7 @@ export class FrameContext implements DrawContext, LitPass {
       this.depthProgram.setModel(model);
     } else {
       const map = material.map && mesh.hasUvs ? this.uses.texture(object, material.map) : null;
-      this.lit.bindPass(this);
+      this.lit.bindPass(this, material.alphaMode === 'mask');
       this.lit.setDraw(model, material, null, map);
     }
     mesh.draw();

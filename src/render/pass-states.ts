@@ -70,3 +70,12 @@ export const SKY_PASS = renderState({
   stencilTest: true,
   stencilFunc: GL_EQUAL,
 });
+
+/**
+ * See-through objects (alphaMode 'blend') at a recursion level, after its opaque ones, back to
+ * front: blended, depth-tested but not written (the ones behind still show), in the stencil.
+ */
+export const BLENDED_PASS = renderState({ blend: true, depthWrite: false, stencilTest: true, stencilFunc: GL_EQUAL });
+
+/** See-through objects when masking is off. */
+export const BLENDED_UNMASKED_PASS = renderState({ blend: true, depthWrite: false });

@@ -20,6 +20,8 @@ import { GpuUses } from './gpu-uses.js';
 import type { Mirror } from './mirror.js';
 import { OrbitCamera } from './orbit-camera.js';
 import {
+  BLENDED_PASS,
+  BLENDED_UNMASKED_PASS,
   CLEAR_PASS,
   DEPTH_RESET_PASS,
   MASK_PASS,
@@ -108,6 +110,10 @@ export class Renderer {
   private readonly levels: ReflectionLevel[] = [];
   private readonly viewContent = new ViewContent();
   private readonly unsubscribe: () => void;
+  /** The see-through objects of the level being drawn, and their squared distances to the eye (reused). */
+  private readonly blended: SceneObject[] = [];
+  private blendedDistance: Float64Array = new Float64Array(16);
+  private blendedRadius: Float64Array = new Float64Array(16);
   private disposed = false;
 
   /** Whether this renderer made its context's device (and so frees everything on it). */
@@ -399,6 +405,8 @@ export class Renderer {
     const level = this.levels[depth];
     const objects = this.scene.objects;
     const stats = this.device.stats;
+    const eye = this.context.cameraPosition;
+    this.blended.length = 0;
     for (let i = 0; i < objects.length; i++) {
       const object = objects[i];
       if (!object.visible) continue;
@@ -412,11 +420,36 @@ export class Renderer {
         }
         pixelRadius = this.projectedRadius(level.viewProjection, center, bounds[3]);
       }
+      if (object instanceof MeshObject && object.material.alphaMode === 'blend') {
+        // Drawn after the opaque ones; unbounded ones (none are MeshObjects) never get here.
+        this.queueBlended(object, vec3.squaredDistance(center, eye), pixelRadius);
+        continue;
+      }
       this.context.pixelRadius = pixelRadius;
       // Objects may bind programs; the pass's fixed-function state is re-applied per object.
       this.device.state.apply(pass, depth);
       this.drawObject(object);
     }
+    const blendedPass = pass === OPAQUE_PASS ? BLENDED_PASS : BLENDED_UNMASKED_PASS;
+    sortFarthestFirst(this.blended, this.blendedDistance, this.blendedRadius);
+    for (let i = 0; i < this.blended.length; i++) {
+      this.context.pixelRadius = this.blendedRadius[i];
+      this.device.state.apply(blendedPass, depth);
+      this.drawObject(this.blended[i]);
+    }
+    this.blended.length = 0;
+  }
+
+  /** Adds a see-through object to this level's list (storage grows, then is reused). */
+  private queueBlended(object: SceneObject, distance: number, pixelRadius: number): void {
+    const n = this.blended.length;
+    if (n >= this.blendedDistance.length) {
+      this.blendedDistance = grown(this.blendedDistance);
+      this.blendedRadius = grown(this.blendedRadius);
+    }
+    this.blended.push(object);
+    this.blendedDistance[n] = distance;
+    this.blendedRadius[n] = pixelRadius;
   }
 
   /**
@@ -477,6 +510,35 @@ export class Renderer {
     material.opacity = 1;
     this.drawSurface(mirror, PANEL_PASS, depth);
     material.opacity = opacity;
+  }
+}
+
+/** Twice the length, the values kept. */
+function grown(values: Float64Array): Float64Array {
+  const out = new Float64Array(values.length * 2);
+  out.set(values);
+  return out;
+}
+
+/**
+ * Sorts `objects` by `distance`, largest first, carrying `radius` along: an insertion sort, in
+ * place (no allocation; the lists are short, and nearly sorted from frame to frame).
+ */
+function sortFarthestFirst(objects: SceneObject[], distance: Float64Array, radius: Float64Array): void {
+  for (let i = 1; i < objects.length; i++) {
+    const object = objects[i];
+    const d = distance[i];
+    const r = radius[i];
+    let j = i - 1;
+    while (j >= 0 && distance[j] < d) {
+      objects[j + 1] = objects[j];
+      distance[j + 1] = distance[j];
+      radius[j + 1] = radius[j];
+      j--;
+    }
+    objects[j + 1] = object;
+    distance[j + 1] = d;
+    radius[j + 1] = r;
   }
 }
 

@@ -1,5 +1,6 @@
 import { PlanarMirrorError } from '../errors.js';
 import { describe } from '../geometry/validate.js';
+import { ALPHA_MODES, type AlphaMode } from './material.js';
 import { Texture } from './texture.js';
 
 /** Options shared by every built-in object. */
@@ -20,8 +21,12 @@ export interface MeshObjectOptions {
   map?: Texture | null;
   /** Light given off, same forms as `color`. Default '#000000' (none). */
   emissive?: string | readonly [number, number, number];
-  /** Opacity 0..1. Default 1. */
+  /** Opacity 0..1. Default 1. Below 1 the object is blended unless `alphaMode` says otherwise. */
   opacity?: number;
+  /** 'opaque', 'mask' (cut out below `alphaCutoff`) or 'blend'. Default 'blend' if `opacity` is below 1, else 'opaque'. */
+  alphaMode?: AlphaMode;
+  /** The cutoff of 'mask', 0..1. Default 0.5. */
+  alphaCutoff?: number;
   castsShadow?: boolean;
   visible?: boolean;
 }
@@ -45,6 +50,10 @@ export function checkMeshObjectOptions(options: unknown): MeshObjectOptions {
   if (o.scale !== undefined) checkVector('scale', o.scale, true);
   if (o.opacity !== undefined) checkNumber('opacity', o.opacity, 0, 1);
   if (o.metalness !== undefined) checkNumber('metalness', o.metalness, 0, 1);
+  if (o.alphaCutoff !== undefined) checkNumber('alphaCutoff', o.alphaCutoff, 0, 1);
+  if (o.alphaMode !== undefined && !ALPHA_MODES.includes(o.alphaMode as AlphaMode)) {
+    throw new PlanarMirrorError(`alphaMode must be one of ${ALPHA_MODES.map((m) => `'${m}'`).join(', ')}, got ${describe(o.alphaMode)}`);
+  }
   if (o.map !== undefined && o.map !== null && !(o.map instanceof Texture)) {
     throw new PlanarMirrorError(`map must be a Texture (from loadTexture), got ${describe(o.map)}`);
   }

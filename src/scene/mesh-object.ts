@@ -3,7 +3,7 @@ import { PlanarMirrorError } from '../errors.js';
 import type { MeshData } from '../geometry/mesh-data.js';
 import { parseColor } from './color.js';
 import type { DrawContext } from './draw-context.js';
-import type { MeshMaterial } from './material.js';
+import type { AlphaMode, MeshMaterial } from './material.js';
 import type { Texture } from './texture.js';
 import { checkMeshObjectOptions, type MeshObjectOptions } from './mesh-object-options.js';
 import type { SceneObject } from './scene-object.js';
@@ -40,7 +40,16 @@ export class MeshObject implements SceneObject {
   visible = true;
   castsShadow = true;
   /** Colours are linear RGB (setColor converts sRGB); change the values in place. */
-  readonly material: MeshMaterial & { color: vec3; emissive: vec3; opacity: number; metalness: number; roughness: number; map: Texture | null };
+  readonly material: MeshMaterial & {
+    color: vec3;
+    emissive: vec3;
+    opacity: number;
+    metalness: number;
+    roughness: number;
+    map: Texture | null;
+    alphaMode: AlphaMode;
+    alphaCutoff: number;
+  };
   /** The local-space bounding sphere of the geometry (x, y, z, r). */
   protected readonly localBounds = vec4.create();
   private readonly model = mat4.create();
@@ -68,6 +77,8 @@ export class MeshObject implements SceneObject {
       roughness: options.roughness ?? DEFAULT_ROUGHNESS,
       emissive: parseColor(options.emissive ?? '#000000'),
       map: options.map ?? null,
+      alphaMode: options.alphaMode ?? ((options.opacity ?? 1) < 1 ? 'blend' : 'opaque'),
+      alphaCutoff: options.alphaCutoff ?? 0.5,
     };
     this.castsShadow = options.castsShadow ?? true;
     this.visible = options.visible ?? true;

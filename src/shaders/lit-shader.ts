@@ -46,6 +46,8 @@ in vec2 vUv;
 uniform vec4 uColor;          // base colour, linear rgb; alpha = opacity
 uniform sampler2D uBaseColorMap; // sRGB texture (sampled as linear), times uColor
 uniform float uHasBaseColorMap;
+uniform int uAlphaMode;       // 0 opaque, 1 mask (only in the discard variant), 2 blend
+uniform float uAlphaCutoff;
 uniform float uMetalness;
 uniform float uRoughness;     // perceptual: GGX alpha = roughness²
 uniform vec3 uEmissive;       // linear rgb
@@ -126,7 +128,10 @@ void main() {
   color += environmentRadiance(reflect(-v, n), roughness) * specularWeight;
   color += environmentIrradiance(n) * diffuseColor * (1.0 - specularWeight);
 
-  float opacity = baseColor.a;
+#ifdef CLIP_DISCARD
+  if (uAlphaMode == 1 && baseColor.a < uAlphaCutoff) discard;
+#endif
+  float opacity = uAlphaMode == 2 ? baseColor.a : 1.0;
   if (uFresnel > 0.5) opacity += (1.0 - opacity) * pow(1.0 - nDotV, 5.0);
   outColor = vec4(outputColor(color), opacity);
 }

@@ -110,3 +110,84 @@ test("an object's texture is freed with it; loadTexture and map refuse bad input
   expect(result.glError).toBe(0);
   expect(problems.filter((p) => !p.includes('404'))).toEqual([]);
 });
+
+test("alphaMode 'mask' cuts holes where the map's alpha is below the cutoff, in the reflection too; 'blend' sees through, far to near", async ({ page }) => {
+  const problems = await openBlankPage(page);
+  await mountElement(page, `background="#4080c0" paused preset="none" alpha="0" shadows="off" camera-orbit="${ORBIT.join(' ')}" camera-target="${TARGET.join(' ')}"`);
+  const projector = new ScreenProjector(ORBIT, TARGET);
+  const colours = await page.evaluate(async () => {
+    // Left half transparent, right half opaque white.
+    const canvas = document.createElement('canvas');
+    canvas.width = canvas.height = 64;
+    const context = canvas.getContext('2d')!;
+    context.fillStyle = '#ffffff';
+    context.fillRect(32, 0, 32, 64);
+    const { Quad, loadTexture } = window.planarMirror;
+    const map = await loadTexture(canvas);
+    const element = document.querySelector('planar-mirror')!;
+    const wall = (alphaMode: 'mask' | 'opaque') =>
+      new Quad({ width: 2, height: 2, position: [0, 1.5, -1], rotation: [Math.PI / 2, 0, 0], color: '#ffffff', roughness: 1, map, alphaMode });
+    const frames: Record<string, string> = {};
+    for (const mode of ['mask', 'opaque'] as const) {
+      const object = wall(mode);
+      element.scene.add(object);
+      frames[mode] = element.toDataURL();
+      element.scene.remove(object);
+    }
+    return frames;
+  });
+  const decode = async (url: string) =>
+    page.evaluate(async (url) => {
+      const image = new Image();
+      image.src = url;
+      await image.decode();
+      const canvas = new OffscreenCanvas(image.width, image.height);
+      const context = canvas.getContext('2d')!;
+      context.drawImage(image, 0, 0);
+      return { width: image.width, height: image.height, data: Array.from(context.getImageData(0, 0, image.width, image.height).data) };
+    }, url);
+  const mask = await decode(colours.mask);
+  const opaque = await decode(colours.opaque);
+  // #4080c0 = (64, 128, 192).
+  const sky = ([r, g, b]: number[]) => b > r + 60 && Math.abs(r - 64) < 12 && Math.abs(g - 128) < 12;
+  const at = (pixels: { width: number; data: number[] }, point: [number, number, number]) => {
+    const [x, y] = projector.project(point);
+    const i = (Math.round(y) * pixels.width + Math.round(x)) * 4;
+    return pixels.data.slice(i, i + 3);
+  };
+  for (const [name, point] of [['hole', [-0.5, 1.5, -1]], ['reflected hole', [-0.5, -1.5, -1]]] as [string, [number, number, number]][]) {
+    expect(sky(at(mask, point)), `mask, ${name}: the background ${at(mask, point)}`).toBe(true);
+    expect(sky(at(opaque, point)), `opaque, ${name}: the wall ${at(opaque, point)}`).toBe(false);
+  }
+  for (const point of [[0.5, 1.5, -1], [0.5, -1.5, -1]] as [number, number, number][]) {
+    const [r, g, b] = at(mask, point);
+    expect(Math.min(r, g, b), `the kept half at ${point}: ${[r, g, b]}`).toBeGreaterThan(150);
+  }
+
+  // Blend: two half-opaque boxes, red behind green, in either order in the scene: the same
+  // image (drawn far to near), and over the transparent page the canvas's alpha is their cover.
+  const blended = await page.evaluate(async () => {
+    const { Box } = window.planarMirror;
+    const element = document.querySelector('planar-mirror')!;
+    element.setAttribute('background', 'transparent');
+    const far = new Box({ width: 1.5, height: 1, depth: 0.2, position: [0, 1.5, -2], color: '#ff0000', opacity: 0.5, roughness: 1 });
+    const near = new Box({ width: 1, height: 1, depth: 0.2, position: [0, 1.5, 0], color: '#00ff00', opacity: 0.5, roughness: 1 });
+    element.scene.clear().add(far).add(near);
+    const farFirst = element.toDataURL();
+    element.scene.clear().add(near).add(far);
+    const nearFirst = element.toDataURL();
+    return { farFirst, nearFirst, modes: [far.material.alphaMode, near.material.alphaMode] };
+  });
+  expect(blended.modes).toEqual(['blend', 'blend']);
+  const a = await decode(blended.farFirst);
+  const b = await decode(blended.nearFirst);
+  let differing = 0;
+  for (let i = 0; i < a.data.length; i++) if (Math.abs(a.data[i] - b.data[i]) > 2) differing++;
+  expect(differing, 'channel values differing between the two scene orders').toBe(0);
+  const [x, y] = projector.project([0, 1.5, 0]);
+  const i = (Math.round(y) * a.width + Math.round(x)) * 4;
+  // Green over red, each half covering: alpha 1 - 0.5 · 0.5 = 0.75 of 255, green leading.
+  expect(Math.abs(a.data[i + 3] - 191), `alpha where both cover: ${a.data[i + 3]}`).toBeLessThan(6);
+  expect(a.data[i + 1], `green over red: ${a.data.slice(i, i + 4)}`).toBeGreaterThan(a.data[i]);
+  expect(problems).toEqual([]);
+});
