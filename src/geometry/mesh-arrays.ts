@@ -1,5 +1,6 @@
 import { PlanarMirrorError } from '../errors.js';
 import { computeSmoothNormals, createIndexArray, type MeshData } from './mesh-data.js';
+import { srgbToLinear } from '../math/brdf.js';
 import { describe } from './validate.js';
 
 /** Triangles from typed arrays: positions (xyz), optional normals (computed when absent), indices. */
@@ -9,6 +10,8 @@ export interface MeshArrays {
   indices: Uint16Array | Uint32Array | readonly number[];
   /** Optional texture coordinates, (u, v) per vertex, (0, 0) the image's top-left corner. */
   uvs?: Float32Array | readonly number[];
+  /** Optional vertex colours multiplying the base colour: RGB or RGBA per vertex, 0..1 (sRGB). */
+  colors?: Float32Array | readonly number[];
 }
 
 /** The largest index a WebGL2 index buffer holds (UNSIGNED_INT). */
@@ -51,7 +54,8 @@ export function meshDataFrom(arrays: MeshArrays): MeshData {
   } else {
     normals = computeSmoothNormals(positions, indices);
   }
-  if (arrays.uvs === undefined || arrays.uvs === null) return { positions, normals, indices };
+  const colors = arrays.colors === undefined || arrays.colors === null ? undefined : vertexColors(arrays.colors, positions.length / 3);
+  if (arrays.uvs === undefined || arrays.uvs === null) return colors ? { positions, normals, indices, colors } : { positions, normals, indices };
   const uvs = floats(arrays.uvs, 'uvs');
   if (uvs.length !== (positions.length / 3) * 2) {
     throw new PlanarMirrorError(`Mesh uvs (${uvs.length}) must be two per vertex (${(positions.length / 3) * 2})`);
@@ -59,7 +63,25 @@ export function meshDataFrom(arrays: MeshArrays): MeshData {
   for (let i = 0; i < uvs.length; i++) {
     if (!Number.isFinite(uvs[i])) throw new PlanarMirrorError(`Mesh uv ${i} is ${describe(arrayLike(arrays.uvs, 'uvs')[i])}, not finite`);
   }
-  return { positions, normals, indices, uvs };
+  return colors ? { positions, normals, indices, uvs, colors } : { positions, normals, indices, uvs };
+}
+
+/** RGB or RGBA per vertex in 0..1 (sRGB, as colours are given everywhere) to linear RGBA. */
+function vertexColors(value: unknown, vertexCount: number): Float32Array {
+  const given = floats(value, 'colors');
+  const channels = given.length === vertexCount * 3 ? 3 : given.length === vertexCount * 4 ? 4 : 0;
+  if (channels === 0) {
+    throw new PlanarMirrorError(`Mesh colors (${given.length}) must be RGB or RGBA per vertex (${vertexCount * 3} or ${vertexCount * 4} numbers)`);
+  }
+  const out = new Float32Array(vertexCount * 4);
+  for (let v = 0; v < vertexCount; v++) {
+    for (let c = 0; c < 4; c++) {
+      const x = c < channels ? given[v * channels + c] : 1;
+      if (!(x >= 0 && x <= 1)) throw new PlanarMirrorError(`Mesh color ${v * channels + c} is ${x}: each channel must be from 0 to 1`);
+      out[v * 4 + c] = c < 3 ? srgbToLinear(x) : x;
+    }
+  }
+  return out;
 }
 
 function arrayLike(value: unknown, name: string): ArrayLike<unknown> {

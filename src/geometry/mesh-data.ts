@@ -13,6 +13,8 @@ export interface MeshData {
    * corner, v grows downwards. Absent: textures are not applied (the material's colour only).
    */
   readonly uvs?: Float32Array;
+  /** Colours per vertex, linear RGBA (four each), multiplying the base colour (glTF's COLOR_0). */
+  readonly colors?: Float32Array;
 }
 
 /** Axis-aligned bounds of a mesh's positions. */
@@ -139,6 +141,9 @@ export function checkMeshData(data: MeshData, where: string): void {
   const vertexCount = positions.length / 3;
   if (data.uvs !== undefined && (!(data.uvs instanceof Float32Array) || data.uvs.length !== vertexCount * 2)) {
     fail(`uvs must be a Float32Array of (u, v) pairs, one per vertex (${vertexCount * 2} numbers)`);
+  }
+  if (data.colors !== undefined && (!(data.colors instanceof Float32Array) || data.colors.length !== vertexCount * 4)) {
+    fail(`colors must be a Float32Array of RGBA, one per vertex (${vertexCount * 4} numbers)`);
   }
   for (let i = 0; i < indices.length; i++) {
     if (indices[i] >= vertexCount) fail(`index ${indices[i]} (at ${i}) names no vertex (there are ${vertexCount})`);

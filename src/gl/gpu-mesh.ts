@@ -1,12 +1,14 @@
 import type { MeshData } from '../geometry/mesh-data.js';
 import type { GLDevice } from './gl-device.js';
-import { ATTRIBUTE_NORMAL, ATTRIBUTE_POSITION, ATTRIBUTE_UV } from './program.js';
+import { ATTRIBUTE_COLOR, ATTRIBUTE_NORMAL, ATTRIBUTE_POSITION, ATTRIBUTE_UV } from './program.js';
 
 /** Indexed triangles on the GPU: one vertex array with positions, normals and indices. */
 export class GpuMesh {
   readonly indexCount: number;
   /** Whether the mesh has texture coordinates (without, textures are not applied). */
   readonly hasUvs: boolean;
+  /** Whether the mesh has vertex colours (the shader ignores the attribute otherwise). */
+  readonly hasColors: boolean;
   private readonly vertexArray: WebGLVertexArrayObject;
   private readonly buffers: WebGLBuffer[] = [];
   private readonly indexType: number;
@@ -25,6 +27,8 @@ export class GpuMesh {
     // Without uvs the attribute stays disabled: the shader reads the constant (0, 0).
     this.hasUvs = data.uvs !== undefined;
     if (data.uvs) this.attribute(ATTRIBUTE_UV, data.uvs, 2);
+    this.hasColors = data.colors !== undefined;
+    if (data.colors) this.attribute(ATTRIBUTE_COLOR, data.colors, 4);
     const indexBuffer = resources.track(gl.createBuffer(), 'an index buffer');
     this.buffers.push(indexBuffer);
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, indexBuffer);

@@ -6,6 +6,7 @@ import { formatShaderError } from './shader-source-error.js';
 export const ATTRIBUTE_POSITION = 0;
 export const ATTRIBUTE_NORMAL = 1;
 export const ATTRIBUTE_UV = 2;
+export const ATTRIBUTE_COLOR = 3;
 
 /** A linked program with its uniform locations looked up once. */
 export class Program {
@@ -29,6 +30,7 @@ export class Program {
     gl.bindAttribLocation(program, ATTRIBUTE_POSITION, 'position');
     gl.bindAttribLocation(program, ATTRIBUTE_NORMAL, 'normal');
     gl.bindAttribLocation(program, ATTRIBUTE_UV, 'uv');
+    gl.bindAttribLocation(program, ATTRIBUTE_COLOR, 'color');
     gl.linkProgram(program);
     gl.deleteShader(vertex);
     gl.deleteShader(fragment);

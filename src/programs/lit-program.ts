@@ -43,6 +43,7 @@ class LitVariant {
   readonly fresnel: WebGLUniformLocation | null;
   readonly mirrorSurface: WebGLUniformLocation | null;
   readonly hasBaseColorMap: WebGLUniformLocation | null;
+  readonly hasVertexColors: WebGLUniformLocation | null;
   readonly alphaMode: WebGLUniformLocation | null;
   readonly alphaCutoff: WebGLUniformLocation | null;
   readonly clipPlane: WebGLUniformLocation | null;
@@ -73,6 +74,7 @@ class LitVariant {
     this.fresnel = p.uniform('uFresnel');
     this.mirrorSurface = p.uniform('uMirrorSurface');
     this.hasBaseColorMap = p.uniform('uHasBaseColorMap');
+    this.hasVertexColors = p.uniform('uHasVertexColors');
     this.alphaMode = p.uniform('uAlphaMode');
     this.alphaCutoff = p.uniform('uAlphaCutoff');
     this.clipPlane = p.uniform('uClipPlane');
@@ -185,8 +187,15 @@ export class LitProgram {
    * @param surface for a mirror's surface: 'film' (diffuse only: its reflection pass is its
    *   specular), 'fresnel' (the same, its opacity rising towards grazing angles); null for a mesh
    * @param baseColorMap the material's map on the GPU, null for none (or no texture coordinates)
+   * @param vertexColors whether the mesh's vertex colours multiply the base colour
    */
-  setDraw(model: ReadonlyMat4, material: MeshMaterial, surface: 'film' | 'fresnel' | null = null, baseColorMap: GpuTexture | null = null): void {
+  setDraw(
+    model: ReadonlyMat4,
+    material: MeshMaterial,
+    surface: 'film' | 'fresnel' | null = null,
+    baseColorMap: GpuTexture | null = null,
+    vertexColors = false,
+  ): void {
     const gl = this.device.gl;
     const v = this.current;
     gl.uniformMatrix4fv(v.model, false, model);
@@ -200,6 +209,7 @@ export class LitProgram {
     gl.uniform1f(v.fresnel, surface === 'fresnel' ? 1 : 0);
     gl.uniform1f(v.mirrorSurface, surface === null ? 0 : 1);
     gl.uniform1f(v.hasBaseColorMap, baseColorMap ? 1 : 0);
+    gl.uniform1f(v.hasVertexColors, vertexColors ? 1 : 0);
     // A mirror's surface is blended with its own alpha.
     const mode = surface !== null ? 'blend' : (material.alphaMode ?? 'opaque');
     gl.uniform1i(v.alphaMode, mode === 'opaque' ? 0 : mode === 'mask' ? 1 : 2);

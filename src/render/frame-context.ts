@@ -60,7 +60,7 @@ export class FrameContext implements DrawContext, LitPass {
     } else {
       const map = material.map && mesh.hasUvs ? this.uses.texture(object, material.map) : null;
       this.lit.bindPass(this, material.alphaMode === 'mask');
-      this.lit.setDraw(model, material, null, map);
+      this.lit.setDraw(model, material, null, map, mesh.hasColors);
     }
     mesh.draw();
   }

@@ -9,6 +9,7 @@ export const LIT_VERTEX = /* glsl */ `#version 300 es
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 uv;
+layout(location = 3) in vec4 color;
 
 uniform mat4 uModel;
 uniform mat3 uNormalMatrix;
@@ -20,9 +21,11 @@ out vec3 vRendered;
 out vec3 vNormal;
 out vec4 vShadow;
 out vec2 vUv;
+out vec4 vColor;
 
 void main() {
   vUv = uv;
+  vColor = color;
   vec4 world = uModel * vec4(position, 1.0);
   vec4 rendered = uReflection * world;
   vRendered = rendered.xyz;
@@ -42,10 +45,13 @@ in vec3 vRendered;
 in vec3 vNormal;
 in vec4 vShadow;
 in vec2 vUv;
+in vec4 vColor;
 
 uniform vec4 uColor;          // base colour, linear rgb; alpha = opacity
 uniform sampler2D uBaseColorMap; // sRGB texture (sampled as linear), times uColor
 uniform float uHasBaseColorMap;
+// 1: the mesh has vertex colours (a disabled attribute reads (0, 0, 0, 1), so it is not used then).
+uniform float uHasVertexColors;
 uniform int uAlphaMode;       // 0 opaque, 1 mask (only in the discard variant), 2 blend
 uniform float uAlphaCutoff;
 uniform float uMetalness;
@@ -104,6 +110,7 @@ void main() {
   float alpha = max(roughness * roughness, MIN_ALPHA);
   vec4 baseColor = uColor;
   if (uHasBaseColorMap > 0.5) baseColor *= texture(uBaseColorMap, vUv);
+  if (uHasVertexColors > 0.5) baseColor *= vColor;
   vec3 diffuseColor = baseColor.rgb * (1.0 - uMetalness);
   vec3 f0 = mix(vec3(0.04), baseColor.rgb, uMetalness) * (1.0 - uMirrorSurface);
 

@@ -191,3 +191,27 @@ test("alphaMode 'mask' cuts holes where the map's alpha is below the cutoff, in 
   expect(a.data[i + 1], `green over red: ${a.data.slice(i, i + 4)}`).toBeGreaterThan(a.data[i]);
   expect(problems).toEqual([]);
 });
+
+test('vertex colours multiply the base colour, in the main view and the reflection', async ({ page }) => {
+  const problems = await openBlankPage(page);
+  await mountElement(page, `background="#202020" paused preset="none" alpha="0" shadows="off" camera-orbit="${ORBIT.join(' ')}" camera-target="${TARGET.join(' ')}"`);
+  await page.evaluate(() => {
+    const { Mesh } = window.planarMirror;
+    // A 2 x 2 wall at z = -1, y 0.5..2.5, facing +z: red corners on the left, green on the right.
+    const positions = [-1, 0.5, -1, 1, 0.5, -1, 1, 2.5, -1, -1, 2.5, -1];
+    const colors = [1, 0, 0, 0, 1, 0, 0, 1, 0, 1, 0, 0];
+    const wall = new Mesh({ positions, indices: [0, 1, 2, 0, 2, 3], colors }, { color: '#ffffff', roughness: 1 });
+    document.querySelector('planar-mirror')!.scene.add(wall);
+  });
+  const pixels = await readPixels(page);
+  const projector = new ScreenProjector(ORBIT, TARGET);
+  const at = (point: [number, number, number]) => {
+    const [x, y] = projector.project(point);
+    return pixelAt(pixels, x, y);
+  };
+  for (const y of [1.5, -1.5]) {
+    expect(red(at([-0.8, y, -1])), `left at y ${y}: ${at([-0.8, y, -1])}`).toBe(true);
+    expect(green(at([0.8, y, -1])), `right at y ${y}: ${at([0.8, y, -1])}`).toBe(true);
+  }
+  expect(problems).toEqual([]);
+});

@@ -77,3 +77,24 @@ describe('object options and transforms', () => {
     expect(model[13]).toBe(2);
   });
 });
+
+describe('meshDataFrom: vertex colours', () => {
+  const triangle = { positions: [0, 0, 0, 1, 0, 0, 0, 1, 0], indices: [0, 1, 2] };
+
+  it('takes RGB or RGBA per vertex (sRGB) and stores linear RGBA', () => {
+    const rgb = meshDataFrom({ ...triangle, colors: [1, 0, 0, 0, 1, 0, 0.5, 0.5, 0.5] });
+    expect(Array.from(rgb.colors!.subarray(0, 8))).toEqual([1, 0, 0, 1, 0, 1, 0, 1]);
+    // sRGB 0.5 is 0.214 in linear light.
+    expect(rgb.colors![8]).toBeCloseTo(0.214, 3);
+    expect(rgb.colors![11]).toBe(1);
+    const rgba = meshDataFrom({ ...triangle, colors: [1, 1, 1, 0.25, 1, 1, 1, 0.5, 1, 1, 1, 1] });
+    expect([rgba.colors![3], rgba.colors![7], rgba.colors![11]]).toEqual([0.25, 0.5, 1]);
+    expect(meshDataFrom(triangle).colors).toBeUndefined();
+  });
+
+  it('refuses a count that is neither RGB nor RGBA per vertex, and channels outside 0..1', () => {
+    expect(() => meshDataFrom({ ...triangle, colors: [1, 0, 0, 1, 0] })).toThrow(/Mesh colors \(5\) must be RGB or RGBA per vertex \(9 or 12 numbers\)/);
+    expect(() => meshDataFrom({ ...triangle, colors: [1, 0, 0, 0, 2, 0, 0, 0, 0] })).toThrow(/Mesh color 4 is 2: each channel must be from 0 to 1/);
+    expect(() => meshDataFrom({ ...triangle, colors: [Number.NaN, 0, 0, 0, 0, 0, 0, 0, 0] })).toThrow(/Mesh color 0 is NaN/);
+  });
+});
