@@ -22,7 +22,7 @@ function createGpuTexture(device: GLDevice, texture: Texture): GpuTexture {
 }
 
 /** What one scene object drew with: its meshes and textures, by their data. */
-type ObjectMeshes = Map<object, GpuResource>;
+type ObjectResources = Map<object, GpuResource>;
 
 /**
  * What one renderer holds in its device's GPU cache, and for whom: each scene object it drew
@@ -32,7 +32,7 @@ type ObjectMeshes = Map<object, GpuResource>;
  * renderer on the context, lets go.
  */
 export class GpuUses {
-  private readonly objects = new Map<SceneObject, ObjectMeshes>();
+  private readonly objects = new Map<SceneObject, ObjectResources>();
   private readonly quads = new Map<Mirror, { data: MeshData; mesh: GpuMesh }>();
 
   constructor(private readonly device: GLDevice) {}
@@ -59,7 +59,7 @@ export class GpuUses {
     let held = this.objects.get(object);
     if (held === undefined) {
       this.hold(object);
-      held = this.objects.get(object) as ObjectMeshes;
+      held = this.objects.get(object) as ObjectResources;
     }
     let resource = held.get(key) as T | undefined;
     if (resource === undefined) {

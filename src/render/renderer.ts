@@ -95,8 +95,10 @@ export class Renderer {
   width = 1;
   height = 1;
 
+  /** The mirrors drawn, in order; a mirror left out of a new list frees its surface on the GPU. */
+  mirrors: readonly Mirror[] = [];
+
   private readonly device: GLDevice;
-  private mirrorList: readonly Mirror[] = [];
   /** The list whose removed mirrors' quads were last let go of. */
   private heldMirrors: readonly Mirror[] = [];
   private readonly lit: LitProgram;
@@ -145,15 +147,6 @@ export class Renderer {
     for (let i = 0; i <= MAX_RECURSION + 1; i++) this.levels.push(new ReflectionLevel());
   }
 
-  /** The mirrors drawn, in order; a mirror left out of a new list frees its quad on the GPU. */
-  get mirrors(): readonly Mirror[] {
-    return this.mirrorList;
-  }
-
-  set mirrors(mirrors: readonly Mirror[]) {
-    this.mirrorList = mirrors;
-  }
-
   /** The last frame's costs. */
   get stats(): Readonly<FrameStats> {
     return this.device.stats;
@@ -167,9 +160,9 @@ export class Renderer {
   /** Draws one frame. */
   render(): void {
     if (this.disposed) return;
-    if (this.heldMirrors !== this.mirrorList) {
-      this.uses.keepQuadsOf(this.mirrorList);
-      this.heldMirrors = this.mirrorList;
+    if (this.heldMirrors !== this.mirrors) {
+      this.uses.keepQuadsOf(this.mirrors);
+      this.heldMirrors = this.mirrors;
     }
     const device = this.device;
     const state = device.state;
@@ -178,7 +171,7 @@ export class Renderer {
     this.camera.update(this.width / this.height);
     // An ellipse's segments follow its size on screen (one count per frame, for every pass).
     const pixelsPerUnit = (this.camera.projection[5] * this.height) / 2;
-    for (let i = 0; i < this.mirrorList.length; i++) this.mirrorList[i].updateDetail(this.camera.position, pixelsPerUnit);
+    for (let i = 0; i < this.mirrors.length; i++) this.mirrors[i].updateDetail(this.camera.position, pixelsPerUnit);
     this.fitDepthRange();
     this.light.update();
     this.lit.setLighting(this.settings.lighting);

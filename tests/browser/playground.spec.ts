@@ -1,5 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { readPixels } from './helpers/element-page';
+import { openPlayground } from './helpers/playground-page';
 
 // The playground (npm start) as a visitor uses it: it loads cleanly, every stage changes what is
 // drawn, and the HTML snippet it shows reproduces the image on a blank page.
@@ -17,22 +18,8 @@ function meanDifference(a: number[], b: number[]): number {
 
 test('the playground loads without errors, walks the stages, and its snippet reproduces the image', async ({ page }) => {
   test.setTimeout(120_000);
-  const problems: string[] = [];
-  page.on('pageerror', (error) => problems.push(error.message));
-  page.on('console', (message) => {
-    if (message.type() === 'error') problems.push(message.text());
-  });
-  await page.setViewportSize({ width: 900, height: 700 });
-  await page.goto('/');
-  // A smaller element keeps the software rasterizer quick; freeze the clock for exact frames.
-  await page.evaluate(async () => {
-    const element = document.querySelector('planar-mirror')!;
-    element.style.width = '200px';
-    element.style.height = '125px';
-    element.setAttribute('paused', '');
-    element.setAttribute('time', '1');
-    if (!element.stats) await new Promise((resolve) => element.addEventListener('load', resolve, { once: true }));
-  });
+  // A smaller element keeps the software rasterizer quick; the clock is frozen for exact frames.
+  const problems = await openPlayground(page, 200, 125);
 
   const stageCount = await page.locator('#stage option').count();
   expect(stageCount).toBeGreaterThanOrEqual(5);
