@@ -10,6 +10,10 @@ export interface MeshArrays {
   indices: Uint16Array | Uint32Array | readonly number[];
   /** Optional texture coordinates, (u, v) per vertex, (0, 0) the image's top-left corner. */
   uvs?: Float32Array | readonly number[];
+  /** Optional second texture coordinates, for textures with `uvSet: 1`. */
+  uvs1?: Float32Array | readonly number[];
+  /** Optional tangents (x, y, z, w = ±1) for normal maps; derived from the uvs when absent. */
+  tangents?: Float32Array | readonly number[];
   /** Optional vertex colours multiplying the base colour: RGB or RGBA per vertex, 0..1 (sRGB). */
   colors?: Float32Array | readonly number[];
 }
@@ -54,16 +58,27 @@ export function meshDataFrom(arrays: MeshArrays): MeshData {
   } else {
     normals = computeSmoothNormals(positions, indices);
   }
-  const colors = arrays.colors === undefined || arrays.colors === null ? undefined : vertexColors(arrays.colors, positions.length / 3);
-  if (arrays.uvs === undefined || arrays.uvs === null) return colors ? { positions, normals, indices, colors } : { positions, normals, indices };
-  const uvs = floats(arrays.uvs, 'uvs');
-  if (uvs.length !== (positions.length / 3) * 2) {
-    throw new PlanarMirrorError(`Mesh uvs (${uvs.length}) must be two per vertex (${(positions.length / 3) * 2})`);
+  const colors = arrays.colors === undefined || arrays.colors === null ? undefined : vertexColors(arrays.colors, vertexCount);
+  const uvs = optionalFloats(arrays.uvs, 'uvs', vertexCount * 2, 'two per vertex');
+  const uvs1 = optionalFloats(arrays.uvs1, 'uvs1', vertexCount * 2, 'two per vertex');
+  const tangents = optionalFloats(arrays.tangents, 'tangents', vertexCount * 4, 'four per vertex');
+  const data: { -readonly [K in keyof MeshData]: MeshData[K] } = { positions, normals, indices };
+  if (uvs) data.uvs = uvs;
+  if (uvs1) data.uvs1 = uvs1;
+  if (tangents) data.tangents = tangents;
+  if (colors) data.colors = colors;
+  return data;
+}
+
+/** An optional per-vertex array: absent, or `length` finite numbers. */
+function optionalFloats(value: unknown, name: string, length: number, what: string): Float32Array | undefined {
+  if (value === undefined || value === null) return undefined;
+  const values = floats(value, name);
+  if (values.length !== length) throw new PlanarMirrorError(`Mesh ${name} (${values.length}) must be ${what} (${length})`);
+  for (let i = 0; i < values.length; i++) {
+    if (!Number.isFinite(values[i])) throw new PlanarMirrorError(`Mesh ${name} ${i} is ${describe(arrayLike(value, name)[i])}, not finite`);
   }
-  for (let i = 0; i < uvs.length; i++) {
-    if (!Number.isFinite(uvs[i])) throw new PlanarMirrorError(`Mesh uv ${i} is ${describe(arrayLike(arrays.uvs, 'uvs')[i])}, not finite`);
-  }
-  return colors ? { positions, normals, indices, uvs, colors } : { positions, normals, indices, uvs };
+  return values;
 }
 
 /** RGB or RGBA per vertex in 0..1 (sRGB, as colours are given everywhere) to linear RGBA. */

@@ -13,6 +13,13 @@ export interface MeshData {
    * corner, v grows downwards. Absent: textures are not applied (the material's colour only).
    */
   readonly uvs?: Float32Array;
+  /** A second set of texture coordinates, for textures whose `uvSet` is 1 (glTF's TEXCOORD_1). */
+  readonly uvs1?: Float32Array;
+  /**
+   * Tangents per vertex (x, y, z, w: w = ±1 the bitangent's handedness, as glTF's TANGENT), for
+   * normal maps. Absent: derived from the positions and uvs when a normal map needs them.
+   */
+  readonly tangents?: Float32Array;
   /** Colours per vertex, linear RGBA (four each), multiplying the base colour (glTF's COLOR_0). */
   readonly colors?: Float32Array;
 }
@@ -141,6 +148,12 @@ export function checkMeshData(data: MeshData, where: string): void {
   const vertexCount = positions.length / 3;
   if (data.uvs !== undefined && (!(data.uvs instanceof Float32Array) || data.uvs.length !== vertexCount * 2)) {
     fail(`uvs must be a Float32Array of (u, v) pairs, one per vertex (${vertexCount * 2} numbers)`);
+  }
+  if (data.uvs1 !== undefined && (!(data.uvs1 instanceof Float32Array) || data.uvs1.length !== vertexCount * 2)) {
+    fail(`uvs1 must be a Float32Array of (u, v) pairs, one per vertex (${vertexCount * 2} numbers)`);
+  }
+  if (data.tangents !== undefined && (!(data.tangents instanceof Float32Array) || data.tangents.length !== vertexCount * 4)) {
+    fail(`tangents must be a Float32Array of (x, y, z, w), one per vertex (${vertexCount * 4} numbers)`);
   }
   if (data.colors !== undefined && (!(data.colors instanceof Float32Array) || data.colors.length !== vertexCount * 4)) {
     fail(`colors must be a Float32Array of RGBA, one per vertex (${vertexCount * 4} numbers)`);

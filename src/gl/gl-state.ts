@@ -16,6 +16,8 @@ export class GLState {
   private depthAtFar: boolean | null = null;
   private colorWrite: boolean | null = null;
   private cull: boolean | null = null;
+  /** The last applied pass's culling, before a double-sided draw lifted it. */
+  private passCull = true;
   private frontFaceCW: boolean | null = null;
   private blend: boolean | null = null;
   private blendSrc = -1;
@@ -82,12 +84,8 @@ export class GLState {
       this.colorWrite = on;
       this.stateChanges++;
     }
-    if (this.cull !== state.cullBackFaces) {
-      if (state.cullBackFaces) gl.enable(gl.CULL_FACE);
-      else gl.disable(gl.CULL_FACE);
-      this.cull = state.cullBackFaces;
-      this.stateChanges++;
-    }
+    this.passCull = state.cullBackFaces;
+    this.setCulling(state.cullBackFaces);
     if (this.blend !== state.blend) {
       if (state.blend) gl.enable(gl.BLEND);
       else gl.disable(gl.BLEND);
@@ -133,6 +131,22 @@ export class GLState {
       this.stencilPass = state.stencilPass;
       this.stateChanges++;
     }
+  }
+
+  /**
+   * For one draw's material: double-sided lifts the pass's back-face culling, single-sided
+   * keeps what the pass declared. The next {@link apply} starts single-sided again.
+   */
+  setDoubleSided(doubleSided: boolean): void {
+    this.setCulling(this.passCull && !doubleSided);
+  }
+
+  private setCulling(on: boolean): void {
+    if (this.cull === on) return;
+    if (on) this.gl.enable(this.gl.CULL_FACE);
+    else this.gl.disable(this.gl.CULL_FACE);
+    this.cull = on;
+    this.stateChanges++;
   }
 
   /** Counter-clockwise front faces normally; clockwise under an odd number of reflections. */

@@ -1,22 +1,27 @@
 import type { MeshData } from '../geometry/mesh-data.js';
 import type { GLDevice } from './gl-device.js';
-import { ATTRIBUTE_COLOR, ATTRIBUTE_NORMAL, ATTRIBUTE_POSITION, ATTRIBUTE_UV } from './program.js';
+import { computeTangents } from '../geometry/tangents.js';
+import { ATTRIBUTE_COLOR, ATTRIBUTE_NORMAL, ATTRIBUTE_POSITION, ATTRIBUTE_TANGENT, ATTRIBUTE_UV, ATTRIBUTE_UV1 } from './program.js';
 
 /** Indexed triangles on the GPU: one vertex array with positions, normals and indices. */
 export class GpuMesh {
   readonly indexCount: number;
   /** Whether the mesh has texture coordinates (without, textures are not applied). */
   readonly hasUvs: boolean;
+  /** Whether the mesh has a second set of texture coordinates (`uvs1`). */
+  readonly hasUvs1: boolean;
   /** Whether the mesh has vertex colours (the shader ignores the attribute otherwise). */
   readonly hasColors: boolean;
   private readonly vertexArray: WebGLVertexArrayObject;
   private readonly buffers: WebGLBuffer[] = [];
   private readonly indexType: number;
+  /** Whether the tangent attribute is filled (the file's, or derived on the first normal-mapped draw). */
+  private hasTangents: boolean;
   private disposed = false;
 
   constructor(
     private readonly device: GLDevice,
-    data: MeshData,
+    private readonly data: MeshData,
   ) {
     const gl = device.gl;
     const resources = device.resources;
@@ -27,8 +32,12 @@ export class GpuMesh {
     // Without uvs the attribute stays disabled: the shader reads the constant (0, 0).
     this.hasUvs = data.uvs !== undefined;
     if (data.uvs) this.attribute(ATTRIBUTE_UV, data.uvs, 2);
+    this.hasUvs1 = data.uvs1 !== undefined;
+    if (data.uvs1) this.attribute(ATTRIBUTE_UV1, data.uvs1, 2);
     this.hasColors = data.colors !== undefined;
     if (data.colors) this.attribute(ATTRIBUTE_COLOR, data.colors, 4);
+    this.hasTangents = data.tangents !== undefined;
+    if (data.tangents) this.attribute(ATTRIBUTE_TANGENT, data.tangents, 4);
     const indexBuffer = resources.track(gl.createBuffer(), 'an index buffer');
     this.buffers.push(indexBuffer);
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, indexBuffer);
@@ -36,6 +45,21 @@ export class GpuMesh {
     device.state.bindVertexArray(null);
     this.indexCount = data.indices.length;
     this.indexType = data.indices instanceof Uint32Array ? gl.UNSIGNED_INT : gl.UNSIGNED_SHORT;
+  }
+
+  /**
+   * Fills the tangent attribute for a normal map, deriving tangents from the uvs of `uvSet`
+   * when the mesh brought none (once; meshes never drawn with a normal map pay nothing).
+   */
+  ensureTangents(uvSet: 0 | 1): void {
+    if (this.hasTangents) return;
+    this.hasTangents = true;
+    const data = this.data;
+    const uvs = uvSet === 1 ? data.uvs1 : data.uvs;
+    if (!uvs) return;
+    this.device.state.bindVertexArray(this.vertexArray);
+    this.attribute(ATTRIBUTE_TANGENT, computeTangents(data.positions, data.normals, uvs, data.indices), 4);
+    this.device.state.bindVertexArray(null);
   }
 
   /** Binds this mesh and draws all of its triangles with the current program and state. */

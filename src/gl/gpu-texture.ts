@@ -1,4 +1,4 @@
-import type { Texture } from '../scene/texture.js';
+import type { Texture, TextureWrap } from '../scene/texture.js';
 import type { GLDevice } from './gl-device.js';
 import type { GpuResource } from './gpu-cache.js';
 
@@ -29,9 +29,8 @@ export class GpuTexture implements GpuResource {
     gl.generateMipmap(gl.TEXTURE_2D);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
-    const wrap = source.wrap === 'clamp' ? gl.CLAMP_TO_EDGE : source.wrap === 'mirror' ? gl.MIRRORED_REPEAT : gl.REPEAT;
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, wrap);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, wrap);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, wrapMode(gl, source.wrapU));
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, wrapMode(gl, source.wrapV));
     const anisotropic = gl.getExtension('EXT_texture_filter_anisotropic');
     if (anisotropic) {
       const most = gl.getParameter(anisotropic.MAX_TEXTURE_MAX_ANISOTROPY_EXT) as number;
@@ -47,4 +46,8 @@ export class GpuTexture implements GpuResource {
     this.device.gl.deleteTexture(this.texture);
     this.device.resources.release();
   }
+}
+
+function wrapMode(gl: WebGL2RenderingContext, wrap: TextureWrap): number {
+  return wrap === 'clamp' ? gl.CLAMP_TO_EDGE : wrap === 'mirror' ? gl.MIRRORED_REPEAT : gl.REPEAT;
 }

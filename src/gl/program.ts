@@ -7,6 +7,8 @@ export const ATTRIBUTE_POSITION = 0;
 export const ATTRIBUTE_NORMAL = 1;
 export const ATTRIBUTE_UV = 2;
 export const ATTRIBUTE_COLOR = 3;
+export const ATTRIBUTE_TANGENT = 4;
+export const ATTRIBUTE_UV1 = 5;
 
 /** A linked program with its uniform locations looked up once. */
 export class Program {
@@ -31,6 +33,8 @@ export class Program {
     gl.bindAttribLocation(program, ATTRIBUTE_NORMAL, 'normal');
     gl.bindAttribLocation(program, ATTRIBUTE_UV, 'uv');
     gl.bindAttribLocation(program, ATTRIBUTE_COLOR, 'color');
+    gl.bindAttribLocation(program, ATTRIBUTE_TANGENT, 'tangent');
+    gl.bindAttribLocation(program, ATTRIBUTE_UV1, 'uv1');
     gl.linkProgram(program);
     gl.deleteShader(vertex);
     gl.deleteShader(fragment);

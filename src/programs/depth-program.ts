@@ -2,7 +2,20 @@ import type { ReadonlyMat4, ReadonlyVec4 } from 'gl-matrix';
 import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import { keepsAll } from '../math/plane.js';
-import { DEPTH_FRAGMENT, DEPTH_FRAGMENT_DISCARD, DEPTH_VERTEX, DEPTH_VERTEX_DISCARD } from '../shaders/depth-shader.js';
+import type { GpuTexture } from '../gl/gpu-texture.js';
+import type { MeshMaterial } from '../scene/material.js';
+import {
+  DEPTH_FRAGMENT,
+  DEPTH_FRAGMENT_DISCARD,
+  DEPTH_FRAGMENT_MASK,
+  DEPTH_VERTEX,
+  DEPTH_VERTEX_DISCARD,
+  DEPTH_VERTEX_MASK,
+} from '../shaders/depth-shader.js';
+
+/** The texture unit of the masked variant's base colour map (the lit program's, too). */
+const MASK_MAP_UNIT = 4;
+const IDENTITY_UV = new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1]);
 
 /** One compiled variant of the depth program, with its uniform locations. */
 class DepthVariant {
@@ -19,6 +32,28 @@ class DepthVariant {
   }
 }
 
+/** The alpha-mask variant: the depth variant plus what decides a cut-out. */
+class MaskVariant extends DepthVariant {
+  readonly opacity: WebGLUniformLocation | null;
+  readonly alphaCutoff: WebGLUniformLocation | null;
+  readonly hasMap: WebGLUniformLocation | null;
+  readonly hasVertexColors: WebGLUniformLocation | null;
+  readonly uvSet: WebGLUniformLocation | null;
+  readonly uvTransform: WebGLUniformLocation | null;
+
+  constructor(device: GLDevice, program: Program) {
+    super(program);
+    this.opacity = program.uniform('uOpacity');
+    this.alphaCutoff = program.uniform('uAlphaCutoff');
+    this.hasMap = program.uniform('uHasBaseColorMap');
+    this.hasVertexColors = program.uniform('uHasVertexColors');
+    this.uvSet = program.uniform('uUvSet');
+    this.uvTransform = program.uniform('uUvTransform');
+    program.use();
+    device.gl.uniform1i(program.uniform('uBaseColorMap'), MASK_MAP_UNIT);
+  }
+}
+
 /**
  * The position-only program (one per device, from its GPU cache): the shadow map's depth pass
  * and the mirrors' stencil passes (tagging, depth reset). Its discard variant, compiled on
@@ -28,6 +63,7 @@ class DepthVariant {
 export class DepthProgram {
   private readonly plain: DepthVariant;
   private discarding: DepthVariant | null = null;
+  private masking: MaskVariant | null = null;
   private current: DepthVariant;
 
   constructor(private readonly device: GLDevice) {
@@ -51,6 +87,26 @@ export class DepthProgram {
     if (discards) gl.uniform4fv(v.clipPlane, clipPlane);
   }
 
+  /**
+   * Binds the shadow map's variant for an alpha-masked material (compiled on first use) and
+   * sets what it cuts away by: opacity times the base colour map's alpha (`map`, null for none)
+   * times the vertex colours' (when `vertexColors`), below `alphaCutoff`.
+   */
+  bindMasked(viewProjection: ReadonlyMat4, material: MeshMaterial, map: GpuTexture | null, vertexColors: boolean): void {
+    const gl = this.device.gl;
+    const v = (this.masking ??= new MaskVariant(this.device, new Program(this.device, 'depth (alpha mask)', DEPTH_VERTEX_MASK, DEPTH_FRAGMENT_MASK)));
+    this.current = v;
+    v.program.use();
+    gl.uniformMatrix4fv(v.viewProjection, false, viewProjection);
+    gl.uniform1f(v.opacity, material.opacity);
+    gl.uniform1f(v.alphaCutoff, material.alphaCutoff ?? 0.5);
+    gl.uniform1f(v.hasVertexColors, vertexColors ? 1 : 0);
+    gl.uniform1f(v.hasMap, map ? 1 : 0);
+    gl.uniform1i(v.uvSet, material.map?.uvSet ?? 0);
+    gl.uniformMatrix3fv(v.uvTransform, false, material.map?.uvTransform ?? IDENTITY_UV);
+    if (map) this.device.state.bindTexture(MASK_MAP_UNIT, gl.TEXTURE_2D, map.texture);
+  }
+
   /** The rendered-from-model matrix of the next draw; call after {@link bind}. */
   setModel(model: ReadonlyMat4): void {
     this.device.gl.uniformMatrix4fv(this.current.model, false, model);
@@ -66,5 +122,7 @@ export class DepthProgram {
     this.plain.program.dispose();
     this.discarding?.program.dispose();
     this.discarding = null;
+    this.masking?.program.dispose();
+    this.masking = null;
   }
 }

@@ -2,14 +2,16 @@ import { mat3, type ReadonlyMat4, type ReadonlyVec3, type ReadonlyVec4 } from 'g
 import type { GpuTexture } from '../gl/gpu-texture.js';
 import { BRDF_TABLE_UNIT, ENVIRONMENT_UNIT, EnvironmentMaps } from './environment-maps.js';
 
-/** The texture unit of a draw's base colour map. */
-const BASE_COLOR_UNIT = 4;
+/** The texture unit of a draw's first material map ({@link MATERIAL_MAPS} order from there). */
+const FIRST_MAP_UNIT = 4;
+const MAP_SAMPLERS = ['uBaseColorMap', 'uMetalnessRoughnessMap', 'uNormalMap', 'uOcclusionMap', 'uEmissiveMap'];
+const IDENTITY_UV = new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1]);
 import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { keepsAll } from '../math/plane.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import type { LightingSettings } from '../scene/lighting.js';
-import type { MeshMaterial } from '../scene/material.js';
+import { MATERIAL_MAPS, type MeshMaterial } from '../scene/material.js';
 import { LIT_FRAGMENT, LIT_FRAGMENT_DISCARD, LIT_VERTEX } from '../shaders/lit-shader.js';
 
 /** What the lit program takes from a pass (the renderer's frame context is one). */
@@ -42,7 +44,12 @@ class LitVariant {
   readonly emissive: WebGLUniformLocation | null;
   readonly fresnel: WebGLUniformLocation | null;
   readonly mirrorSurface: WebGLUniformLocation | null;
-  readonly hasBaseColorMap: WebGLUniformLocation | null;
+  readonly maps: WebGLUniformLocation | null;
+  readonly uvSets: WebGLUniformLocation | null;
+  readonly uvTransforms: (WebGLUniformLocation | null)[];
+  readonly normalScale: WebGLUniformLocation | null;
+  readonly occlusionStrength: WebGLUniformLocation | null;
+  readonly unlit: WebGLUniformLocation | null;
   readonly hasVertexColors: WebGLUniformLocation | null;
   readonly alphaMode: WebGLUniformLocation | null;
   readonly alphaCutoff: WebGLUniformLocation | null;
@@ -73,7 +80,12 @@ class LitVariant {
     this.emissive = p.uniform('uEmissive');
     this.fresnel = p.uniform('uFresnel');
     this.mirrorSurface = p.uniform('uMirrorSurface');
-    this.hasBaseColorMap = p.uniform('uHasBaseColorMap');
+    this.maps = p.uniform('uMaps');
+    this.uvSets = p.uniform('uUvSets');
+    this.uvTransforms = MAP_SAMPLERS.map((_, i) => p.uniform(`uUvTransforms[${i}]`));
+    this.normalScale = p.uniform('uNormalScale');
+    this.occlusionStrength = p.uniform('uOcclusionStrength');
+    this.unlit = p.uniform('uUnlit');
     this.hasVertexColors = p.uniform('uHasVertexColors');
     this.alphaMode = p.uniform('uAlphaMode');
     this.alphaCutoff = p.uniform('uAlphaCutoff');
@@ -95,7 +107,7 @@ class LitVariant {
     gl.uniform1i(p.uniform('uShadowMap'), 1);
     gl.uniform1i(p.uniform('uEnvironment'), ENVIRONMENT_UNIT);
     gl.uniform1i(p.uniform('uBRDFTable'), BRDF_TABLE_UNIT);
-    gl.uniform1i(p.uniform('uBaseColorMap'), BASE_COLOR_UNIT);
+    for (let i = 0; i < MAP_SAMPLERS.length; i++) gl.uniform1i(p.uniform(MAP_SAMPLERS[i]), FIRST_MAP_UNIT + i);
     gl.uniform1f(p.uniform('uEnvironmentMaxLod'), device.cache.shared(EnvironmentMaps).maxLod);
   }
 }
@@ -186,14 +198,15 @@ export class LitProgram {
    *
    * @param surface for a mirror's surface: 'film' (diffuse only: its reflection pass is its
    *   specular), 'fresnel' (the same, its opacity rising towards grazing angles); null for a mesh
-   * @param baseColorMap the material's map on the GPU, null for none (or no texture coordinates)
+   * @param maps the GPU copies of the material's textures in {@link MATERIAL_MAPS} order, null
+   *   where one is not applied (none set, or the mesh lacks its texture coordinates)
    * @param vertexColors whether the mesh's vertex colours multiply the base colour
    */
   setDraw(
     model: ReadonlyMat4,
     material: MeshMaterial,
     surface: 'film' | 'fresnel' | null = null,
-    baseColorMap: GpuTexture | null = null,
+    maps: readonly (GpuTexture | null)[] | null = null,
     vertexColors = false,
   ): void {
     const gl = this.device.gl;
@@ -205,16 +218,34 @@ export class LitProgram {
     gl.uniform4f(v.color, c[0], c[1], c[2], material.opacity);
     gl.uniform1f(v.metalness, material.metalness);
     gl.uniform1f(v.roughness, material.roughness);
-    gl.uniform3fv(v.emissive, material.emissive);
+    const e = material.emissive;
+    const glow = material.emissiveIntensity ?? 1;
+    gl.uniform3f(v.emissive, e[0] * glow, e[1] * glow, e[2] * glow);
     gl.uniform1f(v.fresnel, surface === 'fresnel' ? 1 : 0);
     gl.uniform1f(v.mirrorSurface, surface === null ? 0 : 1);
-    gl.uniform1f(v.hasBaseColorMap, baseColorMap ? 1 : 0);
     gl.uniform1f(v.hasVertexColors, vertexColors ? 1 : 0);
+    gl.uniform1f(v.unlit, material.unlit ? 1 : 0);
+    gl.uniform1f(v.normalScale, material.normalScale ?? 1);
+    gl.uniform1f(v.occlusionStrength, material.occlusionStrength ?? 1);
     // A mirror's surface is blended with its own alpha.
     const mode = surface !== null ? 'blend' : (material.alphaMode ?? 'opaque');
     gl.uniform1i(v.alphaMode, mode === 'opaque' ? 0 : mode === 'mask' ? 1 : 2);
     gl.uniform1f(v.alphaCutoff, material.alphaCutoff ?? 0.5);
-    if (baseColorMap) this.device.state.bindTexture(BASE_COLOR_UNIT, gl.TEXTURE_2D, baseColorMap.texture);
+    let bound = 0;
+    let uvSets = 0;
+    if (maps !== null) {
+      for (let i = 0; i < MATERIAL_MAPS.length; i++) {
+        const gpu = maps[i];
+        const texture = material[MATERIAL_MAPS[i]];
+        if (!gpu || !texture) continue;
+        bound |= 1 << i;
+        uvSets |= texture.uvSet << i;
+        gl.uniformMatrix3fv(v.uvTransforms[i], false, texture.uvTransform ?? IDENTITY_UV);
+        this.device.state.bindTexture(FIRST_MAP_UNIT + i, gl.TEXTURE_2D, gpu.texture);
+      }
+    }
+    gl.uniform1i(v.maps, bound);
+    gl.uniform1i(v.uvSets, uvSets);
   }
 
   /** Deletes both variants; safe to call twice. */

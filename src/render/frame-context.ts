@@ -2,11 +2,15 @@ import { mat4, vec3, type ReadonlyMat4, type ReadonlyVec4 } from 'gl-matrix';
 import { PlanarMirrorError } from '../errors.js';
 import type { MeshData } from '../geometry/mesh-data.js';
 import type { GLDevice } from '../gl/gl-device.js';
+import type { GLState } from '../gl/gl-state.js';
+import type { GpuMesh } from '../gl/gpu-mesh.js';
+import type { GpuTexture } from '../gl/gpu-texture.js';
 import { KEEP_ALL_PLANE } from '../math/plane.js';
 import { DepthProgram } from '../programs/depth-program.js';
 import { LitProgram, type LitPass } from '../programs/lit-program.js';
 import type { DrawContext, PassKind } from '../scene/draw-context.js';
-import type { MeshMaterial } from '../scene/material.js';
+import { MATERIAL_MAPS, NORMAL_MAP_SLOT, type MeshMaterial } from '../scene/material.js';
+import type { Texture } from '../scene/texture.js';
 import type { SceneObject } from '../scene/scene-object.js';
 import type { GpuUses } from './gpu-uses.js';
 
@@ -30,12 +34,16 @@ export class FrameContext implements DrawContext, LitPass {
   readonly gl: WebGL2RenderingContext;
   private readonly lit: LitProgram;
   private readonly depthProgram: DepthProgram;
+  private readonly state: GLState;
+  /** One draw's material textures on the GPU, in MATERIAL_MAPS order (reused: no per-draw array). */
+  private readonly maps: (GpuTexture | null)[] = MATERIAL_MAPS.map(() => null);
 
   constructor(
     device: GLDevice,
     private readonly uses: GpuUses,
   ) {
     this.gl = device.gl;
+    this.state = device.state;
     this.lit = device.cache.shared(LitProgram);
     this.depthProgram = device.cache.shared(DepthProgram);
   }
@@ -54,14 +62,28 @@ export class FrameContext implements DrawContext, LitPass {
     const object = this.object;
     if (object === null) throw new PlanarMirrorError('drawMesh() draws only from inside a SceneObject\'s draw()');
     const mesh = this.uses.mesh(object, data);
+    this.state.setDoubleSided(material.doubleSided === true);
     if (this.pass === 'shadow') {
-      this.depthProgram.bind(this.viewProjection);
+      if (material.alphaMode === 'mask') {
+        this.depthProgram.bindMasked(this.viewProjection, material, this.gpuMap(object, mesh, material.map), mesh.hasColors);
+      } else {
+        this.depthProgram.bind(this.viewProjection);
+      }
       this.depthProgram.setModel(model);
     } else {
-      const map = material.map && mesh.hasUvs ? this.uses.texture(object, material.map) : null;
+      const maps = this.maps;
+      for (let i = 0; i < MATERIAL_MAPS.length; i++) maps[i] = this.gpuMap(object, mesh, material[MATERIAL_MAPS[i]]);
+      if (maps[NORMAL_MAP_SLOT] !== null && material.normalMap) mesh.ensureTangents(material.normalMap.uvSet);
       this.lit.bindPass(this, material.alphaMode === 'mask');
-      this.lit.setDraw(model, material, null, map, mesh.hasColors);
+      this.lit.setDraw(model, material, null, maps, mesh.hasColors);
     }
     mesh.draw();
+  }
+
+  /** The GPU copy of a material's texture, or null when unset or the mesh lacks its uv set. */
+  private gpuMap(object: SceneObject, mesh: GpuMesh, texture: Texture | null | undefined): GpuTexture | null {
+    if (!texture) return null;
+    if (!(texture.uvSet === 1 ? mesh.hasUvs1 : mesh.hasUvs)) return null;
+    return this.uses.texture(object, texture);
   }
 }

@@ -19,8 +19,26 @@ export interface MeshObjectOptions {
   roughness?: number;
   /** The base colour texture (from {@link loadTexture}), times `color`; needs texture coordinates. */
   map?: Texture | null;
+  /** Metalness (B) and roughness (G) texture, linear (`colorSpace: 'linear'`), times the factors. */
+  metalnessRoughnessMap?: Texture | null;
+  /** Tangent-space normal map, linear (`colorSpace: 'linear'`); tangents are derived from the uvs. */
+  normalMap?: Texture | null;
+  /** Strength of the normal map's bumps (its x and y scale). Default 1. */
+  normalScale?: number;
+  /** Ambient occlusion texture (R), linear; darkens the environment's light. */
+  occlusionMap?: Texture | null;
+  /** 0..1. Default 1. */
+  occlusionStrength?: number;
   /** Light given off, same forms as `color`. Default '#000000' (none). */
   emissive?: string | readonly [number, number, number];
+  /** Emissive texture (sRGB), times `emissive`. */
+  emissiveMap?: Texture | null;
+  /** Multiplies `emissive`, 0 or more (above 1 for glowing, tone-mapped highlights). Default 1. */
+  emissiveIntensity?: number;
+  /** Draw the back faces too (thin sheets, open shapes). Default false: back faces are culled. */
+  doubleSided?: boolean;
+  /** The base colour as it is, no light or shadow (labels, backdrops). Default false. */
+  unlit?: boolean;
   /** Opacity 0..1. Default 1. Below 1 the object is blended unless `alphaMode` says otherwise. */
   opacity?: number;
   /** 'opaque', 'mask' (cut out below `alphaCutoff`) or 'blend'. Default 'blend' if `opacity` is below 1, else 'opaque'. */
@@ -36,7 +54,8 @@ export interface MeshObjectOptions {
  * clamped: a wrong number is a bug to see, not to hide) with a PlanarMirrorError naming it and
  * its value: position and rotation must be three finite numbers (float32 range), scale three
  * finite non-zero numbers (a zero flattens the object and leaves its normals undefined),
- * opacity, metalness and roughness numbers from 0 to 1, castsShadow and visible
+ * opacity, metalness, roughness and occlusionStrength numbers from 0 to 1, emissiveIntensity
+ * 0 or more, normalScale finite, the maps Textures, castsShadow, visible, doubleSided and unlit
  * booleans. Colours are checked where they are parsed (color.ts).
  */
 export function checkMeshObjectOptions(options: unknown): MeshObjectOptions {
@@ -54,9 +73,17 @@ export function checkMeshObjectOptions(options: unknown): MeshObjectOptions {
   if (o.alphaMode !== undefined && !ALPHA_MODES.includes(o.alphaMode as AlphaMode)) {
     throw new PlanarMirrorError(`alphaMode must be one of ${ALPHA_MODES.map((m) => `'${m}'`).join(', ')}, got ${describe(o.alphaMode)}`);
   }
-  if (o.map !== undefined && o.map !== null && !(o.map instanceof Texture)) {
-    throw new PlanarMirrorError(`map must be a Texture (from loadTexture), got ${describe(o.map)}`);
+  for (const name of ['map', 'metalnessRoughnessMap', 'normalMap', 'occlusionMap', 'emissiveMap'] as const) {
+    const value = o[name];
+    if (value !== undefined && value !== null && !(value instanceof Texture)) {
+      throw new PlanarMirrorError(`${name} must be a Texture (from loadTexture), got ${describe(value)}`);
+    }
   }
+  if (o.normalScale !== undefined && (typeof o.normalScale !== 'number' || !Number.isFinite(o.normalScale))) {
+    throw new PlanarMirrorError(`normalScale must be a finite number, got ${describe(o.normalScale)}`);
+  }
+  if (o.occlusionStrength !== undefined) checkNumber('occlusionStrength', o.occlusionStrength, 0, 1);
+  if (o.emissiveIntensity !== undefined) checkNumber('emissiveIntensity', o.emissiveIntensity, 0, Number.MAX_VALUE);
   if (o.roughness !== undefined) checkNumber('roughness', o.roughness, 0, 1);
   // The Phong options of earlier versions: say what replaced them rather than ignore them.
   for (const [old, replacement] of [['specular', 'metalness'], ['shininess', 'roughness']] as const) {
@@ -64,7 +91,7 @@ export function checkMeshObjectOptions(options: unknown): MeshObjectOptions {
       throw new PlanarMirrorError(`${old} is not an option any more: materials are metallic-roughness (use ${replacement}, 0..1)`);
     }
   }
-  for (const name of ['castsShadow', 'visible'] as const) {
+  for (const name of ['castsShadow', 'visible', 'doubleSided', 'unlit'] as const) {
     if (o[name] !== undefined && typeof o[name] !== 'boolean') {
       throw new PlanarMirrorError(`${name} must be true or false, got ${describe(o[name])}`);
     }

@@ -47,6 +47,15 @@ export class MeshObject implements SceneObject {
     metalness: number;
     roughness: number;
     map: Texture | null;
+    metalnessRoughnessMap: Texture | null;
+    normalMap: Texture | null;
+    normalScale: number;
+    occlusionMap: Texture | null;
+    occlusionStrength: number;
+    emissiveMap: Texture | null;
+    emissiveIntensity: number;
+    doubleSided: boolean;
+    unlit: boolean;
     alphaMode: AlphaMode;
     alphaCutoff: number;
   };
@@ -77,6 +86,15 @@ export class MeshObject implements SceneObject {
       roughness: options.roughness ?? DEFAULT_ROUGHNESS,
       emissive: parseColor(options.emissive ?? '#000000'),
       map: options.map ?? null,
+      metalnessRoughnessMap: options.metalnessRoughnessMap ?? null,
+      normalMap: options.normalMap ?? null,
+      normalScale: options.normalScale ?? 1,
+      occlusionMap: options.occlusionMap ?? null,
+      occlusionStrength: options.occlusionStrength ?? 1,
+      emissiveMap: options.emissiveMap ?? null,
+      emissiveIntensity: options.emissiveIntensity ?? 1,
+      doubleSided: options.doubleSided ?? false,
+      unlit: options.unlit ?? false,
       alphaMode: options.alphaMode ?? ((options.opacity ?? 1) < 1 ? 'blend' : 'opaque'),
       alphaCutoff: options.alphaCutoff ?? 0.5,
     };

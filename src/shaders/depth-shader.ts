@@ -9,7 +9,20 @@ uniform mat4 uViewProjection;
 #ifdef CLIP_DISCARD
 out vec3 vRendered;
 #endif
+#ifdef ALPHA_MASK
+layout(location = 2) in vec2 uv;
+layout(location = 3) in vec4 color;
+layout(location = 5) in vec2 uv1;
+uniform int uUvSet;
+uniform mat3 uUvTransform;
+out vec2 vUv;
+out vec4 vColor;
+#endif
 void main() {
+#ifdef ALPHA_MASK
+  vUv = (uUvTransform * vec3(uUvSet == 1 ? uv1 : uv, 1.0)).xy;
+  vColor = color;
+#endif
   vec4 rendered = uModel * vec4(position, 1.0);
 #ifdef CLIP_DISCARD
   vRendered = rendered.xyz;
@@ -25,10 +38,26 @@ uniform vec4 uColor;
 uniform vec4 uClipPlane; // rendered space; fragments with dot < 0 are discarded
 in vec3 vRendered;
 #endif
+#ifdef ALPHA_MASK
+// An alpha-masked material's cut-outs, so its shadow has the same holes.
+uniform float uOpacity;
+uniform float uAlphaCutoff;
+uniform sampler2D uBaseColorMap;
+uniform float uHasBaseColorMap;
+uniform float uHasVertexColors;
+in vec2 vUv;
+in vec4 vColor;
+#endif
 out vec4 outColor;
 void main() {
 #ifdef CLIP_DISCARD
   if (dot(uClipPlane, vec4(vRendered, 1.0)) < 0.0) discard;
+#endif
+#ifdef ALPHA_MASK
+  float alpha = uOpacity;
+  if (uHasBaseColorMap > 0.5) alpha *= texture(uBaseColorMap, vUv).a;
+  if (uHasVertexColors > 0.5) alpha *= vColor.a;
+  if (alpha < uAlphaCutoff) discard;
 #endif
   // The shadow pass has no colour attachment; the mirror's depth reset paints the background.
   outColor = uColor;
@@ -45,3 +74,11 @@ export const DEPTH_VERTEX_DISCARD = DEPTH_VERTEX.replace('#version 300 es\n', DE
  * it: a shader that can discard makes the rasterizer test depth and stencil after shading.
  */
 export const DEPTH_FRAGMENT_DISCARD = DEPTH_FRAGMENT.replace('#version 300 es\n', DEFINE_DISCARD);
+
+const DEFINE_MASK = '#version 300 es\n#define ALPHA_MASK\n';
+
+/** {@link DEPTH_VERTEX} for the shadow map of an alpha-masked material (texture coordinates on). */
+export const DEPTH_VERTEX_MASK = DEPTH_VERTEX.replace('#version 300 es\n', DEFINE_MASK);
+
+/** {@link DEPTH_FRAGMENT} discarding where an alpha-masked material is cut away. */
+export const DEPTH_FRAGMENT_MASK = DEPTH_FRAGMENT.replace('#version 300 es\n', DEFINE_MASK);

@@ -10,6 +10,8 @@ layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 uv;
 layout(location = 3) in vec4 color;
+layout(location = 4) in vec4 tangent; // xyz, w = handedness (glTF's TANGENT)
+layout(location = 5) in vec2 uv1;
 
 uniform mat4 uModel;
 uniform mat3 uNormalMatrix;
@@ -21,11 +23,20 @@ out vec3 vRendered;
 out vec3 vNormal;
 out vec4 vShadow;
 out vec2 vUv;
+out vec2 vUv1;
 out vec4 vColor;
+out vec3 vTangent;
+out vec3 vBitangent;
 
 void main() {
   vUv = uv;
+  vUv1 = uv1;
   vColor = color;
+  // Tangent and bitangent are directions on the surface: they move with the model matrix (not
+  // the normal matrix) and with the reflections, which also carries any mirroring's handedness.
+  mat3 renderedFromModel = mat3(uReflection) * mat3(uModel);
+  vTangent = renderedFromModel * tangent.xyz;
+  vBitangent = renderedFromModel * (cross(normal, tangent.xyz) * tangent.w);
   vec4 world = uModel * vec4(position, 1.0);
   vec4 rendered = uReflection * world;
   vRendered = rendered.xyz;
@@ -45,18 +56,33 @@ in vec3 vRendered;
 in vec3 vNormal;
 in vec4 vShadow;
 in vec2 vUv;
+in vec2 vUv1;
 in vec4 vColor;
+in vec3 vTangent;
+in vec3 vBitangent;
 
 uniform vec4 uColor;          // base colour, linear rgb; alpha = opacity
-uniform sampler2D uBaseColorMap; // sRGB texture (sampled as linear), times uColor
-uniform float uHasBaseColorMap;
+// The material's textures, bit i of uMaps set when map i is bound: 0 base colour (sRGB, times
+// uColor), 1 metalness (B) and roughness (G), 2 normal (tangent space), 3 occlusion (R),
+// 4 emissive (sRGB, times uEmissive). Bit i of uUvSets: map i reads the second uv set.
+uniform sampler2D uBaseColorMap;
+uniform sampler2D uMetalnessRoughnessMap;
+uniform sampler2D uNormalMap;
+uniform sampler2D uOcclusionMap;
+uniform sampler2D uEmissiveMap;
+uniform int uMaps;
+uniform int uUvSets;
+uniform mat3 uUvTransforms[5]; // KHR_texture_transform per map (identity for none)
+uniform float uNormalScale;
+uniform float uOcclusionStrength;
+uniform float uUnlit;         // 1: the base colour as it is (KHR_materials_unlit)
 // 1: the mesh has vertex colours (a disabled attribute reads (0, 0, 0, 1), so it is not used then).
 uniform float uHasVertexColors;
 uniform int uAlphaMode;       // 0 opaque, 1 mask (only in the discard variant), 2 blend
 uniform float uAlphaCutoff;
 uniform float uMetalness;
 uniform float uRoughness;     // perceptual: GGX alpha = roughness²
-uniform vec3 uEmissive;       // linear rgb
+uniform vec3 uEmissive;       // linear rgb, times the emissive intensity
 uniform float uFresnel;       // 1: opacity rises towards grazing angles (mirror surfaces)
 // 1 for a mirror's surface: a diffuse film (tint, dust) over the reflection, with no specular
 // term of its own, since a mirror's specular reflection is its reflection pass.
@@ -97,24 +123,65 @@ float shadowFactor() {
   return sum / 9.0;
 }
 
+bool hasMap(int i) {
+  return ((uMaps >> i) & 1) == 1;
+}
+
+vec2 mapUv(int i) {
+  vec2 uv = ((uUvSets >> i) & 1) == 1 ? vUv1 : vUv;
+  return (uUvTransforms[i] * vec3(uv, 1.0)).xy;
+}
+
+// The shading normal: the interpolated one, turned to the viewer on back faces, bent by the
+// normal map in the tangent frame (made orthonormal again after interpolation).
+vec3 shadingNormal() {
+  vec3 n = normalize(vNormal);
+  // Two-sided: a back face seen through an opening is lit from its visible side.
+  if (!gl_FrontFacing) n = -n;
+  if (!hasMap(2)) return n;
+  vec3 t = gl_FrontFacing ? vTangent : -vTangent;
+  vec3 b = gl_FrontFacing ? vBitangent : -vBitangent;
+  t -= n * dot(n, t);
+  if (dot(t, t) < 1e-12) return n;
+  t = normalize(t);
+  b = cross(n, t) * (dot(cross(n, t), b) < 0.0 ? -1.0 : 1.0);
+  vec3 m = texture(uNormalMap, mapUv(2)).xyz * 2.0 - 1.0;
+  m.xy *= uNormalScale;
+  return normalize(mat3(t, b, n) * m);
+}
+
 void main() {
 #ifdef CLIP_DISCARD
   if (dot(uClipPlane, vec4(vRendered, 1.0)) < 0.0) discard;
 #endif
-  vec3 n = normalize(vNormal);
-  vec3 v = normalize(uCameraPosition - vRendered);
-  // Two-sided: a back face seen through an opening is lit from its visible side.
-  if (!gl_FrontFacing) n = -n;
-  float nDotV = clamp(abs(dot(n, v)), 1e-4, 1.0);
-  float roughness = clamp(uRoughness, 0.0, 1.0);
-  float alpha = max(roughness * roughness, MIN_ALPHA);
   vec4 baseColor = uColor;
-  if (uHasBaseColorMap > 0.5) baseColor *= texture(uBaseColorMap, vUv);
+  if (hasMap(0)) baseColor *= texture(uBaseColorMap, mapUv(0));
   if (uHasVertexColors > 0.5) baseColor *= vColor;
-  vec3 diffuseColor = baseColor.rgb * (1.0 - uMetalness);
-  vec3 f0 = mix(vec3(0.04), baseColor.rgb, uMetalness) * (1.0 - uMirrorSurface);
+#ifdef CLIP_DISCARD
+  if (uAlphaMode == 1 && baseColor.a < uAlphaCutoff) discard;
+#endif
+  float opacity = uAlphaMode == 2 ? baseColor.a : 1.0;
+  if (uUnlit > 0.5) {
+    outColor = vec4(outputColor(baseColor.rgb), opacity);
+    return;
+  }
+  vec3 n = shadingNormal();
+  vec3 v = normalize(uCameraPosition - vRendered);
+  float nDotV = clamp(abs(dot(n, v)), 1e-4, 1.0);
+  float metalness = uMetalness;
+  float roughness = uRoughness;
+  if (hasMap(1)) {
+    vec4 metalRough = texture(uMetalnessRoughnessMap, mapUv(1));
+    roughness *= metalRough.g;
+    metalness *= metalRough.b;
+  }
+  roughness = clamp(roughness, 0.0, 1.0);
+  float alpha = max(roughness * roughness, MIN_ALPHA);
+  vec3 diffuseColor = baseColor.rgb * (1.0 - metalness);
+  vec3 f0 = mix(vec3(0.04), baseColor.rgb, metalness) * (1.0 - uMirrorSurface);
 
   vec3 color = uEmissive;
+  if (hasMap(4)) color *= texture(uEmissiveMap, mapUv(4)).rgb;
   // The sun: Lambert diffuse and GGX specular (glTF appendix B), shadowed.
   float nDotL = dot(n, uLightDirection);
   // Faces turned from the sun get none of it: skip the four shadow taps.
@@ -129,16 +196,15 @@ void main() {
     float shadow = mix(1.0, shadowFactor(), uShadowIntensity);
     color += (diffuse + specular) * uSunRadiance * (nDotL * shadow);
   }
-  // The environment: the split sum for specular, its roughest level for diffuse.
+  // The environment: the split sum for specular, its roughest level for diffuse; occlusion
+  // darkens this light only (glTF: the sun's is shadowed instead).
+  float occlusion = hasMap(3) ? 1.0 + uOcclusionStrength * (texture(uOcclusionMap, mapUv(3)).r - 1.0) : 1.0;
   vec2 brdf = texture(uBRDFTable, vec2(nDotV, roughness)).rg;
   vec3 specularWeight = (f0 * brdf.x + brdf.y) * (1.0 - uMirrorSurface);
-  color += environmentRadiance(reflect(-v, n), roughness) * specularWeight;
-  color += environmentIrradiance(n) * diffuseColor * (1.0 - specularWeight);
+  vec3 ambient = environmentRadiance(reflect(-v, n), roughness) * specularWeight;
+  ambient += environmentIrradiance(n) * diffuseColor * (1.0 - specularWeight);
+  color += ambient * occlusion;
 
-#ifdef CLIP_DISCARD
-  if (uAlphaMode == 1 && baseColor.a < uAlphaCutoff) discard;
-#endif
-  float opacity = uAlphaMode == 2 ? baseColor.a : 1.0;
   if (uFresnel > 0.5) opacity += (1.0 - opacity) * pow(1.0 - nDotV, 5.0);
   outColor = vec4(outputColor(color), opacity);
 }

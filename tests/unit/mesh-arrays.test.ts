@@ -61,6 +61,13 @@ describe('object options and transforms', () => {
       [{ emissive: 3 }, /emissive must be/],
       [{ visible: 'no' }, /visible must be true or false/],
       [{ color: 5 }, /color must be/],
+      [{ normalMap: 'bumps.png' }, /normalMap must be a Texture \(from loadTexture\), got "bumps.png"/],
+      [{ occlusionMap: {} }, /occlusionMap must be a Texture/],
+      [{ normalScale: Number.POSITIVE_INFINITY }, /normalScale must be a finite number/],
+      [{ occlusionStrength: 2 }, /occlusionStrength must be a number from 0 to 1, got 2/],
+      [{ emissiveIntensity: -1 }, /emissiveIntensity must be a number from 0/],
+      [{ doubleSided: 1 }, /doubleSided must be true or false/],
+      [{ unlit: 'yes' }, /unlit must be true or false/],
     ];
     for (const [options, message] of bad) expect(() => checkMeshObjectOptions(options)).toThrow(message);
     expect(checkMeshObjectOptions({ position: [1, 2, 3], scale: [-1, 2, 0.5], opacity: 0.5 })).toEqual({ position: [1, 2, 3], scale: [-1, 2, 0.5], opacity: 0.5 });

@@ -138,12 +138,14 @@ declare global {
   }
 }
 
+type TextureOptionName = 'map' | 'metalnessRoughnessMap' | 'normalMap' | 'occlusionMap' | 'emissiveMap';
+
 /** Adds a built-in shape (e.g. a red Box) to the mounted element's scene. */
 export async function addShape(
   page: Page,
   shape: 'Box' | 'Sphere',
-  // Without `map`: a Texture holds an image, which cannot cross into the page.
-  options: Omit<import('../../../src/index').MeshObjectOptions, 'map'> & { radius?: number },
+  // Without the maps: a Texture holds an image, which cannot cross into the page.
+  options: Omit<import('../../../src/index').MeshObjectOptions, TextureOptionName> & { radius?: number },
 ): Promise<void> {
   await page.evaluate(
     ([shape, options]) => {
