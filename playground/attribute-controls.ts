@@ -101,8 +101,27 @@ export class AttributeControls {
       attribute: spec.attribute,
       row,
       sync: () => {
-        const value = (this.read(spec.attribute) ?? spec.fallback).trim().toLowerCase();
-        select.value = spec.options.includes(value) ? value : spec.fallback;
+        const given = (this.read(spec.attribute) ?? spec.fallback).trim();
+        const value = given.toLowerCase();
+        if (spec.options.includes(value)) {
+          select.value = value;
+          return;
+        }
+        // A value set from elsewhere (a dropped file's blob: URL, the element's own markup):
+        // shown as an extra choice rather than misreported as the default.
+        if (given === '') {
+          select.value = spec.fallback;
+          return;
+        }
+        let extra = Array.from(select.options).find((option) => option.dataset.extra === 'true');
+        if (!extra) {
+          extra = new Option('', '');
+          extra.dataset.extra = 'true';
+          select.add(extra);
+        }
+        extra.value = given;
+        extra.text = given.startsWith('blob:') ? 'your file' : given;
+        select.value = given;
       },
     };
   }

@@ -83,7 +83,7 @@ export const CONTROL_GROUPS: readonly { title: string; specs: readonly ControlSp
       { kind: 'text', attribute: 'background', label: 'background', hint: 'transparent (the page shows through), environment, or a CSS colour', fallback: 'transparent', placeholder: 'transparent' },
       { kind: 'range', attribute: 'exposure', label: 'exposure', hint: 'scales the light before tone mapping', min: 0, max: 4, step: 0.05, fallback: 1 },
       { kind: 'range', attribute: 'environment-intensity', label: 'environment-intensity', hint: 'the studio’s light and reflections', min: 0, max: 4, step: 0.05, fallback: 1 },
-      { kind: 'select', attribute: 'environment-image', label: 'environment-image', hint: 'an equirectangular .hdr as the light (empty: the studio)', options: ['', 'environments/sunset.hdr'], fallback: '' },
+      { kind: 'select', attribute: 'environment-image', label: 'environment-image', hint: 'an equirectangular .hdr, PNG or JPEG as the light (empty: the built-in studio); or drop your own file onto the scene', options: ['', 'environments/softbox.hdr', 'environments/sunset.hdr'], fallback: '' },
       { kind: 'range', attribute: 'sun-intensity', label: 'sun-intensity', hint: 'the sun, which casts the shadows', min: 0, max: 20, step: 0.1, fallback: 4 },
       { kind: 'text', attribute: 'sun-color', label: 'sun-color', hint: 'any CSS colour', fallback: 'white', placeholder: 'white' },
       { kind: 'text', attribute: 'sun-direction', label: 'sun-direction', hint: 'x y z towards the sun', fallback: '3 8 4', placeholder: 'x y z' },

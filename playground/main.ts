@@ -3,6 +3,7 @@ import type { PlanarMirrorElement } from '../src/index';
 import { applyAttribute } from './apply-attribute';
 import { AttributeControls } from './attribute-controls';
 import { Demos } from './demos';
+import { FileDrop } from './file-drop';
 import { MaterialControls } from './material-controls';
 import { PolygonEditor } from './polygon-editor';
 import { copyText, elementSnippet } from './snippet';
@@ -110,6 +111,14 @@ copyButton.addEventListener('click', async () => {
 });
 
 startStatsPanel(element, byId('stats'));
+
+new FileDrop(element.parentElement as HTMLElement, status, (kind, url, file) => {
+  if (kind === 'environment') {
+    set('environment-image', url);
+    controls.sync('environment-image');
+    status.info(`Environment: ${file.name} (yours, read in this page only).`);
+  }
+});
 
 new PolygonEditor(
   element,

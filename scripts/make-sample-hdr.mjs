@@ -1,5 +1,9 @@
-// Writes public/environments/sunset.hdr: a 256 x 128 equirectangular sunset (Radiance RGBE,
-// run-length encoded), the sample environment-image of the playground and the browser tests.
+// Writes the playground's sample environment-images (256 x 128 equirectangular Radiance RGBE,
+// run-length encoded), also used by the browser tests:
+// - public/environments/sunset.hdr, an outdoor sunset (below);
+// - public/environments/softbox.hdr, a photo studio: a dim neutral room, a large softbox above
+//   and in front of the default camera's view, a narrow strip light to the left, a warm bounce
+//   card to the right (product-shot lighting, the kind the built-in studio approximates).
 // A deep blue zenith fading to an orange horizon, a dark warm ground, and a sun disc about
 // 3° across, 11° up, behind and to the right of the default camera (radiance ~60: it shows as a
 // highlight on metals). Direction d <-> pixel as the renderer reads it
@@ -66,15 +70,32 @@ function encodeChannel(values, out) {
   }
 }
 
-export function makeSunset() {
-  const out = [...Buffer.from(`#?RADIANCE\n# planar-mirror sample: a sunset\nFORMAT=32-bit_rle_rgbe\n\n-Y ${HEIGHT} +X ${WIDTH}\n`, 'ascii')];
+/** Linear radiance of the studio: rectangles of light on a dim neutral room. */
+function softboxRadiance(d) {
+  let color = mix([0.05, 0.05, 0.055], [0.2, 0.2, 0.21], smoothstep(-0.4, 0.6, d[1]));
+  const azimuth = Math.atan2(d[0], -d[2]);
+  const elevation = Math.asin(Math.max(-1, Math.min(1, d[1])));
+  // Soft-edged rectangles in (azimuth, elevation), radiance per channel.
+  const box = (a0, a1, e0, e1, rgb) => {
+    const inside = smoothstep(a0 - 0.03, a0 + 0.03, azimuth) * smoothstep(a1 + 0.03, a1 - 0.03, azimuth)
+      * smoothstep(e0 - 0.03, e0 + 0.03, elevation) * smoothstep(e1 + 0.03, e1 - 0.03, elevation);
+    color = color.map((v, i) => v + rgb[i] * inside);
+  };
+  box(-0.6, 0.6, 0.7, 1.2, [9, 9, 9]);
+  box(-2.2, -1.9, -0.2, 0.9, [6, 6.3, 7]);
+  box(1.5, 2.3, -0.3, 0.5, [1.4, 1.1, 0.8]);
+  return color;
+}
+
+function makeHDR(title, radianceOf) {
+  const out = [...Buffer.from(`#?RADIANCE\n# planar-mirror sample: ${title}\nFORMAT=32-bit_rle_rgbe\n\n-Y ${HEIGHT} +X ${WIDTH}\n`, 'ascii')];
   for (let y = 0; y < HEIGHT; y++) {
     const pixels = [];
     for (let x = 0; x < WIDTH; x++) {
       const azimuth = ((x + 0.5) / WIDTH - 0.5) * 2 * Math.PI;
       const elevation = (0.5 - (y + 0.5) / HEIGHT) * Math.PI;
       const d = [Math.cos(elevation) * Math.sin(azimuth), Math.sin(elevation), -Math.cos(elevation) * Math.cos(azimuth)];
-      pixels.push(rgbe(radiance(d)));
+      pixels.push(rgbe(radianceOf(d)));
     }
     out.push(2, 2, WIDTH >> 8, WIDTH & 255);
     for (let channel = 0; channel < 4; channel++) encodeChannel(pixels.map((p) => p[channel]), out);
@@ -82,7 +103,9 @@ export function makeSunset() {
   return Uint8Array.from(out);
 }
 
-const target = fileURLToPath(new URL('../public/environments/sunset.hdr', import.meta.url));
-const bytes = makeSunset();
-writeFileSync(target, bytes);
-console.log(`wrote ${target}: ${bytes.length} bytes`);
+for (const [name, title, radianceOf] of [['sunset', 'a sunset', radiance], ['softbox', 'a softbox studio', softboxRadiance]]) {
+  const target = fileURLToPath(new URL(`../public/environments/${name}.hdr`, import.meta.url));
+  const bytes = makeHDR(title, radianceOf);
+  writeFileSync(target, bytes);
+  console.log(`wrote ${target}: ${bytes.length} bytes`);
+}

@@ -42,3 +42,32 @@ test('the Material card turns the teapot into chrome, says so in the snippet, an
   expect(await page.locator('#snippet-code').textContent()).not.toContain('metalness');
   expect(problems).toEqual([]);
 });
+
+test("a user's .hdr dropped onto the viewer becomes the environment, listed as their file", async ({ page }) => {
+  const problems = await openPlayground(page, 200, 150);
+  const before = meanRGB(await readPixels(page));
+  const hdr = await page.request.get('/environments/sunset.hdr');
+  const bytes = Array.from(await hdr.body());
+  await page.evaluate(async (bytes) => {
+    const element = document.querySelector('planar-mirror')!;
+    const transfer = new DataTransfer();
+    transfer.items.add(new File([new Uint8Array(bytes)], 'my-sky.hdr'));
+    element.parentElement!.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+  }, bytes);
+  // The element names the image once it lights the scene.
+  await page.waitForFunction(() => {
+    const element = document.querySelector('planar-mirror')!;
+    return element.environmentImage !== null && element.environmentImage === element.getAttribute('environment-image');
+  });
+  const after = meanRGB(await readPixels(page));
+  const attribute = await page.locator('planar-mirror').getAttribute('environment-image');
+  expect(attribute).toMatch(/^blob:/);
+  const select = page.locator('#ctl-environment-image');
+  expect(await select.inputValue()).toBe(attribute);
+  expect(await select.locator('option:checked').textContent()).toBe('your file');
+  // The sunset lights the teapot and floor far less than the studio does (its sky is dim but for the sun).
+  const sum = (rgb: number[]) => rgb[0] + rgb[1] + rgb[2];
+  expect(sum(before) - sum(after), `mean before ${before.map(Math.round)}, after ${after.map(Math.round)}`).toBeGreaterThan(20);
+  expect(await page.locator('#status').textContent()).toContain('my-sky.hdr');
+  expect(problems).toEqual([]);
+});
