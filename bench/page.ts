@@ -48,8 +48,11 @@ async function main(): Promise<void> {
   document.body.append(canvas);
   // 'pmbase': the same planar-mirror page over a snapshot of src/ taken before the optimizations
 // (bench/out/base, made by run.mjs --ab), for before/after ratios within one run.
-  const module =
-    impl === 'pm' ? await import('./pm.js') : impl === 'pmbase' ? await import('./out/base/bench/pm.js') : await import('./three.js');
+  // The snapshot's path is not a literal: without bench/out/base (no --ab run) Vite must not try
+  // to resolve it, or it refuses to serve this page at all.
+  const basePath = './out/base/bench/pm.js';
+  const module: { create(canvas: HTMLCanvasElement, variant: Variant): Runner } =
+    impl === 'pm' ? await import('./pm.js') : impl === 'pmbase' ? await import(/* @vite-ignore */ basePath) : await import('./three.js');
   const start = performance.now();
   const runner: Runner = module.create(canvas, variant);
   runner.frame(0);

@@ -1,6 +1,7 @@
 // planar-mirror side of the benchmark: the library's programmatic API, no element, so a
 // variant without any mirror (an opaque floor quad) is possible.
 import { createWebGL2Context } from '../src/gl/context.js';
+import { loadGLTF, type GLTFModel } from '../src/gltf/load-gltf.js';
 import { Mirror } from '../src/render/mirror.js';
 import { Renderer } from '../src/render/renderer.js';
 import { Scene } from '../src/scene/scene.js';
@@ -11,7 +12,10 @@ import {
   CAMERA_TARGET,
   GRID_POSITIONS,
   GRID_SCALE,
+  MODEL_URL,
+  PBR_TEAPOT,
   cameraAzimuth,
+  modelTurn,
   teapotTurn,
   teapotY,
   type Variant,
@@ -33,18 +37,26 @@ function wall(plane: [number, number, number, number], center: [number, number, 
 }
 
 export interface Runner {
+  /** True when create() already drew frame 0 (the element announces its first frame itself). */
+  readonly drewFirstFrame?: boolean;
   frame(t: number): void;
   read(): void;
   drawCalls(): number;
   triangles(): number;
 }
 
-export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
-  const gl = createWebGL2Context(canvas, { antialias: false });
+export async function create(canvas: HTMLCanvasElement, variant: Variant): Promise<Runner> {
+  const gl = createWebGL2Context(canvas, { antialias: variant.antialias === true });
   const scene = new Scene();
   const teapots: Teapot[] = [];
-  const teapotOptions = { color: '#c8a060' } as const;
-  if (variant.teapots === 1) {
+  // The PBR case: a gold metal under the built-in studio (the element's default environment).
+  const teapotOptions = variant.pbr ? PBR_TEAPOT : ({ color: '#c8a060' } as const);
+  // The glTF case: the model in place of the teapot (made to stand on y = 0, centred).
+  let model: GLTFModel | null = null;
+  if (variant.model) {
+    model = await loadGLTF(MODEL_URL);
+    scene.add(model);
+  } else if (variant.teapots === 1) {
     teapots.push(new Teapot(teapotOptions));
   } else {
     for (const p of GRID_POSITIONS) teapots.push(new Teapot({ ...teapotOptions, position: p, scale: [GRID_SCALE, GRID_SCALE, GRID_SCALE] }));
@@ -89,7 +101,9 @@ export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
   return {
     frame(t: number): void {
       camera.azimuth = cameraAzimuth(t) * DEG;
-      if (variant.teapots === 1) {
+      if (model) {
+        model.rotation[1] = modelTurn(t);
+      } else if (variant.teapots === 1) {
         teapots[0].position[1] = teapotY(t);
         teapots[0].rotation[1] = teapotTurn(t);
       } else {

@@ -1,6 +1,7 @@
 // npm run bench: planar-mirror against three.js's Reflector on the scene of
 // ../shared/BENCH-SCENE.md, interleaved, in headless Chromium with the test flags.
-// Options: --runs=N (default 2), --only=pm|three, --variants=id,id, --skip-extras (no size/heap).
+// Options: --runs=N (default 2), --only=pm|three, --variants=id,id, --skip-extras (no size/heap),
+// --warm=N --frames=N (default 20 + 150 per page; fewer for a quick partial run).
 import { execFileSync, execSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
@@ -20,8 +21,8 @@ const args = Object.fromEntries(
 );
 const RUNS = Number(args.runs ?? 2);
 const PORT = Number(process.env.PLANAR_MIRROR_BENCH_PORT ?? 5301);
-const WARM = 20;
-const FRAMES = 150;
+const WARM = Number(args.warm ?? 20);
+const FRAMES = Number(args.frames ?? 150);
 /** three.js's default three-mirror case is ~1 s a frame here: fewer frames for it alone. */
 const SLOW_WARM = 5;
 const SLOW_FRAMES = 40;
@@ -37,6 +38,10 @@ const V = {
   three3: { ...base, id: 'three3', label: 'three mirrors, recursion 3 / three.js default', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3 },
   facing4: { ...base, id: 'facing4', label: 'two facing mirrors, recursion 4', mirrors: ['wallX', 'wallFar'], recursion: 4 },
   teapots20: { ...base, id: 'teapots20', label: '20 teapots, one floor mirror', mirrors: ['floor'], teapots: 20 },
+  // The physically based teapot (bench/scene.ts PBR_TEAPOT) under an environment; three.js:
+  // MeshStandardMaterial with RoomEnvironment through PMREM (bench/three.ts).
+  pbrNone: { ...base, id: 'pbrNone', label: 'PBR teapot, no mirror', mirrors: [], pbr: true },
+  pbrFloor: { ...base, id: 'pbrFloor', label: 'PBR teapot, one floor mirror', mirrors: ['floor'], pbr: true },
 };
 // Rows of the table: [row id, pm variant, three variant or null].
 const ROWS = [
@@ -47,6 +52,8 @@ const ROWS = [
   ['three3', V.three3, V.three3],
   ['facing4', V.facing4, null],
   ['teapots20', V.teapots20, V.teapots20],
+  ['pbrNone', V.pbrNone, V.pbrNone],
+  ['pbrFloor', V.pbrFloor, V.pbrFloor],
 ];
 const only = args.variants ? new Set(args.variants.split(',')) : null;
 // --ab=id,id: also run those pm cases over bench/out/base/src (a snapshot of src/ before a change).
@@ -120,7 +127,13 @@ async function main() {
     server: { host: '127.0.0.1', port: PORT, strictPort: true, hmr: false, watch: null },
     optimizeDeps: {
       entries: ['bench/index.html'],
-      include: ['three', 'three/examples/jsm/objects/Reflector.js', 'three/examples/jsm/geometries/TeapotGeometry.js', 'gl-matrix'],
+      include: [
+        'three',
+        'three/examples/jsm/objects/Reflector.js',
+        'three/examples/jsm/geometries/TeapotGeometry.js',
+        'three/examples/jsm/environments/RoomEnvironment.js',
+        'gl-matrix',
+      ],
     },
   });
   await server.listen();
@@ -207,6 +220,7 @@ async function main() {
     }));
     // The mirror's own cost: pm floor / pm none in the same round.
     const own = ratio('pm:floor', 'pm:none');
+    const ownPbr = ratio('pm:pbrFloor', 'pm:pbrNone');
     const before = [...AB].map((id) => ({ id, before: summarize(`pmbase:${id}`), after: summarize(`pm:${id}`), ratio: ratio(`pm:${id}`, `pmbase:${id}`) }));
     const browserVersion = browser.version();
     const result = {
@@ -214,6 +228,7 @@ async function main() {
       config: { runs: RUNS, warm: WARM, frames: FRAMES, slowThreeDefault: { warm: SLOW_WARM, frames: SLOW_FRAMES }, heapFrames: HEAP_FRAMES },
       table,
       mirrorOwnCost: own,
+      pbrMirrorOwnCost: ownPbr,
       beforeAfter: before,
       heap,
       sizes,
@@ -334,6 +349,8 @@ function targets(r) {
   add('three mirrors single bounce vs three.js single bounce', row('three1')?.ratio, 0.35);
   add('three mirrors recursion 3 vs three.js default', row('three3')?.ratio, 0.1);
   add("a mirror's own cost (pm floor / pm none)", r.mirrorOwnCost, 1.4);
+  add('PBR: one floor mirror vs three.js MeshStandardMaterial + RoomEnvironment', row('pbrFloor')?.ratio, 0.5);
+  add("PBR: a mirror's own cost (pm pbrFloor / pm pbrNone)", r.pbrMirrorOwnCost, 1.5);
   if (r.heap?.['pm:floor']) {
     const h = r.heap['pm:floor'];
     // "Heap flat": what is still there after a second forced GC (young garbage is listed apart).
@@ -377,6 +394,7 @@ function toMarkdown(r) {
     lines.push(`JS heap growth over ${r.config.heapFrames} frames, after as many warm-up frames and a forced GC (96x54 canvas, same JS path): ${parts.join('; ')}.`);
   }
   if (r.mirrorOwnCost != null) lines.push(`A mirror's own cost (pm floor / pm no mirror, same round): ${fmt(r.mirrorOwnCost, 2)} x.`);
+  if (r.pbrMirrorOwnCost != null) lines.push(`A mirror's own cost, PBR teapot (pm pbrFloor / pm pbrNone, same round): ${fmt(r.pbrMirrorOwnCost, 2)} x.`);
   lines.push('');
   if (r.beforeAfter?.length) {
     lines.push('Optimizations, before/after in the same run (pm median ms; ratio after / before, geometric mean over rounds):');

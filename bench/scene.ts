@@ -49,4 +49,34 @@ export interface Variant {
   multisample: number;
   /** three.js: hide the reflectors from each other's passes (single bounce). */
   singleBounce: boolean;
+  /**
+   * The physically based case: the teapot in {@link PBR_TEAPOT}, lit by the sun and an
+   * environment (planar-mirror: its built-in studio; three.js: MeshStandardMaterial with
+   * RoomEnvironment through PMREMGenerator as scene.environment, Neutral tone mapping).
+   */
+  pbr?: boolean;
+  /**
+   * The glTF case: {@link MODEL_URL} instead of the teapot, standing on the floor and turning
+   * (planar-mirror: loadGLTF or `<planar-mirror src>`; three.js: GLTFLoader), lit as the PBR case.
+   */
+  model?: boolean;
+  /** planar-mirror through `<planar-mirror>` (bench/pm-element.ts) instead of `Renderer`. */
+  element?: boolean;
+  /** Both canvases multisampled (`antialias: true`; the element's default). Default false. */
+  antialias?: boolean;
+}
+
+/** The PBR cases' teapot: gold (glTF's linear 1, 0.766, 0.336 in sRGB), fully metallic, roughness 0.3. */
+export const PBR_TEAPOT = { color: '#ffe39d', metalness: 1, roughness: 0.3 } as const;
+
+/**
+ * The glTF case's model (scripts/make-bench-model.mjs): a bumpy (2, 3) torus knot, 100,800
+ * triangles in two primitives, uvs, a 512 x 512 PNG base colour texture; about 2.04 wide, 2.13
+ * high and 1.01 deep, standing on y = 0 with its footprint centred on the origin.
+ */
+export const MODEL_URL = '/bench/models/bench-knot.glb';
+
+/** The model stands on the floor (it does not bob) and turns about y as the teapot does. */
+export function modelTurn(t: number): number {
+  return teapotTurn(t);
 }

@@ -4,13 +4,17 @@ import {
   HemisphereLight,
   Mesh,
   MeshPhongMaterial,
+  MeshStandardMaterial,
+  NeutralToneMapping,
   PCFShadowMap,
+  PMREMGenerator,
   PerspectiveCamera,
   PlaneGeometry,
   Scene,
   WebGLRenderer,
   type Object3D,
 } from 'three';
+import { RoomEnvironment } from 'three/examples/jsm/environments/RoomEnvironment.js';
 import { TeapotGeometry } from 'three/examples/jsm/geometries/TeapotGeometry.js';
 import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
 import type { Runner } from './pm.js';
@@ -20,6 +24,7 @@ import {
   CAMERA_TARGET,
   GRID_POSITIONS,
   GRID_SCALE,
+  PBR_TEAPOT,
   cameraAzimuth,
   teapotTurn,
   teapotY,
@@ -39,7 +44,16 @@ export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
 
   const scene = new Scene();
   const camera = new PerspectiveCamera(45, canvas.width / canvas.height, 0.1, 100);
-  scene.add(new HemisphereLight(0xffffff, 0x404040, 1));
+  if (variant.pbr) {
+    // The PBR case: image-based light from RoomEnvironment, prefiltered once by PMREM (as the
+    // three.js examples do), instead of the hemisphere light; Neutral tone mapping, as ours.
+    const pmrem = new PMREMGenerator(renderer);
+    scene.environment = pmrem.fromScene(new RoomEnvironment(), 0.04).texture;
+    pmrem.dispose();
+    renderer.toneMapping = NeutralToneMapping;
+  } else {
+    scene.add(new HemisphereLight(0xffffff, 0x404040, 1));
+  }
   const sun = new DirectionalLight(0xffffff, 2.5);
   sun.position.set(3, 8, 4);
   sun.castShadow = true;
@@ -54,7 +68,9 @@ export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
   scene.add(sun);
 
   const geometry = new TeapotGeometry(1, 8);
-  const material = new MeshPhongMaterial({ color: 0xc8a060, specular: 0x444444, shininess: 60 });
+  const material = variant.pbr
+    ? new MeshStandardMaterial(PBR_TEAPOT)
+    : new MeshPhongMaterial({ color: 0xc8a060, specular: 0x444444, shininess: 60 });
   const teapots: Mesh[] = [];
   if (variant.teapots === 1) {
     teapots.push(new Mesh(geometry, material));
@@ -75,9 +91,12 @@ export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
   const reflectors: Reflector[] = [];
   const reflectorOptions = { clipBias: 0.003, textureWidth: 960, textureHeight: 540, multisample: variant.multisample };
   const hasFloorMirror = variant.mirrors.includes('floor');
+  const floorLook = { color: 0x9a9a9a, transparent: hasFloorMirror, opacity: hasFloorMirror ? 0.4 : 1 };
   const floor = new Mesh(
     new PlaneGeometry(8, 8),
-    new MeshPhongMaterial({ color: 0x9a9a9a, specular: 0x000000, transparent: hasFloorMirror, opacity: hasFloorMirror ? 0.4 : 1 }),
+    variant.pbr
+      ? new MeshStandardMaterial({ ...floorLook, metalness: 0, roughness: 1 })
+      : new MeshPhongMaterial({ ...floorLook, specular: 0x000000 }),
   );
   floor.rotation.x = -Math.PI / 2;
   floor.receiveShadow = true;
