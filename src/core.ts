@@ -14,6 +14,8 @@ export type { DrawContext, PassKind } from './scene/draw-context.js';
 export { MeshObject, type MeshObjectOptions } from './scene/mesh-object.js';
 export { Teapot, Box, Sphere, Quad, Mesh, type MeshArrays } from './scene/shapes.js';
 export { loadOBJ, type LoadOBJOptions } from './scene/load-obj.js';
+export { loadGLTF, type LoadGLTFOptions, type GLTFModel, type GLTFSource, type ModelPart, type ImageDecoder } from './gltf/load-gltf.js';
+export { frameBounds, type Framing } from './gltf/model-bounds.js';
 export type { MeshMaterial, AlphaMode } from './scene/material.js';
 export { loadTexture, Texture, MAX_TEXTURE_SIZE, type TextureOptions, type LoadTextureOptions, type TextureWrap, type TextureColorSpace, type TextureImage } from './scene/texture.js';
 export type { FrameStats } from './gl/gl-device.js';

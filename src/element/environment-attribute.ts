@@ -47,6 +47,7 @@ export class EnvironmentAttribute {
         this.loading = null;
         reportError(this.host, {
           type: 'environment',
+          url,
           message: `environment-image ${JSON.stringify(url)} was not loaded, the light before it stays: ${messageOf(error)}`,
         });
       },

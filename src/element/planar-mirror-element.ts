@@ -1,3 +1,4 @@
+import { vec3 } from 'gl-matrix';
 import { LitElement, css, html, type PropertyValues } from 'lit';
 import { PlanarMirrorError } from '../errors.js';
 import type { FrameStats } from '../gl/gl-device.js';
@@ -20,6 +21,10 @@ import {
 } from '../text/attribute-parsers.js';
 import { CameraControls, type Orbit } from './camera-controls.js';
 import { EnvironmentAttribute } from './environment-attribute.js';
+import type { GLTFModel } from '../gltf/gltf-model.js';
+import { ModelSource } from './model-source.js';
+import { stageModel } from './model-stage.js';
+import { DEFAULT_FOV_DEGREES } from '../render/orbit-camera.js';
 import { checkDrawFrames, MAX_TIME } from './draw-frames.js';
 import { FrameGuard } from './frame-guard.js';
 import { applyLookAttribute, DEFAULT_BACKGROUND, defaultLook, isLookAttribute, LOOK_ATTRIBUTES, type LookAttribute, type SceneLook } from './look-attributes.js';
@@ -48,6 +53,7 @@ const ELEMENT_ATTRIBUTES = [
   'preset',
   'alt',
   'environment-image',
+  'src',
 ] as const;
 type ElementAttribute = (typeof ELEMENT_ATTRIBUTES)[number];
 
@@ -108,7 +114,9 @@ const DEFAULT_ORBIT: Orbit = Object.freeze({ azimuth: 30, elevation: 25, distanc
  * @attr {string} [sun-direction=3 8 4] - The direction x y z towards the sun (not zero); it casts the shadows.
  * @attr {number} [shadow-intensity=1] - How dark the sun's shadows are, 0 (none) to 1.
  * @slot - Fallback content, shown when WebGL2 is unavailable.
- * @fires load - Once, when the first frame is on screen.
+ * @attr {string} src - The URL of a glTF 2.0 model (.glb, or .gltf with its files beside it) shown instead of the preset, standing on the floor mirror, centred and framed; removing it brings the preset back.
+ * @fires load - When the first frame is on screen, and again when the first frame with a new `src` model is.
+ * @fires progress - A CustomEvent whose detail is {@link PlanarMirrorProgressDetail}: how much of the `src` model has loaded.
  * @fires error - A CustomEvent whose detail is {@link PlanarMirrorErrorDetail}: a bad attribute value, no WebGL2, a lost context.
  * @fires context-restored - The WebGL context came back after a loss; the scene is drawn again.
  * @fires camera-change - After the user moved the camera with the controls.
@@ -169,6 +177,19 @@ export class PlanarMirrorElement extends LitElement {
   private timeValue = 0;
   private readonly orbit: Orbit = { ...DEFAULT_ORBIT };
   private readonly target: [number, number, number] = [0, 0.5, 0];
+  /** What removing camera-orbit / camera-target restores: the defaults, or a model's framing. */
+  private readonly defaultOrbit: Orbit = { ...DEFAULT_ORBIT };
+  private readonly defaultTarget: [number, number, number] = [0, 0.5, 0];
+  /** The `src` model in the scene, or null. */
+  private shownModel: GLTFModel | null = null;
+  private readonly modelSource = new ModelSource(this, {
+    loaded: (model) => this.showModel(model),
+    removed: () => this.showModel(null),
+    failed: () => {
+      this.applyPreset();
+      this.requestRender();
+    },
+  });
   private cameraControlsValue = false;
   private presetValue: ScenePreset = 'teapot';
   private altValue = 'A 3D scene with a mirror';
@@ -412,6 +433,23 @@ export class PlanarMirrorElement extends LitElement {
   }
 
   /** The URL of the environment image in use, or null for the studio (a load in progress or failed leaves it). */
+  /** The URL of the glTF model shown instead of the preset (the `src` attribute), or null. */
+  get src(): string | null {
+    return this.getAttribute('src');
+  }
+  set src(value: string | null | undefined) {
+    if (value === null || value === undefined) this.removeAttribute('src');
+    else this.setAttribute('src', String(value));
+  }
+
+  /**
+   * The loaded `src` model (its parts' materials may be changed; then `requestRender()`), or
+   * null while there is none or the first is still loading.
+   */
+  get model(): GLTFModel | null {
+    return this.shownModel;
+  }
+
   get environmentImage(): string | null {
     return this.environmentLight.url;
   }
@@ -618,12 +656,12 @@ export class PlanarMirrorElement extends LitElement {
           const [azimuth, elevation, distance] = parseCameraOrbit(text, 'camera-orbit');
           Object.assign(this.orbit, { azimuth, elevation, distance });
         } else {
-          Object.assign(this.orbit, DEFAULT_ORBIT);
+          Object.assign(this.orbit, this.defaultOrbit);
         }
         return;
       }
       case 'camera-target': {
-        const target = present ? parseVector3(text, 'camera-target') : [0, 0.5, 0];
+        const target = present ? parseVector3(text, 'camera-target') : this.defaultTarget;
         this.target.splice(0, 3, ...target);
         return;
       }
@@ -642,6 +680,11 @@ export class PlanarMirrorElement extends LitElement {
       case 'environment-image':
         this.environmentLight.set(text);
         return;
+      case 'src':
+        this.modelSource.set(text);
+        // While the first model loads, the stage shows no preset.
+        this.applyPreset();
+        return;
     }
   }
 
@@ -650,6 +693,7 @@ export class PlanarMirrorElement extends LitElement {
   override connectedCallback(): void {
     super.connectedCallback();
     this.observeChildren();
+    this.modelSource.connected();
     if (typeof matchMedia === 'function') {
       this.motionQuery = matchMedia('(prefers-reduced-motion: reduce)');
       this.reducedMotion = this.motionQuery.matches;
@@ -661,6 +705,7 @@ export class PlanarMirrorElement extends LitElement {
 
   override disconnectedCallback(): void {
     super.disconnectedCallback();
+    this.modelSource.abort();
     this.stop();
     this.mutationObserver?.disconnect();
     this.mutationObserver = null;
@@ -820,7 +865,8 @@ export class PlanarMirrorElement extends LitElement {
     // the previous frame, alpha included.
     output.globalCompositeOperation = 'copy';
     output.drawImage(shared.canvas, 0, shared.canvas.height - height, width, height, 0, 0, width, height);
-    if (!this.loaded) {
+    // A model on its way is what the page waits for: its first frame is the one announced.
+    if (!this.loaded && !this.modelSource.pending) {
       this.loaded = true;
       this.dispatchEvent(new Event('load'));
     }
@@ -895,10 +941,48 @@ export class PlanarMirrorElement extends LitElement {
   private applyPreset(): void {
     for (const object of this.presetObjects) this.scene.remove(object);
     this.scene.remove(this.presetFloor);
-    if (this.presetValue !== 'teapot') return;
-    for (const object of this.presetObjects) this.scene.add(object);
-    // Without its floor mirror the teapot stands on an opaque floor, drawn before it.
+    // A `src` model replaces the preset; while the first one loads, the stage stays empty.
+    const showsModel = this.shownModel !== null;
+    if (!showsModel && (this.presetValue !== 'teapot' || this.modelSource.pending)) return;
+    if (!showsModel) for (const object of this.presetObjects) this.scene.add(object);
+    // Without its floor mirror the teapot (or the model) stands on an opaque floor, drawn before it.
     if (!this.hasOwnMirror) this.scene.add(this.presetFloor);
+  }
+
+  /**
+   * Puts a loaded `src` model on the stage in place of the preset (or of the model before), or
+   * takes it away (null): it stands on the floor mirror, centred, and unless the page set them,
+   * the camera distance and target frame it and the mirror's size is three times its footprint.
+   */
+  private showModel(model: GLTFModel | null): void {
+    if (this.shownModel) this.scene.remove(this.shownModel);
+    this.shownModel = model;
+    const camera = { distance: DEFAULT_ORBIT.distance, target: [0, 0.5, 0] as [number, number, number] };
+    let mirrorSize: string | null = null;
+    if (model) {
+      const aspect = this.cssWidth > 0 && this.cssHeight > 0 ? this.cssWidth / this.cssHeight : 2;
+      const stage = stageModel(model.localBounds, this.floorHeight(), (DEFAULT_FOV_DEGREES * Math.PI) / 180, aspect);
+      vec3.copy(model.position, stage.position);
+      camera.distance = stage.distance;
+      camera.target = stage.target;
+      mirrorSize = `${stage.mirrorSize} ${stage.mirrorSize}`;
+      this.scene.add(model);
+      this.loaded = false;
+    }
+    this.defaultOrbit.distance = camera.distance;
+    this.defaultTarget.splice(0, 3, ...camera.target);
+    if (!this.hasAttribute('camera-orbit')) Object.assign(this.orbit, this.defaultOrbit);
+    if (!this.hasAttribute('camera-target')) this.target.splice(0, 3, ...this.defaultTarget);
+    if (!this.hasAttribute('size')) applyMirrorAttribute(this.firstMirror, 'size', mirrorSize);
+    this.applyPreset();
+    this.requestRender();
+  }
+
+  /** The height a model stands at: the element's own mirror when it is a floor, else y = 0. */
+  private floorHeight(): number {
+    const [a, b, c, d] = this.firstMirror.plane;
+    const length = Math.hypot(a, b, c);
+    return this.hasOwnMirror && b > 0.99 * length ? -d / b : 0;
   }
 
   /** plane="none" takes the element's own mirror out of the list (and lays the preset's floor); a plane puts it back. */

@@ -3,9 +3,11 @@ import { clipText, quoteText } from '../text/quote-text.js';
 
 /** What an `error` event carries in its `detail`. */
 export interface PlanarMirrorErrorDetail {
-  /** 'attribute' (a bad attribute or property value), 'webgl-unavailable', 'context-lost', 'render', 'scene', 'environment' (an environment-image that did not load). */
-  type: 'attribute' | 'webgl-unavailable' | 'context-lost' | 'render' | 'scene' | 'environment';
+  /** 'attribute' (a bad attribute or property value), 'webgl-unavailable', 'context-lost', 'render', 'scene', 'environment' (an environment-image that did not load), 'model' (a src that did not load). */
+  type: 'attribute' | 'webgl-unavailable' | 'context-lost' | 'render' | 'scene' | 'environment' | 'model';
   message: string;
+  /** For types 'model' and 'environment': the URL that did not load. */
+  url?: string;
   /** For type 'attribute': the attribute (or property) name. */
   attribute?: string;
   /** For type 'attribute': the rejected value, as given (cut to 200 characters, with its length, when longer). */

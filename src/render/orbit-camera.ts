@@ -3,6 +3,9 @@ import { frustumCornerCos } from '../math/depth-range.js';
 
 const DEG = Math.PI / 180;
 
+/** The camera's vertical field of view unless set otherwise. */
+export const DEFAULT_FOV_DEGREES = 45;
+
 /**
  * A perspective camera orbiting a target: azimuth about +Y from +Z (degrees), elevation above
  * the XZ plane (degrees), distance (units). Matrices are recomputed by {@link update}; the
@@ -14,7 +17,7 @@ export class OrbitCamera {
   distance = 9;
   readonly target = vec3.fromValues(0, 0.5, 0);
   /** Vertical field of view in degrees. */
-  fov = 45;
+  fov = DEFAULT_FOV_DEGREES;
   near = 0.1;
   far = 100;
   readonly position = vec3.create();

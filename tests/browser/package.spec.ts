@@ -41,6 +41,7 @@ const ELEMENT_ATTRIBUTES = [
   'sun-color',
   'sun-direction',
   'shadow-intensity',
+  'src',
 ];
 
 let work = '';
@@ -238,11 +239,13 @@ test.describe('the no-build bundle in a plain HTML page', () => {
     mkdirSync(site);
     const bundle = createRequire(join(consumer, 'package.json')).resolve('planar-mirror/bundle');
     copyFileSync(bundle, join(site, 'planar-mirror.bundle.js'));
-    // The chunks the bundle loads on demand (the OBJ parser) lie beside it.
-    for (const chunk of readdirSync(dirname(bundle)).filter((name) => /^obj-response-[\w-]+\.js$/.test(name))) {
+    // The chunks the bundle loads on demand (the OBJ parser, the glTF parser and its decoders,
+    // the environment image loader) lie beside it, named with their content hashes.
+    for (const chunk of readdirSync(dirname(bundle)).filter((name) => /^[\w.-]+-[\w-]{8}\.js$/.test(name))) {
       copyFileSync(join(dirname(bundle), chunk), join(site, chunk));
     }
     writeFileSync(join(site, 'triangle.obj'), 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n');
+    for (const model of ['textured-box.glb', 'textured-box-draco.glb']) copyFileSync(join(root, 'public', 'models', model), join(site, model));
     const page = (scripts: string) => `<!doctype html>
 <html lang="en">
   <head><meta charset="utf-8"><link rel="icon" href="data:,"><title>bundle</title></head>
@@ -268,6 +271,7 @@ test.describe('the no-build bundle in a plain HTML page', () => {
       '.html': 'text/html; charset=utf-8',
       '.js': 'text/javascript; charset=utf-8',
       '.obj': 'text/plain; charset=utf-8',
+      '.glb': 'model/gltf-binary',
     };
     server = createServer((request, response) => {
       const path = normalize(decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname));
@@ -351,6 +355,34 @@ test.describe('the no-build bundle in a plain HTML page', () => {
     });
     expect(triangles).toBe(1);
     expect(requested.filter((path) => path.includes('obj-response'))).toHaveLength(1);
+    expect(log.errors).toEqual([]);
+  });
+
+  test('a glTF model from the bundle: the parser chunk (and Draco for a Draco file) fetched from beside it on first use', async ({ page }) => {
+    const log = listen(page);
+    const requested: string[] = [];
+    page.on('request', (request) => requested.push(new URL(request.url()).pathname));
+    await page.goto(`${origin}/index.html`);
+    await page.waitForFunction(() => (window as unknown as { planarMirrorLoaded?: boolean }).planarMirrorLoaded === true);
+    const chunks = () => requested.filter((path) => path.startsWith('/gltf-pipeline') || path.includes('draco')).map((path) => path.replace(/-[\w-]{8}\.js$/, ''));
+    expect(chunks()).toEqual([]);
+    const parts = await page.evaluate(async () => {
+      const { loadGLTF } = await import(`${location.origin}/planar-mirror.bundle.js`);
+      const plain = await loadGLTF('./textured-box.glb');
+      const draco = await loadGLTF('./textured-box-draco.glb');
+      return [plain.parts.length, draco.parts.length, draco.parts[0].mesh.indices.length / 3];
+    });
+    expect(parts).toEqual([1, 1, 12]);
+    expect(chunks()).toContain('/gltf-pipeline');
+    expect(chunks().some((path) => path.includes('draco'))).toBe(true);
+    // The element takes the model too, and announces its first frame.
+    await page.evaluate(async () => {
+      const element = document.querySelector('planar-mirror')!;
+      const loaded = new Promise((resolve) => element.addEventListener('load', resolve, { once: true }));
+      element.setAttribute('src', './textured-box.glb');
+      await loaded;
+    });
+    expect((await foregroundShare(page)).share).toBeGreaterThan(0.1);
     expect(log.errors).toEqual([]);
   });
 

@@ -1,0 +1,103 @@
+import type { GLTFModel } from '../gltf/gltf-model.js';
+import { loadGLTF } from '../gltf/load-gltf.js';
+import { messageOf, reportError } from './report-error.js';
+
+/** What a `progress` event carries in its `detail` (as model-viewer's). */
+export interface PlanarMirrorProgressDetail {
+  /** The fraction of the model loaded, 0 to 1, never decreasing; 1 once it is ready to draw. */
+  totalProgress: number;
+  /** The `src` being loaded. */
+  url: string;
+}
+
+/** What the element does as a model comes and goes. */
+export interface ModelSourceEvents {
+  /** A model loaded: show it instead of the preset (or of the model before). */
+  loaded(model: GLTFModel): void;
+  /** `src` was removed: the preset again. */
+  removed(): void;
+  /** A load failed (reported already): what the element shows stays. */
+  failed(): void;
+}
+
+/**
+ * The `src` attribute: loads the glTF model it names (a newer value, or the element leaving
+ * the page, aborts an older load), reporting `progress` events as it goes, and hands the model
+ * to the element once it is ready. A failed load is reported (an `error` event of type 'model'
+ * with the URL and the reason) and what the element showed stays. No value (or an empty one):
+ * no model (the element shows its preset).
+ */
+export class ModelSource {
+  /** The URL of the model in use (null: none); a load in progress or failed leaves it. */
+  url: string | null = null;
+  /** The URL being loaded, or null. */
+  private pendingUrl: string | null = null;
+  private loading: AbortController | null = null;
+
+  constructor(
+    private readonly host: HTMLElement,
+    private readonly events: ModelSourceEvents,
+  ) {}
+
+  /** Whether a load is in progress (the element's `load` waits for it). */
+  get pending(): boolean {
+    return this.loading !== null;
+  }
+
+  /** Starts using `text`: a URL to load, or null / blank for none. */
+  set(text: string | null): void {
+    this.abort();
+    const url = text?.trim() || null;
+    this.pendingUrl = url;
+    if (url === null) {
+      if (this.url !== null) {
+        this.url = null;
+        this.events.removed();
+      }
+      return;
+    }
+    if (this.host.isConnected) this.start(url);
+  }
+
+  /** The element joined the page: a load that leaving it aborted starts again. */
+  connected(): void {
+    if (this.pendingUrl !== null && this.loading === null) this.start(this.pendingUrl);
+  }
+
+  /** Aborts a load in progress (the element left the page, or `src` changed). */
+  abort(): void {
+    this.loading?.abort();
+    this.loading = null;
+  }
+
+  private start(url: string): void {
+    const loading = new AbortController();
+    this.loading = loading;
+    const host = this.host;
+    const progress = (fraction: number): void => {
+      if (loading.signal.aborted) return;
+      host.dispatchEvent(new CustomEvent<PlanarMirrorProgressDetail>('progress', { detail: { totalProgress: fraction, url } }));
+    };
+    progress(0);
+    loadGLTF(url, { signal: loading.signal, progress }).then(
+      (model) => {
+        if (loading.signal.aborted) return;
+        this.loading = null;
+        this.pendingUrl = null;
+        this.url = url;
+        this.events.loaded(model);
+      },
+      (error: unknown) => {
+        if (loading.signal.aborted) return;
+        this.loading = null;
+        this.pendingUrl = null;
+        reportError(host, {
+          type: 'model',
+          url,
+          message: `src ${JSON.stringify(url)} was not loaded, the scene before it stays: ${messageOf(error)}`,
+        });
+        this.events.failed();
+      },
+    );
+  }
+}

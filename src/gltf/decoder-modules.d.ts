@@ -1,0 +1,12 @@
+// Types for the decoder files loaded on demand (gltf-decoders.ts). draco3dgltf ships no types
+// of its own; its Emscripten factory resolves to the module gltf-transform's Draco extension
+// takes. `?url` is Vite's asset import: the wasm file's URL after the build.
+declare module 'draco3dgltf/draco_decoder_gltf_nodejs.js' {
+  const createDecoderModule: (options?: { locateFile?: (file: string) => string }) => Promise<unknown>;
+  export default createDecoderModule;
+}
+
+declare module 'draco3dgltf/draco_decoder_gltf.wasm?url' {
+  const url: string;
+  export default url;
+}

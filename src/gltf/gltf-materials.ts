@@ -1,0 +1,140 @@
+import type { Material, Texture as GLTFTexture, TextureInfo } from '@gltf-transform/core';
+import type { EmissiveStrength, Transform } from '@gltf-transform/extensions';
+import { PlanarMirrorError } from '../errors.js';
+import type { AlphaMode, MeshMaterial } from '../scene/material.js';
+import { Texture, type TextureColorSpace, type TextureImage, type TextureWrap } from '../scene/texture.js';
+import type { ImageDecoder } from './image-decoder.js';
+
+/** glTF's sampler wrap modes (WebGL's enums). */
+const WRAPS: Readonly<Record<number, TextureWrap>> = { 33071: 'clamp', 33648: 'mirror', 10497: 'repeat' };
+const ALPHA_MODES: Readonly<Record<string, AlphaMode>> = { OPAQUE: 'opaque', MASK: 'mask', BLEND: 'blend' };
+
+/**
+ * glTF's default material (a primitive without one): white, fully metallic and rough, as the
+ * specification's material defaults are.
+ */
+export const DEFAULT_GLTF_MATERIAL: MeshMaterial = Object.freeze({
+  color: [1, 1, 1] as const,
+  opacity: 1,
+  metalness: 1,
+  roughness: 1,
+  emissive: [0, 0, 0] as const,
+});
+
+/**
+ * Converts a document's materials: one {@link MeshMaterial} per glTF material, one decoded image
+ * per glTF image, and one {@link Texture} per distinct image, sampler, colour space, texture
+ * coordinate set and KHR_texture_transform, shared by every material that uses that combination.
+ */
+export class MaterialConverter {
+  private readonly images = new Map<GLTFTexture, Promise<TextureImage>>();
+  private readonly textures = new Map<string, Texture>();
+  private readonly imageIds = new Map<GLTFTexture, number>();
+  private readonly materials = new Map<Material, Promise<MeshMaterial>>();
+
+  constructor(
+    private readonly decode: ImageDecoder,
+    private readonly name: string,
+  ) {}
+
+  /** The material of a primitive (null: glTF's default material). */
+  convert(material: Material | null): Promise<MeshMaterial> {
+    if (material === null) return Promise.resolve(DEFAULT_GLTF_MATERIAL);
+    let converted = this.materials.get(material);
+    if (converted === undefined) {
+      converted = this.build(material);
+      this.materials.set(material, converted);
+    }
+    return converted;
+  }
+
+  /** How many distinct textures the materials so far made (tests: sharing). */
+  get textureCount(): number {
+    return this.textures.size;
+  }
+
+  private async build(material: Material): Promise<MeshMaterial> {
+    const [r, g, b, a] = material.getBaseColorFactor();
+    const emissiveStrength = material.getExtension<EmissiveStrength>('KHR_materials_emissive_strength');
+    const [map, metalnessRoughnessMap, normalMap, occlusionMap, emissiveMap] = await Promise.all([
+      this.texture(material.getBaseColorTexture(), material.getBaseColorTextureInfo(), 'srgb'),
+      this.texture(material.getMetallicRoughnessTexture(), material.getMetallicRoughnessTextureInfo(), 'linear'),
+      this.texture(material.getNormalTexture(), material.getNormalTextureInfo(), 'linear'),
+      this.texture(material.getOcclusionTexture(), material.getOcclusionTextureInfo(), 'linear'),
+      this.texture(material.getEmissiveTexture(), material.getEmissiveTextureInfo(), 'srgb'),
+    ]);
+    const [er, eg, eb] = material.getEmissiveFactor();
+    return {
+      color: [r, g, b],
+      opacity: a,
+      metalness: material.getMetallicFactor(),
+      roughness: material.getRoughnessFactor(),
+      emissive: [er, eg, eb],
+      map,
+      metalnessRoughnessMap,
+      normalMap,
+      normalScale: material.getNormalScale(),
+      occlusionMap,
+      occlusionStrength: material.getOcclusionStrength(),
+      emissiveMap,
+      emissiveIntensity: emissiveStrength?.getEmissiveStrength() ?? 1,
+      doubleSided: material.getDoubleSided(),
+      unlit: material.getExtension('KHR_materials_unlit') !== null,
+      alphaMode: ALPHA_MODES[material.getAlphaMode()] ?? 'opaque',
+      alphaCutoff: material.getAlphaCutoff(),
+    };
+  }
+
+  private async texture(texture: GLTFTexture | null, info: TextureInfo | null, colorSpace: TextureColorSpace): Promise<Texture | null> {
+    if (texture === null || info === null) return null;
+    const transform = info.getExtension<Transform>('KHR_texture_transform');
+    const uvSet = transform?.getTexCoord() ?? info.getTexCoord();
+    const where = `glTF ${this.name}: texture ${JSON.stringify(texture.getName() || texture.getURI() || 'embedded')}`;
+    if (uvSet !== 0 && uvSet !== 1) throw new PlanarMirrorError(`${where} reads TEXCOORD_${uvSet}: only TEXCOORD_0 and TEXCOORD_1 are drawn`);
+    const wrap: [TextureWrap, TextureWrap] = [WRAPS[info.getWrapS()] ?? 'repeat', WRAPS[info.getWrapT()] ?? 'repeat'];
+    const offset = transform?.getOffset();
+    const repeat = transform?.getScale();
+    const rotation = transform?.getRotation();
+    const key = [this.imageId(texture), colorSpace, uvSet, wrap, offset, repeat, rotation].join('|');
+    const known = this.textures.get(key);
+    if (known !== undefined) return known;
+    const image = await this.image(texture, where);
+    // Another material may have made the same texture while this one waited for the image.
+    const made = this.textures.get(key);
+    if (made !== undefined) return made;
+    let created: Texture;
+    try {
+      created = new Texture(image, {
+        wrap,
+        colorSpace,
+        uvSet,
+        ...(transform && { offset: [offset![0], offset![1]] as const, repeat: [repeat![0], repeat![1]] as const, rotation: rotation! }),
+      });
+    } catch (error) {
+      throw new PlanarMirrorError(`${where}: ${error instanceof Error ? error.message.replace(/^planar-mirror:\s*/, '') : String(error)}`);
+    }
+    this.textures.set(key, created);
+    return created;
+  }
+
+  private imageId(texture: GLTFTexture): number {
+    let id = this.imageIds.get(texture);
+    if (id === undefined) {
+      id = this.imageIds.size;
+      this.imageIds.set(texture, id);
+    }
+    return id;
+  }
+
+  private image(texture: GLTFTexture, where: string): Promise<TextureImage> {
+    let image = this.images.get(texture);
+    if (image === undefined) {
+      const bytes = texture.getImage();
+      image = bytes === null || bytes.byteLength === 0
+        ? Promise.reject(new PlanarMirrorError(`${where} has no image data`))
+        : this.decode(bytes, texture.getMimeType(), where);
+      this.images.set(texture, image);
+    }
+    return image;
+  }
+}
