@@ -75,6 +75,7 @@ export const CONTROL_GROUPS: readonly { title: string; specs: readonly ControlSp
       { kind: 'switch', attribute: 'shadows', label: 'shadows', hint: 'shadow mapping', defaultOn: true },
       { kind: 'select', attribute: 'shadow-map-size', label: 'shadow-map-size', hint: 'shadow map texels per side', options: ['128', '256', '512', '1024', '2048', '4096'], fallback: '1024' },
       { kind: 'select', attribute: 'preset', label: 'preset', hint: 'the built-in teapot, or an empty stage', options: ['teapot', 'none'], fallback: 'teapot' },
+      { kind: 'select', attribute: 'src', label: 'src', hint: 'a glTF model instead of the preset (or drop your own .glb onto the scene)', options: ['', 'models/vase.glb', 'models/textured-box.glb', 'models/hierarchy.glb', 'models/vertex-colors.glb', 'models/alpha-mask.glb', 'models/textured-box-draco.glb', 'models/external/textured-box.gltf'], fallback: '' },
     ],
   },
   {

@@ -1,5 +1,5 @@
 import '../src/index';
-import type { PlanarMirrorElement } from '../src/index';
+import type { PlanarMirrorElement, PlanarMirrorProgressDetail } from '../src/index';
 import { applyAttribute } from './apply-attribute';
 import { AttributeControls } from './attribute-controls';
 import { Demos } from './demos';
@@ -117,7 +117,20 @@ new FileDrop(element.parentElement as HTMLElement, status, (kind, url, file) => 
     set('environment-image', url);
     controls.sync('environment-image');
     status.info(`Environment: ${file.name} (yours, read in this page only).`);
+  } else {
+    set('src', url);
+    controls.sync('src');
+    status.info(`Loading your model ${file.name} (read in this page only)…`);
   }
+});
+
+// A model's progress, and its first frame.
+element.addEventListener('progress', (event) => {
+  const { totalProgress } = (event as CustomEvent<PlanarMirrorProgressDetail>).detail;
+  if (totalProgress < 1) status.info(`Loading the model: ${Math.round(totalProgress * 100)}%`);
+});
+element.addEventListener('load', () => {
+  if (element.model) status.info(`Model shown: ${element.model.parts.length} part(s), standing on the mirror.`);
 });
 
 new PolygonEditor(

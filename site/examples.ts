@@ -58,6 +58,17 @@ const OBJ = `<planar-mirror id="obj-view" camera-controls camera-orbit="20 20 10
   view.scene.add(pyramid);
 </script>`;
 
+/** A glTF model on the floor mirror: one attribute. The URL is relative to this page. */
+const GLTF = `<planar-mirror src="../models/vase.glb" camera-controls
+    environment-image="../environments/softbox.hdr" ${SIZE}></planar-mirror>
+
+<script type="module">
+  const view = document.querySelector('planar-mirror');
+  view.addEventListener('progress', (event) => console.log(event.detail.totalProgress));
+  view.addEventListener('load', () => console.log(view.model.parts.length, 'parts'));
+  view.addEventListener('error', (event) => console.warn(event.detail.message));
+</script>`;
+
 const status = byId('status');
 
 function mount(hostId: string, markup: string): PlanarMirrorElement {
@@ -96,6 +107,12 @@ loadOBJ(MODEL_URL, { position: [2.3, 0, -0.6], rotation: [0, 0.6, 0], color: '#c
     status.textContent = `OBJ model failed: ${error instanceof Error ? error.message : String(error)}`;
     status.dataset.kind = 'error';
   });
+
+showCode('model-code', GLTF);
+const modelView = mount('model-live', GLTF);
+modelView.addEventListener('load', () => {
+  if (modelView.model) modelView.dataset.exampleReady = '';
+});
 
 showCode('plain-code', plainSample);
 showCode('react-code', reactSample);

@@ -71,3 +71,23 @@ test("a user's .hdr dropped onto the viewer becomes the environment, listed as t
   expect(await page.locator('#status').textContent()).toContain('my-sky.hdr');
   expect(problems).toEqual([]);
 });
+
+test("the src picker shows a bundled model on the mirror; a user's .glb dropped onto the viewer replaces it", async ({ page }) => {
+  const problems = await openPlayground(page, 200, 150);
+  const shown = () => page.waitForFunction(() => document.querySelector('planar-mirror')!.model !== null);
+  await page.selectOption('#ctl-src', 'models/vase.glb');
+  await shown();
+  const vase = await page.evaluate(() => document.querySelector('planar-mirror')!.model!.parts[0].mesh.indices.length / 3);
+  expect(vase).toBe(6144);
+  expect(await page.locator('#status').textContent()).toContain('Model shown');
+  const glb = Array.from(await (await page.request.get('/models/textured-box.glb')).body());
+  await page.evaluate((bytes) => {
+    const transfer = new DataTransfer();
+    transfer.items.add(new File([new Uint8Array(bytes)], 'my-box.glb'));
+    document.querySelector('planar-mirror')!.parentElement!.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+  }, glb);
+  await page.waitForFunction(() => document.querySelector('planar-mirror')!.model?.parts[0].mesh.indices.length === 36);
+  expect(await page.locator('planar-mirror').getAttribute('src')).toMatch(/^blob:/);
+  expect(await page.locator('#ctl-src option:checked').textContent()).toBe('your file');
+  expect(problems).toEqual([]);
+});
