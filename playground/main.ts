@@ -126,7 +126,7 @@ new FileDrop(element.parentElement as HTMLElement, status, (kind, url, file) => 
 
 // A model's progress, and its first frame.
 element.addEventListener('progress', (event) => {
-  const { totalProgress } = (event as CustomEvent<PlanarMirrorProgressDetail>).detail;
+  const { totalProgress } = (event as unknown as CustomEvent<PlanarMirrorProgressDetail>).detail;
   if (totalProgress < 1) status.info(`Loading the model: ${Math.round(totalProgress * 100)}%`);
 });
 element.addEventListener('load', () => {

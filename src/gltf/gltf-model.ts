@@ -4,7 +4,7 @@ import type { DrawContext } from '../scene/draw-context.js';
 import type { SceneObject } from '../scene/scene-object.js';
 import { boundsOfParts } from './model-bounds.js';
 import type { ModelPart } from './model-part.js';
-import { ModelTransform } from './model-transform.js';
+import { ModelTransform } from '../scene/model-transform.js';
 
 const center = vec3.create();
 

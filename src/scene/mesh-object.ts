@@ -1,5 +1,5 @@
-import { mat4, quat, vec3, vec4 } from 'gl-matrix';
-import { PlanarMirrorError } from '../errors.js';
+import { vec3, vec4, type mat4 } from 'gl-matrix';
+import { ModelTransform } from './model-transform.js';
 import type { MeshData } from '../geometry/mesh-data.js';
 import { parseColor } from './color.js';
 import type { DrawContext } from './draw-context.js';
@@ -21,11 +21,7 @@ export const COARSE_BELOW_PIXEL_RADIUS = 50;
 /** The roughness of a built-in object unless its options say otherwise: a satin finish. */
 export const DEFAULT_ROUGHNESS = 0.5;
 
-/** The smallest scale drawn (a zero one set at run time is drawn at this). */
-export const MIN_SCALE = 1e-6;
-
-const rotationQuat = quat.create();
-const safeScale = vec3.create();
+export { MIN_SCALE } from './model-transform.js';
 const worldCenter = vec3.create();
 
 /**
@@ -34,9 +30,13 @@ const worldCenter = vec3.create();
  * (`element.requestRender()`), unless it is animating anyway.
  */
 export class MeshObject implements SceneObject {
-  readonly position = vec3.create();
-  readonly rotation = vec3.create();
-  readonly scale = vec3.fromValues(1, 1, 1);
+  private readonly transform = new ModelTransform();
+  /** World position. */
+  readonly position: vec3 = this.transform.position;
+  /** Euler angles in radians, applied X, then Y, then Z. */
+  readonly rotation: vec3 = this.transform.rotation;
+  /** Per axis; a zero is drawn as MIN_SCALE. */
+  readonly scale: vec3 = this.transform.scale;
   visible = true;
   castsShadow = true;
   /** Colours are linear RGB (setColor converts sRGB); change the values in place. */
@@ -61,9 +61,6 @@ export class MeshObject implements SceneObject {
   };
   /** The local-space bounding sphere of the geometry (x, y, z, r). */
   protected readonly localBounds = vec4.create();
-  private readonly model = mat4.create();
-  /** The position, rotation and scale `model` was built from (NaN: not built yet). */
-  private readonly modelKey = new Float64Array(9).fill(Number.NaN);
 
   /**
    * @param geometry the triangles
@@ -113,31 +110,7 @@ export class MeshObject implements SceneObject {
    * at every recursion level), so it is rebuilt only when one of the nine values changed.
    */
   modelMatrix(): mat4 {
-    const key = this.modelKey;
-    const p = this.position;
-    const r = this.rotation;
-    const s = this.scale;
-    if (
-      key[0] === p[0] && key[1] === p[1] && key[2] === p[2] &&
-      key[3] === r[0] && key[4] === r[1] && key[5] === r[2] &&
-      key[6] === s[0] && key[7] === s[1] && key[8] === s[2]
-    ) {
-      return this.model;
-    }
-    if (!allFinite(p) || !allFinite(r) || !allFinite(s)) {
-      // Refused, not guessed: the frame is not drawn and the element reports this (once).
-      throw new PlanarMirrorError(
-        `a scene object's position (${listOf(p)}), rotation (${listOf(r)}) or scale (${listOf(s)}) is not finite`,
-      );
-    }
-    key[0] = p[0]; key[1] = p[1]; key[2] = p[2];
-    key[3] = r[0]; key[4] = r[1]; key[5] = r[2];
-    key[6] = s[0]; key[7] = s[1]; key[8] = s[2];
-    quat.fromEuler(rotationQuat, (r[0] * 180) / Math.PI, (r[1] * 180) / Math.PI, (r[2] * 180) / Math.PI);
-    // A zero scale set at run time (an animation through 0) is drawn as MIN_SCALE: the matrix
-    // stays invertible, so the normal matrix is the flat object's limit, not undefined.
-    vec3.set(safeScale, nonZero(s[0]), nonZero(s[1]), nonZero(s[2]));
-    return mat4.fromRotationTranslationScale(this.model, rotationQuat, p, safeScale);
+    return this.transform.matrix();
   }
 
   getBoundingSphere(out: vec4): boolean {
@@ -162,17 +135,8 @@ export class MeshObject implements SceneObject {
   }
 }
 
-function allFinite(v: vec3): boolean {
-  return Number.isFinite(v[0]) && Number.isFinite(v[1]) && Number.isFinite(v[2]);
-}
 
-function listOf(v: vec3): string {
-  return `${v[0]}, ${v[1]}, ${v[2]}`;
-}
 
-function nonZero(value: number): number {
-  return value === 0 ? MIN_SCALE : value;
-}
 
 /** Centre of the axis-aligned box and the radius that encloses every vertex. */
 function computeLocalBounds(out: vec4, positions: Float32Array): void {

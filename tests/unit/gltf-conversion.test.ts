@@ -6,7 +6,7 @@ import { unweldFlat } from '../../src/gltf/flat-normals';
 import { readGLB } from '../../src/gltf/glb-container';
 import { boundsOfParts, frameBounds, MIN_FRAMED_RADIUS } from '../../src/gltf/model-bounds';
 import type { ModelPart } from '../../src/gltf/model-part';
-import { ModelTransform } from '../../src/gltf/model-transform';
+import { ModelTransform } from '../../src/scene/model-transform';
 import { pngSize } from '../../src/gltf/image-decoder';
 import { MODE_TRIANGLE_FAN, MODE_TRIANGLE_STRIP, MODE_TRIANGLES, toTriangleList } from '../../src/gltf/triangle-lists';
 import { DEFAULT_GLTF_MATERIAL } from '../../src/gltf/gltf-materials';

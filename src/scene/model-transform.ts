@@ -1,13 +1,15 @@
 import { mat4, quat, vec3 } from 'gl-matrix';
 import { PlanarMirrorError } from '../errors.js';
-import { MIN_SCALE } from '../scene/mesh-object.js';
+
+/** The smallest scale drawn (a zero one set at run time is drawn at this). */
+export const MIN_SCALE = 1e-6;
 
 const rotationQuat = quat.create();
 const safeScale = vec3.create();
 
 /**
- * A scene object's position, rotation (radians, XYZ Euler as MeshObject's) and scale, and the
- * matrix built from them: rebuilt only when one of the nine numbers changed, so asking for it in
+ * A scene object's position, rotation (radians, XYZ Euler: X, then Y, then Z) and scale, and
+ * the matrix built from them (MeshObject's and GLTFModel's): rebuilt only when one of the nine numbers changed, so asking for it in
  * every pass allocates and computes nothing. `version` counts the rebuilds, for matrices derived
  * from it.
  */
@@ -21,8 +23,11 @@ export class ModelTransform {
   private readonly key = new Float64Array(9).fill(Number.NaN);
 
   /**
-   * @throws PlanarMirrorError when a value is not finite (the element reports it and skips the
-   *   frame); a zero scale is drawn as MIN_SCALE, as MeshObject draws it
+   * A zero scale set at run time (an animation through 0) is drawn as MIN_SCALE: the matrix
+   * stays invertible, so the normal matrix is the flat object's limit, not undefined.
+   *
+   * @throws PlanarMirrorError when a value is not finite (refused, not guessed: the element
+   *   skips the frame and reports it, once)
    */
   matrix(): mat4 {
     const key = this.key;
@@ -38,7 +43,7 @@ export class ModelTransform {
     }
     for (let i = 0; i < 3; i++) {
       if (!Number.isFinite(p[i]) || !Number.isFinite(r[i]) || !Number.isFinite(s[i])) {
-        throw new PlanarMirrorError(`a glTF model's position (${Array.from(p).join(', ')}), rotation (${Array.from(r).join(', ')}) or scale (${Array.from(s).join(', ')}) is not finite`);
+        throw new PlanarMirrorError(`a scene object's position (${Array.from(p).join(', ')}), rotation (${Array.from(r).join(', ')}) or scale (${Array.from(s).join(', ')}) is not finite`);
       }
     }
     key.set(p, 0);
