@@ -48,6 +48,12 @@ export default defineConfig({
     hmr: process.env.PLANAR_MIRROR_TEST_SERVER ? false : undefined,
   },
   preview: { host: '127.0.0.1' },
+  // The glTF parser and decoders are imported lazily (on the first model), so the dev server
+  // would discover them only then, optimise them and reload the page mid-load (a fresh clone's
+  // first test run). Listed here, they are prepared when the server starts.
+  optimizeDeps: {
+    include: ['@gltf-transform/core', '@gltf-transform/extensions', 'meshoptimizer/decoder', 'draco3dgltf/draco_decoder_gltf_nodejs.js'],
+  },
   build: {
     outDir: 'dist-site',
     target: 'es2022',
