@@ -3,6 +3,7 @@
 export const GL_LESS = 0x0201;
 export const GL_EQUAL = 0x0202;
 export const GL_LEQUAL = 0x0203;
+export const GL_NOTEQUAL = 0x0205;
 export const GL_ALWAYS = 0x0207;
 
 export const GL_KEEP = 0x1e00;

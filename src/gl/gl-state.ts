@@ -215,6 +215,20 @@ export class GLState {
     this.stateChanges++;
   }
 
+  /**
+   * Copies (and resolves, from a multisampled buffer) the rectangle x, y, w, h of `read` into
+   * the same rectangle of `draw` (a resolve needs equal rectangles), then leaves `draw` bound.
+   * The scissor test clips blits: the caller lifts it first.
+   */
+  blitFramebuffer(read: WebGLFramebuffer | null, draw: WebGLFramebuffer | null, x: number, y: number, width: number, height: number, mask: number): void {
+    const gl = this.gl;
+    this.bindFramebuffer(draw);
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, read);
+    gl.blitFramebuffer(x, y, x + width, y + height, x, y, x + width, y + height, mask, gl.NEAREST);
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, draw);
+    this.stateChanges += 2;
+  }
+
   bindTexture(unit: number, target: number, texture: WebGLTexture | null): void {
     if (this.textures[unit] === texture) return;
     const gl = this.gl;

@@ -41,6 +41,12 @@ export interface MirrorOptions {
   center?: ReadonlyVec3 | readonly number[] | string | null;
   /** Opacity rises towards grazing angles (Schlick's approximation): a boolean or on/off. Default false. */
   fresnel?: boolean | string | null;
+  /**
+   * How rough the mirror is, 0..1: 0 a perfect mirror; above 0 the reflection is blurred by a
+   * cone of rays that widens with roughness, so it is sharp where an object touches the
+   * mirror and softer the farther the reflected point is from it (glossy-blur.ts). Default 0.
+   */
+  roughness?: number | string | null;
   /** Surface colour, '#rgb', '#rrggbb' or [r, g, b] in 0..1 (sRGB). Default '#9a9a9a'. */
   color?: string | readonly [number, number, number] | null;
   /**
@@ -73,6 +79,7 @@ export const MIRROR_OPTION_NAMES: readonly MirrorOptionName[] = [
   'up',
   'center',
   'fresnel',
+  'roughness',
   'color',
   'shape',
   'points',
@@ -91,6 +98,7 @@ export const MIRROR_DEFAULTS: Readonly<Record<MirrorOptionName, string | null>> 
   up: null,
   center: null,
   fresnel: 'off',
+  roughness: '0',
   color: '#9a9a9a',
   shape: 'rectangle',
   points: null,
@@ -106,6 +114,7 @@ export interface ResolvedMirrorOptions {
   up?: vec3 | null;
   center?: vec3 | null;
   fresnel?: boolean;
+  roughness?: number;
   /** Linear RGB. */
   color?: vec3;
   shape?: MirrorShape;
@@ -195,6 +204,9 @@ function resolveOne(out: ResolvedMirrorOptions, name: MirrorOptionName, value: u
     }
     case 'fresnel':
       out.fresnel = parseSwitch(text(switchValueText(value, name)) ?? '', name);
+      return;
+    case 'roughness':
+      out.roughness = parseNumberInRange(text(numberValueText(value, name)) ?? '', name, 0, 1);
       return;
     case 'color':
       if (value !== null && typeof value !== 'string' && !Array.isArray(value)) {

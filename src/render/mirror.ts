@@ -43,6 +43,11 @@ export class Mirror {
   readonly center = vec3.create();
   hasCenter = false;
   clipping: ClippingMode = 'oblique';
+  /**
+   * The reflection's roughness, 0..1 (the `roughness` option): 0 a perfect mirror, drawn as
+   * before; above 0 the renderer blurs the reflection in the mirror's pixels (glossy-pass.ts).
+   */
+  roughness = 0;
   readonly reflection = mat4.create();
   /**
    * Four corners, xyz each, counter-clockwise seen from the reflecting side: the rectangle for
@@ -160,6 +165,7 @@ export class Mirror {
     if (options.alpha !== undefined) this.material.opacity = options.alpha;
     if (options.clipping) this.clipping = options.clipping;
     if (options.fresnel !== undefined) this.material.fresnel = options.fresnel;
+    if (options.roughness !== undefined) this.roughness = options.roughness;
     if (options.color) vec3.copy(this.material.color, options.color);
     if (shapeChanged || !this.shaped) {
       reflectionMatrix(this.reflection, this.plane);

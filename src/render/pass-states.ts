@@ -1,4 +1,4 @@
-import { GL_ALWAYS, GL_DECR, GL_EQUAL, GL_INCR, GL_LEQUAL } from '../gl/gl-constants.js';
+import { GL_ALWAYS, GL_DECR, GL_EQUAL, GL_INCR, GL_LEQUAL, GL_NOTEQUAL } from '../gl/gl-constants.js';
 import { renderState } from '../gl/render-state.js';
 
 // The render state of every pass, as data (TECHNIQUE.md, stage 3). Colour passes test the
@@ -79,3 +79,30 @@ export const BLENDED_PASS = renderState({ blend: true, depthWrite: false, stenci
 
 /** See-through objects when masking is off. */
 export const BLENDED_UNMASKED_PASS = renderState({ blend: true, depthWrite: false });
+
+// Glossy mirrors (glossy-pass.ts): full-screen triangles over a gloss target or the mirror's
+// pixels; no depth test (and so no depth written), no culling (a triangle has no back here).
+
+/** The copy's pixels outside the mirror (stencil not its level) cleared: they must not bleed into the blur. */
+export const GLOSS_CUT_PASS = renderState({
+  depthTest: false,
+  depthWrite: false,
+  cullBackFaces: false,
+  stencilTest: true,
+  stencilFunc: GL_NOTEQUAL,
+});
+
+/** A pyramid step: every pixel of the viewport. */
+export const GLOSS_BLUR_PASS = renderState({ depthTest: false, depthWrite: false, cullBackFaces: false });
+
+/**
+ * The blurred reflection back over exactly the mirror's pixels (the stencil of its level),
+ * before its surface is blended; depth is left alone (the surface pass writes its own).
+ */
+export const GLOSS_COMPOSITE_PASS = renderState({
+  depthTest: false,
+  depthWrite: false,
+  cullBackFaces: false,
+  stencilTest: true,
+  stencilFunc: GL_EQUAL,
+});

@@ -16,6 +16,7 @@ import type { SceneObject } from '../scene/scene-object.js';
 import { examineChild, setUpChild } from './child-level.js';
 import { DirectionalLight } from './directional-light.js';
 import { FrameContext } from './frame-context.js';
+import { GlossyPass } from './glossy-pass.js';
 import { GpuUses } from './gpu-uses.js';
 import type { Mirror } from './mirror.js';
 import { OrbitCamera } from './orbit-camera.js';
@@ -107,6 +108,8 @@ export class Renderer {
   private shadowTarget: ShadowTarget | null = null;
   private shadowKey: ShadowMapKey | null = null;
   private readonly shadowCache = new ShadowCache();
+  /** Blurs glossy mirrors' reflections (roughness > 0); idle, and free, without one. */
+  private readonly gloss: GlossyPass;
   private readonly uses: GpuUses;
   private readonly context: FrameContext;
   private readonly levels: ReflectionLevel[] = [];
@@ -137,6 +140,7 @@ export class Renderer {
     this.depthProgram = device.cache.shared(DepthProgram);
     this.panels = device.cache.shared(PanelProgram);
     this.uses = new GpuUses(device);
+    this.gloss = new GlossyPass(device);
     this.context = new FrameContext(device, this.uses);
     // What an object that leaves the scene held on the GPU goes with it.
     this.unsubscribe = scene.subscribe((removed) => {
@@ -245,6 +249,7 @@ export class Renderer {
     if (this.shadowKey) this.device.cache.release(this.shadowKey);
     this.shadowKey = null;
     this.shadowTarget = null;
+    this.gloss.dispose();
     if (this.ownsDevice) this.device.dispose();
   }
 
@@ -334,6 +339,8 @@ export class Renderer {
       this.drawQuadDepthOnly(depth, mirror, DEPTH_RESET_PASS, depth + 1);
       stats.reflectionPasses++;
       this.renderLevel(depth + 1);
+      // A rough mirror: its reflection blurred inside its pixels, before the surface covers it.
+      if (mirror.roughness > 0) this.gloss.draw(child, mirror, this.camera, this.width, this.height, depth + 1);
       // Step 5: blend the surface over the reflection and give the pixels back to this level.
       this.beginLevel(depth);
       this.setScissor(child.rect);
