@@ -1,14 +1,82 @@
 // @custom-elements-manifest/analyzer: custom-elements.json for <planar-mirror> and <mirror-surface>.
-// Attributes come from the @attr tags on the element classes: they are observed by hand
-// (static observedAttributes), not declared with lit's @property, so nothing else finds them.
+// Attributes and their properties come from the element's attribute table
+// (src/element/attribute-table.ts), loaded here through Vite's module runner: the same rows
+// that declare the lit properties give the manifest its names, types, defaults and
+// descriptions, so nothing is written twice (the analyzer cannot read the computed
+// `static properties` itself).
 
 import { posix } from 'node:path';
+import { runnerImport } from 'vite';
+
+const runner = { configFile: false, logLevel: 'silent' };
+const { module: table } = await runnerImport('./src/element/attribute-table.ts', runner);
+const { module: prose } = await runnerImport('./src/element/attribute-docs.ts', runner);
+const docOf = (spec) => prose.ATTRIBUTE_DOCS[spec.name];
+const TABLES = {
+  'planar-mirror': table.PLANAR_MIRROR_ATTRIBUTE_SPECS,
+  'mirror-surface': table.MIRROR_ATTRIBUTE_SPECS,
+};
 
 const ELEMENT_MODULES = ['src/element/planar-mirror-element.ts', 'src/element/mirror-surface-element.ts'];
 const DEFINE_MODULE = 'src/define.ts';
 
-/** kebab-case attribute name to camelCase property name: 'shadow-map-size' -> 'shadowMapSize'. */
-const camelCase = (name) => name.replace(/-([a-z])/g, (_, letter) => letter.toUpperCase());
+/** The attribute text of a row's default, as the manifest writes defaults (JSON-quoted), or none. */
+const defaultText = (spec) => (spec.default === null ? undefined : JSON.stringify(spec.default));
+
+/** The attribute's type: what its text may be (a boolean is present or absent; a list, numbers in text). */
+function attributeType(spec) {
+  if (spec.kind === 'boolean') return 'boolean';
+  if (spec.kind === 'choice') return spec.choices.map((c) => `'${c}'`).join(' | ');
+  if (spec.kind === 'number') return 'number';
+  return 'string';
+}
+
+/**
+ * What a framework may pass for the attribute or its property (scripts/framework-types.mjs
+ * reads it as `jsxType`): a list its text or its numbers, a boolean true / false, a choice one
+ * of its words; a number a number (write `alpha={0.3}`).
+ */
+function jsxType(spec) {
+  switch (spec.kind) {
+    case 'list':
+      return `string | readonly number[]`;
+    case 'points':
+      return 'string | readonly (readonly [number, number])[] | readonly number[]';
+    case 'number':
+      return 'number';
+    case 'boolean':
+      return 'boolean';
+    case 'choice':
+      return spec.choices.map((c) => `'${c}'`).join(' | ');
+    default:
+      return 'string';
+  }
+}
+
+/** The manifest's attributes and fields for one element, from its table. */
+function tableEntries(specs) {
+  const attributes = specs.map((spec) => ({
+    name: spec.name,
+    summary: docOf(spec).summary,
+    description: docOf(spec).doc,
+    type: { text: attributeType(spec) },
+    default: defaultText(spec),
+    fieldName: spec.property,
+    jsxType: { text: jsxType(spec) },
+  }));
+  const fields = specs.map((spec) => ({
+    kind: 'field',
+    name: spec.property,
+    summary: docOf(spec).summary,
+    description: docOf(spec).doc,
+    type: { text: docOf(spec).type },
+    default: defaultText(spec),
+    privacy: 'public',
+    attribute: spec.name,
+    jsxType: { text: jsxType(spec) },
+  }));
+  return { attributes, fields };
+}
 
 /**
  * Module paths as published, from the package root: src/x.ts (not in the package) -> dist/x.js;
@@ -39,17 +107,30 @@ const planarMirrorManifest = {
       for (const declaration of mod.declarations ?? []) {
         if (!declaration.customElement) continue;
         elements.push({ tagName: declaration.tagName, name: declaration.name, module: mod.path });
-        // The analyzer reads `this.scene.onChange = ...` in the constructor as a field of the element.
-        declaration.members = (declaration.members ?? []).filter((m) => !(m.kind === 'field' && m.name === 'onChange'));
-        // The stand-in base class (for loading in Node) is HTMLElement in a browser.
-        if (declaration.superclass?.name === 'ElementBase') declaration.superclass = { name: 'HTMLElement', package: 'global:' };
-        // Link each attribute and the property of the same meaning.
-        for (const attribute of declaration.attributes ?? []) {
-          const field = declaration.members.find((m) => m.kind === 'field' && m.name === camelCase(attribute.name));
-          if (!field) continue;
-          attribute.fieldName = field.name;
-          field.attribute = attribute.name;
+        const specs = TABLES[declaration.tagName];
+        if (!specs) continue;
+        const { attributes, fields } = tableEntries(specs);
+        const named = new Set(fields.map((f) => f.name));
+        // The DOM's own methods, overridden only to keep late errors, are not the element's API.
+        for (const name of ['addEventListener', 'removeEventListener', 'dispatchEvent']) named.add(name);
+        // The table's rows replace whatever the analyzer guessed (the legacy `shadows` switch, a
+        // mixin's internals); private and internal members are not the element's API.
+        declaration.attributes = attributes;
+        // The old switch is still observed, to tell the page what replaced it.
+        if (declaration.tagName === 'planar-mirror') {
+          declaration.attributes.push({
+            name: 'shadows',
+            type: { text: 'string' },
+            deprecated: 'Use disable-shadows.',
+            description: 'The old switch: `shadows="off"` still turns shadow mapping off, with a warning that names `disable-shadows`.',
+          });
         }
+        declaration.members = [
+          ...fields,
+          ...(declaration.members ?? []).filter((m) => !named.has(m.name) && m.privacy !== 'private' && m.privacy !== 'protected' && !/@internal/.test(m.description ?? '') && m.name !== 'legacyShadows'),
+        ];
+        // The mixins' class expressions are not a base a page can name.
+        declaration.superclass = declaration.tagName === 'planar-mirror' ? { name: 'LitElement', package: 'lit' } : { name: 'ReactiveElement', package: 'lit' };
       }
     }
     // define.ts calls customElements.define(name, constructor) in a helper: name the real tags.

@@ -17,13 +17,34 @@ function glMatrixPureIIFEs(): Plugin {
   };
 }
 
+/**
+ * lit's Node builds for the bundle: they take the browser's HTMLElement and document where
+ * there are some and lit's DOM shim where there are none, so `import 'planar-mirror/bundle'`
+ * also loads in Node (server-side rendering, tests) as the main entry does; the browser builds
+ * extend HTMLElement at import and throw there. `@lit/reactive-element/x.js` → `…/node/x.js`.
+ */
+function litNodeBuilds(): Plugin {
+  const mains: Record<string, string> = { '@lit/reactive-element': 'reactive-element.js', 'lit-html': 'lit-html.js' };
+  return {
+    name: 'planar-mirror-lit-node-builds',
+    enforce: 'pre',
+    resolveId(source) {
+      // Their DOM shim is for rendering on a server; importing needs two names (scripts/bundle-dom-stub.ts).
+      if (source === '@lit-labs/ssr-dom-shim') return fileURLToPath(new URL('scripts/bundle-dom-stub.ts', import.meta.url));
+      const match = /^(@lit\/reactive-element|lit-html)(?:\/(.+))?$/.exec(source);
+      if (!match || match[2]?.startsWith('node/')) return null;
+      return fileURLToPath(new URL(`node_modules/${match[1]}/node/${match[2] ?? mains[match[1]]}`, import.meta.url));
+    },
+  };
+}
+
 // The no-build embed: ONE minified ES module with lit and gl-matrix inside, for a plain
 // <script type="module" src=".../planar-mirror.bundle.js">. It joins tsc's output in dist/
 // (the npm build keeps lit and gl-matrix as dependencies), so dist/ is not emptied here.
 export default defineConfig({
   publicDir: false,
   // The shaders' comments explain the method in the source; the bundle need not carry them.
-  plugins: [glslMinify(), glMatrixPureIIFEs()],
+  plugins: [glslMinify(), glMatrixPureIIFEs(), litNodeBuilds()],
   build: {
     target: 'es2022',
     outDir: 'dist',

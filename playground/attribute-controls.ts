@@ -19,8 +19,6 @@ interface Widget {
   sync(): void;
 }
 
-const TRUE_WORDS = ['', 'true', 'on', 'yes', '1'];
-
 /** Builds a widget for every attribute of `<planar-mirror>` into `container`. */
 export class AttributeControls {
   private readonly widgets: Widget[] = [];
@@ -131,18 +129,14 @@ export class AttributeControls {
     const box = document.createElement('input');
     box.type = 'checkbox';
     box.id = `ctl-${spec.attribute}`;
-    box.addEventListener('change', () => {
-      // shadows is on when absent, so "off" turns it off; the others are boolean attributes.
-      const value = spec.defaultOn ? (box.checked ? null : 'off') : box.checked ? '' : null;
-      this.apply(spec.attribute, value);
-    });
+    box.addEventListener('change', () => this.apply(spec.attribute, box.checked ? '' : null));
     body.append(box);
     return {
       attribute: spec.attribute,
       row,
       sync: () => {
-        const text = this.read(spec.attribute);
-        box.checked = text === null ? spec.defaultOn : TRUE_WORDS.includes(text.trim().toLowerCase());
+        // An HTML boolean attribute: present is on, whatever its value.
+        box.checked = this.read(spec.attribute) !== null;
       },
     };
   }

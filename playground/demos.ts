@@ -50,7 +50,7 @@ export class Demos {
     private readonly initialAttributes: Attributes,
   ) {}
 
-  /** Lines for the snippet: what was added from script and so is not in the markup. */
+  /** Statements for the snippet's script: what was added from script and so is not in the markup. */
   get notes(): readonly string[] {
     return this.added.map((entry) => entry.note);
   }
@@ -84,8 +84,8 @@ export class Demos {
       this.removeObjects('custom');
       // Tilted through the floor: with clipping="none" its buried end shows up in the reflection.
       const box = new Box({ position: [2, 0.2, -1.2], rotation: [0, 0.5, 0.6], width: 0.5, height: 2, depth: 0.5, color: '#4080c0' });
-      this.addObject('custom', box, 'scene.add(new Box({ position: [2, 0.2, -1.2], rotation: [0, 0.5, 0.6], width: 0.5, height: 2, depth: 0.5, color: "#4080c0" }))');
-      this.addObject('custom', new Sphere({ position: [-2, 0.7, 1.5], radius: 0.6, color: '#60b070' }), 'scene.add(new Sphere({ position: [-2, 0.7, 1.5], radius: 0.6, color: "#60b070" }))');
+      this.addObject('custom', box, 'element.scene.add(new Box({ position: [2, 0.2, -1.2], rotation: [0, 0.5, 0.6], width: 0.5, height: 2, depth: 0.5, color: "#4080c0" }));');
+      this.addObject('custom', new Sphere({ position: [-2, 0.7, 1.5], radius: 0.6, color: '#60b070' }), 'element.scene.add(new Sphere({ position: [-2, 0.7, 1.5], radius: 0.6, color: "#60b070" }));');
     });
   }
 
@@ -96,7 +96,9 @@ export class Demos {
     try {
       const pyramid = await loadOBJ(url, { position: [-2.2, 0, -2], scale: [0.8, 0.8, 0.8], color: '#c05a50' });
       this.removeObjects('obj');
-      this.addObject('obj', pyramid, `scene.add(await loadOBJ("${url}", { position: [-2.2, 0, -2], scale: [0.8, 0.8, 0.8] }))`);
+      // The snippet's URL is absolute: pasted into another page, the model still loads.
+      const absolute = new URL(url, document.baseURI).href;
+      this.addObject('obj', pyramid, `element.scene.add(await loadOBJ(${JSON.stringify(absolute)}, { position: [-2.2, 0, -2], scale: [0.8, 0.8, 0.8], color: "#c05a50" }));`);
       this.status.info(`Demo: OBJ model (${url}, ${pyramid.geometry.indices.length / 3} triangles) added.`);
     } catch (error) {
       this.status.error(`OBJ model failed: ${error instanceof Error ? error.message : String(error)}`);

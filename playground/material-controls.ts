@@ -23,8 +23,8 @@ export class MaterialControls {
     const { metalness, roughness } = this.values();
     if (this.color === DEFAULTS.color && metalness === DEFAULTS.metalness && roughness === DEFAULTS.roughness) return [];
     return [
-      `material, from script: const teapot = element.scene.objects[0]; teapot.setColor('${this.color}');` +
-        ` teapot.material.metalness = ${metalness}; teapot.material.roughness = ${roughness}; element.requestRender();`,
+      `const teapot = element.scene.objects[0]; teapot.setColor('${this.color}');` +
+        ` teapot.material.metalness = ${metalness}; teapot.material.roughness = ${roughness};`,
     ];
   }
 

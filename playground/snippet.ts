@@ -1,23 +1,42 @@
-/** Attributes the page or the element itself adds that are not part of the scene. */
+import { version } from '../package.json';
+
+/** Attributes the page or the element itself adds that are not part of the scene (the size is written from the box). */
 const SKIPPED = new Set(['tabindex', 'id', 'class', 'style']);
 
+/** Where a pasted snippet loads the package from: the no-build bundle of this version. */
+export const BUNDLE_URL = `https://unpkg.com/planar-mirror@${version}/dist/planar-mirror.bundle.js`;
+
+/** The package's exports a script line may use, imported by the snippet's script when it does. */
+const EXPORTS = ['Box', 'Sphere', 'Quad', 'Teapot', 'Mesh', 'loadOBJ', 'loadGLTF', 'loadTexture'];
+
 /**
- * The HTML that reproduces `element`: its attributes and its `<mirror-surface>` children.
- * `notes` are lines for what attributes cannot say (objects added from script).
+ * The HTML that reproduces `element`: its size (of its canvas, the image), its attributes, its
+ * `<mirror-surface>` children and, for what attributes cannot say (objects added from script,
+ * materials), a module script of `statements` that run with `element` defined, so that the
+ * snippet pasted into a page draws the same image.
  */
-export function elementSnippet(element: Element, notes: readonly string[]): string {
-  const lines = [`<${element.localName}${attributeText(element, '  ')}>`];
+export function elementSnippet(element: Element, statements: readonly string[]): string {
+  const canvas = element.shadowRoot?.querySelector('canvas');
+  const size = canvas ? `style="width: ${canvas.clientWidth}px; height: ${canvas.clientHeight}px"` : '';
+  const lines = [`<${element.localName}${attributeText(element, '  ', size)}>`];
   for (const child of Array.from(element.children)) {
-    if (child.localName === 'mirror-surface') lines.push(`  <mirror-surface${attributeText(child, '')}></mirror-surface>`);
+    if (child.localName === 'mirror-surface') lines.push(`  <mirror-surface${attributeText(child, '', '')}></mirror-surface>`);
   }
-  for (const note of notes) lines.push(`  <!-- ${note} -->`);
   lines.push(`</${element.localName}>`);
+  if (statements.length > 0) {
+    const used = EXPORTS.filter((name) => statements.some((line) => new RegExp(`\\b${name}\\b`).test(line)));
+    lines.push('<script type="module">');
+    if (used.length > 0) lines.push(`  import { ${used.join(', ')} } from '${BUNDLE_URL}';`);
+    lines.push(`  const element = document.querySelector('${element.localName}');`);
+    for (const statement of statements) lines.push(`  ${statement}`);
+    lines.push('  element.requestRender();', '</script>');
+  }
   return lines.join('\n');
 }
 
-/** ` name="value"` pairs; with an indent, one per line (the element's own list reads better so). */
-function attributeText(element: Element, indent: string): string {
-  const parts: string[] = [];
+/** ` name="value"` pairs (`first` before them); with an indent, one per line (the element's own list reads better so). */
+function attributeText(element: Element, indent: string, first: string): string {
+  const parts: string[] = first ? [first] : [];
   for (const attribute of Array.from(element.attributes)) {
     if (SKIPPED.has(attribute.name)) continue;
     parts.push(attribute.value === '' ? attribute.name : `${attribute.name}="${escapeAttribute(attribute.value)}"`);

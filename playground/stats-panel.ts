@@ -13,7 +13,7 @@ export function startStatsPanel(element: PlanarMirrorElement, output: HTMLElemen
     output.textContent =
       `draw calls ${stats.drawCalls} · reflection passes ${stats.reflectionPasses} · ` +
       `triangles ${stats.triangles.toLocaleString('en-US')} · mirrors culled ${stats.mirrorsCulled} · ` +
-      `objects culled ${stats.objectsCulled} · shadow map ${stats.shadowPasses ? 'drawn' : element.shadows ? 'kept' : 'off'} · time ${element.time.toFixed(1)} s`;
+      `objects culled ${stats.objectsCulled} · shadow map ${stats.shadowPasses ? 'drawn' : !element.disableShadows ? 'kept' : 'off'} · time ${element.time.toFixed(1)} s`;
   };
   update();
   const handle = window.setInterval(update, STATS_INTERVAL_MS);

@@ -34,6 +34,12 @@ const SHAPES = `<planar-mirror camera-controls plane="none" recursion="2"
       shape="polygon" points="${archPoints(2.4, 3.4, 12)}"></mirror-surface>
 </planar-mirror>`;
 
+const GLOSSY = `<planar-mirror camera-controls roughness="0.5" alpha="0.15"
+    camera-orbit="30 15 9" background="environment" ${SIZE}>
+  <mirror-surface plane="0 0 1 4" size="8 4" center="0 2 -4" up="0 1 0"
+      alpha="0.2" roughness="0.1"></mirror-surface>
+</planar-mirror>`;
+
 const CUSTOM = `<planar-mirror camera-controls alpha="0.3" ${SIZE}></planar-mirror>`;
 
 const CUSTOM_USE = `${CUSTOM}
@@ -86,6 +92,9 @@ mount('room-live', ROOM).dataset.exampleReady = '';
 
 showCode('corridor-code', CORRIDOR);
 mount('corridor-live', CORRIDOR).dataset.exampleReady = '';
+
+showCode('glossy-code', GLOSSY);
+mount('glossy-live', GLOSSY).dataset.exampleReady = '';
 
 showCode('shapes-code', SHAPES);
 mount('shapes-live', SHAPES).dataset.exampleReady = '';

@@ -1,9 +1,11 @@
 import '../src/index';
+import { BUNDLE_URL } from '../playground/snippet';
 import { byId, reportStatus, showCode } from './docs-page';
 
 // Getting started: the embed and npm lines, and the first result, live from the very markup shown.
 
-const EMBED = `<script type="module" src="https://unpkg.com/planar-mirror/dist/planar-mirror.bundle.js"></script>
+// The bundle of this very version: a page that pins it keeps working when a new one is published.
+const EMBED = `<script type="module" src="${BUNDLE_URL}"></script>
 
 <planar-mirror camera-controls style="width: 640px; height: 400px"></planar-mirror>`;
 

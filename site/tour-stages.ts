@@ -24,7 +24,7 @@ export interface TourStage {
 }
 
 /** Every attribute a stage may set: picking a stage resets the others. */
-export const MANAGED = ['alpha', 'masking', 'clipping', 'shadows', 'recursion', 'camera-orbit', 'camera-target', 'size', 'time'] as const;
+export const MANAGED = ['alpha', 'masking', 'clipping', 'disable-shadows', 'recursion', 'roughness', 'camera-orbit', 'camera-target', 'size', 'time'] as const;
 
 /** Low, so that an unmasked reflection visibly leaks below the floor's far edge. */
 const LOW_CAMERA = '30 5 9';
@@ -38,7 +38,7 @@ export const TOUR_STAGES: readonly TourStage[] = Object.freeze<TourStage[]>([
     title: '1. The reflected object',
     explanation:
       'The scene is drawn a second time through the reflection matrix R (winding flipped); with alpha 0 and no mask you see only the mirror image, wherever it projects.',
-    attributes: { clipping: 'none', shadows: 'off', 'camera-orbit': LOW_CAMERA, time: TEAPOT_HIGH },
+    attributes: { clipping: 'none', 'disable-shadows': '', 'camera-orbit': LOW_CAMERA, time: TEAPOT_HIGH },
     off: { alpha: '1', masking: 'stencil' },
     on: { alpha: '0', masking: 'none' },
     toggle: 'Draw the scene again through R',
@@ -50,7 +50,7 @@ export const TOUR_STAGES: readonly TourStage[] = Object.freeze<TourStage[]>([
     title: '2. Blending the surface over it',
     explanation:
       'The floor is drawn over the reflection with alpha blending (alpha 0.4), so the reflection shows through it, but it still spills outside the floor.',
-    attributes: { masking: 'none', clipping: 'none', shadows: 'off', 'camera-orbit': LOW_CAMERA, time: TEAPOT_HIGH },
+    attributes: { masking: 'none', clipping: 'none', 'disable-shadows': '', 'camera-orbit': LOW_CAMERA, time: TEAPOT_HIGH },
     off: { alpha: '0' },
     on: { alpha: '0.4' },
     toggle: 'Blend the floor over the reflection',
@@ -62,7 +62,7 @@ export const TOUR_STAGES: readonly TourStage[] = Object.freeze<TourStage[]>([
     title: '3. The stencil mask',
     explanation:
       'The mirror’s visible pixels are tagged in the stencil buffer and the reflected pass is drawn only where the stencil is 1: nothing leaks past the floor’s edge.',
-    attributes: { alpha: '0.4', clipping: 'none', shadows: 'off', 'camera-orbit': LOW_CAMERA, time: TEAPOT_HIGH },
+    attributes: { alpha: '0.4', clipping: 'none', 'disable-shadows': '', 'camera-orbit': LOW_CAMERA, time: TEAPOT_HIGH },
     off: { masking: 'none' },
     on: { masking: 'stencil' },
     toggle: 'Mask the reflection with the stencil',
@@ -74,7 +74,7 @@ export const TOUR_STAGES: readonly TourStage[] = Object.freeze<TourStage[]>([
     title: '4. Oblique near-plane clipping',
     explanation:
       'The projection’s near plane is replaced by the mirror plane (Lengyel), so nothing below the floor can appear in the reflection: the teapot dips through the floor here; compare with clipping “none”.',
-    attributes: { alpha: '0.4', masking: 'stencil', shadows: 'off', 'camera-orbit': '30 22 8', time: TEAPOT_LOWEST },
+    attributes: { alpha: '0.4', masking: 'stencil', 'disable-shadows': '', 'camera-orbit': '30 22 8', time: TEAPOT_LOWEST },
     off: { clipping: 'none' },
     on: { clipping: 'oblique' },
     toggle: 'Clip at the mirror plane (Lengyel)',
@@ -88,15 +88,27 @@ export const TOUR_STAGES: readonly TourStage[] = Object.freeze<TourStage[]>([
     explanation:
       'A depth pass from the light fills a shadow map; the lit pass (and the reflection, looked up at the unreflected point p) compares against it with PCF filtering.',
     attributes: { alpha: '0.4', masking: 'stencil', clipping: 'oblique', 'camera-orbit': '30 35 8', time: TEAPOT_HIGH },
-    off: { shadows: 'off' },
-    on: { shadows: null },
+    off: { 'disable-shadows': '' },
+    on: { 'disable-shadows': null },
     toggle: 'Shadow mapping',
-    offCaption: 'Off: shadows="off", the teapot floats.',
+    offCaption: 'Off: disable-shadows, the teapot floats.',
     onCaption: 'On: the shadow map, in the scene and in its reflection.',
   },
   {
+    id: 'glossy',
+    title: '6. A polished floor',
+    explanation:
+      'A real floor is polished, not perfect: with roughness the reflection is blurred inside the mirror’s pixels, sharp where the teapot touches the floor and softer the farther it is from it (a cone of rough reflections).',
+    attributes: { alpha: '0.2', masking: 'stencil', clipping: 'oblique', 'camera-orbit': '30 15 8', time: '0' },
+    off: { roughness: null },
+    on: { roughness: '0.5' },
+    toggle: 'A rough mirror (roughness 0.5)',
+    offCaption: 'Off: roughness 0, a perfect mirror.',
+    onCaption: 'On: roughness 0.5, sharp at the contact, blurred farther from the floor.',
+  },
+  {
     id: 'recursion',
-    title: '6. Mirrors seeing mirrors',
+    title: '7. Mirrors seeing mirrors',
     explanation:
       'Two walls face each other: at depth k the stencil counts k mirrors, and the scene is drawn through the product of their reflections, clipped at the innermost mirror.',
     attributes: { alpha: '0.4', 'camera-orbit': '31 5 10.5', 'camera-target': '-3 1 0', size: '6 24', time: TEAPOT_HIGH },

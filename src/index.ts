@@ -5,7 +5,11 @@ import './define.js';
 
 export { defineElements } from './define.js';
 export { PlanarMirrorElement, type ScenePreset, type PlanarMirrorDebugInfo } from './element/planar-mirror-element.js';
-export { MirrorSurfaceElement } from './element/mirror-surface-element.js';
+export { MirrorSurfaceElement, type MirrorSurfaceElementEventMap } from './element/mirror-surface-element.js';
+export type { PlanarMirrorElementEventMap, PlanarMirrorCameraChangeDetail } from './element/events.js';
+export type { PlanarMirrorProperties } from './element/planar-mirror-properties.js';
+export type { MirrorAttributeProperties } from './element/mirror-attributes.js';
+export type { LoadingMode, RevealMode } from './element/loading-gate.js';
 export type { PlanarMirrorErrorDetail } from './element/report-error.js';
 export type { PlanarMirrorProgressDetail } from './element/model-source.js';
 export type { Mirror, ClippingMode, MirrorOptions, MirrorMaterial, MirrorShape, MirrorSurfaceKind } from './render/mirror.js';

@@ -20,16 +20,14 @@ export function MirrorView({ alpha = 0.35, onRenderError }) {
   }, [onRenderError]);
 
   return (
-    <planar-mirror ref={ref} camera-controls recursion="2" style={{ width: 640, height: 400 }}>
+    <planar-mirror ref={ref} camera-controls recursion={2} style={{ width: 640, height: 400 }}>
       <mirror-surface plane="1 0 0 4" size="8 4" center="-4 2 0" up="0 1 0" />
       <p>This view needs WebGL2.</p>
     </planar-mirror>
   );
 }
 
-// TypeScript: declare the tags for JSX once, e.g. in planar-mirror-jsx.d.ts
-//   import type { PlanarMirrorElement, MirrorSurfaceElement } from 'planar-mirror';
-//   declare module 'react' { namespace JSX { interface IntrinsicElements {
-//     'planar-mirror': React.DetailedHTMLProps<React.HTMLAttributes<PlanarMirrorElement>, PlanarMirrorElement> & Record<string, unknown>;
-//     'mirror-surface': React.DetailedHTMLProps<React.HTMLAttributes<MirrorSurfaceElement>, MirrorSurfaceElement> & Record<string, unknown>;
-//   } } }
+// TypeScript: the package ships JSX types generated from its custom-elements.json; import them
+// once (or list "planar-mirror/types/react" in tsconfig's "types"), and every attribute,
+// property and event is typed: alpah="0.3" or loading="later" is an error.
+//   /// <reference types="planar-mirror/types/react" />

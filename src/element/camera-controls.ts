@@ -1,35 +1,41 @@
-import { MAX_CAMERA_DISTANCE } from '../limits.js';
-
-/** The orbit the controls move: degrees, degrees, units. */
-export interface Orbit {
-  azimuth: number;
-  elevation: number;
-  distance: number;
-}
+import type { CameraRig } from './camera-rig.js';
 
 const KEY_STEP_DEGREES = 5;
 const KEY_ZOOM = 1.1;
 const DRAG_DEGREES_PER_PIXEL = 0.4;
 
 /**
- * Orbit controls on an element: drag (mouse, pen, one finger) to orbit, wheel or pinch to zoom,
- * arrow keys and +/- when focused. Calls `onChange` after changing the orbit.
+ * Orbit controls on an element: drag (mouse, pen, one finger sideways: the element's
+ * `touch-action: pan-y` leaves vertical swipes to the page) to orbit, wheel or pinch to zoom
+ * unless `zoom` is off (then the wheel scrolls the page), arrow keys and +/- when focused. They
+ * move the rig's goal, within its limits, and call `onChange` after.
  */
 export class CameraControls {
+  /** Zoom with the wheel, pinch and +/- (`disable-zoom` turns it off). */
+  private zoom = true;
   private readonly pointers = new Map<number, { x: number; y: number }>();
   private pinchDistance = 0;
 
   constructor(
     private readonly target: HTMLElement,
-    private readonly orbit: Orbit,
+    private readonly rig: CameraRig,
     private readonly onChange: () => void,
   ) {
     target.addEventListener('pointerdown', this.onPointerDown);
     target.addEventListener('pointermove', this.onPointerMove);
     target.addEventListener('pointerup', this.onPointerUp);
     target.addEventListener('pointercancel', this.onPointerUp);
+    // Not passive: a wheel that zooms must not also scroll the page.
     target.addEventListener('wheel', this.onWheel, { passive: false });
     target.addEventListener('keydown', this.onKeyDown);
+  }
+
+  /** Turns zooming on or off; without it no wheel listener is left to hold up the page's scrolling. */
+  setZoom(zoom: boolean): void {
+    if (zoom === this.zoom) return;
+    this.zoom = zoom;
+    if (zoom) this.target.addEventListener('wheel', this.onWheel, { passive: false });
+    else this.target.removeEventListener('wheel', this.onWheel);
   }
 
   dispose(): void {
@@ -41,11 +47,13 @@ export class CameraControls {
     t.removeEventListener('wheel', this.onWheel);
     t.removeEventListener('keydown', this.onKeyDown);
     this.pointers.clear();
+    this.rig.held = false;
   }
 
   private readonly onPointerDown = (event: PointerEvent): void => {
     this.pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
     this.target.setPointerCapture?.(event.pointerId);
+    this.rig.held = true;
     if (this.pointers.size === 2) this.pinchDistance = this.currentPinchDistance();
   };
 
@@ -60,7 +68,7 @@ export class CameraControls {
       this.rotate(-dx * DRAG_DEGREES_PER_PIXEL, dy * DRAG_DEGREES_PER_PIXEL);
     } else if (this.pointers.size === 2) {
       const distance = this.currentPinchDistance();
-      if (this.pinchDistance > 0 && distance > 0) this.zoom(this.pinchDistance / distance);
+      if (this.pinchDistance > 0 && distance > 0) this.zoomBy(this.pinchDistance / distance);
       this.pinchDistance = distance;
     }
   };
@@ -68,11 +76,12 @@ export class CameraControls {
   private readonly onPointerUp = (event: PointerEvent): void => {
     this.pointers.delete(event.pointerId);
     this.pinchDistance = 0;
+    this.rig.held = this.pointers.size > 0;
   };
 
   private readonly onWheel = (event: WheelEvent): void => {
     event.preventDefault();
-    this.zoom(Math.exp(Math.max(-100, Math.min(100, event.deltaY)) * 0.002));
+    this.zoomBy(Math.exp(Math.max(-100, Math.min(100, event.deltaY)) * 0.002));
   };
 
   private readonly onKeyDown = (event: KeyboardEvent): void => {
@@ -91,10 +100,12 @@ export class CameraControls {
         break;
       case '+':
       case '=':
-        this.zoom(1 / KEY_ZOOM);
+        if (!this.zoom) return;
+        this.zoomBy(1 / KEY_ZOOM);
         break;
       case '-':
-        this.zoom(KEY_ZOOM);
+        if (!this.zoom) return;
+        this.zoomBy(KEY_ZOOM);
         break;
       default:
         return;
@@ -103,15 +114,13 @@ export class CameraControls {
   };
 
   private rotate(azimuthDegrees: number, elevationDegrees: number): void {
-    const orbit = this.orbit;
-    orbit.azimuth = (((orbit.azimuth + azimuthDegrees) % 360) + 360) % 360;
-    orbit.elevation = Math.max(-89, Math.min(89, orbit.elevation + elevationDegrees));
+    this.rig.rotate(azimuthDegrees, elevationDegrees);
     this.onChange();
   }
 
-  private zoom(factor: number): void {
-    // Out to the furthest distance camera-orbit accepts, so the two agree.
-    this.orbit.distance = Math.max(0.5, Math.min(MAX_CAMERA_DISTANCE, this.orbit.distance * factor));
+  private zoomBy(factor: number): void {
+    if (!this.zoom) return;
+    this.rig.zoom(factor);
     this.onChange();
   }
 

@@ -19,14 +19,36 @@ export class EnvironmentAttribute {
   private stale = false;
   private loading: AbortController | null = null;
 
-  /** `changed` is called when a new light is ready to apply (the element asks for a frame). */
-  constructor(private readonly host: HTMLElement, private readonly changed: () => void) {}
+  /** A URL waiting for a lazy element to near the viewport. */
+  private waiting: string | null = null;
+
+  /**
+   * `changed` is called when a new light is ready to apply (the element asks for a frame);
+   * `mayLoad` is false while a `loading="lazy"` element is far from the viewport.
+   */
+  constructor(
+    private readonly host: HTMLElement,
+    private readonly changed: () => void,
+    private readonly mayLoad: () => boolean = () => true,
+  ) {}
+
+  /** A lazy element neared the viewport: the image it waited with loads now. */
+  connected(): void {
+    const url = this.waiting;
+    this.waiting = null;
+    if (url !== null && this.mayLoad()) this.set(url);
+  }
 
   /** Starts using `text`: a URL to load, or null / blank for the studio. */
   set(text: string | null): void {
     this.loading?.abort();
     this.loading = null;
     const url = text?.trim() || null;
+    this.waiting = null;
+    if (url !== null && !this.mayLoad()) {
+      this.waiting = url;
+      return;
+    }
     if (url === null) {
       this.use(null, null);
       return;

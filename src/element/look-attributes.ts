@@ -1,6 +1,8 @@
 import { srgbToLinear } from '../math/brdf.js';
+import type { Renderer } from '../render/renderer.js';
 import { defaultLighting, type LightingSettings } from '../scene/lighting.js';
 import { parseDirection, parseNumberInRange } from '../text/attribute-parsers.js';
+import type { AttributeBinding } from './attribute-element.js';
 import { parseCSSColor } from './css-color.js';
 
 /** The attributes of the scene's look: its background, its light and the exposure. */
@@ -92,4 +94,47 @@ function setDirection(out: [number, number, number], v: readonly number[]): void
   out[0] = v[0] / length;
   out[1] = v[1] / length;
   out[2] = v[2] / length;
+}
+
+/**
+ * The bindings of the look attributes onto `look`: the colours read back as given (their text),
+ * the numbers and the sun's direction as applied.
+ */
+export function lookBindings(look: SceneLook): Map<string, AttributeBinding> {
+  const text: Partial<Record<LookAttribute, string | null>> = {};
+  const read: Record<LookAttribute, () => unknown> = {
+    background: () => text.background ?? DEFAULT_BACKGROUND,
+    exposure: () => look.lighting.exposure,
+    'environment-intensity': () => look.lighting.environmentIntensity,
+    'sun-intensity': () => look.lighting.sunIntensity,
+    'sun-color': () => text['sun-color'] ?? 'white',
+    'sun-direction': () => [...look.sunDirection],
+    'shadow-intensity': () => look.lighting.shadowIntensity,
+  };
+  const bindings = new Map<string, AttributeBinding>();
+  for (const name of LOOK_ATTRIBUTES) {
+    bindings.set(name, {
+      read: read[name],
+      apply: (value) => {
+        applyLookAttribute(look, name, value);
+        text[name] = value;
+      },
+    });
+  }
+  return bindings;
+}
+
+/** The element's background and light into the renderer (no allocation: frame loop). */
+export function copyLook(renderer: Renderer, look: SceneLook): void {
+  const settings = renderer.settings;
+  const from = look.lighting;
+  const to = settings.lighting;
+  for (let i = 0; i < 4; i++) settings.clearColor[i] = look.clearColor[i];
+  settings.sky = look.sky;
+  for (let i = 0; i < 3; i++) to.sunColor[i] = from.sunColor[i];
+  to.sunIntensity = from.sunIntensity;
+  to.shadowIntensity = from.shadowIntensity;
+  to.environmentIntensity = from.environmentIntensity;
+  to.exposure = from.exposure;
+  renderer.light.setDirection(look.sunDirection);
 }

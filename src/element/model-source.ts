@@ -34,14 +34,16 @@ export class ModelSource {
   private pendingUrl: string | null = null;
   private loading: AbortController | null = null;
 
+  /** @param mayLoad false while a `loading="lazy"` element is far from the viewport: nothing is fetched. */
   constructor(
     private readonly host: HTMLElement,
     private readonly events: ModelSourceEvents,
+    private readonly mayLoad: () => boolean = () => true,
   ) {}
 
   /** Whether a load is in progress (the element's `load` waits for it). */
   get pending(): boolean {
-    return this.loading !== null;
+    return this.pendingUrl !== null;
   }
 
   /** Starts using `text`: a URL to load, or null / blank for none. */
@@ -56,12 +58,12 @@ export class ModelSource {
       }
       return;
     }
-    if (this.host.isConnected) this.start(url);
+    if (this.host.isConnected && this.mayLoad()) this.start(url);
   }
 
-  /** The element joined the page: a load that leaving it aborted starts again. */
+  /** The element joined the page (or a lazy one neared the viewport): a load not started, or aborted by leaving, starts. */
   connected(): void {
-    if (this.pendingUrl !== null && this.loading === null) this.start(this.pendingUrl);
+    if (this.pendingUrl !== null && this.loading === null && this.host.isConnected && this.mayLoad()) this.start(this.pendingUrl);
   }
 
   /** Aborts a load in progress (the element left the page, or `src` changed). */

@@ -1,57 +1,46 @@
+import { PlanarMirrorError } from '../errors.js';
 import { pointsValueText } from '../text/points-text.js';
-import { listValueText, numberValueText, stringValueText, switchValueText } from '../text/value-text.js';
-
-/** How a typed property's value becomes its attribute's text (then parsed by the attribute's parser). */
-type Converter = (value: unknown, name: string) => string | null;
-
-const list =
-  (count: number): Converter =>
-  (value, name) =>
-    listValueText(value, count, name);
+import { describeValue, listValueText, numberValueText, stringValueText } from '../text/value-text.js';
+import type { AttributeSpec } from './attribute-spec.js';
+import { PLANAR_MIRROR_ATTRIBUTE_SPECS } from './attribute-table.js';
 
 /**
- * Each property's converter, by attribute name. Lists take an array-like of numbers or the
- * attribute's text; numbers a number or text; switches a boolean or text read as the
- * attribute's (so `'off'` and `'false'` are off, as in markup); words and `alt` a string.
- * null and undefined restore the default, as removing the attribute does.
+ * A boolean property: `true` is the attribute present (''), `false` absent (null), as HTML's
+ * boolean attributes. Nothing else is a boolean: `'off'` or `1` is refused, not read as truthy.
  */
-const CONVERTERS: Readonly<Record<string, Converter>> = {
-  plane: list(4),
-  size: list(2),
-  up: list(3),
-  center: list(3),
-  'camera-orbit': list(3),
-  'camera-target': list(3),
-  points: pointsValueText,
-  alpha: numberValueText,
-  recursion: numberValueText,
-  'shadow-map-size': numberValueText,
-  time: numberValueText,
-  fresnel: switchValueText,
-  shadows: switchValueText,
-  paused: switchValueText,
-  'camera-controls': switchValueText,
-  clipping: stringValueText,
-  shape: stringValueText,
-  masking: stringValueText,
-  preset: stringValueText,
-  alt: stringValueText,
-  background: stringValueText,
-  'sun-color': stringValueText,
-  exposure: numberValueText,
-  'environment-intensity': numberValueText,
-  'environment-image': stringValueText,
-  'sun-intensity': numberValueText,
-  'shadow-intensity': numberValueText,
-  'sun-direction': list(3),
-};
+function booleanValueText(value: unknown, name: string): string | null {
+  if (value === null || value === undefined || value === false) return null;
+  if (value === true) return '';
+  throw new PlanarMirrorError(`${name} must be true or false, got ${describeValue(value)}`);
+}
 
 /**
- * The attribute text a property value stands for, or null for "restore the default".
+ * The attribute text a property value of `spec` stands for, or null for "the attribute absent"
+ * (its default). Lists take an array-like of numbers or the attribute's text; numbers a number
+ * or text; booleans true / false; words, URLs, colours and `alt` a string.
  *
- * @throws PlanarMirrorError for a value of the wrong type (e.g. `plane = 5`, `shadows = 1`)
+ * @throws PlanarMirrorError for a value of the wrong type (e.g. `plane = 5`, `paused = 'off'`)
  */
+export function specValueText(spec: AttributeSpec, value: unknown): string | null {
+  const name = spec.name;
+  switch (spec.kind) {
+    case 'list':
+      return listValueText(value, spec.count ?? 0, name);
+    case 'number':
+      return numberValueText(value, name);
+    case 'boolean':
+      return booleanValueText(value, name);
+    case 'points':
+      return pointsValueText(value, name);
+    case 'choice':
+    case 'text':
+      return stringValueText(value, name);
+  }
+}
+
+/** {@link specValueText} for `<planar-mirror>`'s attribute `attribute` (tests, the playground). */
 export function propertyText(attribute: string, value: unknown): string | null {
-  const convert = CONVERTERS[attribute] ?? stringValueText;
-  return convert(value, attribute);
+  const spec = PLANAR_MIRROR_ATTRIBUTE_SPECS.find((s) => s.name === attribute);
+  if (!spec) throw new PlanarMirrorError(`no attribute ${describeValue(attribute)}`);
+  return specValueText(spec, value);
 }

@@ -20,17 +20,27 @@ const CASES: Case[] = [
   { attribute: 'size', property: 'size', good: '6 3', expected: [6, 3], bad: ['0 3', '-1 2', '4', 'big', '1e400 1'] },
   { attribute: 'up', property: 'up', good: '0 0 1', expected: [0, 0, 1], bad: ['0 0 0', '1 2', 'up'] },
   { attribute: 'center', property: 'center', good: '-4, 2 0', expected: [-4, 2, 0], bad: ['1 2', '1 2 3 4', 'a b c', '1 NaN 1', '1e39 0 0', ''] },
-  { attribute: 'fresnel', property: 'fresnel', good: '', expected: true, bad: ['maybe'] },
-  { attribute: 'shadows', property: 'shadows', good: 'off', expected: false, bad: ['sometimes', '2'] },
   { attribute: 'shadow-map-size', property: 'shadowMapSize', good: '512', expected: 512, bad: ['500', '64', '8192', 'big'] },
   { attribute: 'recursion', property: 'recursion', good: '3', expected: 3, bad: ['0', '1.5', '-2', 'deep'] },
-  { attribute: 'paused', property: 'paused', good: '', expected: true, bad: ['later'] },
   { attribute: 'time', property: 'time', good: '2.5', expected: 2.5, bad: ['-1', 'noon', 'Infinity'] },
   { attribute: 'camera-orbit', property: 'cameraOrbit', good: '45 30 10', expected: [45, 30, 10], bad: ['45 95 10', '45 30 0', '45 30', 'x y z'] },
   { attribute: 'camera-target', property: 'cameraTarget', good: '1 2 3', expected: [1, 2, 3], bad: ['1 2', 'a 1 1', '1 NaN 1'] },
-  { attribute: 'camera-controls', property: 'cameraControls', good: '', expected: true, bad: ['perhaps'] },
   { attribute: 'preset', property: 'preset', good: 'none', expected: 'none', bad: ['scene', ''] },
+  { attribute: 'min-camera-orbit', property: 'minCameraOrbit', good: '-90 auto 2', expected: '-90 auto 2', bad: ['0 0', '0 95 1', '0 0 0', 'a b c'] },
+  { attribute: 'interpolation-decay', property: 'interpolationDecay', good: '0', expected: 0, bad: ['-1', 'slow', '20000'] },
+  { attribute: 'loading', property: 'loading', good: 'eager', expected: 'eager', bad: ['soon', ''] },
+  { attribute: 'reveal', property: 'reveal', good: 'manual', expected: 'manual', bad: ['later'] },
 ];
+
+/** HTML boolean attributes: present is on whatever the value, absent off. */
+const BOOLEANS = [
+  ['fresnel', 'fresnel'],
+  ['disable-shadows', 'disableShadows'],
+  ['paused', 'paused'],
+  ['camera-controls', 'cameraControls'],
+  ['disable-zoom', 'disableZoom'],
+  ['auto-rotate', 'autoRotate'],
+] as const;
 
 test.describe('attributes', () => {
   test.beforeEach(async ({ page }) => {
@@ -78,6 +88,54 @@ test.describe('attributes', () => {
       expect(pixels.data.some((v, i) => i % 4 !== 3 && v > 40)).toBe(true);
     });
   }
+
+  test('boolean attributes: present is on (an "off" value warns that it is on), absent off; properties take true / false only', async ({ page }) => {
+    const result = await page.evaluate((booleans) => {
+      const element = document.querySelector('planar-mirror')! as unknown as Record<string, unknown> & HTMLElement;
+      const warnings: string[] = [];
+      console.warn = (...args: unknown[]) => warnings.push(args.join(' '));
+      const rows: Record<string, unknown[]> = {};
+      for (const [attribute, property] of booleans) {
+        const row: unknown[] = [];
+        element.setAttribute(attribute, '');
+        row.push(element[property]);
+        element.removeAttribute(attribute);
+        row.push(element[property]);
+        const before = warnings.length;
+        element.setAttribute(attribute, 'off');
+        row.push(element[property], warnings.length - before, warnings[before]?.includes('is a boolean attribute') ?? false);
+        element.removeAttribute(attribute);
+        element[property] = true;
+        row.push(element[property]);
+        element[property] = 'false';
+        row.push(element[property]);
+        element[property] = false;
+        row.push(element[property]);
+        rows[attribute] = row;
+      }
+      return rows;
+    }, BOOLEANS);
+    for (const [attribute] of BOOLEANS) {
+      // present, absent, "off" (on, one warning), property true, 'false' (refused: stays true), false
+      expect(result[attribute], attribute).toEqual([true, false, true, 1, true, true, true, false]);
+    }
+  });
+
+  test('the old shadows="off" still turns shadows off, with a warning that names disable-shadows', async ({ page }) => {
+    const result = await page.evaluate(() => {
+      const element = document.querySelector('planar-mirror')!;
+      const details: string[] = [];
+      element.addEventListener('error', (event) => details.push(event.detail.message));
+      console.warn = () => {};
+      element.setAttribute('shadows', 'off');
+      const off = element.drawFrames(1) === undefined && element.stats!.shadowPasses;
+      element.removeAttribute('shadows');
+      element.setAttribute('time', '3');
+      element.drawFrames(1);
+      return { off, on: element.stats!.shadowPasses, details };
+    });
+    expect(result).toEqual({ off: 0, on: 1, details: ['shadows="off" is replaced by the boolean attribute disable-shadows (shadows are off meanwhile)'] });
+  });
 
   test('properties are typed and validated like attributes', async ({ page }) => {
     const result = await page.evaluate(() => {

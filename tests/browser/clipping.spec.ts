@@ -46,7 +46,7 @@ test.describe('clipping and recursion', () => {
   // sphere at (0, 0, 0.9), the camera at (-0.9, 0, 0) looking along +x. Its images lie at
   // x = 2, 4, 6, ... and level k sees one mirror, so the frame has one reflection pass per level.
   const corridor = (recursion: string) =>
-    `paused preset="none" plane="-1 0 0 1" size="8 4" alpha="0.1" shadows="off" camera-target="0 0 0" camera-orbit="270 0 0.9" recursion="${recursion}"`;
+    `paused preset="none" plane="-1 0 0 1" size="8 4" alpha="0.1" disable-shadows camera-target="0 0 0" camera-orbit="270 0 0.9" recursion="${recursion}"`;
   const farWall = '<mirror-surface plane="1 0 0 1" size="8 4" alpha="0.1"></mirror-surface>';
 
   for (const recursion of ['8', '12']) {
@@ -81,17 +81,17 @@ test.describe('clipping and recursion', () => {
   const cases: { name: string; attributes: string; inner: string }[] = [
     {
       name: 'a wall mirror reaching under a floor mirror, recursion 2',
-      attributes: 'paused time="1" alpha="0.2" shadows="off" clipping="CLIPPING" recursion="2"',
+      attributes: 'paused time="1" alpha="0.2" disable-shadows clipping="CLIPPING" recursion="2"',
       inner: wallUnderFloor,
     },
     {
       name: 'nested mirrors (a floor, facing walls reaching under it), recursion 2',
-      attributes: 'paused time="1" alpha="0.2" shadows="off" clipping="CLIPPING" recursion="2" camera-orbit="30 25 12"',
+      attributes: 'paused time="1" alpha="0.2" disable-shadows clipping="CLIPPING" recursion="2" camera-orbit="30 25 12"',
       inner: facingWalls,
     },
     {
       name: 'nested mirrors (a floor, facing walls reaching under it), recursion 3',
-      attributes: 'paused time="1" alpha="0.2" shadows="off" clipping="CLIPPING" recursion="3" camera-orbit="30 25 12"',
+      attributes: 'paused time="1" alpha="0.2" disable-shadows clipping="CLIPPING" recursion="3" camera-orbit="30 25 12"',
       inner: facingWalls,
     },
   ];
@@ -108,7 +108,7 @@ test.describe('clipping and recursion', () => {
     // The small mirror stands at x = -2, the big one behind it at x = -4, both facing +x: in
     // the small mirror's reflection the big one lies on the clipped side (it used to show as a
     // grey panel with clipping="discard").
-    const attributes = 'paused time="1" plane="1 0 0 2" size="3 3" center="-2 1.5 0" up="0 1 0" alpha="0" shadows="off" clipping="CLIPPING"';
+    const attributes = 'paused time="1" plane="1 0 0 2" size="3 3" center="-2 1.5 0" up="0 1 0" alpha="0" disable-shadows clipping="CLIPPING"';
     const behind = '<mirror-surface plane="1 0 0 4" size="8 4" center="-4 2 0" up="0 1 0" clipping="CLIPPING"></mirror-surface>';
     const projector = new ScreenProjector([30, 25, 9]);
     const small = [[-2, 0, 1.5], [-2, 0, -1.5], [-2, 3, -1.5], [-2, 3, 1.5]] as const;
@@ -144,7 +144,7 @@ test.describe('clipping and recursion', () => {
     for (const clipping of ['oblique', 'discard', 'none']) {
       await mountElement(
         page,
-        `paused time="1" shadows="off" recursion="2" clipping="${clipping}"`,
+        `paused time="1" disable-shadows recursion="2" clipping="${clipping}"`,
         `<mirror-surface plane="0 -1 0 -2" size="2 2" up="0 0 -1" clipping="${clipping}"></mirror-surface>`,
       );
       const frame = await frameStats(page);
@@ -160,7 +160,7 @@ test.describe('clipping and recursion', () => {
     // A 3 x 3 floor mirror and a red sphere off to its side: its reflection (at 22, 82) is
     // outside the mirror's screen rectangle (x from 46 to 111), so the reflected pass culls it
     // while the scissor is on.
-    await mountElement(page, 'paused time="1" size="3 3" shadows="off" camera-orbit="30 25 9"');
+    await mountElement(page, 'paused time="1" size="3 3" disable-shadows camera-orbit="30 25 9"');
     await addShape(page, 'Sphere', { position: [-2.5, 0.5, 2.5], radius: 0.4, color: '#ff0000' });
     const scissored = await readPixels(page);
     const on = await frameStats(page);

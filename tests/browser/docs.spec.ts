@@ -74,7 +74,7 @@ test('every docs page loads cleanly, links every other page, and its live views 
     if (path !== '/site/reference.html') expect(views, `${path} has a live view`).toBeGreaterThan(0);
     if (path === '/site/examples.html') {
       // Every example's script part is in: the custom object, the OBJ model, the glTF model.
-      await expect(page.locator('planar-mirror[data-example-ready]')).toHaveCount(6);
+      await expect(page.locator('planar-mirror[data-example-ready]')).toHaveCount(7);
       await expect(page.locator('#react-code')).toContainText('addEventListener(\'error\'');
       await expect(page.locator('#vue-code')).toContainText('isCustomElement');
       await expect(page.locator('#custom-code')).toContainText('implements SceneObject');
@@ -120,7 +120,7 @@ test('the technique tour: each stage\'s switch turns its fix off and on, visibly
     element.style.height = '125px';
   });
   const stages = await page.locator('[data-show]').evaluateAll((buttons) => buttons.map((b) => (b as HTMLElement).dataset.show!));
-  expect(stages).toEqual(['reflection', 'blending', 'stencil', 'clipping', 'shadows', 'recursion']);
+  expect(stages).toEqual(['reflection', 'blending', 'stencil', 'clipping', 'shadows', 'glossy', 'recursion']);
   for (const stage of stages) {
     await page.click(`[data-show="${stage}"]`);
     await expect(page.locator(`[data-stage="${stage}"]`)).toHaveAttribute('aria-current', 'step');

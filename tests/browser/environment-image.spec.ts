@@ -9,7 +9,7 @@ const SUNSET = '/environments/sunset.hdr';
 
 /** A white metal sphere (roughness 0.2) filling the middle of the view, on an empty stage. */
 async function metalSphere(page: Page): Promise<void> {
-  await mountElement(page, 'paused preset="none" plane="0 1 0 5" shadows="off" camera-orbit="0 0 4" camera-target="0 0 0"');
+  await mountElement(page, 'paused preset="none" plane="0 1 0 5" disable-shadows camera-orbit="0 0 4" camera-target="0 0 0"');
   await page.evaluate(() => {
     const el = document.querySelector('planar-mirror')!;
     el.scene.add(new window.planarMirror.Sphere({ radius: 1, segments: 48, color: '#ffffff', metalness: 1, roughness: 0.2 }));

@@ -9,12 +9,14 @@ import { countPixels, isWarm, mountElement, openBlankPage, readPixels } from './
 const ELEMENT_ATTRIBUTES: Record<string, string> = {
   plane: 'plane', size: 'size', alpha: 'alpha', clipping: 'clipping', up: 'up', center: 'center', fresnel: 'fresnel',
   shape: 'shape', points: 'points',
-  masking: 'masking', recursion: 'recursion', shadows: 'shadows', 'shadow-map-size': 'shadowMapSize',
+  masking: 'masking', recursion: 'recursion', 'disable-shadows': 'disableShadows', 'shadow-map-size': 'shadowMapSize',
   paused: 'paused', time: 'time', 'camera-orbit': 'cameraOrbit', 'camera-target': 'cameraTarget',
   'camera-controls': 'cameraControls', preset: 'preset', alt: 'alt',
   background: 'background', exposure: 'exposure', 'environment-intensity': 'environmentIntensity',
   'sun-intensity': 'sunIntensity', 'sun-color': 'sunColor', 'sun-direction': 'sunDirection',
-  'shadow-intensity': 'shadowIntensity',
+  'shadow-intensity': 'shadowIntensity', 'disable-zoom': 'disableZoom', 'auto-rotate': 'autoRotate',
+  'min-camera-orbit': 'minCameraOrbit', 'max-camera-orbit': 'maxCameraOrbit', 'interpolation-decay': 'interpolationDecay',
+  loading: 'loading', reveal: 'reveal',
 };
 const MIRROR_ATTRIBUTES = ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel', 'shape', 'points'];
 const PER_ATTRIBUTE = 18;
@@ -75,8 +77,9 @@ test('random attribute values on a live element and a <mirror-surface> child', a
             if (event.attribute !== attribute || event.value !== value) problems.push(`${where}: event names ${event.attribute}=${event.value}`);
             const warning = warnings[warningCount] ?? '';
             if (!warning.includes(`${attribute}=${JSON.stringify(value)}`)) problems.push(`${where}: warning ${JSON.stringify(warning)}`);
-            // recursion above the limit is taken, clamped, with a warning: the one accepted-and-reported case.
-            const clamped = attribute === 'recursion' && event.message.includes('clamped');
+            // Taken and reported: recursion above the limit (clamped), and a boolean attribute
+            // whose value says "off" (present is on, as HTML reads it; the warning says so).
+            const clamped = (attribute === 'recursion' && event.message.includes('clamped')) || event.message.includes('is a boolean attribute');
             if (!clamped && read(property) !== before) problems.push(`${where}: value changed from ${before} to ${read(property)}`);
           }
         }

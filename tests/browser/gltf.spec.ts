@@ -12,7 +12,7 @@ type Vec3 = [number, number, number];
 const BACKGROUND = 0x20;
 
 /** Mounts the element (no preset, the floor mirror) and adds the model at `url`; returns its world bounds. */
-async function showModel(page: Page, url: string, orbit: Vec3, target: Vec3, extra = 'shadows="off"'): Promise<{ min: Vec3; max: Vec3 }> {
+async function showModel(page: Page, url: string, orbit: Vec3, target: Vec3, extra = 'disable-shadows'): Promise<{ min: Vec3; max: Vec3 }> {
   await mountElement(page, `background="#202020" paused preset="none" alpha="0.2" camera-orbit="${orbit.join(' ')}" camera-target="${target.join(' ')}" ${extra}`);
   return page.evaluate(async (url) => {
     const model = await window.planarMirror.loadGLTF(url);
@@ -60,7 +60,7 @@ test('each fixture renders inside its projected bounds and their mirror image, n
   const orbit: Vec3 = [25, 20, 7];
   const target: Vec3 = [0, 0.3, 0];
   const projector = new ScreenProjector(orbit, target);
-  await mountElement(page, `background="#202020" paused preset="none" alpha="0.2" shadows="off" camera-orbit="${orbit.join(' ')}" camera-target="${target.join(' ')}"`);
+  await mountElement(page, `background="#202020" paused preset="none" alpha="0.2" disable-shadows camera-orbit="${orbit.join(' ')}" camera-target="${target.join(' ')}"`);
   const empty = await readPixels(page);
   for (const [name, url] of FIXTURES) {
     const bounds = await showModel(page, url, orbit, target);

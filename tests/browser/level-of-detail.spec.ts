@@ -19,7 +19,7 @@ test('a distant teapot is drawn with the coarse mesh, a close one with the full 
   const problems = await openBlankPage(page);
   // Close: the teapot's image is far above 50 px in radius, in the view and in the floor.
   // Shadows off: the shadow pass (always the full mesh, and kept while nothing moves) is not counted.
-  await mountElement(page, 'paused time="1" shadows="off" camera-orbit="30 25 3.2"');
+  await mountElement(page, 'paused time="1" disable-shadows camera-orbit="30 25 3.2"');
   const near = await triangles(page);
   // Further: still the whole floor mirror in view, the teapot's image now under 50 px in radius.
   await setAttributes(page, { 'camera-orbit': '30 25 12' });

@@ -6,7 +6,7 @@ import { luminance, mountElement, openBlankPage, pixelAt, readPixels, ScreenProj
 
 const ORBIT: [number, number, number] = [0, 15, 7];
 const TARGET: [number, number, number] = [0, 0.5, 0];
-const LOOK = 'background="#202020" paused preset="none" alpha="0" shadows="off"';
+const LOOK = 'background="#202020" paused preset="none" alpha="0" disable-shadows';
 
 /** A rectangle of a 64² texture canvas: x, y, width, height, CSS colour. */
 type Rect = [number, number, number, number, string];

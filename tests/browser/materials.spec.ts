@@ -21,7 +21,7 @@ function disc(pixels: Pixels, cx: number, cy: number, r: number): number[] {
 
 /** One sphere of radius 1 at the origin, seen head-on from 4 units, filling the middle of the view. */
 async function sphereScene(page: Page, attributes: string, material: Record<string, unknown>): Promise<number[]> {
-  await mountElement(page, `paused preset="none" plane="0 1 0 5" shadows="off" camera-orbit="0 0 4" camera-target="0 0 0" ${attributes}`);
+  await mountElement(page, `paused preset="none" plane="0 1 0 5" disable-shadows camera-orbit="0 0 4" camera-target="0 0 0" ${attributes}`);
   await page.evaluate((material) => {
     const el = document.querySelector('planar-mirror')!;
     el.scene.add(new window.planarMirror.Sphere({ radius: 1, segments: 48, ...material }));
@@ -148,7 +148,7 @@ test('background="environment" draws the studio behind everything, and the floor
   // Looking down at a perfect floor mirror (alpha 0) with nothing on it: every pixel of the
   // floor shows the reflected sky, every other pixel the sky itself.
   const frame = async (background: string) => {
-    await mountElement(page, `paused preset="none" alpha="0" shadows="off" camera-orbit="0 40 6" camera-target="0 0 0" background="${background}"`);
+    await mountElement(page, `paused preset="none" alpha="0" disable-shadows camera-orbit="0 40 6" camera-target="0 0 0" background="${background}"`);
     return readPixels(page);
   };
   const sky = await frame('environment');

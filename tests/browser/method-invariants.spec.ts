@@ -49,7 +49,7 @@ async function attachFrame(page: Page, testInfo: TestInfo, name: string): Promis
 // seen from x = -0.9 looking down the corridor along +x (mirrors.spec.ts has the same set-up).
 const CORRIDOR_ORBIT: [number, number, number] = [270, 0, 0.9];
 function corridor(target: readonly number[] = [0, 0, 0]): string {
-  return `background="#202020" paused preset="none" plane="-1 0 0 1" size="8 4" shadows="off" camera-target="${target.join(' ')}" camera-orbit="${CORRIDOR_ORBIT.join(' ')}"`;
+  return `background="#202020" paused preset="none" plane="-1 0 0 1" size="8 4" disable-shadows camera-target="${target.join(' ')}" camera-orbit="${CORRIDOR_ORBIT.join(' ')}"`;
 }
 
 test.describe('method invariants', () => {
@@ -65,7 +65,7 @@ test.describe('method invariants', () => {
     const orbit: [number, number, number] = [45, 14, 8];
     const projector = new ScreenProjector(orbit);
     const corners = [[-1.5, 0, 1.5], [1.5, 0, 1.5], [1.5, 0, -1.5], [-1.5, 0, -1.5]] as const;
-    await mountElement(page, `paused time="1" size="3 3" alpha="1" shadows="off" camera-orbit="${orbit.join(' ')}"`);
+    await mountElement(page, `paused time="1" size="3 3" alpha="1" disable-shadows camera-orbit="${orbit.join(' ')}"`);
     const realOnly = await readPixels(page);
     const outsideMirrorAndTeapot = (x: number, y: number): boolean =>
       !projector.insidePolygon(corners, x, y, 1.5) && !isWarm(pixelAt(realOnly, x, y));
@@ -133,12 +133,12 @@ test.describe('method invariants', () => {
     const [lx, ly] = projector.project(mirrored([2, 0, 1.5]));
     await mountElement(
       page,
-      `paused preset="none" plane="0 0 1 3" size="8 4" center="0 2 -3" up="0 1 0" alpha="0" shadows="off" camera-target="${target.join(' ')}" camera-orbit="${orbit.join(' ')}"`,
+      `paused preset="none" plane="0 0 1 3" size="8 4" center="0 2 -3" up="0 1 0" alpha="0" disable-shadows camera-target="${target.join(' ')}" camera-orbit="${orbit.join(' ')}"`,
     );
     await addShape(page, 'Box', { position: [0, -0.05, 0], scale: [8, 0.1, 6], color: '#b0b0b0', roughness: 1 });
     await addShape(page, 'Box', { position: [0, boxY, 0], scale: [0.8, 0.8, 0.8], color: '#4060ff' });
     const off = await readPixels(page);
-    await setAttributes(page, { shadows: null });
+    await setAttributes(page, { 'disable-shadows': null });
     const on = await readPixels(page);
     await attachFrame(page, testInfo, 'shadows');
     const darkening = luminance(pixelAt(off, sx, sy)) - luminance(pixelAt(on, sx, sy));
@@ -237,7 +237,7 @@ test.describe('method invariants', () => {
       page,
       // The sun only: the studio environment is not mirror-symmetric, so a twin mirrored by hand
       // would need the environment mirrored too (the reflection pass mirrors it for its light).
-      `background="#202020" environment-intensity="0" paused preset="none" masking="none" plane="1 0 0 -2" size="6 4" center="2 1 0" up="0 1 0" alpha="0" shadows="off" camera-target="${target.join(' ')}" camera-orbit="${orbit.join(' ')}"`,
+      `background="#202020" environment-intensity="0" paused preset="none" masking="none" plane="1 0 0 -2" size="6 4" center="2 1 0" up="0 1 0" alpha="0" disable-shadows camera-target="${target.join(' ')}" camera-orbit="${orbit.join(' ')}"`,
     );
     await page.evaluate((boxes) => {
       const { Box } = window.planarMirror;

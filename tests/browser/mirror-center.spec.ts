@@ -18,7 +18,7 @@ const TARGET: [number, number, number] = [-4, 0.5, 0];
 const BACKGROUND: [number, number, number] = [0x20, 0x20, 0x20];
 
 // The element's own mirror is moved far below and out of view: only the wall is drawn.
-const ELEMENT = `background="#202020" paused preset="none" shadows="off" plane="0 1 0 100" size="1 1" camera-target="${TARGET.join(' ')}" camera-orbit="${ORBIT.join(' ')}"`;
+const ELEMENT = `background="#202020" paused preset="none" disable-shadows plane="0 1 0 100" size="1 1" camera-target="${TARGET.join(' ')}" camera-orbit="${ORBIT.join(' ')}"`;
 const WALL = '<mirror-surface plane="1 0 0 4" size="4 2" center="-4 1 0" alpha="0.25"></mirror-surface>';
 
 /** Whether the pixel where `point` projects differs from the clear colour (the mirror is there). */
@@ -109,7 +109,7 @@ test.describe('mirror center', () => {
   });
 
   test('the center property and addMirror({ center }) place the quad too', async ({ page }) => {
-    await mountElement(page, 'paused preset="none" shadows="off"');
+    await mountElement(page, 'paused preset="none" disable-shadows');
     const result = await page.evaluate(() => {
       const element = document.querySelector('planar-mirror')!;
       const errors: string[] = [];

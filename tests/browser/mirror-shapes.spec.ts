@@ -105,7 +105,7 @@ const WALL_TARGET: [number, number, number] = [0, 1, 0];
 const WALL_CENTER: Point3 = [3, 1, 0];
 const RIGHT: Point3 = [0, 0, 1];
 const UP: Point3 = [0, 1, 0];
-const WALL = `paused preset="none" plane="-1 0 0 3" center="3 1 0" size="4 3" alpha="0" shadows="off" camera-target="0 1 0" camera-orbit="${WALL_ORBIT.join(' ')}"`;
+const WALL = `paused preset="none" plane="-1 0 0 3" center="3 1 0" size="4 3" alpha="0" disable-shadows camera-target="0 1 0" camera-orbit="${WALL_ORBIT.join(' ')}"`;
 
 async function addRedSlab(page: Page): Promise<void> {
   await addShape(page, 'Box', { position: [-10, 1, 0], scale: [1, 30, 30], color: '#ff0000' });
@@ -207,7 +207,7 @@ test.describe('mirror shapes', () => {
     const [squareA, squareB, squareDeep] = [square(1, 0.5), square(3, 0.6), square(5, 0.5)];
     await mountElement(
       page,
-      `background="#202020" paused preset="none" plane="-1 0 0 1" size="1 1" shape="ellipse" alpha="0.3" shadows="off" camera-target="0 0 0" camera-orbit="${orbit.join(' ')}" recursion="2"`,
+      `background="#202020" paused preset="none" plane="-1 0 0 1" size="1 1" shape="ellipse" alpha="0.3" disable-shadows camera-target="0 0 0" camera-orbit="${orbit.join(' ')}" recursion="2"`,
       '<mirror-surface plane="1 0 0 1" size="1.2 1.2" shape="ellipse" alpha="0.3"></mirror-surface>',
     );
     const pixels = await readPixels(page);
@@ -249,7 +249,7 @@ test.describe('mirror shapes', () => {
     const orbit: [number, number, number] = [30, 25, 9];
     const projector = new ScreenProjector(orbit);
     const floor = new ProjectedOutline(projector, [[-4, 0, 4], [4, 0, 4], [4, 0, -4], [-4, 0, -4]]);
-    await mountElement(page, 'paused time="1" shadows="off"');
+    await mountElement(page, 'paused time="1" disable-shadows');
     const mirrored = await readPixels(page);
     // The default floor mirror shows the teapot's image below it; the opaque floor must not.
     await setAttributes(page, { plane: 'none' });

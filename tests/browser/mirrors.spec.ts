@@ -35,7 +35,7 @@ test.describe('mirrors', () => {
     const projector = new ScreenProjector(orbit);
     const wall = [[3, -2, 4], [3, -2, -4], [3, 2, -4], [3, 2, 4]] as const;
     const inWall = (x: number, y: number) => projector.insidePolygon(wall, x, y, -1.5);
-    await mountElement(page, `paused time="1" plane="-1 0 0 3" size="8 4" alpha="1" shadows="off" camera-orbit="${orbit.join(' ')}"`);
+    await mountElement(page, `paused time="1" plane="-1 0 0 3" size="8 4" alpha="1" disable-shadows camera-orbit="${orbit.join(' ')}"`);
     const opaque = await readPixels(page);
     await setAttributes(page, { alpha: '0' });
     const mirror = await readPixels(page);
@@ -65,7 +65,7 @@ test.describe('mirrors', () => {
     const probes = [2, 4, 6, 8].map((x, i) => projector.project([x, 0, z + (i < 3 ? 0.6 : -0.6) * radius]));
     await mountElement(
       page,
-      `paused preset="none" plane="-1 0 0 1" size="8 4" alpha="0.1" shadows="off" camera-target="0 0 0" camera-orbit="${orbit.join(' ')}" recursion="1"`,
+      `paused preset="none" plane="-1 0 0 1" size="8 4" alpha="0.1" disable-shadows camera-target="0 0 0" camera-orbit="${orbit.join(' ')}" recursion="1"`,
       '<mirror-surface plane="1 0 0 1" size="8 4" alpha="0.1"></mirror-surface>',
     );
     await addShape(page, 'Sphere', { position: [0, 0, 0.9], radius: 0.2, color: '#ff0000' });
@@ -86,7 +86,7 @@ test.describe('mirrors', () => {
     const projector = new ScreenProjector(orbit);
     await mountElement(
       page,
-      `paused preset="none" alpha="0" shadows="off" camera-orbit="${orbit.join(' ')}"`,
+      `paused preset="none" alpha="0" disable-shadows camera-orbit="${orbit.join(' ')}"`,
       '<mirror-surface plane="1 0 0 4" size="8 4" up="0 1 0" alpha="0"></mirror-surface>' +
         '<mirror-surface plane="0 0 1 4" size="8 4" up="0 1 0" alpha="0"></mirror-surface>',
     );
@@ -152,7 +152,7 @@ test.describe('mirrors', () => {
   });
 
   test('a custom SceneObject is drawn in the main view and in its reflection', async ({ page }) => {
-    await mountElement(page, 'paused preset="none" alpha="0" shadows="off" camera-orbit="0 30 8"');
+    await mountElement(page, 'paused preset="none" alpha="0" disable-shadows camera-orbit="0 30 8"');
     await page.evaluate(() => {
       // A flat green triangle with its own program: it only uses what the DrawContext gives it
       // (raw gl and the pass matrices), with no access to the renderer's state cache.
@@ -208,7 +208,7 @@ test.describe('mirrors', () => {
   });
 
   test('an OBJ file from public/ loads and is reflected', async ({ page }) => {
-    await mountElement(page, 'paused preset="none" alpha="0" shadows="off" camera-orbit="0 30 8"');
+    await mountElement(page, 'paused preset="none" alpha="0" disable-shadows camera-orbit="0 30 8"');
     const loaded = await page.evaluate(async () => {
       const { loadOBJ } = window.planarMirror;
       const model = await loadOBJ('/models/pyramid.obj', { position: [0, 0.5, 0], color: '#ff0000' });

@@ -34,7 +34,7 @@ test('src shows the model instead of the teapot: on the floor, centred, framed, 
     (window as unknown as { progressLog: number[] }).progressLog = log;
     document.addEventListener('progress', (event) => log.push((event as unknown as CustomEvent).detail.totalProgress), true);
   });
-  await mountElement(page, `src="${BOX}" background="#202020" paused shadows="off"`);
+  await mountElement(page, `src="${BOX}" background="#202020" paused disable-shadows`);
   const state = await sceneState(page);
   expect(state.hasModel, 'the model is in place when load fires').toBe(true);
   expect(state.objects).toEqual(['GLTFModel']);
@@ -61,7 +61,7 @@ test('src shows the model instead of the teapot: on the floor, centred, framed, 
 
 test('changing src swaps the model and fires load again; removing it brings back the teapot and the default camera', async ({ page }) => {
   const problems = await openBlankPage(page);
-  await mountElement(page, `src="${BOX}" background="#202020" paused shadows="off"`);
+  await mountElement(page, `src="${BOX}" background="#202020" paused disable-shadows`);
   const first = await sceneState(page);
   const loads = page.evaluate(() => new Promise<void>((resolve) => document.querySelector('planar-mirror')!.addEventListener('load', () => resolve(), { once: true })));
   await setAttributes(page, { src: HIERARCHY });
@@ -90,7 +90,7 @@ test('a src that fails fires error (type model, with its URL); the teapot stays 
       document.addEventListener('error', (event) => resolve((event as unknown as CustomEvent).detail), { capture: true, once: true });
     }),
   );
-  await mountElement(page, 'src="/models/missing.glb" background="#202020" paused shadows="off"');
+  await mountElement(page, 'src="/models/missing.glb" background="#202020" paused disable-shadows');
   const error = await detail;
   expect(error.type).toBe('model');
   expect(error.url).toBe('/models/missing.glb');
@@ -111,15 +111,18 @@ test('a newer src, or the element leaving the page, aborts a slow load', async (
     await new Promise<void>((resolve) => (release = resolve));
     await route.fulfill({ status: 200, body: 'never used' }).catch(() => {});
   });
-  await mountElement(page, 'background="#202020" paused shadows="off"');
+  await mountElement(page, 'background="#202020" paused disable-shadows');
+  // Waits for the request itself: on a loaded machine the parser's chunk may take longer than a fixed delay.
+  const slow = page.waitForRequest('**/models/slow.glb');
   await setAttributes(page, { src: '/models/slow.glb' });
-  await page.waitForTimeout(300);
+  await slow;
   await setAttributes(page, { src: BOX });
   await page.waitForFunction(() => document.querySelector('planar-mirror')!.model !== null);
   expect(aborted).toContain('/models/slow.glb');
   // Leaving the page mid-load aborts too, and nothing is reported afterwards.
+  const again = page.waitForRequest('**/models/slow.glb?again');
   await setAttributes(page, { src: '/models/slow.glb?again' });
-  await page.waitForTimeout(300);
+  await again;
   const events = await page.evaluate(async () => {
     const element = document.querySelector('planar-mirror')!;
     const seen: string[] = [];

@@ -8,6 +8,7 @@ import { dirname, extname, join, normalize, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { promisify } from 'node:util';
 import { expect, test, type Page } from '@playwright/test';
+import { MIRROR_ATTRIBUTE_SPECS, PLANAR_MIRROR_ATTRIBUTE_SPECS } from '../../src/element/attribute-table';
 import { readPixels } from './helpers/element-page';
 
 // The published package as a user gets it: `npm pack` (prepack builds dist/ and the manifest),
@@ -19,30 +20,9 @@ const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const tsc = join(root, 'node_modules/.bin/tsc');
 const vite = join(root, 'node_modules/.bin/vite');
 
-const MIRROR_ATTRIBUTES = ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel', 'shape', 'points'];
-const ELEMENT_ATTRIBUTES = [
-  ...MIRROR_ATTRIBUTES,
-  'masking',
-  'recursion',
-  'shadows',
-  'shadow-map-size',
-  'paused',
-  'time',
-  'camera-orbit',
-  'camera-target',
-  'camera-controls',
-  'preset',
-  'alt',
-  'background',
-  'exposure',
-  'environment-intensity',
-  'environment-image',
-  'sun-intensity',
-  'sun-color',
-  'sun-direction',
-  'shadow-intensity',
-  'src',
-];
+// The element's attribute table is the list; `shadows` is the old switch, still observed (deprecated).
+const MIRROR_ATTRIBUTES = MIRROR_ATTRIBUTE_SPECS.map((spec) => spec.name);
+const ELEMENT_ATTRIBUTES = [...PLANAR_MIRROR_ATTRIBUTE_SPECS.map((spec) => spec.name), 'shadows'];
 
 let work = '';
 let consumer = '';
@@ -114,6 +94,13 @@ test('the tarball holds dist/, the manifest and the licence, and no tests', asyn
     'package/dist/index.js.map',
     'package/dist/define.js',
     'package/dist/planar-mirror.bundle.js',
+    // Framework types and editor data, generated from the manifest (issue #12, finding 3).
+    'package/dist/types/react.d.ts',
+    'package/dist/types/solid.d.ts',
+    'package/dist/types/vue.d.ts',
+    'package/dist/types/svelte.d.ts',
+    'package/dist/types/vscode.html-custom-data.json',
+    'package/dist/types/web-types.json',
   ]) {
     expect(files, file).toContain(file);
   }
@@ -129,6 +116,8 @@ test('Node imports the package without a DOM (server-side rendering)', async () 
     const m = await import('planar-mirror');
     const core = await import('planar-mirror/core');
     await import('planar-mirror/define');
+    // The no-build bundle imports in Node too (lit's Node builds inside it; issue #12, finding 9).
+    const bundled = await import('planar-mirror/bundle');
     const manifest = await import('planar-mirror/custom-elements.json', { with: { type: 'json' } });
     console.log(JSON.stringify({
       element: typeof m.PlanarMirrorElement,
@@ -140,6 +129,8 @@ test('Node imports the package without a DOM (server-side rendering)', async () 
       coreDefines: 'PlanarMirrorElement' in core,
       manifest: manifest.default.schemaVersion,
       bundle: import.meta.resolve('planar-mirror/bundle').endsWith('/dist/planar-mirror.bundle.js'),
+      bundleElement: typeof bundled.PlanarMirrorElement,
+      bundleLoaders: typeof bundled.loadGLTF,
     }));`;
   const { stdout, stderr } = await sh('node', ['--input-type=module', '-e', script], consumer);
   const result = JSON.parse(stdout.trim().split('\n').pop() ?? '');
@@ -152,6 +143,8 @@ test('Node imports the package without a DOM (server-side rendering)', async () 
     coreDefines: false,
     manifest: expect.any(String),
     bundle: true,
+    bundleElement: 'function',
+    bundleLoaders: 'function',
   });
   expect(stderr).not.toMatch(/Error/);
 });

@@ -5,10 +5,10 @@ import { mountElement, openBlankPage } from './helpers/element-page';
 // tests/browser/__screenshots__). Compared with a tolerance, since a newer Chromium or
 // SwiftShader may round differently.
 const STAGES: [string, string][] = [
-  ['1-reflected-teapot', 'alpha="0" masking="none" clipping="none" shadows="off"'],
-  ['2-blended-floor', 'alpha="0.4" masking="none" clipping="none" shadows="off"'],
-  ['3-stencil-mask', 'alpha="0.4" masking="stencil" clipping="none" shadows="off" size="4 4"'],
-  ['4-oblique-clipping', 'alpha="0.4" masking="stencil" clipping="oblique" shadows="off" size="4 4"'],
+  ['1-reflected-teapot', 'alpha="0" masking="none" clipping="none" disable-shadows'],
+  ['2-blended-floor', 'alpha="0.4" masking="none" clipping="none" disable-shadows'],
+  ['3-stencil-mask', 'alpha="0.4" masking="stencil" clipping="none" disable-shadows size="4 4"'],
+  ['4-oblique-clipping', 'alpha="0.4" masking="stencil" clipping="oblique" disable-shadows size="4 4"'],
   ['5-shadows', 'alpha="0.4" masking="stencil" clipping="oblique" size="4 4"'],
 ];
 

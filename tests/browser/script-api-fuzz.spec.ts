@@ -8,8 +8,9 @@ import { countPixels, isWarm, mountElement, openBlankPage, readPixels } from './
 // reaches a mirror's matrices or the camera's; the frame is never blank; GL reports no error.
 
 const PROPERTIES = [
-  'plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel', 'masking', 'recursion', 'shadows', 'shadowMapSize',
-  'paused', 'time', 'cameraOrbit', 'cameraTarget', 'cameraControls', 'preset', 'alt',
+  'plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel', 'masking', 'recursion', 'disableShadows', 'shadowMapSize',
+  'paused', 'time', 'cameraOrbit', 'cameraTarget', 'cameraControls', 'disableZoom', 'autoRotate', 'minCameraOrbit',
+  'maxCameraOrbit', 'interpolationDecay', 'preset', 'alt',
 ];
 const OPTIONS = ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel', 'color'];
 const OPERATIONS = 240;
@@ -113,7 +114,7 @@ test('random addMirror / set options and property values from script', async ({ 
       check(operations.length);
       // Back to a known scene: no script mirrors, every property at its default, the floor opaque.
       for (const m of [...el.mirrors]) el.removeMirror(m);
-      for (const name of ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel', 'masking', 'recursion', 'shadows', 'shadowMapSize', 'time', 'cameraOrbit', 'cameraTarget', 'cameraControls', 'preset', 'alt']) {
+      for (const name of ['plane', 'size', 'alpha', 'clipping', 'up', 'center', 'fresnel', 'masking', 'recursion', 'disableShadows', 'shadowMapSize', 'time', 'cameraOrbit', 'cameraTarget', 'cameraControls', 'disableZoom', 'autoRotate', 'minCameraOrbit', 'maxCameraOrbit', 'interpolationDecay', 'preset', 'alt']) {
         (el as unknown as Record<string, unknown>)[name] = null;
       }
       el.paused = true;

@@ -68,7 +68,7 @@ test.describe('script API', () => {
     expect(countPixels(await readPixels(page), isWarm), "the teapot's gold").toBeGreaterThan(100);
   });
 
-  test('9: boolean properties follow the attribute text; alt = null restores the default label', async ({ page }) => {
+  test('9: boolean properties take true / false only; alt = null restores the default label', async ({ page }) => {
     await mountElement(page, 'paused alt="A custom label"');
     const result = await page.evaluate(async () => {
       const el = document.querySelector('planar-mirror')!;
@@ -76,12 +76,12 @@ test.describe('script API', () => {
       el.addEventListener('error', (e) => errors.push((e as unknown as CustomEvent).detail.attribute));
       console.warn = () => {};
       const any = el as unknown as Record<string, unknown>;
-      // [property, value given, name of the reading]; shadows = 1 and paused = 'sometimes' are
-      // neither a boolean nor attribute text: refused, the value kept.
+      // [property, value given, name of the reading]; disableShadows = 1 and paused = 'false'
+      // are not booleans: refused (a string is never read as truthy or falsy), the value kept.
       const steps: [string, unknown, string][] = [
-        ['shadows', 'off', 'shadowsOff'], ['shadows', 'on', 'shadowsOn'], ['paused', 'false', 'pausedFalse'],
-        ['paused', '', 'pausedEmpty'], ['fresnel', 'true', 'fresnelTrue'], ['cameraControls', 'off', 'controlsOff'],
-        ['shadows', 1, 'shadowsAfterNumber'], ['paused', 'sometimes', 'pausedAfterBadWord'],
+        ['disableShadows', true, 'shadowsOff'], ['disableShadows', false, 'shadowsOn'], ['paused', false, 'pausedFalse'],
+        ['paused', true, 'pausedTrue'], ['fresnel', true, 'fresnelTrue'], ['cameraControls', null, 'controlsNull'],
+        ['disableShadows', 1, 'shadowsAfterNumber'], ['paused', 'false', 'pausedAfterText'],
       ];
       const out: Record<string, unknown> = {};
       for (const [name, value, reading] of steps) {
@@ -96,17 +96,17 @@ test.describe('script API', () => {
       return out;
     });
     expect(result).toEqual({
-      shadowsOff: false,
-      shadowsOn: true,
+      shadowsOff: true,
+      shadowsOn: false,
       pausedFalse: false,
-      pausedEmpty: true,
+      pausedTrue: true,
       fresnelTrue: true,
-      controlsOff: false,
-      shadowsAfterNumber: true,
-      pausedAfterBadWord: true,
+      controlsNull: false,
+      shadowsAfterNumber: false,
+      pausedAfterText: true,
       alt: 'A 3D scene with a mirror',
       label: 'A 3D scene with a mirror',
-      errors: ['shadows', 'paused'],
+      errors: ['disable-shadows', 'paused'],
     });
   });
 

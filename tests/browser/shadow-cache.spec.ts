@@ -15,11 +15,14 @@ interface Frame {
  * Sets attributes on element `index` and renders it at once, in one task, so that no animation
  * frame (of this element or another) runs in between; returns its stats and image.
  */
-async function frame(page: Page, index = 0, attributes: Record<string, string> = {}): Promise<Frame> {
+async function frame(page: Page, index = 0, attributes: Record<string, string | null> = {}): Promise<Frame> {
   return page.evaluate(
     ([index, attributes]) => {
       const element = document.querySelectorAll('planar-mirror')[index]!;
-      for (const [name, value] of Object.entries(attributes)) element.setAttribute(name, value);
+      for (const [name, value] of Object.entries(attributes)) {
+        if (value === null) element.removeAttribute(name);
+        else element.setAttribute(name, value);
+      }
       const image = element.toDataURL();
       const stats = element.stats!;
       return { shadowPasses: stats.shadowPasses, drawCalls: stats.drawCalls, image };
@@ -45,9 +48,9 @@ test('a paused scene keeps its shadow map while the camera moves, and redraws it
   expect((await frame(page, 0, { time: '2' })).shadowPasses).toBe(1);
   expect((await frame(page, 0)).shadowPasses).toBe(0);
   expect((await frame(page, 0, { 'shadow-map-size': '512' })).shadowPasses).toBe(1);
-  expect((await frame(page, 0, { shadows: 'off' })).shadowPasses).toBe(0);
+  expect((await frame(page, 0, { 'disable-shadows': '' })).shadowPasses).toBe(0);
   // Back on, nothing moved, and nobody drew into the map since: still good.
-  expect((await frame(page, 0, { shadows: 'on' })).shadowPasses).toBe(0);
+  expect((await frame(page, 0, { 'disable-shadows': null })).shadowPasses).toBe(0);
   expect(problems).toEqual([]);
 });
 

@@ -32,7 +32,7 @@ test.describe('the planar reflector, stage by stage', () => {
     const projector = new ScreenProjector(ORBIT);
     // The mirror image of the teapot's centre (R flips y about the floor y = 0).
     const [x, y] = projector.project([0, -TEAPOT_Y, 0]);
-    await mountElement(page, `paused time="1" alpha="0" shadows="off" camera-orbit="${ORBIT.join(' ')}"`);
+    await mountElement(page, `paused time="1" alpha="0" disable-shadows camera-orbit="${ORBIT.join(' ')}"`);
     const perfect = await readPixels(page);
     expect(isWarm(pixelAt(perfect, x, y)), `pixel ${pixelAt(perfect, x, y)} at the image`).toBe(true);
     await setAttributes(page, { alpha: '1' });
@@ -43,7 +43,7 @@ test.describe('the planar reflector, stage by stage', () => {
   test('stage 2: alpha blends the floor over the reflection in proportion', async ({ page }) => {
     const projector = new ScreenProjector(ORBIT);
     const [x, y] = projector.project([0, -TEAPOT_Y, 0]);
-    await mountElement(page, `paused time="1" alpha="0" shadows="off" camera-orbit="${ORBIT.join(' ')}"`);
+    await mountElement(page, `paused time="1" alpha="0" disable-shadows camera-orbit="${ORBIT.join(' ')}"`);
     const reflection = pixelAt(await readPixels(page), x, y);
     await setAttributes(page, { alpha: '1' });
     const floor = pixelAt(await readPixels(page), x, y);
@@ -59,7 +59,7 @@ test.describe('the planar reflector, stage by stage', () => {
     const orbit: [number, number, number] = [30, 12, 9];
     const projector = new ScreenProjector(orbit);
     const corners = [[-1.5, 0, 1.5], [1.5, 0, 1.5], [1.5, 0, -1.5], [-1.5, 0, -1.5]] as const;
-    const attributes = `paused time="1" size="3 3" shadows="off" camera-orbit="${orbit.join(' ')}"`;
+    const attributes = `paused time="1" size="3 3" disable-shadows camera-orbit="${orbit.join(' ')}"`;
     await mountElement(page, `${attributes} alpha="1"`);
     const realOnly = await readPixels(page);
     const outsideMirrorAndTeapot = (x: number, y: number): boolean =>
@@ -74,7 +74,7 @@ test.describe('the planar reflector, stage by stage', () => {
   });
 
   test('stage 4: an object behind the mirror shows in it only without clipping', async ({ page }) => {
-    await mountElement(page, `paused preset="none" alpha="0" shadows="off" camera-orbit="30 40 9"`);
+    await mountElement(page, `paused preset="none" alpha="0" disable-shadows camera-orbit="30 40 9"`);
     // A red box entirely below the floor: its mirror image floats above the floor, in view.
     await addShape(page, 'Box', { position: [0, -1.2, 0], color: '#ff0000' });
     const counts: Record<string, number> = {};
@@ -89,7 +89,7 @@ test.describe('the planar reflector, stage by stage', () => {
 
   test('stage 4: clipping keeps everything in front of the mirror', async ({ page }) => {
     // The same box above the floor must be reflected in every mode.
-    await mountElement(page, `paused preset="none" alpha="0" shadows="off" camera-orbit="30 40 9"`);
+    await mountElement(page, `paused preset="none" alpha="0" disable-shadows camera-orbit="30 40 9"`);
     await addShape(page, 'Box', { position: [0, 1.2, 0], color: '#ff0000' });
     const counts: number[] = [];
     for (const clipping of ['none', 'oblique', 'discard']) {
@@ -108,9 +108,9 @@ test.describe('the planar reflector, stage by stage', () => {
     const shadowPoint: [number, number, number] = [(-3 * TEAPOT_Y) / 8, 0, (-4 * TEAPOT_Y) / 8];
     const [x, y] = projector.project(shadowPoint);
     const litPoint = projector.project([-3, 0, 1]);
-    await mountElement(page, `paused time="1" alpha="1" shadows="off" camera-orbit="${orbit.join(' ')}"`);
+    await mountElement(page, `paused time="1" alpha="1" disable-shadows camera-orbit="${orbit.join(' ')}"`);
     const off = await readPixels(page);
-    await setAttributes(page, { shadows: null });
+    await setAttributes(page, { 'disable-shadows': null });
     const on = await readPixels(page);
     expect(luminance(pixelAt(off, x, y)) - luminance(pixelAt(on, x, y)), 'darkening in the shadow').toBeGreaterThan(25);
     expect(Math.abs(luminance(pixelAt(off, ...litPoint)) - luminance(pixelAt(on, ...litPoint))), 'lit floor unchanged').toBeLessThan(3);

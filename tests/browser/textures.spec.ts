@@ -9,7 +9,7 @@ const TARGET: [number, number, number] = [0, 0.5, 0];
 
 /** A 2 x 2 wall at z = -1 facing the camera, its bottom edge 0.5 above the floor mirror, showing a 64² canvas: red left, blue right, a green band on top. */
 async function texturedWall(page: Page): Promise<void> {
-  await mountElement(page, `background="#202020" paused preset="none" alpha="0" shadows="off" camera-orbit="${ORBIT.join(' ')}" camera-target="${TARGET.join(' ')}"`);
+  await mountElement(page, `background="#202020" paused preset="none" alpha="0" disable-shadows camera-orbit="${ORBIT.join(' ')}" camera-target="${TARGET.join(' ')}"`);
   await page.evaluate(async () => {
     const canvas = document.createElement('canvas');
     canvas.width = canvas.height = 64;
@@ -57,7 +57,7 @@ test('a texture with an asymmetric pattern shows on the object, and mirrored in 
 
 test("an object's texture is freed with it; loadTexture and map refuse bad input with errors that name it", async ({ page }) => {
   const problems = await openBlankPage(page);
-  await mountElement(page, 'paused preset="none" shadows="off"');
+  await mountElement(page, 'paused preset="none" disable-shadows');
   // The dev server answers unknown paths with its index page: a real 404 for this one.
   await page.route('**/textures/missing.png', (route) => route.fulfill({ status: 404, body: 'not found' }));
   const result = await page.evaluate(async () => {
@@ -113,7 +113,7 @@ test("an object's texture is freed with it; loadTexture and map refuse bad input
 
 test("alphaMode 'mask' cuts holes where the map's alpha is below the cutoff, in the reflection too; 'blend' sees through, far to near", async ({ page }) => {
   const problems = await openBlankPage(page);
-  await mountElement(page, `background="#4080c0" paused preset="none" alpha="0" shadows="off" camera-orbit="${ORBIT.join(' ')}" camera-target="${TARGET.join(' ')}"`);
+  await mountElement(page, `background="#4080c0" paused preset="none" alpha="0" disable-shadows camera-orbit="${ORBIT.join(' ')}" camera-target="${TARGET.join(' ')}"`);
   const projector = new ScreenProjector(ORBIT, TARGET);
   const colours = await page.evaluate(async () => {
     // Left half transparent, right half opaque white.
@@ -194,7 +194,7 @@ test("alphaMode 'mask' cuts holes where the map's alpha is below the cutoff, in 
 
 test('vertex colours multiply the base colour, in the main view and the reflection', async ({ page }) => {
   const problems = await openBlankPage(page);
-  await mountElement(page, `background="#202020" paused preset="none" alpha="0" shadows="off" camera-orbit="${ORBIT.join(' ')}" camera-target="${TARGET.join(' ')}"`);
+  await mountElement(page, `background="#202020" paused preset="none" alpha="0" disable-shadows camera-orbit="${ORBIT.join(' ')}" camera-target="${TARGET.join(' ')}"`);
   await page.evaluate(() => {
     const { Mesh } = window.planarMirror;
     // A 2 x 2 wall at z = -1, y 0.5..2.5, facing +z: red corners on the left, green on the right.

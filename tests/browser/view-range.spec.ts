@@ -36,7 +36,7 @@ test.describe('view depth range', () => {
   test('camera-orbit="30 25 150": the teapot and the floor are drawn', async ({ page }) => {
     const orbit: [number, number, number] = [30, 25, 150];
     const projector = new ScreenProjector(orbit);
-    await mountElement(page, `background="#202020" paused time="1.5" shadows="off" camera-orbit="${orbit.join(' ')}"`);
+    await mountElement(page, `background="#202020" paused time="1.5" disable-shadows camera-orbit="${orbit.join(' ')}"`);
     const pixels = await readPixels(page);
     const onFloor = countPixels(pixels, drawn, (x, y) => projector.insidePolygon(FLOOR, x, y));
     const floorArea = countPixels(pixels, () => true, (x, y) => projector.insidePolygon(FLOOR, x, y));
@@ -48,7 +48,7 @@ test.describe('view depth range', () => {
   });
 
   test('camera-orbit="30 25 1.5": close up, the teapot fills the view and nothing is cut away', async ({ page }) => {
-    await mountElement(page, 'background="#202020" paused time="1.5" shadows="off" camera-orbit="30 25 1.5"');
+    await mountElement(page, 'background="#202020" paused time="1.5" disable-shadows camera-orbit="30 25 1.5"');
     const pixels = await readPixels(page);
     // The eye is about 0.1 units off the body: a near plane past that opens a hole in it (the
     // fixed near plane, 0.1, showed the floor and the background through half of the view).
@@ -59,7 +59,7 @@ test.describe('view depth range', () => {
   });
 
   test('zooming out with 20 wheel notches (camera-controls) keeps the scene drawn', async ({ page }) => {
-    await mountElement(page, 'background="#202020" paused time="1.5" shadows="off" camera-controls');
+    await mountElement(page, 'background="#202020" paused time="1.5" disable-shadows camera-controls');
     await page.mouse.move(WIDTH / 2, HEIGHT / 2);
     for (let i = 0; i < 20; i++) await page.mouse.wheel(0, 100);
     const distance = await page.evaluate(() => document.querySelector('planar-mirror')!.cameraOrbit[2]);
@@ -81,7 +81,7 @@ test.describe('view depth range', () => {
     const projector = new ScreenProjector(orbit, target);
     await mountElement(
       page,
-      `paused time="1.5" shadows="off" plane="0 0 1 80" size="60 40" center="0 1 -80" up="0 1 0" alpha="0" camera-orbit="${orbit.join(' ')}" camera-target="${target.join(' ')}"`,
+      `paused time="1.5" disable-shadows plane="0 0 1 80" size="60 40" center="0 1 -80" up="0 1 0" alpha="0" camera-orbit="${orbit.join(' ')}" camera-target="${target.join(' ')}"`,
     );
     await addShape(page, 'Sphere', { radius: 5, position: [0, 1, 0], color: '#ff0000' });
     const pixels = await readPixels(page);
@@ -94,7 +94,7 @@ test.describe('view depth range', () => {
   });
 
   test('huge mirrors: 1e4 is drawn right; 1e6 and 1e9 are refused with a warning, the frame kept right', async ({ page }) => {
-    await mountElement(page, 'background="#202020" paused time="1.5" shadows="off"');
+    await mountElement(page, 'background="#202020" paused time="1.5" disable-shadows');
     const small = countPixels(await readPixels(page), isWarm);
     const result = await page.evaluate(() => {
       const element = document.querySelector('planar-mirror')!;

@@ -9,17 +9,17 @@ import { PlanarMirrorError } from '../../src/errors';
 
 describe('propertyText', () => {
   it('null and undefined restore the default (null), whatever the property', () => {
-    for (const name of ['plane', 'size', 'up', 'center', 'camera-orbit', 'camera-target', 'alpha', 'time', 'shadows', 'paused', 'alt', 'preset']) {
+    for (const name of ['plane', 'size', 'up', 'center', 'camera-orbit', 'camera-target', 'alpha', 'time', 'disable-shadows', 'paused', 'alt', 'preset']) {
       expect(propertyText(name, null)).toBeNull();
       expect(propertyText(name, undefined)).toBeNull();
     }
   });
-  it('switches: booleans, or text read as the attribute reads it', () => {
-    expect(propertyText('shadows', false)).toBe('off');
-    expect(propertyText('shadows', true)).toBe('on');
-    expect(propertyText('shadows', 'off')).toBe('off');
-    expect(propertyText('paused', 'false')).toBe('false');
-    expect(() => propertyText('paused', 1)).toThrow(/paused must be true, false or on\/off, got 1/);
+  it('booleans: true is the attribute present (""), false absent (null); text and numbers are refused', () => {
+    expect(propertyText('disable-shadows', false)).toBeNull();
+    expect(propertyText('disable-shadows', true)).toBe('');
+    expect(() => propertyText('disable-shadows', 'off')).toThrow(/disable-shadows must be true or false, got "off"/);
+    expect(() => propertyText('paused', 'false')).toThrow(/paused must be true or false, got "false"/);
+    expect(() => propertyText('paused', 1)).toThrow(/paused must be true or false, got 1/);
     expect(() => propertyText('paused', {})).toThrow(PlanarMirrorError);
   });
   it('lists: array-likes of numbers, or text; a huge length is refused by its length alone', () => {

@@ -1,0 +1,201 @@
+import { MAX_CAMERA_DISTANCE, MAX_MIRROR_SIZE } from '../limits.js';
+import type { AttributeDoc } from './attribute-spec.js';
+
+// The prose of every attribute of the table (attribute-table.ts), by name: its property's type
+// as TypeScript text, a one-line summary and the whole meaning. Kept apart from the rows so
+// the element's bundle does not carry the documentation; custom-elements.json, the README's
+// table, the framework types and the playground's hints are made from it, and a unit test
+// checks that every row has its prose.
+
+export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.freeze({
+  'plane': {
+    type: '[number, number, number, number] | null',
+    summary: 'a b c d: a·x + b·y + c·z + d = 0, normal to the reflecting side; none: no floor mirror',
+    doc: "the mirror's plane `a b c d` (`ax + by + cz + d = 0`, normal towards the reflecting side; commas or spaces). On `<planar-mirror>` also `none`: the stage has no mirror of its own (only its `<mirror-surface>` children and script mirrors; the teapot preset then stands on an opaque floor, and `element.plane` reads `null`)",
+  },
+  'size': {
+    type: '[number, number]',
+    summary: 'width height of the mirror quad',
+    doc: `the mirror's width and height, centred on \`center\`; each above 0 and at most ${MAX_MIRROR_SIZE} (\`MAX_MIRROR_SIZE\`: larger quads break in float32 on the GPU, so they are refused with a warning)`,
+  },
+  'alpha': {
+    type: 'number',
+    summary: 'surface opacity: 0 perfect mirror, 1 opaque',
+    doc: "opacity of the mirror's surface over its reflection, 0..1: 0 a perfect mirror, 1 opaque",
+  },
+  'clipping': {
+    type: "'oblique' | 'discard' | 'none'",
+    summary: 'keeping what is behind the mirror out of it',
+    doc: "`oblique` (Lengyel's near plane), `discard` (fragments behind the plane dropped in the shader: exact, slower), `none` (shows the artefact)",
+  },
+  'up': {
+    type: '[number, number, number] | null',
+    summary: 'the quad’s up edge (empty: +Y, or −Z for floors)',
+    doc: "the mirror quad's up direction `x y z`; unset: world +Y (world −Z for floors and ceilings)",
+  },
+  'center': {
+    type: '[number, number, number] | null',
+    summary: 'x y z the quad is centred on, projected onto the plane (empty: nearest the origin)',
+    doc: 'the point `x y z` the mirror quad is centred on, projected onto the plane (so a point slightly off it works); e.g. `plane="1 0 0 4" size="8 4" center="-4 2 0"` is a wall standing on the floor. Unset: the plane\'s point nearest the origin',
+  },
+  'fresnel': {
+    type: 'boolean',
+    summary: 'more opaque towards grazing angles',
+    doc: "a boolean attribute: present, the surface's opacity rises towards grazing angles",
+  },
+  'roughness': {
+    type: 'number',
+    summary: 'a polished, not perfect, mirror: 0 sharp .. 1 very blurred',
+    doc: 'how rough the mirror is, 0..1: 0 a perfect mirror; above 0 the reflection is blurred, sharp where an object touches the mirror and softer the farther it is from it (a cone of rough reflections, see "Glossy mirrors")',
+  },
+  'shape': {
+    type: "'rectangle' | 'ellipse' | 'polygon'",
+    summary: 'the outline: the size rectangle, its inscribed ellipse, or the points polygon',
+    doc: "the mirror's outline: `rectangle` (`size`), `ellipse` (inscribed in `size`; its segments, 16 to 4096, follow its size on screen so the edge stays within a quarter pixel) or `polygon` (`points`)",
+  },
+  'points': {
+    type: '[number, number][] | null',
+    summary: 'polygon corners x y, x y, … in the mirror’s frame',
+    doc: "the polygon's corners `x y, x y, …` (3 to 1024) in the mirror's own frame: x along its right edge, y along `up`, from its centre; either winding, not crossing itself (concave outlines such as an arch are triangulated by ear clipping). Used with `shape=\"polygon\"`; unset: the `size` rectangle",
+  },
+  'masking': {
+    type: "'stencil' | 'none'",
+    summary: 'stencil keeps reflections inside their mirror',
+    doc: '`stencil` or `none` (the reflection leaks outside the mirror, as in the method\'s stage 2)',
+  },
+  'recursion': {
+    type: 'number',
+    summary: 'mirrors seen in mirrors, levels deep',
+    doc: 'bounces drawn; 2 or more shows mirrors inside mirrors (stencil counting); a mirror seen past the last bounce is a plain panel of its colour. Clamped, with a warning, to 8: the 8-bit stencil could count to 255, but each level redraws the scene once per visible mirror',
+  },
+  'disable-shadows': {
+    type: 'boolean',
+    summary: 'no shadow mapping',
+    doc: 'a boolean attribute: present, shadow mapping is off (no shadow pass). It replaces `shadows="off"`, which still works with a warning',
+  },
+  'shadow-map-size': {
+    type: 'number',
+    summary: 'shadow map texels per side',
+    doc: "the shadow map's width and height in texels, a power of two from 128 to 4096",
+  },
+  'preset': {
+    type: "'teapot' | 'none'",
+    summary: 'the built-in teapot, or an empty stage',
+    doc: 'the built-in scene, or `none` for an empty stage the page fills',
+  },
+  'src': {
+    type: 'string | null',
+    summary: 'a glTF model instead of the preset',
+    doc: "the URL of a glTF 2.0 model (`.glb`, or `.gltf` with its files beside it) shown instead of the preset: it stands on the floor mirror (its lowest point on the plane), centred; unless the page set them, `camera-orbit`'s distance and `camera-target` frame it with its reflection, and the mirror's `size` becomes three times its footprint. Changing it swaps the model (the old load is aborted, as it is when the element leaves the page); removing it brings the preset back; `element.model` is the loaded model. A file that fails fires `error` (type `model`, with `url`) and keeps what was shown",
+  },
+  'background': {
+    type: 'string',
+    summary: 'transparent (the page shows through), environment, or a CSS colour',
+    doc: '`transparent` (the page shows through, also through a mirror\'s blended surface: the canvas holds premultiplied alpha), `environment` (the studio drawn behind everything, in the main view and in every reflection; not with `masking="none"`) or any CSS colour (`#f4f1ea`, `rgb(0 0 0 / 50%)`, `oklch(…)`). Transparent is the default because it suits a light page and a dark one alike: the page\'s own colour is the scene\'s',
+  },
+  'exposure': {
+    type: 'number',
+    summary: 'scales the light before tone mapping',
+    doc: 'scales the light before tone mapping (Khronos PBR Neutral), 0..100',
+  },
+  'environment-intensity': {
+    type: 'number',
+    summary: 'the studio’s light and reflections',
+    doc: 'scales the image-based light of the built-in neutral studio (diffuse light and reflections), 0..100',
+  },
+  'environment-image': {
+    type: 'string | null',
+    summary: 'an equirectangular .hdr, PNG or JPEG as the light (empty: the built-in studio)',
+    doc: 'the URL of an equirectangular image lighting the scene instead of the studio: Radiance `.hdr` (RGBE), PNG or JPEG, at most 4096 x 2048; one light per page (the last element to set one wins); a failed load fires `error` (type `environment`) and keeps the light before',
+  },
+  'sun-intensity': {
+    type: 'number',
+    summary: 'the sun, which casts the shadows',
+    doc: "the sun's irradiance, 0..1000; a white matte surface facing it shows intensity / π of its colour from the sun",
+  },
+  'sun-color': {
+    type: 'string',
+    summary: 'any CSS colour',
+    doc: "the sun's colour, any CSS colour (alpha ignored)",
+  },
+  'sun-direction': {
+    type: '[number, number, number]',
+    summary: 'x y z towards the sun',
+    doc: 'the direction `x y z` towards the sun (not zero); it casts the shadow map. The property reads the unit vector',
+  },
+  'shadow-intensity': {
+    type: 'number',
+    summary: '0 no shadows .. 1 full',
+    doc: "how dark the sun's shadows are, 0 (none) to 1",
+  },
+  'paused': {
+    type: 'boolean',
+    summary: 'stop the clock',
+    doc: 'a boolean attribute: present, the animation clock stands still',
+  },
+  'time': {
+    type: 'number',
+    summary: 'the clock in seconds (runs on unless paused)',
+    doc: 'the animation clock in seconds (with `paused`: an exact, repeatable frame)',
+  },
+  'camera-orbit': {
+    type: '[number, number, number]',
+    summary: 'azimuth° elevation° distance',
+    doc: `azimuth (degrees from +Z about +Y), elevation (degrees, −89..89), distance (above 0, at most ${MAX_CAMERA_DISTANCE}; the controls zoom out as far). Near and far planes follow the scene, its mirrors and their images. A change is shown at once; the controls' moves are eased (\`interpolation-decay\`)`,
+  },
+  'camera-target': {
+    type: '[number, number, number]',
+    summary: 'x y z the camera looks at',
+    doc: 'the point `x y z` the camera orbits and looks at',
+  },
+  'camera-controls': {
+    type: 'boolean',
+    summary: 'drag, wheel, pinch, arrow keys, +/-',
+    doc: 'a boolean attribute: orbit with mouse, touch and keyboard (see below). Without it the element takes no pointer, touch or wheel input: the page scrolls over it',
+  },
+  'disable-zoom': {
+    type: 'boolean',
+    summary: 'the wheel and pinch scroll the page instead of zooming',
+    doc: 'a boolean attribute: with `camera-controls`, the wheel, pinch and `+`/`-` do not zoom (the wheel scrolls the page)',
+  },
+  'min-camera-orbit': {
+    type: 'string',
+    summary: 'the least azimuth° elevation° distance the controls reach',
+    doc: 'the least azimuth, elevation and distance the controls reach, each a number or `auto` (azimuth: unlimited, elevation: −89, distance: 0.5)',
+  },
+  'max-camera-orbit': {
+    type: 'string',
+    summary: 'the greatest azimuth° elevation° distance the controls reach',
+    doc: `the greatest azimuth, elevation and distance the controls reach, each a number or \`auto\` (azimuth: unlimited, elevation: 89, distance: ${MAX_CAMERA_DISTANCE})`,
+  },
+  'interpolation-decay': {
+    type: 'number',
+    summary: 'how slowly the camera eases to where the controls moved it (ms)',
+    doc: 'how the camera eases towards where the controls (or `auto-rotate`) moved it: the time in milliseconds, 0..10000, in which about 63% of the way is covered; 0 jumps. With `prefers-reduced-motion: reduce` it always jumps',
+  },
+  'auto-rotate': {
+    type: 'boolean',
+    summary: 'turn the camera slowly about the target',
+    doc: 'a boolean attribute: the camera turns about the target at 30° a second while nobody drags it; not with `prefers-reduced-motion: reduce`',
+  },
+  'loading': {
+    type: "'auto' | 'lazy' | 'eager'",
+    summary: 'lazy: nothing is made or fetched until the element nears the viewport',
+    doc: '`auto` and `eager` start at once; `lazy` makes no WebGL context and fetches no `src` or `environment-image` until the element comes within 200 px of the viewport',
+  },
+  'poster': {
+    type: 'string | null',
+    summary: 'an image shown until the first frame',
+    doc: 'the URL of an image shown in the element\'s box until its first frame is drawn (the `poster` slot takes any content instead)',
+  },
+  'reveal': {
+    type: "'auto' | 'manual'",
+    summary: 'manual: the poster stays until dismissPoster()',
+    doc: '`auto`: the poster gives way to the first frame (with `src`, the first that shows the model); `manual`: it stays until `element.dismissPoster()`',
+  },
+  'alt': {
+    type: 'string',
+    summary: 'text alternative for assistive technology',
+    doc: 'the text alternative of the image (its accessible name; the controls\' instructions are its description)',
+  },
+});

@@ -1,0 +1,215 @@
+import { PlanarMirrorError } from '../errors.js';
+import type { FrameStats } from '../gl/gl-device.js';
+import { SharedContext, type SharedContextUser } from '../gl/shared-context.js';
+import { WebGLUnavailableError } from '../gl/webgl-unavailable-error.js';
+import { Renderer } from '../render/renderer.js';
+import type { Scene } from '../scene/scene.js';
+import type { FrameGuard } from './frame-guard.js';
+import { messageOf, reportError } from './report-error.js';
+
+/** What `PlanarMirrorElement.debug()` reports about the shared context (tests, diagnostics). */
+export interface PlanarMirrorDebugInfo {
+  /** The WebGL2 context every element draws with. */
+  gl: WebGL2RenderingContext;
+  /** GPU objects created and deleted on it since it was made (or last restored). */
+  created: number;
+  deleted: number;
+  live: number;
+  /** Geometries on the GPU (each shared by every object that draws it). */
+  meshes: number;
+  /** Elements drawing with it now. */
+  elements: number;
+  /** Objects shared by every element on it: programs, the environment maps and shadow maps (one per size in use). */
+  sharedObjects: number;
+}
+
+/** {@link PlanarMirrorDebugInfo} now, or null before the first element connected (or without WebGL2). */
+export function debugInfo(): PlanarMirrorDebugInfo | null {
+  const shared = SharedContext.peek();
+  if (!shared) return null;
+  const resources = shared.device.resources;
+  return {
+    gl: shared.device.gl,
+    created: resources.created,
+    deleted: resources.deleted,
+    live: resources.live,
+    meshes: shared.meshCount,
+    elements: ElementView.live,
+    sharedObjects: shared.sharedObjectCount,
+  };
+}
+
+const CONTEXT_LOST_MESSAGE = 'the WebGL context was lost; waiting for it to be restored';
+
+/** What the view tells its element. */
+export interface ElementViewEvents {
+  /** A renderer was made (first start, a restored context): environment maps are to be given again. */
+  renewed(): void;
+  /** The context came back and the renderer is rebuilt: draw again. */
+  restored(): void;
+  /** WebGL2 is missing: the element shows its fallback. */
+  failed(): void;
+  /** The context was lost: stop asking for frames. */
+  lost(): void;
+}
+
+/**
+ * The element's share of the page's one WebGL context: its renderer on the shared context, its
+ * own canvas the frames are copied into, and the context's loss and restoration. No GL call of
+ * the element's is made anywhere else.
+ */
+export class ElementView implements SharedContextUser {
+  /** Views drawing with the shared context now (PlanarMirrorElement.debug()). */
+  static live = 0;
+  renderer: Renderer | null = null;
+  /** WebGL2 is missing: the element shows its slot. */
+  unavailable = false;
+  readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, shadowPasses: 0 };
+  private canvas: HTMLCanvasElement | null = null;
+  /** The element's canvas shows frames drawn on the page's shared WebGL context. */
+  private output: CanvasRenderingContext2D | null = null;
+  private shared: SharedContext | null = null;
+  /** A frame is being drawn (a scene object's draw() may remove the element meanwhile). */
+  private drawing = false;
+
+  constructor(
+    private readonly host: HTMLElement,
+    private readonly scene: Scene,
+    private readonly events: ElementViewEvents,
+  ) {}
+
+  /** The element rendered its canvas. */
+  attach(canvas: HTMLCanvasElement | null): void {
+    this.canvas = canvas;
+  }
+
+  /** Whether there is a canvas and no context yet (a start would make one). */
+  get startable(): boolean {
+    return this.canvas !== null && this.shared === null && !this.unavailable;
+  }
+
+  /** Joins the shared context and makes the renderer; false when that failed (reported). */
+  start(): boolean {
+    if (!this.canvas) return false;
+    try {
+      const shared = SharedContext.acquire();
+      this.output ??= this.canvas.getContext('2d');
+      if (!this.output) throw new PlanarMirrorError('the canvas has no 2D context to show frames in');
+      this.shared = shared;
+      shared.add(this);
+      ElementView.live++;
+      if (shared.lost) {
+        // Lost before this element came: it is told now, and drawn if the context comes back.
+        reportError(this.host, { type: 'context-lost', message: CONTEXT_LOST_MESSAGE });
+      } else {
+        this.renderer = new Renderer(shared.device.gl, this.scene);
+        this.events.renewed();
+      }
+    } catch (error) {
+      this.unavailable = error instanceof WebGLUnavailableError;
+      reportError(this.host, { type: this.unavailable ? 'webgl-unavailable' : 'render', message: messageOf(error) });
+      if (this.unavailable) this.events.failed();
+      return false;
+    }
+    return true;
+  }
+
+  /** Frees every GPU resource of the element (it may be connected again). */
+  stop(): void {
+    // The shared context stays (other elements, a reconnect); what this element made on it
+    // goes, at once or, when a draw() removed the element mid-frame, as that frame ends.
+    if (this.renderer) {
+      if (!this.drawing) this.renderer.dispose();
+      this.renderer = null;
+    }
+    if (this.shared) {
+      if (!this.drawing) this.shared.remove(this);
+      this.shared = null;
+      ElementView.live--;
+    }
+  }
+
+  /** The shared context, while the element may draw on it (not lost). */
+  get context(): SharedContext | null {
+    return this.shared && !this.shared.lost && this.renderer && this.canvas && this.output ? this.shared : null;
+  }
+
+  /** Sizes the canvas and the renderer's view to the drawing buffer (the frame loop: no allocation). */
+  resize(width: number, height: number): void {
+    const canvas = this.canvas!;
+    if (canvas.width !== width) canvas.width = width;
+    if (canvas.height !== height) canvas.height = height;
+    this.shared!.reserve(width, height);
+    this.renderer!.setSize(width, height);
+  }
+
+  /**
+   * Advances the scene to `time` and draws the frame, each step guarded (a scene object that
+   * throws is reported); true when a frame was drawn and copied into the canvas.
+   */
+  render(guard: FrameGuard, time: number): boolean {
+    const renderer = this.renderer!;
+    const shared = this.shared!;
+    guard.update(this.scene, time);
+    // An update() may have removed the element: stop() freed the renderer, draw nothing on it.
+    if (this.renderer !== renderer) return false;
+    this.drawing = true;
+    const drawn = guard.render(renderer);
+    this.drawing = false;
+    if (this.renderer !== renderer) {
+      // A draw() removed the element; stop() left the frame's GPU objects to be freed here.
+      renderer.dispose();
+      if (this.shared !== shared) shared.remove(this);
+      return false;
+    }
+    if (!drawn) return false;
+    copyStats(this.stats, renderer.stats);
+    const canvas = this.canvas!;
+    const output = this.output!;
+    // The frame lies in the shared canvas's bottom-left corner (GL's origin); 'copy' replaces
+    // the previous frame, alpha included.
+    output.globalCompositeOperation = 'copy';
+    output.drawImage(shared.canvas, 0, shared.canvas.height - canvas.height, canvas.width, canvas.height, 0, 0, canvas.width, canvas.height);
+    return true;
+  }
+
+  /** Draws nothing more: the frame shown stays. */
+  toDataURL(type: string): string {
+    return this.canvas?.toDataURL(type) ?? '';
+  }
+
+  /**
+   * The shared context was lost (called by {@link SharedContext}); the last frame stays shown.
+   * GPU objects are gone with the context; the renderer forgets them (deleting on a lost
+   * context does nothing) and a new one is made on restore.
+   */
+  contextLost(): void {
+    this.events.lost();
+    this.renderer?.dispose();
+    this.renderer = null;
+    reportError(this.host, { type: 'context-lost', message: CONTEXT_LOST_MESSAGE });
+  }
+
+  /** The shared context is back with a new device (called by {@link SharedContext}). */
+  contextRestored(): void {
+    if (!this.shared || this.renderer) return;
+    try {
+      this.renderer = new Renderer(this.shared.device.gl, this.scene);
+      this.events.renewed();
+    } catch (error) {
+      reportError(this.host, { type: 'render', message: messageOf(error) });
+      return;
+    }
+    this.host.dispatchEvent(new Event('context-restored'));
+    this.events.restored();
+  }
+}
+
+function copyStats(out: FrameStats, from: Readonly<FrameStats>): void {
+  out.drawCalls = from.drawCalls;
+  out.triangles = from.triangles;
+  out.reflectionPasses = from.reflectionPasses;
+  out.mirrorsCulled = from.mirrorsCulled;
+  out.objectsCulled = from.objectsCulled;
+  out.shadowPasses = from.shadowPasses;
+}
