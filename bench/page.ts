@@ -12,7 +12,7 @@ interface Result {
   times: number[];
   drawCalls: number;
   triangles: number;
-  /** Module loaded -> context, shaders, geometry and the first frame read back (ms). */
+  /** Module loaded -> context, shaders, geometry (a model: fetched and decoded) and the first frame read back (ms). */
   setupToFirstFrame: number;
   /** Navigation start -> first frame read back (ms; dev server, unminified modules). */
   navigationToFirstFrame: number;
@@ -51,11 +51,15 @@ async function main(): Promise<void> {
   // The snapshot's path is not a literal: without bench/out/base (no --ab run) Vite must not try
   // to resolve it, or it refuses to serve this page at all.
   const basePath = './out/base/bench/pm.js';
-  const module: { create(canvas: HTMLCanvasElement, variant: Variant): Runner } =
-    impl === 'pm' ? await import('./pm.js') : impl === 'pmbase' ? await import(/* @vite-ignore */ basePath) : await import('./three.js');
+  // 'pm' with variant.element: `<planar-mirror>` itself (bench/pm-element.ts) in the canvas's place.
+  const module: { create(canvas: HTMLCanvasElement, variant: Variant): Runner | Promise<Runner> } =
+    impl === 'pm'
+      ? variant.glossy ? await import('./pm-glossy.js') : variant.element ? await import('./pm-element.js') : await import('./pm.js')
+      : impl === 'pmbase' ? await import(/* @vite-ignore */ basePath) : await import('./three.js');
   const start = performance.now();
-  const runner: Runner = module.create(canvas, variant);
-  runner.frame(0);
+  // Loading a model makes create() asynchronous; the other cases resolve at once.
+  const runner: Runner = await module.create(canvas, variant);
+  if (!runner.drewFirstFrame) runner.frame(0);
   runner.read();
   const firstFrame = performance.now();
   const result: Result = {

@@ -1,7 +1,8 @@
 // npm run bench: planar-mirror against three.js's Reflector on the scene of
 // ../shared/BENCH-SCENE.md, interleaved, in headless Chromium with the test flags.
 // Options: --runs=N (default 2), --only=pm|three, --variants=id,id, --skip-extras (no size/heap),
-// --warm=N --frames=N (default 20 + 150 per page; fewer for a quick partial run).
+// --warm=N --frames=N (default 20 + 150 per page; fewer for a quick partial run),
+// --screenshots (each page's last frame to bench/out/<impl>-<variant>.png, to look at).
 import { execFileSync, execSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
@@ -26,6 +27,10 @@ const FRAMES = Number(args.frames ?? 150);
 /** three.js's default three-mirror case is ~1 s a frame here: fewer frames for it alone. */
 const SLOW_WARM = 5;
 const SLOW_FRAMES = 40;
+/** The glTF model's frames are 0.7-1 s each here (300k triangles, antialiased), on both sides: at most this many. */
+const MODEL_WARM = Math.min(WARM, 10);
+const MODEL_FRAMES = Math.min(FRAMES, 50);
+const frameCounts = (v) => (v.model ? { warm: MODEL_WARM, frames: MODEL_FRAMES } : {});
 const HEAP_FRAMES = 1000;
 
 // Variants: planar-mirror (pm) and three.js cases; `vs` pairs a pm case with three cases.
@@ -42,8 +47,20 @@ const V = {
   // MeshStandardMaterial with RoomEnvironment through PMREM (bench/three.ts).
   pbrNone: { ...base, id: 'pbrNone', label: 'PBR teapot, no mirror', mirrors: [], pbr: true },
   pbrFloor: { ...base, id: 'pbrFloor', label: 'PBR teapot, one floor mirror', mirrors: ['floor'], pbr: true },
+  // The glTF model (bench/models/bench-knot.glb, 100,800 triangles, textured) on the floor mirror,
+  // both sides antialiased: planar-mirror's element at its defaults (and its Renderer beside it),
+  // three.js GLTFLoader + Reflector (multisample 4) on an antialias: true canvas.
+  gltfElement: { ...base, id: 'gltfElement', label: 'glTF model (100,800 triangles), one floor mirror, antialiased', mirrors: ['floor'], model: true, element: true, antialias: true },
+  gltfRenderer: { ...base, id: 'gltfRenderer', label: 'glTF model, one floor mirror, antialiased, pm Renderer', mirrors: ['floor'], model: true, antialias: true },
+  gltfNone: { ...base, id: 'gltfNone', label: 'glTF model, no mirror, antialiased, pm Renderer', mirrors: [], model: true, antialias: true },
+  // Glossy mirrors (#15): the BENCH-SCENE floor through <planar-mirror>, sharp and roughness 0.5
+  // (bench/pm-glossy.ts); three.js: Reflector + a two-pass Gaussian on its target (bench/three-blur.ts).
+  glossSharp: { ...base, id: 'glossSharp', label: 'one floor mirror, element, roughness 0', mirrors: ['floor'], glossy: true, roughness: 0 },
+  glossFloor: { ...base, id: 'glossFloor', label: 'one glossy floor mirror (roughness 0.5), element', mirrors: ['floor'], glossy: true, roughness: 0.5 },
+  glossThree: { ...base, id: 'glossThree', label: 'one floor Reflector + two-pass Gaussian blur, antialiased', mirrors: ['floor'], blur: true, antialias: true },
+  gltfThree: { ...base, id: 'gltfThree', label: 'glTF model (100,800 triangles), one floor mirror, antialiased', mirrors: ['floor'], model: true, antialias: true },
 };
-// Rows of the table: [row id, pm variant, three variant or null].
+// Rows of the table: [row id, pm variant, three variant or null, label if not the three variant's].
 const ROWS = [
   ['none', V.none, V.none],
   ['floor', V.floor, V.floor],
@@ -54,6 +71,11 @@ const ROWS = [
   ['teapots20', V.teapots20, V.teapots20],
   ['pbrNone', V.pbrNone, V.pbrNone],
   ['pbrFloor', V.pbrFloor, V.pbrFloor],
+  ['gltfFloor', V.gltfElement, V.gltfThree],
+  ['gltfFloorRenderer', V.gltfRenderer, V.gltfThree, V.gltfRenderer.label],
+  ['gltfNone', V.gltfNone, V.gltfNone],
+  ['glossSharp', V.glossSharp, V.floor, V.glossSharp.label],
+  ['glossFloor', V.glossFloor, V.glossThree],
 ];
 const only = args.variants ? new Set(args.variants.split(',')) : null;
 // --ab=id,id: also run those pm cases over bench/out/base/src (a snapshot of src/ before a change).
@@ -85,6 +107,7 @@ async function runPage(browser, impl, variant, { warm = WARM, frames = FRAMES, m
   await page.goto(`http://127.0.0.1:${PORT}/bench/index.html?${q}`);
   await page.waitForFunction(() => window.__bench !== undefined, null, { timeout: 600_000, polling: 500 });
   const result = await page.evaluate(() => window.__bench);
+  if (!result.error && args.screenshots) await page.screenshot({ path: join(outDir, `${impl}-${variant.id}.png`) });
   await page.close();
   if (result.error) throw new Error(`${impl} ${variant.id}: ${result.error}`);
   return result;
@@ -132,7 +155,11 @@ async function main() {
         'three/examples/jsm/objects/Reflector.js',
         'three/examples/jsm/geometries/TeapotGeometry.js',
         'three/examples/jsm/environments/RoomEnvironment.js',
+        'three/examples/jsm/loaders/GLTFLoader.js',
         'gl-matrix',
+        'lit',
+        '@gltf-transform/core',
+        '@gltf-transform/extensions',
       ],
     },
   });
@@ -146,6 +173,12 @@ async function main() {
     // One short throw-away load of each side, so the dev server's transforms are cached.
     await runPage(browser, 'pm', V.none, { warm: 1, frames: 1 });
     if (args.only !== 'pm') await runPage(browser, 'three', V.none, { warm: 1, frames: 1 });
+    // The glTF pages load more modules (the element, glTF-Transform, GLTFLoader): theirs too, so
+    // that their first timed load measures loading the model, not the dev server's transforms.
+    for (const [, pmV, threeV] of rows.filter(([id]) => id.startsWith('gltf'))) {
+      if (args.only !== 'three') await runPage(browser, 'pm', pmV, { warm: 1, frames: 1 });
+      if (threeV && args.only !== 'pm') await runPage(browser, 'three', threeV, { warm: 1, frames: 1 });
+    }
 
     const runs = {}; // key `${impl}:${variantId}` -> results[]
     const push = (key, r) => (runs[key] ??= []).push(r);
@@ -154,18 +187,19 @@ async function main() {
         const pmKey = `pm:${pmV.id}`;
         // A pm case shared by two rows (floor / floorMs0) runs once per round.
         if (args.only !== 'three' && (runs[pmKey]?.length ?? 0) <= round) {
-          const r = await runPage(browser, 'pm', pmV);
+          const r = await runPage(browser, 'pm', pmV, frameCounts(pmV));
           push(pmKey, r);
           log(`round ${round + 1} pm ${pmV.id}: median ${fmt(stats(r.times).median)} ms, ${r.drawCalls} draws`);
         }
         if (AB.has(pmV.id) && (runs[`pmbase:${pmV.id}`]?.length ?? 0) <= round) {
-          const r = await runPage(browser, 'pmbase', pmV);
+          const r = await runPage(browser, 'pmbase', pmV, frameCounts(pmV));
           push(`pmbase:${pmV.id}`, r);
           log(`round ${round + 1} pm (before) ${pmV.id}: median ${fmt(stats(r.times).median)} ms, ${r.drawCalls} draws`);
         }
-        if (threeV && args.only !== 'pm') {
+        // A three.js case shared by two rows (gltfFloor / gltfFloorRenderer) runs once per round too.
+        if (threeV && args.only !== 'pm' && (runs[`three:${threeV.id}`]?.length ?? 0) <= round) {
           const slow = threeV.id === 'three3';
-          const r = await runPage(browser, 'three', threeV, slow ? { warm: SLOW_WARM, frames: SLOW_FRAMES } : {});
+          const r = await runPage(browser, 'three', threeV, slow ? { warm: SLOW_WARM, frames: SLOW_FRAMES } : frameCounts(threeV));
           push(`three:${threeV.id}`, r);
           log(`round ${round + 1} three ${threeV.id}: median ${fmt(stats(r.times).median)} ms, ${r.drawCalls} draws`);
         }
@@ -211,9 +245,9 @@ async function main() {
       for (let i = 0; i < n; i++) per.push(stats(a[i].times).median / stats(b[i].times).median);
       return geomean(per);
     };
-    const table = rows.map(([id, pmV, threeV]) => ({
+    const table = rows.map(([id, pmV, threeV, label]) => ({
       id,
-      label: threeV ? threeV.label : pmV.label,
+      label: label ?? (threeV ? threeV.label : pmV.label),
       pm: summarize(`pm:${pmV.id}`),
       three: threeV ? summarize(`three:${threeV.id}`) : null,
       ratio: threeV ? ratio(`pm:${pmV.id}`, `three:${threeV.id}`) : null,
@@ -221,14 +255,16 @@ async function main() {
     // The mirror's own cost: pm floor / pm none in the same round.
     const own = ratio('pm:floor', 'pm:none');
     const ownPbr = ratio('pm:pbrFloor', 'pm:pbrNone');
+    const ownGltf = ratio('pm:gltfRenderer', 'pm:gltfNone');
     const before = [...AB].map((id) => ({ id, before: summarize(`pmbase:${id}`), after: summarize(`pm:${id}`), ratio: ratio(`pm:${id}`, `pmbase:${id}`) }));
     const browserVersion = browser.version();
     const result = {
       machine: machine(`Chromium ${browserVersion}`),
-      config: { runs: RUNS, warm: WARM, frames: FRAMES, slowThreeDefault: { warm: SLOW_WARM, frames: SLOW_FRAMES }, heapFrames: HEAP_FRAMES },
+      config: { runs: RUNS, warm: WARM, frames: FRAMES, slowThreeDefault: { warm: SLOW_WARM, frames: SLOW_FRAMES }, model: { warm: MODEL_WARM, frames: MODEL_FRAMES }, heapFrames: HEAP_FRAMES },
       table,
       mirrorOwnCost: own,
       pbrMirrorOwnCost: ownPbr,
+      gltfMirrorOwnCost: ownGltf,
       beforeAfter: before,
       heap,
       sizes,
@@ -280,6 +316,21 @@ const DOC_NOTES = `## How the scene is matched
   centre height 2), an opaque floor, recursion 4.
 - 20 teapots: scale 0.3 on a 5 x 4 grid (x = -3 ... 3 step 1.5, z = -2.25 ... 2.25 step 1.5, y = 0.3),
   teapot k turned by 0.8 t + k, one floor mirror (three.js: Reflector defaults).
+- glTF model (rows \`gltfFloor\`, \`gltfFloorRenderer\`, \`gltfNone\`): bench/models/bench-knot.glb
+  (scripts/make-bench-model.mjs: a bumpy torus knot, 100,800 triangles in two 16-bit-indexed
+  primitives, uvs, a 512 x 512 PNG base colour, metalness 0, roughness 0.45; 2.27 MB, plain glTF)
+  standing on the floor, turned by 0.8 t (it does not bob), so the shadow map is drawn every frame
+  on both sides. \`gltfFloor\` is what users run: \`<planar-mirror src>\` (bench/pm-element.ts) at
+  its defaults (antialiased, built-in studio environment, PBR Neutral, 1024 shadow map) but for
+  BENCH-SCENE's camera (\`cameraOrbit\` set each frame, \`camera-target="0 0.5 0"\`), \`size="8 8"\`,
+  \`alpha="0.4"\`, \`background="#202020"\` and \`sun-intensity="2.5"\`; each frame the model's
+  \`rotation[1]\`, \`el.drawFrames(1, 0)\` and a one-pixel \`getImageData\` of the element's own
+  canvas. \`gltfFloorRenderer\` and \`gltfNone\`: \`loadGLTF\` and \`Renderer\` (bench/pm.ts) on an
+  \`antialias: true\` context. three.js: \`GLTFLoader\` and its \`MeshStandardMaterial\`s (cast and
+  receive shadows), \`RoomEnvironment\` through \`PMREMGenerator\`, Neutral tone mapping, an
+  \`antialias: true\` canvas and the Reflector's default multisample 4. Time to first frame:
+  from the module's start (after imports; planar-mirror's glTF-Transform chunk is fetched after
+  it) to the first frame read back, the element's being the one its \`load\` event announces.
 - Draw calls: planar-mirror \`renderer.stats.drawCalls\`; three.js \`renderer.info.render.calls\` with
   \`info.autoReset = false\` and a reset before each frame, so shadow and Reflector passes count.
 - Time to first frame: from the module's start (after imports) to the first frame read back; the
@@ -351,6 +402,7 @@ function targets(r) {
   add("a mirror's own cost (pm floor / pm none)", r.mirrorOwnCost, 1.4);
   add('PBR: one floor mirror vs three.js MeshStandardMaterial + RoomEnvironment', row('pbrFloor')?.ratio, 0.5);
   add("PBR: a mirror's own cost (pm pbrFloor / pm pbrNone)", r.pbrMirrorOwnCost, 1.5);
+  add('glTF model (100,800 triangles), one floor mirror: element vs three.js GLTFLoader + Reflector, both antialiased', row('gltfFloor')?.ratio, 0.5);
   if (r.heap?.['pm:floor']) {
     const h = r.heap['pm:floor'];
     // "Heap flat": what is still there after a second forced GC (young garbage is listed apart).
@@ -367,7 +419,7 @@ function toMarkdown(r) {
   lines.push('');
   lines.push(`${m.date.slice(0, 10)} · ${m.cpu}, ${m.nproc} cores · ${m.browser} (SwiftShader software WebGL2) · Node ${m.node} · three r187`);
   lines.push(`${r.config.runs} interleaved runs per case, ${r.config.warm} warm-up + ${r.config.frames} timed frames each at 960x540;`);
-  lines.push(`three.js's default three-mirror case only: ${r.config.slowThreeDefault.warm} warm-up + ${r.config.slowThreeDefault.frames} timed frames (about 1 s a frame here).`);
+  lines.push(`three.js's default three-mirror case only: ${r.config.slowThreeDefault.warm} warm-up + ${r.config.slowThreeDefault.frames} timed frames (about 1 s a frame here); the glTF cases, both sides: ${r.config.model.warm} + ${r.config.model.frames}.`);
   lines.push('Times in ms per frame (median of ranks ceil(n/2), p90, mean; each averaged over runs). Ratio: pm median / three.js median in the same round, geometric mean over rounds. Only ratios count: this machine drifts.');
   lines.push('');
   lines.push('| case | pm median | pm p90 | pm mean | pm draws | three median | three p90 | three mean | three draws | ratio |');
@@ -378,13 +430,24 @@ function toMarkdown(r) {
     lines.push(`| ${x.label} | ${fmt(p.median)} | ${fmt(p.p90)} | ${fmt(p.mean)} | ${p.drawCalls ?? '-'} | ${fmt(t.median)} | ${fmt(t.p90)} | ${fmt(t.mean)} | ${t.drawCalls ?? '-'} | ${x.ratio == null ? '-' : fmt(x.ratio, 2)} |`);
   }
   lines.push('');
-  const tri = r.table[0]?.pm?.triangles;
-  const triThree = r.table[0]?.three?.triangles;
+  const none = r.table.find((x) => x.id === 'none');
+  const tri = none?.pm?.triangles;
+  const triThree = none?.three?.triangles;
   if (tri !== undefined) lines.push(`Triangles per frame, no-mirror case: pm ${tri}, three.js ${triThree ?? '-'} (teapot 4,032 + floor 2, plus the shadow pass).`);
   const first = r.table.find((x) => x.id === 'floor');
   if (first?.pm && first?.three) {
     lines.push(`Time to first frame (one floor mirror; context, shaders, geometry, first frame read back): pm ${fmt(first.pm.setupToFirstFrame)} ms, three.js ${fmt(first.three.setupToFirstFrame)} ms ` +
       `(from navigation, dev server: pm ${fmt(first.pm.navigationToFirstFrame, 0)} ms, three.js ${fmt(first.three.navigationToFirstFrame, 0)} ms).`);
+  }
+  const gltf = r.table.find((x) => x.id === 'gltfFloor');
+  if (gltf?.pm && gltf?.three) {
+    lines.push(`Triangles per frame, glTF model on the floor mirror (model 100,800 in the shadow, reflected and main passes, less what each side culls): pm ${gltf.pm.triangles}, three.js ${gltf.three.triangles}.`);
+    lines.push(`Time to first frame (glTF model on the floor mirror; from the module's start: fetch, parse, upload, shaders, first frame read back): pm element ${fmt(gltf.pm.setupToFirstFrame)} ms (its \`load\` event), three.js ${fmt(gltf.three.setupToFirstFrame)} ms ` +
+      `(from navigation, dev server: pm ${fmt(gltf.pm.navigationToFirstFrame, 0)} ms, three.js ${fmt(gltf.three.navigationToFirstFrame, 0)} ms).`);
+  }
+  const gltfRenderer = r.table.find((x) => x.id === 'gltfFloorRenderer');
+  if (gltfRenderer?.pm) {
+    lines.push(`Time to first frame, glTF model, pm Renderer: ${fmt(gltfRenderer.pm.setupToFirstFrame)} ms (from navigation ${fmt(gltfRenderer.pm.navigationToFirstFrame, 0)} ms).`);
   }
   if (r.sizes) {
     lines.push(`Bundle, minified + gzipped: planar-mirror no-build bundle ${fmt(r.sizes.planarMirror.gzip / 1024)} KB (lit and gl-matrix included), three.js + Reflector + TeapotGeometry ${fmt(r.sizes.three.gzip / 1024)} KB.`);
@@ -394,6 +457,7 @@ function toMarkdown(r) {
     lines.push(`JS heap growth over ${r.config.heapFrames} frames, after as many warm-up frames and a forced GC (96x54 canvas, same JS path): ${parts.join('; ')}.`);
   }
   if (r.mirrorOwnCost != null) lines.push(`A mirror's own cost (pm floor / pm no mirror, same round): ${fmt(r.mirrorOwnCost, 2)} x.`);
+  if (r.gltfMirrorOwnCost != null) lines.push(`A mirror's own cost, glTF model (pm Renderer gltfFloorRenderer / gltfNone, same round): ${fmt(r.gltfMirrorOwnCost, 2)} x.`);
   if (r.pbrMirrorOwnCost != null) lines.push(`A mirror's own cost, PBR teapot (pm pbrFloor / pm pbrNone, same round): ${fmt(r.pbrMirrorOwnCost, 2)} x.`);
   lines.push('');
   if (r.beforeAfter?.length) {

@@ -62,6 +62,11 @@ export interface Variant {
   model?: boolean;
   /** planar-mirror through `<planar-mirror>` (bench/pm-element.ts) instead of `Renderer`. */
   element?: boolean;
+  /** The glossy-floor case (#15): planar-mirror's element with the teapot preset (bench/pm-glossy.ts) at this `roughness`. */
+  glossy?: boolean;
+  roughness?: number;
+  /** three.js: a two-pass Gaussian on the floor Reflector's target (bench/three-blur.ts). */
+  blur?: boolean;
   /** Both canvases multisampled (`antialias: true`; the element's default). Default false. */
   antialias?: boolean;
 }

@@ -1,4 +1,5 @@
-// three.js side of the benchmark: WebGLRenderer, Reflector and TeapotGeometry, r187.
+// three.js side of the benchmark: WebGLRenderer, Reflector and TeapotGeometry (GLTFLoader for
+// the glTF case), r187.
 import {
   DirectionalLight,
   HemisphereLight,
@@ -16,23 +17,27 @@ import {
 } from 'three';
 import { RoomEnvironment } from 'three/examples/jsm/environments/RoomEnvironment.js';
 import { TeapotGeometry } from 'three/examples/jsm/geometries/TeapotGeometry.js';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
 import type { Runner } from './pm.js';
+import { blurReflector } from './three-blur.js';
 import {
   CAMERA_HEIGHT,
   CAMERA_RADIUS,
   CAMERA_TARGET,
   GRID_POSITIONS,
   GRID_SCALE,
+  MODEL_URL,
   PBR_TEAPOT,
   cameraAzimuth,
+  modelTurn,
   teapotTurn,
   teapotY,
   type Variant,
 } from './scene.js';
 
-export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
-  const renderer = new WebGLRenderer({ canvas, antialias: false, stencil: true });
+export async function create(canvas: HTMLCanvasElement, variant: Variant): Promise<Runner> {
+  const renderer = new WebGLRenderer({ canvas, antialias: variant.antialias === true, stencil: true });
   renderer.setPixelRatio(1);
   renderer.setSize(canvas.width, canvas.height, false);
   renderer.setClearColor(0x202020);
@@ -44,9 +49,10 @@ export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
 
   const scene = new Scene();
   const camera = new PerspectiveCamera(45, canvas.width / canvas.height, 0.1, 100);
-  if (variant.pbr) {
-    // The PBR case: image-based light from RoomEnvironment, prefiltered once by PMREM (as the
-    // three.js examples do), instead of the hemisphere light; Neutral tone mapping, as ours.
+  const physical = variant.pbr === true || variant.model === true;
+  if (physical) {
+    // The PBR and glTF cases: image-based light from RoomEnvironment, prefiltered once by PMREM
+    // (as the three.js examples do), instead of the hemisphere light; Neutral tone mapping, as ours.
     const pmrem = new PMREMGenerator(renderer);
     scene.environment = pmrem.fromScene(new RoomEnvironment(), 0.04).texture;
     pmrem.dispose();
@@ -67,19 +73,31 @@ export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
   sc.far = 20;
   scene.add(sun);
 
-  const geometry = new TeapotGeometry(1, 8);
-  const material = variant.pbr
-    ? new MeshStandardMaterial(PBR_TEAPOT)
-    : new MeshPhongMaterial({ color: 0xc8a060, specular: 0x444444, shininess: 60 });
   const teapots: Mesh[] = [];
-  if (variant.teapots === 1) {
-    teapots.push(new Mesh(geometry, material));
+  // The glTF case: the model in place of the teapot, its MeshStandardMaterials from the loader
+  // (it stands on y = 0, centred, as made).
+  let model: Object3D | null = null;
+  if (variant.model) {
+    model = (await new GLTFLoader().loadAsync(MODEL_URL)).scene;
+    model.traverse((object: Object3D) => {
+      object.castShadow = true;
+      object.receiveShadow = true; // planar-mirror's lit shader always self-shadows
+    });
+    scene.add(model);
   } else {
-    for (const p of GRID_POSITIONS) {
-      const mesh = new Mesh(geometry, material);
-      mesh.position.set(p[0], p[1], p[2]);
-      mesh.scale.setScalar(GRID_SCALE);
-      teapots.push(mesh);
+    const geometry = new TeapotGeometry(1, 8);
+    const material = variant.pbr
+      ? new MeshStandardMaterial(PBR_TEAPOT)
+      : new MeshPhongMaterial({ color: 0xc8a060, specular: 0x444444, shininess: 60 });
+    if (variant.teapots === 1) {
+      teapots.push(new Mesh(geometry, material));
+    } else {
+      for (const p of GRID_POSITIONS) {
+        const mesh = new Mesh(geometry, material);
+        mesh.position.set(p[0], p[1], p[2]);
+        mesh.scale.setScalar(GRID_SCALE);
+        teapots.push(mesh);
+      }
     }
   }
   for (const teapot of teapots) {
@@ -94,7 +112,7 @@ export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
   const floorLook = { color: 0x9a9a9a, transparent: hasFloorMirror, opacity: hasFloorMirror ? 0.4 : 1 };
   const floor = new Mesh(
     new PlaneGeometry(8, 8),
-    variant.pbr
+    physical
       ? new MeshStandardMaterial({ ...floorLook, metalness: 0, roughness: 1 })
       : new MeshPhongMaterial({ ...floorLook, specular: 0x000000 }),
   );
@@ -107,6 +125,7 @@ export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
       r.rotation.x = -Math.PI / 2;
       floor.position.y = 0.001;
       reflectors.push(r);
+      if (variant.blur) blurReflector(renderer, r);
     } else if (id === 'wallX') {
       const r = new Reflector(new PlaneGeometry(8, 4), reflectorOptions);
       r.position.set(-4, 2, 0);
@@ -139,7 +158,9 @@ export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
       const a = cameraAzimuth(t);
       camera.position.set(CAMERA_RADIUS * Math.sin(a), CAMERA_HEIGHT, CAMERA_RADIUS * Math.cos(a));
       camera.lookAt(CAMERA_TARGET[0], CAMERA_TARGET[1], CAMERA_TARGET[2]);
-      if (variant.teapots === 1) {
+      if (model) {
+        model.rotation.y = modelTurn(t);
+      } else if (variant.teapots === 1) {
         teapots[0].position.y = teapotY(t);
         teapots[0].rotation.y = teapotTurn(t);
       } else {
