@@ -4,7 +4,8 @@
 // tools), VS Code's HTML custom data and JetBrains web-types. They are written to dist/types/
 // and shipped (package.json "exports": ./types/*). The tools' CommonJS builds are loaded
 // (their ES builds wait on a worker here).
-import { mkdirSync, readFileSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
 
@@ -13,6 +14,10 @@ const root = fileURLToPath(new URL('..', import.meta.url));
 // `--outdir <dir>` writes elsewhere (the type test generates into a temporary folder).
 const at = process.argv.indexOf('--outdir');
 const outdir = at > 0 ? process.argv[at + 1] : `${root}dist/types`;
+// The manifest is generated (gitignored): a fresh clone running the type test has none yet.
+if (!existsSync(`${root}custom-elements.json`)) {
+  execFileSync(`${root}node_modules/.bin/custom-elements-manifest`, ['analyze', '--quiet'], { cwd: root, stdio: 'inherit' });
+}
 const manifest = JSON.parse(readFileSync(`${root}custom-elements.json`, 'utf8'));
 mkdirSync(outdir, { recursive: true });
 
