@@ -48,11 +48,14 @@ export default defineConfig({
     hmr: process.env.PLANAR_MIRROR_TEST_SERVER ? false : undefined,
   },
   preview: { host: '127.0.0.1' },
-  // The glTF parser and decoders are imported lazily (on the first model), so the dev server
-  // would discover them only then, optimise them and reload the page mid-load (a fresh clone's
-  // first test run). Listed here, they are prepared when the server starts.
+  // Every dependency the pages import, prepared when the server starts, and no discovery at run
+  // time: a dependency found later (the glTF parser is imported lazily, on the first model)
+  // makes Vite optimise again under new version hashes, and a page loaded before then fails
+  // to import its later chunks ("Failed to fetch dynamically imported module"; a fresh clone's
+  // first test run). Pages that import another package must add it here.
   optimizeDeps: {
-    include: ['@gltf-transform/core', '@gltf-transform/extensions', 'meshoptimizer/decoder', 'draco3dgltf/draco_decoder_gltf_nodejs.js'],
+    noDiscovery: true,
+    include: ['lit', 'gl-matrix', '@gltf-transform/core', '@gltf-transform/extensions', 'meshoptimizer/decoder', 'draco3dgltf/draco_decoder_gltf_nodejs.js'],
   },
   build: {
     outDir: 'dist-site',
