@@ -9,6 +9,8 @@ import { DepthProgram } from '../programs/depth-program.js';
 import { LitProgram } from '../programs/lit-program.js';
 import { PanelProgram } from '../programs/panel-program.js';
 import { SkyProgram } from '../programs/sky-program.js';
+import { surfaceShaderApplies } from '../programs/surface-lighting.js';
+import { SurfaceProgram } from '../programs/surface-program.js';
 import { defaultLighting, type LightingSettings } from '../scene/lighting.js';
 import { MeshObject } from '../scene/mesh-object.js';
 import type { Scene } from '../scene/scene.js';
@@ -105,6 +107,7 @@ export class Renderer {
   private readonly lit: LitProgram;
   private readonly depthProgram: DepthProgram;
   private readonly panels: PanelProgram;
+  private readonly surfaces: SurfaceProgram;
   private shadowTarget: ShadowTarget | null = null;
   private shadowKey: ShadowMapKey | null = null;
   private readonly shadowCache = new ShadowCache();
@@ -139,6 +142,7 @@ export class Renderer {
     this.lit = device.cache.shared(LitProgram);
     this.depthProgram = device.cache.shared(DepthProgram);
     this.panels = device.cache.shared(PanelProgram);
+    this.surfaces = device.cache.shared(SurfaceProgram);
     this.uses = new GpuUses(device);
     this.gloss = new GlossyPass(device);
     this.context = new FrameContext(device, this.uses);
@@ -478,11 +482,22 @@ export class Renderer {
     this.uses.quad(mirror).draw();
   }
 
-  /** The mirror's lit surface, blended with its alpha, at the context's current level. */
+  /**
+   * The mirror's lit surface, blended with its alpha, at the context's current level: by the
+   * surface program, which shades it as the lit one does for less, where it applies (no discard
+   * plane, a lit material), else by the lit program.
+   */
   private drawSurface(mirror: Mirror, pass: RenderState, stencilRef: number): void {
+    const context = this.context;
+    const material = mirror.material;
     this.device.state.apply(pass, stencilRef);
-    this.lit.bindPass(this.context);
-    this.lit.setDraw(identity, mirror.material, mirror.material.fresnel ? 'fresnel' : 'film');
+    if (surfaceShaderApplies(material, context.clipPlane)) {
+      const mapSize = this.shadowTarget ? this.shadowTarget.size : this.settings.shadowMapSize;
+      this.surfaces.draw(this.uses.quad(mirror), context, mirror.plane, material, material.fresnel, this.settings.lighting, mapSize);
+      return;
+    }
+    this.lit.bindPass(context);
+    this.lit.setDraw(identity, material, material.fresnel ? 'fresnel' : 'film');
     this.uses.quad(mirror).draw();
   }
 

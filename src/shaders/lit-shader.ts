@@ -3,7 +3,7 @@
 // lookup uses it) -> rendered (after the product of reflections: lighting and discard clipping
 // use it, since the pass's discard plane is the mirror's plane in rendered space) -> clip.
 
-import { BRDF_CHUNK, ENVIRONMENT_CHUNK, OUTPUT_CHUNK } from './pbr-chunks.js';
+import { BRDF_CHUNK, ENVIRONMENT_CHUNK, OUTPUT_CHUNK, SHADOW_PCF_CHUNK } from './pbr-chunks.js';
 
 export const LIT_VERTEX = /* glsl */ `#version 300 es
 layout(location = 0) in vec3 position;
@@ -101,28 +101,7 @@ ${ENVIRONMENT_CHUNK}
 ${OUTPUT_CHUNK}
 out vec4 outColor;
 
-float shadowFactor() {
-  if (uShadows < 0.5) return 1.0;
-  vec3 coord = vShadow.xyz / vShadow.w;
-  if (coord.x < 0.0 || coord.x > 1.0 || coord.y < 0.0 || coord.y > 1.0 || coord.z > 1.0) return 1.0;
-  // A 3x3 box of hardware-filtered comparisons (a soft, stable PCF edge) in four taps: per axis
-  // the nine taps weigh texel columns base-1 .. base+2 by (1 - f, 1, 1, f), which two bilinear
-  // taps reproduce, (1 - f, 1) at base - 1 + 1 / (2 - f) and (1, f) at base + 1 + f / (1 + f).
-  vec2 texel = coord.xy / uShadowTexel - 0.5;
-  vec2 base = floor(texel);
-  vec2 f = texel - base;
-  vec2 w0 = 2.0 - f;
-  vec2 w1 = 1.0 + f;
-  vec2 p0 = (base - 0.5 + 1.0 / w0) * uShadowTexel;
-  vec2 p1 = (base + 1.5 + f / w1) * uShadowTexel;
-  float z = coord.z - 0.0015;
-  float sum = w0.x * w0.y * texture(uShadowMap, vec3(p0.x, p0.y, z))
-    + w1.x * w0.y * texture(uShadowMap, vec3(p1.x, p0.y, z))
-    + w0.x * w1.y * texture(uShadowMap, vec3(p0.x, p1.y, z))
-    + w1.x * w1.y * texture(uShadowMap, vec3(p1.x, p1.y, z));
-  return sum / 9.0;
-}
-
+${SHADOW_PCF_CHUNK}
 bool hasMap(int i) {
   return ((uMaps >> i) & 1) == 1;
 }

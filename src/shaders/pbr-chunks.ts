@@ -1,4 +1,4 @@
-// GLSL shared by the lit and panel shaders: the glTF metallic-roughness BRDF (appendix B of the
+// GLSL shared by the lit, surface and panel shaders: the glTF metallic-roughness BRDF (appendix B of the
 // glTF 2.0 specification; the same terms as src/math/brdf.ts, which the unit tests check), the
 // image-based light's lookups and the output transform (exposure, Khronos PBR Neutral, sRGB).
 
@@ -77,5 +77,32 @@ vec3 environmentRadiance(vec3 renderedDirection, float roughness) {
 // (as three.js reads its PMREM for irradiance).
 vec3 environmentIrradiance(vec3 renderedNormal) {
   return environmentRadiance(renderedNormal, 1.0);
+}
+`;
+
+// The lit shader's shadow lookup, shared with the mirror-surface shader so that a surface shows
+// the same soft shadow edge whichever draws it. Needs vShadow (the world position in the light's
+// clip space) and the uniforms uShadows, uShadowTexel and uShadowMap (sampler2DShadow).
+export const SHADOW_PCF_CHUNK = /* glsl */ `
+float shadowFactor() {
+  if (uShadows < 0.5) return 1.0;
+  vec3 coord = vShadow.xyz / vShadow.w;
+  if (coord.x < 0.0 || coord.x > 1.0 || coord.y < 0.0 || coord.y > 1.0 || coord.z > 1.0) return 1.0;
+  // A 3x3 box of hardware-filtered comparisons (a soft, stable PCF edge) in four taps: per axis
+  // the nine taps weigh texel columns base-1 .. base+2 by (1 - f, 1, 1, f), which two bilinear
+  // taps reproduce, (1 - f, 1) at base - 1 + 1 / (2 - f) and (1, f) at base + 1 + f / (1 + f).
+  vec2 texel = coord.xy / uShadowTexel - 0.5;
+  vec2 base = floor(texel);
+  vec2 f = texel - base;
+  vec2 w0 = 2.0 - f;
+  vec2 w1 = 1.0 + f;
+  vec2 p0 = (base - 0.5 + 1.0 / w0) * uShadowTexel;
+  vec2 p1 = (base + 1.5 + f / w1) * uShadowTexel;
+  float z = coord.z - 0.0015;
+  float sum = w0.x * w0.y * texture(uShadowMap, vec3(p0.x, p0.y, z))
+    + w1.x * w0.y * texture(uShadowMap, vec3(p1.x, p0.y, z))
+    + w0.x * w1.y * texture(uShadowMap, vec3(p0.x, p1.y, z))
+    + w1.x * w1.y * texture(uShadowMap, vec3(p1.x, p1.y, z));
+  return sum / 9.0;
 }
 `;

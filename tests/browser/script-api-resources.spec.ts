@@ -42,14 +42,14 @@ test.describe('resources', () => {
       el.toDataURL();
       return { oneSize, whileDrawing, oneOfTwoGone, allGone, back: { shared: debug().sharedObjects, canvas: canvas() } };
     });
-    // Programs and the environment stay (4: lit, depth, panel, the studio's cube); a map goes when no renderer uses its size, so of
+    // Programs and the environment stay (5: lit, depth, panel, surface, the studio's cube); a map goes when no renderer uses its size, so of
     // the five sizes used one after another only the last is kept.
     expect(result.whileDrawing.shared, 'programs and the one shadow map in use').toBe(result.oneSize.shared + 1);
     expect(result.whileDrawing.canvas).toBe('320x240');
     expect(result.oneOfTwoGone, 'one element still drawing: the maps stay').toBe(result.whileDrawing.shared);
     expect(result.allGone).toEqual({ live: result.oneSize.live, shared: result.oneSize.shared, canvas: '1x1', elements: 0 });
-    expect(result.oneSize.shared, 'only the programs and the environment').toBe(4);
-    expect(result.back).toEqual({ shared: 5, canvas: '320x240' });
+    expect(result.oneSize.shared, 'only the programs and the environment').toBe(5);
+    expect(result.back).toEqual({ shared: 6, canvas: '320x240' });
     expect(countPixels(await readPixels(page), isWarm), "the teapot's gold").toBeGreaterThan(100);
     expect(await page.evaluate(() => window.planarMirror.PlanarMirrorElement.debug()!.gl.getError())).toBe(0);
     expect(problems).toEqual([]);
