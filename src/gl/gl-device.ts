@@ -1,6 +1,7 @@
 import { GLResources } from './gl-resources.js';
 import { GLState } from './gl-state.js';
 import { GpuCache } from './gpu-cache.js';
+import { isSoftwareRenderer, rendererName } from './software-rasterizer.js';
 
 /** What one frame cost: read by the element's public `stats`. */
 export interface FrameStats {
@@ -29,8 +30,23 @@ export class GLDevice {
   readonly cache: GpuCache = new GpuCache(this);
   readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, shadowPasses: 0 };
 
+  private samplesLimit = -1;
+  private software: boolean | null = null;
+
   private constructor(readonly gl: WebGL2RenderingContext) {
     this.state = new GLState(gl);
+  }
+
+  /** The most samples a multisampled buffer may have here (MAX_SAMPLES; 4 at least in WebGL2). */
+  get maxSamples(): number {
+    if (this.samplesLimit < 0) this.samplesLimit = (this.gl.getParameter(this.gl.MAX_SAMPLES) as number | null) ?? 0;
+    return this.samplesLimit;
+  }
+
+  /** Whether the GPU is a software rasterizer (SwiftShader, llvmpipe…), where every sample costs CPU time. */
+  get softwareRasterizer(): boolean {
+    this.software ??= isSoftwareRenderer(rendererName(this.gl));
+    return this.software;
   }
 
   /** The device of `gl`, or undefined when none was made. */

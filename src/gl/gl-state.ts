@@ -208,6 +208,17 @@ export class GLState {
     this.stateChanges++;
   }
 
+  /**
+   * Where the frame being drawn goes: the canvas (null) or a renderer's multisampled view
+   * target. Passes that draw elsewhere (shadow maps, the gloss pyramid) come back with {@link bindView}.
+   */
+  viewFramebuffer: WebGLFramebuffer | null = null;
+
+  /** Binds the frame's framebuffer ({@link viewFramebuffer}). */
+  bindView(): void {
+    this.bindFramebuffer(this.viewFramebuffer);
+  }
+
   bindFramebuffer(framebuffer: WebGLFramebuffer | null): void {
     if (this.framebuffer === framebuffer) return;
     this.gl.bindFramebuffer(this.gl.FRAMEBUFFER, framebuffer);

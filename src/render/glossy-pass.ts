@@ -72,7 +72,7 @@ export class GlossyPass {
 
     // 1, 2: the copy, and what is outside the mirror cut from it.
     state.disableScissor();
-    state.blitFramebuffer(null, target.copyFramebuffer, x, y, rect[2], rect[3], gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
+    state.blitFramebuffer(state.viewFramebuffer, target.copyFramebuffer, x, y, rect[2], rect[3], gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
     state.bindFramebuffer(target.cutFramebuffer);
     state.setViewport(x, y, rect[2], rect[3]);
     state.setScissor(x, y, rect[2], rect[3]);
@@ -104,7 +104,7 @@ export class GlossyPass {
     }
 
     // 4: back over the mirror's pixels.
-    state.bindFramebuffer(null);
+    state.bindView();
     state.setViewport(0, 0, width, height);
     state.setScissor(x, y, rect[2], rect[3]);
     state.apply(GLOSS_COMPOSITE_PASS, stencilRef);

@@ -3,6 +3,7 @@ import { keepsAll } from '../math/plane.js';
 import { GLDevice, type FrameStats } from '../gl/gl-device.js';
 import type { RenderState } from '../gl/render-state.js';
 import { createShadowTarget, DEFAULT_SHADOW_MAP_SIZE, shadowMapKey, type ShadowMapKey, type ShadowTarget } from '../gl/shadow-target.js';
+import { createViewTarget, viewTargetKey, type ViewTarget, type ViewTargetKey } from '../gl/view-target.js';
 import { fitDepthRange, ViewContent } from '../math/depth-range.js';
 import { frustumPlanes, sphereInFrustum } from '../math/frustum.js';
 import { DepthProgram } from '../programs/depth-program.js';
@@ -69,6 +70,13 @@ export interface RendererSettings {
    * it the stencil alone keeps each reflection inside its mirror, so a test can show it does.
    */
   scissor: boolean;
+  /**
+   * Samples per pixel: 0 (the default) draws into the context's own framebuffer, with whatever
+   * antialiasing the context was made with; 2, 4, 8… draw into a multisampled view target that
+   * is resolved into the canvas at the end of the frame (clamped to the device's MAX_SAMPLES).
+   * The context needs `alpha: true` for that resolve (the target is RGBA).
+   */
+  samples: number;
 }
 
 const Y_AXIS = vec3.fromValues(0, 1, 0);
@@ -94,6 +102,7 @@ export class Renderer {
     sky: false,
     lighting: defaultLighting(),
     scissor: true,
+    samples: 0,
   };
   width = 1;
   height = 1;
@@ -109,6 +118,9 @@ export class Renderer {
   private readonly panels: PanelProgram;
   private readonly surfaces: SurfaceProgram;
   private shadowTarget: ShadowTarget | null = null;
+  private view: ViewTarget | null = null;
+  private viewKey: ViewTargetKey | null = null;
+  private viewSamples = 0;
   private shadowKey: ShadowMapKey | null = null;
   private readonly shadowCache = new ShadowCache();
   /** Blurs glossy mirrors' reflections (roughness > 0); idle, and free, without one. */
@@ -187,7 +199,9 @@ export class Renderer {
     const shadows = this.settings.shadows;
     if (shadows) this.renderShadowMap();
 
-    state.bindFramebuffer(null);
+    const view = this.viewTarget();
+    state.viewFramebuffer = view ? view.framebuffer : null;
+    state.bindView();
     state.setViewport(0, 0, this.width, this.height);
     state.disableScissor();
     state.apply(CLEAR_PASS);
@@ -219,6 +233,30 @@ export class Renderer {
     else this.renderUnmasked();
     state.disableScissor();
     state.setFrontFaceClockwise(false);
+    if (view) {
+      // The resolve: the frame's corner of the view target into the canvas's.
+      state.blitFramebuffer(view.framebuffer, null, 0, 0, this.width, this.height, gl.COLOR_BUFFER_BIT);
+      state.viewFramebuffer = null;
+    }
+  }
+
+  /**
+   * The multisampled target this frame draws into, at least the view's size, or null to draw
+   * into the canvas ({@link RendererSettings.samples} 0). Held in the device's cache: renderers
+   * of one sample count share it; a count no longer used goes with its last renderer.
+   */
+  private viewTarget(): ViewTarget | null {
+    const samples = Math.min(Math.max(0, Math.floor(this.settings.samples)), this.device.maxSamples);
+    if (samples !== this.viewSamples) {
+      const cache = this.device.cache;
+      const key = samples > 0 ? viewTargetKey(samples) : null;
+      this.view = key ? cache.acquire(key, createViewTarget) : null;
+      if (this.viewKey) cache.release(this.viewKey);
+      this.viewKey = key;
+      this.viewSamples = samples;
+    }
+    this.view?.reserve(this.width, this.height);
+    return this.view;
   }
 
   /** Fits the camera's near and far planes to the objects, the mirrors and their images. */
@@ -254,6 +292,10 @@ export class Renderer {
     this.shadowKey = null;
     this.shadowTarget = null;
     this.gloss.dispose();
+    if (this.viewKey) this.device.cache.release(this.viewKey);
+    this.viewKey = null;
+    this.view = null;
+    this.viewSamples = 0;
     if (this.ownsDevice) this.device.dispose();
   }
 
