@@ -73,6 +73,11 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
     summary: 'no shadow mapping',
     doc: 'a boolean attribute: present, shadow mapping is off (no shadow pass). It replaces `shadows="off"`, which still works with a warning',
   },
+  'antialias': {
+    type: 'string',
+    summary: 'auto, off, or samples per pixel',
+    doc: "multisample antialiasing of the element's frame: `auto` (4 samples on a GPU, which resolves them for almost nothing; none on a software rasterizer such as SwiftShader, where 4 samples make a frame about half as costly again), `off`, or a number of samples (`2`, `4`, `8`, clamped to what the GPU has). The page's one WebGL context has none of its own: each element picks its own",
+  },
   'shadow-map-size': {
     type: 'number',
     summary: 'shadow map texels per side',

@@ -29,6 +29,7 @@ const ELEMENT_ATTRIBUTE_SPECS: readonly AttributeSpec[] = [
   { name: 'recursion', property: 'recursion', kind: 'number', default: '1', group: 'rendering' },
   { name: 'disable-shadows', property: 'disableShadows', kind: 'boolean', default: null, group: 'rendering' },
   { name: 'shadow-map-size', property: 'shadowMapSize', kind: 'number', default: '1024', group: 'rendering' },
+  { name: 'antialias', property: 'antialias', kind: 'text', default: 'auto', group: 'rendering' },
   { name: 'preset', property: 'preset', kind: 'choice', choices: ['teapot', 'none'], default: 'teapot', group: 'rendering' },
   { name: 'src', property: 'src', kind: 'text', default: null, group: 'rendering' },
   // ---- light and background ----

@@ -18,10 +18,22 @@ export const PLANAR_MIRROR_STYLES = css`
     outline: var(--planar-mirror-focus-ring, 2px solid #4c9ffe);
     outline-offset: 2px;
   }
+  .frame {
+    position: relative;
+    width: 100%;
+    height: 100%;
+  }
   canvas {
     display: block;
     width: 100%;
     height: 100%;
+  }
+  /* The page's shared WebGL canvas while this element is the one on screen: over the element's
+     own canvas, which keeps the role, the label and the pointer. */
+  canvas.presented {
+    position: absolute;
+    inset: 0;
+    pointer-events: none;
   }
   :host([camera-controls]) canvas {
     cursor: grab;
@@ -48,7 +60,7 @@ export const PLANAR_MIRROR_STYLES = css`
     clip-path: inset(50%);
     white-space: nowrap;
   }
-  canvas[hidden],
+  .frame[hidden],
   .poster[hidden],
   .fallback[hidden] {
     display: none;

@@ -5,6 +5,7 @@ import { WebGLUnavailableError } from '../gl/webgl-unavailable-error.js';
 import { Renderer } from '../render/renderer.js';
 import type { Scene } from '../scene/scene.js';
 import type { FrameGuard } from './frame-guard.js';
+import { frameScheduler } from './frame-scheduler.js';
 import { messageOf, reportError } from './report-error.js';
 
 /** What `PlanarMirrorElement.debug()` reports about the shared context (tests, diagnostics). */
@@ -51,12 +52,17 @@ export interface ElementViewEvents {
   failed(): void;
   /** The context was lost: stop asking for frames. */
   lost(): void;
+  /** The element began or stopped showing the shared canvas: a frame, in this animation frame. */
+  redraw(): void;
+  /** Another element drew into the shared canvas this one shows: draw again now, before the page is painted. */
+  overwritten(): void;
 }
 
 /**
- * The element's share of the page's one WebGL context: its renderer on the shared context, its
- * own canvas the frames are copied into, and the context's loss and restoration. No GL call of
- * the element's is made anywhere else.
+ * The element's share of the page's one WebGL context: its renderer on the shared context, how
+ * its frames reach the screen (drawn straight into the shared canvas while the element shows
+ * it, copied into the element's own canvas otherwise) and the context's loss and restoration.
+ * No GL call of the element's is made anywhere else.
  */
 export class ElementView implements SharedContextUser {
   /** Views drawing with the shared context now (PlanarMirrorElement.debug()). */
@@ -71,6 +77,10 @@ export class ElementView implements SharedContextUser {
   private shared: SharedContext | null = null;
   /** A frame is being drawn (a scene object's draw() may remove the element meanwhile). */
   private drawing = false;
+  /** The element is in the viewport (its frame loop's observer says). */
+  onScreen = true;
+  /** The shared canvas while it is in this element's box, over its own canvas: frames are drawn straight into it. */
+  private shown: HTMLCanvasElement | null = null;
 
   constructor(
     private readonly host: HTMLElement,
@@ -114,6 +124,55 @@ export class ElementView implements SharedContextUser {
     return true;
   }
 
+  /** The frame's size (SharedContextUser): the element's canvas's drawing buffer. */
+  get frameWidth(): number {
+    return this.canvas?.width ?? 0;
+  }
+
+  get frameHeight(): number {
+    return this.canvas?.height ?? 0;
+  }
+
+  /** Whether this element may show the shared canvas itself (SharedContextUser). */
+  get presentable(): boolean {
+    return this.onScreen && this.renderer !== null && this.canvas !== null && this.canvas.isConnected;
+  }
+
+  /**
+   * Shows the shared canvas over the element's own (presenting), or takes it away; the element
+   * then draws (SharedContextUser). The own canvas stays where it is, with its role, label and
+   * size, cleared: the page, assistive technology and tests see the same box either way.
+   */
+  presentationChanged(presenting: boolean): void {
+    const canvas = this.canvas;
+    if (presenting && this.shared && canvas) {
+      const frame = this.shared.canvas;
+      frame.className = 'presented';
+      // Styled as the element's canvas is (::part(canvas)): the two are one box.
+      frame.setAttribute('part', 'canvas');
+      frame.setAttribute('aria-hidden', 'true');
+      canvas.after(frame);
+      this.shown = frame;
+      this.output?.clearRect(0, 0, canvas.width, canvas.height);
+    } else if (!presenting && this.shown) {
+      // Still here unless another element took it meanwhile.
+      if (this.shown.parentNode === canvas?.parentNode) this.shown.remove();
+      this.shown = null;
+    }
+    this.events.redraw();
+  }
+
+  /** Another element drew into the canvas this one shows (SharedContextUser). */
+  frameOverwritten(): void {
+    this.events.overwritten();
+  }
+
+  /** The element came into the viewport or left it: the next animation frame chooses who shows the shared canvas. */
+  setOnScreen(onScreen: boolean): void {
+    this.onScreen = onScreen;
+    frameScheduler.wake();
+  }
+
   /** Frees every GPU resource of the element (it may be connected again). */
   stop(): void {
     // The shared context stays (other elements, a reconnect); what this element made on it
@@ -126,6 +185,8 @@ export class ElementView implements SharedContextUser {
       if (!this.drawing) this.shared.remove(this);
       this.shared = null;
       ElementView.live--;
+      // Another element may show the canvas now.
+      frameScheduler.wake();
     }
   }
 
@@ -139,7 +200,10 @@ export class ElementView implements SharedContextUser {
     const canvas = this.canvas!;
     if (canvas.width !== width) canvas.width = width;
     if (canvas.height !== height) canvas.height = height;
-    this.shared!.reserve(width, height);
+    // Shown in the element's box, the shared canvas is exactly its size; copied from, it holds
+    // every element's frame in turn.
+    if (this.shown) this.shared!.fit(width, height);
+    else this.shared!.reserve(width, height);
     this.renderer!.setSize(width, height);
   }
 
@@ -164,6 +228,8 @@ export class ElementView implements SharedContextUser {
     }
     if (!drawn) return false;
     copyStats(this.stats, renderer.stats);
+    shared.drew(this);
+    if (this.shown) return true;
     const canvas = this.canvas!;
     const output = this.output!;
     // The frame lies in the shared canvas's bottom-left corner (GL's origin); 'copy' replaces
@@ -173,8 +239,9 @@ export class ElementView implements SharedContextUser {
     return true;
   }
 
-  /** Draws nothing more: the frame shown stays. */
+  /** The frame shown as a data URL (drawn just before: the shared canvas still holds it when presented). */
   toDataURL(type: string): string {
+    if (this.shown) return this.shown.toDataURL(type);
     return this.canvas?.toDataURL(type) ?? '';
   }
 

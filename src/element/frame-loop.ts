@@ -1,24 +1,33 @@
 import { parseNumberInRange } from '../text/attribute-parsers.js';
 import type { AttributeBinding } from './attribute-element.js';
 import { MAX_TIME } from './draw-frames.js';
+import { frameScheduler, type ScheduledFrame } from './frame-scheduler.js';
 
 /** The longest step the clock takes between two frames (a tab in the background for minutes comes back one step on). */
 const MAX_STEP = 0.1;
 
 /**
- * The frame loop: draws a frame on request (one animation frame for any number of requests),
- * and keeps the animation clock, which runs while the element is not `paused`, is on screen and
- * the user has not asked for reduced motion. `draw(seconds)` gets the time since the last frame
- * drawn in this loop (0 after a pause), for easing the camera.
+ * The frame loop: draws a frame on request (one animation frame for any number of requests,
+ * in the page's one animation-frame callback, frame-scheduler.ts), and keeps the animation
+ * clock, which runs while the element is not `paused`, is on screen and the user has not asked
+ * for reduced motion. `draw(seconds)` gets the time since the last frame drawn in this loop (0
+ * after a pause), for easing the camera.
+ *
+ * Off screen nothing is drawn: a request waits until the element comes back into view, unless
+ * `drawsOffScreen()` says a frame is owed now (the first one, which `load` announces). Coming
+ * into view draws only what changed meanwhile; leaving it draws nothing.
  */
-export class FrameLoop {
+export class FrameLoop implements ScheduledFrame {
   /** The animation clock in seconds (the `time` attribute). */
   time = 0;
   paused = false;
   /** prefers-reduced-motion: reduce. */
   reducedMotion = false;
   private onScreen = true;
-  private handle = 0;
+  /** A frame is asked of the scheduler. */
+  private scheduled = false;
+  /** A frame was asked for off screen: it is drawn on coming back into view. */
+  private deferred = false;
   private lastFrame: number | null = null;
   private motionQuery: MediaQueryList | null = null;
   private intersection: IntersectionObserver | null = null;
@@ -28,11 +37,15 @@ export class FrameLoop {
   /**
    * @param canDraw whether a frame can be drawn now (connected, with a renderer)
    * @param draw draws one frame; returns true while it wants another (the camera still easing)
+   * @param visibility told when the element comes on screen (true) or leaves it (false)
+   * @param drawsOffScreen whether a frame asked for off screen is to be drawn all the same
    */
   constructor(
     private readonly host: HTMLElement,
     private readonly canDraw: () => boolean,
     private readonly draw: (seconds: number) => boolean,
+    private readonly visibility: (onScreen: boolean) => void = () => {},
+    private readonly drawsOffScreen: () => boolean = () => false,
   ) {
     this.bindings = new Map<string, AttributeBinding>([
       ['paused', {
@@ -44,6 +57,11 @@ export class FrameLoop {
       }],
       ['time', { read: () => this.time, apply: (text) => (this.time = text === null ? 0 : parseNumberInRange(text, 'time', 0, MAX_TIME)) }],
     ]);
+  }
+
+  /** Whether the element is in the viewport (the last IntersectionObserver report; true before the first). */
+  get visible(): boolean {
+    return this.onScreen;
   }
 
   /** Whether the clock runs. */
@@ -82,27 +100,51 @@ export class FrameLoop {
 
   /** Cancels the frame asked for (a lost context), keeping the observers. */
   cancel(): void {
-    if (this.handle) cancelAnimationFrame(this.handle);
-    this.handle = 0;
+    if (this.scheduled) frameScheduler.cancel(this);
+    this.scheduled = false;
+    this.deferred = false;
   }
 
   request(): void {
-    if (this.handle === 0 && this.canDraw()) this.handle = requestAnimationFrame(this.onAnimationFrame);
+    if (this.scheduled || !this.canDraw()) return;
+    if (!this.onScreen && !this.drawsOffScreen()) {
+      this.deferred = true;
+      return;
+    }
+    this.scheduled = true;
+    frameScheduler.request(this);
   }
 
-  private readonly onAnimationFrame = (now: number): void => {
-    this.handle = 0;
+  /** The scheduler's call: draws the frame asked for (ignored once cancelled). */
+  runFrame(now: number): void {
+    if (!this.scheduled) return;
+    this.scheduled = false;
+    // Asked for before the element left the screen (an animation's next frame): kept for its return.
+    if (!this.onScreen && !this.drawsOffScreen()) {
+      this.deferred = true;
+      this.lastFrame = null;
+      return;
+    }
     const seconds = this.lastFrame === null ? 0 : Math.min(MAX_STEP, (now - this.lastFrame) / 1000);
     const animating = this.animating;
     if (animating) this.time += seconds;
     const moving = this.draw(seconds);
     this.lastFrame = animating || moving ? now : null;
     if (animating || moving) this.request();
-  };
+  }
 
   private readonly onIntersection = (entries: IntersectionObserverEntry[]): void => {
-    this.onScreen = entries[entries.length - 1].isIntersecting;
-    this.request();
+    const onScreen = entries[entries.length - 1].isIntersecting;
+    if (onScreen === this.onScreen) return;
+    this.onScreen = onScreen;
+    this.visibility(onScreen);
+    if (!onScreen) return;
+    // Back in view: what was asked for meanwhile, or the animation, whose clock resumes.
+    if (this.deferred || this.animating) {
+      this.deferred = false;
+      this.lastFrame = null;
+      this.request();
+    }
   };
 
   private readonly onMotionPreference = (event: MediaQueryListEvent): void => {

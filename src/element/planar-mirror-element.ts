@@ -70,8 +70,17 @@ export class PlanarMirrorElement extends LitElement {
     restored: () => this.requestRender(),
     failed: () => this.requestUpdate(),
     lost: () => this.loop.cancel(),
+    redraw: () => this.requestRender(),
+    overwritten: () => this.drawFrame(0),
   });
-  private readonly loop = new FrameLoop(this, () => this.isConnected && this.renderer !== null, (seconds) => this.drawFrame(seconds));
+  private readonly loop = new FrameLoop(
+    this,
+    () => this.isConnected && this.renderer !== null,
+    (seconds) => this.drawFrame(seconds),
+    (onScreen) => this.view.setOnScreen(onScreen),
+    // Off screen, only the first frame (of a model too), which `load` announces.
+    () => !this.loaded,
+  );
   private readonly controls = new CameraControlsController(this, this.rig, () => this.requestRender());
   private readonly environmentLight = new EnvironmentAttribute(this, () => this.requestRender(), () => this.gate.mayStart);
   private readonly bindings: ReadonlyMap<string, AttributeBinding> = new Map<string, AttributeBinding>([
@@ -242,7 +251,7 @@ export class PlanarMirrorElement extends LitElement {
   protected override render(): unknown {
     const failed = this.view.unavailable;
     const poster = this.gate.posterShown && !failed;
-    return html`<canvas part="canvas" role="img" aria-label=${this.altText} aria-describedby=${this.controls.enabled ? 'instructions' : nothing} ?hidden=${failed}></canvas>
+    return html`<div class="frame" ?hidden=${failed}><canvas part="canvas" role="img" aria-label=${this.altText} aria-describedby=${this.controls.enabled ? 'instructions' : nothing}></canvas></div>
       <div class="poster" part="poster" ?hidden=${!poster}>
         <slot name="poster">${this.gate.poster ? html`<img src=${this.gate.poster} alt="" />` : nothing}</slot>
       </div>
@@ -286,7 +295,7 @@ export class PlanarMirrorElement extends LitElement {
     if (!this.viewport.measure()) return false;
     this.view.resize(this.viewport.width, this.viewport.height);
     const renderer = this.view.renderer!;
-    this.options.applyTo(renderer.settings);
+    this.options.applyTo(renderer.settings, shared.device);
     copyLook(renderer, this.look);
     this.environmentLight.apply(shared.device);
     this.rig.applyTo(renderer.camera);

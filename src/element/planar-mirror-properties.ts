@@ -24,6 +24,13 @@ export interface PlanarMirrorProperties extends MirrorAttributeProperties {
   /** The shadow map's width and height in texels (a power of two, 128..4096). */
   get shadowMapSize(): number;
   set shadowMapSize(value: number | null | undefined);
+  /**
+   * Multisample antialiasing: 'auto' (4 samples on a GPU, none on a software rasterizer),
+   * 'off', or a number of samples as text ('2', '4', '8'), clamped to the GPU's. Reading gives
+   * 'auto', 'off' or the count as text.
+   */
+  get antialias(): string;
+  set antialias(value: string | null | undefined);
   /** 'teapot' (the built-in scene) or 'none' (an empty stage). */
   get preset(): ScenePreset;
   set preset(value: ScenePreset | null | undefined);

@@ -1,11 +1,13 @@
 import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { MASKING_MODES, MAX_RECURSION, type MaskingMode, type RendererSettings } from '../render/renderer.js';
 import { parseChoice, parseInteger, parseShadowMapSize, parseSwitch } from '../text/attribute-parsers.js';
+import type { GLDevice } from '../gl/gl-device.js';
+import { parseAntialias, samplesFor, type Antialias } from './antialias.js';
 import type { AttributeBinding } from './attribute-element.js';
 import { reportError } from './report-error.js';
 
 /**
- * The rendering attributes (masking, recursion, disable-shadows, shadow-map-size), and the
+ * The rendering attributes (masking, recursion, disable-shadows, shadow-map-size, antialias), and the
  * migration of the old `shadows="off"` switch: it still turns shadows off, with a warning that
  * names its replacement.
  */
@@ -14,6 +16,7 @@ export class RenderOptions {
   recursion = 1;
   disableShadows = false;
   shadowMapSize = DEFAULT_SHADOW_MAP_SIZE;
+  antialias: Antialias = 'auto';
   /** The old `shadows="off"` (or "false", …) is on the element. */
   private legacyShadowsOff = false;
   readonly bindings: ReadonlyMap<string, AttributeBinding>;
@@ -23,6 +26,7 @@ export class RenderOptions {
       ['masking', { read: () => this.masking, apply: (text) => (this.masking = text === null ? 'stencil' : parseChoice(text, 'masking', MASKING_MODES)) }],
       ['recursion', { read: () => this.recursion, apply: (text) => this.setRecursion(text) }],
       ['disable-shadows', { read: () => this.disableShadows, apply: (text) => (this.disableShadows = text !== null) }],
+      ['antialias', { read: () => (this.antialias === 0 ? 'off' : String(this.antialias)), apply: (text) => (this.antialias = parseAntialias(text)) }],
       ['shadow-map-size', { read: () => this.shadowMapSize, apply: (text) => (this.shadowMapSize = text === null ? DEFAULT_SHADOW_MAP_SIZE : parseShadowMapSize(text, 'shadow-map-size')) }],
     ]);
   }
@@ -45,8 +49,9 @@ export class RenderOptions {
     });
   }
 
-  /** Into the renderer's settings (no allocation: frame loop). */
-  applyTo(settings: RendererSettings): void {
+  /** Into the renderer's settings, `antialias` as the device allows it (no allocation: frame loop). */
+  applyTo(settings: RendererSettings, device: GLDevice): void {
+    settings.samples = samplesFor(this.antialias, device.softwareRasterizer, device.maxSamples);
     settings.masking = this.masking;
     settings.recursion = this.recursion;
     settings.shadows = !this.disableShadows && !this.legacyShadowsOff;

@@ -180,7 +180,8 @@ test.describe('attributes', () => {
 
   test('alt labels the canvas as an image', async ({ page }) => {
     await page.evaluate(() => document.querySelector('planar-mirror')!.setAttribute('alt', 'A teapot over a mirror'));
-    const canvas = page.locator('planar-mirror canvas');
+    // The element's own canvas: the first (the page's shared canvas may lie over it, aria-hidden).
+    const canvas = page.locator('planar-mirror canvas').first();
     await expect(canvas).toHaveAttribute('role', 'img');
     await expect(canvas).toHaveAttribute('aria-label', 'A teapot over a mirror');
   });
