@@ -52,7 +52,9 @@ test('a vertical swipe scrolls the page over the element, with or without contro
   await tallPage(page, '<planar-mirror paused camera-controls interpolation-decay="0" style="width: 200px; height: 150px"></planar-mirror>');
   expect(await page.evaluate(() => getComputedStyle(document.querySelector('planar-mirror')!.shadowRoot!.querySelector('canvas')!).touchAction)).toBe('pan-y');
   expect(await swipe(page, 100, 100, 0, -150), 'controls: a vertical swipe still scrolls the page').toBeGreaterThan(100);
-  // A horizontal swipe orbits and leaves the page where it is.
+  // A horizontal swipe orbits and leaves the page where it is (once the last swipe's fling,
+  // slower on a loaded machine, has ended).
+  await page.waitForTimeout(500);
   await page.evaluate(() => window.scrollTo(0, 0));
   const before = await page.evaluate(() => document.querySelector('planar-mirror')!.cameraOrbit[0]);
   expect(await swipe(page, 150, 100, -100, 0), 'a horizontal swipe: no scroll').toBe(0);

@@ -93,8 +93,11 @@ test('loading="lazy": no context and no model download until the element nears t
   expect(far).toEqual({ elements: 0, stats: null });
   expect(requests.filter((path) => path.endsWith('.glb'))).toEqual([]);
   const loaded = page.evaluate(() => new Promise<boolean>((resolve) => document.querySelector('planar-mirror')!.addEventListener('load', () => resolve(true), { once: true })));
+  // Playwright may report the request after the page's answer under load: wait for both.
+  const fetched = page.waitForRequest((request) => request.url().endsWith('.glb'));
   await page.evaluate(() => document.querySelector('planar-mirror')!.scrollIntoView());
   expect(await loaded).toBe(true);
+  await fetched;
   expect(requests.filter((path) => path.endsWith('.glb'))).toEqual(['/models/textured-box.glb']);
   expect(await page.evaluate(() => window.planarMirror.PlanarMirrorElement.debug()!.elements)).toBe(1);
 });

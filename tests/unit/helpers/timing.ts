@@ -25,18 +25,26 @@ export function medianMs(run: () => void, runs = 5): number {
 /**
  * How much longer `process(make(2 * size))` takes than `process(make(size))`: 2 for linear
  * time, 4 for quadratic. Medians of `runs` CPU timings each, the two sizes taken in turn so that
- * a slow spell (a GC, a busy neighbour) falls on both.
+ * a slow spell (a GC, a busy neighbour) falls on both; the smallest of `attempts` such ratios,
+ * since a spell can still fall on the large input's runs (2.67 for a linear parser, once, with
+ * other test processes on both cores) but nothing makes a quadratic one run in linear time.
  */
-export function doublingRatio<T>(make: (size: number) => T, process: (input: T) => void, size: number, runs = 5): number {
+export function doublingRatio<T>(make: (size: number) => T, process: (input: T) => void, size: number, runs = 5, attempts = 3): number {
   const small = make(size);
   const large = make(2 * size);
   process(small);
   process(large);
-  const smallTimes: number[] = [];
-  const largeTimes: number[] = [];
-  for (let r = 0; r < runs; r++) {
-    smallTimes.push(cpuMs(() => process(small)));
-    largeTimes.push(cpuMs(() => process(large)));
+  let best = Infinity;
+  for (let attempt = 0; attempt < attempts; attempt++) {
+    const smallTimes: number[] = [];
+    const largeTimes: number[] = [];
+    for (let r = 0; r < runs; r++) {
+      smallTimes.push(cpuMs(() => process(small)));
+      largeTimes.push(cpuMs(() => process(large)));
+    }
+    best = Math.min(best, median(largeTimes) / median(smallTimes));
+    // Linear already: more attempts would only cost time.
+    if (best < 2.2) break;
   }
-  return median(largeTimes) / median(smallTimes);
+  return best;
 }
