@@ -1,6 +1,7 @@
-// What both element-driven bench cases share (pm-element.ts, pm-glossy.ts): BENCH-SCENE's camera
-// as the element's camera-orbit, its clear colour and sun, and a <planar-mirror> mounted in the
-// bench canvas's place that resolves on `load`.
+// What every element-driven bench case shares (pm-element.ts, many-elements.ts, idle-element.ts):
+// BENCH-SCENE's camera as the element's camera-orbit, its clear colour and sun, a
+// <planar-mirror> (with <mirror-surface> children) that resolves on `load`, and the one-pixel
+// read-back of what the element shows.
 import '../src/define.js';
 import type { PlanarMirrorElement } from '../src/index.js';
 import { CAMERA_HEIGHT, CAMERA_RADIUS, CAMERA_TARGET, cameraAzimuth } from './scene.js';
@@ -18,8 +19,8 @@ export function benchOrbit(out: [number, number, number], t: number): [number, n
 
 /**
  * BENCH-SCENE's look on the element: its camera, clear colour and sun (three.js's
- * DirectionalLight 2.5; the element's default is 4). Antialiasing, shadows (1024), the studio
- * environment and tone mapping stay the element's defaults.
+ * DirectionalLight 2.5; the element's default is 4). Shadows (1024), the studio environment and
+ * tone mapping stay the element's defaults; antialiasing is each case's (pm-element-scene.ts).
  */
 export function benchLook(orbit: readonly number[]): Record<string, string> {
   return {
@@ -31,26 +32,66 @@ export function benchLook(orbit: readonly number[]): Record<string, string> {
   };
 }
 
+/** Attributes of a `<planar-mirror>` and of its `<mirror-surface>` children. */
+export interface ElementMarkup {
+  attributes: Record<string, string>;
+  surfaces: readonly Record<string, string>[];
+}
+
 /**
- * Puts a `<planar-mirror>` with `attributes` in the canvas's place, of the canvas's CSS size, and
- * resolves once its `load` event says the first frame is on screen; rejects on an `error` event.
+ * A `<planar-mirror>` of `markup`, `width` x `height` CSS px, not yet in the page; `loaded`
+ * resolves once its `load` event says the first frame is on screen and rejects on `error`.
  */
-export async function mountElement(
-  canvas: HTMLCanvasElement,
-  attributes: Record<string, string>,
-): Promise<{ element: PlanarMirrorElement; output: CanvasRenderingContext2D }> {
+export function makeElement(markup: ElementMarkup, width: number, height: number): { element: PlanarMirrorElement; loaded: Promise<void> } {
   const element = document.createElement('planar-mirror');
-  for (const [name, value] of Object.entries(attributes)) element.setAttribute(name, value);
+  for (const [name, value] of Object.entries(markup.attributes)) element.setAttribute(name, value);
+  for (const surface of markup.surfaces) {
+    const child = document.createElement('mirror-surface');
+    for (const [name, value] of Object.entries(surface)) child.setAttribute(name, value);
+    element.append(child);
+  }
   element.style.display = 'block';
-  element.style.width = canvas.style.width;
-  element.style.height = canvas.style.height;
+  element.style.width = `${width}px`;
+  element.style.height = `${height}px`;
   const loaded = new Promise<void>((resolve, reject) => {
     element.addEventListener('load', () => resolve(), { once: true });
     element.addEventListener('error', (event) => reject(new Error(`planar-mirror error: ${JSON.stringify((event as unknown as CustomEvent).detail)}`)), { once: true });
   });
+  return { element, loaded };
+}
+
+/** Puts a `<planar-mirror>` of `markup` in the canvas's place, of the canvas's size, and resolves after its `load`. */
+export async function mountElement(canvas: HTMLCanvasElement, markup: ElementMarkup): Promise<PlanarMirrorElement> {
+  const { element, loaded } = makeElement(markup, canvas.width, canvas.height);
   canvas.replaceWith(element);
   await loaded;
-  const output = element.shadowRoot?.querySelector('canvas')?.getContext('2d');
-  if (!output) throw new Error('the element has no canvas after load');
-  return { element, output };
+  return element;
+}
+
+/**
+ * Reads one pixel of what `element` shows, which waits for its frame to be finished: with the
+ * page's shared WebGL canvas in the element's shadow root (one visible element draws straight
+ * into it) a `readPixels` on that context, else `getImageData` on the element's own 2D canvas
+ * (the frame copied into it). Asked at every read: an element changes between the two when
+ * others on the page become visible or leave.
+ */
+export function pixelReader(element: PlanarMirrorElement): () => void {
+  const pixel = new Uint8Array(4);
+  const elementClass = customElements.get('planar-mirror') as unknown as typeof PlanarMirrorElement;
+  let canvas: HTMLCanvasElement | null = null;
+  let output: CanvasRenderingContext2D | null = null;
+  return () => {
+    const gl = elementClass.debug()?.gl;
+    if (gl && (gl.canvas as HTMLCanvasElement).getRootNode() === element.shadowRoot) {
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      return;
+    }
+    const own = element.shadowRoot?.querySelector('canvas') ?? null;
+    if (own !== canvas) {
+      canvas = own;
+      output = own?.getContext('2d') ?? null;
+    }
+    if (!output) throw new Error('the element shows neither the shared WebGL canvas nor a 2D canvas of its own');
+    output.getImageData(0, 0, 1, 1);
+  };
 }

@@ -1,6 +1,9 @@
 // One benchmark run per page load: ?impl=pm|three&variant=<json>&warm=20&frames=150&mode=time|heap
 // BENCH-SCENE.md "Measuring": after load, in one task, warm-up frames each followed by a
 // 1-pixel readPixels, then timed frames from before the scene update to after the readPixels.
+// Two pages measure otherwise: several elements drawn by their animation frames (variant.many,
+// bench/many-elements.ts) and an idle element's draw calls (variant.idle, bench/idle-element.ts).
+import type { IdleCounts } from './idle-element.js';
 import type { Runner } from './pm.js';
 import { FPS, HEIGHT, WIDTH, type Variant } from './scene.js';
 
@@ -17,6 +20,7 @@ interface Result {
   /** Navigation start -> first frame read back (ms; dev server, unminified modules). */
   navigationToFirstFrame: number;
   heap?: { before: number; afterFrames: number; afterGC: number; frames: number };
+  idle?: IdleCounts;
   error?: string;
 }
 
@@ -51,10 +55,14 @@ async function main(): Promise<void> {
   // The snapshot's path is not a literal: without bench/out/base (no --ab run) Vite must not try
   // to resolve it, or it refuses to serve this page at all.
   const basePath = './out/base/bench/pm.js';
+  if (variant.many || variant.idle) {
+    window.__bench = await measureElementPage(canvas);
+    return;
+  }
   // 'pm' with variant.element: `<planar-mirror>` itself (bench/pm-element.ts) in the canvas's place.
   const module: { create(canvas: HTMLCanvasElement, variant: Variant): Runner | Promise<Runner> } =
     impl === 'pm'
-      ? variant.glossy ? await import('./pm-glossy.js') : variant.element ? await import('./pm-element.js') : await import('./pm.js')
+      ? variant.element ? await import('./pm-element.js') : await import('./pm.js')
       : impl === 'pmbase' ? await import(/* @vite-ignore */ basePath) : await import('./three.js');
   const start = performance.now();
   // Loading a model makes create() asynchronous; the other cases resolve at once.
@@ -108,6 +116,26 @@ async function main(): Promise<void> {
   result.drawCalls = runner.drawCalls();
   result.triangles = runner.triangles();
   window.__bench = result;
+}
+
+/** The many-elements page (timed animation frames) or the idle page (draw calls counted), after load. */
+async function measureElementPage(canvas: HTMLCanvasElement): Promise<Result> {
+  const start = performance.now();
+  const result: Result = { impl, variant: variant.id, mode, frames, times: [], drawCalls: 0, triangles: 0, setupToFirstFrame: 0, navigationToFirstFrame: 0 };
+  if (variant.idle) {
+    const { countIdle } = await import('./idle-element.js');
+    result.idle = await countIdle(canvas, variant);
+    result.drawCalls = result.idle.drawCalls;
+    return result;
+  }
+  const { mountMany, timeMany } = await import('./many-elements.js');
+  canvas.remove();
+  const elements = await mountMany(variant);
+  result.setupToFirstFrame = performance.now() - start;
+  result.navigationToFirstFrame = performance.now();
+  if (document.readyState !== 'complete') await new Promise((resolve) => addEventListener('load', resolve, { once: true }));
+  Object.assign(result, await timeMany(elements, warm, frames));
+  return result;
 }
 
 main().catch((error: unknown) => {

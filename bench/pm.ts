@@ -1,5 +1,6 @@
 // planar-mirror side of the benchmark: the library's programmatic API, no element, so a
 // variant without any mirror (an opaque floor quad) is possible.
+import { vec3 } from 'gl-matrix';
 import { createWebGL2Context } from '../src/gl/context.js';
 import { loadGLTF, type GLTFModel } from '../src/gltf/load-gltf.js';
 import { Mirror } from '../src/render/mirror.js';
@@ -83,8 +84,8 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
   settings.clearColor = [0x20 / 255, 0x20 / 255, 0x20 / 255, 1];
   if ((variant as { shadows?: boolean }).shadows === false) settings.shadows = false;
   const light = renderer.light;
-  light.position.set([3, 8, 4]);
-  light.target.set([0, 0, 0]);
+  vec3.set(light.position, 3, 8, 4);
+  vec3.set(light.target, 0, 0, 0);
   light.extent = 4;
   light.near = 1;
   light.far = 20;
@@ -92,7 +93,7 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
   camera.fov = 45;
   camera.near = 0.1;
   camera.far = 100;
-  camera.target.set(CAMERA_TARGET);
+  vec3.copy(camera.target, CAMERA_TARGET);
   // (6 sin a, 3, 6 cos a) around (0, 0.5, 0): distance 6.5, elevation atan(2.5 / 6), azimuth a.
   const rise = CAMERA_HEIGHT - CAMERA_TARGET[1];
   camera.distance = Math.hypot(CAMERA_RADIUS, rise);

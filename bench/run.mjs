@@ -1,6 +1,7 @@
 // npm run bench: planar-mirror against three.js's Reflector on the scene of
-// ../shared/BENCH-SCENE.md, interleaved, in headless Chromium with the test flags.
-// Options: --runs=N (default 2), --only=pm|three, --variants=id,id, --skip-extras (no size/heap),
+// ../shared/BENCH-SCENE.md, interleaved, in headless Chromium with the test flags. The
+// `<planar-mirror>` element's rows (what users run) come first, then the `Renderer`'s.
+// Options: --runs=N (default 2), --only=pm|three, --variants=<row id>,<row id>, --skip-extras (no size/heap),
 // --warm=N --frames=N (default 20 + 150 per page; fewer for a quick partial run),
 // --screenshots (each page's last frame to bench/out/<impl>-<variant>.png, to look at).
 import { execFileSync, execSync } from 'node:child_process';
@@ -24,13 +25,15 @@ const RUNS = Number(args.runs ?? 2);
 const PORT = Number(process.env.PLANAR_MIRROR_BENCH_PORT ?? 5301);
 const WARM = Number(args.warm ?? 20);
 const FRAMES = Number(args.frames ?? 150);
-/** three.js's default three-mirror case is ~1 s a frame here: fewer frames for it alone. */
-const SLOW_WARM = 5;
-const SLOW_FRAMES = 40;
+/** three.js's default three-mirror case is ~1 s a frame here: fewer frames for it alone (and its antialiased twin). */
+const SLOW_WARM = Math.min(WARM, 5);
+const SLOW_FRAMES = Math.min(FRAMES, 40);
+const SLOW_THREE = new Set(['three3', 'three3AA', 'pbrThree3', 'pbrThree3AA']);
 /** The glTF model's frames are 0.7-1 s each here (300k triangles, antialiased), on both sides: at most this many. */
 const MODEL_WARM = Math.min(WARM, 10);
 const MODEL_FRAMES = Math.min(FRAMES, 50);
-const frameCounts = (v) => (v.model ? { warm: MODEL_WARM, frames: MODEL_FRAMES } : {});
+const frameCounts = (impl, v) =>
+  v.model ? { warm: MODEL_WARM, frames: MODEL_FRAMES } : impl === 'three' && SLOW_THREE.has(v.id) ? { warm: SLOW_WARM, frames: SLOW_FRAMES } : {};
 const HEAP_FRAMES = 1000;
 
 // Variants: planar-mirror (pm) and three.js cases; `vs` pairs a pm case with three cases.
@@ -39,8 +42,35 @@ const V = {
   none: { ...base, id: 'none', label: 'no mirror', mirrors: [] },
   floor: { ...base, id: 'floor', label: 'one floor mirror', mirrors: ['floor'] },
   floorMs0: { ...base, id: 'floorMs0', label: 'one floor mirror (Reflector multisample 0)', mirrors: ['floor'], multisample: 0 },
+  floorAA: { ...base, id: 'floorAA', label: 'one floor mirror, antialias: true', mirrors: ['floor'], antialias: true },
   three1: { ...base, id: 'three1', label: 'three mirrors, single bounce', mirrors: ['floor', 'wallX', 'wallZ'], singleBounce: true },
+  three1AA: { ...base, id: 'three1AA', label: 'three mirrors, single bounce, antialias: true', mirrors: ['floor', 'wallX', 'wallZ'], singleBounce: true, antialias: true },
   three3: { ...base, id: 'three3', label: 'three mirrors, recursion 3 / three.js default', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3 },
+  three3AA: { ...base, id: 'three3AA', label: 'three mirrors, recursion 3 / three.js default, antialias: true', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3, antialias: true },
+  // three.js at the element's quality: MeshStandardMaterial teapot and floor, RoomEnvironment
+  // through PMREM, Neutral tone mapping (bench/three.ts `pbr`), as the element's PBR shading
+  // and built-in studio environment; with and without canvas antialiasing.
+  pbrFloorAA: { ...base, id: 'pbrFloorAA', label: 'PBR teapot, one floor mirror, antialias: true', mirrors: ['floor'], pbr: true, antialias: true },
+  pbrThree1: { ...base, id: 'pbrThree1', label: 'PBR teapot, three mirrors, single bounce', mirrors: ['floor', 'wallX', 'wallZ'], singleBounce: true, pbr: true },
+  pbrThree1AA: { ...base, id: 'pbrThree1AA', label: 'PBR teapot, three mirrors, single bounce, antialias: true', mirrors: ['floor', 'wallX', 'wallZ'], singleBounce: true, pbr: true, antialias: true },
+  pbrThree3: { ...base, id: 'pbrThree3', label: 'PBR teapot, three mirrors, recursion 3 / three.js default', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3, pbr: true },
+  pbrThree3AA: { ...base, id: 'pbrThree3AA', label: 'PBR teapot, three mirrors, recursion 3 / three.js default, antialias: true', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3, pbr: true, antialias: true },
+  // `<planar-mirror>` through its public API (bench/pm-element.ts, pm-element-scene.ts): the teapot
+  // preset on its clock, the floor mirror its own, the walls <mirror-surface> children;
+  // `elementAntialias` is its antialias attribute.
+  elNoneOff: { ...base, id: 'elNoneOff', label: 'no mirror, element antialias="off"', mirrors: [], element: true, elementAntialias: 'off' },
+  elFloor: { ...base, id: 'elFloor', label: 'one floor mirror, element antialias="4"', mirrors: ['floor'], element: true, elementAntialias: '4' },
+  elFloorOff: { ...base, id: 'elFloorOff', label: 'one floor mirror, element antialias="off"', mirrors: ['floor'], element: true, elementAntialias: 'off' },
+  elThree1: { ...base, id: 'elThree1', label: 'three mirrors, single bounce, element antialias="4"', mirrors: ['floor', 'wallX', 'wallZ'], element: true, elementAntialias: '4' },
+  elThree1Off: { ...base, id: 'elThree1Off', label: 'three mirrors, single bounce, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], element: true, elementAntialias: 'off' },
+  elThree3: { ...base, id: 'elThree3', label: 'three mirrors, recursion 3, element antialias="4"', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3, element: true, elementAntialias: '4' },
+  elThree3Off: { ...base, id: 'elThree3Off', label: 'three mirrors, recursion 3, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3, element: true, elementAntialias: 'off' },
+  // Elements of 320 x 240 on one page, one floor mirror, drawn by their animation frames (bench/many-elements.ts).
+  many8: { ...base, id: 'many8', label: '8 elements of 320x240 on one page, one floor mirror each, antialias="4"', mirrors: ['floor'], element: true, elementAntialias: '4', many: 8 },
+  many1: { ...base, id: 'many1', label: 'the same page with 1 element', mirrors: ['floor'], element: true, elementAntialias: '4', many: 1 },
+  // What an element draws while nothing changes (bench/idle-element.ts).
+  idlePaused: { ...base, id: 'idlePaused', label: 'paused element, camera and scene unchanged', mirrors: ['floor'], element: true, elementAntialias: '4', idle: 'paused' },
+  idleOffscreen: { ...base, id: 'idleOffscreen', label: 'element not paused, scrolled off screen', mirrors: ['floor'], element: true, elementAntialias: '4', idle: 'offscreen' },
   facing4: { ...base, id: 'facing4', label: 'two facing mirrors, recursion 4', mirrors: ['wallX', 'wallFar'], recursion: 4 },
   teapots20: { ...base, id: 'teapots20', label: '20 teapots, one floor mirror', mirrors: ['floor'], teapots: 20 },
   // The physically based teapot (bench/scene.ts PBR_TEAPOT) under an environment; three.js:
@@ -50,37 +80,57 @@ const V = {
   // The glTF model (bench/models/bench-knot.glb, 100,800 triangles, textured) on the floor mirror,
   // both sides antialiased: planar-mirror's element at its defaults (and its Renderer beside it),
   // three.js GLTFLoader + Reflector (multisample 4) on an antialias: true canvas.
-  gltfElement: { ...base, id: 'gltfElement', label: 'glTF model (100,800 triangles), one floor mirror, antialiased', mirrors: ['floor'], model: true, element: true, antialias: true },
+  gltfElement: { ...base, id: 'gltfElement', label: 'glTF model (100,800 triangles), one floor mirror, element antialias="4"', mirrors: ['floor'], model: true, element: true, elementAntialias: '4' },
   gltfRenderer: { ...base, id: 'gltfRenderer', label: 'glTF model, one floor mirror, antialiased, pm Renderer', mirrors: ['floor'], model: true, antialias: true },
   gltfNone: { ...base, id: 'gltfNone', label: 'glTF model, no mirror, antialiased, pm Renderer', mirrors: [], model: true, antialias: true },
   // Glossy mirrors (#15): the BENCH-SCENE floor through <planar-mirror>, sharp and roughness 0.5
-  // (bench/pm-glossy.ts); three.js: Reflector + a two-pass Gaussian on its target (bench/three-blur.ts).
-  glossSharp: { ...base, id: 'glossSharp', label: 'one floor mirror, element, roughness 0', mirrors: ['floor'], glossy: true, roughness: 0 },
-  glossFloor: { ...base, id: 'glossFloor', label: 'one glossy floor mirror (roughness 0.5), element', mirrors: ['floor'], glossy: true, roughness: 0.5 },
+  // (bench/pm-element.ts, antialias="4"); three.js: Reflector + a two-pass Gaussian on its target
+  // (bench/three-blur.ts), antialiased; the sharp one against the plain Reflector, antialiased.
+  glossSharp: { ...base, id: 'glossSharp', label: 'one floor mirror, element antialias="4", roughness 0', mirrors: ['floor'], element: true, elementAntialias: '4', roughness: 0 },
+  glossFloor: { ...base, id: 'glossFloor', label: 'one glossy floor mirror (roughness 0.5), element antialias="4"', mirrors: ['floor'], element: true, elementAntialias: '4', roughness: 0.5 },
   glossThree: { ...base, id: 'glossThree', label: 'one floor Reflector + two-pass Gaussian blur, antialiased', mirrors: ['floor'], blur: true, antialias: true },
   gltfThree: { ...base, id: 'gltfThree', label: 'glTF model (100,800 triangles), one floor mirror, antialiased', mirrors: ['floor'], model: true, antialias: true },
 };
-// Rows of the table: [row id, pm variant, three variant or null, label if not the three variant's].
+// Rows of the tables. `subject`: the planar-mirror case measured; `against`: what it is compared
+// with ([impl, variant]; null: nothing), `vs` says so in the table. `per`: the against side's time
+// is multiplied by it (8 elements against 8 x one). group 'element': `<planar-mirror>` (led
+// with); 'idle': an element's draw calls while nothing changes; 'renderer': the `Renderer`.
+const three = (v) => ['three', v];
+const pm = (v) => ['pm', v];
+const THREE_AA = 'three.js MeshStandardMaterial + RoomEnvironment, antialias: true (Reflector multisample 4)';
+const THREE_DEFAULT = 'three.js MeshStandardMaterial + RoomEnvironment, canvas not antialiased (Reflector multisample 4)';
 const ROWS = [
-  ['none', V.none, V.none],
-  ['floor', V.floor, V.floor],
-  ['floorMs0', V.floor, V.floorMs0],
-  ['three1', V.three1, V.three1],
-  ['three3', V.three3, V.three3],
-  ['facing4', V.facing4, null],
-  ['teapots20', V.teapots20, V.teapots20],
-  ['pbrNone', V.pbrNone, V.pbrNone],
-  ['pbrFloor', V.pbrFloor, V.pbrFloor],
-  ['gltfFloor', V.gltfElement, V.gltfThree],
-  ['gltfFloorRenderer', V.gltfRenderer, V.gltfThree, V.gltfRenderer.label],
-  ['gltfNone', V.gltfNone, V.gltfNone],
-  ['glossSharp', V.glossSharp, V.floor, V.glossSharp.label],
-  ['glossFloor', V.glossFloor, V.glossThree],
+  { id: 'elFloor', group: 'element', subject: pm(V.elFloor), against: three(V.pbrFloorAA), vs: THREE_AA },
+  { id: 'elFloorOff', group: 'element', subject: pm(V.elFloorOff), against: three(V.pbrFloor), vs: THREE_DEFAULT },
+  { id: 'elVsRenderer', group: 'element', subject: pm(V.elFloorOff), against: pm(V.floor), vs: 'pm `Renderer`, context not antialiased (bench/pm.ts)' },
+  { id: 'elThree1', group: 'element', subject: pm(V.elThree1), against: three(V.pbrThree1AA), vs: `${THREE_AA}, single bounce (1 + 3 passes)` },
+  { id: 'elThree1Off', group: 'element', subject: pm(V.elThree1Off), against: three(V.pbrThree1), vs: `${THREE_DEFAULT}, single bounce (1 + 3 passes)` },
+  { id: 'elThree3', group: 'element', subject: pm(V.elThree3), against: three(V.pbrThree3AA), vs: `${THREE_AA}, mirrors see each other (1 + 15 passes)` },
+  { id: 'elThree3Off', group: 'element', subject: pm(V.elThree3Off), against: three(V.pbrThree3), vs: `${THREE_DEFAULT}, mirrors see each other (1 + 15 passes)` },
+  { id: 'elNoneOff', group: 'element', subject: pm(V.elNoneOff), against: three(V.pbrNone), vs: 'three.js MeshStandardMaterial + RoomEnvironment, canvas not antialiased' },
+  { id: 'many8', group: 'element', subject: pm(V.many8), against: pm(V.many1), per: 8, vs: '8 x the same page with 1 element' },
+  { id: 'gltfFloor', group: 'element', subject: pm(V.gltfElement), against: three(V.gltfThree), vs: 'three.js GLTFLoader + Reflector, antialias: true' },
+  { id: 'glossSharp', group: 'element', subject: pm(V.glossSharp), against: three(V.pbrFloorAA), vs: THREE_AA },
+  { id: 'glossFloor', group: 'element', subject: pm(V.glossFloor), against: three(V.glossThree), vs: 'three.js Reflector + two-pass Gaussian blur, antialias: true' },
+  { id: 'idlePaused', group: 'idle', subject: pm(V.idlePaused), against: null },
+  { id: 'idleOffscreen', group: 'idle', subject: pm(V.idleOffscreen), against: null },
+  { id: 'none', group: 'renderer', subject: pm(V.none), against: three(V.none) },
+  { id: 'floor', group: 'renderer', subject: pm(V.floor), against: three(V.floor) },
+  { id: 'floorMs0', group: 'renderer', subject: pm(V.floor), against: three(V.floorMs0) },
+  { id: 'three1', group: 'renderer', subject: pm(V.three1), against: three(V.three1) },
+  { id: 'three3', group: 'renderer', subject: pm(V.three3), against: three(V.three3) },
+  { id: 'facing4', group: 'renderer', subject: pm(V.facing4), against: null },
+  { id: 'teapots20', group: 'renderer', subject: pm(V.teapots20), against: three(V.teapots20) },
+  { id: 'pbrNone', group: 'renderer', subject: pm(V.pbrNone), against: three(V.pbrNone) },
+  { id: 'pbrFloor', group: 'renderer', subject: pm(V.pbrFloor), against: three(V.pbrFloor) },
+  { id: 'gltfFloorRenderer', group: 'renderer', subject: pm(V.gltfRenderer), against: three(V.gltfThree), label: V.gltfRenderer.label },
+  { id: 'gltfNone', group: 'renderer', subject: pm(V.gltfNone), against: three(V.gltfNone) },
 ];
 const only = args.variants ? new Set(args.variants.split(',')) : null;
 // --ab=id,id: also run those pm cases over bench/out/base/src (a snapshot of src/ before a change).
 const AB = new Set(args.ab && existsSync(join(here, 'out', 'base', 'src')) ? args.ab.split(',') : []);
-const rows = ROWS.filter(([id]) => !only || only.has(id));
+const rows = ROWS.filter((row) => !only || only.has(row.id));
+const sides = (row) => [row.subject, row.against].filter((side) => side && (!args.only || args.only === side[0]));
 
 function chromiumArgs() {
   // The same flags as the browser tests: read them from playwright.config.ts.
@@ -101,8 +151,12 @@ const geomean = (xs) => Math.exp(xs.reduce((s, x) => s + Math.log(x), 0) / xs.le
 const avg = (xs) => xs.reduce((s, x) => s + x, 0) / xs.length;
 const fmt = (x, d = 1) => (x === undefined || Number.isNaN(x) ? '-' : x.toFixed(d));
 
+/** The many-elements pages: 8 elements of 320 x 240 in 4 x 2, all on screen (bench/many-elements.ts). */
+const MANY_VIEWPORT = { width: 1280, height: 480 };
+
 async function runPage(browser, impl, variant, { warm = WARM, frames = FRAMES, mode = 'time' } = {}) {
-  const page = await browser.newPage({ viewport: { width: 960, height: 540 }, deviceScaleFactor: 1 });
+  const viewport = variant.many ? MANY_VIEWPORT : { width: 960, height: 540 };
+  const page = await browser.newPage({ viewport, deviceScaleFactor: 1 });
   const q = new URLSearchParams({ impl, variant: JSON.stringify(variant), warm: String(warm), frames: String(frames), mode });
   await page.goto(`http://127.0.0.1:${PORT}/bench/index.html?${q}`);
   await page.waitForFunction(() => window.__bench !== undefined, null, { timeout: 600_000, polling: 500 });
@@ -173,37 +227,36 @@ async function main() {
     // One short throw-away load of each side, so the dev server's transforms are cached.
     await runPage(browser, 'pm', V.none, { warm: 1, frames: 1 });
     if (args.only !== 'pm') await runPage(browser, 'three', V.none, { warm: 1, frames: 1 });
-    // The glTF pages load more modules (the element, glTF-Transform, GLTFLoader): theirs too, so
-    // that their first timed load measures loading the model, not the dev server's transforms.
-    for (const [, pmV, threeV] of rows.filter(([id]) => id.startsWith('gltf'))) {
-      if (args.only !== 'three') await runPage(browser, 'pm', pmV, { warm: 1, frames: 1 });
-      if (threeV && args.only !== 'pm') await runPage(browser, 'three', threeV, { warm: 1, frames: 1 });
+    // The element's and the glTF pages load more modules (the element, glTF-Transform,
+    // GLTFLoader): theirs too, so that their first timed load measures loading the model (or the
+    // element's first frame), not the dev server's transforms.
+    if (args.only !== 'three' && rows.some((row) => row.subject[1].element)) await runPage(browser, 'pm', V.elFloorOff, { warm: 1, frames: 1 });
+    for (const row of rows.filter((x) => x.id.startsWith('gltf'))) {
+      for (const [impl, v] of sides(row)) await runPage(browser, impl, v, { warm: 1, frames: 1 });
     }
 
     const runs = {}; // key `${impl}:${variantId}` -> results[]
     const push = (key, r) => (runs[key] ??= []).push(r);
+    const measured = (r) =>
+      r.idle
+        ? `${r.idle.drawCalls} draws and ${r.idle.frames} frames in ${fmt(r.idle.seconds, 2)} s`
+        : `median ${fmt(stats(r.times).median)} ms, ${r.drawCalls} draws`;
     for (let round = 0; round < RUNS; round++) {
-      for (const [rowId, pmV, threeV] of rows) {
-        const pmKey = `pm:${pmV.id}`;
-        // A pm case shared by two rows (floor / floorMs0) runs once per round.
-        if (args.only !== 'three' && (runs[pmKey]?.length ?? 0) <= round) {
-          const r = await runPage(browser, 'pm', pmV, frameCounts(pmV));
-          push(pmKey, r);
-          log(`round ${round + 1} pm ${pmV.id}: median ${fmt(stats(r.times).median)} ms, ${r.drawCalls} draws`);
+      for (const row of rows) {
+        // A case shared by two rows (pm floor in floor / floorMs0, elFloorOff in two) runs once per round.
+        for (const [impl, v] of sides(row)) {
+          const key = `${impl}:${v.id}`;
+          if ((runs[key]?.length ?? 0) <= round) {
+            const r = await runPage(browser, impl, v, frameCounts(impl, v));
+            push(key, r);
+            log(`round ${round + 1} ${impl} ${v.id}: ${measured(r)}`);
+          }
+          if (impl === 'pm' && AB.has(v.id) && (runs[`pmbase:${v.id}`]?.length ?? 0) <= round) {
+            const r = await runPage(browser, 'pmbase', v, frameCounts(impl, v));
+            push(`pmbase:${v.id}`, r);
+            log(`round ${round + 1} pm (before) ${v.id}: ${measured(r)}`);
+          }
         }
-        if (AB.has(pmV.id) && (runs[`pmbase:${pmV.id}`]?.length ?? 0) <= round) {
-          const r = await runPage(browser, 'pmbase', pmV, frameCounts(pmV));
-          push(`pmbase:${pmV.id}`, r);
-          log(`round ${round + 1} pm (before) ${pmV.id}: median ${fmt(stats(r.times).median)} ms, ${r.drawCalls} draws`);
-        }
-        // A three.js case shared by two rows (gltfFloor / gltfFloorRenderer) runs once per round too.
-        if (threeV && args.only !== 'pm' && (runs[`three:${threeV.id}`]?.length ?? 0) <= round) {
-          const slow = threeV.id === 'three3';
-          const r = await runPage(browser, 'three', threeV, slow ? { warm: SLOW_WARM, frames: SLOW_FRAMES } : frameCounts(threeV));
-          push(`three:${threeV.id}`, r);
-          log(`round ${round + 1} three ${threeV.id}: median ${fmt(stats(r.times).median)} ms, ${r.drawCalls} draws`);
-        }
-        void rowId;
       }
     }
 
@@ -224,6 +277,11 @@ async function main() {
     const summarize = (key) => {
       const list = runs[key];
       if (!list) return null;
+      if (list[0].idle) {
+        // The worst round: the target is none at all.
+        const worst = (f) => Math.max(...list.map((r) => f(r.idle)));
+        return { runs: list.map((r) => r.idle), framesPerSecond: worst((x) => x.framesPerSecond), drawCalls: worst((x) => x.drawCalls), frames: worst((x) => x.frames), seconds: avg(list.map((r) => r.idle.seconds)) };
+      }
       const s = list.map((r) => stats(r.times));
       return {
         runs: s.map((x) => ({ median: x.median, p90: x.p90, mean: x.mean, frames: x.n })),
@@ -236,21 +294,25 @@ async function main() {
         navigationToFirstFrame: avg(list.map((r) => r.navigationToFirstFrame)),
       };
     };
-    const ratio = (pmKey, threeKey) => {
-      const a = runs[pmKey];
-      const b = runs[threeKey];
+    /** Median of `aKey` / (`per` x median of `bKey`) in the same round, geometric mean over rounds. */
+    const ratio = (aKey, bKey, per = 1) => {
+      const a = runs[aKey];
+      const b = runs[bKey];
       if (!a || !b) return null;
       const n = Math.min(a.length, b.length);
-      const per = [];
-      for (let i = 0; i < n; i++) per.push(stats(a[i].times).median / stats(b[i].times).median);
-      return geomean(per);
+      const each = [];
+      for (let i = 0; i < n; i++) each.push(stats(a[i].times).median / (per * stats(b[i].times).median));
+      return geomean(each);
     };
-    const table = rows.map(([id, pmV, threeV, label]) => ({
-      id,
-      label: label ?? (threeV ? threeV.label : pmV.label),
-      pm: summarize(`pm:${pmV.id}`),
-      three: threeV ? summarize(`three:${threeV.id}`) : null,
-      ratio: threeV ? ratio(`pm:${pmV.id}`, `three:${threeV.id}`) : null,
+    const key = (side) => (side ? `${side[0]}:${side[1].id}` : null);
+    const table = rows.map((row) => ({
+      id: row.id,
+      group: row.group,
+      label: row.label ?? (row.group === 'renderer' && row.against ? row.against[1].label : row.subject[1].label),
+      vs: row.vs ?? null,
+      subject: summarize(key(row.subject)),
+      against: row.against ? summarize(key(row.against)) : null,
+      ratio: row.against ? ratio(key(row.subject), key(row.against), row.per) : null,
     }));
     // The mirror's own cost: pm floor / pm none in the same round.
     const own = ratio('pm:floor', 'pm:none');
@@ -292,11 +354,53 @@ const DOC_HEAD = `# Benchmarks
 three.js r187 (\`Reflector\`, \`TeapotGeometry(1, 8)\`) in the same headless Chromium, interleaved
 (A B A B), each run on its own page, and writes bench/results.json and bench/RESULTS.md. The
 figures below are the last full run (regenerated by the bench).
+
+The first table is what a page gets: \`<planar-mirror>\` itself, driven through its public API,
+against three.js at equal quality: physically based shading under an environment on both sides
+(three.js's \`MeshStandardMaterial\` with \`RoomEnvironment\` through PMREM and Neutral tone mapping,
+as the element's GGX shading, built-in studio and PBR Neutral) and equal antialiasing (the
+element's \`antialias="4"\` against three.js's \`antialias: true\`, \`antialias="off"\` against
+three.js's defaults), beside the element's own
+overheads (against the \`Renderer\`, 8 elements on a page, what an idle element draws). The
+\`Renderer\` table after it drives the library's programmatic API on its own canvas, without the
+element: it is what the element's overhead is measured against, not what users run.
+On this machine (SwiftShader) the element's default, \`antialias="auto"\`, is no multisampling:
+the \`antialias="off"\` rows are the element at its defaults here; on a GPU its default is 4 samples.
 `;
 
-const DOC_NOTES = `## How the scene is matched
+const DOC_NOTES = `## What each row drives
 
-- planar-mirror is driven through its programmatic API (\`Renderer\`, \`Scene\`, \`Mirror\`, \`Teapot\`,
+- Element rows (bench/pm-element.ts, pm-element-scene.ts, element-mount.ts): a \`<planar-mirror>\`
+  of 960 x 540 CSS px in the page, \`paused\` with its teapot preset (src/scene/teapot-preset.ts:
+  BENCH-SCENE's teapot, y = 1 + 0.5 sin t, turned by 0.8 t, on the element's clock), its own
+  mirror the floor mirror (\`plane="0 1 0 0" size="8 8" alpha="0.4"\`; \`plane="none"\` without a
+  mirror: the preset's opaque floor), the walls \`<mirror-surface plane="1 0 0 4" size="8 4"
+  center="-4 2 0" up="0 1 0">\` and \`plane="0 0 1 4" ... center="0 2 -4"\`, \`recursion\`,
+  \`antialias\` as the row says, BENCH-SCENE's camera (\`camera-target="0 0.5 0"\`), clear colour
+  and sun (\`sun-intensity="2.5"\`); otherwise the element's defaults (built-in studio environment,
+  PBR Neutral, 1024 shadow map). Each frame: \`cameraOrbit\` (azimuth a in degrees, elevation
+  atan(2.5 / 6), distance 6.5), \`time = t\`, \`drawFrames(1, 0)\`, then one pixel of what the element
+  shows: \`readPixels\` on the shared WebGL context when its canvas is in the element's shadow root
+  (one visible element draws straight into it), else \`getImageData\` on the element's own 2D
+  canvas (the frame copied there). Draw calls: \`element.stats\`.
+- Element path / \`Renderer\` path: the element with \`antialias="off"\` against bench/pm.ts on a
+  context without antialiasing, same scene, same round.
+- 8 elements (bench/many-elements.ts): eight elements of 320 x 240 CSS px, 4 x 2 in a 1280 x 480
+  viewport (all on screen), one floor mirror each, \`antialias="4"\`, \`paused\` at \`time="0"\`,
+  drawn by the element's own animation frames (no \`drawFrames\`). Each frame sets every
+  element's \`cameraOrbit\`; a \`requestAnimationFrame\` callback registered before the sets takes
+  t0, one registered after them reads one pixel of each element and takes t1 (the callbacks of a
+  frame run in registration order), so t1 - t0 is the page's whole pass. The figure is that
+  median / (8 x the median of the same page with one element), the two pages interleaved.
+- Idle (bench/idle-element.ts): \`WebGL2RenderingContext.prototype\`'s draw calls and
+  \`requestAnimationFrame\` wrapped with counters before the element mounts, then counted for 2 s
+  after \`load\`: a \`paused\` element whose camera and scene do not change, and an element that
+  is not paused (its clock would run) scrolled out of view, counted from when the page's own
+  \`IntersectionObserver\` says it is out. A frame drawn is an animation frame with a draw call.
+
+## How the scene is matched
+
+- The \`Renderer\` rows drive planar-mirror's programmatic API (\`Renderer\`, \`Scene\`, \`Mirror\`, \`Teapot\`,
   \`Quad\`), so the no-mirror case is an opaque 8x8 floor quad. Camera: \`OrbitCamera\` with azimuth
   \`a\` (in degrees), elevation atan(2.5 / 6), distance 6.5, target (0, 0.5, 0): exactly (6 sin a, 3, 6 cos a).
 - Lights: three.js shades Phong as albedo / pi x (hemisphere + 2.5 N.L shadow); our shader computes
@@ -320,12 +424,11 @@ const DOC_NOTES = `## How the scene is matched
   (scripts/make-bench-model.mjs: a bumpy torus knot, 100,800 triangles in two 16-bit-indexed
   primitives, uvs, a 512 x 512 PNG base colour, metalness 0, roughness 0.45; 2.27 MB, plain glTF)
   standing on the floor, turned by 0.8 t (it does not bob), so the shadow map is drawn every frame
-  on both sides. \`gltfFloor\` is what users run: \`<planar-mirror src>\` (bench/pm-element.ts) at
-  its defaults (antialiased, built-in studio environment, PBR Neutral, 1024 shadow map) but for
+  on both sides. \`gltfFloor\` is what users run: \`<planar-mirror src>\` (bench/pm-element.ts) with
+  \`antialias="4"\`, otherwise at its defaults (built-in studio environment, PBR Neutral, 1024 shadow map) but for
   BENCH-SCENE's camera (\`cameraOrbit\` set each frame, \`camera-target="0 0.5 0"\`), \`size="8 8"\`,
   \`alpha="0.4"\`, \`background="#202020"\` and \`sun-intensity="2.5"\`; each frame the model's
-  \`rotation[1]\`, \`el.drawFrames(1, 0)\` and a one-pixel \`getImageData\` of the element's own
-  canvas. \`gltfFloorRenderer\` and \`gltfNone\`: \`loadGLTF\` and \`Renderer\` (bench/pm.ts) on an
+  \`rotation[1]\`, \`el.drawFrames(1, 0)\` and the one-pixel read-back of the element rows. \`gltfFloorRenderer\` and \`gltfNone\`: \`loadGLTF\` and \`Renderer\` (bench/pm.ts) on an
   \`antialias: true\` context. three.js: \`GLTFLoader\` and its \`MeshStandardMaterial\`s (cast and
   receive shadows), \`RoomEnvironment\` through \`PMREMGenerator\`, Neutral tone mapping, an
   \`antialias: true\` canvas and the Reflector's default multisample 4. Time to first frame:
@@ -352,7 +455,8 @@ What is left:
 - The lit shader's shading and shadow lookup (a 3x3 PCF box, four hardware-filtered taps;
   three.js: five Vogel taps) run on every lit fragment: the floor, the mirror surfaces and the
   reflected teapot alike.
-- Each mirror adds a mask and a depth-reset pass over its pixels, at every level.
+- Each mirror adds a mask and a depth-reset pass over its pixels, at every level (the reset
+  measured at about nothing: removing it, a probe, saved 0-3%).
 - Per pass, the teapot's 4,032 triangles go through vertex shading, clipping and setup even when
   its image is small: with recursion 3 it is drawn in about 20 passes. Not drawing it at depth 2
   and deeper (an experiment, not a fix) cut that case's frame by 20-25%; the coarse teapot
@@ -387,22 +491,65 @@ earlier run gave 0.78 for three mirrors single bounce and 0.99 for recursion 3).
   (exact, but SwiftShader runs both sides of a branch that differs between pixels, so it saved
   nothing here and cost a little on the floor).
 
-Remaining: recursion 3 (0.13 against 0.1) pays per pass for the teapot's vertices, the mask and
-depth-reset passes and the lit surfaces of the nested mirrors.
+Remaining then: recursion 3 (0.13 against 0.1) paid per pass for the teapot's vertices, the
+mask and depth-reset passes and the lit surfaces of the nested mirrors (figures from before the
+physically based shader, against three.js's Phong).
+
+## The element path (2026-12-20, issue #14)
+
+- One element on screen draws straight into the page's shared WebGL canvas, shown in its box: the
+  copy into the element's own canvas is gone for the common page. Several on screen copy with
+  \`drawImage\`; the shared buffer is kept at the size of the largest frame on screen, since a
+  copy reads back the whole buffer whatever its rectangle. One \`requestAnimationFrame\` for the
+  page. A paused, unchanged element and an element off screen draw nothing (the idle table).
+- Which copy (bench/COPY-METHODS.md, \`npm run bench:copy\`): \`transferToImageBitmap\` into a
+  \`bitmaprenderer\` canvas cost 0.44-0.69 of \`drawImage\` for eight 320 x 240 frames of one
+  size, about the same (0.96-0.99) for frames of alternating sizes (the buffer is reallocated),
+  and the copy is 5-10% of a real frame either way. It needs the context on an OffscreenCanvas,
+  which cannot be shown in an element: the direct path, which copies nothing, was preferred.
+- Antialiasing is the element's choice (\`antialias\`); the shared context has none of its own and
+  each renderer resolves its own multisampled target. Its cost here is the ratio of the
+  \`antialias="4"\` and \`antialias="off"\` rows; \`auto\` is off on a software rasterizer.
+- Mirror surfaces are drawn by a surface shader: a mirror's surface is a diffuse film whose sun
+  and environment light are constant across its plane, so that is computed once per draw; per
+  pixel only the lit shader's four-tap shadow and the fresnel opacity remain (the same pixels:
+  0 differ in the bench frame; the lit shader still draws surfaces in passes with a discard
+  plane, and unlit ones). Before/after in one run: one floor mirror 0.65, three mirrors
+  recursion 3 0.67 (wall time, 3 rounds; 0.69 and 0.62 in the browser's CPU time, 4 rounds).
+- Tried and not kept: merging the mask and depth-reset passes (removing the reset altogether, a
+  probe with a wrong image, saved 0-3%; a merged pass cannot keep the mask's depth test, which
+  stops objects in front of the mirror from being tagged); culling objects against each mirror's
+  outline (exact, culled nothing in this scene); not drawing the teapot at depth 3 and deeper
+  (saved 2%; at depth 2 and deeper 11%, with a wrong image). Uniform buffers were not tried: the
+  profile puts JS and uniform uploads at a few per cent, the time goes to shading pixels.
+- What is left in recursion 3 is mostly the teapot's own physically based shading at levels 0-2
+  (about a fifth of the frame) and the panels past the last bounce.
 `;
 
 function targets(r) {
   const row = (id) => r.table.find((x) => x.id === id);
   const t = [];
   const add = (name, value, limit, unit = 'x') => t.push({ name, value, limit, unit, pass: value == null ? null : value <= limit });
-  add('one floor mirror vs three.js defaults', row('floor')?.ratio, 0.5);
-  add('one floor mirror vs three.js multisample 0', row('floorMs0')?.ratio, 0.85);
-  add('three mirrors single bounce vs three.js single bounce', row('three1')?.ratio, 0.35);
-  add('three mirrors recursion 3 vs three.js default', row('three3')?.ratio, 0.1);
-  add("a mirror's own cost (pm floor / pm none)", r.mirrorOwnCost, 1.4);
-  add('PBR: one floor mirror vs three.js MeshStandardMaterial + RoomEnvironment', row('pbrFloor')?.ratio, 0.5);
-  add("PBR: a mirror's own cost (pm pbrFloor / pm pbrNone)", r.pbrMirrorOwnCost, 1.5);
+  // What users run: the element, at equal antialiasing (issue #14).
+  add('element antialias="4", one floor mirror / three.js antialias: true', row('elFloor')?.ratio, 0.3);
+  add('element antialias="off", one floor mirror / three.js defaults', row('elFloorOff')?.ratio, 0.4);
+  add('element path / Renderer path, one floor mirror, both not antialiased', row('elVsRenderer')?.ratio, 1.1);
+  add('element antialias="4", three mirrors single bounce / three.js single bounce, antialias: true', row('elThree1')?.ratio, 0.25);
+  add('element antialias="off", three mirrors single bounce / three.js single bounce, defaults', row('elThree1Off')?.ratio, 0.25);
+  add('element antialias="4", recursion 3 / three.js default three mirrors, antialias: true', row('elThree3')?.ratio, 0.1);
+  add('element antialias="off", recursion 3 / three.js default three mirrors, defaults', row('elThree3Off')?.ratio, 0.1);
+  add('8 elements of 320x240 on one page: frame of all / 8 x one alone', row('many8')?.ratio, 1.2);
+  add('a paused, unchanged element: frames drawn per second (worst round)', row('idlePaused')?.subject?.framesPerSecond, 0, 'frames/s');
+  add('an element scrolled off screen, not paused: frames drawn per second (worst round)', row('idleOffscreen')?.subject?.framesPerSecond, 0, 'frames/s');
   add('glTF model (100,800 triangles), one floor mirror: element vs three.js GLTFLoader + Reflector, both antialiased', row('gltfFloor')?.ratio, 0.5);
+  // The Renderer (programmatic API, no element), not antialiased.
+  add('Renderer: one floor mirror vs three.js defaults', row('floor')?.ratio, 0.5);
+  add('Renderer: one floor mirror vs three.js multisample 0', row('floorMs0')?.ratio, 0.85);
+  add('Renderer: three mirrors single bounce vs three.js single bounce', row('three1')?.ratio, 0.35);
+  add('Renderer: three mirrors recursion 3 vs three.js default', row('three3')?.ratio, 0.1);
+  add("Renderer: a mirror's own cost (pm floor / pm none)", r.mirrorOwnCost, 1.4);
+  add('Renderer, PBR: one floor mirror vs three.js MeshStandardMaterial + RoomEnvironment', row('pbrFloor')?.ratio, 0.5);
+  add("Renderer, PBR: a mirror's own cost (pm pbrFloor / pm pbrNone)", r.pbrMirrorOwnCost, 1.5);
   if (r.heap?.['pm:floor']) {
     const h = r.heap['pm:floor'];
     // "Heap flat": what is still there after a second forced GC (young garbage is listed apart).
@@ -415,39 +562,72 @@ function targets(r) {
 function toMarkdown(r) {
   const m = r.machine;
   const lines = [];
+  const group = (name) => r.table.filter((x) => x.group === name);
+  const timeCells = (s) => (s ? `${fmt(s.median)} | ${fmt(s.p90)} | ${fmt(s.mean)} | ${s.drawCalls ?? '-'}` : '- | - | - | -');
   lines.push(`# planar-mirror vs three.js Reflector (BENCH-SCENE.md)`);
   lines.push('');
   lines.push(`${m.date.slice(0, 10)} · ${m.cpu}, ${m.nproc} cores · ${m.browser} (SwiftShader software WebGL2) · Node ${m.node} · three r187`);
   lines.push(`${r.config.runs} interleaved runs per case, ${r.config.warm} warm-up + ${r.config.frames} timed frames each at 960x540;`);
-  lines.push(`three.js's default three-mirror case only: ${r.config.slowThreeDefault.warm} warm-up + ${r.config.slowThreeDefault.frames} timed frames (about 1 s a frame here); the glTF cases, both sides: ${r.config.model.warm} + ${r.config.model.frames}.`);
-  lines.push('Times in ms per frame (median of ranks ceil(n/2), p90, mean; each averaged over runs). Ratio: pm median / three.js median in the same round, geometric mean over rounds. Only ratios count: this machine drifts.');
+  lines.push(`three.js's default three-mirror cases only: ${r.config.slowThreeDefault.warm} warm-up + ${r.config.slowThreeDefault.frames} timed frames (about 1 s a frame here); the glTF cases, both sides: ${r.config.model.warm} + ${r.config.model.frames}.`);
+  lines.push('Times in ms per frame (median of ranks ceil(n/2), p90, mean; each averaged over runs). Ratio: planar-mirror median / the other side\'s median in the same round, geometric mean over rounds. Only ratios count: this machine drifts.');
   lines.push('');
-  lines.push('| case | pm median | pm p90 | pm mean | pm draws | three median | three p90 | three mean | three draws | ratio |');
-  lines.push('|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|');
-  for (const x of r.table) {
-    const p = x.pm ?? {};
-    const t = x.three ?? {};
-    lines.push(`| ${x.label} | ${fmt(p.median)} | ${fmt(p.p90)} | ${fmt(p.mean)} | ${p.drawCalls ?? '-'} | ${fmt(t.median)} | ${fmt(t.p90)} | ${fmt(t.mean)} | ${t.drawCalls ?? '-'} | ${x.ratio == null ? '-' : fmt(x.ratio, 2)} |`);
+  const element = group('element');
+  if (element.length) {
+    lines.push('## What users run: `<planar-mirror>`');
+    lines.push('');
+    lines.push('Left: the element through its public API (attributes, `<mirror-surface>` children, `cameraOrbit`, `time`, `drawFrames(1, 0)`, a one-pixel read-back of what it shows), with its `antialias` attribute as the case says. Right: what it is compared with, at equal antialiasing. The 8-element row is a page\'s animation frame (no `drawFrames`): all eight / 8 x one alone.');
+    lines.push('');
+    lines.push('| case | element median | p90 | mean | draws | compared with | median | p90 | mean | draws | ratio |');
+    lines.push('|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|');
+    for (const x of element) lines.push(`| ${x.label} | ${timeCells(x.subject)} | ${x.vs} | ${timeCells(x.against)} | ${x.ratio == null ? '-' : fmt(x.ratio, 2)} |`);
+    lines.push('');
   }
-  lines.push('');
+  const idle = group('idle');
+  if (idle.length) {
+    lines.push('Nothing drawn twice: draw calls on every WebGL2 context of the page, counted for 2 s after `load` (the off-screen element: from when it is out of view), and the animation frames with a draw call in them; worst round.');
+    lines.push('');
+    lines.push('| element | draw calls | frames drawn | seconds | frames per second |');
+    lines.push('|---|---:|---:|---:|---:|');
+    for (const x of idle) {
+      const s = x.subject;
+      lines.push(`| ${x.label} | ${s?.drawCalls ?? '-'} | ${s?.frames ?? '-'} | ${fmt(s?.seconds, 2)} | ${fmt(s?.framesPerSecond, 2)} |`);
+    }
+    lines.push('');
+  }
+  const renderer = group('renderer');
+  if (renderer.length) {
+    lines.push('## The `Renderer` (programmatic API, no element)');
+    lines.push('');
+    lines.push('Left: planar-mirror\'s `Renderer` on its own canvas (bench/pm.ts; not antialiased unless the case says so), what the element\'s overhead is measured against. Right: three.js at its defaults (canvas not antialiased) unless the case says otherwise.');
+    lines.push('');
+    lines.push('| case | pm median | pm p90 | pm mean | pm draws | three median | three p90 | three mean | three draws | ratio |');
+    lines.push('|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|');
+    for (const x of renderer) lines.push(`| ${x.label} | ${timeCells(x.subject)} | ${timeCells(x.against)} | ${x.ratio == null ? '-' : fmt(x.ratio, 2)} |`);
+    lines.push('');
+  }
   const none = r.table.find((x) => x.id === 'none');
-  const tri = none?.pm?.triangles;
-  const triThree = none?.three?.triangles;
+  const tri = none?.subject?.triangles;
+  const triThree = none?.against?.triangles;
   if (tri !== undefined) lines.push(`Triangles per frame, no-mirror case: pm ${tri}, three.js ${triThree ?? '-'} (teapot 4,032 + floor 2, plus the shadow pass).`);
+  const elementFirst = r.table.find((x) => x.id === 'elFloor');
   const first = r.table.find((x) => x.id === 'floor');
-  if (first?.pm && first?.three) {
-    lines.push(`Time to first frame (one floor mirror; context, shaders, geometry, first frame read back): pm ${fmt(first.pm.setupToFirstFrame)} ms, three.js ${fmt(first.three.setupToFirstFrame)} ms ` +
-      `(from navigation, dev server: pm ${fmt(first.pm.navigationToFirstFrame, 0)} ms, three.js ${fmt(first.three.navigationToFirstFrame, 0)} ms).`);
+  if (elementFirst?.subject && elementFirst?.against) {
+    lines.push(`Time to first frame (one floor mirror; context, shaders, geometry, first frame read back): element ${fmt(elementFirst.subject.setupToFirstFrame)} ms (its \`load\` event), three.js antialias: true ${fmt(elementFirst.against.setupToFirstFrame)} ms ` +
+      `(from navigation, dev server: element ${fmt(elementFirst.subject.navigationToFirstFrame, 0)} ms, three.js ${fmt(elementFirst.against.navigationToFirstFrame, 0)} ms).`);
+  }
+  if (first?.subject && first?.against) {
+    lines.push(`Time to first frame, \`Renderer\` (one floor mirror): pm ${fmt(first.subject.setupToFirstFrame)} ms, three.js ${fmt(first.against.setupToFirstFrame)} ms ` +
+      `(from navigation, dev server: pm ${fmt(first.subject.navigationToFirstFrame, 0)} ms, three.js ${fmt(first.against.navigationToFirstFrame, 0)} ms).`);
   }
   const gltf = r.table.find((x) => x.id === 'gltfFloor');
-  if (gltf?.pm && gltf?.three) {
-    lines.push(`Triangles per frame, glTF model on the floor mirror (model 100,800 in the shadow, reflected and main passes, less what each side culls): pm ${gltf.pm.triangles}, three.js ${gltf.three.triangles}.`);
-    lines.push(`Time to first frame (glTF model on the floor mirror; from the module's start: fetch, parse, upload, shaders, first frame read back): pm element ${fmt(gltf.pm.setupToFirstFrame)} ms (its \`load\` event), three.js ${fmt(gltf.three.setupToFirstFrame)} ms ` +
-      `(from navigation, dev server: pm ${fmt(gltf.pm.navigationToFirstFrame, 0)} ms, three.js ${fmt(gltf.three.navigationToFirstFrame, 0)} ms).`);
+  if (gltf?.subject && gltf?.against) {
+    lines.push(`Triangles per frame, glTF model on the floor mirror (model 100,800 in the shadow, reflected and main passes, less what each side culls): pm ${gltf.subject.triangles}, three.js ${gltf.against.triangles}.`);
+    lines.push(`Time to first frame (glTF model on the floor mirror; from the module's start: fetch, parse, upload, shaders, first frame read back): pm element ${fmt(gltf.subject.setupToFirstFrame)} ms (its \`load\` event), three.js ${fmt(gltf.against.setupToFirstFrame)} ms ` +
+      `(from navigation, dev server: pm ${fmt(gltf.subject.navigationToFirstFrame, 0)} ms, three.js ${fmt(gltf.against.navigationToFirstFrame, 0)} ms).`);
   }
   const gltfRenderer = r.table.find((x) => x.id === 'gltfFloorRenderer');
-  if (gltfRenderer?.pm) {
-    lines.push(`Time to first frame, glTF model, pm Renderer: ${fmt(gltfRenderer.pm.setupToFirstFrame)} ms (from navigation ${fmt(gltfRenderer.pm.navigationToFirstFrame, 0)} ms).`);
+  if (gltfRenderer?.subject) {
+    lines.push(`Time to first frame, glTF model, pm Renderer: ${fmt(gltfRenderer.subject.setupToFirstFrame)} ms (from navigation ${fmt(gltfRenderer.subject.navigationToFirstFrame, 0)} ms).`);
   }
   if (r.sizes) {
     lines.push(`Bundle, minified + gzipped: planar-mirror no-build bundle ${fmt(r.sizes.planarMirror.gzip / 1024)} KB (lit and gl-matrix included), three.js + Reflector + TeapotGeometry ${fmt(r.sizes.three.gzip / 1024)} KB.`);

@@ -62,7 +62,13 @@ export interface Variant {
   model?: boolean;
   /** planar-mirror through `<planar-mirror>` (bench/pm-element.ts) instead of `Renderer`. */
   element?: boolean;
-  /** The glossy-floor case (#15): planar-mirror's element with the teapot preset (bench/pm-glossy.ts) at this `roughness`. */
+  /** The element's `antialias` attribute ('off' or a sample count; bench/pm-element-scene.ts writes '4' when unset). */
+  elementAntialias?: 'off' | '2' | '4' | '8';
+  /** This many elements of 320 x 240 on one page, drawn by their own animation frames (bench/many-elements.ts). */
+  many?: number;
+  /** What one element draws while idle (bench/idle-element.ts): `paused` and unchanged, or not paused and scrolled off screen. */
+  idle?: 'paused' | 'offscreen';
+  /** The glossy-floor case (#15): the element's floor mirror at this `roughness`. */
   glossy?: boolean;
   roughness?: number;
   /** three.js: a two-pass Gaussian on the floor Reflector's target (bench/three-blur.ts). */
