@@ -116,6 +116,7 @@ const ROWS = [
   { id: 'idleOffscreen', group: 'idle', subject: pm(V.idleOffscreen), against: null },
   { id: 'none', group: 'renderer', subject: pm(V.none), against: three(V.none) },
   { id: 'floor', group: 'renderer', subject: pm(V.floor), against: three(V.floor) },
+  { id: 'floorAA', group: 'renderer', subject: pm(V.floorAA), against: three(V.floorAA), label: 'one floor mirror, antialias: true (pm: the context\'s own multisampling)' },
   { id: 'floorMs0', group: 'renderer', subject: pm(V.floor), against: three(V.floorMs0) },
   { id: 'three1', group: 'renderer', subject: pm(V.three1), against: three(V.three1) },
   { id: 'three3', group: 'renderer', subject: pm(V.three3), against: three(V.three3) },
