@@ -36,7 +36,8 @@ test.describe('view depth range', () => {
   test('camera-orbit="30 25 150": the teapot and the floor are drawn', async ({ page }) => {
     const orbit: [number, number, number] = [30, 25, 150];
     const projector = new ScreenProjector(orbit);
-    await mountElement(page, `background="#202020" paused time="1.5" disable-shadows camera-orbit="${orbit.join(' ')}"`);
+    // Antialiased, so that the floor's edge pixels, partly covered, are drawn too (counted below).
+    await mountElement(page, `background="#202020" paused time="1.5" disable-shadows antialias="4" camera-orbit="${orbit.join(' ')}"`);
     const pixels = await readPixels(page);
     const onFloor = countPixels(pixels, drawn, (x, y) => projector.insidePolygon(FLOOR, x, y));
     const floorArea = countPixels(pixels, () => true, (x, y) => projector.insidePolygon(FLOOR, x, y));
