@@ -3,14 +3,12 @@
 // (127.0.0.1:$PLANAR_MIRROR_BENCH_PORT). Prints a Markdown table; the raw figures go to
 // bench/out/copy-methods.json, a screenshot of the last frame to bench/out/copy-methods.png.
 // Options (passed to the page): --rounds=3 --warm=5 --frames=30 --heavyWarm=2 --heavyFrames=8 --paced=30
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { dirname, join, resolve } from 'node:path';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium } from '@playwright/test';
-import { createServer } from 'vite';
+import { chromiumArgs, launchBrowser, startServer } from './bench-browser.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
-const root = resolve(here, '..');
 const outDir = join(here, 'out');
 const PORT = Number(process.env.PLANAR_MIRROR_BENCH_PORT ?? 5301);
 const PAGE_PARAMS = ['rounds', 'warm', 'frames', 'heavyWarm', 'heavyFrames', 'paced'];
@@ -20,13 +18,6 @@ const query = new URLSearchParams(
     .map((a) => a.replace(/^--/, '').split('='))
     .filter(([k, v]) => PAGE_PARAMS.includes(k) && v !== undefined),
 );
-
-/** The browser tests' flags (software WebGL2 here), read from playwright.config.ts as bench/run.mjs does. */
-function chromiumArgs() {
-  const text = readFileSync(join(root, 'playwright.config.ts'), 'utf8');
-  const block = /args:\s*\[([\s\S]*?)\]/.exec(text);
-  return block ? [...block[1].matchAll(/'([^']+)'/g)].map((m) => m[1]) : [];
-}
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.max(0, Math.ceil(xs.length / 2) - 1)];
 const geomean = (xs) => Math.exp(xs.reduce((s, x) => s + Math.log(x), 0) / xs.length);
@@ -59,15 +50,8 @@ function toMarkdown(bench, browserVersion) {
 
 async function main() {
   mkdirSync(outDir, { recursive: true });
-  const server = await createServer({
-    root,
-    configFile: false,
-    logLevel: 'warn',
-    server: { host: '127.0.0.1', port: PORT, strictPort: true, hmr: false, watch: null },
-    optimizeDeps: { noDiscovery: true, include: [] },
-  });
-  await server.listen();
-  const browser = await chromium.launch({ executablePath: process.env.PLANAR_MIRROR_CHROMIUM ?? '/usr/bin/chromium', args: chromiumArgs() });
+  const server = await startServer(PORT, { noDiscovery: true, include: [] });
+  const browser = await launchBrowser();
   try {
     const page = await browser.newPage({ viewport: { width: 1280, height: 1280 }, deviceScaleFactor: 1 });
     const failed = new Promise((_, reject) => page.on('pageerror', (error) => reject(error)));

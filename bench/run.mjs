@@ -9,8 +9,7 @@ import { existsSync, mkdirSync, readFileSync, readdirSync, writeFileSync } from 
 import { cpus } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium } from '@playwright/test';
-import { createServer } from 'vite';
+import { launchBrowser, startServer } from './bench-browser.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = resolve(here, '..');
@@ -133,14 +132,6 @@ const AB = new Set(args.ab && existsSync(join(here, 'out', 'base', 'src')) ? arg
 const rows = ROWS.filter((row) => !only || only.has(row.id));
 const sides = (row) => [row.subject, row.against].filter((side) => side && (!args.only || args.only === side[0]));
 
-function chromiumArgs() {
-  // The same flags as the browser tests: read them from playwright.config.ts.
-  const text = readFileSync(join(root, 'playwright.config.ts'), 'utf8');
-  const block = /args:\s*\[([\s\S]*?)\]/.exec(text);
-  const flags = block ? [...block[1].matchAll(/'([^']+)'/g)].map((m) => m[1]) : [];
-  return [...flags, '--js-flags=--expose-gc', '--enable-precise-memory-info'];
-}
-
 function stats(times) {
   const sorted = [...times].sort((a, b) => a - b);
   const n = sorted.length;
@@ -198,31 +189,21 @@ function machine(browserVersion) {
 async function main() {
   const began = Date.now();
   mkdirSync(outDir, { recursive: true });
-  const server = await createServer({
-    root,
-    configFile: false,
-    logLevel: 'warn',
-    server: { host: '127.0.0.1', port: PORT, strictPort: true, hmr: false, watch: null },
-    optimizeDeps: {
-      entries: ['bench/index.html'],
-      include: [
-        'three',
-        'three/examples/jsm/objects/Reflector.js',
-        'three/examples/jsm/geometries/TeapotGeometry.js',
-        'three/examples/jsm/environments/RoomEnvironment.js',
-        'three/examples/jsm/loaders/GLTFLoader.js',
-        'gl-matrix',
-        'lit',
-        '@gltf-transform/core',
-        '@gltf-transform/extensions',
-      ],
-    },
+  const server = await startServer(PORT, {
+    entries: ['bench/index.html'],
+    include: [
+      'three',
+      'three/examples/jsm/objects/Reflector.js',
+      'three/examples/jsm/geometries/TeapotGeometry.js',
+      'three/examples/jsm/environments/RoomEnvironment.js',
+      'three/examples/jsm/loaders/GLTFLoader.js',
+      'gl-matrix',
+      'lit',
+      '@gltf-transform/core',
+      '@gltf-transform/extensions',
+    ],
   });
-  await server.listen();
-  const browser = await chromium.launch({
-    executablePath: process.env.PLANAR_MIRROR_CHROMIUM ?? '/usr/bin/chromium',
-    args: chromiumArgs(),
-  });
+  const browser = await launchBrowser(['--js-flags=--expose-gc', '--enable-precise-memory-info']);
   const log = (s) => console.log(`[${((Date.now() - began) / 1000).toFixed(0)}s] ${s}`);
   try {
     // One short throw-away load of each side, so the dev server's transforms are cached.

@@ -44,8 +44,8 @@ export class FrameLoop implements ScheduledFrame {
     private readonly host: HTMLElement,
     private readonly canDraw: () => boolean,
     private readonly draw: (seconds: number) => boolean,
-    private readonly visibility: (onScreen: boolean) => void = () => {},
-    private readonly drawsOffScreen: () => boolean = () => false,
+    private readonly visibility: (onScreen: boolean) => void,
+    private readonly drawsOffScreen: () => boolean,
   ) {
     this.bindings = new Map<string, AttributeBinding>([
       ['paused', {
@@ -57,11 +57,6 @@ export class FrameLoop implements ScheduledFrame {
       }],
       ['time', { read: () => this.time, apply: (text) => (this.time = text === null ? 0 : parseNumberInRange(text, 'time', 0, MAX_TIME)) }],
     ]);
-  }
-
-  /** Whether the element is in the viewport (the last IntersectionObserver report; true before the first). */
-  get visible(): boolean {
-    return this.onScreen;
   }
 
   /** Whether the clock runs. */
@@ -107,7 +102,7 @@ export class FrameLoop implements ScheduledFrame {
 
   request(): void {
     if (this.scheduled || !this.canDraw()) return;
-    if (!this.onScreen && !this.drawsOffScreen()) {
+    if (this.waitsForView()) {
       this.deferred = true;
       return;
     }
@@ -120,7 +115,7 @@ export class FrameLoop implements ScheduledFrame {
     if (!this.scheduled) return;
     this.scheduled = false;
     // Asked for before the element left the screen (an animation's next frame): kept for its return.
-    if (!this.onScreen && !this.drawsOffScreen()) {
+    if (this.waitsForView()) {
       this.deferred = true;
       this.lastFrame = null;
       return;
@@ -131,6 +126,11 @@ export class FrameLoop implements ScheduledFrame {
     const moving = this.draw(seconds);
     this.lastFrame = animating || moving ? now : null;
     if (animating || moving) this.request();
+  }
+
+  /** Off screen with no frame owed: a frame asked for now waits until the element is back in view. */
+  private waitsForView(): boolean {
+    return !this.onScreen && !this.drawsOffScreen();
   }
 
   private readonly onIntersection = (entries: IntersectionObserverEntry[]): void => {

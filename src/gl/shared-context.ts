@@ -165,11 +165,13 @@ export class SharedContext {
     const presenter = this.presenter;
     if (presenter === null || presenter === user || this.overwriteQueued) return;
     this.overwriteQueued = true;
-    queueMicrotask(() => {
-      this.overwriteQueued = false;
-      if (this.presenter && this.drawnBy !== this.presenter) this.presenter.frameOverwritten();
-    });
+    queueMicrotask(this.redrawPresenter);
   }
+
+  private readonly redrawPresenter = (): void => {
+    this.overwriteQueued = false;
+    if (this.presenter && this.drawnBy !== this.presenter) this.presenter.frameOverwritten();
+  };
 
   /**
    * Sizes the drawing buffer to exactly `width` x `height`: the presenter's, whose box shows

@@ -120,6 +120,17 @@ export class EnvironmentMaps implements GpuResource {
     }
   }
 
+  /**
+   * Points `program`'s `uEnvironment` sampler at the cube's unit and gives it `uEnvironmentMaxLod`
+   * (once, at link time: every program that reads the environment does this the same way).
+   */
+  setUp(program: Program): void {
+    const gl = this.device.gl;
+    program.use();
+    gl.uniform1i(program.uniform('uEnvironment'), ENVIRONMENT_UNIT);
+    gl.uniform1f(program.uniform('uEnvironmentMaxLod'), this.maxLod);
+  }
+
   /** Binds the cube and the table to their units (through the state cache: cheap when bound). */
   bind(): void {
     const gl = this.device.gl;

@@ -1,6 +1,6 @@
 import { mat3, type ReadonlyMat4, type ReadonlyVec3, type ReadonlyVec4 } from 'gl-matrix';
 import type { GpuTexture } from '../gl/gpu-texture.js';
-import { BRDF_TABLE_UNIT, ENVIRONMENT_UNIT, EnvironmentMaps } from './environment-maps.js';
+import { BRDF_TABLE_UNIT, EnvironmentMaps } from './environment-maps.js';
 
 /** The texture unit of a draw's first material map ({@link MATERIAL_MAPS} order from there). */
 const FIRST_MAP_UNIT = 4;
@@ -102,13 +102,11 @@ class LitVariant {
     this.worldFromRendered = p.uniform('uWorldFromRendered');
     this.shadows = p.uniform('uShadows');
     this.shadowTexel = p.uniform('uShadowTexel');
-    p.use();
+    device.cache.shared(EnvironmentMaps).setUp(p);
     const gl = device.gl;
     gl.uniform1i(p.uniform('uShadowMap'), 1);
-    gl.uniform1i(p.uniform('uEnvironment'), ENVIRONMENT_UNIT);
     gl.uniform1i(p.uniform('uBRDFTable'), BRDF_TABLE_UNIT);
     for (let i = 0; i < MAP_SAMPLERS.length; i++) gl.uniform1i(p.uniform(MAP_SAMPLERS[i]), FIRST_MAP_UNIT + i);
-    gl.uniform1f(p.uniform('uEnvironmentMaxLod'), device.cache.shared(EnvironmentMaps).maxLod);
   }
 }
 

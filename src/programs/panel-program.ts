@@ -4,7 +4,7 @@ import { Program } from '../gl/program.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
 import type { LightingSettings } from '../scene/lighting.js';
 import { PANEL_FRAGMENT, PANEL_VERTEX } from '../shaders/panel-shader.js';
-import { ENVIRONMENT_UNIT, EnvironmentMaps } from './environment-maps.js';
+import { EnvironmentMaps } from './environment-maps.js';
 import { panelLighting } from './panel-lighting.js';
 
 const direct = vec3.create();
@@ -30,11 +30,8 @@ export class PanelProgram {
   constructor(private readonly device: GLDevice) {
     this.environment = device.cache.shared(EnvironmentMaps);
     const p = (this.program = new Program(device, 'panel', PANEL_VERTEX, PANEL_FRAGMENT));
-    p.use();
-    const gl = device.gl;
-    gl.uniform1i(p.uniform('uShadowMap'), 1);
-    gl.uniform1i(p.uniform('uEnvironment'), ENVIRONMENT_UNIT);
-    gl.uniform1f(p.uniform('uEnvironmentMaxLod'), this.environment.maxLod);
+    this.environment.setUp(p);
+    device.gl.uniform1i(p.uniform('uShadowMap'), 1);
   }
 
   /**

@@ -6,7 +6,7 @@ import { planeDistance, transformPlane } from '../math/plane.js';
 import type { LightingSettings } from '../scene/lighting.js';
 import type { MeshMaterial } from '../scene/material.js';
 import { SURFACE_FRAGMENT, SURFACE_VERTEX } from '../shaders/surface-shader.js';
-import { ENVIRONMENT_UNIT, EnvironmentMaps } from './environment-maps.js';
+import { EnvironmentMaps } from './environment-maps.js';
 import type { LitPass } from './lit-program.js';
 import { surfaceLighting } from './surface-lighting.js';
 
@@ -64,11 +64,8 @@ export class SurfaceProgram {
     this.shadowTexel = p.uniform('uShadowTexel');
     this.environmentIntensity = p.uniform('uEnvironmentIntensity');
     this.exposure = p.uniform('uExposure');
-    p.use();
-    const gl = device.gl;
-    gl.uniform1i(p.uniform('uShadowMap'), 1);
-    gl.uniform1i(p.uniform('uEnvironment'), ENVIRONMENT_UNIT);
-    gl.uniform1f(p.uniform('uEnvironmentMaxLod'), this.environment.maxLod);
+    this.environment.setUp(p);
+    device.gl.uniform1i(p.uniform('uShadowMap'), 1);
   }
 
   /**
