@@ -7,7 +7,6 @@ import { readGLB } from '../../src/gltf/glb-container';
 import { boundsOfParts, frameBounds, MIN_FRAMED_RADIUS } from '../../src/gltf/model-bounds';
 import type { ModelPart } from '../../src/gltf/model-part';
 import { ModelTransform } from '../../src/scene/model-transform';
-import { pngSize } from '../../src/gltf/image-decoder';
 import { MODE_TRIANGLE_FAN, MODE_TRIANGLE_STRIP, MODE_TRIANGLES, toTriangleList } from '../../src/gltf/triangle-lists';
 import { DEFAULT_GLTF_MATERIAL } from '../../src/gltf/gltf-materials';
 import { expectNear } from './helpers/near';
@@ -113,14 +112,6 @@ describe('readGLB', () => {
     new DataView(bytes.buffer).setUint32(12, 400, true);
     expect(() => readGLB(bytes, 'f')).toThrow(/chunk 0 says 400 bytes from byte 20, the file ends at 32/);
     expect(() => readGLB(bytes.subarray(0, 12), 'f')).toThrow(/12 bytes is truncated/);
-  });
-});
-
-describe('pngSize', () => {
-  it('reads width and height from the header, null for other bytes', () => {
-    const header = new Uint8Array([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13, 73, 72, 68, 82, 0, 0, 0x40, 0, 0, 0, 0, 3]);
-    expect(pngSize(header)).toEqual([16384, 3]);
-    expect(pngSize(new Uint8Array(24))).toBeNull();
   });
 });
 

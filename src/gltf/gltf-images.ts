@@ -1,0 +1,58 @@
+import { checkImageHeader } from '../loaders/image-limits.js';
+import { MAX_TEXTURE_SIZE } from '../scene/texture.js';
+import type { GLTFJSON } from './gltf-json.js';
+
+/** Material keys whose value may name a texture: `baseColorTexture`, `normalTexture`, an extension's `clearcoatTexture`. */
+const TEXTURE_KEY_SUFFIX = 'Texture';
+/** How deep a material's JSON is searched for texture references (extensions nest two levels). */
+const MATERIAL_DEPTH = 4;
+
+/**
+ * Checks, from their headers and before any is decoded, the images the materials use: each a
+ * format whose size can be read, at most {@link MAX_TEXTURE_SIZE} on a side, and all together at
+ * most `maxTexturePixels` (each image counted once, however many textures share it). An image no
+ * material uses is never decoded, so it is not checked.
+ *
+ * @param imageBytes the bytes of image `i` (a fetched or data: URI, or its bufferView), null when absent
+ * @param fail throws a PlanarMirrorError with the problem (the caller names the file)
+ */
+export function checkImages(
+  json: GLTFJSON,
+  imageBytes: (image: number) => Uint8Array | null,
+  maxTexturePixels: number,
+  where: string,
+  fail: (problem: string) => never,
+): void {
+  const images = new Set<number>();
+  const textures = json.textures ?? [];
+  for (const material of json.materials ?? []) {
+    forEachTextureIndex(material, MATERIAL_DEPTH, (t) => {
+      const texture = textures[t];
+      if (texture === undefined) return;
+      if (typeof texture.source === 'number') images.add(texture.source);
+      for (const extension of Object.values((texture as { extensions?: Record<string, { source?: unknown }> }).extensions ?? {})) {
+        if (typeof extension?.source === 'number') images.add(extension.source);
+      }
+    });
+  }
+  let pixels = 0;
+  for (const image of images) {
+    const bytes = imageBytes(image);
+    if (bytes === null) continue;
+    const header = checkImageHeader(bytes, `${where}: image ${image}`, MAX_TEXTURE_SIZE, MAX_TEXTURE_SIZE);
+    pixels += header.width * header.height;
+  }
+  if (pixels > maxTexturePixels) {
+    fail(`its ${images.size} images take ${pixels} pixels, over the limit of ${maxTexturePixels} (maxTexturePixels)`);
+  }
+}
+
+/** Calls `visit` with the `index` of every `…Texture` object in `value`, `depth` levels down at most. */
+function forEachTextureIndex(value: unknown, depth: number, visit: (index: number) => void): void {
+  if (depth === 0 || value === null || typeof value !== 'object') return;
+  for (const [key, child] of Object.entries(value as Record<string, unknown>)) {
+    const index = (child as { index?: unknown } | null)?.index;
+    if (key.endsWith(TEXTURE_KEY_SUFFIX) && typeof index === 'number') visit(index);
+    else forEachTextureIndex(child, depth - 1, visit);
+  }
+}
