@@ -8,3 +8,9 @@ export class PlanarMirrorError extends Error {
     this.name = 'PlanarMirrorError';
   }
 }
+
+/** The message of anything thrown, without our prefix (for a caller that adds context of its own). */
+export function messageOf(error: unknown): string {
+  const message = error instanceof Error ? error.message : String(error);
+  return message.startsWith(ERROR_PREFIX) ? message.slice(ERROR_PREFIX.length).trimStart() : message;
+}

@@ -2,7 +2,8 @@ import type { PropertyDeclarations } from 'lit';
 import { describeValue } from '../text/value-text.js';
 import type { AttributeSpec } from './attribute-spec.js';
 import { specValueText } from './property-values.js';
-import { messageOf, reportError } from './report-error.js';
+import { messageOf } from '../errors.js';
+import { reportError } from './report-error.js';
 
 /** How one attribute's value is read (its property's getter) and applied (its text, or null: absent). */
 export interface AttributeBinding {

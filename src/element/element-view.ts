@@ -6,7 +6,8 @@ import { Renderer } from '../render/renderer.js';
 import type { Scene } from '../scene/scene.js';
 import type { FrameGuard } from './frame-guard.js';
 import { frameScheduler } from './frame-scheduler.js';
-import { messageOf, reportError } from './report-error.js';
+import { messageOf } from '../errors.js';
+import { reportError } from './report-error.js';
 
 /** What `PlanarMirrorElement.debug()` reports about the shared context (tests, diagnostics). */
 export interface PlanarMirrorDebugInfo {
@@ -16,6 +17,8 @@ export interface PlanarMirrorDebugInfo {
   created: number;
   deleted: number;
   live: number;
+  /** Bytes of scene data on the GPU: mesh buffers and textures with their mipmaps (render targets and programs not counted). */
+  dataBytes: number;
   /** Geometries on the GPU (each shared by every object that draws it). */
   meshes: number;
   /** Elements drawing with it now. */
@@ -34,6 +37,7 @@ export function debugInfo(): PlanarMirrorDebugInfo | null {
     created: resources.created,
     deleted: resources.deleted,
     live: resources.live,
+    dataBytes: resources.dataBytes,
     meshes: shared.meshCount,
     elements: ElementView.live,
     sharedObjects: shared.sharedObjectCount,

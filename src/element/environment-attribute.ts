@@ -1,7 +1,9 @@
 import type { GLDevice } from '../gl/gl-device.js';
 import type { EnvironmentImage } from '../loaders/load-environment.js';
 import { EnvironmentMaps } from '../programs/environment-maps.js';
-import { messageOf, reportError } from './report-error.js';
+import { messageOf } from '../errors.js';
+import { quoteURL } from '../text/url-text.js';
+import { reportError } from './report-error.js';
 
 /**
  * The `environment-image` attribute: loads the URL (a newer value aborts an older load), keeps
@@ -70,7 +72,7 @@ export class EnvironmentAttribute {
         reportError(this.host, {
           type: 'environment',
           url,
-          message: `environment-image ${JSON.stringify(url)} was not loaded, the light before it stays: ${messageOf(error)}`,
+          message: `environment-image ${quoteURL(url)} was not loaded, the light before it stays: ${messageOf(error)}`,
         });
       },
     );
@@ -88,7 +90,7 @@ export class EnvironmentAttribute {
     try {
       device.cache.shared(EnvironmentMaps).setImage(this.image);
     } catch (error) {
-      reportError(this.host, { type: 'environment', message: `environment-image ${JSON.stringify(this.url)}: ${messageOf(error)}` });
+      reportError(this.host, { type: 'environment', message: `environment-image ${quoteURL(this.url ?? '')}: ${messageOf(error)}` });
     }
   }
 

@@ -1,4 +1,5 @@
-import { messageOf, reportError, type PlanarMirrorErrorDetail } from './report-error.js';
+import { messageOf } from '../errors.js';
+import { reportError, type PlanarMirrorErrorDetail } from './report-error.js';
 
 /**
  * Reports a failure that may repeat every frame (a scene object's `update()` or `draw()` that

@@ -1,6 +1,8 @@
 import type { GLTFModel } from '../gltf/gltf-model.js';
 import { loadGLTF } from '../gltf/load-gltf.js';
-import { messageOf, reportError } from './report-error.js';
+import { messageOf } from '../errors.js';
+import { quoteURL } from '../text/url-text.js';
+import { reportError } from './report-error.js';
 
 /** What a `progress` event carries in its `detail` (as model-viewer's). */
 export interface PlanarMirrorProgressDetail {
@@ -12,7 +14,7 @@ export interface PlanarMirrorProgressDetail {
 
 /** What the element does as a model comes and goes. */
 export interface ModelSourceEvents {
-  /** A model loaded: show it instead of the preset (or of the model before). */
+  /** A model loaded: show it instead of the preset (or of the model before); throws, changing nothing, to refuse it. */
   loaded(model: GLTFModel): void;
   /** `src` was removed: the preset again. */
   removed(): void;
@@ -86,20 +88,30 @@ export class ModelSource {
         if (loading.signal.aborted) return;
         this.loading = null;
         this.pendingUrl = null;
+        try {
+          // The stage may refuse a model it cannot show (one without extent).
+          this.events.loaded(model);
+        } catch (error) {
+          this.fail(url, error);
+          return;
+        }
         this.url = url;
-        this.events.loaded(model);
       },
       (error: unknown) => {
         if (loading.signal.aborted) return;
         this.loading = null;
         this.pendingUrl = null;
-        reportError(host, {
-          type: 'model',
-          url,
-          message: `src ${JSON.stringify(url)} was not loaded, the scene before it stays: ${messageOf(error)}`,
-        });
-        this.events.failed();
+        this.fail(url, error);
       },
     );
+  }
+
+  private fail(url: string, error: unknown): void {
+    reportError(this.host, {
+      type: 'model',
+      url,
+      message: `src ${quoteURL(url)} was not loaded, the scene before it stays: ${messageOf(error)}`,
+    });
+    this.events.failed();
   }
 }

@@ -1,4 +1,3 @@
-import { ERROR_PREFIX } from '../errors.js';
 import { clipText, quoteText } from '../text/quote-text.js';
 
 /** What an `error` event carries in its `detail`. */
@@ -25,10 +24,4 @@ export function reportError(host: HTMLElement, detail: PlanarMirrorErrorDetail):
   // A 1 MB value is not repeated whole: the event carries its start and its length.
   const sent = detail.value === undefined ? detail : { ...detail, value: clipText(detail.value) };
   host.dispatchEvent(new CustomEvent<PlanarMirrorErrorDetail>('error', { detail: sent }));
-}
-
-/** The message of anything thrown, without our prefix (the warning adds context of its own). */
-export function messageOf(error: unknown): string {
-  const message = error instanceof Error ? error.message : String(error);
-  return message.startsWith(ERROR_PREFIX) ? message.slice(ERROR_PREFIX.length).trimStart() : message;
 }

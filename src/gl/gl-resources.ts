@@ -7,6 +7,8 @@ import { PlanarMirrorError } from '../errors.js';
 export class GLResources {
   created = 0;
   deleted = 0;
+  /** Bytes of scene data on the GPU now: mesh buffers and textures, with their mipmaps. */
+  dataBytes = 0;
 
   /** Objects alive now. */
   get live(): number {

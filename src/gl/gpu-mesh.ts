@@ -17,6 +17,8 @@ export class GpuMesh {
   private readonly indexType: number;
   /** Whether the tangent attribute is filled (the file's, or derived on the first normal-mapped draw). */
   private hasTangents: boolean;
+  /** What the buffers hold, counted in `resources.dataBytes` while they live. */
+  private bytes = 0;
   private disposed = false;
 
   constructor(
@@ -42,6 +44,7 @@ export class GpuMesh {
     this.buffers.push(indexBuffer);
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, indexBuffer);
     gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, data.indices, gl.STATIC_DRAW);
+    this.counted(data.indices.byteLength);
     device.state.bindVertexArray(null);
     this.indexCount = data.indices.length;
     this.indexType = data.indices instanceof Uint32Array ? gl.UNSIGNED_INT : gl.UNSIGNED_SHORT;
@@ -83,6 +86,12 @@ export class GpuMesh {
       this.device.resources.release();
     }
     this.buffers.length = 0;
+    this.counted(-this.bytes);
+  }
+
+  private counted(bytes: number): void {
+    this.bytes += bytes;
+    this.device.resources.dataBytes += bytes;
   }
 
   private attribute(location: number, values: Float32Array, size = 3): void {
@@ -91,6 +100,7 @@ export class GpuMesh {
     this.buffers.push(buffer);
     gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
     gl.bufferData(gl.ARRAY_BUFFER, values, gl.STATIC_DRAW);
+    this.counted(values.byteLength);
     gl.enableVertexAttribArray(location);
     gl.vertexAttribPointer(location, size, gl.FLOAT, false, 0, 0);
   }

@@ -11,6 +11,8 @@ const MAX_ANISOTROPY = 8;
  */
 export class GpuTexture implements GpuResource {
   readonly texture: WebGLTexture;
+  /** RGBA8 texels and their mipmap chain (a third more), counted in `resources.dataBytes` while it lives. */
+  private readonly bytes: number;
   private disposed = false;
 
   constructor(
@@ -27,6 +29,8 @@ export class GpuTexture implements GpuResource {
     gl.texImage2D(gl.TEXTURE_2D, 0, internal, gl.RGBA, gl.UNSIGNED_BYTE, source.image as TexImageSource);
     gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.BROWSER_DEFAULT_WEBGL);
     gl.generateMipmap(gl.TEXTURE_2D);
+    this.bytes = Math.round((source.width * source.height * 4 * 4) / 3);
+    device.resources.dataBytes += this.bytes;
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, wrapMode(gl, source.wrapU));
@@ -45,6 +49,7 @@ export class GpuTexture implements GpuResource {
     this.device.state.forget(this.texture);
     this.device.gl.deleteTexture(this.texture);
     this.device.resources.release();
+    this.device.resources.dataBytes -= this.bytes;
   }
 }
 

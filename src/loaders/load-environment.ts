@@ -1,6 +1,10 @@
-import { ERROR_PREFIX, PlanarMirrorError } from '../errors.js';
+import { messageOf, PlanarMirrorError } from '../errors.js';
 import { decodeHdr, isHdr, type FloatImage } from './hdr-decoder.js';
-import { readWithLimit } from './read-with-limit.js';
+import { quoteURL } from '../text/url-text.js';
+import { checkImageHeader } from './image-limits.js';
+import { READABLE_IMAGE_FORMATS, readImageHeader } from './image-size.js';
+import { fetchResponse } from './fetch-response.js';
+import { readAllWithLimit } from './read-with-limit.js';
 
 /** An equirectangular environment: linear RGB triples, rows top (+Y) to bottom. */
 export type EnvironmentImage = FloatImage;
@@ -37,36 +41,21 @@ export async function loadEnvironmentImage(url: string, options: LoadEnvironment
     return await load(url, maxBytes, signal);
   } catch (error) {
     signal?.throwIfAborted();
-    throw new PlanarMirrorError(`environment image ${JSON.stringify(url)}: ${messageOf(error)}`);
+    throw new PlanarMirrorError(`environment image ${quoteURL(url)}: ${messageOf(error)}`);
   }
 }
 
 async function load(url: string, maxBytes: number, signal: AbortSignal | undefined): Promise<EnvironmentImage> {
-  let response: Response;
-  try {
-    response = await fetch(url, { signal });
-  } catch (error) {
-    signal?.throwIfAborted();
-    throw new PlanarMirrorError(`could not fetch it: ${String(error)}`);
-  }
-  if (!response.ok || !response.body) {
-    response.body?.cancel().catch(() => { /* already closed */ });
-    throw new PlanarMirrorError(`could not fetch it: HTTP ${response.status}`);
-  }
-  const chunks: Uint8Array[] = [];
-  let length = 0;
-  for await (const chunk of readWithLimit(response.body, { maxBytes, signal })) {
-    chunks.push(chunk);
-    length += chunk.byteLength;
-  }
-  const bytes = new Uint8Array(length);
-  let offset = 0;
-  for (const chunk of chunks) {
-    bytes.set(chunk, offset);
-    offset += chunk.byteLength;
-  }
-  if (isHdr(bytes) || /\.hdr$/i.test(new URL(url, location.href).pathname)) return decodeHdr(bytes, LIMITS);
+  const response = await fetchResponse(url, { signal, maxBytes, kind: 'an image' });
+  const bytes = await readAllWithLimit(response.body, { maxBytes, signal });
+  if (isHdr(bytes) || hasHdrExtension(url)) return decodeHdr(bytes, LIMITS);
   return decodeBitmap(bytes, signal);
+}
+
+/** Whether the URL's path ends in `.hdr` (no regular expression over what may be a long data: URI). */
+function hasHdrExtension(url: string): boolean {
+  const path = new URL(url, location.href).pathname;
+  return path.slice(-4).toLowerCase() === '.hdr';
 }
 
 /** sRGB byte -> linear, once for the 256 values. */
@@ -84,6 +73,11 @@ function linearFromSRGB(): Float32Array {
 
 /** A PNG or JPEG through the browser's decoder, its sRGB bytes made linear. */
 async function decodeBitmap(bytes: Uint8Array<ArrayBuffer>, signal: AbortSignal | undefined): Promise<EnvironmentImage> {
+  if (readImageHeader(bytes) === null) {
+    throw new PlanarMirrorError(`it is neither a Radiance .hdr nor a ${READABLE_IMAGE_FORMATS} image (${bytes.byteLength} bytes)`);
+  }
+  // Refused from its header: a 1 MB file that claims 16384 x 16384 is never decoded.
+  checkImageHeader(bytes, 'the image', MAX_ENVIRONMENT_WIDTH, MAX_ENVIRONMENT_HEIGHT);
   let bitmap: ImageBitmap;
   try {
     bitmap = await createImageBitmap(new Blob([bytes]), { premultiplyAlpha: 'none' });
@@ -93,6 +87,7 @@ async function decodeBitmap(bytes: Uint8Array<ArrayBuffer>, signal: AbortSignal 
   try {
     signal?.throwIfAborted();
     const { width, height } = bitmap;
+    // The header told the truth or the decoder would have failed; checked again all the same.
     if (width > MAX_ENVIRONMENT_WIDTH || height > MAX_ENVIRONMENT_HEIGHT) {
       throw new PlanarMirrorError(`the image is ${width} x ${height}, over the ${MAX_ENVIRONMENT_WIDTH} x ${MAX_ENVIRONMENT_HEIGHT} limit`);
     }
@@ -111,10 +106,4 @@ async function decodeBitmap(bytes: Uint8Array<ArrayBuffer>, signal: AbortSignal 
   } finally {
     bitmap.close();
   }
-}
-
-/** An error's message without our prefix (the caller adds its own). */
-function messageOf(error: unknown): string {
-  const message = error instanceof Error ? error.message : String(error);
-  return message.startsWith(ERROR_PREFIX) ? message.slice(ERROR_PREFIX.length).trimStart() : message;
 }

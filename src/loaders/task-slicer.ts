@@ -11,7 +11,7 @@ export const DEFAULT_SLICE_MS = 10;
 export class TaskSlicer {
   private sliceStart = performance.now();
 
-  constructor(private readonly signal?: AbortSignal, private readonly sliceMs = DEFAULT_SLICE_MS) {}
+  constructor(readonly signal?: AbortSignal, private readonly sliceMs = DEFAULT_SLICE_MS) {}
 
   /** Whether this slice has used its time: the work should await {@link yield} now. */
   get due(): boolean {

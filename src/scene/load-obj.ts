@@ -1,5 +1,7 @@
 import type { ParseOBJOptions } from '../geometry/obj.js';
-import { PlanarMirrorError } from '../errors.js';
+import { messageOf, PlanarMirrorError } from '../errors.js';
+import { fetchResponse } from '../loaders/fetch-response.js';
+import { quoteURL } from '../text/url-text.js';
 import type { MeshObjectOptions } from './mesh-object.js';
 import { MeshObject } from './mesh-object.js';
 
@@ -28,31 +30,18 @@ export async function loadOBJ(url: string, options: LoadOBJOptions = {}): Promis
   const { parseOBJResponse, resolveOBJLimits } = await import('./obj-response.js');
   const limits = resolveOBJLimits('loadOBJ', options);
   signal?.throwIfAborted();
-  const name = `OBJ ${JSON.stringify(url)}`;
+  const name = `OBJ ${quoteURL(url)}`;
   let response: Response;
   try {
-    response = await fetch(url, { signal });
+    response = await fetchResponse(url, { signal, maxBytes: limits.maxBytes, kind: 'an OBJ file' });
   } catch (error) {
     signal?.throwIfAborted();
-    throw new PlanarMirrorError(`could not fetch ${name}: ${String(error)}`);
+    throw new PlanarMirrorError(`${name}: ${messageOf(error)}`);
   }
-  const refuse = (problem: string): never => {
-    response.body?.cancel().catch(() => { /* already closed */ });
-    throw new PlanarMirrorError(problem);
-  };
-  if (!response.ok) refuse(`could not fetch ${name}: HTTP ${response.status}`);
-  // Dev servers answer unknown paths with their HTML page and a 200.
-  if ((response.headers.get('content-type') ?? '').includes('text/html')) {
-    refuse(`${name} answered with an HTML page, not an OBJ file`);
-  }
-  const declared = Number(response.headers.get('content-length') ?? 0);
-  if (declared > limits.maxBytes) refuse(`${name} is ${declared} bytes, over the ${limits.maxBytes}-byte limit (maxBytes)`);
-
   try {
     return new MeshObject(await parseOBJResponse(response, limits, signal), options);
   } catch (error) {
     signal?.throwIfAborted();
-    const message = error instanceof Error ? error.message.replace(/^planar-mirror:\s*/, '') : String(error);
-    throw new PlanarMirrorError(`${name}: ${message}`);
+    throw new PlanarMirrorError(`${name}: ${messageOf(error)}`);
   }
 }

@@ -1,6 +1,9 @@
-import { PlanarMirrorError } from '../errors.js';
-import { readWithLimit } from '../loaders/read-with-limit.js';
+import { messageOf, PlanarMirrorError } from '../errors.js';
+import { fetchResponse } from '../loaders/fetch-response.js';
+import { checkImageHeader } from '../loaders/image-limits.js';
+import { readAllWithLimit } from '../loaders/read-with-limit.js';
 import { quoteText } from '../text/quote-text.js';
+import { quoteURL } from '../text/url-text.js';
 
 /** How texture coordinates outside 0..1 read the image. */
 export type TextureWrap = 'repeat' | 'clamp' | 'mirror';
@@ -138,33 +141,36 @@ export async function loadTexture(source: string | URL | TextureImage, options: 
   }
   const url = String(source);
   const { signal } = options;
+  const maxBytes = options.maxBytes ?? DEFAULT_MAX_BYTES;
   let response: Response;
   try {
-    response = await fetch(url, { signal });
+    response = await fetchResponse(url, { signal, maxBytes, kind: 'an image' });
   } catch (error) {
-    if (signal?.aborted) throw signal.reason;
-    throw new PlanarMirrorError(`loadTexture: ${quoteText(url)} could not be fetched (${error instanceof Error ? error.message : String(error)})`);
+    signal?.throwIfAborted();
+    throw new PlanarMirrorError(`loadTexture: ${quoteURL(url)}: ${messageOf(error)}`);
   }
-  if (!response.ok || !response.body) throw new PlanarMirrorError(`loadTexture: ${quoteText(url)}: HTTP ${response.status}`);
-  const chunks: Uint8Array[] = [];
+  let bytes: Uint8Array<ArrayBuffer>;
   try {
-    for await (const bytes of readWithLimit(response.body, { maxBytes: options.maxBytes ?? DEFAULT_MAX_BYTES, signal })) chunks.push(bytes);
+    bytes = await readAllWithLimit(response.body, { maxBytes, signal });
   } catch (error) {
     if (signal?.aborted) throw signal.reason;
-    throw new PlanarMirrorError(`loadTexture: ${quoteText(url)}: ${error instanceof Error ? error.message : String(error)}`);
+    throw new PlanarMirrorError(`loadTexture: ${quoteURL(url)}: ${messageOf(error)}`);
   }
+  // Refused from its header: a 1 MB file that claims 16384 x 16384 is never decoded.
+  checkImageHeader(bytes, `loadTexture: ${quoteURL(url)}`, MAX_TEXTURE_SIZE, MAX_TEXTURE_SIZE);
   let image: ImageBitmap;
   try {
-    image = await createImageBitmap(new Blob(chunks as BlobPart[]), { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
+    image = await createImageBitmap(new Blob([bytes]), { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
   } catch {
     signal?.throwIfAborted();
-    throw new PlanarMirrorError(`loadTexture: ${quoteText(url)} is not an image this browser can decode`);
+    throw new PlanarMirrorError(`loadTexture: ${quoteURL(url)} is not an image this browser can decode`);
   }
   signal?.throwIfAborted();
   try {
     return new Texture(image, options);
   } catch (error) {
-    throw new PlanarMirrorError(`loadTexture: ${quoteText(url)}: ${error instanceof Error ? error.message.replace(/^planar-mirror: /, '') : String(error)}`);
+    image.close();
+    throw new PlanarMirrorError(`loadTexture: ${quoteURL(url)}: ${messageOf(error)}`);
   }
 }
 

@@ -74,7 +74,7 @@ test('a 404 and a file that is no image fire error (type environment, naming the
   const before = await readPixels(page);
   const cases: [string, RegExp][] = [
     ['/missing.hdr', /HTTP 404/],
-    ['/notes.png', /neither a Radiance \.hdr nor an image the browser decodes/],
+    ['/notes.png', /neither a Radiance \.hdr nor a PNG, JPEG, WebP, AVIF, GIF or BMP image \(\d+ bytes\)/],
   ];
   for (const [url, reason] of cases) {
     const detail = await page.evaluate(

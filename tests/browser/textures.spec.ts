@@ -102,8 +102,9 @@ test("an object's texture is freed with it; loadTexture and map refuse bad input
   // A box: a vertex array and four buffers (positions, normals, uvs, indices); its texture: 1.
   expect(result.withBox - result.baseline, 'GPU objects of the box and its texture').toBe(6);
   expect(result.removed, 'all freed with the object').toBe(result.baseline);
-  expect(result.missing).toMatch(/PlanarMirrorError: .*loadTexture: "\/textures\/missing.png": HTTP 404/);
-  expect(result.notImage).toMatch(/loadTexture: "\/models\/pyramid.obj" is not an image this browser can decode/);
+  expect(result.missing).toMatch(/PlanarMirrorError: .*loadTexture: "\/textures\/missing.png": could not fetch it: HTTP 404/);
+  // Refused from its first bytes: no decoder is asked.
+  expect(result.notImage).toMatch(/loadTexture: "\/models\/pyramid.obj" \(\d+ bytes\) is not a PNG, JPEG, WebP, AVIF, GIF or BMP image whose size can be read from its header/);
   expect(result.badWrap).toMatch(/texture wrap "tile" is not one of "repeat", "clamp", "mirror"/);
   expect(result.empty).toMatch(/a texture image must have pixels/);
   expect(result.badMap).toMatch(/map must be a Texture/);
