@@ -1,3 +1,5 @@
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
 import { glslMinify } from './scripts/glsl-minify.ts';
@@ -38,13 +40,39 @@ function litNodeBuilds(): Plugin {
   };
 }
 
+const DRACO_WASM = 'draco_decoder_gltf.wasm';
+
+/**
+ * Draco's wasm as a file beside the bundle, not inlined: library mode inlines every asset as a
+ * data: URL, and Emscripten fetches its wasm, which a page's `connect-src 'self'` refuses for a
+ * data: URL (issue #32). The `?url` import becomes a URL beside the chunk (from a variable, so
+ * Vite's own `new URL(literal, import.meta.url)` handling does not inline it again), and the
+ * file is emitted under its own name: `script-src 'self' 'wasm-unsafe-eval'` is then enough.
+ */
+function dracoWasmBesideBundle(): Plugin {
+  const id = `\0${DRACO_WASM}-url`;
+  return {
+    name: 'planar-mirror-draco-wasm-file',
+    enforce: 'pre',
+    resolveId(source) {
+      return source === `draco3dgltf/${DRACO_WASM}?url` ? id : null;
+    },
+    load(loaded) {
+      if (loaded !== id) return null;
+      const file = createRequire(import.meta.url).resolve(`draco3dgltf/${DRACO_WASM}`);
+      this.emitFile({ type: 'asset', fileName: DRACO_WASM, source: readFileSync(file) });
+      return `const file = ${JSON.stringify(DRACO_WASM)};\nexport default new URL(file, import.meta.url).href;`;
+    },
+  };
+}
+
 // The no-build embed: ONE minified ES module with lit and gl-matrix inside, for a plain
 // <script type="module" src=".../planar-mirror.bundle.js">. It joins tsc's output in dist/
 // (the npm build keeps lit and gl-matrix as dependencies), so dist/ is not emptied here.
 export default defineConfig({
   publicDir: false,
   // The shaders' comments explain the method in the source; the bundle need not carry them.
-  plugins: [glslMinify(), glMatrixPureIIFEs(), litNodeBuilds()],
+  plugins: [glslMinify(), glMatrixPureIIFEs(), litNodeBuilds(), dracoWasmBesideBundle()],
   build: {
     target: 'es2022',
     outDir: 'dist',

@@ -91,7 +91,7 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
   'src': {
     type: 'string | null',
     summary: 'a glTF model instead of the preset',
-    doc: "the URL of a glTF 2.0 model (`.glb`, or `.gltf` with its files beside it) shown instead of the preset: it stands on the floor mirror (its lowest point on the plane), centred; unless the page set them, `camera-orbit`'s distance and `camera-target` frame it with its reflection, and the mirror's `size` becomes three times its footprint. Changing it swaps the model (the old load is aborted, as it is when the element leaves the page); removing it brings the preset back; `element.model` is the loaded model. A file that fails fires `error` (type `model`, with `url`) and keeps what was shown",
+    doc: "the URL of a glTF 2.0 model (`.glb`, or `.gltf` with its files beside it) shown instead of the preset: it stands on the floor mirror (its lowest point on the plane), centred; unless the page set them, `camera-orbit`'s distance and `camera-target` frame it with its reflection, and the mirror's `size` becomes three times its footprint. A model too large to frame from 250 units (a quarter of the camera's reach: a CAD file in millimetres, one 1e6 units wide) is scaled down until it is (`element.model.scale` says by how much); one without extent (every vertex at one point) is refused with an `error`. Changing it swaps the model (the old load is aborted, as it is when the element leaves the page); removing it brings the preset back; `element.model` is the loaded model. A file that fails fires `error` (type `model`, with `url`) and keeps what was shown",
   },
   'background': {
     type: 'string',
@@ -111,7 +111,7 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
   'environment-image': {
     type: 'string | null',
     summary: 'an equirectangular .hdr, PNG or JPEG as the light (empty: the built-in studio)',
-    doc: 'the URL of an equirectangular image lighting the scene instead of the studio: Radiance `.hdr` (RGBE), PNG or JPEG, at most 4096 x 2048; one light per page (the last element to set one wins); a failed load fires `error` (type `environment`) and keeps the light before',
+    doc: 'the URL of an equirectangular image lighting the scene instead of the studio: Radiance `.hdr` (RGBE), PNG or JPEG (or another format the browser decodes whose header tells its size: WebP, AVIF, GIF, BMP), at most 4096 x 2048, checked from its header before it is decoded; one light per page (the last element to set one wins); a failed load fires `error` (type `environment`) and keeps the light before',
   },
   'sun-intensity': {
     type: 'number',

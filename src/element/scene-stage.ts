@@ -90,11 +90,13 @@ export class SceneStage {
   /** Shows a loaded model in place of the preset (or of the model before), or takes it away (null). */
   private show(model: GLTFModel | null): void {
     const host = this.host;
+    // Staged first: a model the stage refuses (no extent) changes nothing.
+    const stage = model && stageModel(model.localBounds, this.mirrors.floorHeight(), (DEFAULT_FOV_DEGREES * Math.PI) / 180, this.aspect());
     if (this.model) host.scene.remove(this.model);
     this.model = model;
     let mirrorSize: string | null = null;
-    if (model) {
-      const stage = stageModel(model.localBounds, this.mirrors.floorHeight(), (DEFAULT_FOV_DEGREES * Math.PI) / 180, this.aspect());
+    if (model && stage) {
+      vec3.set(model.scale, stage.scale, stage.scale, stage.scale);
       vec3.copy(model.position, stage.position);
       this.rig.frame(stage.distance, stage.target, host.hasAttribute('camera-orbit'), host.hasAttribute('camera-target'));
       mirrorSize = `${stage.mirrorSize} ${stage.mirrorSize}`;

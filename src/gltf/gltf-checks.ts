@@ -1,4 +1,5 @@
 import { PlanarMirrorError } from '../errors.js';
+import { clipText } from '../text/quote-text.js';
 import { COMPONENT_BYTES, TYPE_COMPONENTS, type GLTFAccessorJSON, type GLTFJSON } from './gltf-json.js';
 
 /** The extensions a file may require: the parser reads them and the renderer draws them. */
@@ -11,21 +12,26 @@ export const SUPPORTED_EXTENSIONS: readonly string[] = [
   'KHR_materials_emissive_strength',
 ];
 
-type Fail = (problem: string) => never;
+/** Throws a PlanarMirrorError with a problem of the file (the checks' way to refuse). */
+export type Fail = (problem: string) => never;
 
-function failer(name: string): Fail {
+/** A {@link Fail} whose errors name the file: `glTF "model.glb": <problem>`. */
+export function failer(name: string): Fail {
   return (problem) => {
     throw new PlanarMirrorError(`glTF ${name}: ${problem}`);
   };
 }
 
+/** A JSON value as a message shows it: cut to 200 characters (a 1 MB string is not repeated). */
+export const jsonText = (value: unknown): string => clipText(JSON.stringify(value) ?? String(value));
+
+const isObject = (value: unknown): boolean => value !== null && typeof value === 'object' && !Array.isArray(value);
 const isIndex = (value: unknown, length: number): boolean => Number.isInteger(value) && (value as number) >= 0 && (value as number) < length;
 
 /**
  * Checks a document's structure before anything is fetched or parsed: glTF 2.0, only supported
- * required extensions, every index naming something that exists, and nodes forming trees (one
- * parent each, no cycles), so neither the parser nor the walk over the hierarchy can loop or
- * read past an array.
+ * required extensions, every index naming something that exists, byte strides glTF allows, so
+ * the parser cannot read past an array (the node tree is gltf-hierarchy.ts's to check).
  *
  * @throws PlanarMirrorError naming `name` and the first problem found
  */
@@ -33,43 +39,35 @@ export function checkStructure(json: GLTFJSON, name: string): void {
   const fail = failer(name);
   if (json === null || typeof json !== 'object' || Array.isArray(json)) fail('the JSON is not a glTF object');
   const version = json.asset?.version;
-  if (typeof version !== 'string' || !version.startsWith('2.')) fail(`asset.version is ${JSON.stringify(version)}: only glTF 2.x is read`);
+  if (typeof version !== 'string' || !version.startsWith('2.')) fail(`asset.version is ${jsonText(version)}: only glTF 2.x is read`);
   for (const key of ['scenes', 'nodes', 'meshes', 'materials', 'textures', 'images', 'samplers', 'accessors', 'bufferViews', 'buffers']) {
-    if (json[key] !== undefined && !Array.isArray(json[key])) fail(`${key} is not an array`);
+    if (json[key] === undefined) continue;
+    if (!Array.isArray(json[key])) fail(`${key} is not an array`);
+    const list = json[key] as unknown[];
+    for (let i = 0; i < list.length; i++) if (!isObject(list[i])) fail(`${key}[${i}] is not an object`);
   }
   const required = json.extensionsRequired ?? [];
   if (!Array.isArray(required)) fail('extensionsRequired is not an array');
   for (const extension of required as unknown[]) {
     if (!SUPPORTED_EXTENSIONS.includes(String(extension))) {
-      fail(`requires the extension ${JSON.stringify(extension)}, which is not supported (supported: ${SUPPORTED_EXTENSIONS.join(', ')})`);
+      fail(`requires the extension ${jsonText(extension)}, which is not supported (supported: ${SUPPORTED_EXTENSIONS.join(', ')})`);
     }
   }
   const count = (key: string): number => (json[key] as unknown[] | undefined)?.length ?? 0;
   const ref = (value: unknown, key: string, where: string): void => {
-    if (value !== undefined && !isIndex(value, count(key))) fail(`${where} names ${key} ${JSON.stringify(value)}, which does not exist (there are ${count(key)})`);
+    if (value !== undefined && !isIndex(value, count(key))) fail(`${where} names ${key} ${jsonText(value)}, which does not exist (there are ${count(key)})`);
   };
   ref(json.scene, 'scenes', 'scene');
   (json.scenes ?? []).forEach((scene, s) => listOf(scene.nodes, `scenes[${s}].nodes`, fail).forEach((n) => ref(n, 'nodes', `scenes[${s}]`)));
-  const parents = new Array<number>(count('nodes')).fill(-1);
   (json.nodes ?? []).forEach((node, n) => {
     ref(node.mesh, 'meshes', `nodes[${n}]`);
-    for (const child of listOf(node.children, `nodes[${n}].children`, fail)) {
-      ref(child, 'nodes', `nodes[${n}]`);
-      const c = child as number;
-      if (parents[c] !== -1 || c === n) fail(`node ${c} has two parents (nodes ${parents[c]} and ${n}): nodes must form trees`);
-      parents[c] = n;
-    }
+    for (const child of listOf(node.children, `nodes[${n}].children`, fail)) ref(child, 'nodes', `nodes[${n}].children`);
   });
-  for (let n = 0; n < parents.length; n++) {
-    // One parent each: following parents either ends or comes back round (a cycle).
-    for (let p = parents[n], steps = 0; p !== -1; p = parents[p]) {
-      if (++steps > parents.length) fail(`node ${n} is its own ancestor: nodes must form trees`);
-    }
-  }
   (json.meshes ?? []).forEach((mesh, m) => {
     listOf(mesh.primitives, `meshes[${m}].primitives`, fail).forEach((value, p) => {
       const primitive = value as NonNullable<typeof mesh.primitives>[number];
       const where = `meshes[${m}].primitives[${p}]`;
+      if (!isObject(primitive)) fail(`${where} is not an object`);
       for (const [semantic, accessor] of Object.entries(primitive.attributes ?? {})) ref(accessor, 'accessors', `${where}.${semantic}`);
       ref(primitive.indices, 'accessors', `${where}.indices`);
       ref(primitive.material, 'materials', `${where}.material`);
@@ -96,6 +94,10 @@ export function checkStructure(json: GLTFJSON, name: string): void {
   });
   (json.bufferViews ?? []).forEach((view, v) => {
     ref(view.buffer, 'buffers', `bufferViews[${v}]`);
+    const stride = view.byteStride;
+    if (stride !== undefined && !(Number.isInteger(stride) && (stride as number) >= 4 && (stride as number) <= 252 && (stride as number) % 4 === 0)) {
+      fail(`bufferViews[${v}].byteStride is ${jsonText(stride)}: glTF allows a multiple of 4 from 4 to 252`);
+    }
     ref(view.extensions?.EXT_meshopt_compression?.buffer, 'buffers', `bufferViews[${v}].EXT_meshopt_compression`);
   });
 }
@@ -112,19 +114,22 @@ function listOf(value: unknown, where: string, fail: Fail): unknown[] {
  * `maxElements` (a zero-filled or sparse accessor needs no bytes in the file, but its array
  * does) and meshopt's decoded views too: no accessor reads past the data the file brought.
  *
- * @param buffers each buffer's bytes as fetched, decoded or taken from the GLB (null: none)
+ * Runs on the declared lengths, before any buffer is fetched or decoded (a 40 MB data: URI that
+ * its accessors overrun is refused unread); the bytes that arrive are then held to those lengths.
+ *
+ * @param bufferLengths each buffer's byteLength when it has data (a URI, or the GLB's BIN chunk), null when none
  * @throws PlanarMirrorError naming `name`, the accessor or view, and the sizes
  */
-export function checkBufferRanges(json: GLTFJSON, buffers: readonly (Uint8Array | null)[], maxElements: number, name: string): void {
+export function checkBufferRanges(json: GLTFJSON, bufferLengths: readonly (number | null)[], maxElements: number, name: string): void {
   const fail = failer(name);
   const viewLengths = (json.bufferViews ?? []).map((view, v) => {
     const meshopt = view.extensions?.EXT_meshopt_compression;
     const byteLength = nonNegative(view.byteLength, `bufferViews[${v}].byteLength`, fail);
     if (meshopt !== undefined) {
-      const source = buffers[meshopt.buffer as number];
+      const source = bufferLengths[meshopt.buffer as number];
       const end = nonNegative(meshopt.byteOffset ?? 0, `bufferViews[${v}] meshopt byteOffset`, fail) + nonNegative(meshopt.byteLength, `bufferViews[${v}] meshopt byteLength`, fail);
       if (source === null || source === undefined) fail(`bufferViews[${v}]'s meshopt data names buffer ${meshopt.buffer}, which has no data`);
-      if (end > source!.byteLength) fail(`bufferViews[${v}]'s meshopt data ends at byte ${end}, past the end of buffer ${meshopt.buffer} (${source!.byteLength} bytes)`);
+      if (end > source!) fail(`bufferViews[${v}]'s meshopt data ends at byte ${end}, past the end of buffer ${meshopt.buffer} (${source} bytes)`);
       const decoded = nonNegative(meshopt.count, `bufferViews[${v}] meshopt count`, fail);
       if (decoded > maxElements) fail(`bufferViews[${v}] decodes to ${decoded} elements, over the limit of ${maxElements}`);
       if (decoded * nonNegative(meshopt.byteStride, `bufferViews[${v}] meshopt byteStride`, fail) !== byteLength) {
@@ -132,10 +137,10 @@ export function checkBufferRanges(json: GLTFJSON, buffers: readonly (Uint8Array 
       }
       return byteLength;
     }
-    const buffer = buffers[view.buffer as number];
+    const buffer = bufferLengths[view.buffer as number];
     if (buffer === null || buffer === undefined) fail(`bufferViews[${v}] names buffer ${view.buffer}, which has no data`);
     const end = nonNegative(view.byteOffset ?? 0, `bufferViews[${v}].byteOffset`, fail) + byteLength;
-    if (end > buffer!.byteLength) fail(`bufferViews[${v}] ends at byte ${end}, past the end of buffer ${view.buffer} (${buffer!.byteLength} bytes)`);
+    if (end > buffer!) fail(`bufferViews[${v}] ends at byte ${end}, past the end of buffer ${view.buffer} (${buffer} bytes)`);
     return byteLength;
   });
   (json.accessors ?? []).forEach((accessor, a) => checkAccessor(json, accessor, a, viewLengths, maxElements, fail));
@@ -145,8 +150,8 @@ function checkAccessor(json: GLTFJSON, accessor: GLTFAccessorJSON, a: number, vi
   const where = `accessors[${a}]`;
   const componentBytes = COMPONENT_BYTES[accessor.componentType as number];
   const components = TYPE_COMPONENTS[accessor.type as string];
-  if (componentBytes === undefined) fail(`${where}.componentType ${JSON.stringify(accessor.componentType)} is not a glTF component type`);
-  if (components === undefined) fail(`${where}.type ${JSON.stringify(accessor.type)} is not a glTF accessor type`);
+  if (componentBytes === undefined) fail(`${where}.componentType ${jsonText(accessor.componentType)} is not a glTF component type`);
+  if (components === undefined) fail(`${where}.type ${jsonText(accessor.type)} is not a glTF accessor type`);
   const count = nonNegative(accessor.count, `${where}.count`, fail);
   if (count > maxElements) fail(`${where} has ${count} elements, over the limit of ${maxElements}`);
   const range = (view: unknown, byteOffset: unknown, elements: number, elementBytes: number, part: string): void => {
@@ -170,7 +175,21 @@ function checkAccessor(json: GLTFJSON, accessor: GLTFAccessorJSON, a: number, vi
   }
 }
 
+/**
+ * Each buffer's declared byteLength when it has data (a URI, or for buffer 0 without one the
+ * GLB's BIN chunk), null when it has none (a meshopt fallback buffer).
+ *
+ * @throws PlanarMirrorError naming `name` and the buffer when a byteLength is not a whole number
+ */
+export function declaredBufferLengths(json: GLTFJSON, hasBin: boolean, name: string): (number | null)[] {
+  const fail = failer(name);
+  return (json.buffers ?? []).map((buffer, b) => {
+    const length = nonNegative(buffer.byteLength, `buffers[${b}].byteLength`, fail);
+    return typeof buffer.uri === 'string' || (b === 0 && hasBin) ? length : null;
+  });
+}
+
 function nonNegative(value: unknown, where: string, fail: Fail): number {
-  if (!Number.isInteger(value) || (value as number) < 0) fail(`${where} is ${JSON.stringify(value)}, not a whole number of 0 or more`);
+  if (!Number.isInteger(value) || (value as number) < 0) fail(`${where} is ${jsonText(value)}, not a whole number of 0 or more`);
   return value as number;
 }

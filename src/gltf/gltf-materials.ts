@@ -3,6 +3,7 @@ import type { EmissiveStrength, Transform } from '@gltf-transform/extensions';
 import { PlanarMirrorError } from '../errors.js';
 import type { AlphaMode, MeshMaterial } from '../scene/material.js';
 import { Texture, type TextureColorSpace, type TextureImage, type TextureWrap } from '../scene/texture.js';
+import { quoteURL } from '../text/url-text.js';
 import type { ImageDecoder } from './image-decoder.js';
 
 /** glTF's sampler wrap modes (WebGL's enums). */
@@ -32,10 +33,28 @@ export class MaterialConverter {
   private readonly imageIds = new Map<GLTFTexture, number>();
   private readonly materials = new Map<Material, Promise<MeshMaterial>>();
 
+  /** Each texture's image index in the file, for messages. */
+  private readonly fileIndex: Map<GLTFTexture, number>;
+
+  /** @param fileTextures the document's textures in file order (glTF-Transform's, one per glTF image) */
   constructor(
     private readonly decode: ImageDecoder,
     private readonly name: string,
-  ) {}
+    fileTextures: readonly GLTFTexture[] = [],
+  ) {
+    this.fileIndex = new Map(fileTextures.map((texture, i) => [texture, i]));
+  }
+
+  /**
+   * Closes every image decoded so far (a refused model's: the bitmaps' memory goes now, not at
+   * some later collection). The materials made are not to be drawn after this.
+   */
+  dispose(): void {
+    for (const image of this.images.values()) {
+      image.then((decoded) => (decoded as { close?: () => void }).close?.(), () => { /* never decoded: nothing to close */ });
+    }
+    this.images.clear();
+  }
 
   /** The material of a primitive (null: glTF's default material). */
   convert(material: Material | null): Promise<MeshMaterial> {
@@ -89,7 +108,8 @@ export class MaterialConverter {
     if (texture === null || info === null) return null;
     const transform = info.getExtension<Transform>('KHR_texture_transform');
     const uvSet = transform?.getTexCoord() ?? info.getTexCoord();
-    const where = `glTF ${this.name}: texture ${JSON.stringify(texture.getName() || texture.getURI() || 'embedded')}`;
+    const label = texture.getName() || texture.getURI();
+    const where = `glTF ${this.name}: image ${this.fileIndex.get(texture) ?? '?'}${label ? ` (${quoteURL(label)})` : ''}`;
     if (uvSet !== 0 && uvSet !== 1) throw new PlanarMirrorError(`${where} reads TEXCOORD_${uvSet}: only TEXCOORD_0 and TEXCOORD_1 are drawn`);
     const wrap: [TextureWrap, TextureWrap] = [WRAPS[info.getWrapS()] ?? 'repeat', WRAPS[info.getWrapT()] ?? 'repeat'];
     const offset = transform?.getOffset();

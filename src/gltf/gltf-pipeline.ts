@@ -10,11 +10,16 @@ import {
 import type { Document } from '@gltf-transform/core';
 import { vec3 } from 'gl-matrix';
 import { PlanarMirrorError } from '../errors.js';
+import { decodeUTF8Sliced } from '../loaders/sliced-decoding.js';
 import { TaskSlicer } from '../loaders/task-slicer.js';
 import { checkMeshObjectOptions } from '../scene/mesh-object-options.js';
 import { ByteBudget } from './byte-budget.js';
 import { readGLB, isGLB } from './glb-container.js';
-import { checkBufferRanges, checkStructure } from './gltf-checks.js';
+import { checkBufferRanges, checkStructure, declaredBufferLengths, failer } from './gltf-checks.js';
+import { checkHierarchy } from './gltf-hierarchy.js';
+import { checkImages } from './gltf-images.js';
+import { modelLimits } from './gltf-limits.js';
+import { checkTotals, zeroFilledBytes } from './gltf-totals.js';
 import { decodersFor } from './gltf-decoders.js';
 import type { GLTFJSON } from './gltf-json.js';
 import { MaterialConverter } from './gltf-materials.js';
@@ -27,10 +32,6 @@ import { readSource, type GLTFSource } from './read-source.js';
 
 // loadGLTF's working half, imported on its first use (load-gltf.ts): glTF-Transform and the
 // conversion stay out of what every page loads.
-
-export const GLTF_DEFAULT_MAX_BYTES = 64 * 1024 * 1024;
-export const GLTF_DEFAULT_MAX_VERTICES = 4_000_000;
-export const GLTF_DEFAULT_MAX_TRIANGLES = 8_000_000;
 
 const EXTENSIONS = [
   KHRDracoMeshCompression,
@@ -45,23 +46,29 @@ const EXTENSIONS = [
 export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions): Promise<GLTFModel> {
   const { signal } = options;
   signal?.throwIfAborted();
-  const maxBytes = limit(options.maxBytes, 'maxBytes', GLTF_DEFAULT_MAX_BYTES);
-  const maxVertices = limit(options.maxVertices, 'maxVertices', GLTF_DEFAULT_MAX_VERTICES);
-  const maxTriangles = limit(options.maxTriangles, 'maxTriangles', GLTF_DEFAULT_MAX_TRIANGLES);
+  const limits = modelLimits(options);
   const placement = checkMeshObjectOptions({
     position: options.position, rotation: options.rotation, scale: options.scale,
     castsShadow: options.castsShadow, visible: options.visible,
   });
   const progress = progressReporter(options.progress);
-  const budget = new ByteBudget(maxBytes, signal);
+  const budget = new ByteBudget(limits.maxBytes, signal);
   progress(0);
   const { bytes, name, base } = await readSource(source, budget, signal);
   progress(0.3);
+  let materials: MaterialConverter | null = null;
+  const slicer = new TaskSlicer(signal);
   try {
-    const { json, bin } = parseContainer(bytes, name);
+    const { json, bin } = await parseContainer(bytes, name, slicer);
+    // Everything the JSON alone can tell is checked before a buffer is fetched or allocated.
+    const fail = failer(name);
     checkStructure(json, name);
+    const { drawn } = checkHierarchy(json, limits, fail);
+    checkTotals(json, drawn, limits, fail);
+    budget.take(zeroFilledBytes(json), `glTF ${name}: zero-filling its accessors without a bufferView (their arrays count as if in the file)`);
+    checkBufferRanges(json, declaredBufferLengths(json, bin !== null, name), Math.max(limits.maxVertices, limits.maxTriangles * 3), name);
     const { resources, buffers } = await gatherResources(json, bin, base, name, budget, signal, (done, total) => progress(0.3 + (0.4 * done) / total));
-    checkBufferRanges(json, buffers, Math.max(maxVertices, maxTriangles * 3), name);
+    checkImages(json, (image) => imageBytes(json, image, resources, buffers), limits.maxTexturePixels, `glTF ${name}`, fail);
     const io = new WebIO()
       .setLogger(new Logger(Logger.Verbosity.ERROR))
       .registerExtensions(EXTENSIONS)
@@ -70,8 +77,8 @@ export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions
     const document: Document = await io.readJSON({ json: json as never, resources: resources as Record<string, Uint8Array<ArrayBuffer>> });
     progress(0.8);
     signal?.throwIfAborted();
-    const materials = new MaterialConverter(options.decodeImage ?? decodeImageInBrowser, name);
-    const parts = await documentToParts(document, materials, { maxVertices, maxTriangles }, name, new TaskSlicer(signal));
+    materials = new MaterialConverter(options.decodeImage ?? decodeImageInBrowser, name, document.getRoot().listTextures());
+    const parts = await documentToParts(document, materials, limits, name, slicer);
     signal?.throwIfAborted();
     const model = new GLTFModel(parts);
     if (placement.position) vec3.copy(model.position, placement.position as vec3);
@@ -82,6 +89,8 @@ export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions
     progress(1);
     return model;
   } catch (error) {
+    // Nothing decoded for a refused model outlives it: its bitmaps are closed now, not at the next GC.
+    materials?.dispose();
     signal?.throwIfAborted();
     if (error instanceof PlanarMirrorError) throw error;
     // The parser's and decoders' own errors: named after the file like ours.
@@ -89,10 +98,15 @@ export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions
   }
 }
 
-/** The JSON and BIN chunk of a .glb, or the JSON of a .gltf. */
-function parseContainer(bytes: Uint8Array, name: string): { json: GLTFJSON; bin: Uint8Array | null } {
+/** Characters of JSON over which its parse gets a task of its own. */
+const LONG_TEXT = 1 << 20;
+
+/** The JSON and BIN chunk of a .glb, or the JSON of a .gltf (its text decoded in slices: it may hold a 40 MB data: URI). */
+async function parseContainer(bytes: Uint8Array, name: string, slicer: TaskSlicer): Promise<{ json: GLTFJSON; bin: Uint8Array | null }> {
   const glb = isGLB(bytes) ? readGLB(bytes, name) : null;
-  const text = new TextDecoder().decode(glb?.json ?? bytes);
+  const text = await decodeUTF8Sliced(glb?.json ?? bytes, slicer);
+  // JSON.parse cannot be cut: a long text starts a task of its own (about 100 ms for 40 MB here).
+  if (text.length > LONG_TEXT) await slicer.yield();
   let json: GLTFJSON;
   try {
     json = JSON.parse(text) as GLTFJSON;
@@ -102,12 +116,15 @@ function parseContainer(bytes: Uint8Array, name: string): { json: GLTFJSON; bin:
   return { json, bin: glb?.bin ?? null };
 }
 
-function limit(value: number | undefined, option: string, fallback: number): number {
-  if (value === undefined) return fallback;
-  if (!Number.isInteger(value) || value < 1) {
-    throw new PlanarMirrorError(`loadGLTF: options.${option} must be a whole number of 1 or more, got ${JSON.stringify(value) ?? String(value)}`);
-  }
-  return value;
+/** Image `i`'s bytes: its URI's (fetched or data:), or its bufferView's; null when it has none. */
+function imageBytes(json: GLTFJSON, i: number, resources: Record<string, Uint8Array>, buffers: readonly (Uint8Array | null)[]): Uint8Array | null {
+  const image = json.images![i];
+  if (typeof image.uri === 'string') return resources[image.uri] ?? null;
+  const view = json.bufferViews![image.bufferView as number];
+  const buffer = buffers[view.buffer as number];
+  if (buffer === null || buffer === undefined) return null;
+  const start = (view.byteOffset as number | undefined) ?? 0;
+  return buffer.subarray(start, start + (view.byteLength as number));
 }
 
 /** Calls `callback` with a fraction only when it grew, so a listener never sees it go back. */

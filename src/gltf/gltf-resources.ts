@@ -1,5 +1,9 @@
 import { PlanarMirrorError } from '../errors.js';
+import { decodeBase64Sliced } from '../loaders/sliced-decoding.js';
+import { TaskSlicer } from '../loaders/task-slicer.js';
+import { quoteURL } from '../text/url-text.js';
 import type { ByteBudget } from './byte-budget.js';
+import { jsonText } from './gltf-checks.js';
 import type { GLTFJSON } from './gltf-json.js';
 import { fetchBytes } from './read-source.js';
 
@@ -11,7 +15,6 @@ export interface GLTFResources {
   readonly buffers: (Uint8Array | null)[];
 }
 
-const DATA_URI = /^data:([^,]*?)(;base64)?,(.*)$/s;
 
 /**
  * Gathers every buffer's and image's bytes: data: URIs decoded, other URIs fetched relative to
@@ -36,7 +39,7 @@ export async function gatherResources(
   const uris = new Set<string>();
   for (const item of [...(json.buffers ?? []), ...(json.images ?? [])]) {
     if (item.uri === undefined) continue;
-    if (typeof item.uri !== 'string') throw new PlanarMirrorError(`glTF ${name}: a uri is ${JSON.stringify(item.uri)}, not a string`);
+    if (typeof item.uri !== 'string') throw new PlanarMirrorError(`glTF ${name}: a uri is ${jsonText(item.uri)}, not a string`);
     uris.add(item.uri);
   }
   let done = 0;
@@ -48,7 +51,7 @@ export async function gatherResources(
     const bytes = typeof buffer.uri === 'string' ? resources[buffer.uri] : b === 0 ? bin : null;
     const declared = buffer.byteLength;
     if (!Number.isInteger(declared) || (declared as number) < 0) {
-      throw new PlanarMirrorError(`glTF ${name}: buffers[${b}].byteLength is ${JSON.stringify(declared)}, not a whole number of 0 or more`);
+      throw new PlanarMirrorError(`glTF ${name}: buffers[${b}].byteLength is ${jsonText(declared)}, not a whole number of 0 or more`);
     }
     if (bytes !== null && bytes.byteLength < (declared as number)) {
       throw new PlanarMirrorError(`glTF ${name}: buffers[${b}] is ${bytes.byteLength} bytes, shorter than its byteLength ${declared} (truncated)`);
@@ -59,28 +62,34 @@ export async function gatherResources(
 }
 
 async function resolveURI(uri: string, base: string | null, name: string, budget: ByteBudget, signal: AbortSignal | undefined): Promise<Uint8Array> {
-  const data = DATA_URI.exec(uri);
-  if (data !== null) return decodeDataURI(data, name);
+  if (uri.slice(0, 5).toLowerCase() === 'data:') return decodeDataURI(uri, name, new TaskSlicer(signal));
   if (base === null) {
-    throw new PlanarMirrorError(`glTF ${name} names the external file ${JSON.stringify(uri)}: a file read from memory can only use data: URIs and a GLB's own buffer`);
+    throw new PlanarMirrorError(`glTF ${name} names the external file ${quoteURL(uri)}: a file read from memory can only use data: URIs and a GLB's own buffer`);
   }
   let url: string;
   try {
     url = new URL(uri, base).href;
   } catch {
-    throw new PlanarMirrorError(`glTF ${name}: ${JSON.stringify(uri)} is not a URI`);
+    throw new PlanarMirrorError(`glTF ${name}: ${quoteURL(uri)} is not a URI`);
   }
-  return fetchBytes(url, `glTF ${name}: ${JSON.stringify(uri)}`, budget, signal);
+  return fetchBytes(url, `glTF ${name}: ${quoteURL(uri)}`, budget, signal);
 }
 
-function decodeDataURI([, , base64, payload]: RegExpExecArray, name: string): Uint8Array {
+/**
+ * A `data:[<type>][;base64],<data>` URI's bytes (RFC 2397). Found with indexOf, not a regular
+ * expression: V8 keeps the last match's subject alive, and that would hold a 40 MB URI (the
+ * whole .gltf's text) after its model is gone.
+ */
+async function decodeDataURI(uri: string, name: string, slicer: TaskSlicer): Promise<Uint8Array> {
+  const comma = uri.indexOf(',');
+  const where = `glTF ${name}: the data: URI ${quoteURL(uri)}`;
+  if (comma < 0) throw new PlanarMirrorError(`${where} has no comma before its data`);
+  const base64 = uri.slice(comma - 7, comma).toLowerCase() === ';base64';
   try {
-    if (base64 === undefined) return new TextEncoder().encode(decodeURIComponent(payload));
-    const text = atob(payload);
-    const bytes = new Uint8Array(text.length);
-    for (let i = 0; i < text.length; i++) bytes[i] = text.charCodeAt(i);
-    return bytes;
-  } catch {
-    throw new PlanarMirrorError(`glTF ${name}: a data: URI is not valid base64 or percent-encoding`);
+    if (!base64) return new TextEncoder().encode(decodeURIComponent(uri.slice(comma + 1)));
+    return await decodeBase64Sliced(uri.slice(comma + 1), slicer);
+  } catch (error) {
+    slicer.signal?.throwIfAborted();
+    throw new PlanarMirrorError(`${where} is not valid ${base64 ? 'base64' : 'percent-encoding'}`);
   }
 }

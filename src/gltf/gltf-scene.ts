@@ -4,7 +4,10 @@ import type { MeshData } from '../geometry/mesh-data.js';
 import type { TaskSlicer } from '../loaders/task-slicer.js';
 import type { MaterialConverter } from './gltf-materials.js';
 import type { ModelPart } from './model-part.js';
-import { primitiveToMesh, type PrimitiveLimits } from './primitive-mesh.js';
+import { PlanarMirrorError } from '../errors.js';
+import { quoteText } from '../text/quote-text.js';
+import type { DrawLimits } from './gltf-totals.js';
+import { primitiveToMesh } from './primitive-mesh.js';
 
 /**
  * The parts of a document's scene (its default scene, else its first; a file without scenes
@@ -13,11 +16,15 @@ import { primitiveToMesh, type PrimitiveLimits } from './primitive-mesh.js';
  * stack); a primitive used by several nodes is converted once. A node whose matrix mirrors
  * (negative determinant) gets the primitive with its winding reversed, so its front faces stay
  * front faces. Cameras, lights, skins and morph targets are not drawn.
+ *
+ * The totals were checked from the JSON (gltf-totals.ts); they are counted again here from the
+ * decoded arrays, before each primitive is converted, since a Draco or meshopt stream decodes to
+ * what it holds, not to what its accessor declared.
  */
 export async function documentToParts(
   document: Document,
   materials: MaterialConverter,
-  limits: PrimitiveLimits,
+  limits: DrawLimits,
   name: string,
   slicer: TaskSlicer,
 ): Promise<ModelPart[]> {
@@ -26,8 +33,12 @@ export async function documentToParts(
   const roots = scene !== null ? scene.listChildren() : root.listNodes().filter((node) => node.getParentNode() === null);
   const meshIndex = new Map(root.listMeshes().map((mesh, i) => [mesh, i]));
   const converted = new Map<Primitive, MeshData | null>();
+  /** Each converted primitive's vertices as the file has them (a primitive without normals is unwelded to more). */
+  const fileVertices = new Map<Primitive, number>();
   const mirrored = new Map<MeshData, MeshData>();
   const parts: ModelPart[] = [];
+  let vertices = 0;
+  let triangles = 0;
   const stack: [Node, mat4][] = roots.map((node) => [node, mat4.create()]);
   stack.reverse();
   while (stack.length > 0) {
@@ -38,14 +49,20 @@ export async function documentToParts(
       const primitives = mesh.listPrimitives();
       for (let p = 0; p < primitives.length; p++) {
         const primitive = primitives[p];
+        const where = `glTF ${name}: mesh ${meshIndex.get(mesh)}${mesh.getName() ? ` (${quoteText(mesh.getName())})` : ''} primitive ${p}`;
         let data = converted.get(primitive);
         if (data === undefined) {
-          const where = `glTF ${name}: mesh ${meshIndex.get(mesh)}${mesh.getName() ? ` (${JSON.stringify(mesh.getName())})` : ''} primitive ${p}`;
-          data = primitiveToMesh(primitive, where, limits);
+          checkDecodedTotals(primitive, vertices, triangles, limits, where);
+          data = primitiveToMesh(primitive, where);
           converted.set(primitive, data);
+          fileVertices.set(primitive, primitive.getAttribute('POSITION')?.getCount() ?? 0);
           if (slicer.due) await slicer.yield();
         }
         if (data === null) continue;
+        vertices += fileVertices.get(primitive)!;
+        triangles += data.indices.length / 3;
+        if (vertices > limits.maxVertices) throw new PlanarMirrorError(`${where} takes the vertices drawn to ${vertices}, over the limit of ${limits.maxVertices} (maxVertices)`);
+        if (triangles > limits.maxTriangles) throw new PlanarMirrorError(`${where} takes the triangles drawn to ${triangles}, over the limit of ${limits.maxTriangles} (maxTriangles)`);
         if (mat4.determinant(matrix) < 0) data = mirroredMesh(mirrored, data);
         parts.push({ mesh: data, material: await materials.convert(primitive.getMaterial()), matrix, world: mat4.create() });
       }
@@ -54,6 +71,16 @@ export async function documentToParts(
     for (let i = children.length - 1; i >= 0; i--) stack.push([children[i], matrix]);
   }
   return parts;
+}
+
+/** Refuses a primitive whose decoded arrays would take the totals past the limits, before converting it. */
+function checkDecodedTotals(primitive: Primitive, vertices: number, triangles: number, limits: DrawLimits, where: string): void {
+  const count = primitive.getAttribute('POSITION')?.getCount() ?? 0;
+  const indices = primitive.getIndices()?.getCount() ?? count;
+  // A list has a triangle per three indices; a strip or a fan one per index but the first two.
+  const most = primitive.getMode() === 4 ? Math.floor(indices / 3) : Math.max(indices - 2, 0);
+  if (vertices + count > limits.maxVertices) throw new PlanarMirrorError(`${where} decodes to ${count} vertices, taking the model past the limit of ${limits.maxVertices} (maxVertices)`);
+  if (triangles + most > limits.maxTriangles) throw new PlanarMirrorError(`${where} decodes to ${indices} indices, taking the model past the limit of ${limits.maxTriangles} triangles (maxTriangles)`);
 }
 
 /** `mesh` with every triangle's winding reversed (made once per mesh). */

@@ -10,12 +10,24 @@ export type { ModelPart } from './model-part.js';
 
 /** What {@link loadGLTF} takes: limits, a signal, progress, and the model's placement. */
 export interface LoadGLTFOptions extends Pick<MeshObjectOptions, 'position' | 'rotation' | 'scale' | 'castsShadow' | 'visible'> {
-  /** Most bytes read, the file and every buffer and image it names together. Default 64 MiB. */
+  /**
+   * Most bytes read, the file and every buffer and image it names together, and the arrays of
+   * accessors without a bufferView (zero-filled: no bytes in the file, but memory all the same).
+   * Default 64 MiB.
+   */
   readonly maxBytes?: number;
-  /** Most vertices, all primitives together (a zero-filled accessor needs no bytes). Default 4,000,000. */
+  /** Most vertices drawn, all primitives together, each once per node that draws it. Default 4,000,000. */
   readonly maxVertices?: number;
-  /** Most triangles, all primitives together. Default 8,000,000. */
+  /** Most triangles drawn, counted as the vertices are. Default 8,000,000. */
   readonly maxTriangles?: number;
+  /** Most nodes in the file. Default 50,000. */
+  readonly maxNodes?: number;
+  /** Deepest a node may be nested (a root is at depth 1). Default 1,000. */
+  readonly maxNodeDepth?: number;
+  /** Most draw parts: triangle primitives times the nodes that draw them (a draw call each, in every pass). Default 10,000. */
+  readonly maxDrawParts?: number;
+  /** Most texture pixels, every image the materials use counted once (each image at most 4096 on a side). Default 64 Mi (67,108,864). */
+  readonly maxTexturePixels?: number;
   /**
    * Cancels the load (downloads, decoding, conversion): the promise rejects with
    * `signal.reason` (an `AbortError` DOMException unless `abort()` was given another).
@@ -37,10 +49,16 @@ export interface LoadGLTFOptions extends Pick<MeshObjectOptions, 'position' | 'r
  * The parser (glTF-Transform) is a chunk of its own, fetched on the first call; the Draco and
  * meshopt decoders are fetched only for files that use them.
  *
+ * Every limit is over the whole model and checked from the JSON before any buffer is fetched or
+ * allocated (the node tree in one linear walk; a scene that lists a node twice, or a node listed
+ * twice as a child, is refused), and every image's size is read from its header before any is
+ * decoded, so a hostile file is refused in milliseconds.
+ *
  * @throws (rejects with) PlanarMirrorError naming the file (its URL, `"name.glb"` for a File,
  *   `blob`, `bytes`) and the problem: malformed JSON, a truncated GLB, a buffer or image that
  *   cannot be fetched, an accessor overrunning its buffer, an index naming no vertex, a
- *   non-finite position, an unsupported required extension, a limit exceeded; with
+ *   non-finite position, an unsupported required extension, a limit exceeded (naming the limit's
+ *   option and the part: node N, accessors[N], image N, mesh N primitive M); with
  *   `signal.reason` when `signal` aborts
  */
 export async function loadGLTF(source: GLTFSource, options: LoadGLTFOptions = {}): Promise<GLTFModel> {

@@ -5,12 +5,6 @@ import { toFloat32, toLinearRGBA, type ComponentArray } from './accessor-arrays.
 import { unweldFlat } from './flat-normals.js';
 import { isTriangleMode, sequentialIndices, toTriangleList } from './triangle-lists.js';
 
-/** What a primitive may not exceed (checked before anything is converted). */
-export interface PrimitiveLimits {
-  readonly maxVertices: number;
-  readonly maxTriangles: number;
-}
-
 /**
  * A glTF primitive as drawable triangles: positions (KHR_mesh_quantization's integers and
  * normalized integers as floats), normals (the file's, normalised; without them the triangles
@@ -20,16 +14,13 @@ export interface PrimitiveLimits {
  * (points, lines) or without vertices.
  *
  * @throws PlanarMirrorError (with `where`) for an index that names no vertex, a non-finite
- *   position, attributes of different lengths, or more vertices or triangles than `limits`
+ *   position, or attributes of different lengths (the model's totals are checked before: gltf-totals.ts)
  */
-export function primitiveToMesh(primitive: Primitive, where: string, limits: PrimitiveLimits): MeshData | null {
+export function primitiveToMesh(primitive: Primitive, where: string): MeshData | null {
   if (!isTriangleMode(primitive.getMode())) return null;
   const position = primitive.getAttribute('POSITION');
   if (position === null || position.getCount() === 0) return null;
   const vertexCount = position.getCount();
-  if (vertexCount > limits.maxVertices) {
-    throw new PlanarMirrorError(`${where} has ${vertexCount} vertices, over the limit of ${limits.maxVertices} (maxVertices)`);
-  }
   const positions = floats(position, 'POSITION', where, vertexCount, 3);
   for (let i = 0; i < positions.length; i++) {
     if (!Number.isFinite(positions[i])) {
@@ -44,9 +35,6 @@ export function primitiveToMesh(primitive: Primitive, where: string, limits: Pri
     }
   }
   const triangles = toTriangleList(primitive.getMode(), sequence, where);
-  if (triangles.length / 3 > limits.maxTriangles) {
-    throw new PlanarMirrorError(`${where} has ${triangles.length / 3} triangles, over the limit of ${limits.maxTriangles} (maxTriangles)`);
-  }
   if (triangles.length === 0) return null;
   const normal = primitive.getAttribute('NORMAL');
   const uv0 = optionalFloats(primitive, 'TEXCOORD_0', where, vertexCount, 2);

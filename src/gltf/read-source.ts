@@ -1,4 +1,7 @@
 import { PlanarMirrorError } from '../errors.js';
+import { quoteText } from '../text/quote-text.js';
+import { quoteURL } from '../text/url-text.js';
+import { fetchResponse } from '../loaders/fetch-response.js';
 import type { ByteBudget } from './byte-budget.js';
 
 /** What loadGLTF reads: a URL, a File or Blob (drag and drop), or bytes already in memory. */
@@ -13,8 +16,8 @@ export interface SourceBytes {
 
 /** The name a source's errors carry: its URL quoted, the File's name, or "glTF blob" / "bytes". */
 export function sourceName(source: GLTFSource): string {
-  if (typeof source === 'string' || source instanceof URL) return JSON.stringify(String(source));
-  if (typeof File !== 'undefined' && source instanceof File) return JSON.stringify(source.name);
+  if (typeof source === 'string' || source instanceof URL) return quoteURL(String(source));
+  if (typeof File !== 'undefined' && source instanceof File) return quoteText(source.name);
   if (typeof Blob !== 'undefined' && source instanceof Blob) return 'blob';
   return 'bytes';
 }
@@ -23,14 +26,14 @@ export function sourceName(source: GLTFSource): string {
  * Fetches (relative to the page) or reads the source within the budget.
  *
  * @throws PlanarMirrorError naming the source: a failed fetch, an HTTP error, an HTML page where
- *   a file was expected (a dev server's fallback), more than maxBytes
+ *   a file was expected (a dev server's fallback), more than maxBytes (see fetchResponse)
  */
 export async function readSource(source: GLTFSource, budget: ByteBudget, signal: AbortSignal | undefined): Promise<SourceBytes> {
   const name = sourceName(source);
   if (typeof source === 'string' || source instanceof URL) {
     const base = typeof location !== 'undefined' ? location.href : undefined;
     const url = new URL(String(source), base).href;
-    return { bytes: await fetchBytes(url, name, budget, signal), name, base: url };
+    return { bytes: await fetchBytes(url, `glTF ${name}`, budget, signal), name, base: url };
   }
   if (typeof Blob !== 'undefined' && source instanceof Blob) {
     if (source.size > budget.maxBytes) throw new PlanarMirrorError(`glTF ${name} is ${source.size} bytes, over the ${budget.maxBytes}-byte limit (maxBytes)`);
@@ -46,25 +49,10 @@ export async function readSource(source: GLTFSource, budget: ByteBudget, signal:
 
 /** GETs `url` within the budget; `name` is what errors call it. */
 export async function fetchBytes(url: string, name: string, budget: ByteBudget, signal: AbortSignal | undefined): Promise<Uint8Array> {
-  let response: Response;
   try {
-    response = await fetch(url, { signal });
-  } catch (error) {
-    signal?.throwIfAborted();
-    throw new PlanarMirrorError(`could not fetch ${name}: ${error instanceof Error ? error.message : String(error)}`);
-  }
-  const refuse = (problem: string): never => {
-    response.body?.cancel().catch(() => { /* already closed */ });
-    throw new PlanarMirrorError(problem);
-  };
-  if (!response.ok) refuse(`could not fetch ${name}: HTTP ${response.status}`);
-  // Dev servers answer unknown paths with their HTML page and a 200.
-  if ((response.headers.get('content-type') ?? '').includes('text/html')) refuse(`${name} answered with an HTML page, not a glTF file`);
-  const declared = Number(response.headers.get('content-length') ?? 0);
-  if (declared > budget.maxBytes) refuse(`${name} is ${declared} bytes, over the ${budget.maxBytes}-byte limit (maxBytes)`);
-  if (response.body === null) return new Uint8Array(0);
-  try {
-    return await budget.read(response.body, name);
+    const response = await fetchResponse(url, { signal, maxBytes: budget.maxBytes, kind: 'a glTF file' });
+    if (response.body === null) return new Uint8Array(0);
+    return await budget.read(response.body, 'it');
   } catch (error) {
     signal?.throwIfAborted();
     throw new PlanarMirrorError(`${name}: ${error instanceof Error ? error.message.replace(/^planar-mirror:\s*/, '') : String(error)}`);

@@ -174,8 +174,8 @@ test('the Draco and meshopt boxes look like the uncompressed one', async ({ page
 const BAD: [string, string, RegExp][] = [
   ['malformed JSON', '/tests/fixtures/gltf/malformed.gltf', /malformed\.gltf" is not valid JSON/],
   ['a truncated GLB', '/tests/fixtures/gltf/truncated.glb', /truncated\.glb": truncated GLB: its header says 2144 bytes, 1072 arrived/],
-  ['a buffer that 404s', '/tests/fixtures/gltf/missing-buffer.gltf', /missing-buffer\.gltf": "missing\.bin"(: HTTP 404| answered with an HTML page)/],
-  ['an image that 404s', '/tests/fixtures/gltf/missing-image.gltf', /missing-image\.gltf": "missing\.png"(: HTTP 404| answered with an HTML page)/],
+  ['a buffer that 404s', '/tests/fixtures/gltf/missing-buffer.gltf', /missing-buffer\.gltf": "missing\.bin": (could not fetch it: HTTP 404|it answered with an HTML page)/],
+  ['an image that 404s', '/tests/fixtures/gltf/missing-image.gltf', /missing-image\.gltf": "missing\.png": (could not fetch it: HTTP 404|it answered with an HTML page)/],
   ['an accessor that overruns its buffer', '/tests/fixtures/gltf/overrun.gltf', /overrun\.gltf": accessors\[0\] overruns its buffer/],
   ['an index out of range', '/tests/fixtures/gltf/index-out-of-range.gltf', /index 5 \(at 2\) names no vertex \(there are 3\)/],
   ['NaN positions', '/tests/fixtures/gltf/nan-positions.gltf', /POSITION of vertex 1 is not finite \(NaN\)/],

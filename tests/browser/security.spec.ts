@@ -1,12 +1,12 @@
 import { execFile } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { tmpdir } from 'node:os';
-import { dirname, join, resolve } from 'node:path';
+import { dirname, extname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { promisify } from 'node:util';
-import { expect, test } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import { countPixels, isWarm, mountElement, openBlankPage, readPixels } from './helpers/element-page';
 
 // Attributes are text, never markup; the no-build bundle runs under a strict Content-Security-
@@ -43,6 +43,8 @@ test.describe('strict Content-Security-Policy', () => {
   let origin = '';
   let out = '';
   const CSP = "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; connect-src 'self'; base-uri 'none'; object-src 'none'; form-action 'none'";
+  /** What the README says a compressed model needs: WebAssembly may be compiled, and nothing else. */
+  const WASM_CSP = CSP.replace("script-src 'self'", "script-src 'self' 'wasm-unsafe-eval'");
 
   test.beforeAll(async () => {
     test.setTimeout(120_000);
@@ -63,16 +65,65 @@ test.describe('strict Content-Security-Policy', () => {
       '/favicon.ico': ['image/x-icon', ''],
       '/planar-mirror.bundle.js': ['text/javascript', readFileSync(join(out, 'planar-mirror.bundle.js'), 'utf8')],
     };
+    // A page with a model: the policy it is served under is named in its query (?policy=wasm).
+    files['/model'] = ['text/html', files['/'][1].replace('<planar-mirror paused', '<planar-mirror paused preset="none" disable-shadows')];
+    const types: Record<string, string> = { '.js': 'text/javascript', '.wasm': 'application/wasm', '.glb': 'model/gltf-binary' };
     server = createServer((request, response) => {
-      const file = files[new URL(request.url ?? '/', 'http://x').pathname];
+      const url = new URL(request.url ?? '/', 'http://x');
+      const policy = url.searchParams.get('policy') === 'wasm' ? WASM_CSP : CSP;
+      // The bundle's chunks and the Draco wasm beside it, as a site copying dist/ would serve them; the fixtures.
+      const path = url.pathname;
+      const built = /^\/[\w.-]+\.(js|wasm)$/.test(path) && existsSync(join(out, path)) ? join(out, path) : null;
+      const model = /^\/models\/[\w-]+\.glb$/.test(path) ? join(root, 'public', path) : null;
+      const file = files[path] ?? (built ?? model ? [types[extname(path)], readFileSync((built ?? model)!)] as const : undefined);
       if (!file) {
         response.writeHead(404).end();
         return;
       }
-      response.writeHead(200, { 'content-type': file[0], 'content-security-policy': CSP }).end(file[1]);
+      response.writeHead(200, { 'content-type': file[0], 'content-security-policy': policy }).end(file[1]);
     });
     await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
     origin = `http://127.0.0.1:${(server.address() as AddressInfo).port}`;
+  });
+
+  /** Opens /model under `policy`, sets `src`, and says what came: load (with the model's pixels) or the error's message; and the violations. */
+  async function loadModel(page: Page, policy: 'strict' | 'wasm', src: string | 'blob'): Promise<{ outcome: string; violations: string[] }> {
+    await page.goto(`${origin}/model${policy === 'wasm' ? '?policy=wasm' : ''}`);
+    await page.waitForFunction(() => (window as unknown as { planarMirrorReady?: boolean }).planarMirrorReady);
+    await page.evaluate(() => (window as unknown as { loaded: Promise<boolean> }).loaded);
+    const outcome = await page.evaluate(async (src) => {
+      const element = document.querySelector('planar-mirror')!;
+      const url = src === 'blob' ? URL.createObjectURL(new Blob([await (await fetch('/models/textured-box.glb')).arrayBuffer()])) : src;
+      const result = new Promise<string>((resolve) => {
+        element.addEventListener('load', () => resolve('load'), { once: true });
+        element.addEventListener('error', (e) => resolve(`error: ${e.detail.message}`), { once: true });
+        setTimeout(() => resolve('neither load nor error within 15 s'), 15_000);
+      });
+      element.setAttribute('src', url);
+      return result;
+    }, src);
+    const violations = await page.evaluate(() => (window as unknown as { violations: string[] }).violations);
+    return { outcome, violations };
+  }
+
+  test("a Draco and a meshopt model load under script-src 'self' 'wasm-unsafe-eval'; connect-src 'self': the wasm is a file beside the bundle", async ({ page }) => {
+    for (const model of ['textured-box-draco', 'textured-box-meshopt']) {
+      const { outcome, violations } = await loadModel(page, 'wasm', `/models/${model}.glb`);
+      expect(outcome, model).toBe('load');
+      expect(violations, model).toEqual([]);
+      const pixels = await readPixels(page);
+      expect(countPixels(pixels, ([r, g, b]) => Math.max(r, g, b) > 40), `${model}: the box is drawn`).toBeGreaterThan(300);
+    }
+  });
+
+  test("without 'wasm-unsafe-eval' a compressed model fails with an error, not a hang; a blob: model needs connect-src blob:", async ({ page }) => {
+    const draco = await loadModel(page, 'strict', '/models/textured-box-draco.glb');
+    expect(draco.outcome).toMatch(/^error: src "\/models\/textured-box-draco.glb" was not loaded, the scene before it stays: .*WebAssembly/);
+    const meshopt = await loadModel(page, 'strict', '/models/textured-box-meshopt.glb');
+    expect(meshopt.outcome).toMatch(/^error: src "\/models\/textured-box-meshopt.glb" was not loaded.*WebAssembly/);
+    const blob = await loadModel(page, 'wasm', 'blob');
+    expect(blob.outcome).toMatch(/^error: src "blob:http:\/\/127\.0\.0\.1:\d+\/[\w-]+" was not loaded, the scene before it stays: glTF "blob:.*": could not fetch it/);
+    expect(blob.violations).toEqual([expect.stringMatching(/^connect-src blob:/)]);
   });
 
   test.afterAll(async () => {

@@ -194,8 +194,8 @@ describe('loadGLTF: bad files', () => {
   it('names the buffer and the image that 404', async () => {
     serveRepository();
     await expect(loadGLTF('http://test/tests/fixtures/gltf/missing-buffer.gltf')).rejects.toThrow(
-      /could not fetch glTF "http:\/\/test\/tests\/fixtures\/gltf\/missing-buffer.gltf": "missing.bin": HTTP 404/);
-    await expect(loadGLTF('http://test/tests/fixtures/gltf/missing-image.gltf')).rejects.toThrow(/"missing.png": HTTP 404/);
+      /glTF "http:\/\/test\/tests\/fixtures\/gltf\/missing-buffer.gltf": "missing.bin": could not fetch it: HTTP 404/);
+    await expect(loadGLTF('http://test/tests/fixtures/gltf/missing-image.gltf')).rejects.toThrow(/"missing.png": could not fetch it: HTTP 404/);
   });
 
   it('stops at maxBytes, counting the file and what it names', async () => {

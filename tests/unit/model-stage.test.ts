@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { FRAMING_MARGIN, stageModel } from '../../src/element/model-stage.js';
+import { FRAMING_MARGIN, MAX_FRAMED_DISTANCE, stageModel } from '../../src/element/model-stage.js';
+import { MAX_CAMERA_DISTANCE, MAX_MIRROR_SIZE } from '../../src/limits.js';
 
 const DEG = Math.PI / 180;
 
@@ -32,10 +33,28 @@ describe('stageModel', () => {
     expect(tall.distance).toBeGreaterThan(wide.distance * 1.8);
   });
 
-  it('gives a point-sized model a camera outside it and a floor of some size', () => {
-    const point = stageModel({ min: [0, 0, 0], max: [0, 0, 0] }, 0, 45 * DEG, 1);
-    expect(point.distance).toBeGreaterThan(0);
-    expect(point.mirrorSize).toBeGreaterThan(0);
-    expect(Number.isFinite(point.distance)).toBe(true);
+  it('refuses a model without extent: every vertex at one point', () => {
+    expect(() => stageModel({ min: [1, 2, 3], max: [1, 2, 3] }, 0, 45 * DEG, 1)).toThrow('the model has no extent (every vertex at [1,2,3]): there is nothing to frame or to show');
+    expect(() => stageModel({ min: [0, 0, 0], max: [Infinity, 0, 0] }, 0, 45 * DEG, 1)).toThrow('has no extent');
+  });
+
+  it('keeps a model at its own size while it is framed from MAX_FRAMED_DISTANCE or nearer', () => {
+    const stage = stageModel(bounds, 0, 45 * DEG, 4 / 3);
+    expect(stage.scale).toBe(1);
+    expect(MAX_FRAMED_DISTANCE).toBe(MAX_CAMERA_DISTANCE / 4);
+  });
+
+  it('scales a model 1e6 units wide down until it is framed from MAX_FRAMED_DISTANCE, its floor within the mirror limit', () => {
+    const huge = { min: [-5e5, 0, -10] as [number, number, number], max: [5e5, 10, 10] as [number, number, number] };
+    const stage = stageModel(huge, 0, 45 * DEG, 4 / 3);
+    expect(stage.distance).toBeCloseTo(MAX_FRAMED_DISTANCE, 9);
+    const own = stageModel({ min: [-0.5, 0, -1e-5], max: [0.5, 1e-5, 1e-5] }, 0, 45 * DEG, 4 / 3);
+    // Framing is linear in size: the same shape framed at scale s is framed from s times the distance.
+    expect(stage.scale).toBeCloseTo(MAX_FRAMED_DISTANCE / (own.distance * 1e6), 12);
+    expect(stage.mirrorSize).toBeCloseTo(3 * 1e6 * stage.scale, 6);
+    expect(stage.mirrorSize).toBeLessThan(MAX_MIRROR_SIZE);
+    // Its lowest point on the floor, its footprint centred, at the scale.
+    expect(stage.position[1]).toBe(0);
+    expect(stage.target[1]).toBeCloseTo(0, 9);
   });
 });
