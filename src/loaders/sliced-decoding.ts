@@ -34,6 +34,7 @@ interface Base64Decoding {
  * @throws when the text is not base64
  */
 export async function decodeBase64Sliced(text: string, slicer: TaskSlicer): Promise<Uint8Array> {
+  slicer.signal?.throwIfAborted();
   const native = (Uint8Array as unknown as Base64Decoding).fromBase64;
   if (typeof native !== 'function') return binaryToBytes(atob(text));
   const decode = (piece: string, strict: boolean) => native.call(Uint8Array, piece, strict ? { lastChunkHandling: 'strict' } : undefined);

@@ -50,9 +50,9 @@ describe('sliced decoding', () => {
     await expect(decodeBase64Sliced('not*base64', slicer())).rejects.toThrow();
   });
 
-  it('an abort between pieces rejects with the reason', async () => {
+  it('an aborted load rejects with the reason before decoding', async () => {
     const controller = new AbortController();
     controller.abort(new Error('stop'));
-    await expect(decodeBase64Sliced('QUJD'.repeat(1 << 20), new TaskSlicer(controller.signal, 0))).rejects.toThrow('stop');
+    await expect(decodeBase64Sliced('QUJD'.repeat(1000), new TaskSlicer(controller.signal, 0))).rejects.toThrow('stop');
   });
 });
