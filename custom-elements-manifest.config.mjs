@@ -10,6 +10,7 @@ import { runnerImport } from 'vite';
 
 const runner = { configFile: false, logLevel: 'silent' };
 const { module: table } = await runnerImport('./src/element/attribute-table.ts', runner);
+const { module: rows } = await runnerImport('./src/element/attribute-spec.ts', runner);
 const { module: prose } = await runnerImport('./src/element/attribute-docs.ts', runner);
 const docOf = (spec) => prose.ATTRIBUTE_DOCS[spec.name];
 const TABLES = {
@@ -21,13 +22,17 @@ const ELEMENT_MODULES = ['src/element/planar-mirror-element.ts', 'src/element/mi
 const DEFINE_MODULE = 'src/define.ts';
 
 /** The attribute text of a row's default, as the manifest writes defaults (JSON-quoted), or none. */
-const defaultText = (spec) => (spec.default === null ? undefined : JSON.stringify(spec.default));
+const defaultText = (spec) => {
+  const text = rows.defaultText(spec);
+  return text === null ? undefined : JSON.stringify(text);
+};
 
 /** The attribute's type: what its text may be (a boolean is present or absent; a list, numbers in text). */
 function attributeType(spec) {
-  if (spec.kind === 'boolean') return 'boolean';
-  if (spec.kind === 'choice') return spec.choices.map((c) => `'${c}'`).join(' | ');
-  if (spec.kind === 'number') return 'number';
+  const { kind, choices } = spec.type;
+  if (kind === 'boolean') return 'boolean';
+  if (kind === 'choice') return choices.map((c) => `'${c}'`).join(' | ');
+  if (kind === 'number') return 'number';
   return 'string';
 }
 
@@ -37,7 +42,8 @@ function attributeType(spec) {
  * of its words; a number a number (write `alpha={0.3}`).
  */
 function jsxType(spec) {
-  switch (spec.kind) {
+  if (spec.type.input) return spec.type.input;
+  switch (spec.type.kind) {
     case 'list':
       return `string | readonly number[]`;
     case 'points':
@@ -47,7 +53,7 @@ function jsxType(spec) {
     case 'boolean':
       return 'boolean';
     case 'choice':
-      return spec.choices.map((c) => `'${c}'`).join(' | ');
+      return spec.type.choices.map((c) => `'${c}'`).join(' | ');
     default:
       return 'string';
   }
@@ -113,21 +119,11 @@ const planarMirrorManifest = {
         const named = new Set(fields.map((f) => f.name));
         // The DOM's own methods, overridden only to keep late errors, are not the element's API.
         for (const name of ['addEventListener', 'removeEventListener', 'dispatchEvent']) named.add(name);
-        // The table's rows replace whatever the analyzer guessed (the legacy `shadows` switch, a
-        // mixin's internals); private and internal members are not the element's API.
+        // The table's rows replace whatever the analyzer guessed; private members are not the element's API.
         declaration.attributes = attributes;
-        // The old switch is still observed, to tell the page what replaced it.
-        if (declaration.tagName === 'planar-mirror') {
-          declaration.attributes.push({
-            name: 'shadows',
-            type: { text: 'string' },
-            deprecated: 'Use disable-shadows.',
-            description: 'The old switch: `shadows="off"` still turns shadow mapping off, with a warning that names `disable-shadows`.',
-          });
-        }
         declaration.members = [
           ...fields,
-          ...(declaration.members ?? []).filter((m) => !named.has(m.name) && m.privacy !== 'private' && m.privacy !== 'protected' && !/@internal/.test(m.description ?? '') && m.name !== 'legacyShadows'),
+          ...(declaration.members ?? []).filter((m) => !named.has(m.name) && m.privacy !== 'private' && m.privacy !== 'protected'),
         ];
         // The mixins' class expressions are not a base a page can name.
         declaration.superclass = declaration.tagName === 'planar-mirror' ? { name: 'LitElement', package: 'lit' } : { name: 'ReactiveElement', package: 'lit' };

@@ -3,6 +3,7 @@
 // <planar-mirror> (with <mirror-surface> children) that resolves on `load`, and the one-pixel
 // read-back of what the element shows.
 import '../src/define.js';
+import { debugInfo } from '../src/element/debug-info.js';
 import type { PlanarMirrorElement } from '../src/index.js';
 import { CAMERA_HEIGHT, CAMERA_RADIUS, CAMERA_TARGET, cameraAzimuth } from './scene.js';
 
@@ -77,11 +78,10 @@ export async function mountElement(canvas: HTMLCanvasElement, markup: ElementMar
  */
 export function pixelReader(element: PlanarMirrorElement): () => void {
   const pixel = new Uint8Array(4);
-  const elementClass = customElements.get('planar-mirror') as unknown as typeof PlanarMirrorElement;
   let canvas: HTMLCanvasElement | null = null;
   let output: CanvasRenderingContext2D | null = null;
   return () => {
-    const gl = elementClass.debug()?.gl;
+    const gl = debugInfo()?.gl;
     if (gl && (gl.canvas as HTMLCanvasElement).getRootNode() === element.shadowRoot) {
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
       return;

@@ -1,5 +1,5 @@
-import { MAX_RECURSION } from '../src/index';
-import { specOf } from '../src/element/attribute-spec';
+import { MAX_RECURSION } from '../src/core';
+import { defaultText, specOf } from '../src/element/attribute-spec';
 import { ATTRIBUTE_DOCS } from '../src/element/attribute-docs';
 import { PLANAR_MIRROR_ATTRIBUTE_SPECS } from '../src/element/attribute-table';
 
@@ -68,10 +68,10 @@ interface Extra {
 function control(attribute: string, extra: Extra = {}): ControlSpec {
   const spec = specOf(PLANAR_MIRROR_ATTRIBUTE_SPECS, attribute);
   const base = { attribute, label: attribute, hint: extra.hint ?? ATTRIBUTE_DOCS[attribute].summary };
-  const fallback = spec.default ?? '';
+  const fallback = defaultText(spec) ?? '';
   if (extra.range) return { ...base, kind: 'range', min: extra.range[0], max: extra.range[1], step: extra.range[2], fallback: Number(fallback) };
-  if (extra.options || spec.kind === 'choice') return { ...base, kind: 'select', options: extra.options ?? spec.choices ?? [], fallback };
-  if (spec.kind === 'boolean') return { ...base, kind: 'switch' };
+  if (extra.options || spec.type.kind === 'choice') return { ...base, kind: 'select', options: extra.options ?? spec.type.choices ?? [], fallback };
+  if (spec.type.kind === 'boolean') return { ...base, kind: 'switch' };
   if (attribute === 'camera-orbit') {
     const [azimuth, elevation, distance] = fallback.split(' ').map(Number);
     return { ...base, kind: 'orbit', fallback: [azimuth, elevation, distance] };

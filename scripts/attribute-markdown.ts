@@ -1,4 +1,4 @@
-import type { AttributeDoc, AttributeSpec } from '../src/element/attribute-spec';
+import { defaultText, type AnyAttributeSpec, type AttributeDoc } from '../src/element/attribute-spec';
 
 // The README's attribute table, made from the element's attribute table
 // (src/element/attribute-table.ts): `npm run docs:attributes` writes it between the markers,
@@ -8,13 +8,14 @@ export const START_MARKER = '<!-- attributes: written by `npm run docs:attribute
 export const END_MARKER = '<!-- /attributes -->';
 
 /** What an absent attribute means, for the table's default column. */
-function defaultCell(spec: AttributeSpec): string {
-  if (spec.kind === 'boolean') return 'absent';
-  return spec.default === null ? 'none' : `\`${spec.default}\``;
+function defaultCell(spec: AnyAttributeSpec<never>): string {
+  if (spec.type.kind === 'boolean') return 'absent';
+  const text = defaultText(spec);
+  return text === null ? 'none' : `\`${text}\``;
 }
 
 /** The Markdown table of `specs` with their prose `docs`, one row each, in their order. */
-export function attributeMarkdown(specs: readonly AttributeSpec[], docs: Readonly<Record<string, AttributeDoc>>): string {
+export function attributeMarkdown(specs: readonly AnyAttributeSpec<never>[], docs: Readonly<Record<string, AttributeDoc>>): string {
   const rows = specs.map((spec) => `| \`${spec.name}\` | ${defaultCell(spec)} | ${docs[spec.name].doc.replace(/\|/g, '\\|')} |`);
   return ['| attribute | default | meaning |', '| --- | --- | --- |', ...rows].join('\n');
 }

@@ -22,5 +22,4 @@ export type { FrameStats } from './gl/gl-device.js';
 export { PlanarMirrorError } from './errors.js';
 export { WebGLUnavailableError } from './gl/webgl-unavailable-error.js';
 export * from './math/index.js';
-export * from './text/index.js';
 export * from './geometry/index.js';

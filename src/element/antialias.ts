@@ -1,6 +1,8 @@
 import { PlanarMirrorError } from '../errors.js';
+import { checkNumber } from '../text/typed-checks.js';
 import { parseInteger } from '../text/attribute-parsers.js';
 import { quoteText } from '../text/quote-text.js';
+import type { ValueType } from './attribute-types.js';
 
 /** The `antialias` attribute: `auto`, or samples per pixel (0 is off). */
 export type Antialias = 'auto' | number;
@@ -12,21 +14,22 @@ export const MAX_ANTIALIAS_SAMPLES = 16;
 export const AUTO_SAMPLES = 4;
 
 /**
- * Reads `antialias`: `auto` (also the absent attribute), `off`, or a whole number of samples
- * from 0 to {@link MAX_ANTIALIAS_SAMPLES}.
- *
- * @throws PlanarMirrorError naming the attribute and the value
+ * `antialias`: `auto`, `off`, or a whole number of samples from 0 to {@link MAX_ANTIALIAS_SAMPLES}
+ * (text, or a number from script); it reads `auto`, `off` or the count as text.
  */
-export function parseAntialias(text: string | null): Antialias {
-  if (text === null) return 'auto';
-  const word = text.trim().toLowerCase();
-  if (word === 'auto') return 'auto';
-  if (word === 'off') return 0;
-  if (!/^\d+$/.test(word)) {
-    throw new PlanarMirrorError(`antialias ${quoteText(text)} must be auto, off or a number of samples (2, 4, 8)`);
-  }
-  return parseInteger(word, 'antialias', 0, MAX_ANTIALIAS_SAMPLES);
-}
+export const antialiasType: ValueType<Antialias> = {
+  kind: 'text',
+  input: 'string | number',
+  parse(text, name) {
+    const word = text.trim().toLowerCase();
+    if (word === 'auto') return 'auto';
+    if (word === 'off') return 0;
+    if (!/^\d+$/.test(word)) throw new PlanarMirrorError(`${name} ${quoteText(text)} must be auto, off or a number of samples (2, 4, 8)`);
+    return parseInteger(word, name, 0, MAX_ANTIALIAS_SAMPLES);
+  },
+  accept: (value, name) => (typeof value === 'string' ? antialiasType.parse(value, name) : checkNumber(value, name, 0, MAX_ANTIALIAS_SAMPLES, true)),
+  format: (value) => (value === 0 ? 'off' : String(value)),
+};
 
 /**
  * The samples a frame is drawn with: `auto` is {@link AUTO_SAMPLES} on a GPU and none on a

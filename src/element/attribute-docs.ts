@@ -71,7 +71,7 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
   'disable-shadows': {
     type: 'boolean',
     summary: 'no shadow mapping',
-    doc: 'a boolean attribute: present, shadow mapping is off (no shadow pass). It replaces `shadows="off"`, which still works with a warning',
+    doc: 'a boolean attribute: present, shadow mapping is off (no shadow pass)',
   },
   'antialias': {
     type: 'string',

@@ -1,65 +1,96 @@
-import { MIRROR_DEFAULTS } from '../render/mirror-options.js';
-import type { AttributeSpec } from './attribute-spec.js';
+import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
+import { DEFAULT_SUN_POSITION } from '../render/directional-light.js';
+import { MASKING_MODES, MAX_RECURSION } from '../render/renderer.js';
+import { defaultLighting } from '../scene/lighting.js';
+import { antialiasType } from './antialias.js';
+import { propertyName, type AnyAttributeSpec, type AttributeGroup, type AttributeSpec } from './attribute-spec.js';
+import {
+  backgroundType, directionType, orbitLimitsType, orbitType, shadowMapSizeType, vector3Type,
+} from './attribute-value-types.js';
+import { booleanType, choiceType, colorType, numberType, textType, urlType, type ValueType } from './attribute-types.js';
+import { DEFAULT_ORBIT, DEFAULT_TARGET } from './camera-rig.js';
+import { MAX_TIME } from './draw-frames.js';
+import type { ElementParts } from './element-parts.js';
+import { LOADING_MODES, REVEAL_MODES } from './loading-gate.js';
+import { MIRROR_ATTRIBUTE_SPECS, PLANE_TYPE } from './mirror-attribute-table.js';
+import { PRESETS } from './scene-stage.js';
 
-// Every attribute of <planar-mirror> and <mirror-surface>, once: its name, property, kind and
-// default. The element's lit properties and converters, custom-elements.json
-// (custom-elements-manifest.config.mjs), the README's table (scripts/attribute-docs.mjs), the
+// Every attribute of <planar-mirror>, once: its name, property, value type (parser and range),
+// typed default and the part it reaches. The element applies each row the one generic way
+// (attribute-element.ts: `set(parts, text === null ? default : parse(text))`) and reads it back
+// with `get`; lit's observed attributes, custom-elements.json (custom-elements-manifest.config.mjs),
+// the README's table and the generated property types (scripts/attribute-docs.mjs), the
 // framework types and the playground's controls are made from these rows and their prose
-// (attribute-docs.ts, kept apart so that the element's bundle carries no documentation). This
-// module imports only constants: the manifest's build loads it in Node.
+// (attribute-docs.ts, kept apart so that the element's bundle carries no documentation).
 
-/** The attributes that describe a mirror: `<planar-mirror>`'s own first mirror and every `<mirror-surface>`. */
-export const MIRROR_ATTRIBUTE_SPECS: readonly AttributeSpec[] = Object.freeze([
-  { name: 'plane', property: 'plane', kind: 'list', count: 4, default: MIRROR_DEFAULTS.plane, group: 'mirror' },
-  { name: 'size', property: 'size', kind: 'list', count: 2, default: MIRROR_DEFAULTS.size, group: 'mirror' },
-  { name: 'alpha', property: 'alpha', kind: 'number', default: MIRROR_DEFAULTS.alpha, group: 'mirror' },
-  { name: 'clipping', property: 'clipping', kind: 'choice', choices: ['oblique', 'discard', 'none'], default: MIRROR_DEFAULTS.clipping, group: 'mirror' },
-  { name: 'up', property: 'up', kind: 'list', count: 3, default: MIRROR_DEFAULTS.up, group: 'mirror' },
-  { name: 'center', property: 'center', kind: 'list', count: 3, default: MIRROR_DEFAULTS.center, group: 'mirror' },
-  { name: 'fresnel', property: 'fresnel', kind: 'boolean', default: null, group: 'mirror' },
-  { name: 'roughness', property: 'roughness', kind: 'number', default: MIRROR_DEFAULTS.roughness, group: 'mirror' },
-  { name: 'shape', property: 'shape', kind: 'choice', choices: ['rectangle', 'ellipse', 'polygon'], default: MIRROR_DEFAULTS.shape, group: 'mirror' },
-  { name: 'points', property: 'points', kind: 'points', default: MIRROR_DEFAULTS.points, group: 'mirror' },
-]);
+const LIGHTING = defaultLighting();
+
+/** A row whose part takes its typed value (`set` gets null only where `fallback` is null: unset). */
+function row<T>(name: string, group: AttributeGroup, type: ValueType<T>, fallback: T | null, set: (parts: ElementParts, value: T) => void, get: (parts: ElementParts) => unknown): AttributeSpec<ElementParts, T> {
+  return { name, property: propertyName(name), group, type, default: fallback, set: set as AttributeSpec<ElementParts, T>['set'], get };
+}
+
+/** The element's own mirror: the mirror rows, on its first mirror; `plane` also takes `none` (no mirror of its own). */
+const OWN_MIRROR: readonly AnyAttributeSpec<ElementParts>[] = MIRROR_ATTRIBUTE_SPECS.map((spec): AnyAttributeSpec<ElementParts> => {
+  const read = (parts: ElementParts) => spec.get(parts.mirrors.first);
+  // Unset, the size is the stage's: the default, or three times a model's footprint.
+  if (spec.name === 'size') return { ...spec, default: null, shownDefault: spec.type.format(spec.default), set: (parts, value) => parts.stage.setMirrorSize(value), get: read };
+  if (spec.name !== 'plane') return { ...spec, set: (parts, value) => spec.set(parts.mirrors.first, value), get: read };
+  const type: ValueType<number[] | 'none'> = {
+    kind: 'list',
+    count: 4,
+    parse: (text, name) => (text.trim().toLowerCase() === 'none' ? 'none' : PLANE_TYPE.parse(text, name)),
+    accept: (value, name) => (typeof value === 'string' && value.trim().toLowerCase() === 'none' ? 'none' : PLANE_TYPE.accept(value, name)),
+    format: (value) => (value === 'none' ? 'none' : value.join(' ')),
+  };
+  return {
+    ...spec,
+    type,
+    set: (parts, value) => parts.mirrors.setOwnPlane(value as number[] | 'none' | null, (plane) => spec.set(parts.mirrors.first, plane)),
+    get: (parts) => (parts.mirrors.hasOwnMirror ? read(parts) : null),
+  };
+});
 
 /** `<planar-mirror>`'s attributes beyond its mirror's, by group. */
-const ELEMENT_ATTRIBUTE_SPECS: readonly AttributeSpec[] = [
+const ELEMENT_ROWS: readonly AnyAttributeSpec<ElementParts>[] = [
   // ---- rendering ----
-  { name: 'masking', property: 'masking', kind: 'choice', choices: ['stencil', 'none'], default: 'stencil', group: 'rendering' },
-  { name: 'recursion', property: 'recursion', kind: 'number', default: '1', group: 'rendering' },
-  { name: 'disable-shadows', property: 'disableShadows', kind: 'boolean', default: null, group: 'rendering' },
-  { name: 'shadow-map-size', property: 'shadowMapSize', kind: 'number', default: '1024', group: 'rendering' },
-  { name: 'antialias', property: 'antialias', kind: 'text', default: 'auto', group: 'rendering' },
-  { name: 'preset', property: 'preset', kind: 'choice', choices: ['teapot', 'none'], default: 'teapot', group: 'rendering' },
-  { name: 'src', property: 'src', kind: 'text', default: null, group: 'rendering' },
+  row('masking', 'rendering', choiceType(MASKING_MODES), 'stencil', (p, v) => (p.options.masking = v), (p) => p.options.masking),
+  row('recursion', 'rendering', numberType(1, Number.MAX_SAFE_INTEGER, true), 1, (p, v) => p.options.setRecursion(v, MAX_RECURSION), (p) => p.options.recursion),
+  row('disable-shadows', 'rendering', booleanType, false, (p, v) => (p.options.disableShadows = v), (p) => p.options.disableShadows),
+  row('shadow-map-size', 'rendering', shadowMapSizeType, DEFAULT_SHADOW_MAP_SIZE, (p, v) => (p.options.shadowMapSize = v), (p) => p.options.shadowMapSize),
+  row('antialias', 'rendering', antialiasType, 'auto', (p, v) => (p.options.antialias = v), (p) => antialiasType.format(p.options.antialias)),
+  row('preset', 'rendering', choiceType(PRESETS), 'teapot', (p, v) => p.stage.setPreset(v), (p) => p.stage.preset),
+  row('src', 'rendering', urlType, null, (p, v) => p.stage.setSource(v), (p) => p.host.getAttribute('src')),
   // ---- light and background ----
-  { name: 'background', property: 'background', kind: 'text', default: 'transparent', group: 'light' },
-  { name: 'exposure', property: 'exposure', kind: 'number', default: '1', group: 'light' },
-  { name: 'environment-intensity', property: 'environmentIntensity', kind: 'number', default: '1', group: 'light' },
-  { name: 'environment-image', property: 'environmentImage', kind: 'text', default: null, group: 'light' },
-  { name: 'sun-intensity', property: 'sunIntensity', kind: 'number', default: '4', group: 'light' },
-  { name: 'sun-color', property: 'sunColor', kind: 'text', default: 'white', group: 'light' },
-  { name: 'sun-direction', property: 'sunDirection', kind: 'list', count: 3, default: '3 8 4', group: 'light' },
-  { name: 'shadow-intensity', property: 'shadowIntensity', kind: 'number', default: '1', group: 'light' },
+  row('background', 'light', backgroundType, backgroundType.parse('transparent', 'background'), (p, v) => (p.look.background = v), (p) => p.look.background.text),
+  row('exposure', 'light', numberType(0, 100), LIGHTING.exposure, (p, v) => (p.look.lighting.exposure = v), (p) => p.look.lighting.exposure),
+  row('environment-intensity', 'light', numberType(0, 100), LIGHTING.environmentIntensity, (p, v) => (p.look.lighting.environmentIntensity = v), (p) => p.look.lighting.environmentIntensity),
+  row('environment-image', 'light', urlType, null, (p, v) => p.environment.set(v), (p) => p.environment.url),
+  row('sun-intensity', 'light', numberType(0, 1000), LIGHTING.sunIntensity, (p, v) => (p.look.lighting.sunIntensity = v), (p) => p.look.lighting.sunIntensity),
+  row('sun-color', 'light', colorType, { text: '#ffffff', rgba: [1, 1, 1, 1] }, (p, v) => p.look.setSunColor(v), (p) => p.look.sunColor.text),
+  row('sun-direction', 'light', directionType, [...DEFAULT_SUN_POSITION], (p, v) => p.look.setSunDirection(v), (p) => [...p.look.sunDirection]),
+  row('shadow-intensity', 'light', numberType(0, 1), LIGHTING.shadowIntensity, (p, v) => (p.look.lighting.shadowIntensity = v), (p) => p.look.lighting.shadowIntensity),
   // ---- animation ----
-  { name: 'paused', property: 'paused', kind: 'boolean', default: null, group: 'animation' },
-  { name: 'time', property: 'time', kind: 'number', default: '0', group: 'animation' },
+  row('paused', 'animation', booleanType, false, (p, v) => p.loop.setPaused(v), (p) => p.loop.paused),
+  row('time', 'animation', numberType(0, MAX_TIME), 0, (p, v) => (p.loop.time = v), (p) => p.loop.time),
   // ---- camera ----
-  { name: 'camera-orbit', property: 'cameraOrbit', kind: 'list', count: 3, default: '30 25 9', group: 'camera' },
-  { name: 'camera-target', property: 'cameraTarget', kind: 'list', count: 3, default: '0 0.5 0', group: 'camera' },
-  { name: 'camera-controls', property: 'cameraControls', kind: 'boolean', default: null, group: 'camera' },
-  { name: 'disable-zoom', property: 'disableZoom', kind: 'boolean', default: null, group: 'camera' },
-  { name: 'min-camera-orbit', property: 'minCameraOrbit', kind: 'text', default: 'auto auto auto', group: 'camera' },
-  { name: 'max-camera-orbit', property: 'maxCameraOrbit', kind: 'text', default: 'auto auto auto', group: 'camera' },
-  { name: 'interpolation-decay', property: 'interpolationDecay', kind: 'number', default: '50', group: 'camera' },
-  { name: 'auto-rotate', property: 'autoRotate', kind: 'boolean', default: null, group: 'camera' },
+  { ...row('camera-orbit', 'camera', orbitType, null, (p, v) => p.rig.setOrbit(v), (p) => p.rig.orbit()), shownDefault: `${DEFAULT_ORBIT.azimuth} ${DEFAULT_ORBIT.elevation} ${DEFAULT_ORBIT.distance}` },
+  { ...row('camera-target', 'camera', vector3Type, null, (p, v) => p.rig.setTarget(v), (p) => [...p.rig.target]), shownDefault: DEFAULT_TARGET.join(' ') },
+  row('camera-controls', 'camera', booleanType, false, (p, v) => p.controls.setEnabled(v), (p) => p.controls.enabled),
+  row('disable-zoom', 'camera', booleanType, false, (p, v) => p.controls.setZoom(!v), (p) => !p.controls.zoom),
+  row('min-camera-orbit', 'camera', orbitLimitsType, orbitLimitsType.parse('auto auto auto', 'min-camera-orbit'), (p, v) => p.rig.setLimits('min', v), (p) => p.rig.limitsText('min')),
+  row('max-camera-orbit', 'camera', orbitLimitsType, orbitLimitsType.parse('auto auto auto', 'max-camera-orbit'), (p, v) => p.rig.setLimits('max', v), (p) => p.rig.limitsText('max')),
+  row('interpolation-decay', 'camera', numberType(0, 10000), 50, (p, v) => (p.rig.decay = v), (p) => p.rig.decay),
+  row('auto-rotate', 'camera', booleanType, false, (p, v) => (p.rig.autoRotate = v), (p) => p.rig.autoRotate),
   // ---- loading ----
-  { name: 'loading', property: 'loading', kind: 'choice', choices: ['auto', 'lazy', 'eager'], default: 'auto', group: 'loading' },
-  { name: 'poster', property: 'poster', kind: 'text', default: null, group: 'loading' },
-  { name: 'reveal', property: 'reveal', kind: 'choice', choices: ['auto', 'manual'], default: 'auto', group: 'loading' },
+  row('loading', 'loading', choiceType(LOADING_MODES), 'auto', (p, v) => p.gate.setLoading(v), (p) => p.gate.loading),
+  row('poster', 'loading', urlType, null, (p, v) => p.gate.setPoster(v), (p) => p.gate.poster),
+  row('reveal', 'loading', choiceType(REVEAL_MODES), 'auto', (p, v) => p.gate.setReveal(v), (p) => p.gate.reveal),
   // ---- content ----
-  { name: 'alt', property: 'alt', kind: 'text', default: 'A 3D scene with a mirror', group: 'content' },
+  row('alt', 'content', textType, 'A 3D scene with a mirror', (p, v) => p.description.setAlt(v), (p) => p.description.alt),
 ];
 
 /** Every attribute of `<planar-mirror>`: its first mirror's, then its own. */
-export const PLANAR_MIRROR_ATTRIBUTE_SPECS: readonly AttributeSpec[] = Object.freeze([...MIRROR_ATTRIBUTE_SPECS, ...ELEMENT_ATTRIBUTE_SPECS]);
+export const PLANAR_MIRROR_ATTRIBUTE_SPECS: readonly AnyAttributeSpec<ElementParts>[] = Object.freeze([...OWN_MIRROR, ...ELEMENT_ROWS]);
+
+export { MIRROR_ATTRIBUTE_SPECS } from './mirror-attribute-table.js';

@@ -1,4 +1,4 @@
-import type { AttributeBinding } from './attribute-element.js';
+import type { ReactiveController, ReactiveControllerHost } from 'lit';
 import { CameraControls } from './camera-controls.js';
 import type { CameraRig, Orbit } from './camera-rig.js';
 import type { PlanarMirrorCameraChangeDetail } from './events.js';
@@ -13,24 +13,36 @@ const CHANGE_DETAIL: Readonly<PlanarMirrorCameraChangeDetail> = Object.freeze({ 
  * technology (the canvas's accessible description) and announces the camera's new view politely
  * once the user stopped moving it. Fires `camera-change` after each move.
  */
-export class CameraControlsController {
+export class CameraControlsController implements ReactiveController {
+  /** `camera-controls`, and the zoom `disable-zoom` leaves (the attribute table gives their defaults). */
   enabled = false;
-  private zoom = true;
+  zoom = true;
   private controls: CameraControls | null = null;
   /** The live region's text: the view after the last move ('' until one). */
   announcement = '';
   private announceTimer: ReturnType<typeof setTimeout> | 0 = 0;
-  readonly bindings: ReadonlyMap<string, AttributeBinding>;
 
   constructor(
-    private readonly host: HTMLElement & { requestUpdate(): void },
+    private readonly host: ReactiveControllerHost & HTMLElement & { requestRender(): void },
     private readonly rig: CameraRig,
-    private readonly changed: () => void,
   ) {
-    this.bindings = new Map<string, AttributeBinding>([
-      ['camera-controls', { read: () => this.enabled, apply: (text) => this.set(text !== null, this.zoom) }],
-      ['disable-zoom', { read: () => !this.zoom, apply: (text) => this.set(this.enabled, text === null) }],
-    ]);
+    host.addController(this);
+  }
+
+  setEnabled(enabled: boolean): void {
+    this.set(enabled, this.zoom);
+  }
+
+  setZoom(zoom: boolean): void {
+    this.set(this.enabled, zoom);
+  }
+
+  hostConnected(): void {
+    this.update();
+  }
+
+  hostDisconnected(): void {
+    this.update();
   }
 
   /** The canvas's accessible description while the controls are on. */
@@ -39,8 +51,8 @@ export class CameraControlsController {
     return `Drag, swipe sideways or use the arrow keys to turn the camera${zoom}.`;
   }
 
-  /** Attaches or detaches the controls as the element's state says (connected, with a renderer or not). */
-  update(): void {
+  /** Attaches or detaches the controls as the element's state says (connected or not). */
+  private update(): void {
     const wanted = this.enabled && this.host.isConnected;
     if (wanted && !this.controls) {
       this.controls = new CameraControls(this.host, this.rig, this.onChange);
@@ -63,7 +75,7 @@ export class CameraControlsController {
   }
 
   private readonly onChange = (): void => {
-    this.changed();
+    this.host.requestRender();
     this.host.dispatchEvent(new CustomEvent<PlanarMirrorCameraChangeDetail>('camera-change', { detail: CHANGE_DETAIL }));
     clearTimeout(this.announceTimer);
     this.announceTimer = setTimeout(this.announce, ANNOUNCE_DELAY_MS);

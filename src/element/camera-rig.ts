@@ -1,9 +1,6 @@
-import { PlanarMirrorError } from '../errors.js';
 import { MAX_CAMERA_DISTANCE } from '../limits.js';
 import type { OrbitCamera } from '../render/orbit-camera.js';
-import { parseCameraOrbit, parseNumberInRange, parseVector3 } from '../text/attribute-parsers.js';
-import { quoteText } from '../text/quote-text.js';
-import type { AttributeBinding } from './attribute-element.js';
+import type { OrbitLimits } from './attribute-value-types.js';
 
 /** The orbit the camera takes: degrees, degrees, units. */
 export interface Orbit {
@@ -12,8 +9,10 @@ export interface Orbit {
   distance: number;
 }
 
-const DEFAULT_ORBIT: Readonly<Orbit> = Object.freeze({ azimuth: 30, elevation: 25, distance: 9 });
-const DEFAULT_TARGET: readonly [number, number, number] = [0, 0.5, 0];
+/** Where the camera is with no `camera-orbit` and no model framed. */
+export const DEFAULT_ORBIT: Readonly<Orbit> = Object.freeze({ azimuth: 30, elevation: 25, distance: 9 });
+/** What it looks at with no `camera-target` and no model framed. */
+export const DEFAULT_TARGET: readonly [number, number, number] = Object.freeze([0, 0.5, 0]);
 /** The limits `auto` stands for: azimuth unlimited, the elevation camera-orbit accepts, the nearest zoom. */
 const AUTO_MIN: readonly number[] = [-Infinity, -89, 0.5];
 const AUTO_MAX: readonly number[] = [Infinity, 89, MAX_CAMERA_DISTANCE];
@@ -35,37 +34,58 @@ export class CameraRig {
   readonly target: [number, number, number] = [...DEFAULT_TARGET];
   readonly min: number[] = [...AUTO_MIN];
   readonly max: number[] = [...AUTO_MAX];
-  decay = 50;
-  autoRotate = false;
+  /** interpolation-decay, in milliseconds (the attribute table gives it its default). */
+  decay!: number;
+  autoRotate!: boolean;
   /** The user holds the camera (a drag): auto-rotate waits. */
   held = false;
   /** What removing camera-orbit / camera-target restores: the defaults, or a model's framing. */
   private readonly defaultOrbit: Orbit = { ...DEFAULT_ORBIT };
   private readonly defaultTarget: [number, number, number] = [...DEFAULT_TARGET];
-  private minText = 'auto auto auto';
-  private maxText = 'auto auto auto';
-  readonly bindings: ReadonlyMap<string, AttributeBinding>;
+  /** The orbit the page set (null: the default), and whether it set the target. */
+  private orbitGiven = false;
+  private targetGiven = false;
+  private readonly limitTexts: Record<'min' | 'max', string> = { min: '', max: '' };
 
-  constructor() {
-    this.bindings = new Map<string, AttributeBinding>([
-      ['camera-orbit', { read: () => [this.goal.azimuth, this.goal.elevation, this.goal.distance], apply: (text) => this.setOrbit(text) }],
-      ['camera-target', { read: () => [...this.target], apply: (text) => this.target.splice(0, 3, ...(text === null ? this.defaultTarget : parseVector3(text, 'camera-target'))) }],
-      ['min-camera-orbit', { read: () => this.minText, apply: (text) => (this.minText = parseLimits(this.min, text, AUTO_MIN, 'min-camera-orbit')) }],
-      ['max-camera-orbit', { read: () => this.maxText, apply: (text) => (this.maxText = parseLimits(this.max, text, AUTO_MAX, 'max-camera-orbit')) }],
-      ['interpolation-decay', { read: () => this.decay, apply: (text) => (this.decay = text === null ? 50 : parseNumberInRange(text, 'interpolation-decay', 0, 10000)) }],
-      ['auto-rotate', { read: () => this.autoRotate, apply: (text) => (this.autoRotate = text !== null) }],
-    ]);
+  /** camera-orbit: jumps there (null: the default, or the model's framing). */
+  setOrbit(orbit: readonly [number, number, number] | null): void {
+    this.orbitGiven = orbit !== null;
+    this.jump(orbit === null ? this.defaultOrbit : { azimuth: orbit[0], elevation: orbit[1], distance: orbit[2] });
+  }
+
+  /** camera-target (null: the default, or the model's framing). */
+  setTarget(target: readonly number[] | null): void {
+    this.targetGiven = target !== null;
+    this.target.splice(0, 3, ...(target ?? this.defaultTarget));
+  }
+
+  /** The goal, as camera-orbit reads: [azimuth, elevation, distance]. */
+  orbit(): [number, number, number] {
+    return [this.goal.azimuth, this.goal.elevation, this.goal.distance];
+  }
+
+  /** min-camera-orbit / max-camera-orbit: each entry a number or `auto` (null). */
+  setLimits(which: 'min' | 'max', limits: OrbitLimits): void {
+    const auto = which === 'min' ? AUTO_MIN : AUTO_MAX;
+    const out = which === 'min' ? this.min : this.max;
+    for (let i = 0; i < 3; i++) out[i] = limits.values[i] ?? auto[i];
+    this.limitTexts[which] = limits.text;
+  }
+
+  /** The limits as given. */
+  limitsText(which: 'min' | 'max'): string {
+    return this.limitTexts[which];
   }
 
   /**
    * A model's framing becomes the default distance and target (null: the scene's defaults);
-   * they are taken now unless the page set its own (`orbitGiven`, `targetGiven`).
+   * they are taken now unless the page set its own camera-orbit or camera-target.
    */
-  frame(distance: number | null, target: readonly number[] | null, orbitGiven: boolean, targetGiven: boolean): void {
+  frame(distance: number | null, target: readonly number[] | null): void {
     this.defaultOrbit.distance = distance ?? DEFAULT_ORBIT.distance;
     this.defaultTarget.splice(0, 3, ...(target ?? DEFAULT_TARGET));
-    if (!orbitGiven) this.jump(this.defaultOrbit);
-    if (!targetGiven) this.target.splice(0, 3, ...this.defaultTarget);
+    if (!this.orbitGiven) this.jump(this.defaultOrbit);
+    if (!this.targetGiven) this.target.splice(0, 3, ...this.defaultTarget);
   }
 
   /** Turns the goal by these degrees (the controls), within the limits. */
@@ -118,15 +138,6 @@ export class CameraRig {
     camera.target[2] = this.target[2];
   }
 
-  private setOrbit(text: string | null): void {
-    if (text === null) {
-      this.jump(this.defaultOrbit);
-      return;
-    }
-    const [azimuth, elevation, distance] = parseCameraOrbit(text, 'camera-orbit');
-    this.jump({ azimuth, elevation, distance });
-  }
-
   private jump(orbit: Readonly<Orbit>): void {
     Object.assign(this.goal, orbit);
     Object.assign(this.shown, orbit);
@@ -135,22 +146,4 @@ export class CameraRig {
 
 function clamp(value: number, min: number, max: number): number {
   return Math.max(min, Math.min(max, value));
-}
-
-/**
- * Orbit limits "azimuth elevation distance", each a number or `auto` (its entry of `auto`),
- * into `out`; returns the text as given (what the property reads), or the default's.
- *
- * @throws PlanarMirrorError naming the attribute and the value, before changing `out`
- */
-export function parseLimits(out: number[], text: string | null, auto: readonly number[], attribute: string): string {
-  if (text === null) {
-    out.splice(0, 3, ...auto);
-    return 'auto auto auto';
-  }
-  const words = text.trim().split(/[\s,]+/);
-  if (words.length !== 3) throw new PlanarMirrorError(`${attribute} ${quoteText(text)} must be three values, azimuth elevation distance, each a number or auto`);
-  const values = words.map((word, i) => (word.toLowerCase() === 'auto' ? auto[i] : parseNumberInRange(word, attribute, i === 1 ? -89 : i === 2 ? 0.01 : -Infinity, i === 1 ? 89 : i === 2 ? MAX_CAMERA_DISTANCE : Infinity)));
-  out.splice(0, 3, ...values);
-  return text;
 }

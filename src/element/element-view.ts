@@ -1,3 +1,4 @@
+import type { ReactiveController, ReactiveControllerHost } from 'lit';
 import { PlanarMirrorError } from '../errors.js';
 import type { FrameStats } from '../gl/gl-device.js';
 import { SharedContext, type SharedContextUser } from '../gl/shared-context.js';
@@ -8,41 +9,6 @@ import type { FrameGuard } from './frame-guard.js';
 import { frameScheduler } from './frame-scheduler.js';
 import { messageOf } from '../errors.js';
 import { reportError } from './report-error.js';
-
-/** What `PlanarMirrorElement.debug()` reports about the shared context (tests, diagnostics). */
-export interface PlanarMirrorDebugInfo {
-  /** The WebGL2 context every element draws with. */
-  gl: WebGL2RenderingContext;
-  /** GPU objects created and deleted on it since it was made (or last restored). */
-  created: number;
-  deleted: number;
-  live: number;
-  /** Bytes of scene data on the GPU: mesh buffers and textures with their mipmaps (render targets and programs not counted). */
-  dataBytes: number;
-  /** Geometries on the GPU (each shared by every object that draws it). */
-  meshes: number;
-  /** Elements drawing with it now. */
-  elements: number;
-  /** Objects shared by every element on it: programs, the environment maps and shadow maps (one per size in use). */
-  sharedObjects: number;
-}
-
-/** {@link PlanarMirrorDebugInfo} now, or null before the first element connected (or without WebGL2). */
-export function debugInfo(): PlanarMirrorDebugInfo | null {
-  const shared = SharedContext.peek();
-  if (!shared) return null;
-  const resources = shared.device.resources;
-  return {
-    gl: shared.device.gl,
-    created: resources.created,
-    deleted: resources.deleted,
-    live: resources.live,
-    dataBytes: resources.dataBytes,
-    meshes: shared.meshCount,
-    elements: ElementView.live,
-    sharedObjects: shared.sharedObjectCount,
-  };
-}
 
 const CONTEXT_LOST_MESSAGE = 'the WebGL context was lost; waiting for it to be restored';
 
@@ -68,7 +34,7 @@ export interface ElementViewEvents {
  * it, copied into the element's own canvas otherwise) and the context's loss and restoration.
  * No GL call of the element's is made anywhere else.
  */
-export class ElementView implements SharedContextUser {
+export class ElementView implements SharedContextUser, ReactiveController {
   /** Views drawing with the shared context now (PlanarMirrorElement.debug()). */
   static live = 0;
   renderer: Renderer | null = null;
@@ -87,10 +53,17 @@ export class ElementView implements SharedContextUser {
   private shown: HTMLCanvasElement | null = null;
 
   constructor(
-    private readonly host: HTMLElement,
+    private readonly host: ReactiveControllerHost & HTMLElement,
     private readonly scene: Scene,
     private readonly events: ElementViewEvents,
-  ) {}
+  ) {
+    host.addController(this);
+  }
+
+  /** The element left the page: every GPU resource it held goes (it may be connected again). */
+  hostDisconnected(): void {
+    this.stop();
+  }
 
   /** The element rendered its canvas. */
   attach(canvas: HTMLCanvasElement | null): void {
@@ -178,7 +151,7 @@ export class ElementView implements SharedContextUser {
   }
 
   /** Frees every GPU resource of the element (it may be connected again). */
-  stop(): void {
+  private stop(): void {
     // The shared context stays (other elements, a reconnect); what this element made on it
     // goes, at once or, when a draw() removed the element mid-frame, as that frame ends.
     if (this.renderer) {

@@ -1,7 +1,17 @@
-import { parseNumberInRange } from '../text/attribute-parsers.js';
-import type { AttributeBinding } from './attribute-element.js';
-import { MAX_TIME } from './draw-frames.js';
+import type { ReactiveController, ReactiveControllerHost } from 'lit';
 import { frameScheduler, type ScheduledFrame } from './frame-scheduler.js';
+
+/** What the loop draws for. */
+export interface FrameLoopClient {
+  /** Whether a frame can be drawn now (connected, with a renderer). */
+  canDraw(): boolean;
+  /** Draws one frame, `seconds` after the last; returns true while it wants another (the camera still easing). */
+  drawFrame(seconds: number): boolean;
+  /** The element came on screen (true) or left it (false). */
+  visibilityChanged(onScreen: boolean): void;
+  /** Whether a frame asked for off screen is to be drawn all the same (the first, which `load` announces). */
+  owesFrameOffScreen(): boolean;
+}
 
 /** The longest step the clock takes between two frames (a tab in the background for minutes comes back one step on). */
 const MAX_STEP = 0.1;
@@ -17,7 +27,7 @@ const MAX_STEP = 0.1;
  * `drawsOffScreen()` says a frame is owed now (the first one, which `load` announces). Coming
  * into view draws only what changed meanwhile; leaving it draws nothing.
  */
-export class FrameLoop implements ScheduledFrame {
+export class FrameLoop implements ScheduledFrame, ReactiveController {
   /** The animation clock in seconds (the `time` attribute). */
   time = 0;
   paused = false;
@@ -31,32 +41,28 @@ export class FrameLoop implements ScheduledFrame {
   private lastFrame: number | null = null;
   private motionQuery: MediaQueryList | null = null;
   private intersection: IntersectionObserver | null = null;
-  /** The `paused` and `time` attributes. */
-  readonly bindings: ReadonlyMap<string, AttributeBinding>;
 
-  /**
-   * @param canDraw whether a frame can be drawn now (connected, with a renderer)
-   * @param draw draws one frame; returns true while it wants another (the camera still easing)
-   * @param visibility told when the element comes on screen (true) or leaves it (false)
-   * @param drawsOffScreen whether a frame asked for off screen is to be drawn all the same
-   */
   constructor(
-    private readonly host: HTMLElement,
-    private readonly canDraw: () => boolean,
-    private readonly draw: (seconds: number) => boolean,
-    private readonly visibility: (onScreen: boolean) => void,
-    private readonly drawsOffScreen: () => boolean,
+    private readonly host: ReactiveControllerHost & HTMLElement,
+    private readonly client: FrameLoopClient,
   ) {
-    this.bindings = new Map<string, AttributeBinding>([
-      ['paused', {
-        read: () => this.paused,
-        apply: (text) => {
-          this.paused = text !== null;
-          if (!this.paused) this.lastFrame = null;
-        },
-      }],
-      ['time', { read: () => this.time, apply: (text) => (this.time = text === null ? 0 : parseNumberInRange(text, 'time', 0, MAX_TIME)) }],
-    ]);
+    host.addController(this);
+  }
+
+  /** `paused`: the clock stands still; unpaused, it resumes from now. */
+  setPaused(paused: boolean): void {
+    this.paused = paused;
+    if (!paused) this.lastFrame = null;
+  }
+
+  /** The element joined the page: the motion preference and whether it is on screen are watched. */
+  hostConnected(): void {
+    this.connect();
+    this.observe();
+  }
+
+  hostDisconnected(): void {
+    this.disconnect();
   }
 
   /** Whether the clock runs. */
@@ -64,8 +70,7 @@ export class FrameLoop implements ScheduledFrame {
     return !this.paused && !this.reducedMotion && this.onScreen;
   }
 
-  /** Starts listening to the motion preference (the element joined the page). */
-  connect(): void {
+  private connect(): void {
     if (typeof matchMedia !== 'function') return;
     this.motionQuery = matchMedia('(prefers-reduced-motion: reduce)');
     this.reducedMotion = this.motionQuery.matches;
@@ -73,7 +78,7 @@ export class FrameLoop implements ScheduledFrame {
   }
 
   /** Watches whether the element is on screen (the clock stops off screen). */
-  observe(): void {
+  private observe(): void {
     if (typeof IntersectionObserver !== 'function') return;
     this.intersection = new IntersectionObserver(this.onIntersection);
     this.intersection.observe(this.host);
@@ -87,7 +92,7 @@ export class FrameLoop implements ScheduledFrame {
     this.intersection = null;
   }
 
-  disconnect(): void {
+  private disconnect(): void {
     this.stop();
     this.motionQuery?.removeEventListener('change', this.onMotionPreference);
     this.motionQuery = null;
@@ -101,7 +106,7 @@ export class FrameLoop implements ScheduledFrame {
   }
 
   request(): void {
-    if (this.scheduled || !this.canDraw()) return;
+    if (this.scheduled || !this.client.canDraw()) return;
     if (this.waitsForView()) {
       this.deferred = true;
       return;
@@ -123,21 +128,21 @@ export class FrameLoop implements ScheduledFrame {
     const seconds = this.lastFrame === null ? 0 : Math.min(MAX_STEP, (now - this.lastFrame) / 1000);
     const animating = this.animating;
     if (animating) this.time += seconds;
-    const moving = this.draw(seconds);
+    const moving = this.client.drawFrame(seconds);
     this.lastFrame = animating || moving ? now : null;
     if (animating || moving) this.request();
   }
 
   /** Off screen with no frame owed: a frame asked for now waits until the element is back in view. */
   private waitsForView(): boolean {
-    return !this.onScreen && !this.drawsOffScreen();
+    return !this.onScreen && !this.client.owesFrameOffScreen();
   }
 
   private readonly onIntersection = (entries: IntersectionObserverEntry[]): void => {
     const onScreen = entries[entries.length - 1].isIntersecting;
     if (onScreen === this.onScreen) return;
     this.onScreen = onScreen;
-    this.visibility(onScreen);
+    this.client.visibilityChanged(onScreen);
     if (!onScreen) return;
     // Back in view: what was asked for meanwhile, or the animation, whose clock resumes.
     if (this.deferred || this.animating) {

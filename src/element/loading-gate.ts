@@ -1,10 +1,9 @@
-import { parseChoice } from '../text/attribute-parsers.js';
-import type { AttributeBinding } from './attribute-element.js';
+import type { ReactiveController, ReactiveControllerHost } from 'lit';
 
 export type LoadingMode = 'auto' | 'lazy' | 'eager';
 export type RevealMode = 'auto' | 'manual';
-const LOADING_MODES: readonly LoadingMode[] = ['auto', 'lazy', 'eager'];
-const REVEAL_MODES: readonly RevealMode[] = ['auto', 'manual'];
+export const LOADING_MODES: readonly LoadingMode[] = ['auto', 'lazy', 'eager'];
+export const REVEAL_MODES: readonly RevealMode[] = ['auto', 'manual'];
 
 /** How near the viewport a lazy element starts (model-viewer starts its lazy loads about as early). */
 export const LAZY_MARGIN = '200px';
@@ -14,46 +13,43 @@ export const LAZY_MARGIN = '200px';
  * no WebGL context and no download, until it nears the viewport) and whether its poster is
  * shown (until the first frame, or with reveal="manual" until `dismissPoster()`).
  */
-export class LoadingGate {
-  loading: LoadingMode = 'auto';
-  reveal: RevealMode = 'auto';
-  poster: string | null = null;
+export class LoadingGate implements ReactiveController {
+  loading!: LoadingMode;
+  reveal!: RevealMode;
+  poster!: string | null;
   /** The element came near the viewport (or is not lazy). */
   private near = false;
   private drawn = false;
   private dismissed = false;
   private observer: IntersectionObserver | null = null;
-  readonly bindings: ReadonlyMap<string, AttributeBinding>;
+  /**
+   * Between hostConnected and hostDisconnected. Not `host.isConnected`: an element the parser
+   * makes already in the page is connected while its constructor gives the table's defaults, and
+   * `loading="auto"` then must not count as having arrived before `loading="lazy"` is read.
+   */
+  private connected = false;
 
-  /** `ready` is called once a waiting element may start; `changed` when the poster should show or hide. */
+  /** `ready` is called once a waiting element may start; the poster's changes re-render the host. */
   constructor(
-    private readonly host: HTMLElement,
+    private readonly host: ReactiveControllerHost & HTMLElement,
     private readonly ready: () => void,
-    private readonly changed: () => void,
   ) {
-    this.bindings = new Map<string, AttributeBinding>([
-      ['loading', {
-        read: () => this.loading,
-        apply: (text) => {
-          this.loading = text === null ? 'auto' : parseChoice(text, 'loading', LOADING_MODES);
-          if (this.loading !== 'lazy' && this.host.isConnected) this.arrive();
-        },
-      }],
-      ['reveal', {
-        read: () => this.reveal,
-        apply: (text) => {
-          this.reveal = text === null ? 'auto' : parseChoice(text, 'reveal', REVEAL_MODES);
-          this.changed();
-        },
-      }],
-      ['poster', {
-        read: () => this.poster,
-        apply: (text) => {
-          this.poster = text?.trim() || null;
-          this.changed();
-        },
-      }],
-    ]);
+    host.addController(this);
+  }
+
+  setLoading(loading: LoadingMode): void {
+    this.loading = loading;
+    if (loading !== 'lazy' && this.connected) this.arrive();
+  }
+
+  setReveal(reveal: RevealMode): void {
+    this.reveal = reveal;
+    this.host.requestUpdate();
+  }
+
+  setPoster(url: string | null): void {
+    this.poster = url;
+    this.host.requestUpdate();
   }
 
   /** Whether the element may make its context and fetch what it shows. */
@@ -67,7 +63,8 @@ export class LoadingGate {
   }
 
   /** The element joined the page: a lazy one watches for the viewport. */
-  connect(): void {
+  hostConnected(): void {
+    this.connected = true;
     if (this.mayStart || typeof IntersectionObserver !== 'function') {
       this.arrive();
       return;
@@ -76,7 +73,12 @@ export class LoadingGate {
     this.observer.observe(this.host);
   }
 
-  disconnect(): void {
+  hostDisconnected(): void {
+    this.connected = false;
+    this.unobserve();
+  }
+
+  private unobserve(): void {
     this.observer?.disconnect();
     this.observer = null;
   }
@@ -85,17 +87,17 @@ export class LoadingGate {
   frameDrawn(): void {
     if (this.drawn) return;
     this.drawn = true;
-    this.changed();
+    this.host.requestUpdate();
   }
 
   dismiss(): void {
     if (this.dismissed) return;
     this.dismissed = true;
-    this.changed();
+    this.host.requestUpdate();
   }
 
   private arrive(): void {
-    this.disconnect();
+    this.unobserve();
     const first = !this.near;
     this.near = true;
     if (first || this.loading !== 'lazy') this.ready();

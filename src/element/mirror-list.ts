@@ -1,7 +1,5 @@
-import { applyMirrorOptions, Mirror, type MirrorOptions } from '../render/mirror.js';
-import { resolveMirrorOptions } from '../render/mirror-options.js';
-import type { AttributeBinding } from './attribute-element.js';
-import { mirrorBindings } from './mirror-attributes.js';
+import type { ReactiveController, ReactiveControllerHost } from 'lit';
+import { Mirror, type MirrorOptions } from '../render/mirror.js';
 
 const OWN_MIRROR = "the element's own mirror: its attributes describe it";
 const CHILD_MIRROR = "a <mirror-surface> child's mirror: remove the child element instead";
@@ -11,49 +9,52 @@ const CHILD_MIRROR = "a <mirror-surface> child's mirror: remove the child elemen
  * with plane="none"), its `<mirror-surface>` children's in document order, then the ones script
  * added. Watches the children while the element is connected.
  */
-export class MirrorList {
+export class MirrorList implements ReactiveController {
   /** The element's own mirror, described by its attributes. */
   readonly first = new Mirror();
   /** False with plane="none": only the children's and script's mirrors are drawn. */
   hasOwnMirror = true;
   /** The list the renderer draws (replaced, never changed in place: the renderer keeps it). */
   list: Mirror[] = [this.first];
-  /** The bindings of the mirror attributes onto {@link first}; `plane` also takes `none`. */
-  readonly bindings: Map<string, AttributeBinding>;
   private readonly childMirrors = new Map<Element, Mirror>();
   private observer: MutationObserver | null = null;
 
-  /** `changed` is called when the list changed; `ownMirrorChanged` when plane="none" came or went. */
+  /** `ownMirrorChanged` is called when plane="none" came or went (the stage's floor follows). */
   constructor(
-    private readonly host: HTMLElement,
-    private readonly changed: () => void,
+    private readonly host: ReactiveControllerHost & HTMLElement & { requestRender(): void },
     private readonly ownMirrorChanged: () => void,
   ) {
-    this.bindings = mirrorBindings(this.first);
-    const plane = this.bindings.get('plane')!;
-    this.bindings.set('plane', {
-      read: () => (this.hasOwnMirror ? plane.read() : null),
-      apply: (text) => {
-        if (text !== null && text.trim().toLowerCase() === 'none') {
-          this.setOwnMirror(false);
-          return;
-        }
-        plane.apply(text);
-        this.setOwnMirror(true);
-      },
-    });
+    host.addController(this);
+  }
+
+  /**
+   * The element's `plane`: `none` takes its own mirror away; a plane (or null, the default)
+   * gives it back, set by `applyPlane` (the mirror row's own set, which may throw first).
+   */
+  setOwnPlane(plane: number[] | 'none' | null, applyPlane: (plane: number[] | null) => void): void {
+    if (plane === 'none') {
+      this.setOwnMirror(false);
+      return;
+    }
+    applyPlane(plane);
+    this.setOwnMirror(true);
   }
 
   /** Starts watching the children (the element joined the page). */
-  connect(): void {
+  hostConnected(): void {
     this.observer = new MutationObserver(() => this.collectChildren());
     this.observer.observe(this.host, { childList: true });
     this.collectChildren();
   }
 
-  disconnect(): void {
+  hostDisconnected(): void {
     this.observer?.disconnect();
     this.observer = null;
+  }
+
+  /** A `<mirror-surface>` child's mirror changed: draw again. */
+  childChanged(): void {
+    this.host.requestRender();
   }
 
   /** Rebuilds the list from the `<mirror-surface>` children (in document order). */
@@ -66,15 +67,14 @@ export class MirrorList {
       if (child.localName === 'mirror-surface' && mirror instanceof Mirror) this.childMirrors.set(child, mirror);
     }
     this.list = [...(this.hasOwnMirror ? [this.first] : []), ...this.childMirrors.values(), ...scriptMirrors];
-    this.changed();
+    this.host.requestRender();
   }
 
   /** @throws PlanarMirrorError naming the option and the value (nothing is added) */
   add(options: MirrorOptions): Mirror {
-    const mirror = new Mirror();
-    applyMirrorOptions(mirror, resolveMirrorOptions(options, 'addMirror'));
+    const mirror = new Mirror(options, 'addMirror');
     this.list = [...this.list, mirror];
-    this.changed();
+    this.host.requestRender();
     return mirror;
   }
 
@@ -84,7 +84,7 @@ export class MirrorList {
     if ([...this.childMirrors.values()].includes(mirror)) return `removeMirror: this is ${CHILD_MIRROR}`;
     if (!this.list.includes(mirror)) return null;
     this.list = this.list.filter((m) => m !== mirror);
-    this.changed();
+    this.host.requestRender();
     return null;
   }
 

@@ -1,20 +1,11 @@
 import { css, ReactiveElement, type PropertyDeclarations } from 'lit';
 import { Mirror } from '../render/mirror.js';
 import { attributeProperties, defineAttributeAccessors, ElementAttributes } from './attribute-element.js';
-import { MIRROR_ATTRIBUTE_SPECS } from './attribute-table.js';
-import { mirrorBindings, type MirrorAttributeProperties } from './mirror-attributes.js';
+import type { MirrorSurfaceProperties } from './generated/mirror-surface-properties.js';
+import { MIRROR_ATTRIBUTE_SPECS } from './mirror-attribute-table.js';
+import { mirrorHostOf } from './mirror-hosts.js';
 import type { PlanarMirrorErrorDetail } from './report-error.js';
 import { LateErrors } from './typed-events.js';
-
-/** The parent's side of the conversation: what a `<mirror-surface>` tells its `<planar-mirror>`. */
-interface MirrorHost extends Element {
-  collectChildMirrors(): void;
-  requestRender(): void;
-}
-
-function isMirrorHost(element: Element | null): element is MirrorHost {
-  return !!element && typeof (element as Partial<MirrorHost>).collectChildMirrors === 'function';
-}
 
 /** The events of `<mirror-surface>`, for typed `addEventListener`. */
 export interface MirrorSurfaceElementEventMap extends Omit<HTMLElementEventMap, 'error'> {
@@ -45,14 +36,12 @@ export class MirrorSurfaceElement extends ReactiveElement {
   /** The mirror this element describes (what the parent draws). */
   readonly mirror = new Mirror();
   /** Read by the accessors defineAttributeAccessors made (hence not a #private field). */
-  private readonly elementAttributes = new ElementAttributes(this, MIRROR_ATTRIBUTE_SPECS, mirrorBindings(this.mirror), () => {
-    if (isMirrorHost(this.parentElement)) this.parentElement.requestRender();
-  });
+  private readonly elementAttributes = new ElementAttributes(this, MIRROR_ATTRIBUTE_SPECS, this.mirror, () => mirrorHostOf(this.parentElement)?.childChanged());
   private readonly lateErrors = new LateErrors(this);
 
   override connectedCallback(): void {
     super.connectedCallback();
-    if (isMirrorHost(this.parentElement)) this.parentElement.collectChildMirrors();
+    mirrorHostOf(this.parentElement)?.collectChildren();
   }
 
   override attributeChangedCallback(name: string, old: string | null, value: string | null): void {
@@ -77,7 +66,7 @@ export class MirrorSurfaceElement extends ReactiveElement {
 defineAttributeAccessors(MirrorSurfaceElement.prototype, MIRROR_ATTRIBUTE_SPECS);
 
 /** The typed properties of the mirror attributes (accessors made from the table) and typed events. */
-export interface MirrorSurfaceElement extends MirrorAttributeProperties {
+export interface MirrorSurfaceElement extends MirrorSurfaceProperties {
   addEventListener<K extends keyof MirrorSurfaceElementEventMap>(type: K, listener: (this: MirrorSurfaceElement, event: MirrorSurfaceElementEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;
   removeEventListener<K extends keyof MirrorSurfaceElementEventMap>(type: K, listener: (this: MirrorSurfaceElement, event: MirrorSurfaceElementEventMap[K]) => unknown, options?: boolean | EventListenerOptions): void;
 }

@@ -1,3 +1,4 @@
+import type { ReactiveController, ReactiveControllerHost } from 'lit';
 import type { GLTFModel } from '../gltf/gltf-model.js';
 import { loadGLTF } from '../gltf/load-gltf.js';
 import { messageOf } from '../errors.js';
@@ -12,12 +13,13 @@ export interface PlanarMirrorProgressDetail {
   url: string;
 }
 
-/** What the element does as a model comes and goes. */
+/** The element, as the model source reports to it. */
+export type ModelSourceHost = ReactiveControllerHost & HTMLElement;
+
+/** What the stage does as a model comes and goes. */
 export interface ModelSourceEvents {
-  /** A model loaded: show it instead of the preset (or of the model before); throws, changing nothing, to refuse it. */
-  loaded(model: GLTFModel): void;
-  /** `src` was removed: the preset again. */
-  removed(): void;
+  /** A model loaded (or, with null, `src` was removed): show it; throws, changing nothing, to refuse it. */
+  show(model: GLTFModel | null): void;
   /** A load failed (reported already): what the element shows stays. */
   failed(): void;
 }
@@ -29,7 +31,7 @@ export interface ModelSourceEvents {
  * with the URL and the reason) and what the element showed stays. No value (or an empty one):
  * no model (the element shows its preset).
  */
-export class ModelSource {
+export class ModelSource implements ReactiveController {
   /** The URL of the model in use (null: none); a load in progress or failed leaves it. */
   url: string | null = null;
   /** The URL being loaded, or null. */
@@ -38,32 +40,43 @@ export class ModelSource {
 
   /** @param mayLoad false while a `loading="lazy"` element is far from the viewport: nothing is fetched. */
   constructor(
-    private readonly host: HTMLElement,
+    private readonly host: ModelSourceHost,
     private readonly events: ModelSourceEvents,
     private readonly mayLoad: () => boolean = () => true,
-  ) {}
+  ) {
+    host.addController(this);
+  }
+
+  /** The element joined the page: a load not started, or aborted by leaving, starts. */
+  hostConnected(): void {
+    this.connected();
+  }
+
+  /** The element left the page: a load in progress is aborted (it starts again on reconnecting). */
+  hostDisconnected(): void {
+    this.abort();
+  }
 
   /** Whether a load is in progress (the element's `load` waits for it). */
   get pending(): boolean {
     return this.pendingUrl !== null;
   }
 
-  /** Starts using `text`: a URL to load, or null / blank for none. */
-  set(text: string | null): void {
+  /** Starts using `url`, or none (null). */
+  set(url: string | null): void {
     this.abort();
-    const url = text?.trim() || null;
     this.pendingUrl = url;
     if (url === null) {
       if (this.url !== null) {
         this.url = null;
-        this.events.removed();
+        this.events.show(null);
       }
       return;
     }
     if (this.host.isConnected && this.mayLoad()) this.start(url);
   }
 
-  /** The element joined the page (or a lazy one neared the viewport): a load not started, or aborted by leaving, starts. */
+  /** A load not started (a lazy element that neared the viewport), or aborted by leaving, starts. */
   connected(): void {
     if (this.pendingUrl !== null && this.loading === null && this.host.isConnected && this.mayLoad()) this.start(this.pendingUrl);
   }
@@ -90,7 +103,7 @@ export class ModelSource {
         this.pendingUrl = null;
         try {
           // The stage may refuse a model it cannot show (one without extent).
-          this.events.loaded(model);
+          this.events.show(model);
         } catch (error) {
           this.fail(url, error);
           return;

@@ -1,26 +1,23 @@
 import { vec3 } from 'gl-matrix';
 import type { GLTFModel } from '../gltf/gltf-model.js';
+import { applyMirrorOptions } from '../render/mirror.js';
+import { MIRROR_DEFAULTS, resolveMirrorOptions } from '../render/mirror-options.js';
 import { DEFAULT_FOV_DEGREES } from '../render/orbit-camera.js';
 import type { Scene } from '../scene/scene.js';
 import { BobbingTeapot, PresetFloor } from '../scene/teapot-preset.js';
-import { parseChoice } from '../text/attribute-parsers.js';
-import type { AttributeBinding } from './attribute-element.js';
 import type { CameraRig } from './camera-rig.js';
-import { applyMirrorAttribute } from './mirror-attributes.js';
 import type { MirrorList } from './mirror-list.js';
-import { ModelSource } from './model-source.js';
+import { ModelSource, type ModelSourceHost } from './model-source.js';
 import { stageModel } from './model-stage.js';
 
 /** Scene presets: the built-in teapot scene, or an empty stage for the page to fill. */
 export type ScenePreset = 'teapot' | 'none';
-const PRESETS: readonly ScenePreset[] = ['teapot', 'none'];
+export const PRESETS: readonly ScenePreset[] = ['teapot', 'none'];
 
 /** What the stage needs of its element. */
-export interface StageHost extends HTMLElement {
+export interface StageHost extends ModelSourceHost {
   readonly scene: Scene;
   requestRender(): void;
-  /** A new model is on its way to the screen: `load` waits for its first frame. */
-  modelShown(): void;
 }
 
 /**
@@ -34,10 +31,16 @@ export class SceneStage {
   /** The `src` model in the scene, or null. */
   model: GLTFModel | null = null;
   readonly source: ModelSource;
-  readonly bindings: ReadonlyMap<string, AttributeBinding>;
   private readonly presetObjects = [new BobbingTeapot()];
   private readonly presetFloor = new PresetFloor();
+  /** The mirror size the page set (null: the default, or a model's framing). */
+  private givenSize: readonly number[] | null = null;
+  /** A model's framing of the mirror, as width and height (null: none shown). */
+  private framedSize: number | null = null;
 
+  /**
+   * @param shown told when a new model is in the scene (`load` waits for its first frame)
+   */
   constructor(
     private readonly host: StageHost,
     private readonly mirrors: MirrorList,
@@ -45,33 +48,30 @@ export class SceneStage {
     /** The element's aspect, for framing a model. */
     private readonly aspect: () => number,
     mayLoad: () => boolean,
+    private readonly shown: () => void,
   ) {
-    this.source = new ModelSource(host, {
-      loaded: (model) => this.show(model),
-      removed: () => this.show(null),
-      failed: () => {
-        this.apply();
-        host.requestRender();
-      },
-    }, mayLoad);
-    this.bindings = new Map<string, AttributeBinding>([
-      ['preset', {
-        read: () => this.preset,
-        apply: (text) => {
-          this.preset = text === null ? 'teapot' : parseChoice(text, 'preset', PRESETS);
-          this.apply();
-        },
-      }],
-      ['src', {
-        read: () => host.getAttribute('src'),
-        apply: (text) => {
-          this.source.set(text);
-          // While the first model loads, the stage shows no preset.
-          this.apply();
-        },
-      }],
-    ]);
+    this.source = new ModelSource(host, this, mayLoad);
     this.apply();
+  }
+
+  setPreset(preset: ScenePreset): void {
+    this.preset = preset;
+    this.apply();
+  }
+
+  /** `src`: a URL to load, or null for none. */
+  setSource(url: string | null): void {
+    this.source.set(url);
+    // While the first model loads, the stage shows no preset.
+    this.apply();
+  }
+
+  /** The element's own mirror's `size` (null: the default, or the model's framing); checked before anything changes. */
+  setMirrorSize(size: readonly number[] | null): void {
+    const framed = this.framedSize;
+    const options = resolveMirrorOptions({ size: size ?? (framed === null ? MIRROR_DEFAULTS.size : [framed, framed]) });
+    this.givenSize = size;
+    applyMirrorOptions(this.mirrors.first, options);
   }
 
   /** Puts the preset (or the model) and the floor into the scene as the settings say. */
@@ -87,26 +87,34 @@ export class SceneStage {
     if (!this.mirrors.hasOwnMirror) scene.add(this.presetFloor);
   }
 
-  /** Shows a loaded model in place of the preset (or of the model before), or takes it away (null). */
-  private show(model: GLTFModel | null): void {
+  /**
+   * Shows a loaded model in place of the preset (or of the model before), or takes it away
+   * (null). Staged first: a model the stage refuses (no extent) throws and changes nothing.
+   */
+  show(model: GLTFModel | null): void {
     const host = this.host;
-    // Staged first: a model the stage refuses (no extent) changes nothing.
     const stage = model && stageModel(model.localBounds, this.mirrors.floorHeight(), (DEFAULT_FOV_DEGREES * Math.PI) / 180, this.aspect());
     if (this.model) host.scene.remove(this.model);
     this.model = model;
-    let mirrorSize: string | null = null;
     if (model && stage) {
       vec3.set(model.scale, stage.scale, stage.scale, stage.scale);
       vec3.copy(model.position, stage.position);
-      this.rig.frame(stage.distance, stage.target, host.hasAttribute('camera-orbit'), host.hasAttribute('camera-target'));
-      mirrorSize = `${stage.mirrorSize} ${stage.mirrorSize}`;
+      this.rig.frame(stage.distance, stage.target);
+      this.framedSize = stage.mirrorSize;
       host.scene.add(model);
-      host.modelShown();
+      this.shown();
     } else {
-      this.rig.frame(null, null, host.hasAttribute('camera-orbit'), host.hasAttribute('camera-target'));
+      this.rig.frame(null, null);
+      this.framedSize = null;
     }
-    if (!host.hasAttribute('size')) applyMirrorAttribute(this.mirrors.first, 'size', mirrorSize);
+    if (this.givenSize === null) this.setMirrorSize(null);
     this.apply();
     host.requestRender();
+  }
+
+  /** A load failed (reported already): what the stage shows stays. */
+  failed(): void {
+    this.apply();
+    this.host.requestRender();
   }
 }

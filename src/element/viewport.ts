@@ -1,12 +1,15 @@
+import type { ReactiveController, ReactiveControllerHost } from 'lit';
+
 /** The drawing buffer follows the device pixel ratio up to this cap (cost grows with its square). */
 export const MAX_PIXEL_RATIO = 2;
 
 /**
  * The element's box and its pixels: its CSS size (a ResizeObserver), the device pixel ratio
  * (capped at {@link MAX_PIXEL_RATIO}; a change, from zoom or another screen, redraws) and the
- * drawing buffer's size that follows from both. `changed` is called when either changed.
+ * drawing buffer's size that follows from both. A change of either asks the element for a frame.
+ * Observed while the element is connected.
  */
-export class Viewport {
+export class Viewport implements ReactiveController {
   cssWidth = 0;
   cssHeight = 0;
   /** The drawing buffer's size, after {@link measure}. */
@@ -15,13 +18,11 @@ export class Viewport {
   private resize: ResizeObserver | null = null;
   private ratioQuery: MediaQueryList | null = null;
 
-  constructor(
-    private readonly host: HTMLElement,
-    private readonly changed: () => void,
-  ) {}
+  constructor(private readonly host: ReactiveControllerHost & HTMLElement & { requestRender(): void }) {
+    host.addController(this);
+  }
 
-  /** Starts observing (the element has a renderer now). */
-  observe(): void {
+  hostConnected(): void {
     this.resize = new ResizeObserver(this.onResize);
     this.resize.observe(this.host);
     const rect = this.host.getBoundingClientRect();
@@ -30,7 +31,7 @@ export class Viewport {
     this.watchPixelRatio();
   }
 
-  stop(): void {
+  hostDisconnected(): void {
     this.resize?.disconnect();
     this.resize = null;
     this.ratioQuery?.removeEventListener('change', this.onPixelRatioChange);
@@ -60,7 +61,7 @@ export class Viewport {
 
   private readonly onPixelRatioChange = (): void => {
     this.watchPixelRatio();
-    this.changed();
+    this.host.requestRender();
   };
 
   private readonly onResize = (entries: ResizeObserverEntry[]): void => {
@@ -68,6 +69,6 @@ export class Viewport {
     if (box.width === this.cssWidth && box.height === this.cssHeight) return;
     this.cssWidth = box.width;
     this.cssHeight = box.height;
-    this.changed();
+    this.host.requestRender();
   };
 }

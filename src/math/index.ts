@@ -1,6 +1,6 @@
 /**
  * The pure math layer: planes, reflections, oblique projections and mirror quads. Numbers only:
- * the text parsers (parsePlane, parseSize, parseNumberList) live in src/text/.
+  * the text parsers live in src/text/ and the element (attribute-types.ts).
  */
 export {
   MIN_NORMAL_LENGTH,

@@ -36,7 +36,7 @@ export function normalizePlane(out: vec4, plane: ReadonlyVec4): vec4 {
  * The components are first scaled by the largest of them: `Math.hypot(1e308, 0, 1.5e308)`
  * overflows to Infinity, and dividing by it would silently give a zero normal. The returned
  * length may still be Infinity (or 0, or NaN for non-finite input); callers check it
- * (normalizePlane here, parsePlane in text/plane-text.ts, each with its own message).
+ * (normalizePlane here; the mirror's plane option in render/mirror-options.ts, with its own message).
  */
 export function normalizeComponents(out: Float64Array, a: number, b: number, c: number, d: number): number {
   const largest = Math.max(Math.abs(a), Math.abs(b), Math.abs(c));

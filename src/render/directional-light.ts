@@ -1,6 +1,9 @@
 import { mat4, vec3 } from 'gl-matrix';
 
 /** Maps clip space -1..1 to texture space 0..1, for shadow-map lookups. */
+/** Where the sun stands by default (the benchmark scene's light), seen from its target at the origin. */
+export const DEFAULT_SUN_POSITION: readonly [number, number, number] = Object.freeze([3, 8, 4]);
+
 const CLIP_TO_TEXTURE = mat4.fromValues(0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1);
 
 /**
@@ -8,7 +11,7 @@ const CLIP_TO_TEXTURE = mat4.fromValues(0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0
  * shadow frustum of half-size `extent` (the benchmark scene's light: (3, 8, 4), extent 4).
  */
 export class DirectionalLight {
-  readonly position = vec3.fromValues(3, 8, 4);
+  readonly position = vec3.fromValues(DEFAULT_SUN_POSITION[0], DEFAULT_SUN_POSITION[1], DEFAULT_SUN_POSITION[2]);
   readonly target = vec3.fromValues(0, 0, 0);
   extent = 5;
   near = 1;

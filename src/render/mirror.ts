@@ -5,9 +5,9 @@ import { ellipseOutline, ellipseSegments, outlineBounds, outlineIndices, placeOu
 import type { PlanarMesh } from '../geometry/planar-mesh.js';
 import { mirrorBasis } from '../math/mirror-quad.js';
 import { reflectionMatrix } from '../math/reflection.js';
-import { parseColor } from '../scene/color.js';
+import { parseColor } from '../text/css-color.js';
 import type { MeshMaterial } from '../scene/material.js';
-import { resolveMirrorOptions, type ClippingMode, type MirrorOptions, type ResolvedMirrorOptions } from './mirror-options.js';
+import { MIRROR_DEFAULTS, resolveMirrorOptions, type ClippingMode, type MirrorOptions, type ResolvedMirrorOptions } from './mirror-options.js';
 
 export { CLIPPING_MODES, MIRROR_SHAPES, type ClippingMode, type MirrorOptions, type MirrorShape } from './mirror-options.js';
 
@@ -35,19 +35,19 @@ const offset = vec3.create();
  * screen ({@link updateDetail}).
  */
 export class Mirror {
-  readonly plane = vec4.fromValues(0, 1, 0, 0);
-  readonly size = new Float32Array([8, 8]);
+  readonly plane = vec4.fromValues(MIRROR_DEFAULTS.plane[0], MIRROR_DEFAULTS.plane[1], MIRROR_DEFAULTS.plane[2], MIRROR_DEFAULTS.plane[3]);
+  readonly size = new Float32Array(MIRROR_DEFAULTS.size);
   readonly up = vec3.create();
   hasUpHint = false;
   /** The centre as given (off the plane, perhaps); used only when {@link hasCenter}. */
   readonly center = vec3.create();
   hasCenter = false;
-  clipping: ClippingMode = 'oblique';
+  clipping: ClippingMode = MIRROR_DEFAULTS.clipping;
   /**
    * The reflection's roughness, 0..1 (the `roughness` option): 0 a perfect mirror, drawn as
    * before; above 0 the renderer blurs the reflection in the mirror's pixels (glossy-pass.ts).
    */
-  roughness = 0;
+  roughness = MIRROR_DEFAULTS.roughness;
   readonly reflection = mat4.create();
   /**
    * Four corners, xyz each, counter-clockwise seen from the reflecting side: the rectangle for
@@ -60,7 +60,7 @@ export class Mirror {
   private readonly frameCenter = vec3.create();
   private readonly frameRight = vec3.create();
   private readonly frameUp = vec3.create();
-  private shapeValue: MirrorShape = 'rectangle';
+  private shapeValue: MirrorShape = MIRROR_DEFAULTS.shape;
   private pointsGiven: Float64Array | null = null;
   private outline: Float64Array | null = null;
   private planarMesh: PlanarMesh | null = null;
@@ -71,20 +71,21 @@ export class Mirror {
   private readonly ellipses = new Map<number, MeshData>();
 
   /**
+   * @param where what made it, named first in messages ('new Mirror', 'addMirror')
    * @throws PlanarMirrorError on a bad option, as {@link set}
    */
-  constructor(options: MirrorOptions = {}) {
+  constructor(options: MirrorOptions = {}, where = 'new Mirror') {
     this.material = {
-      color: parseColor('#9a9a9a'),
-      opacity: 0.4,
+      color: parseColor(MIRROR_DEFAULTS.color),
+      opacity: MIRROR_DEFAULTS.alpha,
       // The surface is a diffuse film over the reflection (the lit shader leaves out its
       // specular: the reflection pass is the mirror's specular); these are for custom use.
       metalness: 0,
       roughness: 1,
       emissive: vec3.create(),
-      fresnel: false,
+      fresnel: MIRROR_DEFAULTS.fresnel,
     };
-    this.apply(resolveMirrorOptions(options, 'new Mirror'));
+    this.apply(resolveMirrorOptions(options, where));
   }
 
   get alpha(): number {
@@ -106,9 +107,9 @@ export class Mirror {
   }
 
   /**
-   * Changes any subset of the options. Every option is checked first, with the rules of its
-   * attribute (strings are read as the attribute reads them: `plane: '1 0 0 4'`); one bad
-   * value throws and changes nothing. `null` restores an option's default. While a mesh is the
+   * Changes any subset of the options. Every option is checked first (typed values: numbers,
+   * vectors, words, booleans; a colour may be any CSS colour); one bad value throws and changes
+   * nothing. `null` restores an option's default. While a mesh is the
    * shape, `plane` and `shape` are refused (the mesh is both): set `mesh: null` first.
    *
    * @throws PlanarMirrorError naming the option, the value and what is allowed

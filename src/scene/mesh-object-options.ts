@@ -1,3 +1,4 @@
+import { parseColor, type ColorValue } from '../text/css-color.js';
 import { PlanarMirrorError } from '../errors.js';
 import { describe } from '../geometry/validate.js';
 import { ALPHA_MODES, type AlphaMode } from './material.js';
@@ -11,8 +12,8 @@ export interface MeshObjectOptions {
   rotation?: readonly [number, number, number];
   /** Per-axis scale, each non-zero (hide an object with `visible = false`). Default (1, 1, 1). */
   scale?: readonly [number, number, number];
-  /** Base colour: '#rrggbb' or [r, g, b] in 0..1 (sRGB). Default '#c8a060'. */
-  color?: string | readonly [number, number, number];
+  /** Base colour: a CSS colour ('#c8a060', 'rgb(…)', 'rebeccapurple') or [r, g, b] in 0..1 (sRGB). Default '#c8a060'. */
+  color?: ColorValue;
   /** 0 a dielectric (plastic, paint, wood) .. 1 a metal. Default 0. */
   metalness?: number;
   /** 0 polished (sharp reflections) .. 1 matte. Default 0.5 (the teapot: 0.35). */
@@ -30,7 +31,7 @@ export interface MeshObjectOptions {
   /** 0..1. Default 1. */
   occlusionStrength?: number;
   /** Light given off, same forms as `color`. Default '#000000' (none). */
-  emissive?: string | readonly [number, number, number];
+  emissive?: ColorValue;
   /** Emissive texture (sRGB), times `emissive`. */
   emissiveMap?: Texture | null;
   /** Multiplies `emissive`, 0 or more (above 1 for glowing, tone-mapped highlights). Default 1. */
@@ -56,7 +57,7 @@ export interface MeshObjectOptions {
  * finite non-zero numbers (a zero flattens the object and leaves its normals undefined),
  * opacity, metalness, roughness and occlusionStrength numbers from 0 to 1, emissiveIntensity
  * 0 or more, normalScale finite, the maps Textures, castsShadow, visible, doubleSided and unlit
- * booleans. Colours are checked where they are parsed (color.ts).
+ * booleans; colours any CSS colour or [r, g, b] in 0..1 (text/css-color.ts).
  */
 export function checkMeshObjectOptions(options: unknown): MeshObjectOptions {
   if (options === undefined) return {};
@@ -85,21 +86,11 @@ export function checkMeshObjectOptions(options: unknown): MeshObjectOptions {
   if (o.occlusionStrength !== undefined) checkNumber('occlusionStrength', o.occlusionStrength, 0, 1);
   if (o.emissiveIntensity !== undefined) checkNumber('emissiveIntensity', o.emissiveIntensity, 0, Number.MAX_VALUE);
   if (o.roughness !== undefined) checkNumber('roughness', o.roughness, 0, 1);
-  // The Phong options of earlier versions: say what replaced them rather than ignore them.
-  for (const [old, replacement] of [['specular', 'metalness'], ['shininess', 'roughness']] as const) {
-    if (o[old] !== undefined) {
-      throw new PlanarMirrorError(`${old} is not an option any more: materials are metallic-roughness (use ${replacement}, 0..1)`);
-    }
-  }
+  // Checked here too, so an object is never half made: the colour's own parser says what is wrong.
+  for (const name of ['color', 'emissive'] as const) if (o[name] !== undefined) parseColor(o[name] as ColorValue, name);
   for (const name of ['castsShadow', 'visible', 'doubleSided', 'unlit'] as const) {
     if (o[name] !== undefined && typeof o[name] !== 'boolean') {
       throw new PlanarMirrorError(`${name} must be true or false, got ${describe(o[name])}`);
-    }
-  }
-  for (const name of ['color', 'emissive'] as const) {
-    const value = o[name];
-    if (value !== undefined && typeof value !== 'string' && !Array.isArray(value)) {
-      throw new PlanarMirrorError(`${name} must be '#rrggbb' or [r, g, b], got ${describe(value)}`);
     }
   }
   return o as MeshObjectOptions;

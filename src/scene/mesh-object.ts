@@ -1,7 +1,7 @@
 import { vec3, vec4, type mat4 } from 'gl-matrix';
 import { ModelTransform } from './model-transform.js';
 import type { MeshData } from '../geometry/mesh-data.js';
-import { parseColor } from './color.js';
+import { parseColor, type ColorValue } from '../text/css-color.js';
 import type { DrawContext } from './draw-context.js';
 import type { AlphaMode, MeshMaterial } from './material.js';
 import type { Texture } from './texture.js';
@@ -77,11 +77,11 @@ export class MeshObject implements SceneObject {
     if (options.rotation) vec3.copy(this.rotation, options.rotation as vec3);
     if (options.scale) vec3.copy(this.scale, options.scale as vec3);
     this.material = {
-      color: parseColor(options.color ?? '#c8a060'),
+      color: parseColor(options.color ?? '#c8a060', 'color'),
       opacity: options.opacity ?? 1,
       metalness: options.metalness ?? 0,
       roughness: options.roughness ?? DEFAULT_ROUGHNESS,
-      emissive: parseColor(options.emissive ?? '#000000'),
+      emissive: parseColor(options.emissive ?? '#000000', 'emissive'),
       map: options.map ?? null,
       metalnessRoughnessMap: options.metalnessRoughnessMap ?? null,
       normalMap: options.normalMap ?? null,
@@ -101,8 +101,8 @@ export class MeshObject implements SceneObject {
   }
 
   /** Sets the colour from '#rrggbb' or [r, g, b] (sRGB, 0..1). */
-  setColor(color: string | readonly [number, number, number]): void {
-    parseColor(color, this.material.color);
+  setColor(color: ColorValue): void {
+    parseColor(color, 'color', this.material.color);
   }
 
   /**

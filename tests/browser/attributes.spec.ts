@@ -1,4 +1,5 @@
 import { expect, test } from '@playwright/test';
+import { MAX_RECURSION } from '../../src/render/renderer';
 import { mountElement, openBlankPage, readPixels } from './helpers/element-page';
 
 // Every attribute: a good value reaches the typed property; bad values warn (naming the
@@ -121,22 +122,6 @@ test.describe('attributes', () => {
     }
   });
 
-  test('the old shadows="off" still turns shadows off, with a warning that names disable-shadows', async ({ page }) => {
-    const result = await page.evaluate(() => {
-      const element = document.querySelector('planar-mirror')!;
-      const details: string[] = [];
-      element.addEventListener('error', (event) => details.push(event.detail.message));
-      console.warn = () => {};
-      element.setAttribute('shadows', 'off');
-      const off = element.drawFrames(1) === undefined && element.stats!.shadowPasses;
-      element.removeAttribute('shadows');
-      element.setAttribute('time', '3');
-      element.drawFrames(1);
-      return { off, on: element.stats!.shadowPasses, details };
-    });
-    expect(result).toEqual({ off: 0, on: 1, details: ['shadows="off" is replaced by the boolean attribute disable-shadows (shadows are off meanwhile)'] });
-  });
-
   test('properties are typed and validated like attributes', async ({ page }) => {
     const result = await page.evaluate(() => {
       const element = document.querySelector('planar-mirror')!;
@@ -160,9 +145,9 @@ test.describe('attributes', () => {
       element.addEventListener('error', (event) => details.push((event as unknown as CustomEvent).detail.message));
       console.warn = () => {};
       element.setAttribute('recursion', '40');
-      return { recursion: element.recursion, max: (window as unknown as { planarMirror: { MAX_RECURSION: number } }).planarMirror.MAX_RECURSION, details };
+      return { recursion: element.recursion, details };
     });
-    expect(result.recursion).toBe(result.max);
+    expect(result.recursion).toBe(MAX_RECURSION);
     expect(result.details[0]).toContain('clamped');
   });
 

@@ -165,8 +165,7 @@ test.describe('clipping and recursion', () => {
     const scissored = await readPixels(page);
     const on = await frameStats(page);
     await page.evaluate(() => {
-      const element = document.querySelector('planar-mirror') as unknown as { renderer: { settings: { scissor: boolean } } };
-      element.renderer.settings.scissor = false;
+      window.planarMirrorRenderer(document.querySelector('planar-mirror')!)!.settings.scissor = false;
     });
     const unscissored = await readPixels(page);
     const off = await frameStats(page);

@@ -9,7 +9,7 @@ import { mountMany } from './helpers/many-elements';
 /** Where the page's shared WebGL canvas is: the index of the element whose shadow root holds it, or -1. */
 function presenterIndex(page: Page): Promise<number> {
   return page.evaluate(() => {
-    const canvas = window.planarMirror.PlanarMirrorElement.debug()!.gl.canvas as HTMLCanvasElement;
+    const canvas = window.planarMirrorDebug()!.gl.canvas as HTMLCanvasElement;
     const root = canvas.getRootNode();
     return [...document.querySelectorAll('planar-mirror')].findIndex((element) => element.shadowRoot === root);
   });
@@ -184,7 +184,7 @@ test.describe('copies', () => {
   test('the shared buffer fits the largest frame on screen: a large element gone, the small ones copy from a small buffer', async ({ page }) => {
     const problems = await openBlankPage(page);
     const size = () => page.evaluate(() => {
-      const canvas = window.planarMirror.PlanarMirrorElement.debug()!.gl.canvas;
+      const canvas = window.planarMirrorDebug()!.gl.canvas;
       return [canvas.width, canvas.height];
     });
     await page.evaluate(async () => {
@@ -295,7 +295,7 @@ test.describe('antialias', () => {
     await page.evaluate(() => document.querySelector('planar-mirror')!.setAttribute('antialias', '16'));
     const sixteen = await readPixels(page);
     const info = await page.evaluate(() => {
-      const gl = window.planarMirror.PlanarMirrorElement.debug()!.gl;
+      const gl = window.planarMirrorDebug()!.gl;
       const debug = gl.getExtension('WEBGL_debug_renderer_info');
       return { error: gl.getError(), renderer: String(debug ? gl.getParameter(debug.UNMASKED_RENDERER_WEBGL) : ''), max: gl.getParameter(gl.MAX_SAMPLES) as number, antialias: gl.getContextAttributes()!.antialias };
     });
@@ -339,7 +339,7 @@ test.describe('antialias', () => {
     const sharp = await readPixels(page);
     await page.evaluate(() => document.querySelector('planar-mirror')!.setAttribute('roughness', '0.6'));
     const glossy = await readPixels(page);
-    expect(await page.evaluate(() => window.planarMirror.PlanarMirrorElement.debug()!.gl.getError())).toBe(0);
+    expect(await page.evaluate(() => window.planarMirrorDebug()!.gl.getError())).toBe(0);
     expect(meanDifference(sharp, glossy)).toBeGreaterThan(0.3);
     expect(problems).toEqual([]);
   });

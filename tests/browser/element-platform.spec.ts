@@ -89,7 +89,7 @@ test('loading="lazy": no context and no model download until the element nears t
     document.body.innerHTML = '<div style="height: 2000px"></div><planar-mirror loading="lazy" src="/models/textured-box.glb" paused style="width: 160px; height: 120px"></planar-mirror>';
   });
   await page.waitForTimeout(1500);
-  const far = await page.evaluate(() => ({ elements: window.planarMirror.PlanarMirrorElement.debug()?.elements ?? 0, stats: document.querySelector('planar-mirror')!.stats }));
+  const far = await page.evaluate(() => ({ elements: window.planarMirrorDebug()?.elements ?? 0, stats: document.querySelector('planar-mirror')!.stats }));
   expect(far).toEqual({ elements: 0, stats: null });
   expect(requests.filter((path) => path.endsWith('.glb'))).toEqual([]);
   const loaded = page.evaluate(() => new Promise<boolean>((resolve) => document.querySelector('planar-mirror')!.addEventListener('load', () => resolve(true), { once: true })));
@@ -99,7 +99,7 @@ test('loading="lazy": no context and no model download until the element nears t
   expect(await loaded).toBe(true);
   await fetched;
   expect(requests.filter((path) => path.endsWith('.glb'))).toEqual(['/models/textured-box.glb']);
-  expect(await page.evaluate(() => window.planarMirror.PlanarMirrorElement.debug()!.elements)).toBe(1);
+  expect(await page.evaluate(() => window.planarMirrorDebug()!.elements)).toBe(1);
 });
 
 test('a poster is shown until the first frame, then replaced; reveal="manual" keeps it until dismissPoster()', async ({ page }) => {

@@ -38,8 +38,8 @@ function sphereMean(pixels: Pixels): [number, number, number] {
   return [sum[0] / count, sum[1] / count, sum[2] / count];
 }
 
-const glError = (page: Page) => page.evaluate(() => window.planarMirror.PlanarMirrorElement.debug()!.gl.getError());
-const liveObjects = (page: Page) => page.evaluate(() => window.planarMirror.PlanarMirrorElement.debug()!.live);
+const glError = (page: Page) => page.evaluate(() => window.planarMirrorDebug()!.gl.getError());
+const liveObjects = (page: Page) => page.evaluate(() => window.planarMirrorDebug()!.live);
 
 test('a metal sphere turns towards the sunset image; removing the attribute restores the studio', async ({ page }) => {
   await openBlankPage(page);

@@ -109,6 +109,6 @@ test('random attribute values on a live element and a <mirror-surface> child', a
   });
   const pixels = await readPixels(page);
   expect(countPixels(pixels, isWarm), "the teapot's gold").toBeGreaterThan(100);
-  expect(await page.evaluate(() => window.planarMirror.PlanarMirrorElement.debug()!.gl.getError())).toBe(0);
+  expect(await page.evaluate(() => window.planarMirrorDebug()!.gl.getError())).toBe(0);
   expect(pageProblems).toEqual([]);
 });

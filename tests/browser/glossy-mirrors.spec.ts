@@ -28,7 +28,7 @@ function gradientEnergy(pixels: Pixels, where: (x: number, y: number) => boolean
   return energy;
 }
 
-const liveObjects = (page: Page) => page.evaluate(() => window.planarMirror.PlanarMirrorElement.debug()!.live);
+const liveObjects = (page: Page) => page.evaluate(() => window.planarMirrorDebug()!.live);
 
 test.describe('glossy mirrors', () => {
   let problems: string[] = [];
@@ -130,14 +130,14 @@ test.describe('glossy mirrors', () => {
       } catch (error) {
         refused = String(error);
       }
-      const added = element.addMirror({ roughness: '0.25', plane: '1 0 0 4' } as never);
+      const added = element.addMirror({ roughness: 0.25, plane: [1, 0, 0, 4] });
       console.warn = warn;
       return { kept, errors, surfaceKept, refused, added: added.roughness };
     });
     expect(result.kept).toEqual([0.3, 0.3, 0.3, 0.3]);
     expect(result.errors).toEqual(['roughness', 'roughness', 'roughness', 'roughness', 'surface roughness']);
     expect(result.surfaceKept).toBe(0.7);
-    expect(result.refused).toMatch(/^PlanarMirrorError: .*addMirror: roughness "2" must be from 0 to 1/);
+    expect(result.refused).toMatch(/^PlanarMirrorError: .*addMirror: roughness 2 must be from 0 to 1/);
     expect(result.added).toBe(0.25);
   });
 });

@@ -25,9 +25,9 @@ test('an object two elements share keeps its mesh until both let it go; then it 
   const problems = await openBlankPage(page);
   await mountTwo(page);
   const counts = await page.evaluate(() => {
-    const { Box, PlanarMirrorElement } = window.planarMirror;
+    const { Box } = window.planarMirror;
     const [a, b] = [...document.querySelectorAll('planar-mirror')];
-    const debug = () => PlanarMirrorElement.debug()!;
+    const debug = () => window.planarMirrorDebug()!;
     const snapshot = () => ({ meshes: debug().meshes, live: debug().live, deleted: debug().deleted });
     a.toDataURL();
     b.toDataURL();
@@ -52,11 +52,10 @@ test('an object two elements share keeps its mesh until both let it go; then it 
   expect(redA, 'a no longer draws the box').toBe(0);
   expect(redB, 'b draws the box and its reflection').toBeGreaterThan(200);
   const last = await page.evaluate(() => {
-    const { PlanarMirrorElement } = window.planarMirror;
-    const b = document.querySelectorAll('planar-mirror')[1];
+        const b = document.querySelectorAll('planar-mirror')[1];
     b.scene.clear();
     b.toDataURL();
-    const debug = PlanarMirrorElement.debug()!;
+    const debug = window.planarMirrorDebug()!;
     return { meshes: debug.meshes, live: debug.live, error: debug.gl.getError() };
   });
   expect(last).toEqual({ meshes: counts.before.meshes, live: counts.before.live, error: 0 });
@@ -67,9 +66,9 @@ test('a removed object frees its meshes, the coarse one too; removing the elemen
   const problems = await openBlankPage(page);
   await mountTwo(page);
   const result = await page.evaluate(() => {
-    const { Teapot, Sphere, PlanarMirrorElement } = window.planarMirror;
+    const { Teapot, Sphere } = window.planarMirror;
     const [a, b] = [...document.querySelectorAll('planar-mirror')];
-    const debug = () => PlanarMirrorElement.debug()!;
+    const debug = () => window.planarMirrorDebug()!;
     const snapshot = () => ({ meshes: debug().meshes, live: debug().live });
     a.toDataURL();
     b.toDataURL();

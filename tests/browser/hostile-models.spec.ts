@@ -121,7 +121,7 @@ async function outcomeOf(start: string, arg: string): Promise<Outcome> {
   }, [start, arg] as const);
 }
 
-const dataBytes = () => page.evaluate(() => window.planarMirror.PlanarMirrorElement.debug()!.dataBytes);
+const dataBytes = () => page.evaluate(() => window.planarMirrorDebug()!.dataBytes);
 
 /**
  * The row's bar: `attribute` set to the file at `path` gets an `error` of `type` within 1 s

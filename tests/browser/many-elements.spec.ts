@@ -63,7 +63,7 @@ test.describe('many elements', () => {
         const start = performance.now();
         for (let f = 0; f < frames; f++) for (const element of elements) element.drawFrames(1);
         // Wait for the GPU: a read-back of one pixel through the last element.
-        window.planarMirror.PlanarMirrorElement.debug()!.gl.finish();
+        window.planarMirrorDebug()!.gl.finish();
         return (performance.now() - start) / frames;
       });
     await mountMany(page, 1, WIDTH, HEIGHT, attributes);

@@ -30,8 +30,7 @@ import {
 async function setRendererSetting(page: Page, name: string, value: unknown): Promise<void> {
   await page.evaluate(
     ([name, value]) => {
-      const element = document.querySelector('planar-mirror') as unknown as { renderer: { settings: Record<string, unknown> } };
-      element.renderer.settings[name] = value;
+      (window.planarMirrorRenderer(document.querySelector('planar-mirror')!)!.settings as unknown as Record<string, unknown>)[name] = value;
     },
     [name, value] as const,
   );

@@ -41,7 +41,7 @@ test.describe('context loss', () => {
       const seen: string[] = [];
       element.addEventListener('error', (event) => seen.push(`error:${(event as unknown as CustomEvent).detail.type}`));
       const restored = new Promise<void>((resolve) => element.addEventListener('context-restored', () => { seen.push('context-restored'); resolve(); }, { once: true }));
-      const gl = window.planarMirror.PlanarMirrorElement.debug()!.gl;
+      const gl = window.planarMirrorDebug()!.gl;
       const extension = gl.getExtension('WEBGL_lose_context')!;
       extension.loseContext();
       await new Promise((resolve) => setTimeout(resolve, 100));
@@ -61,7 +61,7 @@ test.describe('context loss', () => {
     expect(objects.deleted, 'deleted since the restore').toBe(4);
     expect(objects.created, 'created since the restore').toBe(objects.live + 4);
     expect(meanDifference(before, after), 'the image after the restore').toBeLessThan(1);
-    expect(await page.evaluate(() => window.planarMirror.PlanarMirrorElement.debug()!.gl.getError())).toBe(0);
+    expect(await page.evaluate(() => window.planarMirrorDebug()!.gl.getError())).toBe(0);
     expect(problems).toEqual([]);
   });
 });
@@ -80,7 +80,7 @@ test.describe('no WebGL2', () => {
         errors: (window as unknown as { errors: { type: string; message: string }[] }).errors,
         canvasShown: canvas.checkVisibility(),
         stats: element.stats,
-        debug: (customElements.get('planar-mirror') as typeof window.planarMirror.PlanarMirrorElement).debug(),
+        debug: window.planarMirrorDebug(),
       };
     });
     expect(result.errors).toHaveLength(1);
@@ -115,7 +115,7 @@ test.describe('lifecycle', () => {
         element.remove();
         if (i % 50 === 0) await new Promise((resolve) => requestAnimationFrame(resolve));
       }
-      return window.planarMirror.PlanarMirrorElement.debug()!;
+      return window.planarMirrorDebug()!;
     }, CYCLES);
     expect(result.live, 'GPU objects alive after the cycles').toBe(start.live);
     expect(result.created - start.created, 'each cycle made its objects again').toBeGreaterThanOrEqual(CYCLES * 4);
@@ -141,7 +141,7 @@ test.describe('lifecycle', () => {
       box.append(element);
       element.setAttribute('camera-orbit', '120 25 9');
       await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
-      return { parent: element.parentElement!.localName, elements: window.planarMirror.PlanarMirrorElement.debug()!.elements };
+      return { parent: element.parentElement!.localName, elements: window.planarMirrorDebug()!.elements };
     });
     expect(moved).toEqual({ parent: 'section', elements: 1 });
     const after = await readPixels(page);

@@ -77,7 +77,7 @@ test('random addMirror / set options and property values from script', async ({ 
         el.preset = null;
         el.recursion = null;
         const url = el.toDataURL();
-        const camera = (el as unknown as { renderer: { camera: { view: Float32Array; projection: Float32Array } } }).renderer.camera;
+        const camera = window.planarMirrorRenderer(el)!.camera;
         if (!finite(camera.view) || !finite(camera.projection)) nonFinite.push(`${step}: camera`);
         el.mirrors.forEach((m, i) => {
           if (!finite(m.reflection) || !finite(m.corners) || !finite(m.plane)) nonFinite.push(`${step}: mirror ${i}`);
@@ -120,7 +120,7 @@ test('random addMirror / set options and property values from script', async ({ 
       el.paused = true;
       el.time = 1;
       el.alpha = 1;
-      return { escaped, nonFinite, blank, refused, accepted, handles: handles.length, glError: window.planarMirror.PlanarMirrorElement.debug()!.gl.getError() };
+      return { escaped, nonFinite, blank, refused, accepted, handles: handles.length, glError: window.planarMirrorDebug()!.gl.getError() };
     },
     { operations, checkEvery: CHECK_EVERY },
   );

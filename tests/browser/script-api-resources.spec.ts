@@ -11,7 +11,7 @@ test.describe('resources', () => {
     await mountElement(page, 'paused time="1" shadow-map-size="128"');
     const result = await page.evaluate(async () => {
       const el = document.querySelector('planar-mirror')!;
-      const debug = () => window.planarMirror.PlanarMirrorElement.debug()!;
+      const debug = () => window.planarMirrorDebug()!;
       const canvas = () => `${debug().gl.canvas.width}x${debug().gl.canvas.height}`;
       el.style.width = '320px';
       el.style.height = '240px';
@@ -51,7 +51,7 @@ test.describe('resources', () => {
     expect(result.oneSize.shared, 'only the programs and the environment').toBe(5);
     expect(result.back).toEqual({ shared: 6, canvas: '320x240' });
     expect(countPixels(await readPixels(page), isWarm), "the teapot's gold").toBeGreaterThan(100);
-    expect(await page.evaluate(() => window.planarMirror.PlanarMirrorElement.debug()!.gl.getError())).toBe(0);
+    expect(await page.evaluate(() => window.planarMirrorDebug()!.gl.getError())).toBe(0);
     expect(problems).toEqual([]);
   });
 
@@ -59,7 +59,7 @@ test.describe('resources', () => {
     const problems = await openBlankPage(page);
     await mountElement(page, 'paused');
     const result = await page.evaluate(async () => {
-      const gl = window.planarMirror.PlanarMirrorElement.debug()!.gl;
+      const gl = window.planarMirrorDebug()!.gl;
       const extension = gl.getExtension('WEBGL_lose_context')!;
       extension.loseContext();
       await new Promise((resolve) => setTimeout(resolve, 100));

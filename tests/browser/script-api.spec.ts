@@ -110,12 +110,12 @@ test.describe('script API', () => {
     });
   });
 
-  test('2: addMirror and Mirror.set check every option with the attribute rules, strings included', async ({ page }) => {
+  test('2: addMirror and Mirror.set take typed values and check every option; attribute text is refused', async ({ page }) => {
     await mountElement(page, 'paused time="1"');
     const result = await page.evaluate(() => {
       const el = document.querySelector('planar-mirror')!;
       const { PlanarMirrorError } = window.planarMirror;
-      const wall = el.addMirror({ plane: '1 0 0 4', size: '8 4', center: '-4 2 0', up: '0 1 0', fresnel: 'off', alpha: '0.3', clipping: 'discard' });
+      const wall = el.addMirror({ plane: [1, 0, 0, 4], size: [8, 4], center: [-4, 2, 0], up: [0, 1, 0], fresnel: false, alpha: 0.3, clipping: 'discard' });
       const accepted = { plane: Array.from(wall.plane), size: Array.from(wall.size), fresnel: wall.material.fresnel, alpha: Math.round(wall.alpha * 100) / 100, clipping: wall.clipping, center: Array.from(wall.center), up: Array.from(wall.up) };
       const count = el.mirrors.length;
       const refusals: Record<string, string> = {};
@@ -123,10 +123,12 @@ test.describe('script API', () => {
         ['alpha 7', () => el.addMirror({ alpha: 7 })],
         ['alpha NaN', () => el.addMirror({ alpha: NaN })],
         ['alpha -5', () => el.addMirror({ alpha: -5 })],
-        ['clipping bogus', () => el.addMirror({ clipping: 'bogus' })],
+        ['clipping bogus', () => el.addMirror({ clipping: 'bogus' as never })],
+        ['plane text', () => el.addMirror({ plane: '1 0 0 4' as never })],
+        ['alpha text', () => el.addMirror({ alpha: '0.3' as never })],
         ['null', () => el.addMirror(null as never)],
         ['number', () => el.addMirror(5 as never)],
-        ['set fresnel maybe', () => wall.set({ fresnel: 'maybe' })],
+        ['set fresnel off', () => wall.set({ fresnel: 'off' as never })],
         ['set plane NaN', () => wall.set({ plane: [1, 0, 0, NaN] })],
       ];
       for (const [name, attempt] of tries) {
@@ -142,14 +144,16 @@ test.describe('script API', () => {
     expect(result.accepted).toEqual({ plane: [1, 0, 0, 4], size: [8, 4], fresnel: false, alpha: 0.3, clipping: 'discard', center: [-4, 2, 0], up: [0, 1, 0] });
     expect(result.after, 'no mirror added by a refused call').toBe(result.added);
     expect(result.wallAfter).toEqual([1, 0, 0, 4]);
-    expect(result.refusals['alpha 7']).toBe('PlanarMirrorError: planar-mirror: addMirror: alpha "7" must be from 0 to 1');
-    expect(result.refusals['alpha NaN']).toMatch(/^PlanarMirrorError: planar-mirror: addMirror: alpha "NaN"/);
-    expect(result.refusals['alpha -5']).toBe('PlanarMirrorError: planar-mirror: addMirror: alpha "-5" must be from 0 to 1');
+    expect(result.refusals['alpha 7']).toBe('PlanarMirrorError: planar-mirror: addMirror: alpha 7 must be from 0 to 1');
+    expect(result.refusals['alpha NaN']).toBe('PlanarMirrorError: planar-mirror: addMirror: alpha must be a finite number, got NaN');
+    expect(result.refusals['alpha -5']).toBe('PlanarMirrorError: planar-mirror: addMirror: alpha -5 must be from 0 to 1');
     expect(result.refusals['clipping bogus']).toMatch(/^PlanarMirrorError: .*addMirror: clipping "bogus" is not one of "oblique", "discard", "none"/);
+    expect(result.refusals['plane text']).toBe('PlanarMirrorError: planar-mirror: addMirror: plane must be 4 numbers, got "1 0 0 4"');
+    expect(result.refusals['alpha text']).toBe('PlanarMirrorError: planar-mirror: addMirror: alpha must be a finite number, got "0.3"');
     expect(result.refusals.null).toMatch(/^PlanarMirrorError: .*addMirror: mirror options must be an object.*got null/);
     expect(result.refusals.number).toMatch(/^PlanarMirrorError: .*got 5/);
-    expect(result.refusals['set fresnel maybe']).toMatch(/^PlanarMirrorError: .*Mirror.set: fresnel "maybe"/);
-    expect(result.refusals['set plane NaN']).toMatch(/^PlanarMirrorError: .*Mirror.set: plane "1 0 0 NaN"/);
+    expect(result.refusals['set fresnel off']).toBe('PlanarMirrorError: planar-mirror: Mirror.set: fresnel must be true or false, got "off"');
+    expect(result.refusals['set plane NaN']).toBe('PlanarMirrorError: planar-mirror: Mirror.set: plane[3] is NaN, not a finite number');
   });
 
   test('3: a set that throws changes nothing: the quad and the reflection stay together', async ({ page }) => {
@@ -173,7 +177,7 @@ test.describe('script API', () => {
       const width = Math.hypot(corners[3] - corners[0], corners[4] - corners[1], corners[5] - corners[2]);
       return { message, unchanged, onPlane, width, reflectionZ: handle.reflection[14], size: Array.from(handle.size) };
     });
-    expect(result.message).toMatch(/Mirror.set: size "-1 1"/);
+    expect(result.message).toMatch(/Mirror.set: size \[-1, 1\]: width -1 must be a positive number/);
     expect(result.unchanged).toBe(true);
     expect(result.size).toEqual([4, 4]);
     expect(result.onPlane).toBe(true);
@@ -293,7 +297,7 @@ test.describe('script API', () => {
     await mountElement(page, 'paused time="1" shadow-map-size="256"', '<mirror-surface plane="0 0 1 4" size="8 4" center="0 2 -4" up="0 1 0"></mirror-surface>');
     const result = await page.evaluate(() => {
       const el = document.querySelector('planar-mirror')!;
-      const debug = () => window.planarMirror.PlanarMirrorElement.debug()!;
+      const debug = () => window.planarMirrorDebug()!;
       el.remove();
       const baseline = debug().live;
       const out: Record<string, number> = { baseline };
@@ -392,7 +396,7 @@ test.describe('script API', () => {
       el.drawFrames(5);
       box.position[1] = 0.5;
       el.drawFrames(1);
-      return { events, glError: window.planarMirror.PlanarMirrorElement.debug()!.gl.getError() };
+      return { events, glError: window.planarMirrorDebug()!.gl.getError() };
     });
     expect(result.events).toEqual(['render: a scene object\'s position (2, NaN, 0), rotation (0, 0, 0) or scale (1, 1, 1) is not finite']);
     expect(result.glError).toBe(0);

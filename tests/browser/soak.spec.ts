@@ -33,7 +33,7 @@ test('soak: 5,000 animated frames with no GL error and a flat heap', async ({ pa
     const chunkErrors = await page.evaluate(
       ([chunk, every]) => {
         const element = document.querySelector('planar-mirror')!;
-        const gl = window.planarMirror.PlanarMirrorElement.debug()!.gl;
+        const gl = window.planarMirrorDebug()!.gl;
         const found: number[] = [];
         for (let i = 0; i < chunk; i += every) {
           element.drawFrames(every, 1 / 60);

@@ -53,7 +53,7 @@ test('mirror surfaces: the surface program draws what the lit program draws', as
   expect(over, 'pixels off by more than 1').toBeLessThanOrEqual(surface.width * surface.height * 0.001);
   // Not a flat frame compared with itself: the teapot, its images and the shaded walls.
   expect(distinctColors(surface), 'distinct colours in the frame').toBeGreaterThan(300);
-  expect(await page.evaluate(() => window.planarMirror.PlanarMirrorElement.debug()!.gl.getError())).toBe(0);
+  expect(await page.evaluate(() => window.planarMirrorDebug()!.gl.getError())).toBe(0);
   expect(problems).toEqual([]);
 });
 

@@ -61,9 +61,9 @@ test("an object's texture is freed with it; loadTexture and map refuse bad input
   // The dev server answers unknown paths with its index page: a real 404 for this one.
   await page.route('**/textures/missing.png', (route) => route.fulfill({ status: 404, body: 'not found' }));
   const result = await page.evaluate(async () => {
-    const { Box, Texture, loadTexture, PlanarMirrorElement } = window.planarMirror;
+    const { Box, Texture, loadTexture } = window.planarMirror;
     const element = document.querySelector('planar-mirror')!;
-    const live = () => PlanarMirrorElement.debug()!.live;
+    const live = () => window.planarMirrorDebug()!.live;
     element.toDataURL();
     const baseline = live();
     const canvas = document.createElement('canvas');
@@ -95,7 +95,7 @@ test("an object's texture is freed with it; loadTexture and map refuse bad input
       badWrap: await failure(() => new Texture(canvas, { wrap: 'tile' as 'repeat' })),
       empty: await failure(() => new Texture(new OffscreenCanvas(0, 0))),
       badMap: await failure(() => new Box({ map: 'wood.png' as unknown as InstanceType<typeof Texture> })),
-      glError: PlanarMirrorElement.debug()!.gl.getError(),
+      glError: window.planarMirrorDebug()!.gl.getError(),
     };
   });
   expect(result.size).toEqual([8, 4]);

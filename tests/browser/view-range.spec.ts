@@ -21,8 +21,8 @@ const FLOOR = [[-4, 0, 4], [4, 0, 4], [4, 0, -4], [-4, 0, -4]] as const;
 
 async function depthRange(page: Page): Promise<[number, number]> {
   return page.evaluate(() => {
-    const element = document.querySelector('planar-mirror')! as unknown as { renderer: { camera: { near: number; far: number } } };
-    return [element.renderer.camera.near, element.renderer.camera.far];
+    const camera = window.planarMirrorRenderer(document.querySelector('planar-mirror')!)!.camera;
+    return [camera.near, camera.far];
   });
 }
 

@@ -1,10 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { AUTO_SAMPLES, parseAntialias, samplesFor } from '../../src/element/antialias';
+import { antialiasType, AUTO_SAMPLES, samplesFor } from '../../src/element/antialias';
 import { isSoftwareRenderer } from '../../src/gl/software-rasterizer';
 
-describe('parseAntialias', () => {
-  it('reads auto (also the absent attribute), off and sample counts', () => {
-    expect(parseAntialias(null)).toBe('auto');
+const parseAntialias = (text: string) => antialiasType.parse(text, 'antialias');
+
+describe('antialias', () => {
+  it('reads auto, off and sample counts', () => {
     expect(parseAntialias('auto')).toBe('auto');
     expect(parseAntialias(' AUTO ')).toBe('auto');
     expect(parseAntialias('off')).toBe(0);
@@ -18,6 +19,14 @@ describe('parseAntialias', () => {
       expect(() => parseAntialias(bad), bad).toThrow(/antialias/);
     }
     expect(() => parseAntialias('fast')).toThrow(/"fast"/);
+  });
+
+  it('takes a number of samples from script, and reads back auto, off or the count', () => {
+    expect(antialiasType.accept(4, 'antialias')).toBe(4);
+    expect(antialiasType.accept('off', 'antialias')).toBe(0);
+    expect(() => antialiasType.accept(2.5, 'antialias')).toThrow(/antialias 2.5 must be a whole number/);
+    expect(() => antialiasType.accept(true, 'antialias')).toThrow(/antialias must be a finite number, got true/);
+    expect([antialiasType.format('auto'), antialiasType.format(0), antialiasType.format(8)]).toEqual(['auto', 'off', '8']);
   });
 });
 

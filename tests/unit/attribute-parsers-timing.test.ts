@@ -1,35 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
-import {
-  parseCameraOrbit,
-  parseChoice,
-  parseDirection,
-  parseInteger,
-  parseNumberInRange,
-  parseShadowMapSize,
-  parseSwitch,
-  parseVector3,
-} from '../../src/text/attribute-parsers';
-import { parsePlane } from '../../src/text/plane-text';
-import { parseSize } from '../../src/text/size-text';
+import { PLANAR_MIRROR_ATTRIBUTE_SPECS } from '../../src/element/attribute-table';
 import { medianMs } from './helpers/timing';
 
-// Timing tests of the attribute parsers (a *-timing file: Stryker leaves these out, see
+// Timing tests of the attribute value types (a *-timing file: Stryker leaves these out, see
 // vitest.stryker.config.ts, as its instrumented code is many times slower than the real one).
 
-/** Every parser, called bare. */
-const RAW_PARSERS: [string, (value: string) => unknown][] = [
-  ['alpha', (v) => parseNumberInRange(v, 'alpha', 0, 1)],
-  ['clipping', (v) => parseChoice(v, 'clipping', ['oblique', 'discard', 'none'])],
-  ['paused', (v) => parseSwitch(v, 'paused')],
-  ['recursion', (v) => parseInteger(v, 'recursion', 1, Number.MAX_SAFE_INTEGER)],
-  ['shadow-map-size', (v) => parseShadowMapSize(v, 'shadow-map-size')],
-  ['camera-target', (v) => parseVector3(v, 'camera-target')],
-  ['up', (v) => parseDirection(v, 'up')],
-  ['camera-orbit', (v) => parseCameraOrbit(v, 'camera-orbit')],
-  ['plane', (v) => parsePlane(v)],
-  ['size', (v) => parseSize(v)],
-];
+/** Every row's parser, called bare, but for free text (alt, URLs and colours are read whole, never as numbers). */
+const RAW_PARSERS: [string, (value: string) => unknown][] = PLANAR_MIRROR_ATTRIBUTE_SPECS
+  .filter((spec) => spec.type.kind !== 'text' && spec.type.kind !== 'boolean')
+  .map((spec) => [spec.name, (value: string) => spec.type.parse(value, spec.name)]);
 
 describe('attribute parsers: huge values', () => {
   // A long bad number took the old number pattern 2.3 s per value of 40,000 characters, and the

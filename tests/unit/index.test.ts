@@ -4,10 +4,6 @@ import { farCornerDot, obliqueChoice, obliqueProjectionNO } from '../../src/math
 import { mirrorBasis, mirrorQuadCorners } from '../../src/math/mirror-quad';
 import * as plane from '../../src/math/plane';
 import { reflectionMatrix } from '../../src/math/reflection';
-import * as text from '../../src/text';
-import { parseNumberList } from '../../src/text/number-list';
-import { parsePlane } from '../../src/text/plane-text';
-import { parseSize } from '../../src/text/size-text';
 
 describe('src/math/index', () => {
   it('re-exports every module', () => {
@@ -25,11 +21,5 @@ describe('src/math/index', () => {
 
   it('keeps numbers only: no text parser', () => {
     expect(Object.keys(math).filter((name) => name.startsWith('parse'))).toEqual([]);
-  });
-});
-
-describe('src/text/index', () => {
-  it('re-exports the parse functions core exported from math before', () => {
-    expect({ ...text }).toEqual({ parseNumberList, parsePlane, parseSize });
   });
 });

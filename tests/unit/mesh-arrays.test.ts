@@ -53,8 +53,6 @@ describe('object options and transforms', () => {
       [{ scale: [1, 1] }, /scale must be three numbers/],
       [{ opacity: 5 }, /opacity must be a number from 0 to 1, got 5/],
       [{ opacity: Number.NaN }, /opacity must be a number from 0 to 1, got NaN/],
-      [{ shininess: 60 }, /shininess is not an option any more: .*use roughness/],
-      [{ specular: '#444444' }, /specular is not an option any more: .*use metalness/],
       [{ metalness: 1.5 }, /metalness must be a number from 0 to 1, got 1.5/],
       [{ roughness: -0.1 }, /roughness must be a number from 0 to 1, got -0.1/],
       [{ roughness: Number.NaN }, /roughness must be a number from 0 to 1, got NaN/],

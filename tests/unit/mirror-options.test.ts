@@ -1,12 +1,13 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
-import { parseColor } from '../../src/scene/color';
+import { parseColor } from '../../src/text/css-color';
 import { Mirror } from '../../src/render/mirror';
-import { MIRROR_OPTION_NAMES, resolveMirrorOptions } from '../../src/render/mirror-options';
+import { MIRROR_DEFAULTS, MIRROR_OPTION_NAMES, resolveMirrorOptions } from '../../src/render/mirror-options';
 
-// addMirror / Mirror.set options: each checked by its attribute's parser (strings too), the
-// whole object before anything is applied, errors naming the option and the value.
+// addMirror / Mirror.set options: typed values (numbers, vectors, words, booleans; a colour any
+// CSS colour), each checked as a value, the whole object before anything is applied, errors
+// naming the option and the value. Attribute text is the element's to read (attribute-types.ts).
 
 /** What a mirror looks like from outside: enough to see that nothing changed. */
 function snapshot(m: Mirror): string {
@@ -24,61 +25,60 @@ function snapshot(m: Mirror): string {
   });
 }
 
-describe('resolveMirrorOptions: strings are read as the attributes read them', () => {
-  it("plane: '1 0 0 4' is the plane x = -4, as the attribute", () => {
-    expect(Array.from(resolveMirrorOptions({ plane: '1 0 0 4' }).plane!)).toEqual([1, 0, 0, 4]);
-    expect(Array.from(resolveMirrorOptions({ plane: '0, 2, 0, 0' }).plane!)).toEqual([0, 1, 0, 0]);
-    expect(Array.from(resolveMirrorOptions({ plane: [0, 0, 3, 6] }).plane!)).toEqual([0, 0, 1, 2]);
-  });
-  it("fresnel: 'off' / 'false' is off, '' / 'on' / true on", () => {
-    expect(resolveMirrorOptions({ fresnel: 'off' }).fresnel).toBe(false);
-    expect(resolveMirrorOptions({ fresnel: 'false' }).fresnel).toBe(false);
-    expect(resolveMirrorOptions({ fresnel: '' }).fresnel).toBe(true);
-    expect(resolveMirrorOptions({ fresnel: 'on' }).fresnel).toBe(true);
-    expect(resolveMirrorOptions({ fresnel: true }).fresnel).toBe(true);
-  });
-  it('alpha, size, up, center, clipping, color from text and from values', () => {
-    expect(resolveMirrorOptions({ alpha: '0.25', size: '6 3', up: '0 0 1', center: '-4 2 0', clipping: 'DISCARD' })).toEqual({
+describe('resolveMirrorOptions: typed values', () => {
+  it('plane is normalised; sizes, vectors, words and booleans are taken as they are', () => {
+    expect(Array.from(resolveMirrorOptions({ plane: [1, 0, 0, 4] }).plane!)).toEqual([1, 0, 0, 4]);
+    expect(Array.from(resolveMirrorOptions({ plane: [0, 2, 0, 0] }).plane!)).toEqual([0, 1, 0, 0]);
+    expect(Array.from(resolveMirrorOptions({ plane: new Float32Array([0, 0, 3, 6]) }).plane!)).toEqual([0, 0, 1, 2]);
+    expect(resolveMirrorOptions({ alpha: 0.25, size: [6, 3], up: [0, 0, 1], center: [-4, 2, 0], clipping: 'discard', fresnel: true })).toEqual({
       alpha: 0.25,
       size: [6, 3],
-      up: [0, 0, 1],
-      center: [-4, 2, 0],
+      up: new Float32Array([0, 0, 1]),
+      center: new Float32Array([-4, 2, 0]),
       clipping: 'discard',
+      fresnel: true,
     });
-    expect(resolveMirrorOptions({ alpha: 0, size: [1, 2], up: new Float32Array([0, 1, 0]) })).toEqual({ alpha: 0, size: [1, 2], up: [0, 1, 0] });
     expect(Array.from(resolveMirrorOptions({ color: '#ff0000' }).color!)).toEqual(Array.from(parseColor('#ff0000')));
+    expect(Array.from(resolveMirrorOptions({ color: [1, 0, 0] }).color!)).toEqual(Array.from(parseColor('#ff0000')));
   });
   it('null restores the default; undefined leaves the option out', () => {
     const r = resolveMirrorOptions({ plane: null, size: null, alpha: null, clipping: null, up: null, center: null, fresnel: null, color: null });
-    expect(Array.from(r.plane!)).toEqual([0, 1, 0, 0]);
-    expect(r).toMatchObject({ size: [8, 8], alpha: 0.4, clipping: 'oblique', up: null, center: null, fresnel: false });
+    expect(Array.from(r.plane!)).toEqual([...MIRROR_DEFAULTS.plane]);
+    expect(r).toMatchObject({ size: [...MIRROR_DEFAULTS.size], alpha: MIRROR_DEFAULTS.alpha, clipping: MIRROR_DEFAULTS.clipping, up: null, center: null, fresnel: false });
     expect(resolveMirrorOptions({ plane: undefined })).toEqual({});
   });
 });
 
 describe('resolveMirrorOptions: bad values are refused, naming the option and the value', () => {
   const BAD: [string, unknown, RegExp][] = [
-    ['alpha', 7, /alpha "7" must be from 0 to 1/],
-    ['alpha', -5, /alpha "-5" must be from 0 to 1/],
-    ['alpha', Number.NaN, /alpha "NaN".*not a finite number/],
-    ['alpha', true, /alpha must be a number.*got true/],
+    ['alpha', 7, /alpha 7 must be from 0 to 1/],
+    ['alpha', -5, /alpha -5 must be from 0 to 1/],
+    ['alpha', Number.NaN, /alpha must be a finite number, got NaN/],
+    ['alpha', '0.3', /alpha must be a finite number, got "0.3"/],
+    ['alpha', true, /alpha must be a finite number, got true/],
     ['clipping', 'bogus', /clipping "bogus" is not one of "oblique", "discard", "none"/],
-    ['clipping', 3, /clipping must be a string, got 3/],
-    ['fresnel', 'maybe', /fresnel "maybe" must be on\/off/],
-    ['fresnel', 1, /fresnel must be true, false or on\/off, got 1/],
-    ['plane', [0, 0, 0, 1], /plane "0 0 0 1": the normal/],
-    ['plane', [1, 0, 0, Number.NaN], /plane "1 0 0 NaN".*"NaN" is not a finite number/],
+    ['clipping', 'DISCARD', /clipping "DISCARD" is not one of/],
+    ['clipping', 3, /clipping 3 is not one of/],
+    ['fresnel', 'off', /fresnel must be true or false, got "off"/],
+    ['fresnel', 1, /fresnel must be true or false, got 1/],
+    ['plane', [0, 0, 0, 1], /plane \[0, 0, 0, 1\]: the normal \(0, 0, 0\) has length 0/],
+    ['plane', [1, 0, 0, Number.NaN], /plane\[3\] is NaN, not a finite number/],
     ['plane', [1, 0, 0], /plane \[1, 0, 0\] must have 4 numbers, got 3/],
-    ['plane', [0, 1, 0, 3e38], /plane "0 1 0 3e\+38": its distance from the origin .* overflows the reflection matrix/],
+    ['plane', [0, 1, 0, 3e38], /plane \[0, 1, 0, 3e\+38\]: its distance from the origin .* overflows the reflection matrix/],
     ['plane', { length: 2 ** 32 }, /plane an array-like of length 4294967296 must have 4 numbers/],
-    ['plane', ['1', 0, 0, 4], /plane\[0\] is "1", not a number/],
+    ['plane', ['1', 0, 0, 4], /plane\[0\] is "1", not a finite number/],
+    ['plane', '1 0 0 4', /plane must be 4 numbers, got "1 0 0 4"/],
     ['plane', 5, /plane must be 4 numbers, got 5/],
-    ['size', [-1, 1], /size "-1 1": width -1 must be a positive number/],
-    ['size', '0 3', /size "0 3": width 0 must be a positive number/],
-    ['up', [0, 0, 0], /up "0 0 0" must not be the zero vector/],
-    ['center', [1, Number.POSITIVE_INFINITY, 0], /center "1 Infinity 0".*not a finite number/],
-    ['color', 'red', /colour "red" must be #rgb or #rrggbb/],
-    ['color', { length: 3 }, /color must be '#rrggbb' or \[r, g, b\], got \[undefined, undefined, undefined\]/],
+    ['size', [-1, 1], /size \[-1, 1\]: width -1 must be a positive number/],
+    ['size', [1e5, 1], /size \[100000, 1\]: width 100000 is larger than 10000/],
+    ['up', [0, 0, 0], /up \[0, 0, 0\] must not be the zero vector/],
+    ['center', [1, Number.POSITIVE_INFINITY, 0], /center\[1\] is Infinity, not a finite number/],
+    ['center', [1, 1e39, 0], /center \[1, 1e\+39, 0\]: each number must be within/],
+    ['color', 'not a colour', /color "not a colour" is not a CSS colour/],
+    ['color', { length: 3 }, /color must be a CSS colour .* or \[r, g, b\] from 0 to 1, got/],
+    ['points', [[0, 0], [1, 0]], /points \[an object, an object\] has 2 points: from 3 to 1024 are allowed/],
+    ['points', [0, 0, 1, 0, 0, 1e5], /points: point 3 \(0 100000\) is more than 5000 from the centre/],
+    ['shape', 'circle', /shape "circle" is not one of "rectangle", "ellipse", "polygon"/],
   ];
   for (const [name, value, message] of BAD) {
     it(`${name}: ${String(value)}`, () => {
@@ -99,8 +99,8 @@ describe('Mirror.set is atomic', () => {
   it('one bad option changes nothing, even the good ones before it', () => {
     const mirror = new Mirror({ plane: [0, 1, 0, 0], size: [4, 4] });
     const before = snapshot(mirror);
-    expect(() => mirror.set({ plane: [1, 0, 0, 3], size: [-1, 1] })).toThrow(/Mirror.set: size "-1 1"/);
-    expect(() => mirror.set({ alpha: 0.1, clipping: 'bogus' })).toThrow(/clipping/);
+    expect(() => mirror.set({ plane: [1, 0, 0, 3], size: [-1, 1] })).toThrow(/Mirror.set: size \[-1, 1\]/);
+    expect(() => mirror.set({ alpha: 0.1, clipping: 'bogus' as 'none' })).toThrow(/clipping/);
     expect(snapshot(mirror)).toBe(before);
     // A later plane change moves the quad together with the reflection (the size is still 4 x 4).
     mirror.set({ plane: [1, 0, 0, 3] });

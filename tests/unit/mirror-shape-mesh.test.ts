@@ -74,13 +74,13 @@ describe('Mirror with a mesh', () => {
     expect(m.reflection[14]).toBeCloseTo(-6, 6);
   });
   it('plane or shape beside a mesh, or while it is one, are refused; mesh: null returns to the shape on its plane', () => {
-    expect(() => resolveMirrorOptions({ mesh: hexagon(), plane: '0 1 0 0' }, 'addMirror')).toThrow(/addMirror: mesh and plane were both given/);
+    expect(() => resolveMirrorOptions({ mesh: hexagon(), plane: [0, 1, 0, 0] }, 'addMirror')).toThrow(/addMirror: mesh and plane were both given/);
     expect(() => resolveMirrorOptions({ mesh: hexagon(), shape: 'ellipse' }, 'addMirror')).toThrow(/mesh and shape were both given/);
     expect(() => resolveMirrorOptions({ mesh: 'hexagon' }, 'addMirror')).toThrow(/addMirror: mesh must be \{ positions, indices \}/);
     const m = new Mirror({ mesh: hexagon(), shape: undefined });
-    expect(() => m.set({ plane: '0 1 0 0' })).toThrow(/Mirror.set: plane: this mirror is a mesh/);
+    expect(() => m.set({ plane: [0, 1, 0, 0] })).toThrow(/Mirror.set: plane: this mirror is a mesh/);
     expect(() => m.set({ shape: 'ellipse' })).toThrow(/Mirror.set: shape: this mirror is a mesh/);
-    m.set({ mesh: null, shape: 'ellipse', size: '2 2' });
+    m.set({ mesh: null, shape: 'ellipse', size: [2, 2] });
     expect(m.shape).toBe('ellipse');
     expect(Array.from(m.plane)).toEqual([0, 0, 1, 3]);
   });

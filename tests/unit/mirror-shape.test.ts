@@ -11,7 +11,7 @@ import {
 } from '../../src/geometry/mirror-shape';
 import { checkPolygon, signedArea2 } from '../../src/geometry/polygon-outline';
 import { Mirror } from '../../src/render/mirror';
-import { parsePoints, pointsValueText } from '../../src/text/points-text';
+import { parsePointsText } from '../../src/text/points-text';
 import { RUNS } from './helpers/arbitraries';
 
 // Mirror outlines: the ellipse's segment count, polygon checks, ear clipping, the `points`
@@ -154,27 +154,27 @@ describe('triangulatePolygon (ear clipping)', () => {
   });
 });
 
-describe('points: "x y, x y, …"', () => {
-  it('parses points separated by commas, two numbers each; a trailing comma is allowed', () => {
-    expect(Array.from(parsePoints('0 0, 1 0, 1 1,'))).toEqual([0, 0, 1, 0, 1, 1]);
-    expect(Array.from(parsePoints(' -1.5 2e-1 ,3 4,5 6'))).toEqual([-1.5, 0.2, 3, 4, 5, 6]);
+describe('points: "x y, x y, …" (the text), and points as values (the mirror)', () => {
+  it('reads points separated by commas, two numbers each; a trailing comma is allowed', () => {
+    expect(Array.from(parsePointsText('0 0, 1 0, 1 1,'))).toEqual([0, 0, 1, 0, 1, 1]);
+    expect(Array.from(parsePointsText(' -1.5 2e-1 ,3 4,5 6'))).toEqual([-1.5, 0.2, 3, 4, 5, 6]);
   });
-  it('refuses fewer than 3 points, a point of one or three numbers, and points past the largest mirror', () => {
-    expect(() => parsePoints('0 0, 1 1')).toThrow(/points "0 0, 1 1" has 2 points: from 3 to 1024/);
-    expect(() => parsePoints('0 0, 1, 1 1')).toThrow(/points "0 0, 1, 1 1": point 2 "1" must have 2 numbers, got 1/);
-    expect(() => parsePoints('0 0, 1 1 1, 1 0')).toThrow(/point 2 .* must have 2 numbers, got 3/);
-    expect(() => parsePoints('0 0, 1 NaN, 1 0')).toThrow(/"NaN" is not a finite number/);
-    expect(() => parsePoints('0 0, 6000 0, 0 1')).toThrow(/point 2 \(6000 0\) is more than 5000 from the centre/);
+  it('refuses a point of one or three numbers, or not a number, naming it', () => {
+    expect(() => parsePointsText('0 0, 1, 1 1')).toThrow(/points: point 2 "1" must have 2 numbers, got 1/);
+    expect(() => parsePointsText('0 0, 1 1 1, 1 0')).toThrow(/point 2 .* must have 2 numbers, got 3/);
+    expect(() => parsePointsText('0 0, 1 NaN, 1 0')).toThrow(/"NaN" is not a finite number/);
+    expect(() => parsePointsText(`${'0 0,'.repeat(1030)}`)).toThrow(/has 1030 points: at most 1024 are allowed/);
   });
-  it('script values: pairs, a flat list or the text; others refused by type or length', () => {
-    expect(pointsValueText([[0, 0], [1, 0], [1, 1]], 'points')).toBe('0 0, 1 0, 1 1');
-    expect(pointsValueText([0, 0, 1, 0, 1, 1], 'points')).toBe('0 0, 1 0, 1 1');
-    expect(pointsValueText(new Float32Array([0, 0, 1, 0, 1, 1]), 'points')).toBe('0 0, 1 0, 1 1');
-    expect(pointsValueText(null, 'points')).toBe(null);
-    expect(() => pointsValueText(5, 'points')).toThrow(/points must be "x y, x y, …"/);
-    expect(() => pointsValueText({ length: 2 ** 32 }, 'points')).toThrow(/4294967296 numbers; from 3 to 1024 points/);
-    expect(() => pointsValueText([[0, 0, 0]], 'points')).toThrow(/points\[0\] is \[0, 0, 0\], not a pair/);
-    expect(() => pointsValueText([0, 0, 1], 'points')).toThrow(/3 numbers/);
+  it('the mirror takes pairs or a flat list; fewer than 3, past the largest mirror, or the wrong shape are refused', () => {
+    expect(new Mirror({ points: [[0, 0], [1, 0], [1, 1]] }).points).toEqual([[0, 0], [1, 0], [1, 1]]);
+    expect(new Mirror({ points: [0, 0, 1, 0, 1, 1] }).points).toEqual([[0, 0], [1, 0], [1, 1]]);
+    expect(new Mirror({ points: new Float32Array([0, 0, 1, 0, 1, 1]) as unknown as number[] }).points).toEqual([[0, 0], [1, 0], [1, 1]]);
+    expect(() => new Mirror({ points: [0, 0, 1, 1] })).toThrow(/points \[0, 0, 1, 1\] has 2 points: from 3 to 1024/);
+    expect(() => new Mirror({ points: [0, 0, 6000, 0, 0, 1] })).toThrow(/point 2 \(6000 0\) is more than 5000 from the centre/);
+    expect(() => new Mirror({ points: 5 as never })).toThrow(/points must be \[\[x, y\], …\] or \[x0, y0, x1, y1, …\]/);
+    expect(() => new Mirror({ points: { length: 2 ** 32 } as never })).toThrow(/4294967296 numbers; at most 1024 points/);
+    expect(() => new Mirror({ points: [[0, 0, 0]] as never })).toThrow(/points\[0\] \[0, 0, 0\] must have 2 numbers, got 3/);
+    expect(() => new Mirror({ points: [0, 0, 1] })).toThrow(/3 numbers/);
   });
 });
 
@@ -195,8 +195,8 @@ describe('Mirror shapes: the surface the passes draw and the corners culling use
   const sum = (values: number[]) => values.reduce((a, b) => a + b, 0);
 
   it('an ellipse on a wall: its area, every triangle facing the reflecting side, the rectangle as corners', () => {
-    const wall = new Mirror({ plane: '1 0 0 4', size: '2 1', center: '-4 1 0', shape: 'ellipse' });
-    const rectangle = new Mirror({ plane: '1 0 0 4', size: '2 1', center: '-4 1 0' });
+    const wall = new Mirror({ plane: [1, 0, 0, 4], size: [2, 1], center: [-4, 1, 0], shape: 'ellipse' });
+    const rectangle = new Mirror({ plane: [1, 0, 0, 4], size: [2, 1], center: [-4, 1, 0] });
     expect(Array.from(wall.corners)).toEqual(Array.from(rectangle.corners));
     const areas = facingAreas2(wall);
     for (const area of areas) expect(area).toBeGreaterThan(0);
@@ -204,7 +204,7 @@ describe('Mirror shapes: the surface the passes draw and the corners culling use
     for (let i = 0; i < wall.surfaceData.normals.length; i += 3) expect(Array.from(wall.surfaceData.normals.slice(i, i + 3))).toEqual([1, 0, 0]);
   });
   it('the segment count follows the camera: near a big ellipse, many; far from it, few; a new surface each time', () => {
-    const m = new Mirror({ shape: 'ellipse', size: '8 8' });
+    const m = new Mirror({ shape: 'ellipse', size: [8, 8] });
     // 0.01 above its centre, 600 px per unit at distance 1: 4096 segments (the most).
     m.updateDetail([0, 0.01, 0], 600);
     const near = m.surfaceData;
@@ -214,12 +214,12 @@ describe('Mirror shapes: the surface the passes draw and the corners culling use
     expect(far.indices.length / 3 + 2).toBe(16);
     m.updateDetail([0, 0.01, 0], 600);
     expect(m.surfaceData).toBe(near); // kept while the shape is unchanged
-    m.set({ size: '4 4' });
+    m.set({ size: [4, 4] });
     expect(m.surfaceData).not.toBe(near);
   });
   it('a polygon (an arch) in the mirror frame: corners bound its points, triangles face the reflecting side', () => {
     const points = Array.from(arch(16));
-    const m = new Mirror({ plane: '0 0 1 2', center: '0 1.5 -2', shape: 'polygon', points });
+    const m = new Mirror({ plane: [0, 0, 1, 2], center: [0, 1.5, -2], shape: 'polygon', points });
     // The wall z = -2 faces +z: right = +x, up = +y; the arch spans x -1..1, y -1.5..1 about (0, 1.5).
     expect(Array.from(m.corners)).toEqual([-1, 0, -2, 1, 0, -2, 1, 2.5, -2, -1, 2.5, -2]);
     const areas = facingAreas2(m);
@@ -227,19 +227,19 @@ describe('Mirror shapes: the surface the passes draw and the corners culling use
     expect(sum(areas) / 2).toBeCloseTo(signedArea2(arch(16)) / 2, 5);
   });
   it('a polygon without points is the size rectangle; a bad polygon changes nothing', () => {
-    const m = new Mirror({ shape: 'polygon', size: '2 2' });
+    const m = new Mirror({ shape: 'polygon', size: [2, 2] });
     expect(m.surfaceData.indices.length).toBe(6);
     const before = m.surfaceData;
-    expect(() => m.set({ points: '0 0, 1 1, 1 0, 0 1' })).toThrow(/Mirror.set: points "0 0, 1 1, 1 0, 0 1": the polygon's edges 1-2 and 3-4 cross/);
+    expect(() => m.set({ points: [0, 0, 1, 1, 1, 0, 0, 1] })).toThrow(/Mirror.set: points \[0, 0, 1, 1, 1, 0, 0, 1\]: the polygon's edges 1-2 and 3-4 cross/);
     expect(m.surfaceData).toBe(before);
     expect(m.points).toBe(null);
     m.set({ points: [[0, 0], [1, 0], [0, 1]] });
     expect(m.points).toEqual([[0, 0], [1, 0], [0, 1]]);
     expect(m.surfaceData.indices.length).toBe(3);
   });
-  it('shape is checked like clipping', () => {
-    expect(() => new Mirror({ shape: 'circle' })).toThrow(/shape "circle" is not one of "rectangle", "ellipse", "polygon"/);
-    expect(new Mirror({ shape: 'ELLIPSE' }).shape).toBe('ellipse');
+  it('shape is checked like clipping: one of its words, exactly', () => {
+    expect(() => new Mirror({ shape: 'circle' as 'ellipse' })).toThrow(/shape "circle" is not one of "rectangle", "ellipse", "polygon"/);
+    expect(() => new Mirror({ shape: 'ELLIPSE' as 'ellipse' })).toThrow(/shape "ELLIPSE" is not one of/);
     const m = new Mirror({ shape: 'ellipse' });
     m.set({ shape: null });
     expect(m.shape).toBe('rectangle');

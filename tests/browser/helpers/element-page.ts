@@ -135,6 +135,10 @@ type PlanarMirrorModule = typeof import('../../../src/index');
 declare global {
   interface Window {
     planarMirror: PlanarMirrorModule;
+    /** The shared context's diagnostics (src/element/debug-info.ts), which the blank page exposes. */
+    planarMirrorDebug: typeof import('../../../src/element/debug-info').debugInfo;
+    /** An element's renderer (src/element/debug-info.ts), for tests that switch its settings or read its camera. */
+    planarMirrorRenderer: typeof import('../../../src/element/debug-info').rendererOf;
   }
 }
 

@@ -73,7 +73,7 @@ export function cellDifference(a: FrameSummary, b: FrameSummary): number {
 /** The shared context's GPU object counts, via the element's debug surface. */
 export async function gpuObjects(page: Page): Promise<{ created: number; deleted: number; live: number; meshes: number; elements: number } | null> {
   return page.evaluate(() => {
-    const info = window.planarMirror.PlanarMirrorElement.debug();
+    const info = window.planarMirrorDebug();
     return info && { created: info.created, deleted: info.deleted, live: info.live, meshes: info.meshes, elements: info.elements };
   });
 }

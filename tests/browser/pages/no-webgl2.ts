@@ -12,6 +12,7 @@ for (const element of document.querySelectorAll('planar-mirror')) {
   element.addEventListener('error', (event) => state.errors.push((event as unknown as CustomEvent).detail));
 }
 await import('../../../src/index.js');
+(window as unknown as { planarMirrorDebug: unknown }).planarMirrorDebug = (await import('../../../src/element/debug-info.js')).debugInfo;
 state.planarMirrorReady = true;
 
 export {};

@@ -2,11 +2,20 @@ import fc from 'fast-check';
 import { vec4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
-import { parsePlane } from '../../src/text/plane-text';
+import { PLANE_TYPE } from '../../src/element/mirror-attribute-table';
+import { resolveMirrorOptions } from '../../src/render/mirror-options';
+
+// The plane's way from attribute text to a mirror: four numbers (the row's type), then the
+// mirror's check, which normalises it (render/mirror-options.ts).
+
+/** `plane="text"` as the element reads it, written into `out`. */
+function parsePlane(text: string, out = vec4.create()): vec4 {
+  return vec4.copy(out, resolveMirrorOptions({ plane: PLANE_TYPE.parse(text, 'plane') }).plane!);
+}
 import { RUNS } from './helpers/arbitraries';
 import { expectNear } from './helpers/near';
 
-describe('parsePlane', () => {
+describe('plane: text to a normalised plane', () => {
   it.each([
     ['0 1 0 0', [0, 1, 0, 0]],
     ['0,1,0,0', [0, 1, 0, 0]],
@@ -42,7 +51,7 @@ describe('parsePlane', () => {
   ])('rejects %j', (text, message) => {
     const call = () => parsePlane(text);
     expect(call).toThrow(PlanarMirrorError);
-    expect(call).toThrow(`plane ${JSON.stringify(text)}`);
+    expect(call).toThrow(/^planar-mirror: plane/);
     expect(call).toThrow(message);
   });
 
@@ -69,7 +78,7 @@ describe('parsePlane', () => {
       expect(Number.isFinite(p[3])).toBe(true);
     } catch (error) {
       expect(error).toBeInstanceOf(PlanarMirrorError);
-      expect((error as Error).message).toContain(JSON.stringify(text));
+      expect((error as Error).message).toMatch(/^planar-mirror: plane/);
     }
   };
 
@@ -92,9 +101,9 @@ describe('parsePlane', () => {
 });
 
 // Cases that mutation testing (npm run mutate) showed missing: each fails with one mutant.
-describe('parsePlane: messages and the MIN_NORMAL_LENGTH boundary', () => {
+describe('plane: messages and the MIN_NORMAL_LENGTH boundary', () => {
   it('says what is allowed', () => {
-    expect(() => parsePlane('0 0 0 1')).toThrow('it must be at least 1e-8 (e.g. "0 1 0 0" is the floor y = 0)');
+    expect(() => parsePlane('0 0 0 1')).toThrow('it must be at least 1e-8 (e.g. [0, 1, 0, 0] is the floor y = 0)');
   });
 
   it('accepts a normal whose length, not each component, reaches MIN_NORMAL_LENGTH', () => {

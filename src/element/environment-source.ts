@@ -1,3 +1,4 @@
+import type { ReactiveController, ReactiveControllerHost } from 'lit';
 import type { GLDevice } from '../gl/gl-device.js';
 import type { EnvironmentImage } from '../loaders/load-environment.js';
 import { EnvironmentMaps } from '../programs/environment-maps.js';
@@ -13,7 +14,7 @@ import { reportError } from './report-error.js';
  * The maps are shared by every element on the page's context: the last element to set an
  * image (or to remove its own) wins.
  */
-export class EnvironmentAttribute {
+export class EnvironmentSource implements ReactiveController {
   /** The URL of the image in use (null: the studio); a load in progress or failed leaves it. */
   url: string | null = null;
   private image: EnvironmentImage | null = null;
@@ -29,10 +30,15 @@ export class EnvironmentAttribute {
    * `mayLoad` is false while a `loading="lazy"` element is far from the viewport.
    */
   constructor(
-    private readonly host: HTMLElement,
-    private readonly changed: () => void,
+    private readonly host: ReactiveControllerHost & HTMLElement & { requestRender(): void },
     private readonly mayLoad: () => boolean = () => true,
-  ) {}
+  ) {
+    host.addController(this);
+  }
+
+  hostConnected(): void {
+    this.connected();
+  }
 
   /** A lazy element neared the viewport: the image it waited with loads now. */
   connected(): void {
@@ -41,11 +47,10 @@ export class EnvironmentAttribute {
     if (url !== null && this.mayLoad()) this.set(url);
   }
 
-  /** Starts using `text`: a URL to load, or null / blank for the studio. */
-  set(text: string | null): void {
+  /** Starts using `url`: a URL to load, or null for the studio. */
+  set(url: string | null): void {
     this.loading?.abort();
     this.loading = null;
-    const url = text?.trim() || null;
     this.waiting = null;
     if (url !== null && !this.mayLoad()) {
       this.waiting = url;
@@ -103,6 +108,6 @@ export class EnvironmentAttribute {
     this.url = url;
     this.image = image;
     this.stale = true;
-    this.changed();
+    this.host.requestRender();
   }
 }

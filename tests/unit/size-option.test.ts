@@ -1,9 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
 import { MAX_CAMERA_DISTANCE, MAX_MIRROR_SIZE } from '../../src/limits';
-import { parseSize } from '../../src/text/size-text';
+import { listType } from '../../src/element/attribute-types';
+import { resolveMirrorOptions } from '../../src/render/mirror-options';
 
-describe('parseSize', () => {
+// A mirror's size from attribute text: two numbers (the row's type), then the mirror's check.
+const parseSize = (text: string) => resolveMirrorOptions({ size: listType(2).parse(text, 'size') }).size;
+
+describe('size: text to a checked size', () => {
   it.each([
     ['8 8', [8, 8]],
     ['2,3.5', [2, 3.5]],
@@ -31,7 +35,7 @@ describe('parseSize', () => {
   ])('rejects %j', (text, message) => {
     const call = () => parseSize(text);
     expect(call).toThrow(PlanarMirrorError);
-    expect(call).toThrow(`size ${JSON.stringify(text)}`);
+    expect(call).toThrow(/^planar-mirror: size/);
     expect(call).toThrow(message);
   });
 });

@@ -1,0 +1,140 @@
+import type { ReactiveControllerHost } from 'lit';
+import type { Scene } from '../scene/scene.js';
+import { ElementAttributes } from './attribute-element.js';
+import { PLANAR_MIRROR_ATTRIBUTE_SPECS } from './attribute-table.js';
+import { CameraControlsController } from './camera-controls-controller.js';
+import { CameraRig } from './camera-rig.js';
+import { ElementDescription } from './element-description.js';
+import type { ElementParts } from './element-parts.js';
+import { ElementView, type ElementViewEvents } from './element-view.js';
+import { EnvironmentSource } from './environment-source.js';
+import { FrameGuard } from './frame-guard.js';
+import { FrameLoop, type FrameLoopClient } from './frame-loop.js';
+import { LoadingGate } from './loading-gate.js';
+import { MirrorList } from './mirror-list.js';
+import { RenderOptions } from './render-options.js';
+import { SceneLook } from './scene-look.js';
+import { SceneStage } from './scene-stage.js';
+import { Viewport } from './viewport.js';
+
+/** The element as its parts see it: a lit host with a scene, that draws on request. */
+export interface CoreHost extends ReactiveControllerHost, HTMLElement {
+  readonly scene: Scene;
+  requestRender(): void;
+}
+
+/**
+ * `<planar-mirror>`'s parts, composed: the controllers (each registered with the element, so
+ * lit tells it when the element connects and disconnects: nothing is forwarded by hand), the
+ * plain data the attribute table writes, and the frame that brings them together. The element
+ * class holds one of these and keeps only its public API.
+ */
+export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEvents {
+  readonly mirrors: MirrorList;
+  readonly options: RenderOptions;
+  readonly look = new SceneLook();
+  readonly rig = new CameraRig();
+  readonly viewport: Viewport;
+  readonly gate: LoadingGate;
+  readonly stage: SceneStage;
+  readonly environment: EnvironmentSource;
+  readonly view: ElementView;
+  readonly loop: FrameLoop;
+  readonly controls: CameraControlsController;
+  readonly description: ElementDescription;
+  readonly attributes: ElementAttributes<ElementParts>;
+  private readonly guard: FrameGuard;
+  /** The first frame (of the model, with `src`) was drawn and announced. */
+  private loaded = false;
+
+  constructor(readonly host: CoreHost) {
+    this.mirrors = new MirrorList(host, () => this.stage.apply());
+    this.options = new RenderOptions(host);
+    this.viewport = new Viewport(host);
+    this.gate = new LoadingGate(host, () => this.start());
+    const mayLoad = () => this.gate.mayStart;
+    this.stage = new SceneStage(host, this.mirrors, this.rig, () => this.viewport.aspect(2), mayLoad, () => (this.loaded = false));
+    this.environment = new EnvironmentSource(host, mayLoad);
+    this.loop = new FrameLoop(host, this);
+    this.view = new ElementView(host, host.scene, this);
+    this.controls = new CameraControlsController(host, this.rig);
+    this.description = new ElementDescription(host);
+    this.guard = new FrameGuard(host);
+    this.attributes = new ElementAttributes<ElementParts>(host, PLANAR_MIRROR_ATTRIBUTE_SPECS, this, () => host.requestRender());
+    this.attributes.applyDefaults();
+  }
+
+  /** Joins the page's WebGL context (once the element has its canvas and may start: a lazy one once near the viewport). */
+  start(): void {
+    if (!this.host.isConnected || !this.view.startable || !this.gate.mayStart) return;
+    this.stage.source.connected();
+    this.environment.connected();
+    if (!this.view.start()) return;
+    this.host.requestRender();
+  }
+
+  // ---- FrameLoopClient ----
+
+  canDraw(): boolean {
+    return this.host.isConnected && this.view.renderer !== null;
+  }
+
+  visibilityChanged(onScreen: boolean): void {
+    this.view.setOnScreen(onScreen);
+  }
+
+  /** Off screen, only the first frame (of a model too), which `load` announces. */
+  owesFrameOffScreen(): boolean {
+    return !this.loaded;
+  }
+
+  /** Brings the renderer up to date and draws one frame, `seconds` after the last; true while the camera still eases. */
+  drawFrame(seconds: number): boolean {
+    const shared = this.view.context;
+    if (!shared) return false;
+    const moving = this.rig.step(seconds, this.loop.reducedMotion);
+    // Nothing to show in a zero-size (or display: none) box; the ResizeObserver wakes us.
+    if (!this.viewport.measure()) return false;
+    this.view.resize(this.viewport.width, this.viewport.height);
+    const renderer = this.view.renderer!;
+    this.options.applyTo(renderer.settings, shared.device);
+    this.look.copyTo(renderer);
+    this.environment.apply(shared.device);
+    this.rig.applyTo(renderer.camera);
+    renderer.mirrors = this.mirrors.list;
+    if (!this.view.render(this.guard, this.loop.time)) return moving && this.view.renderer !== null;
+    // A model on its way is what the page waits for: its first frame is the one announced.
+    if (!this.loaded && !this.stage.source.pending) {
+      this.loaded = true;
+      this.gate.frameDrawn();
+      this.host.dispatchEvent(new Event('load'));
+    }
+    return moving;
+  }
+
+  // ---- ElementViewEvents ----
+
+  renewed(): void {
+    this.environment.renew();
+  }
+
+  restored(): void {
+    this.host.requestRender();
+  }
+
+  failed(): void {
+    this.host.requestUpdate();
+  }
+
+  lost(): void {
+    this.loop.cancel();
+  }
+
+  redraw(): void {
+    this.host.requestRender();
+  }
+
+  overwritten(): void {
+    this.drawFrame(0);
+  }
+}

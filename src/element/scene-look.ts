@@ -1,0 +1,48 @@
+import { srgbToLinear } from '../math/brdf.js';
+import type { Renderer } from '../render/renderer.js';
+import { defaultLighting, type LightingSettings } from '../scene/lighting.js';
+import type { GivenColor } from './attribute-types.js';
+import type { Background } from './attribute-value-types.js';
+
+/**
+ * What the page chose for the scene's look (background, exposure, the environment's intensity,
+ * the sun): the attribute table's rows set it (its defaults are theirs, and the lighting's
+ * defaults core's), {@link copyTo} gives it to the renderer each frame.
+ */
+export class SceneLook {
+  background!: Background;
+  readonly lighting: LightingSettings = defaultLighting();
+  /** The sun's colour as given (lighting.sunColor is its linear RGB). */
+  sunColor!: GivenColor;
+  /** Unit vector towards the sun. */
+  readonly sunDirection: [number, number, number] = [0, 0, 0];
+
+  /** A light has no alpha: a translucent colour's alpha is ignored. */
+  setSunColor(color: GivenColor): void {
+    const [r, g, b] = color.rgba;
+    this.sunColor = color;
+    this.lighting.sunColor.splice(0, 3, srgbToLinear(r), srgbToLinear(g), srgbToLinear(b));
+  }
+
+  setSunDirection(v: readonly number[]): void {
+    const length = Math.hypot(v[0], v[1], v[2]);
+    this.sunDirection[0] = v[0] / length;
+    this.sunDirection[1] = v[1] / length;
+    this.sunDirection[2] = v[2] / length;
+  }
+
+  /** The background and light into the renderer (no allocation: frame loop). */
+  copyTo(renderer: Renderer): void {
+    const settings = renderer.settings;
+    const from = this.lighting;
+    const to = settings.lighting;
+    for (let i = 0; i < 4; i++) settings.clearColor[i] = this.background.clearColor[i];
+    settings.sky = this.background.sky;
+    for (let i = 0; i < 3; i++) to.sunColor[i] = from.sunColor[i];
+    to.sunIntensity = from.sunIntensity;
+    to.shadowIntensity = from.shadowIntensity;
+    to.environmentIntensity = from.environmentIntensity;
+    to.exposure = from.exposure;
+    renderer.light.setDirection(this.sunDirection);
+  }
+}
