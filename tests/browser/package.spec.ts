@@ -233,8 +233,9 @@ test.describe('the no-build bundle in a plain HTML page', () => {
     const bundle = createRequire(join(consumer, 'package.json')).resolve('planar-mirror/bundle');
     copyFileSync(bundle, join(site, 'planar-mirror.bundle.js'));
     // The chunks the bundle loads on demand (the OBJ parser, the glTF parser and its decoders,
-    // the environment image loader) lie beside it, named with their content hashes.
-    for (const chunk of readdirSync(dirname(bundle)).filter((name) => /^[\w.-]+-[\w-]{8}\.js$/.test(name))) {
+    // the environment image loader) lie beside it, named with their content hashes, and the
+    // Draco decoder's wasm under its own name.
+    for (const chunk of readdirSync(dirname(bundle)).filter((name) => /^[\w.-]+-[\w-]{8}\.js$|^[\w.-]+\.wasm$/.test(name))) {
       copyFileSync(join(dirname(bundle), chunk), join(site, chunk));
     }
     writeFileSync(join(site, 'triangle.obj'), 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n');

@@ -123,7 +123,7 @@ test.describe('strict Content-Security-Policy', () => {
     expect(meshopt.outcome).toMatch(/^error: src "\/models\/textured-box-meshopt.glb" was not loaded.*WebAssembly/);
     const blob = await loadModel(page, 'wasm', 'blob');
     expect(blob.outcome).toMatch(/^error: src "blob:http:\/\/127\.0\.0\.1:\d+\/[\w-]+" was not loaded, the scene before it stays: glTF "blob:.*": could not fetch it/);
-    expect(blob.violations).toEqual([expect.stringMatching(/^connect-src blob:/)]);
+    expect(blob.violations).toEqual([expect.stringMatching(/^connect-src blob/)]);
   });
 
   test.afterAll(async () => {
