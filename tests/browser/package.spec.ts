@@ -20,9 +20,9 @@ const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const tsc = join(root, 'node_modules/.bin/tsc');
 const vite = join(root, 'node_modules/.bin/vite');
 
-// The element's attribute table is the list; `shadows` is the old switch, still observed (deprecated).
+// The element's attribute table is the list.
 const MIRROR_ATTRIBUTES = MIRROR_ATTRIBUTE_SPECS.map((spec) => spec.name);
-const ELEMENT_ATTRIBUTES = [...PLANAR_MIRROR_ATTRIBUTE_SPECS.map((spec) => spec.name), 'shadows'];
+const ELEMENT_ATTRIBUTES = PLANAR_MIRROR_ATTRIBUTE_SPECS.map((spec) => spec.name);
 
 let work = '';
 let consumer = '';

@@ -120,7 +120,7 @@ test.describe('view depth range', () => {
     expect(result.limit).toEqual([1e4, 1e4]);
     expect(result.kept).toEqual([1e4, 1e4]);
     expect(result.messages).toHaveLength(2);
-    for (const message of result.messages) expect(message).toMatch(/size "1e[69] 1e[69]": width 1000+ is larger than 10000/);
+    for (const message of result.messages) expect(message).toMatch(/size \[10+, 10+\]: width 10+ is larger than 10000/);
     expect(result.warnings).toBe(2);
     expect(result.thrown).toMatch(/larger than 10000/);
     // The 10,000-unit floor (kept) draws the teapot and its reflection as the 8 × 8 one does;
