@@ -94,7 +94,7 @@ export default defineConfig({
       output: { minify: true, comments: { legal: true, annotation: false, jsdoc: false } },
     },
     lib: {
-      entry: fileURLToPath(new URL('src/index.ts', import.meta.url)),
+      entry: fileURLToPath(new URL('src/bundle.ts', import.meta.url)),
       formats: ['es'],
       fileName: () => 'planar-mirror.bundle.js',
     },

@@ -2,7 +2,7 @@
 // variant without any mirror (an opaque floor quad) is possible.
 import { vec3 } from 'gl-matrix';
 import { createWebGL2Context } from '../src/gl/context.js';
-import { loadGLTF, type GLTFModel } from '../src/gltf/load-gltf.js';
+import { loadGLTF, type GLTFModel } from '../src/loaders/gltf/load-gltf.js';
 import { Mirror } from '../src/render/mirror.js';
 import { Renderer } from '../src/render/renderer.js';
 import { Scene } from '../src/scene/scene.js';

@@ -1,4 +1,5 @@
-import { Box, loadOBJ, Sphere, type PlanarMirrorElement, type SceneObject } from '../src/index';
+import { Box, loadOBJ, Sphere, type SceneObject } from '../src/core';
+import type { PlanarMirrorElement } from '../src/index';
 import { archPoints } from '../site/examples/arch-points';
 import type { StatusLine } from './status-line';
 

@@ -1,4 +1,5 @@
-import type { MeshObject, PlanarMirrorElement } from '../src/index';
+import type { MeshObject } from '../src/core';
+import type { PlanarMirrorElement } from '../src/index';
 
 // The material of the scene's first built-in object (the teapot in the default scene): base
 // colour, metalness and roughness, edited live. Materials are object options, not attributes,

@@ -1,5 +1,6 @@
 import '../src/index';
-import { loadOBJ, type PlanarMirrorElement } from '../src/index';
+import { loadOBJ } from '../src/core';
+import type { PlanarMirrorElement } from '../src/index';
 import { byId, reportStatus, showCode } from './docs-page';
 import { archPoints } from './examples/arch-points';
 import { OrbitingGem } from './examples/orbiting-gem';
@@ -56,7 +57,7 @@ const OBJ = `<planar-mirror id="obj-view" camera-controls camera-orbit="20 20 10
     ${SIZE}></planar-mirror>
 
 <script type="module">
-  import { loadOBJ } from 'planar-mirror';
+  import { loadOBJ } from 'planar-mirror/core';
   const view = document.getElementById('obj-view');
   const pyramid = await loadOBJ('models/pyramid.obj', {
     position: [2.3, 0, -0.6], rotation: [0, 0.6, 0], color: '#c05a50',

@@ -11,10 +11,10 @@ const EMBED = `<script type="module" src="${BUNDLE_URL}"></script>
 
 const NPM = `npm install planar-mirror
 
-// in your module: defines <planar-mirror> and <mirror-surface>
-import 'planar-mirror';
-// the classes, scene objects and types are exported too
-import { PlanarMirrorElement, Box, loadOBJ, type SceneObject } from 'planar-mirror';`;
+// in your module: defines <planar-mirror> and <mirror-surface> (and exports their types)
+import { type PlanarMirrorElement } from 'planar-mirror';
+// the scene objects, the loaders, the renderer and the math
+import { Box, loadOBJ, type SceneObject } from 'planar-mirror/core';`;
 
 const FIRST = `<planar-mirror camera-controls alpha="0.35" style="width: 320px; height: 200px">
   <mirror-surface plane="1 0 0 4" size="8 4" center="-4 2 0" up="0 1 0" alpha="0.3"></mirror-surface>

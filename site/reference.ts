@@ -152,7 +152,7 @@ function render(): void {
     const list = element('p');
     index.exports.forEach((entry, i) => {
       if (i > 0) list.append(document.createTextNode(', '));
-      // `export * from './math/index.js'`: name the module re-exported.
+      // `export * from './x.js'`: name the module re-exported.
       list.append(code(entry.name === '*' ? `* from ${entry.declaration.module ?? '?'}` : entry.name));
     });
     const intro = element('p');

@@ -1,5 +1,6 @@
 import '../src/index';
-import { Box, type PlanarMirrorElement } from '../src/index';
+import { Box } from '../src/core';
+import type { PlanarMirrorElement } from '../src/index';
 import { byId, reportStatus } from './docs-page';
 import { FACING_WALLS, MANAGED, TOUR_STAGES, type Attributes, type TourStage } from './tour-stages';
 

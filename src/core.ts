@@ -2,8 +2,8 @@
 // their own: the Renderer, mirrors and scenes, the pure math (planes, reflections, oblique
 // projections, mirror quads) and the geometry builders. Importing it defines no element and
 // touches no DOM.
-export { Renderer, MAX_RECURSION, MASKING_MODES, type MaskingMode, type RendererSettings } from './render/renderer.js';
-export { Mirror, CLIPPING_MODES, MIRROR_SHAPES, type ClippingMode, type MirrorOptions, type MirrorMaterial, type MirrorShape, type MirrorSurfaceKind } from './render/mirror.js';
+export { Renderer, MAX_RECURSION, type MaskingMode, type RendererSettings } from './render/renderer.js';
+export { Mirror, type ClippingMode, type MirrorOptions, type MirrorMaterial, type MirrorShape, type MirrorSurfaceKind } from './render/mirror.js';
 export { MESH_PLANARITY_TOLERANCE } from './geometry/planar-mesh.js';
 export { OrbitCamera } from './render/orbit-camera.js';
 export { DirectionalLight } from './render/directional-light.js';
@@ -13,13 +13,28 @@ export type { SceneObject } from './scene/scene-object.js';
 export type { DrawContext, PassKind } from './scene/draw-context.js';
 export { MeshObject, type MeshObjectOptions } from './scene/mesh-object.js';
 export { Teapot, Box, Sphere, Quad, Mesh, type MeshArrays } from './scene/shapes.js';
-export { loadOBJ, type LoadOBJOptions } from './scene/load-obj.js';
-export { loadGLTF, type LoadGLTFOptions, type GLTFModel, type GLTFSource, type ModelPart, type ImageDecoder } from './gltf/load-gltf.js';
-export { frameBounds, type Framing } from './gltf/model-bounds.js';
+export { loadOBJ, type LoadOBJOptions } from './loaders/obj/load-obj.js';
+export { loadGLTF, type LoadGLTFOptions, type GLTFModel, type GLTFSource, type ModelPart, type ImageDecoder } from './loaders/gltf/load-gltf.js';
+export { frameBounds, type Framing } from './loaders/gltf/model-bounds.js';
 export type { MeshMaterial, AlphaMode } from './scene/material.js';
-export { loadTexture, Texture, MAX_TEXTURE_SIZE, type TextureOptions, type LoadTextureOptions, type TextureWrap, type TextureColorSpace, type TextureImage } from './scene/texture.js';
+export { Texture, MAX_TEXTURE_SIZE, type TextureOptions, type TextureWrap, type TextureColorSpace, type TextureImage } from './scene/texture.js';
+export { loadTexture, type LoadTextureOptions } from './loaders/load-texture.js';
 export type { FrameStats } from './gl/gl-device.js';
 export { PlanarMirrorError } from './errors.js';
 export { WebGLUnavailableError } from './gl/webgl-unavailable-error.js';
-export * from './math/index.js';
-export * from './geometry/index.js';
+export type { ColorValue } from './text/css-color.js';
+export type { PointList } from './text/typed-checks.js';
+// The pure math (out-parameter functions in gl-matrix's style) and the geometry builders.
+export { normalizePlane, planeDistance, planePoint, transformPlane } from './math/plane.js';
+export { reflectionMatrix } from './math/reflection.js';
+export { obliqueProjectionNO } from './math/oblique.js';
+export { mirrorBasis, mirrorQuadCorners } from './math/mirror-quad.js';
+export type { Bounds, MeshData } from './geometry/mesh-data.js';
+export { computeBounds, computeSmoothNormals } from './geometry/mesh-data.js';
+export { computeTangents } from './geometry/tangents.js';
+export { weldVertices, type WeldOptions } from './geometry/weld-vertices.js';
+export { createBoxGeometry } from './geometry/box.js';
+export { createQuadGeometry } from './geometry/quad.js';
+export { createSphereGeometry } from './geometry/sphere.js';
+export { createTeapotGeometry } from './geometry/teapot.js';
+export { parseOBJ, type ParseOBJOptions } from './loaders/obj/obj.js';

@@ -1,5 +1,5 @@
 import type { vec4 } from 'gl-matrix';
-import { Mesh, type DrawContext, type SceneObject } from '../../src/index';
+import { Mesh, type DrawContext, type SceneObject } from '../../src/core';
 
 // A custom scene object: a faceted gem that circles the teapot. The renderer calls draw() for
 // the shadow pass, the main view and every reflected view, with that pass's matrices, so the gem

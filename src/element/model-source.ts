@@ -1,6 +1,6 @@
 import type { ReactiveController, ReactiveControllerHost } from 'lit';
-import type { GLTFModel } from '../gltf/gltf-model.js';
-import { loadGLTF } from '../gltf/load-gltf.js';
+import type { GLTFModel } from '../loaders/gltf/gltf-model.js';
+import { loadGLTF } from '../loaders/gltf/load-gltf.js';
 import { messageOf } from '../errors.js';
 import { quoteURL } from '../text/url-text.js';
 import { reportError } from './report-error.js';

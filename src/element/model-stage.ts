@@ -1,6 +1,6 @@
 import { PlanarMirrorError } from '../errors.js';
 import type { Bounds } from '../geometry/mesh-data.js';
-import { frameBounds } from '../gltf/model-bounds.js';
+import { frameBounds } from '../loaders/gltf/model-bounds.js';
 import { MAX_CAMERA_DISTANCE } from '../limits.js';
 
 /** Where the element puts a `src` model, and how it frames it. */

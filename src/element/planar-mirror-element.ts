@@ -1,6 +1,6 @@
 import { LitElement, html, nothing, type PropertyDeclarations, type PropertyValues } from 'lit';
 import type { FrameStats } from '../gl/gl-device.js';
-import type { GLTFModel } from '../gltf/gltf-model.js';
+import type { GLTFModel } from '../loaders/gltf/gltf-model.js';
 import type { Mirror, MirrorOptions } from '../render/mirror.js';
 import { Scene } from '../scene/scene.js';
 import { attributeProperties, defineAttributeAccessors } from './attribute-element.js';

@@ -1,5 +1,5 @@
 import { vec3 } from 'gl-matrix';
-import type { GLTFModel } from '../gltf/gltf-model.js';
+import type { GLTFModel } from '../loaders/gltf/gltf-model.js';
 import { applyMirrorOptions } from '../render/mirror.js';
 import { MIRROR_DEFAULTS, resolveMirrorOptions } from '../render/mirror-options.js';
 import { DEFAULT_FOV_DEGREES } from '../render/orbit-camera.js';

@@ -1,9 +1,5 @@
-import { messageOf, PlanarMirrorError } from '../errors.js';
-import { fetchResponse } from '../loaders/fetch-response.js';
-import { checkImageHeader } from '../loaders/image-limits.js';
-import { readAllWithLimit } from '../loaders/read-with-limit.js';
+import { PlanarMirrorError } from '../errors.js';
 import { quoteText } from '../text/quote-text.js';
-import { quoteURL } from '../text/url-text.js';
 
 /** How texture coordinates outside 0..1 read the image. */
 export type TextureWrap = 'repeat' | 'clamp' | 'mirror';
@@ -31,16 +27,9 @@ export interface TextureOptions {
   repeat?: readonly [number, number];
 }
 
-export interface LoadTextureOptions extends TextureOptions {
-  /** Cancels the download and the decoding: the promise rejects with `signal.reason`. */
-  signal?: AbortSignal;
-  /** Most bytes downloaded (default 32 MiB), counted as they arrive. */
-  maxBytes?: number;
-}
 
 /** The largest width or height accepted (every WebGL2 device samples 4096²). */
 export const MAX_TEXTURE_SIZE = 4096;
-const DEFAULT_MAX_BYTES = 32 * 1024 * 1024;
 const WRAPS: readonly TextureWrap[] = ['repeat', 'clamp', 'mirror'];
 const COLOR_SPACES: readonly TextureColorSpace[] = ['srgb', 'linear'];
 
@@ -125,53 +114,6 @@ function finitePair(name: string, value: unknown): [number, number] {
     throw new PlanarMirrorError(`texture ${name} must be two finite numbers [u, v], got ${quoteText(JSON.stringify(value) ?? String(value))}`);
   }
   return [pair[0] as number, pair[1] as number];
-}
-
-/**
- * A texture from a URL (PNG, JPEG, WebP, AVIF: whatever the browser decodes) or from an image
- * the page already has.
- *
- * @throws (rejects with) PlanarMirrorError naming the URL: an HTTP error, more than `maxBytes`,
- *   an image the browser cannot decode, or one too large (see {@link Texture})
- */
-export async function loadTexture(source: string | URL | TextureImage, options: LoadTextureOptions = {}): Promise<Texture> {
-  if (!(typeof source === 'string' || source instanceof URL)) {
-    if (typeof HTMLImageElement !== 'undefined' && source instanceof HTMLImageElement && !source.complete) await source.decode();
-    return new Texture(source, options);
-  }
-  const url = String(source);
-  const { signal } = options;
-  const maxBytes = options.maxBytes ?? DEFAULT_MAX_BYTES;
-  let response: Response;
-  try {
-    response = await fetchResponse(url, { signal, maxBytes, kind: 'an image' });
-  } catch (error) {
-    signal?.throwIfAborted();
-    throw new PlanarMirrorError(`loadTexture: ${quoteURL(url)}: ${messageOf(error)}`);
-  }
-  let bytes: Uint8Array<ArrayBuffer>;
-  try {
-    bytes = await readAllWithLimit(response.body, { maxBytes, signal });
-  } catch (error) {
-    if (signal?.aborted) throw signal.reason;
-    throw new PlanarMirrorError(`loadTexture: ${quoteURL(url)}: ${messageOf(error)}`);
-  }
-  // Refused from its header: a 1 MB file that claims 16384 x 16384 is never decoded.
-  checkImageHeader(bytes, `loadTexture: ${quoteURL(url)}`, MAX_TEXTURE_SIZE, MAX_TEXTURE_SIZE);
-  let image: ImageBitmap;
-  try {
-    image = await createImageBitmap(new Blob([bytes]), { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
-  } catch {
-    signal?.throwIfAborted();
-    throw new PlanarMirrorError(`loadTexture: ${quoteURL(url)} is not an image this browser can decode`);
-  }
-  signal?.throwIfAborted();
-  try {
-    return new Texture(image, options);
-  } catch (error) {
-    image.close();
-    throw new PlanarMirrorError(`loadTexture: ${quoteURL(url)}: ${messageOf(error)}`);
-  }
 }
 
 function imageSize(image: TextureImage): { width: number; height: number } {

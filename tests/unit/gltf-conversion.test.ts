@@ -1,14 +1,14 @@
 import { mat4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
-import { toFloat32, toLinearRGBA } from '../../src/gltf/accessor-arrays';
-import { unweldFlat } from '../../src/gltf/flat-normals';
-import { readGLB } from '../../src/gltf/glb-container';
-import { boundsOfParts, frameBounds, MIN_FRAMED_RADIUS } from '../../src/gltf/model-bounds';
-import type { ModelPart } from '../../src/gltf/model-part';
+import { toFloat32, toLinearRGBA } from '../../src/loaders/gltf/accessor-arrays';
+import { unweldFlat } from '../../src/loaders/gltf/flat-normals';
+import { readGLB } from '../../src/loaders/gltf/glb-container';
+import { boundsOfParts, frameBounds, MIN_FRAMED_RADIUS } from '../../src/loaders/gltf/model-bounds';
+import type { ModelPart } from '../../src/loaders/gltf/model-part';
 import { ModelTransform } from '../../src/scene/model-transform';
-import { MODE_TRIANGLE_FAN, MODE_TRIANGLE_STRIP, MODE_TRIANGLES, toTriangleList } from '../../src/gltf/triangle-lists';
-import { DEFAULT_GLTF_MATERIAL } from '../../src/gltf/gltf-materials';
+import { MODE_TRIANGLE_FAN, MODE_TRIANGLE_STRIP, MODE_TRIANGLES, toTriangleList } from '../../src/loaders/gltf/triangle-lists';
+import { DEFAULT_GLTF_MATERIAL } from '../../src/loaders/gltf/gltf-materials';
 import { expectNear } from './helpers/near';
 
 // The pure halves of the glTF conversion: accessor components to floats, triangle lists, flat

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { loadGLTF, type LoadGLTFOptions } from '../../src/gltf/load-gltf';
-import { DEFAULT_MODEL_LIMITS } from '../../src/gltf/gltf-limits';
+import { loadGLTF, type LoadGLTFOptions } from '../../src/loaders/gltf/load-gltf';
+import { DEFAULT_MODEL_LIMITS } from '../../src/loaders/gltf/gltf-limits';
 import type { TextureImage } from '../../src/scene/texture';
 import {
   blackPNG, dataURIBufferModel, glb, manyVertexPrimitives, nodeChain, repeatedRoots, sharedMesh, texturedTriangle,
@@ -48,7 +48,7 @@ describe('the node hierarchy', () => {
   });
 
   it('checks a chain in linear time (the ancestor walk was quadratic)', async () => {
-    const { checkHierarchy } = await import('../../src/gltf/gltf-hierarchy');
+    const { checkHierarchy } = await import('../../src/loaders/gltf/gltf-hierarchy');
     const chain = (n: number) => ({ nodes: Array.from({ length: n }, (_, i) => (i + 1 < n ? { children: [i + 1] } : {})), scenes: [{ nodes: [0] }] });
     const fail = (problem: string): never => { throw new Error(problem); };
     const ratio = doublingRatio(chain, (json) => checkHierarchy(json, { maxNodes: 1e6, maxNodeDepth: 1e6 }, fail), 50_000);
@@ -177,8 +177,8 @@ describe('buffers and messages', () => {
 });
 
 it('the checks before the parser are cheap for a legal model: a 10,000-part file is checked in under 50 ms', async () => {
-  const { checkHierarchy } = await import('../../src/gltf/gltf-hierarchy');
-  const { checkTotals } = await import('../../src/gltf/gltf-totals');
+  const { checkHierarchy } = await import('../../src/loaders/gltf/gltf-hierarchy');
+  const { checkTotals } = await import('../../src/loaders/gltf/gltf-totals');
   const nodes = Array.from({ length: 10_000 }, () => ({ mesh: 0 }));
   const json = { asset: { version: '2.0' }, nodes, meshes: [{ primitives: [{ attributes: { POSITION: 0 } }] }], accessors: [{ count: 3 }], scenes: [{ nodes: nodes.map((_, i) => i) }] };
   const fail = (problem: string): never => { throw new Error(problem); };

@@ -2,8 +2,8 @@ import { readFileSync } from 'node:fs';
 import { vec3 } from 'gl-matrix';
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
-import { loadGLTF, type LoadGLTFOptions } from '../../src/gltf/load-gltf';
-import type { GLTFModel } from '../../src/gltf/gltf-model';
+import { loadGLTF, type LoadGLTFOptions } from '../../src/loaders/gltf/load-gltf';
+import type { GLTFModel } from '../../src/loaders/gltf/gltf-model';
 import { Texture, type TextureImage } from '../../src/scene/texture';
 import { expectNear } from './helpers/near';
 

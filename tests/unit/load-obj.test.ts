@@ -1,10 +1,10 @@
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
-import { parseOBJ } from '../../src/geometry/obj';
-import { OBJParser } from '../../src/geometry/obj-parser';
+import { parseOBJ } from '../../src/loaders/obj/obj';
+import { OBJParser } from '../../src/loaders/obj/obj-parser';
 import { readWithLimit } from '../../src/loaders/read-with-limit';
 import { TaskSlicer } from '../../src/loaders/task-slicer';
-import { loadOBJ } from '../../src/scene/load-obj';
+import { loadOBJ } from '../../src/loaders/obj/load-obj';
 import { gridOBJ } from './helpers/obj-text';
 
 // loadOBJ in Node, with fetch answered by hand-made streams: how much of a body it reads, when

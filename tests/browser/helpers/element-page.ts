@@ -130,8 +130,8 @@ export class ScreenProjector {
   }
 }
 
-/** The package's module, as the blank test page exposes it. */
-type PlanarMirrorModule = typeof import('../../../src/index');
+/** The package's modules (the bundle's names: the elements and the engine), as the blank test page exposes them. */
+type PlanarMirrorModule = typeof import('../../../src/bundle');
 declare global {
   interface Window {
     planarMirror: PlanarMirrorModule;
@@ -149,7 +149,7 @@ export async function addShape(
   page: Page,
   shape: 'Box' | 'Sphere',
   // Without the maps: a Texture holds an image, which cannot cross into the page.
-  options: Omit<import('../../../src/index').MeshObjectOptions, TextureOptionName> & { radius?: number },
+  options: Omit<import('../../../src/bundle').MeshObjectOptions, TextureOptionName> & { radius?: number },
 ): Promise<void> {
   await page.evaluate(
     ([shape, options]) => {

@@ -1,5 +1,5 @@
-import { PlanarMirrorError } from '../errors.js';
-import { clipText } from '../text/quote-text.js';
+import { PlanarMirrorError } from '../../errors.js';
+import { clipText } from '../../text/quote-text.js';
 import { COMPONENT_BYTES, TYPE_COMPONENTS, type GLTFAccessorJSON, type GLTFJSON } from './gltf-json.js';
 
 /** The extensions a file may require: the parser reads them and the renderer draws them. */

@@ -1,7 +1,7 @@
-import { PlanarMirrorError } from '../errors.js';
-import { isInteger, isSpace, parseDecimal } from '../text/decimal-syntax.js';
-import { GrowableArray } from './growable-array.js';
-import type { MeshData } from './mesh-data.js';
+import { PlanarMirrorError } from '../../errors.js';
+import { isInteger, isSpace, parseDecimal } from '../../text/decimal-syntax.js';
+import { GrowableArray } from '../../geometry/growable-array.js';
+import type { MeshData } from '../../geometry/mesh-data.js';
 import { buildOBJMeshInSteps } from './obj-mesh.js';
 
 /** The limits an {@link OBJParser} enforces while it reads (validated by the caller). */

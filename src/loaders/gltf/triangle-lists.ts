@@ -1,4 +1,4 @@
-import { PlanarMirrorError } from '../errors.js';
+import { PlanarMirrorError } from '../../errors.js';
 
 /** glTF primitive modes (glTF 2.0, 3.7.2.1 "mesh.primitive.mode"). */
 export const MODE_TRIANGLES = 4;

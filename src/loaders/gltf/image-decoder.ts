@@ -1,6 +1,6 @@
-import { PlanarMirrorError } from '../errors.js';
-import { checkImageHeader } from '../loaders/image-limits.js';
-import { MAX_TEXTURE_SIZE, type TextureImage } from '../scene/texture.js';
+import { PlanarMirrorError } from '../../errors.js';
+import { checkImageHeader } from '../image-limits.js';
+import { MAX_TEXTURE_SIZE, type TextureImage } from '../../scene/texture.js';
 
 /**
  * Turns an image's bytes into something a {@link Texture} takes. Injectable (loadGLTF's

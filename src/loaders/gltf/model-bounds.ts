@@ -1,5 +1,5 @@
 import { mat4, vec3, type ReadonlyMat4 } from 'gl-matrix';
-import type { Bounds } from '../geometry/mesh-data.js';
+import type { Bounds } from '../../geometry/mesh-data.js';
 import type { ModelPart } from './model-part.js';
 
 const corner = vec3.create();

@@ -1,7 +1,7 @@
-import { PlanarMirrorError } from '../errors.js';
-import { decodeBase64Sliced } from '../loaders/sliced-decoding.js';
-import { TaskSlicer } from '../loaders/task-slicer.js';
-import { quoteURL } from '../text/url-text.js';
+import { PlanarMirrorError } from '../../errors.js';
+import { decodeBase64Sliced } from '../sliced-decoding.js';
+import { TaskSlicer } from '../task-slicer.js';
+import { quoteURL } from '../../text/url-text.js';
 import type { ByteBudget } from './byte-budget.js';
 import { jsonText } from './gltf-checks.js';
 import type { GLTFJSON } from './gltf-json.js';

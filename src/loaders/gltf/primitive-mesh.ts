@@ -1,6 +1,6 @@
 import type { Accessor, Primitive } from '@gltf-transform/core';
-import { PlanarMirrorError } from '../errors.js';
-import { createIndexArray, normalizeNormals, type MeshData } from '../geometry/mesh-data.js';
+import { PlanarMirrorError } from '../../errors.js';
+import { createIndexArray, normalizeNormals, type MeshData } from '../../geometry/mesh-data.js';
 import { toFloat32, toLinearRGBA, type ComponentArray } from './accessor-arrays.js';
 import { unweldFlat } from './flat-normals.js';
 import { isTriangleMode, sequentialIndices, toTriangleList } from './triangle-lists.js';

@@ -1,6 +1,6 @@
-import { PlanarMirrorError } from '../errors.js';
-import { GrowableArray } from './growable-array.js';
-import { computeSmoothNormals, createIndexArray, type MeshData } from './mesh-data.js';
+import { PlanarMirrorError } from '../../errors.js';
+import { GrowableArray } from '../../geometry/growable-array.js';
+import { computeSmoothNormals, createIndexArray, type MeshData } from '../../geometry/mesh-data.js';
 
 /** What the OBJ parser collected: `v` and `vn` as xyz triples, and each triangle corner's indices. */
 export interface OBJCorners {

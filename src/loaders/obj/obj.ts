@@ -1,7 +1,7 @@
-import { PlanarMirrorError } from '../errors.js';
-import type { MeshData } from './mesh-data.js';
+import { PlanarMirrorError } from '../../errors.js';
+import type { MeshData } from '../../geometry/mesh-data.js';
 import { OBJParser, type OBJLimits } from './obj-parser.js';
-import { requireIntegerInRange } from './validate.js';
+import { requireIntegerInRange } from '../../geometry/validate.js';
 
 /** Limits that keep a hostile or mistaken file from exhausting memory or the GPU. */
 export interface ParseOBJOptions {

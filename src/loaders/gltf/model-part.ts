@@ -1,6 +1,6 @@
 import type { mat4 } from 'gl-matrix';
-import type { MeshData } from '../geometry/mesh-data.js';
-import type { MeshMaterial } from '../scene/material.js';
+import type { MeshData } from '../../geometry/mesh-data.js';
+import type { MeshMaterial } from '../../scene/material.js';
 
 /** One glTF primitive under one node: what a model draws with one `drawMesh`. */
 export interface ModelPart {

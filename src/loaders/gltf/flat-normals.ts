@@ -1,4 +1,4 @@
-import { createIndexArray, type MeshData } from '../geometry/mesh-data.js';
+import { createIndexArray, type MeshData } from '../../geometry/mesh-data.js';
 
 /** The per-vertex arrays a primitive without normals brings. */
 export interface FlatInput {

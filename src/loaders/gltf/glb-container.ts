@@ -1,4 +1,4 @@
-import { PlanarMirrorError } from '../errors.js';
+import { PlanarMirrorError } from '../../errors.js';
 
 const GLB_MAGIC = 0x46546c67; // 'glTF'
 const CHUNK_JSON = 0x4e4f534a; // 'JSON'

@@ -1,11 +1,11 @@
 import type { Document, Node, Primitive } from '@gltf-transform/core';
 import { mat4 } from 'gl-matrix';
-import type { MeshData } from '../geometry/mesh-data.js';
-import type { TaskSlicer } from '../loaders/task-slicer.js';
+import type { MeshData } from '../../geometry/mesh-data.js';
+import type { TaskSlicer } from '../task-slicer.js';
 import type { MaterialConverter } from './gltf-materials.js';
 import type { ModelPart } from './model-part.js';
-import { PlanarMirrorError } from '../errors.js';
-import { quoteText } from '../text/quote-text.js';
+import { PlanarMirrorError } from '../../errors.js';
+import { quoteText } from '../../text/quote-text.js';
 import type { DrawLimits } from './gltf-totals.js';
 import { primitiveToMesh } from './primitive-mesh.js';
 

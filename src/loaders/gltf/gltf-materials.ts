@@ -1,9 +1,9 @@
 import type { Material, Texture as GLTFTexture, TextureInfo } from '@gltf-transform/core';
 import type { EmissiveStrength, Transform } from '@gltf-transform/extensions';
-import { PlanarMirrorError } from '../errors.js';
-import type { AlphaMode, MeshMaterial } from '../scene/material.js';
-import { Texture, type TextureColorSpace, type TextureImage, type TextureWrap } from '../scene/texture.js';
-import { quoteURL } from '../text/url-text.js';
+import { PlanarMirrorError } from '../../errors.js';
+import type { AlphaMode, MeshMaterial } from '../../scene/material.js';
+import { Texture, type TextureColorSpace, type TextureImage, type TextureWrap } from '../../scene/texture.js';
+import { quoteURL } from '../../text/url-text.js';
 import type { ImageDecoder } from './image-decoder.js';
 
 /** glTF's sampler wrap modes (WebGL's enums). */

@@ -1,5 +1,5 @@
-import { checkImageHeader } from '../loaders/image-limits.js';
-import { MAX_TEXTURE_SIZE } from '../scene/texture.js';
+import { checkImageHeader } from '../image-limits.js';
+import { MAX_TEXTURE_SIZE } from '../../scene/texture.js';
 import type { GLTFJSON } from './gltf-json.js';
 
 /** Material keys whose value may name a texture: `baseColorTexture`, `normalTexture`, an extension's `clearcoatTexture`. */

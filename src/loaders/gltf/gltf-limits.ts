@@ -1,5 +1,5 @@
-import { PlanarMirrorError } from '../errors.js';
-import { clipText } from '../text/quote-text.js';
+import { PlanarMirrorError } from '../../errors.js';
+import { clipText } from '../../text/quote-text.js';
 import type { DrawLimits } from './gltf-totals.js';
 import type { HierarchyLimits } from './gltf-hierarchy.js';
 

@@ -1,13 +1,13 @@
-import type { MeshData } from '../geometry/mesh-data.js';
-import type { OBJLimitsAndBytes } from '../geometry/obj.js';
-import { OBJParser } from '../geometry/obj-parser.js';
-import { readWithLimit } from '../loaders/read-with-limit.js';
-import { TaskSlicer } from '../loaders/task-slicer.js';
+import type { MeshData } from '../../geometry/mesh-data.js';
+import type { OBJLimitsAndBytes } from './obj.js';
+import { OBJParser } from './obj-parser.js';
+import { readWithLimit } from '../read-with-limit.js';
+import { TaskSlicer } from '../task-slicer.js';
 
 // loadOBJ's parsing half, imported on its first use (load-obj.ts): the OBJ parser and the
 // streaming reader stay out of what every page loads.
 
-export { resolveOBJLimits } from '../geometry/obj.js';
+export { resolveOBJLimits } from './obj.js';
 
 /**
  * Bytes decoded and parsed between looks at the clock (a millisecond or two of work): a body may

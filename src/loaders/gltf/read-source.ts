@@ -1,7 +1,7 @@
-import { PlanarMirrorError } from '../errors.js';
-import { quoteText } from '../text/quote-text.js';
-import { quoteURL } from '../text/url-text.js';
-import { fetchResponse } from '../loaders/fetch-response.js';
+import { PlanarMirrorError } from '../../errors.js';
+import { quoteText } from '../../text/quote-text.js';
+import { quoteURL } from '../../text/url-text.js';
+import { fetchResponse } from '../fetch-response.js';
 import type { ByteBudget } from './byte-budget.js';
 
 /** What loadGLTF reads: a URL, a File or Blob (drag and drop), or bytes already in memory. */

@@ -1,5 +1,5 @@
-import { PlanarMirrorError } from '../errors.js';
-import { readWithLimit } from '../loaders/read-with-limit.js';
+import { PlanarMirrorError } from '../../errors.js';
+import { readWithLimit } from '../read-with-limit.js';
 
 /**
  * The bytes one load may bring in, the file and every buffer and image it names together,

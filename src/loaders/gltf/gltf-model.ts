@@ -1,10 +1,10 @@
 import { mat4, vec3, vec4 } from 'gl-matrix';
-import type { Bounds } from '../geometry/mesh-data.js';
-import type { DrawContext } from '../scene/draw-context.js';
-import type { SceneObject } from '../scene/scene-object.js';
+import type { Bounds } from '../../geometry/mesh-data.js';
+import type { DrawContext } from '../../scene/draw-context.js';
+import type { SceneObject } from '../../scene/scene-object.js';
 import { boundsOfParts } from './model-bounds.js';
 import type { ModelPart } from './model-part.js';
-import { ModelTransform } from '../scene/model-transform.js';
+import { ModelTransform } from '../../scene/model-transform.js';
 
 const center = vec3.create();
 

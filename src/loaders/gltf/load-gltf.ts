@@ -1,4 +1,4 @@
-import type { MeshObjectOptions } from '../scene/mesh-object-options.js';
+import type { MeshObjectOptions } from '../../scene/mesh-object-options.js';
 import type { ImageDecoder } from './image-decoder.js';
 import type { GLTFModel } from './gltf-model.js';
 import type { GLTFSource } from './read-source.js';

@@ -9,10 +9,10 @@ import {
 } from '@gltf-transform/extensions';
 import type { Document } from '@gltf-transform/core';
 import { vec3 } from 'gl-matrix';
-import { PlanarMirrorError } from '../errors.js';
-import { decodeUTF8Sliced } from '../loaders/sliced-decoding.js';
-import { TaskSlicer } from '../loaders/task-slicer.js';
-import { checkMeshObjectOptions } from '../scene/mesh-object-options.js';
+import { PlanarMirrorError } from '../../errors.js';
+import { decodeUTF8Sliced } from '../sliced-decoding.js';
+import { TaskSlicer } from '../task-slicer.js';
+import { checkMeshObjectOptions } from '../../scene/mesh-object-options.js';
 import { ByteBudget } from './byte-budget.js';
 import { readGLB, isGLB } from './glb-container.js';
 import { checkBufferRanges, checkStructure, declaredBufferLengths, failer } from './gltf-checks.js';

@@ -1,9 +1,9 @@
-import type { ParseOBJOptions } from '../geometry/obj.js';
-import { messageOf, PlanarMirrorError } from '../errors.js';
-import { fetchResponse } from '../loaders/fetch-response.js';
-import { quoteURL } from '../text/url-text.js';
-import type { MeshObjectOptions } from './mesh-object.js';
-import { MeshObject } from './mesh-object.js';
+import type { ParseOBJOptions } from './obj.js';
+import { messageOf, PlanarMirrorError } from '../../errors.js';
+import { fetchResponse } from '../fetch-response.js';
+import { quoteURL } from '../../text/url-text.js';
+import type { MeshObjectOptions } from '../../scene/mesh-object.js';
+import { MeshObject } from '../../scene/mesh-object.js';
 
 /** What `loadOBJ` takes: the object's options, the parser's limits, and a signal. */
 export interface LoadOBJOptions extends MeshObjectOptions, ParseOBJOptions {
