@@ -139,3 +139,38 @@ test('a newer value aborts the load before it: its late failure reports nothing'
   expect(await page.evaluate(() => (window as unknown as { environmentErrors: string[] }).environmentErrors), 'error events').toEqual([]);
   expect(await page.evaluate(() => document.querySelector('planar-mirror')!.environmentImage)).toBe(SUNSET);
 });
+
+test('an image over the GPU\'s largest texture fires error (type environment, naming the URL); the light before stays', async ({ page }) => {
+  await openBlankPage(page);
+  await metalSphere(page);
+  await useImage(page, '/environments/softbox.hdr');
+  const before = await readPixels(page);
+  // This GPU's largest texture made 200 pixels a side: the 256 x 128 sunset is over it.
+  const detail = await page.evaluate(
+    (url) =>
+      new Promise<{ type: string; message: string }>((resolve) => {
+        const proto = WebGL2RenderingContext.prototype;
+        const getParameter = proto.getParameter;
+        proto.getParameter = function (this: WebGL2RenderingContext, name: number) {
+          return name === this.MAX_TEXTURE_SIZE ? 200 : getParameter.call(this, name);
+        };
+        const el = document.querySelector('planar-mirror')!;
+        el.addEventListener(
+          'error',
+          (event) => {
+            proto.getParameter = getParameter;
+            resolve((event as unknown as CustomEvent).detail);
+          },
+          { once: true },
+        );
+        el.setAttribute('environment-image', url);
+      }),
+    SUNSET,
+  );
+  expect(detail.type).toBe('environment');
+  expect(detail.message).toContain(JSON.stringify(SUNSET));
+  expect(detail.message).toMatch(/256 x 128, over this GPU's largest texture \(200 pixels a side\)/);
+  const after = await readPixels(page);
+  expect(differingPixels(after, before, 2), 'pixels changed after the refused image').toBe(0);
+  expect(await glError(page)).toBe(0);
+});
