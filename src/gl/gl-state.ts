@@ -37,6 +37,10 @@ export class GLState {
   private framebuffer: WebGLFramebuffer | null | undefined = undefined;
   private readonly textures: (WebGLTexture | null | undefined)[] = [];
   private activeUnit = -1;
+  /** The clear values (NaN, -1: unknown); a foreign draw may have set its own. */
+  private readonly clearColorValue = new Float64Array([NaN, NaN, NaN, NaN]);
+  private clearDepthValue = NaN;
+  private clearStencilValue = -1;
 
   constructor(readonly gl: WebGL2RenderingContext) {}
 
@@ -52,6 +56,9 @@ export class GLState {
     this.framebuffer = undefined;
     this.textures.length = 0;
     this.activeUnit = -1;
+    this.clearColorValue.fill(NaN);
+    this.clearDepthValue = NaN;
+    this.clearStencilValue = -1;
   }
 
   /** Applies a declared render state, with `stencilRef` for its stencil function. */
@@ -249,6 +256,51 @@ export class GLState {
     }
     gl.bindTexture(target, texture);
     this.textures[unit] = texture;
+    this.stateChanges++;
+  }
+
+  // Clears obey the write masks and the scissor test: callers apply a pass that writes what is
+  // cleared (CLEAR_PASS, SHADOW_PASS) and lift or set the scissor first.
+
+  /** Clears the bound framebuffer's colour to (r, g, b, a), its depth to 1 and its stencil to 0. */
+  clearAll(r: number, g: number, b: number, a: number): void {
+    const gl = this.gl;
+    const c = this.clearColorValue;
+    if (c[0] !== r || c[1] !== g || c[2] !== b || c[3] !== a) {
+      gl.clearColor(r, g, b, a);
+      c[0] = r;
+      c[1] = g;
+      c[2] = b;
+      c[3] = a;
+      this.stateChanges++;
+    }
+    this.setClearDepth();
+    if (this.clearStencilValue !== 0) {
+      gl.clearStencil(0);
+      this.clearStencilValue = 0;
+      this.stateChanges++;
+    }
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
+  }
+
+  /** Clears the bound framebuffer's depth to 1 (far), nothing else. */
+  clearDepth(): void {
+    this.setClearDepth();
+    this.gl.clear(this.gl.DEPTH_BUFFER_BIT);
+  }
+
+  /**
+   * Clears one colour attachment of the bound framebuffer, draw buffer `drawBuffer`, to `rgba`
+   * (clearBufferfv: its own value, whatever the clear colour; a float or normalized buffer).
+   */
+  clearColorBuffer(drawBuffer: number, rgba: Float32Array): void {
+    this.gl.clearBufferfv(this.gl.COLOR, drawBuffer, rgba);
+  }
+
+  private setClearDepth(): void {
+    if (this.clearDepthValue === 1) return;
+    this.gl.clearDepth(1);
+    this.clearDepthValue = 1;
     this.stateChanges++;
   }
 

@@ -77,7 +77,7 @@ export class GlossyPass {
     state.setViewport(x, y, rect[2], rect[3]);
     state.setScissor(x, y, rect[2], rect[3]);
     state.apply(GLOSS_BLUR_PASS);
-    gl.clearBufferfv(gl.COLOR, 1, ONES);
+    state.clearColorBuffer(1, ONES);
     state.apply(GLOSS_CUT_PASS, stencilRef);
     pyramid.cut();
     state.disableScissor();

@@ -7,7 +7,7 @@ import { renderState } from '../gl/render-state.js';
 /** The light's depth pass: slope-scaled offset against acne. */
 export const SHADOW_PASS = renderState({ polygonOffset: true });
 
-/** Before gl.clear: every buffer writable (clears obey the write masks). */
+/** Before a clear (GLState.clearAll, clearDepth): every buffer writable (clears obey the write masks). */
 export const CLEAR_PASS = renderState({});
 
 /** Opaque objects at a recursion level: only where the stencil equals that level. */

@@ -206,9 +206,7 @@ export class Renderer {
     state.disableScissor();
     state.apply(CLEAR_PASS);
     const c = this.settings.clearColor;
-    gl.clearColor(c[0], c[1], c[2], c[3]);
-    gl.clearStencil(0);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
+    state.clearAll(c[0], c[1], c[2], c[3]);
 
     const context = this.context;
     context.shadows = shadows;
@@ -317,13 +315,12 @@ export class Renderer {
     target.drawnBy = this;
     this.device.stats.shadowPasses++;
     const state = this.device.state;
-    const gl = this.device.gl;
     state.bindFramebuffer(target.framebuffer);
     state.setViewport(0, 0, size, size);
     state.disableScissor();
     state.setFrontFaceClockwise(false);
     state.apply(SHADOW_PASS);
-    gl.clear(gl.DEPTH_BUFFER_BIT);
+    state.clearDepth();
     const context = this.context;
     context.beginPass('shadow', 0, this.light.viewProjection, identity);
     const objects = this.scene.objects;
@@ -403,7 +400,6 @@ export class Renderer {
 
   /** Without the stencil mask (the method's stage 2): reflections first, wherever they project. */
   private renderUnmasked(): void {
-    const gl = this.device.gl;
     const mirrors = this.mirrors;
     const root = this.levels[0];
     const child = this.levels[1];
@@ -419,7 +415,7 @@ export class Renderer {
     }
     this.device.state.disableScissor();
     this.device.state.apply(CLEAR_PASS);
-    gl.clear(gl.DEPTH_BUFFER_BIT);
+    this.device.state.clearDepth();
     this.beginLevel(0);
     this.drawObjects(0, OPAQUE_UNMASKED_PASS);
     for (let i = 0; i < mirrors.length; i++) this.drawSurface(mirrors[i], SURFACE_UNMASKED_PASS, 0);
