@@ -1,6 +1,7 @@
 import { mat4, vec3, vec4, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
 import type { GLDevice } from '../gl/gl-device.js';
 import { createGlossTarget, glossTargetKey, type GlossTarget, type GlossTargetKey } from '../gl/gloss-target.js';
+import { TargetHold } from '../gl/target-hold.js';
 import { glossConeTangent, glossLevelCount, GLOSS_SIGMA_PER_RADIUS } from '../math/glossy-blur.js';
 import { GlossCompositeProgram, type GlossView } from '../programs/gloss-composite-program.js';
 import { GlossPyramidProgram } from '../programs/gloss-pyramid-program.js';
@@ -40,13 +41,15 @@ const ONES = new Float32Array([1, 1, 1, 1]);
  * turns); nothing is allocated per frame. A roughness 0 mirror never comes here.
  */
 export class GlossyPass {
-  private target: GlossTarget | null = null;
-  private key: GlossTargetKey | null = null;
+  /** The device's gloss target for the view's size, acquired once per size (as shadow maps are). */
+  private readonly target: TargetHold<GlossTargetKey, GlossTarget>;
   private pyramid: GlossPyramidProgram | null = null;
   private composite: GlossCompositeProgram | null = null;
   private readonly view: GlossScratch = { renderedFromClip: mat4.create(), plane: vec4.create(), eye: vec3.create(), forward: vec3.create() };
 
-  constructor(private readonly device: GLDevice) {}
+  constructor(private readonly device: GLDevice) {
+    this.target = new TargetHold(device.cache, createGlossTarget);
+  }
 
   /**
    * Blurs `mirror`'s reflection, drawn at `child` (set up by setUpChild), whose pixels hold
@@ -57,7 +60,7 @@ export class GlossyPass {
     const device = this.device;
     const state = device.state;
     const gl = device.gl;
-    const target = this.targetFor(width, height);
+    const target = this.target.take(glossTargetKey(width, height));
     // The programs are compiled on the first glossy mirror: scenes without one never pay.
     const pyramid = (this.pyramid ??= device.cache.shared(GlossPyramidProgram));
     const composite = (this.composite ??= device.cache.shared(GlossCompositeProgram));
@@ -116,21 +119,8 @@ export class GlossyPass {
     composite.draw(target, view, width, height, rect, sigmaScale, levels);
   }
 
-  /** The device's gloss target for this view size, acquired once per size (as shadow maps are). */
-  private targetFor(width: number, height: number): GlossTarget {
-    const key = glossTargetKey(width, height);
-    if (this.target && this.key === key) return this.target;
-    const cache = this.device.cache;
-    this.target = cache.acquire(key, createGlossTarget);
-    if (this.key) cache.release(this.key);
-    this.key = key;
-    return this.target;
-  }
-
   /** Lets go of the target (freed when no other renderer holds it); safe to call twice. */
   dispose(): void {
-    if (this.key) this.device.cache.release(this.key);
-    this.key = null;
-    this.target = null;
+    this.target.release();
   }
 }

@@ -3,6 +3,7 @@ import { keepsAll } from '../math/plane.js';
 import { GLDevice, type FrameStats } from '../gl/gl-device.js';
 import type { RenderState } from '../gl/render-state.js';
 import { createShadowTarget, DEFAULT_SHADOW_MAP_SIZE, shadowMapKey, type ShadowMapKey, type ShadowTarget } from '../gl/shadow-target.js';
+import { TargetHold } from '../gl/target-hold.js';
 import { createViewTarget, viewTargetKey, type ViewTarget, type ViewTargetKey } from '../gl/view-target.js';
 import { fitDepthRange, ViewContent } from '../math/depth-range.js';
 import { frustumPlanes, sphereInFrustum } from '../math/frustum.js';
@@ -117,11 +118,10 @@ export class Renderer {
   private readonly depthProgram: DepthProgram;
   private readonly panels: PanelProgram;
   private readonly surfaces: SurfaceProgram;
-  private shadowTarget: ShadowTarget | null = null;
-  private view: ViewTarget | null = null;
-  private viewKey: ViewTargetKey | null = null;
-  private viewSamples = 0;
-  private shadowKey: ShadowMapKey | null = null;
+  /** The shadow map of {@link RendererSettings.shadowMapSize}, kept while shadows are off. */
+  private readonly shadowTarget: TargetHold<ShadowMapKey, ShadowTarget>;
+  /** The multisampled target of {@link RendererSettings.samples}, none at 0. */
+  private readonly view: TargetHold<ViewTargetKey, ViewTarget>;
   private readonly shadowCache = new ShadowCache();
   /** Blurs glossy mirrors' reflections (roughness > 0); idle, and free, without one. */
   private readonly gloss: GlossyPass;
@@ -158,6 +158,8 @@ export class Renderer {
     this.uses = new GpuUses(device);
     this.gloss = new GlossyPass(device);
     this.context = new FrameContext(device, this.uses);
+    this.shadowTarget = new TargetHold(device.cache, createShadowTarget);
+    this.view = new TargetHold(device.cache, createViewTarget);
     // What an object that leaves the scene held on the GPU goes with it.
     this.unsubscribe = scene.subscribe((removed) => {
       if (removed) this.uses.releaseObject(removed);
@@ -210,7 +212,8 @@ export class Renderer {
 
     const context = this.context;
     context.shadows = shadows;
-    context.shadowMap = shadows && this.shadowTarget ? this.shadowTarget.texture : null;
+    const shadowTarget = this.shadowTarget.target;
+    context.shadowMap = shadows && shadowTarget ? shadowTarget.texture : null;
     context.shadowMatrix = this.light.shadowMatrix;
     vec3.copy(context.cameraPosition, this.camera.position);
 
@@ -245,16 +248,9 @@ export class Renderer {
    */
   private viewTarget(): ViewTarget | null {
     const samples = Math.min(Math.max(0, Math.floor(this.settings.samples)), this.device.maxSamples);
-    if (samples !== this.viewSamples) {
-      const cache = this.device.cache;
-      const key = samples > 0 ? viewTargetKey(samples) : null;
-      this.view = key ? cache.acquire(key, createViewTarget) : null;
-      if (this.viewKey) cache.release(this.viewKey);
-      this.viewKey = key;
-      this.viewSamples = samples;
-    }
-    this.view?.reserve(this.width, this.height);
-    return this.view;
+    const view = this.view.take(samples > 0 ? viewTargetKey(samples) : null);
+    view?.reserve(this.width, this.height);
+    return view;
   }
 
   /** Fits the camera's near and far planes to the objects, the mirrors and their images. */
@@ -286,31 +282,19 @@ export class Renderer {
     this.disposed = true;
     this.unsubscribe();
     this.uses.releaseAll();
-    if (this.shadowKey) this.device.cache.release(this.shadowKey);
-    this.shadowKey = null;
-    this.shadowTarget = null;
+    this.shadowTarget.release();
     this.gloss.dispose();
-    if (this.viewKey) this.device.cache.release(this.viewKey);
-    this.viewKey = null;
-    this.view = null;
-    this.viewSamples = 0;
+    this.view.release();
     if (this.ownsDevice) this.device.dispose();
   }
 
   private renderShadowMap(): void {
     const size = this.settings.shadowMapSize;
-    if (!this.shadowTarget || this.shadowTarget.size !== size) {
-      // One map per size per device: renderers draw in turn, so each can reuse it. The map of
-      // the old size goes when no renderer uses it.
-      const cache = this.device.cache;
-      const key = shadowMapKey(size);
-      this.shadowTarget = cache.acquire(key, createShadowTarget);
-      if (this.shadowKey) cache.release(this.shadowKey);
-      this.shadowKey = key;
-    }
+    // One map per size per device: renderers draw in turn, so each can reuse it. The map of
+    // the old size goes when no renderer uses it.
+    const target = this.shadowTarget.take(shadowMapKey(size));
     this.lit.setShadowMapSize(size);
     // A paused scene seen from a moving camera keeps last frame's map: same light, same casters.
-    const target = this.shadowTarget;
     if (!this.shadowCache.record(this.light.viewProjection, this.scene.objects) && target.drawnBy === this) return;
     target.drawnBy = this;
     this.device.stats.shadowPasses++;
@@ -530,7 +514,8 @@ export class Renderer {
     const material = mirror.material;
     this.device.state.apply(pass, stencilRef);
     if (surfaceShaderApplies(material, context.clipPlane)) {
-      const mapSize = this.shadowTarget ? this.shadowTarget.size : this.settings.shadowMapSize;
+      const shadowTarget = this.shadowTarget.target;
+      const mapSize = shadowTarget ? shadowTarget.size : this.settings.shadowMapSize;
       this.surfaces.draw(this.uses.quad(mirror), context, mirror.plane, material, material.fresnel, this.settings.lighting, mapSize);
       return;
     }
