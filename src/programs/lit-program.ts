@@ -199,6 +199,8 @@ export class LitProgram {
    * @param maps the GPU copies of the material's textures in {@link MATERIAL_MAPS} order, null
    *   where one is not applied (none set, or the mesh lacks its texture coordinates)
    * @param vertexColors whether the mesh's vertex colours multiply the base colour
+   * @param opacity the alpha the material is drawn with: its own, or 1 for a mirror drawn as
+   *   an opaque panel (passed, so that no draw changes the material it is given)
    */
   setDraw(
     model: ReadonlyMat4,
@@ -206,6 +208,7 @@ export class LitProgram {
     surface: 'film' | 'fresnel' | null = null,
     maps: readonly (GpuTexture | null)[] | null = null,
     vertexColors = false,
+    opacity = material.opacity,
   ): void {
     const gl = this.device.gl;
     const v = this.current;
@@ -213,7 +216,7 @@ export class LitProgram {
     mat3.normalFromMat4(normalMatrix, model);
     gl.uniformMatrix3fv(v.normal, false, normalMatrix);
     const c = material.color;
-    gl.uniform4f(v.color, c[0], c[1], c[2], material.opacity);
+    gl.uniform4f(v.color, c[0], c[1], c[2], opacity);
     gl.uniform1f(v.metalness, material.metalness);
     gl.uniform1f(v.roughness, material.roughness);
     const e = material.emissive;

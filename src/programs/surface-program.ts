@@ -73,6 +73,7 @@ export class SurfaceProgram {
    *
    * @param pass the level drawn (its matrices, camera, light and shadow map)
    * @param mirrorPlane the mirror's plane in world space
+   * @param opacity the surface's alpha: the material's, or 1 for a mirror drawn as an opaque panel
    * @param shadowMapSize the shadow map's size in texels
    */
   draw(
@@ -80,6 +81,7 @@ export class SurfaceProgram {
     pass: LitPass,
     mirrorPlane: ReadonlyVec4,
     material: MeshMaterial,
+    opacity: number,
     fresnel: boolean,
     lighting: LightingSettings,
     shadowMapSize: number,
@@ -107,7 +109,7 @@ export class SurfaceProgram {
     gl.uniform3f(this.emissive, e[0] * glow, e[1] * glow, e[2] * glow);
     gl.uniform3fv(this.normal, normal);
     gl.uniform3fv(this.cameraPosition, pass.cameraPosition);
-    gl.uniform1f(this.opacity, material.opacity);
+    gl.uniform1f(this.opacity, opacity);
     gl.uniform1f(this.fresnel, fresnel ? 1 : 0);
     gl.uniform1f(this.shadows, pass.shadows && pass.shadowMap ? 1 : 0);
     gl.uniform1f(this.shadowIntensity, lighting.shadowIntensity);

@@ -505,22 +505,22 @@ export class Renderer {
   }
 
   /**
-   * The mirror's lit surface, blended with its alpha, at the context's current level: by the
-   * surface program, which shades it as the lit one does for less, where it applies (no discard
-   * plane, a lit material), else by the lit program.
+   * The mirror's lit surface, blended with `opacity` (its material's, or 1 for a panel), at
+   * the context's current level: by the surface program, which shades it as the lit one does
+   * for less, where it applies (no discard plane, a lit material), else by the lit program.
    */
-  private drawSurface(mirror: Mirror, pass: RenderState, stencilRef: number): void {
+  private drawSurface(mirror: Mirror, pass: RenderState, stencilRef: number, opacity = mirror.material.opacity): void {
     const context = this.context;
     const material = mirror.material;
     this.device.state.apply(pass, stencilRef);
     if (surfaceShaderApplies(material, context.clipPlane)) {
       const shadowTarget = this.shadowTarget.target;
       const mapSize = shadowTarget ? shadowTarget.size : this.settings.shadowMapSize;
-      this.surfaces.draw(this.uses.quad(mirror), context, mirror.plane, material, material.fresnel, this.settings.lighting, mapSize);
+      this.surfaces.draw(this.uses.quad(mirror), context, mirror.plane, material, opacity, material.fresnel, this.settings.lighting, mapSize);
       return;
     }
     this.lit.bindPass(context);
-    this.lit.setDraw(identity, material, material.fresnel ? 'fresnel' : 'film');
+    this.lit.setDraw(identity, material, material.fresnel ? 'fresnel' : 'film', null, false, opacity);
     this.uses.quad(mirror).draw();
   }
 
@@ -539,15 +539,11 @@ export class Renderer {
   }
 
   /**
-   * A mirror drawn as an opaque lit panel with the full lit shader: seen from behind, or past
-   * the recursion limit in a pass with a discard plane.
+   * A mirror drawn as an opaque lit panel with the full lit shader (its surface at opacity 1):
+   * seen from behind, or past the recursion limit in a pass with a discard plane.
    */
   private drawPanel(depth: number, mirror: Mirror): void {
-    const material = mirror.material;
-    const opacity = material.opacity;
-    material.opacity = 1;
-    this.drawSurface(mirror, PANEL_PASS, depth);
-    material.opacity = opacity;
+    this.drawSurface(mirror, PANEL_PASS, depth, 1);
   }
 }
 

@@ -26,12 +26,12 @@ test('mirror surfaces: the surface program draws what the lit program draws', as
     w.surfaceCalls = calls;
     w.useLit = (on: boolean) => {
       proto.draw = on
-        ? function (this: { device: { cache: { shared(type: unknown): never } } }, mesh: { draw(): void }, pass: unknown, _plane: unknown, material: unknown, fresnel: boolean) {
+        ? function (this: { device: { cache: { shared(type: unknown): never } } }, mesh: { draw(): void }, pass: unknown, _plane: unknown, material: unknown, opacity: number, fresnel: boolean) {
             calls.lit++;
             // What Renderer.drawSurface does where the surface program does not apply.
-            const lit = this.device.cache.shared(LitProgram) as { bindPass(p: unknown): void; setDraw(m: unknown, mat: unknown, s: string): void };
+            const lit = this.device.cache.shared(LitProgram) as { bindPass(p: unknown): void; setDraw(m: unknown, mat: unknown, s: string, maps: null, colors: boolean, opacity: number): void };
             lit.bindPass(pass);
-            lit.setDraw(identity, material, fresnel ? 'fresnel' : 'film');
+            lit.setDraw(identity, material, fresnel ? 'fresnel' : 'film', null, false, opacity);
             mesh.draw();
           }
         : function (this: unknown, ...args: unknown[]) {
