@@ -1,6 +1,6 @@
 import type { GLDevice } from '../gl/gl-device.js';
 import type { EnvironmentImage } from '../loaders/load-environment.js';
-import { EnvironmentMaps } from '../programs/environment-maps.js';
+import { EnvironmentMaps } from '../gl/environment-maps.js';
 import { messageOf } from '../errors.js';
 import { quoteURL } from '../text/url-text.js';
 import { reportError } from './report-error.js';

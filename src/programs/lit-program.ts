@@ -1,6 +1,6 @@
 import { mat3, type ReadonlyMat4, type ReadonlyVec3, type ReadonlyVec4 } from 'gl-matrix';
 import type { GpuTexture } from '../gl/gpu-texture.js';
-import { BRDF_TABLE_UNIT, EnvironmentMaps } from './environment-maps.js';
+import { BRDF_TABLE_UNIT, EnvironmentMaps } from '../gl/environment-maps.js';
 
 /** The texture unit of a draw's first material map ({@link MATERIAL_MAPS} order from there). */
 const FIRST_MAP_UNIT = 4;

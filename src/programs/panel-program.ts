@@ -4,7 +4,7 @@ import { Program } from '../gl/program.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
 import type { LightingSettings } from '../scene/lighting.js';
 import { PANEL_FRAGMENT, PANEL_VERTEX } from '../shaders/panel-shader.js';
-import { EnvironmentMaps } from './environment-maps.js';
+import { EnvironmentMaps } from '../gl/environment-maps.js';
 import { panelLighting } from './panel-lighting.js';
 
 const direct = vec3.create();

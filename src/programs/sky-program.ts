@@ -3,7 +3,7 @@ import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import type { LightingSettings } from '../scene/lighting.js';
 import { SKY_FRAGMENT, SKY_VERTEX } from '../shaders/sky-shader.js';
-import { ENVIRONMENT_UNIT, EnvironmentMaps } from './environment-maps.js';
+import { ENVIRONMENT_UNIT, EnvironmentMaps } from '../gl/environment-maps.js';
 
 const renderedFromClip = mat4.create();
 const worldFromRendered = mat3.create();

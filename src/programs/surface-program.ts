@@ -6,7 +6,7 @@ import { planeDistance, transformPlane } from '../math/plane.js';
 import type { LightingSettings } from '../scene/lighting.js';
 import type { MeshMaterial } from '../scene/material.js';
 import { SURFACE_FRAGMENT, SURFACE_VERTEX } from '../shaders/surface-shader.js';
-import { EnvironmentMaps } from './environment-maps.js';
+import { EnvironmentMaps } from '../gl/environment-maps.js';
 import type { LitPass } from './lit-program.js';
 import { surfaceLighting } from './surface-lighting.js';
 

@@ -1,8 +1,8 @@
-import type { GLDevice } from '../gl/gl-device.js';
-import type { GpuResource } from '../gl/gpu-cache.js';
-import { Program } from '../gl/program.js';
+import type { GLDevice } from './gl-device.js';
+import type { GpuResource } from './gpu-cache.js';
+import { Program } from './program.js';
 import { environmentBRDFTable } from '../math/brdf.js';
-import { renderState } from '../gl/render-state.js';
+import { renderState } from './render-state.js';
 import { EQUIRECT_FRAGMENT, FULLSCREEN_VERTEX, PREFILTER_FRAGMENT, STUDIO_FRAGMENT } from '../shaders/environment-shaders.js';
 import { PlanarMirrorError } from '../errors.js';
 import type { EnvironmentImage } from '../loaders/load-environment.js';
