@@ -3,6 +3,7 @@
 // projections, mirror quads) and the geometry builders. Importing it defines no element and
 // touches no DOM.
 export { Renderer, MAX_RECURSION, MASKING_MODES, type MaskingMode, type RendererSettings } from './render/renderer.js';
+export type { EnvironmentImage } from './loaders/load-environment.js';
 export { Mirror, CLIPPING_MODES, MIRROR_SHAPES, type ClippingMode, type MirrorOptions, type MirrorMaterial, type MirrorShape, type MirrorSurfaceKind } from './render/mirror.js';
 export { MESH_PLANARITY_TOLERANCE } from './geometry/planar-mesh.js';
 export { OrbitCamera } from './render/orbit-camera.js';

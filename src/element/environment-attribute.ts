@@ -1,13 +1,12 @@
-import type { GLDevice } from '../gl/gl-device.js';
 import type { EnvironmentImage } from '../loaders/load-environment.js';
-import { EnvironmentMaps } from '../gl/environment-maps.js';
+import type { Renderer } from '../render/renderer.js';
 import { messageOf } from '../errors.js';
 import { quoteURL } from '../text/url-text.js';
 import { reportError } from './report-error.js';
 
 /**
  * The `environment-image` attribute: loads the URL (a newer value aborts an older load), keeps
- * the image once decoded and hands it to the context's {@link EnvironmentMaps} on the next frame.
+ * the image once decoded and hands it to the renderer (`Renderer.environment`) on the next frame.
  * A failed load is reported (an `error` event of type 'environment' naming the URL and the
  * reason) and the light before it stays. No value (or an empty one) is the built-in studio.
  * The maps are shared by every element on the page's context: the last element to set an
@@ -83,12 +82,12 @@ export class EnvironmentAttribute {
     if (this.image) this.stale = true;
   }
 
-  /** Gives the maps of `device` the new light, if one is waiting (a no-op on most frames). */
-  apply(device: GLDevice): void {
+  /** Gives `renderer` the new light, if one is waiting (a no-op on most frames). */
+  apply(renderer: Renderer): void {
     if (!this.stale) return;
     this.stale = false;
     try {
-      device.cache.shared(EnvironmentMaps).setImage(this.image);
+      renderer.environment = this.image;
     } catch (error) {
       reportError(this.host, { type: 'environment', message: `environment-image ${quoteURL(this.url ?? '')}: ${messageOf(error)}` });
     }

@@ -298,7 +298,7 @@ export class PlanarMirrorElement extends LitElement {
     const renderer = this.view.renderer!;
     this.options.applyTo(renderer.settings, shared.device);
     copyLook(renderer, this.look);
-    this.environmentLight.apply(shared.device);
+    this.environmentLight.apply(renderer);
     this.rig.applyTo(renderer.camera);
     renderer.mirrors = this.mirrorList.list;
     if (!this.view.render(this.guard, this.loop.time)) return moving && this.view.renderer !== null;

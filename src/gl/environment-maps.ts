@@ -28,8 +28,8 @@ const IMAGE_UNIT = 1;
 
 /**
  * The image-based light of a context (one, from its GPU cache): the built-in neutral studio or
- * an equirectangular image ({@link setImage}; shared by every element on the context, so the
- * last image set wins), prefiltered on the GPU into a cube whose mip k is the GGX lobe of roughness k / maxLod (as
+ * an equirectangular image ({@link setImage}, from `Renderer.environment`; shared by every
+ * renderer on the context, so the last image set wins), prefiltered on the GPU into a cube whose mip k is the GGX lobe of roughness k / maxLod (as
  * three.js's PMREM does), and the split sum's BRDF table. Made once per context, in about
  * 0.4 M texture reads; rebuilt with the context after a loss. Float (RGBA16F) targets where
  * EXT_color_buffer_float allows, so the studio's panels keep their brightness; else RGBA8
@@ -61,13 +61,24 @@ export class EnvironmentMaps implements GpuResource {
    * @throws PlanarMirrorError when the image is larger than the GPU's largest texture (nothing changes)
    */
   setImage(image: EnvironmentImage | null): void {
+    this.check(image);
+    this.build(image);
+  }
+
+  /**
+   * Throws unless {@link setImage} can take `image` (null, the studio, it always can): a
+   * renderer checks an image when it is given one, and uploads it later, before its next frame.
+   *
+   * @throws PlanarMirrorError when the image is larger than the GPU's largest texture
+   */
+  check(image: EnvironmentImage | null): void {
+    if (!image) return;
     const gl = this.device.gl;
     const largest = gl.getParameter(gl.MAX_TEXTURE_SIZE) as number;
-    if (image && (image.width > largest || image.height > largest)) {
+    if (image.width > largest || image.height > largest) {
       throw new PlanarMirrorError(
         `the environment image is ${image.width} x ${image.height}, over this GPU's largest texture (${largest} pixels a side)`);
     }
-    this.build(image);
   }
 
   /** Draws the source cube (studio or image), its mips, then the prefiltered levels from it. */

@@ -1,13 +1,24 @@
 import { messageOf, PlanarMirrorError } from '../errors.js';
-import { decodeHdr, isHdr, type FloatImage } from './hdr-decoder.js';
+import { decodeHdr, isHdr } from './hdr-decoder.js';
 import { quoteURL } from '../text/url-text.js';
 import { checkImageHeader } from './image-limits.js';
 import { READABLE_IMAGE_FORMATS, readImageHeader } from './image-size.js';
 import { fetchResponse } from './fetch-response.js';
 import { readAllWithLimit } from './read-with-limit.js';
 
-/** An equirectangular environment: linear RGB triples, rows top (+Y) to bottom. */
-export type EnvironmentImage = FloatImage;
+/**
+ * An equirectangular environment: what `loadEnvironmentImage` decodes and `Renderer.environment`
+ * takes. Its own interface, not the decoder's FloatImage (the same shape), so that the public
+ * API names no decoder type.
+ */
+export interface EnvironmentImage {
+  /** Pixels across: 360° about +Y, the centre column towards -Z and +X a quarter to its right. */
+  readonly width: number;
+  /** Pixels down: +Y (the zenith) at the top row to -Y at the bottom. */
+  readonly height: number;
+  /** `width * height` linear RGB triples, row by row, top first. */
+  readonly data: Float32Array;
+}
 
 /** The widest environment image accepted: 4096 pixels (a 2:1 panorama 4096 x 2048). */
 export const MAX_ENVIRONMENT_WIDTH = 4096;

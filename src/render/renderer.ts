@@ -1,10 +1,12 @@
 import { mat4, vec3, vec4, type ReadonlyMat4 } from 'gl-matrix';
 import { keepsAll } from '../math/plane.js';
+import { EnvironmentMaps } from '../gl/environment-maps.js';
 import { GLDevice, type FrameStats } from '../gl/gl-device.js';
 import type { RenderState } from '../gl/render-state.js';
 import { createShadowTarget, DEFAULT_SHADOW_MAP_SIZE, shadowMapKey, type ShadowMapKey, type ShadowTarget } from '../gl/shadow-target.js';
 import { TargetHold } from '../gl/target-hold.js';
 import { createViewTarget, viewTargetKey, type ViewTarget, type ViewTargetKey } from '../gl/view-target.js';
+import type { EnvironmentImage } from '../loaders/load-environment.js';
 import { fitDepthRange, ViewContent } from '../math/depth-range.js';
 import { frustumPlanes, sphereInFrustum } from '../math/frustum.js';
 import { DepthProgram } from '../programs/depth-program.js';
@@ -118,6 +120,10 @@ export class Renderer {
   private readonly depthProgram: DepthProgram;
   private readonly panels: PanelProgram;
   private readonly surfaces: SurfaceProgram;
+  private readonly environmentMaps: EnvironmentMaps;
+  private environmentImage: EnvironmentImage | null = null;
+  /** The image this renderer last gave the maps (null: the studio, or none given yet). */
+  private appliedEnvironment: EnvironmentImage | null = null;
   /** The shadow map of {@link RendererSettings.shadowMapSize}, kept while shadows are off. */
   private readonly shadowTarget: TargetHold<ShadowMapKey, ShadowTarget>;
   /** The multisampled target of {@link RendererSettings.samples}, none at 0. */
@@ -155,6 +161,7 @@ export class Renderer {
     this.depthProgram = device.cache.shared(DepthProgram);
     this.panels = device.cache.shared(PanelProgram);
     this.surfaces = device.cache.shared(SurfaceProgram);
+    this.environmentMaps = device.cache.shared(EnvironmentMaps);
     this.uses = new GpuUses(device);
     this.gloss = new GlossyPass(device);
     this.context = new FrameContext(device, this.uses);
@@ -172,6 +179,26 @@ export class Renderer {
   /** The last frame's costs. */
   get stats(): Readonly<FrameStats> {
     return this.device.stats;
+  }
+
+  /**
+   * The image-based light: an equirectangular image (linear RGB, as `loadEnvironmentImage`
+   * decodes one), or null (the default) for the built-in studio. A new value is prefiltered
+   * into the context's environment maps by the next {@link Renderer.render}. The maps are one
+   * per context: renderers that share a context share them, and the last to give them a new
+   * image wins.
+   *
+   * @throws PlanarMirrorError when the image is larger than the GPU's largest texture (the
+   *   value, and the light, before it stay)
+   */
+  get environment(): EnvironmentImage | null {
+    return this.environmentImage;
+  }
+
+  set environment(image: EnvironmentImage | null) {
+    if (image === this.environmentImage) return;
+    this.environmentMaps.check(image);
+    this.environmentImage = image;
   }
 
   setSize(width: number, height: number): void {
@@ -197,6 +224,10 @@ export class Renderer {
     this.fitDepthRange();
     this.light.update();
     this.lit.setLighting(this.settings.lighting);
+    if (this.appliedEnvironment !== this.environmentImage) {
+      this.appliedEnvironment = this.environmentImage;
+      this.environmentMaps.setImage(this.environmentImage);
+    }
 
     const shadows = this.settings.shadows;
     if (shadows) this.renderShadowMap();

@@ -174,3 +174,55 @@ test('an image over the GPU\'s largest texture fires error (type environment, na
   expect(differingPixels(after, before, 2), 'pixels changed after the refused image').toBe(0);
   expect(await glError(page)).toBe(0);
 });
+
+test('Renderer.environment (core): an image lights the next frame, null brings the studio back; one over the largest texture throws and changes nothing', async ({ page }) => {
+  const problems = await openBlankPage(page);
+  const result = await page.evaluate(async () => {
+    const core = await import('/src/core.ts' as string);
+    const canvas = document.createElement('canvas');
+    canvas.width = 64;
+    canvas.height = 64;
+    const gl = canvas.getContext('webgl2', { stencil: true })!;
+    const scene = new core.Scene().add(new core.Sphere({ radius: 1, segments: 32, color: '#ffffff', metalness: 1, roughness: 0.2 }));
+    const renderer = new core.Renderer(gl, scene);
+    renderer.settings.shadows = false;
+    Object.assign(renderer.camera, { azimuth: 0, elevation: 0, distance: 4 });
+    renderer.camera.target.set([0, 0, 0]);
+    renderer.setSize(64, 64);
+    const centre = () => {
+      renderer.render();
+      const pixel = new Uint8Array(4);
+      gl.readPixels(32, 32, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      return Array.from(pixel.slice(0, 3));
+    };
+    const studio = centre();
+    // Linear (1, 0.22, 0) all round: an orange light.
+    const data = new Float32Array(16 * 8 * 3);
+    for (let i = 0; i < data.length; i += 3) data.set([1, 0.22, 0], i);
+    const orange = { width: 16, height: 8, data };
+    renderer.environment = orange;
+    const lit = centre();
+    let refused = '';
+    try {
+      renderer.environment = { width: 100000, height: 1, data: new Float32Array(300000) };
+    } catch (error) {
+      refused = `${(error as Error).name}: ${(error as Error).message}`;
+    }
+    const kept = renderer.environment === orange;
+    const afterRefusal = centre();
+    renderer.environment = null;
+    const back = centre();
+    renderer.dispose();
+    return { studio, lit, refused, kept, afterRefusal, back, error: gl.getError() };
+  });
+  const [r, g, b] = result.lit;
+  expect(Math.abs(result.studio[0] - result.studio[2]), `the studio is grey: ${result.studio.join(', ')}`).toBeLessThan(10);
+  expect(r - b, `orange light: centre ${result.lit.join(', ')}, studio ${result.studio.join(', ')}`).toBeGreaterThan(40);
+  expect(g - b, 'green over blue').toBeGreaterThan(5);
+  expect(result.refused).toMatch(/^PlanarMirrorError: .*100000 x 1, over this GPU's largest texture/);
+  expect(result.kept, 'the value before the refused one stays').toBe(true);
+  expect(result.afterRefusal, 'the light before the refused one stays').toEqual(result.lit);
+  expect(result.back, 'null: the studio again').toEqual(result.studio);
+  expect(result.error).toBe(0);
+  expect(problems).toEqual([]);
+});
