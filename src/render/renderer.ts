@@ -15,7 +15,7 @@ import { PanelProgram } from '../programs/panel-program.js';
 import { SkyProgram } from '../programs/sky-program.js';
 import { surfaceShaderApplies } from '../programs/surface-lighting.js';
 import { SurfaceProgram } from '../programs/surface-program.js';
-import { defaultLighting, type LightingSettings } from '../scene/lighting.js';
+import { defaultLighting } from '../scene/lighting.js';
 import { MeshObject } from '../scene/mesh-object.js';
 import type { Scene } from '../scene/scene.js';
 import type { SceneObject } from '../scene/scene-object.js';
@@ -41,46 +41,10 @@ import {
   SURFACE_UNMASKED_PASS,
 } from './pass-states.js';
 import { ReflectionLevel } from './reflection-level.js';
+import { MAX_RECURSION, type RendererSettings } from './renderer-settings.js';
 import { ShadowCache } from './shadow-cache.js';
 
-/** How reflections are kept inside their mirrors. */
-export type MaskingMode = 'stencil' | 'none';
-export const MASKING_MODES: readonly MaskingMode[] = ['stencil', 'none'];
-
-/** The deepest recursion drawn. The 8-bit stencil could count to 255; cost grows far sooner. */
-export const MAX_RECURSION = 8;
-
-/** Renderer settings that the element's attributes drive. */
-export interface RendererSettings {
-  masking: MaskingMode;
-  /** Bounces drawn, 1..{@link MAX_RECURSION}. */
-  recursion: number;
-  shadows: boolean;
-  shadowMapSize: number;
-  /**
-   * The background: the canvas's clear colour, sRGB premultiplied by its alpha (as the canvas
-   * holds it); (0, 0, 0, 0), the default, is transparent. Mirrors paint it behind their
-   * reflections too.
-   */
-  clearColor: [number, number, number, number];
-  /** Draws the environment behind everything, in the main view and every reflection. */
-  sky: boolean;
-  /** The sun, the environment's intensity and the exposure. */
-  lighting: LightingSettings;
-  /**
-   * Scissor each reflection to its mirror's screen rectangle (and cull objects against it).
-   * True by default; turning it off changes no pixel, only the cost. A testing aid: without
-   * it the stencil alone keeps each reflection inside its mirror, so a test can show it does.
-   */
-  scissor: boolean;
-  /**
-   * Samples per pixel: 0 (the default) draws into the context's own framebuffer, with whatever
-   * antialiasing the context was made with; 2, 4, 8… draw into a multisampled view target that
-   * is resolved into the canvas at the end of the frame (clamped to the device's MAX_SAMPLES).
-   * The context needs `alpha: true` for that resolve (the target is RGBA).
-   */
-  samples: number;
-}
+export { MASKING_MODES, MAX_RECURSION, type MaskingMode, type RendererSettings } from './renderer-settings.js';
 
 const Y_AXIS = vec3.fromValues(0, 1, 0);
 const bounds = vec4.create();

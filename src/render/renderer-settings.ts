@@ -1,0 +1,40 @@
+import type { LightingSettings } from '../scene/lighting.js';
+
+/** How reflections are kept inside their mirrors. */
+export type MaskingMode = 'stencil' | 'none';
+export const MASKING_MODES: readonly MaskingMode[] = ['stencil', 'none'];
+
+/** The deepest recursion drawn. The 8-bit stencil could count to 255; cost grows far sooner. */
+export const MAX_RECURSION = 8;
+
+/** Renderer settings that the element's attributes drive. */
+export interface RendererSettings {
+  masking: MaskingMode;
+  /** Bounces drawn, 1..{@link MAX_RECURSION}. */
+  recursion: number;
+  shadows: boolean;
+  shadowMapSize: number;
+  /**
+   * The background: the canvas's clear colour, sRGB premultiplied by its alpha (as the canvas
+   * holds it); (0, 0, 0, 0), the default, is transparent. Mirrors paint it behind their
+   * reflections too.
+   */
+  clearColor: [number, number, number, number];
+  /** Draws the environment behind everything, in the main view and every reflection. */
+  sky: boolean;
+  /** The sun, the environment's intensity and the exposure. */
+  lighting: LightingSettings;
+  /**
+   * Scissor each reflection to its mirror's screen rectangle (and cull objects against it).
+   * True by default; turning it off changes no pixel, only the cost. A testing aid: without
+   * it the stencil alone keeps each reflection inside its mirror, so a test can show it does.
+   */
+  scissor: boolean;
+  /**
+   * Samples per pixel: 0 (the default) draws into the context's own framebuffer, with whatever
+   * antialiasing the context was made with; 2, 4, 8… draw into a multisampled view target that
+   * is resolved into the canvas at the end of the frame (clamped to the device's MAX_SAMPLES).
+   * The context needs `alpha: true` for that resolve (the target is RGBA).
+   */
+  samples: number;
+}
