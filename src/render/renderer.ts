@@ -2,7 +2,7 @@ import { mat4, vec3, vec4, type ReadonlyMat4 } from 'gl-matrix';
 import { keepsAll } from '../math/plane.js';
 import { EnvironmentMaps } from '../gl/environment-maps.js';
 import { GLDevice, type FrameStats } from '../gl/gl-device.js';
-import { createShadowTarget, DEFAULT_SHADOW_MAP_SIZE, shadowMapKey, type ShadowMapKey, type ShadowTarget } from '../gl/shadow-target.js';
+import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { TargetHold } from '../gl/target-hold.js';
 import { createViewTarget, viewTargetKey, type ViewTarget, type ViewTargetKey } from '../gl/view-target.js';
 import type { EnvironmentImage } from '../loaders/load-environment.js';
@@ -25,19 +25,17 @@ import {
   MASK_PASS,
   OPAQUE_PASS,
   OPAQUE_UNMASKED_PASS,
-  SHADOW_PASS,
   SURFACE_PASS,
   SURFACE_UNMASKED_PASS,
 } from './pass-states.js';
 import { ReflectionLevel } from './reflection-level.js';
 import { MAX_RECURSION, type RendererSettings } from './renderer-settings.js';
-import { ShadowCache } from './shadow-cache.js';
+import { ShadowPass } from './shadow-pass.js';
 
 export { MASKING_MODES, MAX_RECURSION, type MaskingMode, type RendererSettings } from './renderer-settings.js';
 
 const Y_AXIS = vec3.fromValues(0, 1, 0);
 const bounds = vec4.create();
-const identity = mat4.create();
 const depthRange = new Float64Array(2);
 
 /**
@@ -73,16 +71,14 @@ export class Renderer {
   private environmentImage: EnvironmentImage | null = null;
   /** The image this renderer last gave the maps (null: the studio, or none given yet). */
   private appliedEnvironment: EnvironmentImage | null = null;
-  /** The shadow map of {@link RendererSettings.shadowMapSize}, kept while shadows are off. */
-  private readonly shadowTarget: TargetHold<ShadowMapKey, ShadowTarget>;
   /** The multisampled target of {@link RendererSettings.samples}, none at 0. */
   private readonly view: TargetHold<ViewTargetKey, ViewTarget>;
-  private readonly shadowCache = new ShadowCache();
   /** Blurs glossy mirrors' reflections (roughness > 0); idle, and free, without one. */
   private readonly gloss: GlossyPass;
   private readonly uses: GpuUses;
   private readonly context: FrameContext;
   private readonly queue: DrawQueue;
+  private readonly shadow: ShadowPass;
   private readonly levels: ReflectionLevel[] = [];
   private readonly viewContent = new ViewContent();
   private readonly unsubscribe: () => void;
@@ -109,7 +105,7 @@ export class Renderer {
     this.gloss = new GlossyPass(device);
     this.context = new FrameContext(device, this.uses);
     this.queue = new DrawQueue(device, this.uses, this.context, scene, this.settings, this.camera);
-    this.shadowTarget = new TargetHold(device.cache, createShadowTarget);
+    this.shadow = new ShadowPass(device, this.context, this.queue);
     this.view = new TargetHold(device.cache, createViewTarget);
     // What an object that leaves the scene held on the GPU goes with it.
     this.unsubscribe = scene.subscribe((removed) => {
@@ -174,7 +170,7 @@ export class Renderer {
     }
 
     const shadows = this.settings.shadows;
-    if (shadows) this.renderShadowMap();
+    if (shadows) this.shadow.draw(this.settings.shadowMapSize, this.light, this.scene.objects);
 
     const view = this.viewTarget();
     state.viewFramebuffer = view ? view.framebuffer : null;
@@ -187,7 +183,7 @@ export class Renderer {
 
     const context = this.context;
     context.shadows = shadows;
-    const shadowTarget = this.shadowTarget.target;
+    const shadowTarget = this.shadow.target;
     context.shadowMap = shadows && shadowTarget ? shadowTarget.texture : null;
     context.shadowMatrix = this.light.shadowMatrix;
     vec3.copy(context.cameraPosition, this.camera.position);
@@ -258,36 +254,10 @@ export class Renderer {
     this.disposed = true;
     this.unsubscribe();
     this.uses.releaseAll();
-    this.shadowTarget.release();
+    this.shadow.dispose();
     this.gloss.dispose();
     this.view.release();
     if (this.ownsDevice) this.device.dispose();
-  }
-
-  private renderShadowMap(): void {
-    const size = this.settings.shadowMapSize;
-    // One map per size per device: renderers draw in turn, so each can reuse it. The map of
-    // the old size goes when no renderer uses it.
-    const target = this.shadowTarget.take(shadowMapKey(size));
-    this.lit.setShadowMapSize(size);
-    // A paused scene seen from a moving camera keeps last frame's map: same light, same casters.
-    if (!this.shadowCache.record(this.light.viewProjection, this.scene.objects) && target.drawnBy === this) return;
-    target.drawnBy = this;
-    this.device.stats.shadowPasses++;
-    const state = this.device.state;
-    state.bindFramebuffer(target.framebuffer);
-    state.setViewport(0, 0, size, size);
-    state.disableScissor();
-    state.setFrontFaceClockwise(false);
-    state.apply(SHADOW_PASS);
-    state.clearDepth();
-    const context = this.context;
-    context.beginPass('shadow', 0, this.light.viewProjection, identity);
-    const objects = this.scene.objects;
-    for (let i = 0; i < objects.length; i++) {
-      const object = objects[i];
-      if (object.visible && object.castsShadow) this.queue.drawObject(object);
-    }
   }
 
   /** Draws the scene at recursion `depth` and, through each visible mirror, the next level. */
