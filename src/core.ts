@@ -4,6 +4,7 @@
 // touches no DOM.
 export { Renderer, MAX_RECURSION, type MaskingMode, type RendererSettings } from './render/renderer.js';
 export { Mirror, type ClippingMode, type MirrorOptions, type MirrorMaterial, type MirrorShape, type MirrorSurfaceKind } from './render/mirror.js';
+export type { EnvironmentImage } from './loaders/load-environment.js';
 export { MESH_PLANARITY_TOLERANCE } from './geometry/planar-mesh.js';
 export { OrbitCamera } from './render/orbit-camera.js';
 export { DirectionalLight } from './render/directional-light.js';

@@ -99,7 +99,7 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     const renderer = this.view.renderer!;
     this.options.applyTo(renderer.settings, shared.device);
     this.look.copyTo(renderer);
-    this.environment.apply(shared.device);
+    this.environment.apply(renderer);
     this.rig.applyTo(renderer.camera);
     renderer.mirrors = this.mirrors.list;
     if (!this.view.render(this.guard, this.loop.time)) return moving && this.view.renderer !== null;
