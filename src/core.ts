@@ -1,3 +1,8 @@
+/**
+ * The engine of planar-mirror without the elements: shapes, loaders, the renderer, the math.
+ *
+ * @packageDocumentation
+ */
 // `planar-mirror/core`: the engine without the elements, for pages that drive a canvas of
 // their own: the Renderer, mirrors and scenes, the pure math (planes, reflections, oblique
 // projections, mirror quads) and the geometry builders. Importing it defines no element and

@@ -1,3 +1,9 @@
+/**
+ * `<planar-mirror>` and `<mirror-surface>`: a WebGL2 web component of real-time planar mirrors.
+ * This entry defines the elements and exports their types.
+ *
+ * @packageDocumentation
+ */
 // planar-mirror's public API: the elements and what a page passes to them or reads from them.
 // Importing this module defines the elements (in a browser; in Node it only exports). The
 // renderer, the shapes, the loaders, the math and the geometry builders are on the

@@ -12,7 +12,7 @@ export const MAX_DRAW_FRAMES = 100_000;
 
 /**
  * Checks `drawFrames(count, step)` before any frame is drawn: `count` a whole number from 0 to
- * {@link MAX_DRAW_FRAMES}, `step` a finite number of seconds ≥ 0 that keeps the clock (now at
+ * `MAX_DRAW_FRAMES`, `step` a finite number of seconds ≥ 0 that keeps the clock (now at
  * `time`) within {@link MAX_TIME}. A NaN or infinite step would otherwise become the clock.
  *
  * @throws PlanarMirrorError naming the argument and the value

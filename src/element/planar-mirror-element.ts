@@ -14,7 +14,6 @@ import { registerMirrorHost } from './mirror-hosts.js';
 import { reportError } from './report-error.js';
 import { LateErrors } from './typed-events.js';
 
-export type { ScenePreset } from './scene-stage.js';
 
 /**
  * `<planar-mirror>`: a 3D scene with real-time planar mirrors (stencil-masked, obliquely
@@ -89,7 +88,7 @@ export class PlanarMirrorElement extends LitElement {
 
   /**
    * Adds a mirror from script; returns the handle to change it (`handle.set({ ... })`) and to
-   * pass to {@link removeMirror}. The options are typed values (numbers, vectors, words).
+   * pass to `removeMirror`. The options are typed values (numbers, vectors, words).
    *
    * @throws PlanarMirrorError naming the option and the value, when one is invalid (nothing is added)
    */
@@ -98,7 +97,7 @@ export class PlanarMirrorElement extends LitElement {
   }
 
   /**
-   * Removes a mirror that {@link addMirror} added. The element's own mirror (its attributes)
+   * Removes a mirror that `addMirror` added. The element's own mirror (its attributes)
    * and a `<mirror-surface>` child's (remove the child) are not script's to remove: asking
    * warns and fires `error` (type 'scene'), and the mirror stays. An unknown handle is ignored.
    */
@@ -112,7 +111,7 @@ export class PlanarMirrorElement extends LitElement {
    * for offline rendering, soak tests and benchmarks, without waiting for animation frames.
    *
    * @throws PlanarMirrorError, before drawing anything, when `count` is not a whole number from
-   *   0 to {@link MAX_DRAW_FRAMES} or `step` is not a finite number ≥ 0 (see draw-frames.ts)
+   *   0 to `MAX_DRAW_FRAMES` or `step` is not a finite number ≥ 0 (see draw-frames.ts)
    */
   drawFrames(count: number, step = 1 / 60): void {
     const loop = this.core.loop;

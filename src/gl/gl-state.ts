@@ -1,4 +1,5 @@
 import { GL_CCW, GL_CW } from './gl-constants.js';
+import { ClearValues } from './clear-values.js';
 import type { RenderState } from './render-state.js';
 
 /**
@@ -37,12 +38,11 @@ export class GLState {
   private framebuffer: WebGLFramebuffer | null | undefined = undefined;
   private readonly textures: (WebGLTexture | null | undefined)[] = [];
   private activeUnit = -1;
-  /** The clear values (NaN, -1: unknown); a foreign draw may have set its own. */
-  private readonly clearColorValue = new Float64Array([NaN, NaN, NaN, NaN]);
-  private clearDepthValue = NaN;
-  private clearStencilValue = -1;
+  private readonly clearValues: ClearValues;
 
-  constructor(readonly gl: WebGL2RenderingContext) {}
+  constructor(readonly gl: WebGL2RenderingContext) {
+    this.clearValues = new ClearValues(gl);
+  }
 
   /** Forgets every cached value (after a context restore or foreign GL calls). */
   reset(): void {
@@ -56,9 +56,7 @@ export class GLState {
     this.framebuffer = undefined;
     this.textures.length = 0;
     this.activeUnit = -1;
-    this.clearColorValue.fill(NaN);
-    this.clearDepthValue = NaN;
-    this.clearStencilValue = -1;
+    this.clearValues.reset();
   }
 
   /** Applies a declared render state, with `stencilRef` for its stencil function. */
@@ -264,28 +262,16 @@ export class GLState {
 
   /** Clears the bound framebuffer's colour to (r, g, b, a), its depth to 1 and its stencil to 0. */
   clearAll(r: number, g: number, b: number, a: number): void {
-    const gl = this.gl;
-    const c = this.clearColorValue;
-    if (c[0] !== r || c[1] !== g || c[2] !== b || c[3] !== a) {
-      gl.clearColor(r, g, b, a);
-      c[0] = r;
-      c[1] = g;
-      c[2] = b;
-      c[3] = a;
-      this.stateChanges++;
-    }
-    this.setClearDepth();
-    if (this.clearStencilValue !== 0) {
-      gl.clearStencil(0);
-      this.clearStencilValue = 0;
-      this.stateChanges++;
-    }
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
+    const values = this.clearValues;
+    if (values.setColor(r, g, b, a)) this.stateChanges++;
+    if (values.setDepth(1)) this.stateChanges++;
+    if (values.setStencil(0)) this.stateChanges++;
+    this.gl.clear(this.gl.COLOR_BUFFER_BIT | this.gl.DEPTH_BUFFER_BIT | this.gl.STENCIL_BUFFER_BIT);
   }
 
   /** Clears the bound framebuffer's depth to 1 (far), nothing else. */
   clearDepth(): void {
-    this.setClearDepth();
+    if (this.clearValues.setDepth(1)) this.stateChanges++;
     this.gl.clear(this.gl.DEPTH_BUFFER_BIT);
   }
 
@@ -295,13 +281,6 @@ export class GLState {
    */
   clearColorBuffer(drawBuffer: number, rgba: Float32Array): void {
     this.gl.clearBufferfv(this.gl.COLOR, drawBuffer, rgba);
-  }
-
-  private setClearDepth(): void {
-    if (this.clearDepthValue === 1) return;
-    this.gl.clearDepth(1);
-    this.clearDepthValue = 1;
-    this.stateChanges++;
   }
 
   /** Forgets a deleted object, so a recycled handle is bound again. */

@@ -103,7 +103,7 @@ const all = new Float64Array(4);
  *   nothing in front of the eye gives that default range.
  *
  * @param forward the unit view direction (eye space -z)
- * @param cornerCos {@link frustumCornerCos} of the projection
+ * @param cornerCos `frustumCornerCos` of the projection
  * @param bounces the deepest reflection drawn (0: none)
  */
 export function fitDepthRange(

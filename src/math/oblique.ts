@@ -33,7 +33,7 @@ export function obliqueChoice(clipPlaneEye: ReadonlyVec4, projection: ReadonlyMa
   return (2 * h) / cq >= -projection[14] ? 'oblique' : 'discard';
 }
 
-/** What {@link obliqueChoice} decides. */
+/** What `obliqueChoice` decides. */
 export type ObliqueChoice = 'oblique' | 'discard' | 'skip';
 
 /**
@@ -60,7 +60,7 @@ export function farCornerDot(clipPlaneEye: ReadonlyVec4, projection: ReadonlyMat
  *     c = C · (2 / (C · q));   row 2 (M[2], M[6], M[10], M[14]) := (c.x, c.y, c.z + 1, c.w)
  *
  * Rows 0, 1 and 3 are copied unchanged. The result is a valid frustum only when the eye is on
- * the negative side of the plane (`C.w < 0`) and `C·q > 0`; callers ask {@link obliqueChoice}
+ * the negative side of the plane (`C.w < 0`) and `C·q > 0`; callers ask `obliqueChoice`
  * first, which also says when the standard projection with a discard plane keeps more depth
  * precision. `out` may be `projection`.
  *

@@ -18,7 +18,7 @@ const scratch = new Float64Array(4);
  * Scales a plane so that its normal has unit length (all four components divided by |n|).
  * `out` may be `plane`.
  *
- * @throws PlanarMirrorError when the normal is shorter than {@link MIN_NORMAL_LENGTH}
+ * @throws PlanarMirrorError when the normal is shorter than `MIN_NORMAL_LENGTH`
  */
 export function normalizePlane(out: vec4, plane: ReadonlyVec4): vec4 {
   const length = normalizeComponents(scratch, plane[0], plane[1], plane[2], plane[3]);
@@ -92,7 +92,7 @@ export function transformPlane(out: vec4, plane: ReadonlyVec4, matrix: ReadonlyM
  * The point of the plane closest to the origin: `-d·n / |n|²`, which is `-d·n` for a
  * normalised plane.
  *
- * @throws PlanarMirrorError when the normal is shorter than {@link MIN_NORMAL_LENGTH}
+ * @throws PlanarMirrorError when the normal is shorter than `MIN_NORMAL_LENGTH`
  */
 export function planePoint(out: vec3, plane: ReadonlyVec4): vec3 {
   const a = plane[0];

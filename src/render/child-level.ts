@@ -65,7 +65,7 @@ export function examineChild(
  * kept half-space (behind the virtual mirror: what was in front of it, now mirrored), how it
  * is clipped there, the projection and the culling frustum. Clipping is Lengyel's oblique near
  * plane for clipping="oblique", falling back to the discard plane where that would cost depth
- * precision or be invalid ({@link obliqueChoice}); the discard plane for clipping="discard";
+ * precision or be invalid (`obliqueChoice`); the discard plane for clipping="discard";
  * nothing for "none". Returns false when nothing of the reflection can show (the plane is seen
  * edge-on): the mirror is then skipped.
  */

@@ -25,7 +25,7 @@ export { MIRROR_SHAPES, type MirrorShape } from '../geometry/mirror-shape.js';
 export interface MirrorOptions {
   /** Plane equation a, b, c, d (normal towards the reflecting side; normalised when set). Default (0, 1, 0, 0). */
   plane?: readonly number[] | null;
-  /** Width and height in scene units, each above 0 and at most {@link MAX_MIRROR_SIZE}. Default (8, 8). */
+  /** Width and height in scene units, each above 0 and at most `MAX_MIRROR_SIZE`. Default (8, 8). */
   size?: readonly number[] | null;
   /** Opacity of the surface blended over the reflection, 0..1. Default 0.4. */
   alpha?: number | null;
@@ -56,7 +56,7 @@ export interface MirrorOptions {
   /**
    * A polygon's corners in the mirror's own frame (x along its right edge, y along `up`, from
    * its centre): [[x, y], …] or [x0, y0, x1, y1, …]; 3 to 1024 corners, each within half of
-   * {@link MAX_MIRROR_SIZE} of the centre, either winding, not crossing itself. Used when
+   * `MAX_MIRROR_SIZE` of the centre, either winding, not crossing itself. Used when
    * `shape` is 'polygon'; null: the `size` rectangle.
    */
   points?: PointList | null;

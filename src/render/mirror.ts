@@ -32,14 +32,14 @@ const offset = vec3.create();
  * One planar mirror: an outline on a plane (a rectangle, an ellipse, a polygon or a flat mesh),
  * its reflection matrix and its surface. Derived data (R, the bounding corners, the surface
  * mesh) is rebuilt only when the shape changes; an ellipse's segment count follows its size on
- * screen ({@link updateDetail}).
+ * screen (`updateDetail`).
  */
 export class Mirror {
   readonly plane = vec4.fromValues(MIRROR_DEFAULTS.plane[0], MIRROR_DEFAULTS.plane[1], MIRROR_DEFAULTS.plane[2], MIRROR_DEFAULTS.plane[3]);
   readonly size = new Float32Array(MIRROR_DEFAULTS.size);
   readonly up = vec3.create();
   hasUpHint = false;
-  /** The centre as given (off the plane, perhaps); used only when {@link hasCenter}. */
+  /** The centre as given (off the plane, perhaps); used only when `hasCenter`. */
   readonly center = vec3.create();
   hasCenter = false;
   clipping: ClippingMode = MIRROR_DEFAULTS.clipping;
@@ -72,7 +72,7 @@ export class Mirror {
 
   /**
    * @param where what made it, named first in messages ('new Mirror', 'addMirror')
-   * @throws PlanarMirrorError on a bad option, as {@link set}
+   * @throws PlanarMirrorError on a bad option, as `set`
    */
   constructor(options: MirrorOptions = {}, where = 'new Mirror') {
     this.material = {
@@ -126,7 +126,7 @@ export class Mirror {
     this.apply(resolved);
   }
 
-  /** Applies options that resolveMirrorOptions checked (it cannot fail); see {@link applyMirrorOptions}. */
+  /** Applies options that resolveMirrorOptions checked (it cannot fail); see `applyMirrorOptions`. */
   private apply(options: ResolvedMirrorOptions): void {
     let shapeChanged = false;
     if (options.plane) {
@@ -205,7 +205,7 @@ export class Mirror {
 
   /**
    * Fits an ellipse's segment count to the largest it can appear this frame
-   * ({@link ellipseSegments}): `eye` is the camera, `pixelsPerUnit` the pixels one scene unit
+   * (`ellipseSegments`): `eye` is the camera, `pixelsPerUnit` the pixels one scene unit
    * spans at distance 1 (projection[5] · height / 2). Reflections never bring the mirror
    * closer: an image's distance is a path through mirrors, at least the straight one. The
    * nearest point of the bounding rectangle stands for the mirror. Other shapes: nothing to do.

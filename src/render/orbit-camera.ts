@@ -8,8 +8,8 @@ export const DEFAULT_FOV_DEGREES = 45;
 
 /**
  * A perspective camera orbiting a target: azimuth about +Y from +Z (degrees), elevation above
- * the XZ plane (degrees), distance (units). Matrices are recomputed by {@link update}; the
- * renderer then fits the depth range to the scene with {@link setDepthRange}.
+ * the XZ plane (degrees), distance (units). Matrices are recomputed by `update`; the
+ * renderer then fits the depth range to the scene with `setDepthRange`.
  */
 export class OrbitCamera {
   azimuth = 30;
@@ -53,7 +53,7 @@ export class OrbitCamera {
     mat4.perspectiveNO(this.projection, this.fov * DEG, this.aspect, near, far);
   }
 
-  /** {@link frustumCornerCos} of this camera's projection. */
+  /** `frustumCornerCos` of this camera's projection. */
   cornerCos(): number {
     return frustumCornerCos(this.fov * DEG, this.aspect);
   }

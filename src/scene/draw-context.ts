@@ -1,8 +1,6 @@
 import type { ReadonlyMat4, ReadonlyVec3, ReadonlyVec4 } from 'gl-matrix';
 import type { MeshData } from '../geometry/mesh-data.js';
 import type { MeshMaterial } from './material.js';
-// For the TSDoc links only.
-import type { COARSE_BELOW_PIXEL_RADIUS, MeshObject } from './mesh-object.js';
 import type { SceneObject } from './scene-object.js';
 
 /** Which kind of pass is drawing: the light's depth pass, or a colour pass (main or reflected). */
@@ -16,7 +14,7 @@ export type PassKind = 'shadow' | 'color';
  * The pass has set the render state (framebuffer, viewport, scissor, depth, stencil, blending,
  * culling and winding). With `gl` an object may bind programs, vertex arrays, buffers and
  * textures and set uniforms as it likes; it must leave that fixed-function state as it found
- * it. After the draw of an object other than a {@link MeshObject}, the renderer forgets the GL
+ * it. After the draw of an object other than a `MeshObject`, the renderer forgets the GL
  * bindings it had cached, so nothing an object binds confuses it.
  */
 export interface DrawContext {
@@ -51,7 +49,7 @@ export interface DrawContext {
    * The radius, in drawing-buffer pixels, of the object's bounding sphere as this colour pass
    * projects it (Infinity in the shadow pass, when the sphere is unknown, or when the camera is
    * inside it). An object may draw less detail when it is small: the built-in teapot switches
-   * to a coarse mesh below {@link COARSE_BELOW_PIXEL_RADIUS}.
+   * to a coarse mesh below `COARSE_BELOW_PIXEL_RADIUS`.
    */
   readonly pixelRadius: number;
   /**

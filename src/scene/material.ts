@@ -12,7 +12,7 @@ export const ALPHA_MODES: readonly AlphaMode[] = ['opaque', 'mask', 'blend'];
 
 /**
  * How a lit mesh looks ({@link DrawContext.drawMesh}): glTF's metallic-roughness model, lit by
- * the sun (with shadows) and the environment. A {@link MeshObject}'s `material` is one; a custom
+ * the sun (with shadows) and the environment. A `MeshObject`'s `material` is one; a custom
  * object may pass its own.
  */
 export interface MeshMaterial {

@@ -65,7 +65,7 @@ export class MeshObject implements SceneObject {
   /**
    * @param geometry the triangles
    * @param coarseGeometry an optional simpler version of the same shape, drawn in colour passes
-   *   where the object's image is smaller than {@link COARSE_BELOW_PIXEL_RADIUS}
+   *   where the object's image is smaller than `COARSE_BELOW_PIXEL_RADIUS`
    */
   constructor(
     readonly geometry: MeshData,

@@ -56,7 +56,7 @@ export class Texture {
 
   /**
    * @throws PlanarMirrorError when the image has no pixels or is larger than
-   *   {@link MAX_TEXTURE_SIZE}, or an option is not one of its values
+   *   `MAX_TEXTURE_SIZE`, or an option is not one of its values
    */
   constructor(
     readonly image: TextureImage,

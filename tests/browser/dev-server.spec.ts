@@ -52,7 +52,9 @@ async function served(url: string, child: ChildProcess, timeoutMs: number): Prom
 test('npm start and the test server run side by side', async () => {
   test.setTimeout(90_000);
   const [startPort, testPort] = [await freePort(), await freePort()];
-  const playground = start(`npm start -- --port ${startPort} --strictPort`);
+  // Its own `npm start` bypasses Vite's command lock too: a developer's `npm start` (the README's
+  // first command) may be running already, and must not fail this test (issue #25).
+  const playground = start(`npm start -- --port ${startPort} --strictPort --bypass-lock`);
   let tests: ReturnType<typeof start> | null = null;
   try {
     const page = await served(`http://127.0.0.1:${startPort}/`, playground.child, 60_000);

@@ -9,7 +9,7 @@ const MATERIAL_DEPTH = 4;
 
 /**
  * Checks, from their headers and before any is decoded, the images the materials use: each a
- * format whose size can be read, at most {@link MAX_TEXTURE_SIZE} on a side, and all together at
+ * format whose size can be read, at most `MAX_TEXTURE_SIZE` on a side, and all together at
  * most `maxTexturePixels` (each image counted once, however many textures share it). An image no
  * material uses is never decoded, so it is not checked.
  *

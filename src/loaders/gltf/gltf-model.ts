@@ -9,7 +9,7 @@ import { ModelTransform } from '../../scene/model-transform.js';
 const center = vec3.create();
 
 /**
- * A loaded glTF scene ({@link loadGLTF}): its node hierarchy flattened into parts, one per
+ * A loaded glTF scene (`loadGLTF`): its node hierarchy flattened into parts, one per
  * primitive under each node, each drawn with the node's matrix under the model's own
  * `position`, `rotation` and `scale` (mutable vectors, as on the built-in shapes; after changing
  * them, `element.requestRender()`). The parts' world matrices are rebuilt only when the model

@@ -10,7 +10,7 @@ export type ImageDecoder = (bytes: Uint8Array, mimeType: string, where: string) 
 
 /**
  * The browser's decoder, unpremultiplied and without colour conversion (the shader decodes sRGB
- * itself). An image larger than {@link MAX_TEXTURE_SIZE}, or one whose size its header does not
+ * itself). An image larger than `MAX_TEXTURE_SIZE`, or one whose size its header does not
  * tell, is refused from its header, before the browser spends memory on its pixels.
  */
 export const decodeImageInBrowser: ImageDecoder = async (bytes, mimeType, where) => {

@@ -8,7 +8,7 @@ export type { GLTFSource } from './read-source.js';
 export type { ImageDecoder } from './image-decoder.js';
 export type { ModelPart } from './model-part.js';
 
-/** What {@link loadGLTF} takes: limits, a signal, progress, and the model's placement. */
+/** What `loadGLTF` takes: limits, a signal, progress, and the model's placement. */
 export interface LoadGLTFOptions extends Pick<MeshObjectOptions, 'position' | 'rotation' | 'scale' | 'castsShadow' | 'visible'> {
   /**
    * Most bytes read, the file and every buffer and image it names together, and the arrays of

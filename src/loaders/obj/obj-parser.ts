@@ -4,7 +4,7 @@ import { GrowableArray } from '../../geometry/growable-array.js';
 import type { MeshData } from '../../geometry/mesh-data.js';
 import { buildOBJMeshInSteps } from './obj-mesh.js';
 
-/** The limits an {@link OBJParser} enforces while it reads (validated by the caller). */
+/** The limits an `OBJParser` enforces while it reads (validated by the caller). */
 export interface OBJLimits {
   /** Most `v` (and `vn`) statements, and most distinct vertices in the result. */
   readonly maxVertices: number;

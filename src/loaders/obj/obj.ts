@@ -49,7 +49,7 @@ export function resolveOBJLimits(where: string, options: ParseOBJOptions): OBJLi
  * that normal (normalised; a zero one is replaced by the computed normal). Otherwise the `vn` are
  * ignored and each `v` gets the area-weighted smooth normal of its faces.
  *
- * Time is linear in the length of the text (see {@link OBJParser}, which also reads text in
+ * Time is linear in the length of the text (see `OBJParser`, which also reads text in
  * pieces; `loadOBJ` uses it to read while downloading and to yield to the page).
  *
  * @throws PlanarMirrorError naming the line number and quoting the line for a malformed
