@@ -1,4 +1,5 @@
 import { PlanarMirrorError } from '../errors.js';
+import { concatBytes } from './concat-bytes.js';
 
 /** How {@link readWithLimit} reads. */
 export interface ReadWithLimitOptions {
@@ -62,18 +63,6 @@ export async function* readWithLimit(
 /** The whole of `stream` (none: no bytes) in one array, read by {@link readWithLimit}. */
 export async function readAllWithLimit(stream: ReadableStream<Uint8Array> | null, options: ReadWithLimitOptions): Promise<Uint8Array<ArrayBuffer>> {
   const chunks: Uint8Array[] = [];
-  let length = 0;
-  if (stream !== null) {
-    for await (const chunk of readWithLimit(stream, options)) {
-      chunks.push(chunk);
-      length += chunk.byteLength;
-    }
-  }
-  const bytes = new Uint8Array(length);
-  let offset = 0;
-  for (const chunk of chunks) {
-    bytes.set(chunk, offset);
-    offset += chunk.byteLength;
-  }
-  return bytes;
+  if (stream !== null) for await (const chunk of readWithLimit(stream, options)) chunks.push(chunk);
+  return concatBytes(chunks);
 }

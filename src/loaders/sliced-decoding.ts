@@ -1,3 +1,4 @@
+import { concatBytes } from './concat-bytes.js';
 import type { TaskSlicer } from './task-slicer.js';
 
 /** Characters decoded between looks at the clock: a few milliseconds of work. */
@@ -40,27 +41,19 @@ export async function decodeBase64Sliced(text: string, slicer: TaskSlicer): Prom
   const decode = (piece: string, strict: boolean) => native.call(Uint8Array, piece, strict ? { lastChunkHandling: 'strict' } : undefined);
   if (text.length <= PIECE) return decode(text, false);
   const pieces: Uint8Array[] = [];
-  let length = 0;
   try {
     for (let start = 0; start < text.length; start += PIECE) {
       const end = Math.min(start + PIECE, text.length);
       // Every piece but the last must be whole groups with no padding: strict refuses a cut one.
       const piece = decode(text.slice(start, end), end < text.length);
       pieces.push(piece);
-      length += piece.byteLength;
       if (slicer.due) await slicer.yield();
     }
   } catch (error) {
     if (slicer.signal?.aborted) throw error;
     return decode(text, false);
   }
-  const bytes = new Uint8Array(length);
-  let offset = 0;
-  for (const piece of pieces) {
-    bytes.set(piece, offset);
-    offset += piece.byteLength;
-  }
-  return bytes;
+  return concatBytes(pieces);
 }
 
 function binaryToBytes(binary: string): Uint8Array {

@@ -1,4 +1,5 @@
 import { PlanarMirrorError } from '../../errors.js';
+import { concatBytes } from '../concat-bytes.js';
 import { readWithLimit } from '../read-with-limit.js';
 
 /**
@@ -26,20 +27,11 @@ export class ByteBudget {
   /** Reads a stream to the end within the budget; aborts with the signal. */
   async read(stream: ReadableStream<Uint8Array>, what: string): Promise<Uint8Array> {
     const chunks: Uint8Array[] = [];
-    let length = 0;
     for await (const chunk of readWithLimit(stream, { maxBytes: this.maxBytes, signal: this.signal })) {
       this.take(chunk.byteLength, what);
       chunks.push(chunk);
-      length += chunk.byteLength;
       this.onBytes(chunk.byteLength);
     }
-    if (chunks.length === 1) return chunks[0];
-    const out = new Uint8Array(length);
-    let offset = 0;
-    for (const chunk of chunks) {
-      out.set(chunk, offset);
-      offset += chunk.byteLength;
-    }
-    return out;
+    return chunks.length === 1 ? chunks[0] : concatBytes(chunks);
   }
 }
