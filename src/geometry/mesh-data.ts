@@ -1,4 +1,5 @@
 import { PlanarMirrorError } from '../errors.js';
+import { checkDeformData } from './deform-data-checks.js';
 
 /** Indexed triangle geometry on the CPU, ready for upload. Counter-clockwise front faces. */
 export interface MeshData {
@@ -22,6 +23,27 @@ export interface MeshData {
   readonly tangents?: Float32Array;
   /** Colours per vertex, linear RGBA (four each), multiplying the base colour (glTF's COLOR_0). */
   readonly colors?: Float32Array;
+  /**
+   * Skinning: four joints per vertex (indices into the skin's joint list, glTF's JOINTS_0) and
+   * their weights (WEIGHTS_0); `joints1` / `weights1` a second four (JOINTS_1 / WEIGHTS_1). The
+   * weights of a vertex sum to 1 over both sets.
+   */
+  readonly joints?: Uint16Array;
+  readonly weights?: Float32Array;
+  readonly joints1?: Uint16Array;
+  readonly weights1?: Float32Array;
+  /** Morph targets, in the file's order: per-vertex deltas added with the targets' weights before skinning. */
+  readonly morphTargets?: readonly MorphTarget[];
+}
+
+/**
+ * One morph target of a mesh: xyz deltas per vertex of the positions and, when the mesh's targets
+ * all have them, of the normals and tangents (glTF's target POSITION, NORMAL, TANGENT).
+ */
+export interface MorphTarget {
+  readonly positions: Float32Array;
+  readonly normals?: Float32Array;
+  readonly tangents?: Float32Array;
 }
 
 /** Axis-aligned bounds of a mesh's positions. */
@@ -132,7 +154,8 @@ export function computeSmoothNormals(positions: ArrayLike<number>, indices: Arra
 /**
  * Throws unless `data` is drawable: Float32Array positions and normals of equal length, a
  * multiple of 3, and Uint16Array or Uint32Array indices, three per triangle, each naming a
- * vertex. Checked once per upload, for MeshData a page builds by hand.
+ * vertex; the optional arrays of their lengths (skins and morph targets: deform-data-checks.ts).
+ * Checked once per upload, for MeshData a page builds by hand.
  */
 export function checkMeshData(data: MeshData, where: string): void {
   const fail = (what: string): never => {
@@ -158,6 +181,7 @@ export function checkMeshData(data: MeshData, where: string): void {
   if (data.colors !== undefined && (!(data.colors instanceof Float32Array) || data.colors.length !== vertexCount * 4)) {
     fail(`colors must be a Float32Array of RGBA, one per vertex (${vertexCount * 4} numbers)`);
   }
+  checkDeformData(data, vertexCount, fail);
   for (let i = 0; i < indices.length; i++) {
     if (indices[i] >= vertexCount) fail(`index ${indices[i]} (at ${i}) names no vertex (there are ${vertexCount})`);
   }

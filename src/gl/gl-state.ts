@@ -257,6 +257,13 @@ export class GLState {
     this.stateChanges++;
   }
 
+  /** Binds `texture` on unit 0 and makes that unit active: uploads act on the active unit, which {@link bindTexture} leaves as it was for a texture already bound. */
+  bindTextureForUpload(target: number, texture: WebGLTexture): void {
+    if (this.activeUnit !== 0) this.gl.activeTexture(this.gl.TEXTURE0);
+    this.activeUnit = 0;
+    this.bindTexture(0, target, texture);
+  }
+
   // Clears obey the write masks and the scissor test: callers apply a pass that writes what is
   // cleared (CLEAR_PASS, SHADOW_PASS) and lift or set the scissor first.
 

@@ -1,9 +1,25 @@
 import type { MeshData } from '../geometry/mesh-data.js';
 import type { GLDevice } from './gl-device.js';
 import { computeTangents } from '../geometry/tangents.js';
-import { ATTRIBUTE_COLOR, ATTRIBUTE_NORMAL, ATTRIBUTE_POSITION, ATTRIBUTE_TANGENT, ATTRIBUTE_UV, ATTRIBUTE_UV1 } from './program.js';
+import { GpuMorphTargets } from './gpu-morph-targets.js';
+import {
+  ATTRIBUTE_COLOR,
+  ATTRIBUTE_JOINTS0,
+  ATTRIBUTE_JOINTS1,
+  ATTRIBUTE_NORMAL,
+  ATTRIBUTE_POSITION,
+  ATTRIBUTE_TANGENT,
+  ATTRIBUTE_UV,
+  ATTRIBUTE_UV1,
+  ATTRIBUTE_WEIGHTS0,
+  ATTRIBUTE_WEIGHTS1,
+} from './program.js';
 
-/** Indexed triangles on the GPU: one vertex array with positions, normals and indices. */
+/**
+ * Indexed triangles on the GPU: one vertex array with positions, normals, the optional
+ * attributes and indices; a skinned mesh's joints and weights as attributes, a morphed mesh's
+ * target deltas as a texture ({@link GpuMorphTargets}).
+ */
 export class GpuMesh {
   readonly indexCount: number;
   /** Whether the mesh has texture coordinates (without, textures are not applied). */
@@ -12,6 +28,10 @@ export class GpuMesh {
   readonly hasUvs1: boolean;
   /** Whether the mesh has vertex colours (the shader ignores the attribute otherwise). */
   readonly hasColors: boolean;
+  /** 0: not skinned; 1: JOINTS_0 / WEIGHTS_0; 2: and JOINTS_1 / WEIGHTS_1. */
+  readonly skinSets: 0 | 1 | 2;
+  /** The morph targets' deltas, or null for a mesh without targets. */
+  readonly morphTargets: GpuMorphTargets | null;
   private readonly vertexArray: WebGLVertexArrayObject;
   private readonly buffers: WebGLBuffer[] = [];
   private readonly indexType: number;
@@ -40,6 +60,15 @@ export class GpuMesh {
     if (data.colors) this.attribute(ATTRIBUTE_COLOR, data.colors, 4);
     this.hasTangents = data.tangents !== undefined;
     if (data.tangents) this.attribute(ATTRIBUTE_TANGENT, data.tangents, 4);
+    this.skinSets = data.joints && data.weights ? (data.joints1 && data.weights1 ? 2 : 1) : 0;
+    if (this.skinSets > 0) {
+      this.jointAttribute(ATTRIBUTE_JOINTS0, data.joints!);
+      this.attribute(ATTRIBUTE_WEIGHTS0, data.weights!, 4);
+    }
+    if (this.skinSets > 1) {
+      this.jointAttribute(ATTRIBUTE_JOINTS1, data.joints1!);
+      this.attribute(ATTRIBUTE_WEIGHTS1, data.weights1!, 4);
+    }
     const indexBuffer = resources.track(gl.createBuffer(), 'an index buffer');
     this.buffers.push(indexBuffer);
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, indexBuffer);
@@ -48,6 +77,8 @@ export class GpuMesh {
     device.state.bindVertexArray(null);
     this.indexCount = data.indices.length;
     this.indexType = data.indices instanceof Uint32Array ? gl.UNSIGNED_INT : gl.UNSIGNED_SHORT;
+    const targets = data.morphTargets;
+    this.morphTargets = targets && targets.length > 0 ? new GpuMorphTargets(device, targets, data.positions.length / 3) : null;
   }
 
   /**
@@ -87,11 +118,24 @@ export class GpuMesh {
     }
     this.buffers.length = 0;
     this.counted(-this.bytes);
+    this.morphTargets?.dispose();
   }
 
   private counted(bytes: number): void {
     this.bytes += bytes;
     this.device.resources.dataBytes += bytes;
+  }
+
+  /** Four joint indices a vertex, read as unsigned integers (`uvec4` in the shader). */
+  private jointAttribute(location: number, joints: Uint16Array): void {
+    const gl = this.device.gl;
+    const buffer = this.device.resources.track(gl.createBuffer(), 'a vertex buffer');
+    this.buffers.push(buffer);
+    gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+    gl.bufferData(gl.ARRAY_BUFFER, joints, gl.STATIC_DRAW);
+    this.counted(joints.byteLength);
+    gl.enableVertexAttribArray(location);
+    gl.vertexAttribIPointer(location, 4, gl.UNSIGNED_SHORT, 0, 0);
   }
 
   private attribute(location: number, values: Float32Array, size = 3): void {

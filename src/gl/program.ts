@@ -9,6 +9,24 @@ export const ATTRIBUTE_UV = 2;
 export const ATTRIBUTE_COLOR = 3;
 export const ATTRIBUTE_TANGENT = 4;
 export const ATTRIBUTE_UV1 = 5;
+/** Skinning: JOINTS_0 (unsigned integers), WEIGHTS_0, JOINTS_1, WEIGHTS_1. */
+export const ATTRIBUTE_JOINTS0 = 6;
+export const ATTRIBUTE_WEIGHTS0 = 7;
+export const ATTRIBUTE_JOINTS1 = 8;
+export const ATTRIBUTE_WEIGHTS1 = 9;
+
+const ATTRIBUTE_NAMES: readonly (readonly [number, string])[] = [
+  [ATTRIBUTE_POSITION, 'position'],
+  [ATTRIBUTE_NORMAL, 'normal'],
+  [ATTRIBUTE_UV, 'uv'],
+  [ATTRIBUTE_COLOR, 'color'],
+  [ATTRIBUTE_TANGENT, 'tangent'],
+  [ATTRIBUTE_UV1, 'uv1'],
+  [ATTRIBUTE_JOINTS0, 'joints0'],
+  [ATTRIBUTE_WEIGHTS0, 'weights0'],
+  [ATTRIBUTE_JOINTS1, 'joints1'],
+  [ATTRIBUTE_WEIGHTS1, 'weights1'],
+];
 
 /** A linked program with its uniform locations looked up once. */
 export class Program {
@@ -29,12 +47,7 @@ export class Program {
     if (!program) throw new PlanarMirrorError(`could not create the ${label} program (is the context lost?)`);
     gl.attachShader(program, vertex);
     gl.attachShader(program, fragment);
-    gl.bindAttribLocation(program, ATTRIBUTE_POSITION, 'position');
-    gl.bindAttribLocation(program, ATTRIBUTE_NORMAL, 'normal');
-    gl.bindAttribLocation(program, ATTRIBUTE_UV, 'uv');
-    gl.bindAttribLocation(program, ATTRIBUTE_COLOR, 'color');
-    gl.bindAttribLocation(program, ATTRIBUTE_TANGENT, 'tangent');
-    gl.bindAttribLocation(program, ATTRIBUTE_UV1, 'uv1');
+    for (const [location, attribute] of ATTRIBUTE_NAMES) gl.bindAttribLocation(program, location, attribute);
     gl.linkProgram(program);
     gl.deleteShader(vertex);
     gl.deleteShader(fragment);

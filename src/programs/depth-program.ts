@@ -12,6 +12,10 @@ import {
   DEPTH_VERTEX_DISCARD,
   DEPTH_VERTEX_MASK,
 } from '../shaders/depth-shader.js';
+import { withDefines } from '../shaders/shader-defines.js';
+import type { GpuDeformation } from '../gl/gpu-deformation.js';
+import type { GpuMesh } from '../gl/gpu-mesh.js';
+import { DeformUniforms } from './deform-uniforms.js';
 
 /** The texture unit of the masked variant's base colour map (the lit program's, too). */
 const MASK_MAP_UNIT = 4;
@@ -23,8 +27,11 @@ class DepthVariant {
   readonly viewProjection: WebGLUniformLocation | null;
   readonly color: WebGLUniformLocation | null;
   readonly clipPlane: WebGLUniformLocation | null;
+  /** The skinning and morphing uniforms of a deform variant; null for the others. */
+  readonly deform: DeformUniforms | null;
 
-  constructor(readonly program: Program) {
+  constructor(readonly program: Program, device: GLDevice | null = null) {
+    this.deform = device ? new DeformUniforms(device, program) : null;
     this.model = program.uniform('uModel');
     this.viewProjection = program.uniform('uViewProjection');
     this.color = program.uniform('uColor');
@@ -41,8 +48,8 @@ class MaskVariant extends DepthVariant {
   readonly uvSet: WebGLUniformLocation | null;
   readonly uvTransform: WebGLUniformLocation | null;
 
-  constructor(device: GLDevice, program: Program) {
-    super(program);
+  constructor(device: GLDevice, program: Program, deforms: boolean) {
+    super(program, deforms ? device : null);
     this.opacity = program.uniform('uOpacity');
     this.alphaCutoff = program.uniform('uAlphaCutoff');
     this.hasMap = program.uniform('uHasBaseColorMap');
@@ -59,11 +66,15 @@ class MaskVariant extends DepthVariant {
  * and the mirrors' stencil passes (tagging, depth reset). Its discard variant, compiled on
  * first use, serves the stencil passes of a pass with a discard plane; only those use it,
  * since a shader that can discard makes the rasterizer test depth and stencil after shading.
+ * The shadow map's variants (plain and alpha-masked) have twins with the deform vertex path,
+ * for skinned and morphed casters.
  */
 export class DepthProgram {
   private readonly plain: DepthVariant;
   private discarding: DepthVariant | null = null;
   private masking: MaskVariant | null = null;
+  private deforming: DepthVariant | null = null;
+  private maskingDeformed: MaskVariant | null = null;
   private current: DepthVariant;
 
   constructor(private readonly device: GLDevice) {
@@ -81,23 +92,34 @@ export class DepthProgram {
     const v = discards
       ? (this.discarding ??= new DepthVariant(new Program(this.device, 'depth (discard)', DEPTH_VERTEX_DISCARD, DEPTH_FRAGMENT_DISCARD)))
       : this.plain;
+    this.use(v, viewProjection);
+    if (discards) gl.uniform4fv(v.clipPlane, clipPlane);
+  }
+
+  /** Binds the shadow map's variant with the deform vertex path (then call {@link setDeformation}). */
+  bindDeformed(viewProjection: ReadonlyMat4): void {
+    const v = (this.deforming ??= new DepthVariant(new Program(this.device, 'depth (deform)', withDefines(DEPTH_VERTEX, 'DEFORM'), DEPTH_FRAGMENT), this.device));
+    this.use(v, viewProjection);
+  }
+
+  private use(v: DepthVariant, viewProjection: ReadonlyMat4): void {
     this.current = v;
     v.program.use();
-    gl.uniformMatrix4fv(v.viewProjection, false, viewProjection);
-    if (discards) gl.uniform4fv(v.clipPlane, clipPlane);
+    this.device.gl.uniformMatrix4fv(v.viewProjection, false, viewProjection);
   }
 
   /**
    * Binds the shadow map's variant for an alpha-masked material (compiled on first use) and
    * sets what it cuts away by: opacity times the base colour map's alpha (`map`, null for none)
-   * times the vertex colours' (when `vertexColors`), below `alphaCutoff`.
+   * times the vertex colours' (when `vertexColors`), below `alphaCutoff`; `deforms`: with the
+   * deform vertex path (then call {@link setDeformation}).
    */
-  bindMasked(viewProjection: ReadonlyMat4, material: MeshMaterial, map: GpuTexture | null, vertexColors: boolean): void {
+  bindMasked(viewProjection: ReadonlyMat4, material: MeshMaterial, map: GpuTexture | null, vertexColors: boolean, deforms = false): void {
     const gl = this.device.gl;
-    const v = (this.masking ??= new MaskVariant(this.device, new Program(this.device, 'depth (alpha mask)', DEPTH_VERTEX_MASK, DEPTH_FRAGMENT_MASK)));
-    this.current = v;
-    v.program.use();
-    gl.uniformMatrix4fv(v.viewProjection, false, viewProjection);
+    const v = deforms
+      ? (this.maskingDeformed ??= new MaskVariant(this.device, new Program(this.device, 'depth (alpha mask, deform)', withDefines(DEPTH_VERTEX_MASK, 'DEFORM'), DEPTH_FRAGMENT_MASK), true))
+      : (this.masking ??= new MaskVariant(this.device, new Program(this.device, 'depth (alpha mask)', DEPTH_VERTEX_MASK, DEPTH_FRAGMENT_MASK), false));
+    this.use(v, viewProjection);
     gl.uniform1f(v.opacity, material.opacity);
     gl.uniform1f(v.alphaCutoff, material.alphaCutoff ?? 0.5);
     gl.uniform1f(v.hasVertexColors, vertexColors ? 1 : 0);
@@ -105,6 +127,11 @@ export class DepthProgram {
     gl.uniform1i(v.uvSet, material.map?.uvSet ?? 0);
     gl.uniformMatrix3fv(v.uvTransform, false, material.map?.uvTransform ?? IDENTITY_UV);
     if (map) this.device.state.bindTexture(MASK_MAP_UNIT, gl.TEXTURE_2D, map.texture);
+  }
+
+  /** The skinned or morphed mesh's joints, targets and pose for the next draw; after a deform bind. */
+  setDeformation(mesh: GpuMesh, deformation: GpuDeformation): void {
+    this.current.deform?.set(mesh, deformation);
   }
 
   /** The rendered-from-model matrix of the next draw; call after {@link bind}. */
@@ -117,12 +144,13 @@ export class DepthProgram {
     this.device.gl.uniform4f(this.current.color, rgba[0], rgba[1], rgba[2], rgba[3]);
   }
 
-  /** Deletes both variants; safe to call twice. */
+  /** Deletes every variant; safe to call twice. */
   dispose(): void {
     this.plain.program.dispose();
-    this.discarding?.program.dispose();
+    for (const v of [this.discarding, this.masking, this.deforming, this.maskingDeformed]) v?.program.dispose();
     this.discarding = null;
-    this.masking?.program.dispose();
     this.masking = null;
+    this.deforming = null;
+    this.maskingDeformed = null;
   }
 }

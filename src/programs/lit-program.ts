@@ -1,10 +1,8 @@
 import { mat3, type ReadonlyMat4, type ReadonlyVec3, type ReadonlyVec4 } from 'gl-matrix';
 import type { GpuTexture } from '../gl/gpu-texture.js';
-import { BRDF_TABLE_UNIT, EnvironmentMaps } from '../gl/environment-maps.js';
+import { EnvironmentMaps } from '../gl/environment-maps.js';
+import { FIRST_MAP_UNIT, LitVariant } from './lit-variant.js';
 
-/** The texture unit of a draw's first material map ({@link MATERIAL_MAPS} order from there). */
-const FIRST_MAP_UNIT = 4;
-const MAP_SAMPLERS = ['uBaseColorMap', 'uMetalnessRoughnessMap', 'uNormalMap', 'uOcclusionMap', 'uEmissiveMap'];
 const IDENTITY_UV = new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1]);
 import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { keepsAll } from '../math/plane.js';
@@ -13,6 +11,9 @@ import { Program } from '../gl/program.js';
 import type { LightingSettings } from '../scene/lighting.js';
 import { MATERIAL_MAPS, type MeshMaterial } from '../scene/material.js';
 import { LIT_FRAGMENT, LIT_FRAGMENT_DISCARD, LIT_VERTEX } from '../shaders/lit-shader.js';
+import { withDefines } from '../shaders/shader-defines.js';
+import type { GpuDeformation } from '../gl/gpu-deformation.js';
+import type { GpuMesh } from '../gl/gpu-mesh.js';
 
 /** What the lit program takes from a pass (the renderer's frame context is one). */
 export interface LitPass {
@@ -32,93 +33,20 @@ export interface LitPass {
 const normalMatrix = mat3.create();
 const worldFromRendered = mat3.create();
 
-/** One compiled variant of the lit program, with its uniform locations. */
-class LitVariant {
-  uploadedPass = -1;
-  uploadedFrom: LitPass | null = null;
-  readonly model: WebGLUniformLocation | null;
-  readonly normal: WebGLUniformLocation | null;
-  readonly color: WebGLUniformLocation | null;
-  readonly metalness: WebGLUniformLocation | null;
-  readonly roughness: WebGLUniformLocation | null;
-  readonly emissive: WebGLUniformLocation | null;
-  readonly fresnel: WebGLUniformLocation | null;
-  readonly mirrorSurface: WebGLUniformLocation | null;
-  readonly maps: WebGLUniformLocation | null;
-  readonly uvSets: WebGLUniformLocation | null;
-  readonly uvTransforms: (WebGLUniformLocation | null)[];
-  readonly normalScale: WebGLUniformLocation | null;
-  readonly occlusionStrength: WebGLUniformLocation | null;
-  readonly unlit: WebGLUniformLocation | null;
-  readonly hasVertexColors: WebGLUniformLocation | null;
-  readonly alphaMode: WebGLUniformLocation | null;
-  readonly alphaCutoff: WebGLUniformLocation | null;
-  readonly clipPlane: WebGLUniformLocation | null;
-  readonly reflection: WebGLUniformLocation | null;
-  readonly viewProjection: WebGLUniformLocation | null;
-  readonly shadowMatrix: WebGLUniformLocation | null;
-  readonly cameraPosition: WebGLUniformLocation | null;
-  readonly lightDirection: WebGLUniformLocation | null;
-  readonly sunRadiance: WebGLUniformLocation | null;
-  readonly shadowIntensity: WebGLUniformLocation | null;
-  readonly environmentIntensity: WebGLUniformLocation | null;
-  readonly exposure: WebGLUniformLocation | null;
-  readonly worldFromRendered: WebGLUniformLocation | null;
-  readonly shadows: WebGLUniformLocation | null;
-  readonly shadowTexel: WebGLUniformLocation | null;
-
-  constructor(
-    device: GLDevice,
-    readonly program: Program,
-  ) {
-    const p = program;
-    this.model = p.uniform('uModel');
-    this.normal = p.uniform('uNormalMatrix');
-    this.color = p.uniform('uColor');
-    this.metalness = p.uniform('uMetalness');
-    this.roughness = p.uniform('uRoughness');
-    this.emissive = p.uniform('uEmissive');
-    this.fresnel = p.uniform('uFresnel');
-    this.mirrorSurface = p.uniform('uMirrorSurface');
-    this.maps = p.uniform('uMaps');
-    this.uvSets = p.uniform('uUvSets');
-    this.uvTransforms = MAP_SAMPLERS.map((_, i) => p.uniform(`uUvTransforms[${i}]`));
-    this.normalScale = p.uniform('uNormalScale');
-    this.occlusionStrength = p.uniform('uOcclusionStrength');
-    this.unlit = p.uniform('uUnlit');
-    this.hasVertexColors = p.uniform('uHasVertexColors');
-    this.alphaMode = p.uniform('uAlphaMode');
-    this.alphaCutoff = p.uniform('uAlphaCutoff');
-    this.clipPlane = p.uniform('uClipPlane');
-    this.reflection = p.uniform('uReflection');
-    this.viewProjection = p.uniform('uViewProjection');
-    this.shadowMatrix = p.uniform('uShadowMatrix');
-    this.cameraPosition = p.uniform('uCameraPosition');
-    this.lightDirection = p.uniform('uLightDirection');
-    this.sunRadiance = p.uniform('uSunRadiance');
-    this.shadowIntensity = p.uniform('uShadowIntensity');
-    this.environmentIntensity = p.uniform('uEnvironmentIntensity');
-    this.exposure = p.uniform('uExposure');
-    this.worldFromRendered = p.uniform('uWorldFromRendered');
-    this.shadows = p.uniform('uShadows');
-    this.shadowTexel = p.uniform('uShadowTexel');
-    device.cache.shared(EnvironmentMaps).setUp(p);
-    const gl = device.gl;
-    gl.uniform1i(p.uniform('uShadowMap'), 1);
-    gl.uniform1i(p.uniform('uBRDFTable'), BRDF_TABLE_UNIT);
-    for (let i = 0; i < MAP_SAMPLERS.length; i++) gl.uniform1i(p.uniform(MAP_SAMPLERS[i]), FIRST_MAP_UNIT + i);
-  }
-}
+/** Bits of a variant's index in LitProgram's list. */
+const DISCARDS = 1;
+const DEFORMS = 2;
+const VARIANT_LABELS = ['lit', 'lit (discard)', 'lit (deform)', 'lit (deform, discard)'];
 
 /**
  * The lit program (one per device, from its GPU cache), with per-pass uniforms uploaded once
- * per pass. Two variants: one that never discards (so the rasterizer keeps its early depth and
- * stencil tests) for every pass without a discard plane, and one compiled on first use for the
- * passes that have one.
+ * per pass. Four variants: one that never discards (so the rasterizer keeps its early depth and
+ * stencil tests) for every pass without a discard plane, one for the passes that have one, and
+ * each of those with the deform vertex path (skins, morph targets) for the meshes that have
+ * them; all but the first compiled on first use.
  */
 export class LitProgram {
-  private readonly plain: LitVariant;
-  private clipping: LitVariant | null = null;
+  private readonly variants: (LitVariant | null)[] = [null, null, null, null];
   private current: LitVariant;
   private shadowTexel = 1 / DEFAULT_SHADOW_MAP_SIZE;
   private readonly sunRadiance = new Float32Array([3, 3, 3]);
@@ -127,8 +55,7 @@ export class LitProgram {
 
   constructor(private readonly device: GLDevice) {
     this.environment = device.cache.shared(EnvironmentMaps);
-    this.plain = new LitVariant(device, new Program(device, 'lit', LIT_VERTEX, LIT_FRAGMENT));
-    this.current = this.plain;
+    this.current = this.variant(0);
   }
 
   /**
@@ -136,12 +63,11 @@ export class LitProgram {
    *
    * @param discards take the variant that can discard (an alpha-masked draw) even where the pass
    *   has no discard plane
+   * @param deforms take the variant with the deform vertex path (then call {@link setDeformation})
    */
-  bindPass(pass: LitPass, discards = false): void {
+  bindPass(pass: LitPass, discards = false, deforms = false): void {
     const gl = this.device.gl;
-    const v = !discards && keepsAll(pass.clipPlane)
-      ? this.plain
-      : (this.clipping ??= new LitVariant(this.device, new Program(this.device, 'lit (discard)', LIT_VERTEX, LIT_FRAGMENT_DISCARD)));
+    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0));
     this.current = v;
     v.program.use();
     // Through the state cache, so cheap when bound: a custom object may have used the units.
@@ -166,10 +92,15 @@ export class LitProgram {
     gl.uniformMatrix3fv(v.worldFromRendered, false, worldFromRendered);
     gl.uniform1f(v.shadows, pass.shadows && pass.shadowMap ? 1 : 0);
     gl.uniform1f(v.shadowTexel, this.shadowTexel);
-    // The plain variant has no discard plane (its location is null). Every draw of a pass
+    // The plain variants have no discard plane (its location is null). Every draw of a pass
     // honours it, mirror surfaces and panels included: it is the plane of the mirror the pass
     // is seen through, and any other mirror may reach behind it.
-    if (v !== this.plain) gl.uniform4fv(v.clipPlane, pass.clipPlane);
+    if (v.clipPlane !== null) gl.uniform4fv(v.clipPlane, pass.clipPlane);
+  }
+
+  /** The skinned or morphed mesh's joints, targets and pose for the next draw; after {@link bindPass} with `deforms`. */
+  setDeformation(mesh: GpuMesh, deformation: GpuDeformation): void {
+    this.current.deform?.set(mesh, deformation);
   }
 
   /** Takes the scene's light; re-uploads it on the next pass only when it changed. */
@@ -249,17 +180,30 @@ export class LitProgram {
     gl.uniform1i(v.uvSets, uvSets);
   }
 
-  /** Deletes both variants; safe to call twice. */
+  /** Deletes every variant; safe to call twice. */
   dispose(): void {
-    this.plain.program.dispose();
-    this.clipping?.program.dispose();
-    this.clipping = null;
+    for (let i = 0; i < this.variants.length; i++) {
+      this.variants[i]?.program.dispose();
+      this.variants[i] = null;
+    }
+  }
+
+  /** Variant `index` (bits DISCARDS, DEFORMS), compiled on first use. */
+  private variant(index: number): LitVariant {
+    let v = this.variants[index];
+    if (v === null) {
+      const deforms = (index & DEFORMS) !== 0;
+      const vertex = deforms ? withDefines(LIT_VERTEX, 'DEFORM') : LIT_VERTEX;
+      const fragment = index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT;
+      v = new LitVariant(this.device, new Program(this.device, VARIANT_LABELS[index], vertex, fragment), deforms);
+      this.variants[index] = v;
+    }
+    return v;
   }
 
   /** Makes the next {@link bindPass} of each variant upload its per-pass uniforms. */
   private invalidate(): void {
-    this.plain.uploadedPass = -1;
-    if (this.clipping) this.clipping.uploadedPass = -1;
+    for (const v of this.variants) if (v) v.uploadedPass = -1;
   }
 }
 

@@ -12,6 +12,7 @@ import type { DrawContext, PassKind } from '../scene/draw-context.js';
 import { MATERIAL_MAPS, NORMAL_MAP_SLOT, type MeshMaterial } from '../scene/material.js';
 import type { Texture } from '../scene/texture.js';
 import type { SceneObject } from '../scene/scene-object.js';
+import type { MeshDeformation } from '../scene/mesh-deformation.js';
 import type { GpuUses } from './gpu-uses.js';
 
 /** The renderer's one mutable {@link DrawContext}, re-pointed at each pass (no per-frame objects). */
@@ -58,24 +59,32 @@ export class FrameContext implements DrawContext, LitPass {
     this.passSerial++;
   }
 
-  drawMesh(data: MeshData, model: ReadonlyMat4, material: MeshMaterial): void {
+  drawMesh(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation): void {
     const object = this.object;
     if (object === null) throw new PlanarMirrorError('drawMesh() draws only from inside a SceneObject\'s draw()');
     const mesh = this.uses.mesh(object, data);
+    // The deform path only where the mesh has something it moves: a pose for a rigid mesh is ignored.
+    const deforms = deformation !== undefined && (mesh.skinSets > 0 || mesh.morphTargets !== null);
+    const gpuDeformation = deforms ? this.uses.deformation(object, deformation) : null;
     this.state.setDoubleSided(material.doubleSided === true);
     if (this.pass === 'shadow') {
+      const depth = this.depthProgram;
       if (material.alphaMode === 'mask') {
-        this.depthProgram.bindMasked(this.viewProjection, material, this.gpuMap(object, mesh, material.map), mesh.hasColors);
+        depth.bindMasked(this.viewProjection, material, this.gpuMap(object, mesh, material.map), mesh.hasColors, deforms);
+      } else if (deforms) {
+        depth.bindDeformed(this.viewProjection);
       } else {
-        this.depthProgram.bind(this.viewProjection);
+        depth.bind(this.viewProjection);
       }
-      this.depthProgram.setModel(model);
+      depth.setModel(model);
+      if (gpuDeformation) depth.setDeformation(mesh, gpuDeformation);
     } else {
       const maps = this.maps;
       for (let i = 0; i < MATERIAL_MAPS.length; i++) maps[i] = this.gpuMap(object, mesh, material[MATERIAL_MAPS[i]]);
       if (maps[NORMAL_MAP_SLOT] !== null && material.normalMap) mesh.ensureTangents(material.normalMap.uvSet);
-      this.lit.bindPass(this, material.alphaMode === 'mask');
+      this.lit.bindPass(this, material.alphaMode === 'mask', deforms);
       this.lit.setDraw(model, material, null, maps, mesh.hasColors);
+      if (gpuDeformation) this.lit.setDeformation(mesh, gpuDeformation);
     }
     mesh.draw();
   }

@@ -1,7 +1,9 @@
 import { checkMeshData, type MeshData } from '../geometry/mesh-data.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import type { GpuResource } from '../gl/gpu-cache.js';
+import { GpuDeformation } from '../gl/gpu-deformation.js';
 import { GpuMesh } from '../gl/gpu-mesh.js';
+import type { MeshDeformation } from '../scene/mesh-deformation.js';
 import { GpuTexture } from '../gl/gpu-texture.js';
 import type { Texture } from '../scene/texture.js';
 import type { SceneObject } from '../scene/scene-object.js';
@@ -17,11 +19,15 @@ function createObjectHold(device: GLDevice, object: SceneObject): GpuResource {
   return { dispose: () => object.releaseGPU?.(device.gl) };
 }
 
+function createGpuDeformation(device: GLDevice, deformation: MeshDeformation): GpuDeformation {
+  return new GpuDeformation(device, deformation);
+}
+
 function createGpuTexture(device: GLDevice, texture: Texture): GpuTexture {
   return new GpuTexture(device, texture);
 }
 
-/** What one scene object drew with: its meshes and textures, by their data. */
+/** What one scene object drew with: its meshes, textures and deformations, by their data. */
 type ObjectResources = Map<object, GpuResource>;
 
 /**
@@ -48,6 +54,11 @@ export class GpuUses {
   mesh(object: SceneObject, data: MeshData): GpuMesh {
     // Objects with the same geometry (every element's teapot) share one copy on the GPU.
     return this.resource(object, data, createGpuMesh);
+  }
+
+  /** The GPU copy of a posed instance's joint matrices and morph weights, drawn by `object`. */
+  deformation(object: SceneObject, deformation: MeshDeformation): GpuDeformation {
+    return this.resource(object, deformation, createGpuDeformation);
   }
 
   /** The GPU copy of `texture`, drawn by `object`. */

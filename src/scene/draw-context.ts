@@ -1,6 +1,7 @@
 import type { ReadonlyMat4, ReadonlyVec3, ReadonlyVec4 } from 'gl-matrix';
 import type { MeshData } from '../geometry/mesh-data.js';
 import type { MeshMaterial } from './material.js';
+import type { MeshDeformation } from './mesh-deformation.js';
 import type { SceneObject } from './scene-object.js';
 
 /** Which kind of pass is drawing: the light's depth pass, or a colour pass (main or reflected). */
@@ -58,6 +59,11 @@ export interface DrawContext {
    * is uploaded on first use and shared with every object and element that draws the same
    * MeshData; it is freed when no object in any scene uses it any more (the object left its
    * scene, or the element went).
+   *
+   * @param deformation for a skinned or morphed mesh (its `joints` and `weights`, its
+   *   `morphTargets`): the pose to draw it in, its joint matrices taking the mesh's vertices to
+   *   the space `model` takes on from. The same vertex path serves every pass (views,
+   *   reflections, the shadow map). Left out, the mesh is drawn as its arrays stand.
    */
-  drawMesh(mesh: MeshData, model: ReadonlyMat4, material: MeshMaterial): void;
+  drawMesh(mesh: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation): void;
 }

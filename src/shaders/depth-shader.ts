@@ -2,6 +2,9 @@
 // The stencil passes of a mirror seen in a clipping="discard" reflection use the variants that
 // drop fragments behind the pass's discard plane, as every other draw of that pass does.
 
+import { DEFORM_CHUNK } from './deform-chunk.js';
+import { withDefines } from './shader-defines.js';
+
 export const DEPTH_VERTEX = /* glsl */ `#version 300 es
 layout(location = 0) in vec3 position;
 uniform mat4 uModel;
@@ -18,12 +21,24 @@ uniform mat3 uUvTransform;
 out vec2 vUv;
 out vec4 vColor;
 #endif
+#ifdef DEFORM
+layout(location = 1) in vec3 normal;
+layout(location = 4) in vec4 tangent;
+#endif
+${DEFORM_CHUNK}
 void main() {
 #ifdef ALPHA_MASK
   vUv = (uUvTransform * vec3(uUvSet == 1 ? uv1 : uv, 1.0)).xy;
   vColor = color;
 #endif
-  vec4 rendered = uModel * vec4(position, 1.0);
+  vec3 meshPosition = position;
+#ifdef DEFORM
+  // Only the position is used: the compiler drops the normal's and tangent's share.
+  vec3 meshNormal = normal;
+  vec3 meshTangent = tangent.xyz;
+  deform(meshPosition, meshNormal, meshTangent);
+#endif
+  vec4 rendered = uModel * vec4(meshPosition, 1.0);
 #ifdef CLIP_DISCARD
   vRendered = rendered.xyz;
 #endif
@@ -64,21 +79,17 @@ void main() {
 }
 `;
 
-const DEFINE_DISCARD = '#version 300 es\n#define CLIP_DISCARD\n';
-
 /** {@link DEPTH_VERTEX} passing the rendered position on, for {@link DEPTH_FRAGMENT_DISCARD}. */
-export const DEPTH_VERTEX_DISCARD = DEPTH_VERTEX.replace('#version 300 es\n', DEFINE_DISCARD);
+export const DEPTH_VERTEX_DISCARD = withDefines(DEPTH_VERTEX, 'CLIP_DISCARD');
 
 /**
  * {@link DEPTH_FRAGMENT} for the stencil passes of a pass with a discard plane. Only those use
  * it: a shader that can discard makes the rasterizer test depth and stencil after shading.
  */
-export const DEPTH_FRAGMENT_DISCARD = DEPTH_FRAGMENT.replace('#version 300 es\n', DEFINE_DISCARD);
-
-const DEFINE_MASK = '#version 300 es\n#define ALPHA_MASK\n';
+export const DEPTH_FRAGMENT_DISCARD = withDefines(DEPTH_FRAGMENT, 'CLIP_DISCARD');
 
 /** {@link DEPTH_VERTEX} for the shadow map of an alpha-masked material (texture coordinates on). */
-export const DEPTH_VERTEX_MASK = DEPTH_VERTEX.replace('#version 300 es\n', DEFINE_MASK);
+export const DEPTH_VERTEX_MASK = withDefines(DEPTH_VERTEX, 'ALPHA_MASK');
 
 /** {@link DEPTH_FRAGMENT} discarding where an alpha-masked material is cut away. */
-export const DEPTH_FRAGMENT_MASK = DEPTH_FRAGMENT.replace('#version 300 es\n', DEFINE_MASK);
+export const DEPTH_FRAGMENT_MASK = withDefines(DEPTH_FRAGMENT, 'ALPHA_MASK');

@@ -4,6 +4,8 @@
 // use it, since the pass's discard plane is the mirror's plane in rendered space) -> clip.
 
 import { BRDF_CHUNK, ENVIRONMENT_CHUNK, OUTPUT_CHUNK, SHADOW_PCF_CHUNK } from './pbr-chunks.js';
+import { DEFORM_CHUNK } from './deform-chunk.js';
+import { withDefines } from './shader-defines.js';
 
 export const LIT_VERTEX = /* glsl */ `#version 300 es
 layout(location = 0) in vec3 position;
@@ -27,21 +29,27 @@ out vec2 vUv1;
 out vec4 vColor;
 out vec3 vTangent;
 out vec3 vBitangent;
-
+${DEFORM_CHUNK}
 void main() {
   vUv = uv;
   vUv1 = uv1;
   vColor = color;
+  vec3 meshPosition = position;
+  vec3 meshNormal = normal;
+  vec3 meshTangent = tangent.xyz;
+#ifdef DEFORM
+  deform(meshPosition, meshNormal, meshTangent);
+#endif
   // Tangent and bitangent are directions on the surface: they move with the model matrix (not
   // the normal matrix) and with the reflections, which also carries any mirroring's handedness.
   mat3 renderedFromModel = mat3(uReflection) * mat3(uModel);
-  vTangent = renderedFromModel * tangent.xyz;
-  vBitangent = renderedFromModel * (cross(normal, tangent.xyz) * tangent.w);
-  vec4 world = uModel * vec4(position, 1.0);
+  vTangent = renderedFromModel * meshTangent;
+  vBitangent = renderedFromModel * (cross(meshNormal, meshTangent) * tangent.w);
+  vec4 world = uModel * vec4(meshPosition, 1.0);
   vec4 rendered = uReflection * world;
   vRendered = rendered.xyz;
   // A reflection is orthogonal, so its linear part is its own inverse transpose.
-  vNormal = mat3(uReflection) * (uNormalMatrix * normal);
+  vNormal = mat3(uReflection) * (uNormalMatrix * meshNormal);
   // Shadows are looked up at the unreflected position, in the original light's map.
   vShadow = uShadowMatrix * world;
   gl_Position = uViewProjection * rendered;
@@ -194,4 +202,4 @@ void main() {
  * it: a shader that can discard makes the rasterizer test depth and stencil after shading
  * instead of before, so every other pass uses {@link LIT_FRAGMENT}, which never discards.
  */
-export const LIT_FRAGMENT_DISCARD = LIT_FRAGMENT.replace('#version 300 es\n', '#version 300 es\n#define CLIP_DISCARD\n');
+export const LIT_FRAGMENT_DISCARD = withDefines(LIT_FRAGMENT, 'CLIP_DISCARD');

@@ -13,11 +13,12 @@ const ALLOWED: Record<string, readonly string[]> = {
   math: ['.'],
   text: ['.', 'math'],
   geometry: ['.', 'math'],
+  animation: ['.', 'math'],
   scene: ['.', 'math', 'text', 'geometry'],
   shaders: ['.'],
   gl: ['.', 'math', 'geometry', 'shaders'],
   programs: ['.', 'math', 'text', 'geometry', 'scene', 'shaders', 'gl'],
-  loaders: ['.', 'math', 'text', 'geometry', 'scene', 'loaders'],
+  loaders: ['.', 'math', 'text', 'geometry', 'scene', 'animation', 'loaders'],
   render: ['.', 'math', 'text', 'geometry', 'scene', 'shaders', 'gl', 'programs'],
 };
 const LONG_FILES = new Set(['src/loaders/obj/obj-parser.ts', 'src/geometry/teapot-patches.ts']);

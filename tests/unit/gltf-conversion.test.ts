@@ -67,7 +67,7 @@ describe('unweldFlat (flat normals for a primitive without them)', () => {
   it('gives every triangle three vertices of its own with its face normal', () => {
     // Two triangles sharing an edge, one in z = 0 (normal +z), one folded up into x = 1 (normal +x).
     const positions = new Float32Array([0, 0, 0, 1, 0, 0, 1, 1, 0, 1, 0, -1]);
-    const mesh = unweldFlat({ positions, uvs: new Float32Array([0, 0, 1, 0, 1, 1, 0, 1]), uvs1: null, colors: null }, [0, 1, 2, 1, 3, 2]);
+    const mesh = unweldFlat({ positions, uvs: new Float32Array([0, 0, 1, 0, 1, 1, 0, 1]), uvs1: null, colors: null, skin: null, morphTargets: null }, [0, 1, 2, 1, 3, 2]);
     expect(mesh.positions.length).toBe(18);
     expect(Array.from(mesh.indices)).toEqual([0, 1, 2, 3, 4, 5]);
     expectNear(mesh.normals, [0, 0, 1, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 1, 0, 0]);
@@ -76,7 +76,7 @@ describe('unweldFlat (flat normals for a primitive without them)', () => {
   });
 
   it('gives a triangle without area the normal (0, 1, 0), not NaN', () => {
-    const mesh = unweldFlat({ positions: new Float32Array([0, 0, 0, 1, 0, 0, 2, 0, 0]), uvs: null, uvs1: null, colors: null }, [0, 1, 2]);
+    const mesh = unweldFlat({ positions: new Float32Array([0, 0, 0, 1, 0, 0, 2, 0, 0]), uvs: null, uvs1: null, colors: null, skin: null, morphTargets: null }, [0, 1, 2]);
     expectNear(mesh.normals, [0, 1, 0, 0, 1, 0, 0, 1, 0]);
   });
 });
@@ -119,8 +119,11 @@ function part(positions: number[], matrix: mat4): ModelPart {
   return {
     mesh: { positions: new Float32Array(positions), normals: new Float32Array(positions.length), indices: new Uint16Array(0) },
     material: DEFAULT_GLTF_MATERIAL,
+    node: 0,
+    skin: -1,
     matrix,
     world: mat4.create(),
+    deformation: null,
   };
 }
 

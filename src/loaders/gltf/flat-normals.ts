@@ -1,4 +1,4 @@
-import { createIndexArray, type MeshData } from '../../geometry/mesh-data.js';
+import { createIndexArray, type MeshData, type MorphTarget } from '../../geometry/mesh-data.js';
 
 /** The per-vertex arrays a primitive without normals brings. */
 export interface FlatInput {
@@ -6,6 +6,8 @@ export interface FlatInput {
   readonly uvs: Float32Array | null;
   readonly uvs1: Float32Array | null;
   readonly colors: Float32Array | null;
+  readonly skin: { joints: Uint16Array; weights: Float32Array; joints1?: Uint16Array; weights1?: Float32Array } | null;
+  readonly morphTargets: readonly MorphTarget[] | null;
 }
 
 /**
@@ -45,12 +47,19 @@ export function unweldFlat(input: FlatInput, triangles: ArrayLike<number>): Mesh
     ...(input.uvs && { uvs: gather(input.uvs, triangles, 2) }),
     ...(input.uvs1 && { uvs1: gather(input.uvs1, triangles, 2) }),
     ...(input.colors && { colors: gather(input.colors, triangles, 4) }),
+    ...(input.skin && {
+      joints: gather(input.skin.joints, triangles, 4),
+      weights: gather(input.skin.weights, triangles, 4),
+      ...(input.skin.joints1 && input.skin.weights1 && { joints1: gather(input.skin.joints1, triangles, 4), weights1: gather(input.skin.weights1, triangles, 4) }),
+    }),
+    // A flat face's normal does not morph with its vertices: the targets' normal deltas are left out.
+    ...(input.morphTargets && { morphTargets: input.morphTargets.map((target) => ({ positions: gather(target.positions, triangles, 3) })) }),
   };
 }
 
 /** `values`' items (of `itemSize`) in the order `order` names them. */
-function gather(values: Float32Array, order: ArrayLike<number>, itemSize: number): Float32Array {
-  const out = new Float32Array(order.length * itemSize);
+function gather<T extends Float32Array | Uint16Array>(values: T, order: ArrayLike<number>, itemSize: number): T {
+  const out = new (values.constructor as new (length: number) => T)(order.length * itemSize);
   for (let i = 0; i < order.length; i++) {
     const from = order[i] * itemSize;
     for (let k = 0; k < itemSize; k++) out[i * itemSize + k] = values[from + k];

@@ -40,7 +40,7 @@ export function checkStructure(json: GLTFJSON, name: string): void {
   if (json === null || typeof json !== 'object' || Array.isArray(json)) fail('the JSON is not a glTF object');
   const version = json.asset?.version;
   if (typeof version !== 'string' || !version.startsWith('2.')) fail(`asset.version is ${jsonText(version)}: only glTF 2.x is read`);
-  for (const key of ['scenes', 'nodes', 'meshes', 'materials', 'textures', 'images', 'samplers', 'accessors', 'bufferViews', 'buffers']) {
+  for (const key of ['scenes', 'nodes', 'meshes', 'skins', 'materials', 'textures', 'images', 'samplers', 'accessors', 'bufferViews', 'buffers']) {
     if (json[key] === undefined) continue;
     if (!Array.isArray(json[key])) fail(`${key} is not an array`);
     const list = json[key] as unknown[];
@@ -61,6 +61,7 @@ export function checkStructure(json: GLTFJSON, name: string): void {
   (json.scenes ?? []).forEach((scene, s) => listOf(scene.nodes, `scenes[${s}].nodes`, fail).forEach((n) => ref(n, 'nodes', `scenes[${s}]`)));
   (json.nodes ?? []).forEach((node, n) => {
     ref(node.mesh, 'meshes', `nodes[${n}]`);
+    ref(node.skin, 'skins', `nodes[${n}]`);
     for (const child of listOf(node.children, `nodes[${n}].children`, fail)) ref(child, 'nodes', `nodes[${n}].children`);
   });
   (json.meshes ?? []).forEach((mesh, m) => {
@@ -71,7 +72,18 @@ export function checkStructure(json: GLTFJSON, name: string): void {
       for (const [semantic, accessor] of Object.entries(primitive.attributes ?? {})) ref(accessor, 'accessors', `${where}.${semantic}`);
       ref(primitive.indices, 'accessors', `${where}.indices`);
       ref(primitive.material, 'materials', `${where}.material`);
+      listOf(primitive.targets, `${where}.targets`, fail).forEach((target, t) => {
+        if (!isObject(target)) fail(`${where}.targets[${t}] is not an object`);
+        for (const [semantic, accessor] of Object.entries(target as Record<string, unknown>)) ref(accessor, 'accessors', `${where}.targets[${t}].${semantic}`);
+      });
     });
+  });
+  (json.skins ?? []).forEach((skin, s) => {
+    const joints = listOf(skin.joints, `skins[${s}].joints`, fail);
+    if (joints.length === 0) fail(`skins[${s}] has no joints`);
+    joints.forEach((joint) => ref(joint, 'nodes', `skins[${s}].joints`));
+    ref(skin.inverseBindMatrices, 'accessors', `skins[${s}].inverseBindMatrices`);
+    ref(skin.skeleton, 'nodes', `skins[${s}].skeleton`);
   });
   (json.materials ?? []).forEach((material, m) => {
     const pbr = (material.pbrMetallicRoughness ?? {}) as Record<string, { index?: unknown } | undefined>;

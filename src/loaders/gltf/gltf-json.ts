@@ -5,8 +5,11 @@ export interface GLTFJSON {
   extensionsRequired?: unknown;
   scene?: unknown;
   scenes?: { nodes?: unknown }[];
-  nodes?: { children?: unknown; mesh?: unknown }[];
-  meshes?: { primitives?: { attributes?: Record<string, unknown>; indices?: unknown; material?: unknown }[] }[];
+  nodes?: { children?: unknown; mesh?: unknown; skin?: unknown }[];
+  meshes?: { primitives?: { attributes?: Record<string, unknown>; indices?: unknown; material?: unknown; targets?: unknown }[] }[];
+  skins?: { joints?: unknown; inverseBindMatrices?: unknown; skeleton?: unknown }[];
+  /** Checked apart (gltf-animations.ts): a bad animation is left out, not the model refused. */
+  animations?: unknown;
   materials?: Record<string, unknown>[];
   textures?: { source?: unknown; sampler?: unknown }[];
   images?: { uri?: unknown; bufferView?: unknown; mimeType?: unknown }[];

@@ -3,7 +3,7 @@ import type { ImageDecoder } from './image-decoder.js';
 import type { GLTFModel } from './gltf-model.js';
 import type { GLTFSource } from './read-source.js';
 
-export type { GLTFModel } from './gltf-model.js';
+export type { GLTFModel, GLTFModelContents } from './gltf-model.js';
 export type { GLTFSource } from './read-source.js';
 export type { ImageDecoder } from './image-decoder.js';
 export type { ModelPart } from './model-part.js';

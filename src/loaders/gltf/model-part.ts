@@ -1,13 +1,23 @@
 import type { mat4 } from 'gl-matrix';
 import type { MeshData } from '../../geometry/mesh-data.js';
+import type { MeshDeformation } from '../../scene/mesh-deformation.js';
 import type { MeshMaterial } from '../../scene/material.js';
 
 /** One glTF primitive under one node: what a model draws with one `drawMesh`. */
 export interface ModelPart {
   readonly mesh: MeshData;
   readonly material: MeshMaterial;
-  /** The node's matrix in the model's space (the product of its ancestors' transforms and its own). */
+  /** The node it hangs on: an index into the model's `nodes`. */
+  readonly node: number;
+  /** The skin that poses it (an index into the model's `skins`), or -1. */
+  readonly skin: number;
+  /** The node's matrix in the model's space, in the pose shown (the product of its ancestors' transforms and its own). */
   readonly matrix: mat4;
-  /** `model · matrix`, kept by the model for drawing (rebuilt only when the model moves). */
+  /**
+   * What it is drawn with: `model · matrix`, or for a skinned part the model's own matrix (glTF
+   * places a skinned mesh by its joints alone). Rebuilt only when the model moves or is posed.
+   */
   readonly world: mat4;
+  /** Its joint matrices and morph weights in the pose shown; null for a rigid part. */
+  readonly deformation: MeshDeformation | null;
 }

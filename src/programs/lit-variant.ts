@@ -1,0 +1,93 @@
+import { BRDF_TABLE_UNIT, EnvironmentMaps } from '../gl/environment-maps.js';
+import type { GLDevice } from '../gl/gl-device.js';
+import type { Program } from '../gl/program.js';
+import { DeformUniforms } from './deform-uniforms.js';
+import type { LitPass } from './lit-program.js';
+
+/** The texture unit of a draw's first material map ({@link MATERIAL_MAPS} order from there). */
+export const FIRST_MAP_UNIT = 4;
+/** The material maps' samplers, in MATERIAL_MAPS order. */
+const MAP_SAMPLERS = ['uBaseColorMap', 'uMetalnessRoughnessMap', 'uNormalMap', 'uOcclusionMap', 'uEmissiveMap'];
+
+/** One compiled variant of the lit program (lit-program.ts), with its uniform locations. */
+export class LitVariant {
+  uploadedPass = -1;
+  uploadedFrom: LitPass | null = null;
+  readonly model: WebGLUniformLocation | null;
+  readonly normal: WebGLUniformLocation | null;
+  readonly color: WebGLUniformLocation | null;
+  readonly metalness: WebGLUniformLocation | null;
+  readonly roughness: WebGLUniformLocation | null;
+  readonly emissive: WebGLUniformLocation | null;
+  readonly fresnel: WebGLUniformLocation | null;
+  readonly mirrorSurface: WebGLUniformLocation | null;
+  readonly maps: WebGLUniformLocation | null;
+  readonly uvSets: WebGLUniformLocation | null;
+  readonly uvTransforms: (WebGLUniformLocation | null)[];
+  readonly normalScale: WebGLUniformLocation | null;
+  readonly occlusionStrength: WebGLUniformLocation | null;
+  readonly unlit: WebGLUniformLocation | null;
+  readonly hasVertexColors: WebGLUniformLocation | null;
+  readonly alphaMode: WebGLUniformLocation | null;
+  readonly alphaCutoff: WebGLUniformLocation | null;
+  readonly clipPlane: WebGLUniformLocation | null;
+  readonly reflection: WebGLUniformLocation | null;
+  readonly viewProjection: WebGLUniformLocation | null;
+  readonly shadowMatrix: WebGLUniformLocation | null;
+  readonly cameraPosition: WebGLUniformLocation | null;
+  readonly lightDirection: WebGLUniformLocation | null;
+  readonly sunRadiance: WebGLUniformLocation | null;
+  readonly shadowIntensity: WebGLUniformLocation | null;
+  readonly environmentIntensity: WebGLUniformLocation | null;
+  readonly exposure: WebGLUniformLocation | null;
+  readonly worldFromRendered: WebGLUniformLocation | null;
+  readonly shadows: WebGLUniformLocation | null;
+  readonly shadowTexel: WebGLUniformLocation | null;
+  /** The skinning and morphing uniforms of a deform variant; null for the others. */
+  readonly deform: DeformUniforms | null;
+
+  constructor(
+    device: GLDevice,
+    readonly program: Program,
+    deforms: boolean,
+  ) {
+    const p = program;
+    this.deform = deforms ? new DeformUniforms(device, p) : null;
+    this.model = p.uniform('uModel');
+    this.normal = p.uniform('uNormalMatrix');
+    this.color = p.uniform('uColor');
+    this.metalness = p.uniform('uMetalness');
+    this.roughness = p.uniform('uRoughness');
+    this.emissive = p.uniform('uEmissive');
+    this.fresnel = p.uniform('uFresnel');
+    this.mirrorSurface = p.uniform('uMirrorSurface');
+    this.maps = p.uniform('uMaps');
+    this.uvSets = p.uniform('uUvSets');
+    this.uvTransforms = MAP_SAMPLERS.map((_, i) => p.uniform(`uUvTransforms[${i}]`));
+    this.normalScale = p.uniform('uNormalScale');
+    this.occlusionStrength = p.uniform('uOcclusionStrength');
+    this.unlit = p.uniform('uUnlit');
+    this.hasVertexColors = p.uniform('uHasVertexColors');
+    this.alphaMode = p.uniform('uAlphaMode');
+    this.alphaCutoff = p.uniform('uAlphaCutoff');
+    this.clipPlane = p.uniform('uClipPlane');
+    this.reflection = p.uniform('uReflection');
+    this.viewProjection = p.uniform('uViewProjection');
+    this.shadowMatrix = p.uniform('uShadowMatrix');
+    this.cameraPosition = p.uniform('uCameraPosition');
+    this.lightDirection = p.uniform('uLightDirection');
+    this.sunRadiance = p.uniform('uSunRadiance');
+    this.shadowIntensity = p.uniform('uShadowIntensity');
+    this.environmentIntensity = p.uniform('uEnvironmentIntensity');
+    this.exposure = p.uniform('uExposure');
+    this.worldFromRendered = p.uniform('uWorldFromRendered');
+    this.shadows = p.uniform('uShadows');
+    this.shadowTexel = p.uniform('uShadowTexel');
+    device.cache.shared(EnvironmentMaps).setUp(p);
+    const gl = device.gl;
+    gl.uniform1i(p.uniform('uShadowMap'), 1);
+    gl.uniform1i(p.uniform('uBRDFTable'), BRDF_TABLE_UNIT);
+    for (let i = 0; i < MAP_SAMPLERS.length; i++) gl.uniform1i(p.uniform(MAP_SAMPLERS[i]), FIRST_MAP_UNIT + i);
+  }
+}
+
