@@ -20,6 +20,8 @@ interface Result {
   /** Navigation start -> first frame read back (ms; dev server, unminified modules). */
   navigationToFirstFrame: number;
   heap?: { before: number; afterFrames: number; afterGC: number; frames: number };
+  /** The animated case: the animation's CPU cost a frame (ms), measured after the timed frames. */
+  animationMs?: number;
   idle?: IdleCounts;
   error?: string;
 }
@@ -83,6 +85,8 @@ async function main(): Promise<void> {
   };
   if (document.readyState !== 'complete') await new Promise((resolve) => addEventListener('load', resolve, { once: true }));
   await new Promise((resolve) => setTimeout(resolve, 0));
+  // The animation's CPU cost, measured on its own before the frames (which then pose it again).
+  if (runner.animationCost) result.animationMs = runner.animationCost();
   // From here on: one task.
   for (let i = 0; i < warm; i++) {
     runner.frame(i / FPS);

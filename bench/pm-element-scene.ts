@@ -4,7 +4,7 @@
 // preset (src/scene/teapot-preset.ts: BENCH-SCENE's bobbing, turning teapot on the element's
 // clock), or the glTF model with `src`.
 import { benchLook, type ElementMarkup } from './element-mount.js';
-import { MODEL_URL, type Variant } from './scene.js';
+import { MODEL_URL, WALKER_URL, type Variant } from './scene.js';
 
 /** An 8 x 4 wall mirror standing on the floor, its centre 2 up (as bench/pm.ts's walls). */
 function wall(plane: string, center: string): Record<string, string> {
@@ -33,6 +33,8 @@ export function elementScene(variant: Variant, orbit: readonly number[]): Elemen
     ...(floor ? { plane: '0 1 0 0', size: '8 8', alpha: '0.4' } : { plane: 'none' }),
     ...(variant.roughness !== undefined ? { roughness: String(variant.roughness) } : {}),
     ...(variant.model ? { src: MODEL_URL } : {}),
+    // The walker plays on the element's clock: each frame's `time` poses it.
+    ...(variant.walker ? { src: WALKER_URL, autoplay: '' } : {}),
     ...benchLook(orbit),
   };
   const surfaces = variant.mirrors.filter((id) => id !== 'floor').map((id) => WALLS[id]);

@@ -44,6 +44,8 @@ export interface Runner {
   read(): void;
   drawCalls(): number;
   triangles(): number;
+  /** The animated case: the animation's CPU cost a frame in ms (sampling and joint matrices), measured apart from the frames. */
+  animationCost?: () => number;
 }
 
 export async function create(canvas: HTMLCanvasElement, variant: Variant): Promise<Runner> {

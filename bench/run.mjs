@@ -88,6 +88,10 @@ const V = {
   glossSharp: { ...base, id: 'glossSharp', label: 'one floor mirror, element antialias="4", roughness 0', mirrors: ['floor'], element: true, elementAntialias: '4', roughness: 0 },
   glossFloor: { ...base, id: 'glossFloor', label: 'one glossy floor mirror (roughness 0.5), element antialias="4"', mirrors: ['floor'], element: true, elementAntialias: '4', roughness: 0.5 },
   glossThree: { ...base, id: 'glossThree', label: 'one floor Reflector + two-pass Gaussian blur, antialiased', mirrors: ['floor'], blur: true, antialias: true },
+  // The walking figure (#24): bench/scene.ts WALKER_URL walking on the floor mirror, both sides
+  // antialiased: the element with src + autoplay on its clock; three.js GLTFLoader + AnimationMixer + Reflector.
+  walkElement: { ...base, id: 'walkElement', label: 'walking figure (20 joints, 5,355 vertices), one floor mirror, element antialias="4"', mirrors: ['floor'], walker: true, element: true, elementAntialias: '4' },
+  walkThree: { ...base, id: 'walkThree', label: 'walking figure, one floor mirror, antialiased', mirrors: ['floor'], walker: true, antialias: true },
   gltfThree: { ...base, id: 'gltfThree', label: 'glTF model (100,800 triangles), one floor mirror, antialiased', mirrors: ['floor'], model: true, antialias: true },
 };
 // Rows of the tables. `subject`: the planar-mirror case measured; `against`: what it is compared
@@ -109,6 +113,7 @@ const ROWS = [
   { id: 'elNoneOff', group: 'element', subject: pm(V.elNoneOff), against: three(V.pbrNone), vs: 'three.js MeshStandardMaterial + RoomEnvironment, canvas not antialiased' },
   { id: 'many8', group: 'element', subject: pm(V.many8), against: pm(V.many1), per: 8, vs: '8 x the same page with 1 element' },
   { id: 'gltfFloor', group: 'element', subject: pm(V.gltfElement), against: three(V.gltfThree), vs: 'three.js GLTFLoader + Reflector, antialias: true' },
+  { id: 'walkFloor', group: 'element', subject: pm(V.walkElement), against: three(V.walkThree), vs: 'three.js GLTFLoader + AnimationMixer + Reflector, antialias: true' },
   { id: 'glossSharp', group: 'element', subject: pm(V.glossSharp), against: three(V.pbrFloorAA), vs: THREE_AA },
   { id: 'glossFloor', group: 'element', subject: pm(V.glossFloor), against: three(V.glossThree), vs: 'three.js Reflector + two-pass Gaussian blur, antialias: true' },
   { id: 'idlePaused', group: 'idle', subject: pm(V.idlePaused), against: null },
@@ -213,7 +218,7 @@ async function main() {
     // GLTFLoader): theirs too, so that their first timed load measures loading the model (or the
     // element's first frame), not the dev server's transforms.
     if (args.only !== 'three' && rows.some((row) => row.subject[1].element)) await runPage(browser, 'pm', V.elFloorOff, { warm: 1, frames: 1 });
-    for (const row of rows.filter((x) => x.id.startsWith('gltf'))) {
+    for (const row of rows.filter((x) => x.id.startsWith('gltf') || x.id.startsWith('walk'))) {
       for (const [impl, v] of sides(row)) await runPage(browser, impl, v, { warm: 1, frames: 1 });
     }
 
@@ -274,6 +279,7 @@ async function main() {
         triangles: list[0].triangles,
         setupToFirstFrame: avg(list.map((r) => r.setupToFirstFrame)),
         navigationToFirstFrame: avg(list.map((r) => r.navigationToFirstFrame)),
+        ...(list[0].animationMs !== undefined ? { animationMs: avg(list.map((r) => r.animationMs)) } : {}),
       };
     };
     /** Median of `aKey` / (`per` x median of `bKey`) in the same round, geometric mean over rounds. */
@@ -524,6 +530,8 @@ function targets(r) {
   add('a paused, unchanged element: frames drawn per second (worst round)', row('idlePaused')?.subject?.framesPerSecond, 0, 'frames/s');
   add('an element scrolled off screen, not paused: frames drawn per second (worst round)', row('idleOffscreen')?.subject?.framesPerSecond, 0, 'frames/s');
   add('glTF model (100,800 triangles), one floor mirror: element vs three.js GLTFLoader + Reflector, both antialiased', row('gltfFloor')?.ratio, 0.5);
+  add('walking figure, one floor mirror: element vs three.js GLTFLoader + AnimationMixer + Reflector, both antialiased', row('walkFloor')?.ratio, 0.6);
+  add('walking figure: animation CPU a frame, sampling + joint matrices (pm)', row('walkFloor')?.subject?.animationMs, 0.5, 'ms');
   // The Renderer (programmatic API, no element), not antialiased.
   add('Renderer: one floor mirror vs three.js defaults', row('floor')?.ratio, 0.5);
   add('Renderer: one floor mirror vs three.js multisample 0', row('floorMs0')?.ratio, 0.85);
@@ -606,6 +614,10 @@ function toMarkdown(r) {
     lines.push(`Triangles per frame, glTF model on the floor mirror (model 100,800 in the shadow, reflected and main passes, less what each side culls): pm ${gltf.subject.triangles}, three.js ${gltf.against.triangles}.`);
     lines.push(`Time to first frame (glTF model on the floor mirror; from the module's start: fetch, parse, upload, shaders, first frame read back): pm element ${fmt(gltf.subject.setupToFirstFrame)} ms (its \`load\` event), three.js ${fmt(gltf.against.setupToFirstFrame)} ms ` +
       `(from navigation, dev server: pm ${fmt(gltf.subject.navigationToFirstFrame, 0)} ms, three.js ${fmt(gltf.against.navigationToFirstFrame, 0)} ms).`);
+  }
+  const walk = r.table.find((x) => x.id === 'walkFloor');
+  if (walk?.subject?.animationMs !== undefined) {
+    lines.push(`Animation CPU a frame, walking figure (sampling "Walk" and the 20 joint matrices, 2,000 frames after 200 to warm up): pm ${fmt(walk.subject.animationMs, 4)} ms, three.js (AnimationMixer.setTime, updateMatrixWorld, Skeleton.update) ${fmt(walk.against?.animationMs, 4)} ms.`);
   }
   const gltfRenderer = r.table.find((x) => x.id === 'gltfFloorRenderer');
   if (gltfRenderer?.subject) {

@@ -73,6 +73,12 @@ export interface Variant {
   roughness?: number;
   /** three.js: a two-pass Gaussian on the floor Reflector's target (bench/three-blur.ts). */
   blur?: boolean;
+  /**
+   * The animated case (#24): {@link WALKER_URL} walking ("Walk", a 1 s loop) on the floor mirror
+   * instead of the teapot, its animation at the frame's time (planar-mirror: `<planar-mirror src
+   * autoplay>` on its clock; three.js: GLTFLoader + AnimationMixer.setTime), lit as the PBR case.
+   */
+  walker?: boolean;
   /** Both canvases multisampled (`antialias: true`; the element's default). Default false. */
   antialias?: boolean;
 }
@@ -86,6 +92,12 @@ export const PBR_TEAPOT = { color: '#ffe39d', metalness: 1, roughness: 0.3 } as 
  * high and 1.01 deep, standing on y = 0 with its footprint centred on the origin.
  */
 export const MODEL_URL = '/bench/models/bench-knot.glb';
+
+/**
+ * The animated case's model (scripts/make-animated-models.mjs): a figure of 20 joints and 5,355
+ * vertices in two primitives on one skin, about 1.8 tall, standing on y = 0; "Walk" is a 1 s loop.
+ */
+export const WALKER_URL = '/models/walker.glb';
 
 /** The model stands on the floor (it does not bob) and turns about y as the teapot does. */
 export function modelTurn(t: number): number {

@@ -1,6 +1,7 @@
 // three.js side of the benchmark: WebGLRenderer, Reflector and TeapotGeometry (GLTFLoader for
 // the glTF case), r187.
 import {
+  AnimationMixer,
   DirectionalLight,
   HemisphereLight,
   Mesh,
@@ -29,6 +30,7 @@ import {
   GRID_SCALE,
   MODEL_URL,
   PBR_TEAPOT,
+  WALKER_URL,
   cameraAzimuth,
   modelTurn,
   teapotTurn,
@@ -49,7 +51,7 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
 
   const scene = new Scene();
   const camera = new PerspectiveCamera(45, canvas.width / canvas.height, 0.1, 100);
-  const physical = variant.pbr === true || variant.model === true;
+  const physical = variant.pbr === true || variant.model === true || variant.walker === true;
   if (physical) {
     // The PBR and glTF cases: image-based light from RoomEnvironment, prefiltered once by PMREM
     // (as the three.js examples do), instead of the hemisphere light; Neutral tone mapping, as ours.
@@ -77,13 +79,20 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
   // The glTF case: the model in place of the teapot, its MeshStandardMaterials from the loader
   // (it stands on y = 0, centred, as made).
   let model: Object3D | null = null;
-  if (variant.model) {
-    model = (await new GLTFLoader().loadAsync(MODEL_URL)).scene;
+  // The animated case: the walker, its "Walk" clip on an AnimationMixer set to each frame's time.
+  let mixer: AnimationMixer | null = null;
+  if (variant.model || variant.walker) {
+    const gltf = await new GLTFLoader().loadAsync(variant.walker ? WALKER_URL : MODEL_URL);
+    model = gltf.scene;
     model.traverse((object: Object3D) => {
       object.castShadow = true;
       object.receiveShadow = true; // planar-mirror's lit shader always self-shadows
     });
     scene.add(model);
+    if (variant.walker) {
+      mixer = new AnimationMixer(model);
+      mixer.clipAction(gltf.animations.find((clip) => clip.name === 'Walk')!).play();
+    }
   } else {
     const geometry = new TeapotGeometry(1, 8);
     const material = variant.pbr
@@ -158,7 +167,9 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
       const a = cameraAzimuth(t);
       camera.position.set(CAMERA_RADIUS * Math.sin(a), CAMERA_HEIGHT, CAMERA_RADIUS * Math.cos(a));
       camera.lookAt(CAMERA_TARGET[0], CAMERA_TARGET[1], CAMERA_TARGET[2]);
-      if (model) {
+      if (mixer) {
+        mixer.setTime(t);
+      } else if (model) {
         model.rotation.y = modelTurn(t);
       } else if (variant.teapots === 1) {
         teapots[0].position.y = teapotY(t);
@@ -176,5 +187,28 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
     },
     drawCalls: () => calls,
     triangles: () => triangles,
+    animationCost: mixer && model ? () => animationCost(mixer!, model!) : undefined,
   };
+}
+
+/**
+ * three.js's animation CPU cost a frame (ms), as planar-mirror's is measured: the mixer set to
+ * the frame's time, the world matrices and the skeletons' bone matrices (what a render does
+ * before drawing), over 2,000 frames after 200 to warm up.
+ */
+function animationCost(mixer: AnimationMixer, model: Object3D): number {
+  const skeletons: { update(): void }[] = [];
+  model.traverse((object) => {
+    const skeleton = (object as { skeleton?: { update(): void } }).skeleton;
+    if (skeleton && !skeletons.includes(skeleton)) skeletons.push(skeleton);
+  });
+  const frame = (i: number) => {
+    mixer.setTime((i / 60) % 1);
+    model.updateMatrixWorld(true);
+    for (const skeleton of skeletons) skeleton.update();
+  };
+  for (let i = 0; i < 200; i++) frame(i);
+  const t0 = performance.now();
+  for (let i = 0; i < 2000; i++) frame(i);
+  return (performance.now() - t0) / 2000;
 }

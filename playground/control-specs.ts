@@ -79,7 +79,7 @@ function control(attribute: string, extra: Extra = {}): ControlSpec {
   return { ...base, kind: 'text', fallback, placeholder: extra.placeholder ?? (fallback || 'default') };
 }
 
-const MODELS = ['', 'models/vase.glb', 'models/textured-box.glb', 'models/hierarchy.glb', 'models/vertex-colors.glb', 'models/alpha-mask.glb', 'models/textured-box-draco.glb', 'models/external/textured-box.gltf'];
+const MODELS = ['', 'models/vase.glb', 'models/walker.glb', 'models/morph-shape.glb', 'models/textured-box.glb', 'models/hierarchy.glb', 'models/vertex-colors.glb', 'models/alpha-mask.glb', 'models/textured-box-draco.glb', 'models/external/textured-box.gltf'];
 
 export const CONTROL_GROUPS: readonly { title: string; specs: readonly ControlSpec[] }[] = Object.freeze([
   {
@@ -127,6 +127,9 @@ export const CONTROL_GROUPS: readonly { title: string; specs: readonly ControlSp
     specs: [
       control('paused'),
       control('time', { range: [0, 60, 0.1] }),
+      control('autoplay'),
+      control('animation-name', { placeholder: 'the first' }),
+      control('animation-crossfade-duration', { range: [0, 2000, 50] }),
       control('camera-orbit'),
       control('camera-target', { placeholder: 'x y z' }),
       control('camera-controls'),

@@ -1,5 +1,6 @@
 import '../src/index';
 import type { PlanarMirrorElement, PlanarMirrorProgressDetail } from '../src/index';
+import { AnimationControls } from './animation-controls';
 import { applyAttribute } from './apply-attribute';
 import { AttributeControls } from './attribute-controls';
 import { Demos } from './demos';
@@ -132,6 +133,17 @@ element.addEventListener('progress', (event) => {
 element.addEventListener('load', () => {
   if (element.model) status.info(`Model shown: ${element.model.parts.length} part(s), standing on the mirror.`);
 });
+
+const animation = new AnimationControls(
+  element,
+  { name: byId('animation-name'), play: byId('animation-play'), time: byId('animation-time'), clock: byId('animation-clock') },
+  (attributes) => {
+    stages.clear();
+    setMany(attributes);
+  },
+);
+byId('animation-walker').addEventListener('click', () => animation.load('models/walker.glb'));
+byId('animation-morph').addEventListener('click', () => animation.load('models/morph-shape.glb'));
 
 new PolygonEditor(
   element,

@@ -76,6 +76,19 @@ const GLTF = `<planar-mirror src="../models/vase.glb" camera-controls
   view.addEventListener('error', (event) => console.warn(event.detail.message));
 </script>`;
 
+/** An animated model between the floor and a wall mirror. The URL is relative to this page. */
+const ANIMATED = `<planar-mirror src="../models/walker.glb" autoplay camera-controls
+    recursion="2" alpha="0.2" camera-orbit="35 12 4.2" camera-target="0 0.8 0" ${SIZE}>
+  <mirror-surface plane="0 0 1 1.2" size="4 2.4" center="0 1.2 -1.2" up="0 1 0"
+      alpha="0.15"></mirror-surface>
+</planar-mirror>
+
+<script type="module">
+  const view = document.querySelector('planar-mirror');
+  view.addEventListener('load', () => console.log(view.availableAnimations)); // ['Walk', 'Idle']
+  // view.animationName = 'Idle'; view.timeScale = 0.5; view.currentTime = 0.25; view.pause();
+</script>`;
+
 const status = byId('status');
 
 function mount(hostId: string, markup: string): PlanarMirrorElement {
@@ -122,6 +135,12 @@ showCode('model-code', GLTF);
 const modelView = mount('model-live', GLTF);
 modelView.addEventListener('load', () => {
   if (modelView.model) modelView.dataset.exampleReady = '';
+});
+
+showCode('animated-code', ANIMATED);
+const animatedView = mount('animated-live', ANIMATED);
+animatedView.addEventListener('load', () => {
+  if (animatedView.availableAnimations.length > 0) animatedView.dataset.exampleReady = '';
 });
 
 showCode('plain-code', plainSample);

@@ -20,7 +20,7 @@ export type { DrawContext, PassKind } from './scene/draw-context.js';
 export { MeshObject, type MeshObjectOptions } from './scene/mesh-object.js';
 export { Teapot, Box, Sphere, Quad, Mesh, type MeshArrays } from './scene/shapes.js';
 export { loadOBJ, type LoadOBJOptions } from './loaders/obj/load-obj.js';
-export { loadGLTF, type LoadGLTFOptions, type GLTFModel, type GLTFSource, type ModelPart, type ImageDecoder } from './loaders/gltf/load-gltf.js';
+export { loadGLTF, type LoadGLTFOptions, type GLTFModel, type GLTFModelContents, type GLTFSource, type ModelPart, type ImageDecoder } from './loaders/gltf/load-gltf.js';
 export { frameBounds, type Framing } from './loaders/gltf/model-bounds.js';
 export type { MeshMaterial, AlphaMode } from './scene/material.js';
 export { Texture, MAX_TEXTURE_SIZE, type TextureOptions, type TextureWrap, type TextureColorSpace, type TextureImage } from './scene/texture.js';
@@ -35,7 +35,14 @@ export { normalizePlane, planeDistance, planePoint, transformPlane } from './mat
 export { reflectionMatrix } from './math/reflection.js';
 export { obliqueProjectionNO } from './math/oblique.js';
 export { mirrorBasis, mirrorQuadCorners } from './math/mirror-quad.js';
-export type { Bounds, MeshData } from './geometry/mesh-data.js';
+export type { Bounds, MeshData, MorphTarget } from './geometry/mesh-data.js';
+export { MeshDeformation } from './scene/mesh-deformation.js';
+// glTF animation: what a loaded model's animations, nodes and skins are, and the pure sampler.
+export { AnimationClip, type AnimationChannel, type AnimationPath } from './animation/animation-clip.js';
+export { NodeTree } from './animation/node-tree.js';
+export { Skin } from './animation/skin.js';
+export { sampleInto, type Sampler, type Interpolation } from './animation/sampler.js';
+export { Playback, type PlaybackStep } from './animation/playback.js';
 export { computeBounds, computeSmoothNormals } from './geometry/mesh-data.js';
 export { computeTangents } from './geometry/tangents.js';
 export { weldVertices, type WeldOptions } from './geometry/weld-vertices.js';

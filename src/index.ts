@@ -19,6 +19,8 @@ export type { PlanarMirrorProperties } from './element/generated/planar-mirror-p
 export type { MirrorSurfaceProperties } from './element/generated/mirror-surface-properties.js';
 export type { PlanarMirrorErrorDetail } from './element/report-error.js';
 export type { PlanarMirrorProgressDetail } from './element/model-source.js';
+export type { PlayAnimationOptions, PlanarMirrorLoopDetail } from './element/animation-player.js';
+export type { PlanarMirrorAnimationAPI } from './element/animation-api.js';
 export { PlanarMirrorError } from './errors.js';
 export { WebGLUnavailableError } from './gl/webgl-unavailable-error.js';
 // What the element's script API takes and gives: addMirror's mirrors, the scene, the model, the stats.
@@ -29,9 +31,14 @@ export type { ColorValue } from './text/css-color.js';
 export { Scene, type SceneListener } from './scene/scene.js';
 export type { SceneObject } from './scene/scene-object.js';
 export type { DrawContext, PassKind } from './scene/draw-context.js';
-export type { GLTFModel } from './loaders/gltf/gltf-model.js';
+export type { GLTFModel, GLTFModelContents } from './loaders/gltf/gltf-model.js';
+export type { AnimationClip, AnimationChannel, AnimationPath } from './animation/animation-clip.js';
+export type { Sampler, Interpolation } from './animation/sampler.js';
+export type { NodeTree } from './animation/node-tree.js';
+export type { Skin } from './animation/skin.js';
+export type { MeshDeformation } from './scene/mesh-deformation.js';
 export type { ModelPart } from './loaders/gltf/model-part.js';
-export type { Bounds, MeshData } from './geometry/mesh-data.js';
+export type { Bounds, MeshData, MorphTarget } from './geometry/mesh-data.js';
 export type { MeshMaterial, AlphaMode } from './scene/material.js';
 export type { Texture, TextureOptions, TextureWrap, TextureColorSpace, TextureImage } from './scene/texture.js';
 export type { FrameStats } from './gl/gl-device.js';

@@ -136,12 +136,27 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
   'paused': {
     type: 'boolean',
     summary: 'stop the clock',
-    doc: 'a boolean attribute: present, the animation clock stands still',
+    doc: "a boolean attribute: present, the element's clock stands still and nothing moves (a paused element whose camera and scene did not change draws nothing). Read back, as model-viewer's: true unless something plays, so also while a `src` model's animation is not playing (`play()` starts both, `pause()` stops both)",
   },
   'time': {
     type: 'number',
     summary: 'the clock in seconds (runs on unless paused)',
-    doc: 'the animation clock in seconds (with `paused`: an exact, repeatable frame)',
+    doc: "the element's clock in seconds (with `paused`: an exact, repeatable frame). A playing animation advances with it (times `timeScale`), so `drawFrames` and a set `time` pose it exactly",
+  },
+  'animation-name': {
+    type: 'string | null',
+    summary: "the `src` model's animation to play (empty: its first)",
+    doc: "which of the `src` model's animations plays (`element.availableAnimations` lists them); unset or empty, its first. A name the model lacks fires `error` and the animation shown stays. Changed while playing, the new one fades in over `animation-crossfade-duration`",
+  },
+  'autoplay': {
+    type: 'boolean',
+    summary: "play the model's animation when it loads",
+    doc: "a boolean attribute: the `src` model's animation plays as soon as the model is shown (repeating for ever), with the element's clock as it is (a `paused` element holds it until `play()`). Without it, the model stands in its rest pose until `play()` or `currentTime` is set",
+  },
+  'animation-crossfade-duration': {
+    type: 'number',
+    summary: 'milliseconds one animation fades into the next',
+    doc: 'how long, in milliseconds of the clock (0 to 60000), a change of `animation-name` while playing blends the old pose into the new one (translations and scales linearly, rotations by slerp, morph weights linearly); 0 switches at once',
   },
   'camera-orbit': {
     type: '[number, number, number]',

@@ -7,7 +7,7 @@ import { propertyName, type AnyAttributeSpec, type AttributeGroup, type Attribut
 import {
   backgroundType, directionType, orbitLimitsType, orbitType, shadowMapSizeType, vector3Type,
 } from './attribute-value-types.js';
-import { booleanType, choiceType, colorType, numberType, textType, urlType, type ValueType } from './attribute-types.js';
+import { booleanType, choiceType, colorType, nameType, numberType, textType, urlType, type ValueType } from './attribute-types.js';
 import { DEFAULT_ORBIT, DEFAULT_TARGET } from './camera-rig.js';
 import { MAX_TIME } from './draw-frames.js';
 import type { ElementParts } from './element-parts.js';
@@ -71,8 +71,12 @@ const ELEMENT_ROWS: readonly AnyAttributeSpec<ElementParts>[] = [
   row('sun-direction', 'light', directionType, [...DEFAULT_SUN_POSITION], (p, v) => p.look.setSunDirection(v), (p) => [...p.look.sunDirection]),
   row('shadow-intensity', 'light', numberType(0, 1), LIGHTING.shadowIntensity, (p, v) => (p.look.lighting.shadowIntensity = v), (p) => p.look.lighting.shadowIntensity),
   // ---- animation ----
-  row('paused', 'animation', booleanType, false, (p, v) => p.loop.setPaused(v), (p) => p.loop.paused),
+  // Read back, paused is model-viewer's: true unless something plays (the clock runs, and a model's animation plays).
+  row('paused', 'animation', booleanType, false, (p, v) => p.loop.setPaused(v), (p) => p.loop.paused || (p.animation.hasAnimation && !p.animation.playing)),
   row('time', 'animation', numberType(0, MAX_TIME), 0, (p, v) => (p.loop.time = v), (p) => p.loop.time),
+  row('animation-name', 'animation', nameType, null, (p, v) => p.animation.setName(v), (p) => p.animation.name),
+  row('autoplay', 'animation', booleanType, false, (p, v) => p.animation.setAutoplay(v), (p) => p.animation.autoplay),
+  row('animation-crossfade-duration', 'animation', numberType(0, 60_000), 300, (p, v) => (p.animation.crossfadeMs = v), (p) => p.animation.crossfadeMs),
   // ---- camera ----
   { ...row('camera-orbit', 'camera', orbitType, null, (p, v) => p.rig.setOrbit(v), (p) => p.rig.orbit()), shownDefault: `${DEFAULT_ORBIT.azimuth} ${DEFAULT_ORBIT.elevation} ${DEFAULT_ORBIT.distance}` },
   { ...row('camera-target', 'camera', vector3Type, null, (p, v) => p.rig.setTarget(v), (p) => [...p.rig.target]), shownDefault: DEFAULT_TARGET.join(' ') },

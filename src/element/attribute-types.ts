@@ -102,6 +102,14 @@ export const textType: ValueType<string> = {
   format: String,
 };
 
+/** A name, or none: empty text is none (animation-name; a name's spaces are kept). */
+export const nameType: ValueType<string | null> = {
+  kind: 'text',
+  parse: (text) => (text === '' ? null : text),
+  accept: (value, name) => (value === null || value === undefined ? null : checkString(value, name) || null),
+  format: (value) => value ?? '',
+};
+
 /** A URL, or none: blank text is none (src, poster, environment-image). */
 export const urlType: ValueType<string | null> = {
   kind: 'text',

@@ -1,5 +1,8 @@
 import type { ReactiveControllerHost } from 'lit';
+import type { GLTFModel } from '../loaders/gltf/gltf-model.js';
 import type { Scene } from '../scene/scene.js';
+import { reportError } from './report-error.js';
+import { AnimationPlayer } from './animation-player.js';
 import { ElementAttributes } from './attribute-element.js';
 import { PLANAR_MIRROR_ATTRIBUTE_SPECS } from './attribute-table.js';
 import { CameraControlsController } from './camera-controls-controller.js';
@@ -40,6 +43,7 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
   readonly environment: EnvironmentSource;
   readonly view: ElementView;
   readonly loop: FrameLoop;
+  readonly animation: AnimationPlayer;
   readonly controls: CameraControlsController;
   readonly description: ElementDescription;
   readonly attributes: ElementAttributes<ElementParts>;
@@ -53,9 +57,10 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     this.viewport = new Viewport(host);
     this.gate = new LoadingGate(host, () => this.start());
     const mayLoad = () => this.gate.mayStart;
-    this.stage = new SceneStage(host, this.mirrors, this.rig, () => this.viewport.aspect(2), mayLoad, () => (this.loaded = false));
+    this.stage = new SceneStage(host, this.mirrors, this.rig, () => this.viewport.aspect(2), mayLoad, (model) => this.modelShown(model));
     this.environment = new EnvironmentSource(host, mayLoad);
     this.loop = new FrameLoop(host, this);
+    this.animation = new AnimationPlayer(host, this.loop);
     this.view = new ElementView(host, host.scene, this);
     this.controls = new CameraControlsController(host, this.rig);
     this.description = new ElementDescription(host);
@@ -102,6 +107,7 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     this.environment.apply(renderer);
     this.rig.applyTo(renderer.camera);
     renderer.mirrors = this.mirrors.list;
+    this.animation.update(this.loop.time);
     if (!this.view.render(this.guard, this.loop.time)) return moving && this.view.renderer !== null;
     // A model on its way is what the page waits for: its first frame is the one announced.
     if (!this.loaded && !this.stage.source.pending) {
@@ -110,6 +116,13 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
       this.host.dispatchEvent(new Event('load'));
     }
     return moving;
+  }
+
+  /** A new `src` model is on the stage (null: none): `load` waits for its first frame; what it left out is reported. */
+  private modelShown(model: GLTFModel | null): void {
+    if (model) this.loaded = false;
+    this.animation.setModel(model);
+    for (const problem of model?.problems ?? []) reportError(this.host, { type: 'model', url: this.stage.source.url ?? undefined, message: problem });
   }
 
   // ---- ElementViewEvents ----

@@ -1,3 +1,4 @@
+import type { AnimationPlayer } from './animation-player.js';
 import type { CameraControlsController } from './camera-controls-controller.js';
 import type { CameraRig } from './camera-rig.js';
 import type { ElementDescription } from './element-description.js';
@@ -13,7 +14,8 @@ import type { SceneStage } from './scene-stage.js';
  * The parts of `<planar-mirror>` that its attributes reach (attribute-table.ts): each row's
  * `set` gives its typed value to one of them. Controllers (lit's ReactiveController: the frame
  * loop, the loading gate, the controls, the mirror list, the stage's model source, the
- * environment) and plain data (the look, the render options, the camera rig).
+ * environment) and plain data (the look, the render options, the camera rig, the animation
+ * player).
  */
 export interface ElementParts {
   readonly host: HTMLElement;
@@ -23,6 +25,7 @@ export interface ElementParts {
   readonly stage: SceneStage;
   readonly environment: EnvironmentSource;
   readonly loop: FrameLoop;
+  readonly animation: AnimationPlayer;
   readonly rig: CameraRig;
   readonly controls: CameraControlsController;
   readonly gate: LoadingGate;

@@ -1,3 +1,4 @@
+import type { PlanarMirrorLoopDetail } from './animation-player.js';
 import type { PlanarMirrorProgressDetail } from './model-source.js';
 import type { PlanarMirrorErrorDetail } from './report-error.js';
 
@@ -11,7 +12,7 @@ export interface PlanarMirrorCameraChangeDetail {
  * The events of `<planar-mirror>`, for typed `addEventListener` (`error` is our CustomEvent,
  * not the DOM's ErrorEvent; `progress` ours, not a ProgressEvent). None bubbles.
  */
-export interface PlanarMirrorElementEventMap extends Omit<HTMLElementEventMap, 'error' | 'progress' | 'load'> {
+export interface PlanarMirrorElementEventMap extends Omit<HTMLElementEventMap, 'error' | 'progress' | 'load' | 'play' | 'pause'> {
   /** The first frame is on screen (with `src`, the first that shows the model; again for each new `src`). */
   load: Event;
   /** How much of the `src` model has loaded. */
@@ -22,4 +23,12 @@ export interface PlanarMirrorElementEventMap extends Omit<HTMLElementEventMap, '
   'camera-change': CustomEvent<PlanarMirrorCameraChangeDetail>;
   /** The lost WebGL context came back; the scene is drawn again. */
   'context-restored': Event;
+  /** The `src` model's animation started playing (`play()`, `autoplay`). */
+  play: Event;
+  /** `pause()` stopped the animation and the clock. */
+  pause: Event;
+  /** The animation began a repetition anew (`detail.count`: how many since `play()`). */
+  loop: CustomEvent<PlanarMirrorLoopDetail>;
+  /** The last of `play({ repetitions })`'s repetitions ended; the model holds its last pose. */
+  finished: Event;
 }

@@ -101,14 +101,15 @@ export class ModelSource implements ReactiveController {
         if (loading.signal.aborted) return;
         this.loading = null;
         this.pendingUrl = null;
+        const previous = this.url;
+        this.url = url;
         try {
           // The stage may refuse a model it cannot show (one without extent).
           this.events.show(model);
         } catch (error) {
+          this.url = previous;
           this.fail(url, error);
-          return;
         }
-        this.url = url;
       },
       (error: unknown) => {
         if (loading.signal.aborted) return;

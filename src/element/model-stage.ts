@@ -41,25 +41,31 @@ const MIN_MIRROR_SIZE = 1e-3;
  * that would be framed from farther than {@link MAX_FRAMED_DISTANCE} is scaled down to be framed
  * from there.
  *
+ * An animated model stands in its rest pose (`bounds`) and is framed over every pose of its
+ * animations (`moving`, its motion bounds): its feet stay on the floor, and no swinging limb or
+ * its reflection leaves the view or the mirror.
+ *
  * @throws PlanarMirrorError for a model without extent (every vertex at one point, or bounds
  *   that are not finite): there is nothing to frame
  */
-export function stageModel(bounds: Bounds, floorY: number, fovY: number, aspect: number): ModelStage {
+export function stageModel(bounds: Bounds, floorY: number, fovY: number, aspect: number, moving: Bounds = bounds): ModelStage {
   const { min, max } = bounds;
   const extent = Math.max(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
   if (!(extent > 0 && Number.isFinite(extent))) {
     throw new PlanarMirrorError(`the model has no extent (every vertex at ${JSON.stringify(min)}): there is nothing to frame or to show`);
   }
-  const atOwnSize = stageAt(bounds, 1, floorY, fovY, aspect);
+  const atOwnSize = stageAt(bounds, moving, 1, floorY, fovY, aspect);
   if (atOwnSize.distance <= MAX_FRAMED_DISTANCE) return atOwnSize;
-  return stageAt(bounds, MAX_FRAMED_DISTANCE / atOwnSize.distance, floorY, fovY, aspect);
+  return stageAt(bounds, moving, MAX_FRAMED_DISTANCE / atOwnSize.distance, floorY, fovY, aspect);
 }
 
-function stageAt({ min, max }: Bounds, scale: number, floorY: number, fovY: number, aspect: number): ModelStage {
+function stageAt({ min, max }: Bounds, moving: Bounds, scale: number, floorY: number, fovY: number, aspect: number): ModelStage {
   const position: [number, number, number] = [(-scale * (min[0] + max[0])) / 2, floorY - scale * min[1], (-scale * (min[2] + max[2])) / 2];
-  const height = scale * (max[1] - min[1]);
-  const halfWidth = (scale * (max[0] - min[0])) / 2;
-  const halfDepth = (scale * (max[2] - min[2])) / 2;
+  // The moving bounds where the model stands: what must be in view, above the floor.
+  const placed = (v: number, k: number) => scale * v + position[k];
+  const height = Math.max(placed(moving.max[1], 1) - floorY, scale * (max[1] - min[1]));
+  const halfWidth = Math.max(Math.abs(placed(moving.min[0], 0)), Math.abs(placed(moving.max[0], 0)));
+  const halfDepth = Math.max(Math.abs(placed(moving.min[2], 2)), Math.abs(placed(moving.max[2], 2)));
   // The model from the floor up, and its image from the floor down.
   const withImage: Bounds = { min: [-halfWidth, floorY - height, -halfDepth], max: [halfWidth, floorY + height, halfDepth] };
   const horizontal = 2 * Math.atan(Math.tan(fovY / 2) * (aspect > 0 ? aspect : 1));

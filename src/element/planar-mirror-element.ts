@@ -13,7 +13,7 @@ import type { PlanarMirrorProperties } from './generated/planar-mirror-propertie
 import { registerMirrorHost } from './mirror-hosts.js';
 import { reportError } from './report-error.js';
 import { LateErrors } from './typed-events.js';
-
+import { defineAnimationAPI, type PlanarMirrorAnimationAPI } from './animation-api.js';
 
 /**
  * `<planar-mirror>`: a 3D scene with real-time planar mirrors (stencil-masked, obliquely
@@ -30,6 +30,10 @@ import { LateErrors } from './typed-events.js';
  * @fires {CustomEvent<PlanarMirrorErrorDetail>} error - A bad attribute value, no WebGL2, a lost context, a model or image that did not load.
  * @fires {Event} context-restored - The WebGL context came back after a loss; the scene is drawn again.
  * @fires {CustomEvent<PlanarMirrorCameraChangeDetail>} camera-change - After the user moved the camera with the controls.
+ * @fires {Event} play - The `src` model's animation started playing (`play()`, `autoplay`).
+ * @fires {Event} pause - `pause()` stopped it.
+ * @fires {CustomEvent<PlanarMirrorLoopDetail>} loop - The animation began a repetition anew.
+ * @fires {Event} finished - The last of `play({ repetitions })`'s repetitions ended.
  * @csspart canvas - The canvas the scene is drawn in.
  * @csspart poster - The poster's box, over the canvas until the first frame.
  * @cssprop [--planar-mirror-focus-ring=2px solid #4c9ffe] - The focus ring with camera-controls.
@@ -37,6 +41,11 @@ import { LateErrors } from './typed-events.js';
 export class PlanarMirrorElement extends LitElement {
   static override styles = PLANAR_MIRROR_STYLES;
   static override properties: PropertyDeclarations = attributeProperties(PLANAR_MIRROR_ATTRIBUTE_SPECS);
+
+  static {
+    // The animation API (animation-api.ts) is the player's; the class keeps its other members.
+    defineAnimationAPI(this.prototype, (element) => (element as PlanarMirrorElement).core.animation);
+  }
 
   /** The objects drawn: add and remove your own {@link SceneObject}s. */
   readonly scene = new Scene();
@@ -160,8 +169,8 @@ export class PlanarMirrorElement extends LitElement {
 
 defineAttributeAccessors(PlanarMirrorElement.prototype, PLANAR_MIRROR_ATTRIBUTE_SPECS);
 
-/** The typed properties of every attribute (accessors made from the table), and typed events. */
-export interface PlanarMirrorElement extends PlanarMirrorProperties {
+/** The typed properties of every attribute (accessors made from the table), the animation API, and typed events. */
+export interface PlanarMirrorElement extends PlanarMirrorProperties, PlanarMirrorAnimationAPI {
   addEventListener<K extends keyof PlanarMirrorElementEventMap>(type: K, listener: (this: PlanarMirrorElement, event: PlanarMirrorElementEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;
   removeEventListener<K extends keyof PlanarMirrorElementEventMap>(type: K, listener: (this: PlanarMirrorElement, event: PlanarMirrorElementEventMap[K]) => unknown, options?: boolean | EventListenerOptions): void;
 }

@@ -39,7 +39,7 @@ export class SceneStage {
   private framedSize: number | null = null;
 
   /**
-   * @param shown told when a new model is in the scene (`load` waits for its first frame)
+   * @param shown told when a new model is in the scene (`load` waits for its first frame), or none (null)
    */
   constructor(
     private readonly host: StageHost,
@@ -48,7 +48,7 @@ export class SceneStage {
     /** The element's aspect, for framing a model. */
     private readonly aspect: () => number,
     mayLoad: () => boolean,
-    private readonly shown: () => void,
+    private readonly shown: (model: GLTFModel | null) => void,
   ) {
     this.source = new ModelSource(host, this, mayLoad);
     this.apply();
@@ -93,7 +93,7 @@ export class SceneStage {
    */
   show(model: GLTFModel | null): void {
     const host = this.host;
-    const stage = model && stageModel(model.localBounds, this.mirrors.floorHeight(), (DEFAULT_FOV_DEGREES * Math.PI) / 180, this.aspect());
+    const stage = model && stageModel(model.localBounds, this.mirrors.floorHeight(), (DEFAULT_FOV_DEGREES * Math.PI) / 180, this.aspect(), model.motionBounds);
     if (this.model) host.scene.remove(this.model);
     this.model = model;
     if (model && stage) {
@@ -102,8 +102,9 @@ export class SceneStage {
       this.rig.frame(stage.distance, stage.target);
       this.framedSize = stage.mirrorSize;
       host.scene.add(model);
-      this.shown();
+      this.shown(model);
     } else {
+      this.shown(null);
       this.rig.frame(null, null);
       this.framedSize = null;
     }

@@ -73,8 +73,8 @@ test('every docs page loads cleanly, links every other page, and its live views 
     const views = await waitForViews(page);
     if (path !== '/site/reference.html') expect(views, `${path} has a live view`).toBeGreaterThan(0);
     if (path === '/site/examples.html') {
-      // Every example's script part is in: the custom object, the OBJ model, the glTF model.
-      await expect(page.locator('planar-mirror[data-example-ready]')).toHaveCount(7);
+      // Every example's script part is in: the custom object, the OBJ model, the glTF models.
+      await expect(page.locator('planar-mirror[data-example-ready]')).toHaveCount(8);
       await expect(page.locator('#react-code')).toContainText('addEventListener(\'error\'');
       await expect(page.locator('#vue-code')).toContainText('isCustomElement');
       await expect(page.locator('#custom-code')).toContainText('implements SceneObject');

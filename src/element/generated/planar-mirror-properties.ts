@@ -83,6 +83,15 @@ export interface PlanarMirrorProperties {
   /** the clock in seconds (runs on unless paused) (`time`) */
   get time(): number;
   set time(value: number | null | undefined);
+  /** the `src` model's animation to play (empty: its first) (`animation-name`) */
+  get animationName(): string | null;
+  set animationName(value: string | null | undefined);
+  /** play the model's animation when it loads (`autoplay`) */
+  get autoplay(): boolean;
+  set autoplay(value: boolean | null | undefined);
+  /** milliseconds one animation fades into the next (`animation-crossfade-duration`) */
+  get animationCrossfadeDuration(): number;
+  set animationCrossfadeDuration(value: number | null | undefined);
   /** azimuth° elevation° distance (`camera-orbit`) */
   get cameraOrbit(): [number, number, number];
   set cameraOrbit(value: readonly number[] | string | [number, number, number] | null | undefined);
