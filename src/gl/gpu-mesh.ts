@@ -128,17 +128,17 @@ export class GpuMesh {
 
   /** Four joint indices a vertex, read as unsigned integers (`uvec4` in the shader). */
   private jointAttribute(location: number, joints: Uint16Array): void {
-    const gl = this.device.gl;
-    const buffer = this.device.resources.track(gl.createBuffer(), 'a vertex buffer');
-    this.buffers.push(buffer);
-    gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-    gl.bufferData(gl.ARRAY_BUFFER, joints, gl.STATIC_DRAW);
-    this.counted(joints.byteLength);
-    gl.enableVertexAttribArray(location);
-    gl.vertexAttribIPointer(location, 4, gl.UNSIGNED_SHORT, 0, 0);
+    this.upload(location, joints);
+    this.device.gl.vertexAttribIPointer(location, 4, this.device.gl.UNSIGNED_SHORT, 0, 0);
   }
 
   private attribute(location: number, values: Float32Array, size = 3): void {
+    this.upload(location, values);
+    this.device.gl.vertexAttribPointer(location, size, this.device.gl.FLOAT, false, 0, 0);
+  }
+
+  /** A buffer of `values` bound as the array buffer, its attribute enabled (the pointer is the caller's). */
+  private upload(location: number, values: Float32Array | Uint16Array): void {
     const gl = this.device.gl;
     const buffer = this.device.resources.track(gl.createBuffer(), 'a vertex buffer');
     this.buffers.push(buffer);
@@ -146,6 +146,5 @@ export class GpuMesh {
     gl.bufferData(gl.ARRAY_BUFFER, values, gl.STATIC_DRAW);
     this.counted(values.byteLength);
     gl.enableVertexAttribArray(location);
-    gl.vertexAttribPointer(location, size, gl.FLOAT, false, 0, 0);
   }
 }
