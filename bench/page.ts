@@ -20,8 +20,10 @@ interface Result {
   /** Navigation start -> first frame read back (ms; dev server, unminified modules). */
   navigationToFirstFrame: number;
   heap?: { before: number; afterFrames: number; afterGC: number; frames: number };
-  /** The animated case: the animation's CPU cost a frame (ms), measured after the timed frames. */
+  /** The animated case: the animation's CPU cost a frame (ms), measured before the timed frames. */
   animationMs?: number;
+  /** mode 'profile': per pass kind, ms and scissored pixels a frame (src/render/pass-profile.ts). */
+  profile?: { milliseconds: Record<string, number>; pixels: Record<string, number> };
   idle?: IdleCounts;
   error?: string;
 }
@@ -108,6 +110,26 @@ async function main(): Promise<void> {
     window.gc?.();
     const afterGC = performance.memory?.usedJSHeapSize ?? 0;
     result.heap = { before, afterFrames, afterGC, frames };
+  } else if (mode === 'profile') {
+    // Timed first as usual, then the same frames again with the per-pass profile on (its
+    // gl.finish() calls serialise the frame, so its total is a little over the timed one).
+    const times = result.times;
+    for (let i = warm; i < warm + frames; i++) {
+      const t0 = performance.now();
+      runner.frame(i / FPS);
+      runner.read();
+      times.push(performance.now() - t0);
+    }
+    const { passProfile } = await import('../src/render/pass-profile.js');
+    passProfile.reset();
+    passProfile.enabled = true;
+    for (let i = warm; i < warm + frames; i++) {
+      runner.frame(i / FPS);
+      runner.read();
+    }
+    passProfile.enabled = false;
+    const per = (map: Map<string, number>) => Object.fromEntries([...map].map(([k, v]) => [k, v / frames]));
+    result.profile = { milliseconds: per(passProfile.milliseconds), pixels: per(passProfile.pixels) };
   } else {
     const times = result.times;
     for (let i = warm; i < warm + frames; i++) {

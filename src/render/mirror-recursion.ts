@@ -10,6 +10,7 @@ import type { GlossyPass } from './glossy-pass.js';
 import type { Mirror } from './mirror.js';
 import type { OrbitCamera } from './orbit-camera.js';
 import { CLEAR_PASS, DEPTH_RESET_PASS, MASK_PASS, OPAQUE_PASS, OPAQUE_UNMASKED_PASS, SURFACE_PASS, SURFACE_UNMASKED_PASS } from './pass-states.js';
+import { passProfile, type ProfiledPass } from './pass-profile.js';
 import { ReflectionLevel } from './reflection-level.js';
 import { MAX_RECURSION, type RendererSettings } from './renderer-settings.js';
 
@@ -76,8 +77,12 @@ export class MirrorRecursion {
     const queue = this.queue;
     const stats = this.device.stats;
     this.beginLevel(depth);
+    this.lap(depth === 0 ? 'main' : 'reflection', level.rect);
     queue.drawObjects(level, depth, OPAQUE_PASS);
-    if (this.settings.sky) queue.drawSky(level, depth);
+    if (this.settings.sky) {
+      this.lap('sky', level.rect);
+      queue.drawSky(level, depth);
+    }
     const mirrors = this.mirrors;
     for (let i = 0; i < mirrors.length; i++) {
       const mirror = mirrors[i];
@@ -87,6 +92,7 @@ export class MirrorRecursion {
       if (visibility === 'culled') continue;
       if (visibility === 'back' || depth >= this.settings.recursion) {
         this.setScissor(level.rect);
+        this.lap('panel', level.rect);
         // The child's plane is the mirror's in this level's rendered space (examineChild), its
         // normal towards the eye since the mirror was seen from the front.
         if (visibility === 'front' && keepsAll(level.discardPlane)) queue.drawLimitPanel(level, depth, mirror, child.plane);
@@ -101,15 +107,21 @@ export class MirrorRecursion {
       // Every pass of this mirror is scissored to its screen rectangle.
       this.setScissor(child.rect);
       // Step 2: tag the mirror's visible pixels; step 3: reset their depth to far.
+      this.lap('mask', child.rect);
       queue.drawQuadDepthOnly(level, mirror, MASK_PASS, depth);
+      this.lap('reset', child.rect);
       queue.drawQuadDepthOnly(level, mirror, DEPTH_RESET_PASS, depth + 1);
       stats.reflectionPasses++;
       this.renderLevel(depth + 1);
       // A rough mirror: its reflection blurred inside its pixels, before the surface covers it.
-      if (mirror.roughness > 0) this.gloss.draw(child, mirror, this.camera, this.width, this.height, depth + 1);
+      if (mirror.roughness > 0) {
+        this.lap('gloss', child.rect);
+        this.gloss.draw(child, mirror, this.camera, this.width, this.height, depth + 1);
+      }
       // Step 5: blend the surface over the reflection and give the pixels back to this level.
       this.beginLevel(depth);
       this.setScissor(child.rect);
+      this.lap('surface', child.rect);
       queue.drawSurface(mirror, SURFACE_PASS, depth + 1);
     }
   }
@@ -137,6 +149,11 @@ export class MirrorRecursion {
     this.beginLevel(0);
     queue.drawObjects(root, 0, OPAQUE_UNMASKED_PASS);
     for (let i = 0; i < mirrors.length; i++) queue.drawSurface(mirrors[i], SURFACE_UNMASKED_PASS, 0);
+  }
+
+  /** Tells the profile (when on) that a pass of `kind` starts over `rect`. */
+  private lap(kind: ProfiledPass, rect: Int32Array): void {
+    passProfile.lap(this.device.gl, kind, rect[2] * rect[3]);
   }
 
   /** Points the draw context at level `depth` and sets its winding and scissor. */

@@ -19,6 +19,7 @@ import { MirrorRecursion } from './mirror-recursion.js';
 import { OrbitCamera } from './orbit-camera.js';
 import { CLEAR_PASS } from './pass-states.js';
 import type { RendererSettings } from './renderer-settings.js';
+import { passProfile } from './pass-profile.js';
 import { ShadowPass } from './shadow-pass.js';
 
 export { MASKING_MODES, MAX_RECURSION, type MaskingMode, type RendererSettings } from './renderer-settings.js';
@@ -166,6 +167,7 @@ export class Renderer {
     state.setViewport(0, 0, this.width, this.height);
     state.disableScissor();
     state.apply(CLEAR_PASS);
+    passProfile.lap(device.gl, 'clear', this.width * this.height);
     const c = settings.clearColor;
     state.clearAll(c[0], c[1], c[2], c[3]);
 
@@ -182,9 +184,11 @@ export class Renderer {
     state.setFrontFaceClockwise(false);
     if (view) {
       // The resolve: the frame's corner of the view target into the canvas's.
+      passProfile.lap(device.gl, 'resolve', this.width * this.height);
       state.blitFramebuffer(view.framebuffer, null, 0, 0, this.width, this.height, device.gl.COLOR_BUFFER_BIT);
       state.viewFramebuffer = null;
     }
+    passProfile.lap(device.gl, null);
   }
 
   /**

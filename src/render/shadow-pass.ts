@@ -7,6 +7,7 @@ import type { SceneObject } from '../scene/scene-object.js';
 import type { DirectionalLight } from './directional-light.js';
 import type { DrawQueue } from './draw-queue.js';
 import type { FrameContext } from './frame-context.js';
+import { passProfile } from './pass-profile.js';
 import { SHADOW_PASS } from './pass-states.js';
 import { ShadowCache } from './shadow-cache.js';
 
@@ -45,6 +46,7 @@ export class ShadowPass {
     if (!this.casters.record(light.viewProjection, objects) && target.drawnBy === this) return;
     target.drawnBy = this;
     this.device.stats.shadowPasses++;
+    passProfile.lap(this.device.gl, 'shadow', size * size);
     const state = this.device.state;
     state.bindFramebuffer(target.framebuffer);
     state.setViewport(0, 0, size, size);

@@ -1,0 +1,62 @@
+// Every benchmark case (bench/scene.ts `Variant`), by id: run.mjs pairs them into rows, profile.mjs
+// profiles the planar-mirror ones pass by pass.
+const base = { teapots: 1, recursion: 1, multisample: 4, singleBounce: false };
+export const V = {
+  none: { ...base, id: 'none', label: 'no mirror', mirrors: [] },
+  floor: { ...base, id: 'floor', label: 'one floor mirror', mirrors: ['floor'] },
+  floorMs0: { ...base, id: 'floorMs0', label: 'one floor mirror (Reflector multisample 0)', mirrors: ['floor'], multisample: 0 },
+  floorAA: { ...base, id: 'floorAA', label: 'one floor mirror, antialias: true', mirrors: ['floor'], antialias: true },
+  three1: { ...base, id: 'three1', label: 'three mirrors, single bounce', mirrors: ['floor', 'wallX', 'wallZ'], singleBounce: true },
+  three1AA: { ...base, id: 'three1AA', label: 'three mirrors, single bounce, antialias: true', mirrors: ['floor', 'wallX', 'wallZ'], singleBounce: true, antialias: true },
+  three3: { ...base, id: 'three3', label: 'three mirrors, recursion 3 / three.js default', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3 },
+  three3AA: { ...base, id: 'three3AA', label: 'three mirrors, recursion 3 / three.js default, antialias: true', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3, antialias: true },
+  // three.js at the element's quality: MeshStandardMaterial teapot and floor, RoomEnvironment
+  // through PMREM, Neutral tone mapping (bench/three.ts `pbr`), as the element's PBR shading
+  // and built-in studio environment; with and without canvas antialiasing.
+  pbrFloorAA: { ...base, id: 'pbrFloorAA', label: 'PBR teapot, one floor mirror, antialias: true', mirrors: ['floor'], pbr: true, antialias: true },
+  pbrThree1: { ...base, id: 'pbrThree1', label: 'PBR teapot, three mirrors, single bounce', mirrors: ['floor', 'wallX', 'wallZ'], singleBounce: true, pbr: true },
+  pbrThree1AA: { ...base, id: 'pbrThree1AA', label: 'PBR teapot, three mirrors, single bounce, antialias: true', mirrors: ['floor', 'wallX', 'wallZ'], singleBounce: true, pbr: true, antialias: true },
+  pbrThree3: { ...base, id: 'pbrThree3', label: 'PBR teapot, three mirrors, recursion 3 / three.js default', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3, pbr: true },
+  pbrThree3AA: { ...base, id: 'pbrThree3AA', label: 'PBR teapot, three mirrors, recursion 3 / three.js default, antialias: true', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3, pbr: true, antialias: true },
+  // `<planar-mirror>` through its public API (bench/pm-element.ts, pm-element-scene.ts): the teapot
+  // preset on its clock, the floor mirror its own, the walls <mirror-surface> children;
+  // `elementAntialias` is its antialias attribute.
+  elNoneOff: { ...base, id: 'elNoneOff', label: 'no mirror, element antialias="off"', mirrors: [], element: true, elementAntialias: 'off' },
+  elFloor: { ...base, id: 'elFloor', label: 'one floor mirror, element antialias="4"', mirrors: ['floor'], element: true, elementAntialias: '4' },
+  elFloorOff: { ...base, id: 'elFloorOff', label: 'one floor mirror, element antialias="off"', mirrors: ['floor'], element: true, elementAntialias: 'off' },
+  elThree1: { ...base, id: 'elThree1', label: 'three mirrors, single bounce, element antialias="4"', mirrors: ['floor', 'wallX', 'wallZ'], element: true, elementAntialias: '4' },
+  elThree1Off: { ...base, id: 'elThree1Off', label: 'three mirrors, single bounce, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], element: true, elementAntialias: 'off' },
+  elThree3: { ...base, id: 'elThree3', label: 'three mirrors, recursion 3, element antialias="4"', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3, element: true, elementAntialias: '4' },
+  elThree3Off: { ...base, id: 'elThree3Off', label: 'three mirrors, recursion 3, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3, element: true, elementAntialias: 'off' },
+  // Elements of 320 x 240 on one page, one floor mirror, drawn by their animation frames (bench/many-elements.ts).
+  many8: { ...base, id: 'many8', label: '8 elements of 320x240 on one page, one floor mirror each, antialias="4"', mirrors: ['floor'], element: true, elementAntialias: '4', many: 8 },
+  many1: { ...base, id: 'many1', label: 'the same page with 1 element', mirrors: ['floor'], element: true, elementAntialias: '4', many: 1 },
+  // What an element draws while nothing changes (bench/idle-element.ts).
+  idlePaused: { ...base, id: 'idlePaused', label: 'paused element, camera and scene unchanged', mirrors: ['floor'], element: true, elementAntialias: '4', idle: 'paused' },
+  idleOffscreen: { ...base, id: 'idleOffscreen', label: 'element not paused, scrolled off screen', mirrors: ['floor'], element: true, elementAntialias: '4', idle: 'offscreen' },
+  facing4: { ...base, id: 'facing4', label: 'two facing mirrors, recursion 4', mirrors: ['wallX', 'wallFar'], recursion: 4 },
+  teapots20: { ...base, id: 'teapots20', label: '20 teapots, one floor mirror', mirrors: ['floor'], teapots: 20 },
+  // The physically based teapot (bench/scene.ts PBR_TEAPOT) under an environment; three.js:
+  // MeshStandardMaterial with RoomEnvironment through PMREM (bench/three.ts).
+  pbrNone: { ...base, id: 'pbrNone', label: 'PBR teapot, no mirror', mirrors: [], pbr: true },
+  pbrFloor: { ...base, id: 'pbrFloor', label: 'PBR teapot, one floor mirror', mirrors: ['floor'], pbr: true },
+  // The glTF model (bench/models/bench-knot.glb, 100,800 triangles, textured) on the floor mirror,
+  // both sides antialiased: planar-mirror's element at its defaults (and its Renderer beside it),
+  // three.js GLTFLoader + Reflector (multisample 4) on an antialias: true canvas.
+  gltfElement: { ...base, id: 'gltfElement', label: 'glTF model (100,800 triangles), one floor mirror, element antialias="4"', mirrors: ['floor'], model: true, element: true, elementAntialias: '4' },
+  // The glTF model through the element without a mirror (plane="none": the model on an opaque floor), for the profile.
+  gltfElementNone: { ...base, id: 'gltfElementNone', label: 'glTF model, no mirror (plane="none"), element antialias="4"', mirrors: [], model: true, element: true, elementAntialias: '4' },
+  gltfRenderer: { ...base, id: 'gltfRenderer', label: 'glTF model, one floor mirror, antialiased, pm Renderer', mirrors: ['floor'], model: true, antialias: true },
+  gltfNone: { ...base, id: 'gltfNone', label: 'glTF model, no mirror, antialiased, pm Renderer', mirrors: [], model: true, antialias: true },
+  // Glossy mirrors (#15): the BENCH-SCENE floor through <planar-mirror>, sharp and roughness 0.5
+  // (bench/pm-element.ts, antialias="4"); three.js: Reflector + a two-pass Gaussian on its target
+  // (bench/three-blur.ts), antialiased; the sharp one against the plain Reflector, antialiased.
+  glossSharp: { ...base, id: 'glossSharp', label: 'one floor mirror, element antialias="4", roughness 0', mirrors: ['floor'], element: true, elementAntialias: '4', roughness: 0 },
+  glossFloor: { ...base, id: 'glossFloor', label: 'one glossy floor mirror (roughness 0.5), element antialias="4"', mirrors: ['floor'], element: true, elementAntialias: '4', roughness: 0.5 },
+  glossThree: { ...base, id: 'glossThree', label: 'one floor Reflector + two-pass Gaussian blur, antialiased', mirrors: ['floor'], blur: true, antialias: true },
+  // The walking figure (#24): bench/scene.ts WALKER_URL walking on the floor mirror, both sides
+  // antialiased: the element with src + autoplay on its clock; three.js GLTFLoader + AnimationMixer + Reflector.
+  walkElement: { ...base, id: 'walkElement', label: 'walking figure (20 joints, 5,355 vertices), one floor mirror, element antialias="4"', mirrors: ['floor'], walker: true, element: true, elementAntialias: '4' },
+  walkThree: { ...base, id: 'walkThree', label: 'walking figure, one floor mirror, antialiased', mirrors: ['floor'], walker: true, antialias: true },
+  gltfThree: { ...base, id: 'gltfThree', label: 'glTF model (100,800 triangles), one floor mirror, antialiased', mirrors: ['floor'], model: true, antialias: true },
+};
