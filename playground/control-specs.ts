@@ -115,6 +115,7 @@ export const CONTROL_GROUPS: readonly { title: string; specs: readonly ControlSp
       control('background'),
       control('exposure', { range: [0, 4, 0.05] }),
       control('environment-intensity', { range: [0, 4, 0.05] }),
+      control('environment-rotation', { range: [-180, 180, 1] }),
       control('environment-image', { options: ['', 'environments/softbox.hdr', 'environments/sunset.hdr'], hint: 'an equirectangular .hdr, PNG or JPEG as the light (empty: the built-in studio); or drop your own file onto the scene' }),
       control('sun-intensity', { range: [0, 20, 0.1] }),
       control('sun-color'),

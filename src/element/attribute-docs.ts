@@ -105,8 +105,13 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
   },
   'environment-intensity': {
     type: 'number',
-    summary: 'the studio’s light and reflections',
-    doc: 'scales the image-based light of the built-in neutral studio (diffuse light and reflections), 0..100',
+    summary: 'the environment’s light and reflections',
+    doc: "scales the image-based light (the built-in neutral studio's or `environment-image`'s: diffuse light and reflections), 0..100",
+  },
+  'environment-rotation': {
+    type: 'number',
+    summary: 'turns the environment about +Y, degrees',
+    doc: "turns the environment (its light, its reflections and the `background=\"environment\"` sky, in the view and in every mirror) about +Y by this many degrees, −1e6..1e6, counter-clockwise seen from above (+X towards −Z), as three.js's `scene.environmentRotation.y`. At 0 an `environment-image`'s centre column lies towards +X (+Z a quarter of the image to its right), as in three.js and model-viewer: a camera looking towards −Z sees the column a quarter of the way in from the image's left edge",
   },
   'environment-image': {
     type: 'string | null',

@@ -24,6 +24,8 @@ import { PRESETS } from './scene-stage.js';
 // (attribute-docs.ts, kept apart so that the element's bundle carries no documentation).
 
 const LIGHTING = defaultLighting();
+/** environment-rotation's bound, in degrees: a page that turns the light on and on need not wrap it. */
+const MAX_ROTATION = 1e6;
 
 /** A row whose part takes its typed value (`set` gets null only where `fallback` is null: unset). */
 function row<T>(name: string, group: AttributeGroup, type: ValueType<T>, fallback: T | null, set: (parts: ElementParts, value: T) => void, get: (parts: ElementParts) => unknown): AttributeSpec<ElementParts, T> {
@@ -66,6 +68,7 @@ const ELEMENT_ROWS: readonly AnyAttributeSpec<ElementParts>[] = [
   row('exposure', 'light', numberType(0, 100), LIGHTING.exposure, (p, v) => (p.look.lighting.exposure = v), (p) => p.look.lighting.exposure),
   row('environment-intensity', 'light', numberType(0, 100), LIGHTING.environmentIntensity, (p, v) => (p.look.lighting.environmentIntensity = v), (p) => p.look.lighting.environmentIntensity),
   row('environment-image', 'light', urlType, null, (p, v) => p.environment.set(v), (p) => p.environment.url),
+  row('environment-rotation', 'light', numberType(-MAX_ROTATION, MAX_ROTATION), LIGHTING.environmentRotation, (p, v) => (p.look.lighting.environmentRotation = v), (p) => p.look.lighting.environmentRotation),
   row('sun-intensity', 'light', numberType(0, 1000), LIGHTING.sunIntensity, (p, v) => (p.look.lighting.sunIntensity = v), (p) => p.look.lighting.sunIntensity),
   row('sun-color', 'light', colorType, { text: '#ffffff', rgba: [1, 1, 1, 1] }, (p, v) => p.look.setSunColor(v), (p) => p.look.sunColor.text),
   row('sun-direction', 'light', directionType, [...DEFAULT_SUN_POSITION], (p, v) => p.look.setSunDirection(v), (p) => [...p.look.sunDirection]),

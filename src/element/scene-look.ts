@@ -42,6 +42,7 @@ export class SceneLook {
     to.sunIntensity = from.sunIntensity;
     to.shadowIntensity = from.shadowIntensity;
     to.environmentIntensity = from.environmentIntensity;
+    to.environmentRotation = from.environmentRotation;
     to.exposure = from.exposure;
     renderer.light.setDirection(this.sunDirection);
   }

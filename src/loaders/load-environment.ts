@@ -12,7 +12,7 @@ import { readAllWithLimit } from './read-with-limit.js';
  * API names no decoder type.
  */
 export interface EnvironmentImage {
-  /** Pixels across: 360° about +Y, the centre column towards -Z and +X a quarter to its right. */
+  /** Pixels across: 360° about +Y, the centre column towards +X and +Z a quarter to its right (three.js's orientation). */
   readonly width: number;
   /** Pixels down: +Y (the zenith) at the top row to -Y at the bottom. */
   readonly height: number;

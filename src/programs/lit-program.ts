@@ -1,4 +1,5 @@
 import { mat3, type ReadonlyMat4, type ReadonlyVec3, type ReadonlyVec4 } from 'gl-matrix';
+import { environmentFromRendered } from '../math/environment-frame.js';
 import type { GpuTexture } from '../gl/gpu-texture.js';
 import { BRDF_TABLE_UNIT, EnvironmentMaps } from '../gl/environment-maps.js';
 
@@ -30,7 +31,7 @@ export interface LitPass {
 }
 
 const normalMatrix = mat3.create();
-const worldFromRendered = mat3.create();
+const environmentFrame = mat3.create();
 
 /** One compiled variant of the lit program, with its uniform locations. */
 class LitVariant {
@@ -63,7 +64,7 @@ class LitVariant {
   readonly shadowIntensity: WebGLUniformLocation | null;
   readonly environmentIntensity: WebGLUniformLocation | null;
   readonly exposure: WebGLUniformLocation | null;
-  readonly worldFromRendered: WebGLUniformLocation | null;
+  readonly environmentFrame: WebGLUniformLocation | null;
   readonly shadows: WebGLUniformLocation | null;
   readonly shadowTexel: WebGLUniformLocation | null;
 
@@ -99,7 +100,7 @@ class LitVariant {
     this.shadowIntensity = p.uniform('uShadowIntensity');
     this.environmentIntensity = p.uniform('uEnvironmentIntensity');
     this.exposure = p.uniform('uExposure');
-    this.worldFromRendered = p.uniform('uWorldFromRendered');
+    this.environmentFrame = p.uniform('uEnvironmentFrame');
     this.shadows = p.uniform('uShadows');
     this.shadowTexel = p.uniform('uShadowTexel');
     device.cache.shared(EnvironmentMaps).setUp(p);
@@ -123,6 +124,8 @@ export class LitProgram {
   private shadowTexel = 1 / DEFAULT_SHADOW_MAP_SIZE;
   private readonly sunRadiance = new Float32Array([3, 3, 3]);
   private readonly scalars = new Float32Array([1, 1, 1]);
+  /** The environment's turn about +Y, degrees (LightingSettings.environmentRotation). */
+  private rotation = 0;
   private readonly environment: EnvironmentMaps;
 
   constructor(private readonly device: GLDevice) {
@@ -160,10 +163,9 @@ export class LitProgram {
     gl.uniform1f(v.shadowIntensity, this.scalars[0]);
     gl.uniform1f(v.environmentIntensity, this.scalars[1]);
     gl.uniform1f(v.exposure, this.scalars[2]);
-    // The reflection product is orthogonal: its inverse is its transpose.
-    mat3.fromMat4(worldFromRendered, pass.reflection);
-    mat3.transpose(worldFromRendered, worldFromRendered);
-    gl.uniformMatrix3fv(v.worldFromRendered, false, worldFromRendered);
+    // The environment's frame: back through the reflections (orthogonal), then its turn about +Y.
+    environmentFromRendered(environmentFrame, pass.reflection, this.rotation);
+    gl.uniformMatrix3fv(v.environmentFrame, false, environmentFrame);
     gl.uniform1f(v.shadows, pass.shadows && pass.shadowMap ? 1 : 0);
     gl.uniform1f(v.shadowTexel, this.shadowTexel);
     // The plain variant has no discard plane (its location is null). Every draw of a pass
@@ -176,9 +178,12 @@ export class LitProgram {
   setLighting(lighting: LightingSettings): void {
     const c = lighting.sunColor;
     const i = lighting.sunIntensity;
+    const turned = this.rotation !== lighting.environmentRotation;
+    this.rotation = lighting.environmentRotation;
     if (
       setChanged(this.sunRadiance, c[0] * i, c[1] * i, c[2] * i) |
-      setChanged(this.scalars, lighting.shadowIntensity, lighting.environmentIntensity, lighting.exposure)
+      setChanged(this.scalars, lighting.shadowIntensity, lighting.environmentIntensity, lighting.exposure) |
+      (turned ? 1 : 0)
     ) {
       this.invalidate();
     }

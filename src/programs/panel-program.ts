@@ -1,4 +1,5 @@
 import { mat3, vec3, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
+import { environmentFromRendered } from '../math/environment-frame.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
@@ -9,7 +10,7 @@ import { panelLighting } from './panel-lighting.js';
 
 const direct = vec3.create();
 const panelNormal = vec3.create();
-const worldFromRendered = mat3.create();
+const environmentFrame = mat3.create();
 
 /** Where and how a panel is seen: one recursion level's matrices and light. */
 export interface PanelView {
@@ -56,9 +57,8 @@ export class PanelProgram {
     gl.uniformMatrix4fv(p.uniform('uViewProjection'), false, view.viewProjection);
     gl.uniformMatrix4fv(p.uniform('uReflection'), false, view.reflection);
     gl.uniformMatrix4fv(p.uniform('uShadowMatrix'), false, shadowMatrix);
-    mat3.fromMat4(worldFromRendered, view.reflection);
-    mat3.transpose(worldFromRendered, worldFromRendered);
-    gl.uniformMatrix3fv(p.uniform('uWorldFromRendered'), false, worldFromRendered);
+    environmentFromRendered(environmentFrame, view.reflection, lighting.environmentRotation);
+    gl.uniformMatrix3fv(p.uniform('uEnvironmentFrame'), false, environmentFrame);
     gl.uniform3fv(p.uniform('uDirect'), direct);
     gl.uniform3fv(p.uniform('uDiffuseColor'), color);
     // The caller may pass a plane (a, b, c, d): only its normal goes up.

@@ -1,4 +1,5 @@
 import { mat3, mat4, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
+import { environmentFromRendered } from '../math/environment-frame.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import type { LightingSettings } from '../scene/lighting.js';
@@ -6,7 +7,7 @@ import { SKY_FRAGMENT, SKY_VERTEX } from '../shaders/sky-shader.js';
 import { ENVIRONMENT_UNIT, EnvironmentMaps } from '../gl/environment-maps.js';
 
 const renderedFromClip = mat4.create();
-const worldFromRendered = mat3.create();
+const environmentFrame = mat3.create();
 
 /** The environment as the background (background="environment"), one per device. */
 export class SkyProgram {
@@ -29,10 +30,9 @@ export class SkyProgram {
     const p = this.program;
     p.use();
     mat4.invert(renderedFromClip, viewProjection);
-    mat3.fromMat4(worldFromRendered, reflection);
-    mat3.transpose(worldFromRendered, worldFromRendered);
+    environmentFromRendered(environmentFrame, reflection, lighting.environmentRotation);
     gl.uniformMatrix4fv(p.uniform('uRenderedFromClip'), false, renderedFromClip);
-    gl.uniformMatrix3fv(p.uniform('uWorldFromRendered'), false, worldFromRendered);
+    gl.uniformMatrix3fv(p.uniform('uEnvironmentFrame'), false, environmentFrame);
     gl.uniform3fv(p.uniform('uCameraPosition'), cameraPosition);
     gl.uniform1f(p.uniform('uEnvironmentIntensity'), lighting.environmentIntensity);
     gl.uniform1f(p.uniform('uExposure'), lighting.exposure);

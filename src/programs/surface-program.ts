@@ -1,4 +1,5 @@
 import { mat3, vec3, vec4, type ReadonlyVec4 } from 'gl-matrix';
+import { environmentFromRendered } from '../math/environment-frame.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
 import { Program } from '../gl/program.js';
@@ -14,7 +15,7 @@ const plane = vec4.create();
 const normal = vec3.create();
 const direct = vec3.create();
 const diffuse = vec3.create();
-const worldFromRendered = mat3.create();
+const environmentFrame = mat3.create();
 
 /**
  * Draws a mirror's surface blended over its reflection as the lit program would (a diffuse
@@ -29,7 +30,7 @@ export class SurfaceProgram {
   private readonly reflection: WebGLUniformLocation | null;
   private readonly viewProjection: WebGLUniformLocation | null;
   private readonly shadowMatrix: WebGLUniformLocation | null;
-  private readonly worldFromRendered: WebGLUniformLocation | null;
+  private readonly environmentFrame: WebGLUniformLocation | null;
   private readonly direct: WebGLUniformLocation | null;
   private readonly sunLit: WebGLUniformLocation | null;
   private readonly diffuseColor: WebGLUniformLocation | null;
@@ -50,7 +51,7 @@ export class SurfaceProgram {
     this.reflection = p.uniform('uReflection');
     this.viewProjection = p.uniform('uViewProjection');
     this.shadowMatrix = p.uniform('uShadowMatrix');
-    this.worldFromRendered = p.uniform('uWorldFromRendered');
+    this.environmentFrame = p.uniform('uEnvironmentFrame');
     this.direct = p.uniform('uDirect');
     this.sunLit = p.uniform('uSunLit');
     this.diffuseColor = p.uniform('uDiffuseColor');
@@ -97,10 +98,9 @@ export class SurfaceProgram {
     gl.uniformMatrix4fv(this.reflection, false, pass.reflection);
     gl.uniformMatrix4fv(this.viewProjection, false, pass.viewProjection);
     gl.uniformMatrix4fv(this.shadowMatrix, false, pass.shadowMatrix);
-    // The reflection product is orthogonal: its inverse is its transpose.
-    mat3.fromMat4(worldFromRendered, pass.reflection);
-    mat3.transpose(worldFromRendered, worldFromRendered);
-    gl.uniformMatrix3fv(this.worldFromRendered, false, worldFromRendered);
+    // The environment's frame: back through the reflections (orthogonal), then its turn about +Y.
+    environmentFromRendered(environmentFrame, pass.reflection, lighting.environmentRotation);
+    gl.uniformMatrix3fv(this.environmentFrame, false, environmentFrame);
     gl.uniform3fv(this.direct, direct);
     gl.uniform1f(this.sunLit, sunLit ? 1 : 0);
     gl.uniform3fv(this.diffuseColor, diffuse);

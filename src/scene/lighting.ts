@@ -12,11 +12,17 @@ export interface LightingSettings {
   shadowIntensity: number;
   /** Scales the environment's light (diffuse and reflections), ≥ 0. */
   environmentIntensity: number;
+  /**
+   * Turns the environment (its light, its reflections and the sky) about +Y, in degrees,
+   * right-handedly (+X towards −Z, counter-clockwise seen from above), as three.js's
+   * `scene.environmentRotation.y`. 0: an equirectangular image's centre column lies towards +X.
+   */
+  environmentRotation: number;
   /** Scales everything before tone mapping, > 0. */
   exposure: number;
 }
 
-/** The default light: a white sun of intensity 4 with full shadows, the studio at 1, exposure 1. */
+/** The default light: a white sun of intensity 4 with full shadows, the studio at 1 and unturned, exposure 1. */
 export function defaultLighting(): LightingSettings {
-  return { sunColor: [1, 1, 1], sunIntensity: 4, shadowIntensity: 1, environmentIntensity: 1, exposure: 1 };
+  return { sunColor: [1, 1, 1], sunIntensity: 4, shadowIntensity: 1, environmentIntensity: 1, environmentRotation: 0, exposure: 1 };
 }

@@ -70,11 +70,10 @@ void main() {
 `;
 
 /**
- * An equirectangular image as the source cube: direction d reads the image at
- * u = 0.5 + atan(d.x, -d.z) / 2π (the image's centre column lies towards -Z, +X a quarter to its
- * right), v = 0.5 - asin(d.y) / π (the top row is +Y, straight up). Read at its full-size level
- * (the image has no mips: RGB16F cannot be rendered to, so not mipmapped); the cube's own mips,
- * made after, do the averaging.
+ * An equirectangular image as the source cube, in three.js's orientation (which model-viewer and
+ * most panoramas' authors assume): direction d reads the image at u = 0.5 + atan(d.z, d.x) / 2π
+ * (the image's centre column lies towards +X, +Z a quarter to its right, −Z a quarter to its
+ * left), v = 0.5 − asin(d.y) / π (the top row is +Y, straight up).
  */
 export const EQUIRECT_FRAGMENT = /* glsl */ `#version 300 es
 precision highp float;
@@ -86,7 +85,7 @@ const float PI = 3.14159265359;
 
 void main() {
   vec3 d = faceDirection();
-  vec2 uv = vec2(0.5 + atan(d.x, -d.z) / (2.0 * PI), 0.5 - asin(clamp(d.y, -1.0, 1.0)) / PI);
+  vec2 uv = vec2(0.5 + atan(d.z, d.x) / (2.0 * PI), 0.5 - asin(clamp(d.y, -1.0, 1.0)) / PI);
   outColor = vec4(textureLod(uImage, uv, 0.0).rgb, 1.0);
 }
 `;

@@ -66,10 +66,10 @@ uniform float uEnvironmentMaxLod;
 uniform float uEnvironmentIntensity;
 // World from rendered space: the transposed linear part of the reflection product (orthogonal),
 // so a reflected pass looks the environment up where the mirror sends the ray.
-uniform mat3 uWorldFromRendered;
+uniform mat3 uEnvironmentFrame;
 
 vec3 environmentRadiance(vec3 renderedDirection, float roughness) {
-  vec3 d = uWorldFromRendered * renderedDirection;
+  vec3 d = uEnvironmentFrame * renderedDirection;
   return textureLod(uEnvironment, d, roughness * uEnvironmentMaxLod).rgb * uEnvironmentIntensity;
 }
 

@@ -19,7 +19,7 @@ precision highp float;
 in vec2 vNdc;
 uniform mat4 uRenderedFromClip;  // inverse of the pass's view-projection
 uniform vec3 uCameraPosition;    // rendered space
-uniform mat3 uWorldFromRendered;
+uniform mat3 uEnvironmentFrame;
 uniform samplerCube uEnvironment;
 uniform float uEnvironmentIntensity;
 uniform float uBlur;             // the prefiltered level shown: 0 sharp
@@ -28,7 +28,7 @@ out vec4 outColor;
 void main() {
   // Any point on the pixel's ray will do: the one on the near plane (z = -1 in clip space).
   vec4 point = uRenderedFromClip * vec4(vNdc, -1.0, 1.0);
-  vec3 direction = uWorldFromRendered * normalize(point.xyz / point.w - uCameraPosition);
+  vec3 direction = uEnvironmentFrame * normalize(point.xyz / point.w - uCameraPosition);
   vec3 radiance = textureLod(uEnvironment, direction, uBlur).rgb * uEnvironmentIntensity;
   outColor = vec4(outputColor(radiance), 1.0);
 }

@@ -59,12 +59,15 @@ export interface PlanarMirrorProperties {
   /** scales the light before tone mapping (`exposure`) */
   get exposure(): number;
   set exposure(value: number | null | undefined);
-  /** the studio’s light and reflections (`environment-intensity`) */
+  /** the environment’s light and reflections (`environment-intensity`) */
   get environmentIntensity(): number;
   set environmentIntensity(value: number | null | undefined);
   /** an equirectangular .hdr, PNG or JPEG as the light (empty: the built-in studio) (`environment-image`) */
   get environmentImage(): string | null;
   set environmentImage(value: string | null | undefined);
+  /** turns the environment about +Y, degrees (`environment-rotation`) */
+  get environmentRotation(): number;
+  set environmentRotation(value: number | null | undefined);
   /** the sun, which casts the shadows (`sun-intensity`) */
   get sunIntensity(): number;
   set sunIntensity(value: number | null | undefined);
