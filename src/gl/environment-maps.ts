@@ -15,7 +15,8 @@ export const ENVIRONMENT_SIZE = 64;
 export const ENVIRONMENT_LEVELS = 5;
 /** The split sum's table: 32 x 32 (n·v, roughness) pairs of 128 samples. */
 export const BRDF_TABLE_SIZE = 32;
-const BRDF_TABLE_SAMPLES = 128;
+/** Samples per (n·v, roughness) pair of the table. */
+export const BRDF_TABLE_SAMPLES = 128;
 
 /** The set-up passes' state: full-screen triangles, no depth, no culling, no blending. */
 const ENVIRONMENT_PASS = renderState({ depthTest: false, depthWrite: false, cullBackFaces: false });

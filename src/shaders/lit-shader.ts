@@ -154,10 +154,18 @@ void main() {
     roughness *= metalRough.g;
     metalness *= metalRough.b;
   }
-  roughness = clamp(roughness, 0.0, 1.0);
+  // Specular anti-aliasing, as three.js and Filament: where the geometric normal turns within a
+  // pixel (a small or curved surface), the lobe widens by as much, so highlights do not sparkle.
+  vec3 geometric = normalize(vNormal);
+  vec3 dxy = max(abs(dFdx(geometric)), abs(dFdy(geometric)));
+  roughness = min(max(clamp(roughness, 0.0, 1.0), 0.045) + max(max(dxy.x, dxy.y), dxy.z), 1.0);
   float alpha = max(roughness * roughness, MIN_ALPHA);
   vec3 diffuseColor = baseColor.rgb * (1.0 - metalness);
-  vec3 f0 = mix(vec3(0.04), baseColor.rgb, metalness) * (1.0 - uMirrorSurface);
+  float specularOn = 1.0 - uMirrorSurface;
+  vec3 f0 = mix(vec3(0.04), baseColor.rgb, metalness) * specularOn;
+  // The split sum's (scale, bias) of f0; rows are roughness 0 to 1 inclusive.
+  float tableSize = float(textureSize(uBRDFTable, 0).y);
+  vec2 brdf = texture(uBRDFTable, vec2(nDotV, (roughness * (tableSize - 1.0) + 0.5) / tableSize)).rg;
 
   vec3 color = uEmissive;
   if (hasMap(4)) color *= texture(uEmissiveMap, mapUv(4)).rgb;
@@ -169,19 +177,30 @@ void main() {
     float nDotH = max(dot(n, h), 0.0);
     float vDotH = max(dot(v, h), 0.0);
     vec3 fresnel = fresnelSchlick(f0, vDotH);
+    // The light single scattering loses, added back (Turquin 2019, as three.js and Filament):
+    // 1 + f0 (1 / Ess - 1), Ess = a + b the white metal's single-scattering albedo.
+    vec3 compensation = 1.0 + f0 * (1.0 / max(brdf.x + brdf.y, 1e-3) - 1.0);
     // f0 = 0 (a mirror's surface) makes Schlick's term (1 - vh)^5, not 0: weigh it out too.
-    vec3 specular = fresnel * (1.0 - uMirrorSurface) * (distributionGGX(nDotH, alpha) * visibilitySmithGGX(nDotL, nDotV, alpha));
-    vec3 diffuse = (1.0 - fresnel * (1.0 - uMirrorSurface)) * diffuseColor / PI;
+    vec3 specular = fresnel * specularOn * compensation * (distributionGGX(nDotH, alpha) * visibilitySmithGGX(nDotL, nDotV, alpha));
+    // What the dielectric layer reflects does not reach the diffuse one (glTF's fresnel_mix).
+    vec3 diffuse = (1.0 - fresnelSchlick(vec3(0.04), vDotH) * specularOn) * diffuseColor / PI;
     float shadow = mix(1.0, shadowFactor(), uShadowIntensity);
     color += (diffuse + specular) * uSunRadiance * (nDotL * shadow);
   }
-  // The environment: the split sum for specular, its roughest level for diffuse; occlusion
-  // darkens this light only (glTF: the sun's is shadowed instead).
+  // The environment: the split sum with multiple scattering for specular (for the dielectric
+  // and the metal, mixed by metalness, as three.js), its roughest level (the irradiance) for
+  // diffuse; occlusion darkens this light only (glTF: the sun's is shadowed instead).
   float occlusion = hasMap(3) ? 1.0 + uOcclusionStrength * (texture(uOcclusionMap, mapUv(3)).r - 1.0) : 1.0;
-  vec2 brdf = texture(uBRDFTable, vec2(nDotV, roughness)).rg;
-  vec3 specularWeight = (f0 * brdf.x + brdf.y) * (1.0 - uMirrorSurface);
-  vec3 ambient = environmentRadiance(reflect(-v, n), roughness) * specularWeight;
-  ambient += environmentIrradiance(n) * diffuseColor * (1.0 - specularWeight);
+  vec3 singleDielectric, multipleDielectric, singleMetal, multipleMetal;
+  multipleScattering(brdf, vec3(0.04), singleDielectric, multipleDielectric);
+  multipleScattering(brdf, baseColor.rgb, singleMetal, multipleMetal);
+  vec3 single = mix(singleDielectric, singleMetal, metalness) * specularOn;
+  vec3 multiple = mix(multipleDielectric, multipleMetal, metalness) * specularOn;
+  vec3 diffuseWeight = diffuseColor * (1.0 - (singleDielectric + multipleDielectric) * specularOn);
+  // A rough lobe's light comes from nearer the normal than the mirror direction (three.js's
+  // bend): it then gathers nothing from behind the surface.
+  vec3 r = normalize(mix(reflect(-v, n), n, roughness * roughness * roughness * roughness));
+  vec3 ambient = environmentRadiance(r, roughness) * single + environmentIrradiance(n) * (multiple + diffuseWeight);
   color += ambient * occlusion;
 
   if (uFresnel > 0.5) opacity += (1.0 - opacity) * pow(1.0 - nDotV, 5.0);

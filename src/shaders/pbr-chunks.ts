@@ -1,5 +1,6 @@
 // GLSL shared by the lit, surface and panel shaders: the glTF metallic-roughness BRDF (appendix B of the
-// glTF 2.0 specification; the same terms as src/math/brdf.ts, which the unit tests check), the
+// glTF 2.0 specification; the same terms as src/math/brdf.ts and src/math/multiple-scattering.ts,
+// which the unit tests check), the
 // image-based light's lookups and the output transform (exposure, Khronos PBR Neutral, sRGB).
 
 export const BRDF_CHUNK = /* glsl */ `
@@ -26,6 +27,16 @@ vec3 fresnelSchlick(vec3 f0, float vDotH) {
   float m = clamp(1.0 - vDotH, 0.0, 1.0);
   float m2 = m * m;
   return f0 + (1.0 - f0) * (m2 * m2 * m);
+}
+
+// The environment's specular light with multiple scattering (Fdez-Agüera 2019, as three.js's
+// computeMultiscattering; src/math/multiple-scattering.ts): single times the prefiltered
+// radiance, multiple times the irradiance. brdf is the split sum's (scale, bias) of f0.
+void multipleScattering(vec2 brdf, vec3 f0, out vec3 single, out vec3 multiple) {
+  single = f0 * brdf.x + brdf.y;
+  float ems = 1.0 - (brdf.x + brdf.y);
+  vec3 favg = f0 + (1.0 - f0) * 0.047619; // 1 / 21
+  multiple = single * favg / (1.0 - ems * favg) * ems;
 }
 `;
 

@@ -84,11 +84,11 @@ describe('environment BRDF', () => {
     expect(rough[0] + rough[1]).toBeLessThan(smooth[0] + smooth[1] - 0.3);
   });
 
-  it('tabulates n·v along x and roughness along y at texel centres', () => {
+  it('tabulates n·v along x at texel centres and roughness along y from 0 to 1', () => {
     const table = environmentBRDFTable(4, 64);
     expect(table.length).toBe(32);
     const direct = [0, 0];
-    integrateEnvironmentBRDF(direct, 0, 2.5 / 4, 1.5 / 4, 64);
+    integrateEnvironmentBRDF(direct, 0, 2 / 3, 1.5 / 4, 64);
     const index = 2 * (2 * 4 + 1);
     expect([table[index], table[index + 1]]).toEqual([Math.fround(direct[0]), Math.fround(direct[1])]);
   });
