@@ -3,16 +3,32 @@ import type { GpuResource } from './gpu-cache.js';
 import { Program } from './program.js';
 import { environmentBRDFTable } from '../math/brdf.js';
 import { renderState } from './render-state.js';
-import { EQUIRECT_FRAGMENT, FULLSCREEN_VERTEX, PREFILTER_FRAGMENT, STUDIO_FRAGMENT } from '../shaders/environment-shaders.js';
+import { BRIGHTEST_TEXEL, environmentTexels } from '../math/environment-texels.js';
+import { EQUIRECT_FRAGMENT, FULLSCREEN_VERTEX, INTEGRATE_FRAGMENT, PREFILTER_FRAGMENT, STUDIO_FRAGMENT } from '../shaders/environment-shaders.js';
 import { PlanarMirrorError } from '../errors.js';
 import type { EnvironmentImage } from '../loaders/load-environment.js';
 
 /** Face size of the cube the studio is drawn into before prefiltering (mips down to 1). */
 export const ENVIRONMENT_SOURCE_SIZE = 128;
 /** Face size of the prefiltered cube's sharpest level. */
-export const ENVIRONMENT_SIZE = 64;
-/** Prefiltered levels: 64² (roughness 0) down to 4² (roughness 1). */
+export const ENVIRONMENT_SIZE = 128;
+/**
+ * Prefiltered levels: 128² (roughness 0) down to 8² (roughness 1); level k holds roughness
+ * 1 − √(1 − k / 4) (0, 0.13, 0.29, 0.5, 1), as three.js's PMREM and Filament, whose shaders read
+ * roughness r at level 4 r (2 − r): more levels where a lobe changes fastest.
+ */
 export const ENVIRONMENT_LEVELS = 5;
+/**
+ * How each level is made: GGX samples (filtered importance sampling) for the sharper ones, or
+ * every texel of the source's small mip of `texels` a side weighed by the lobe (no samples: no
+ * fireflies or bands from a sun) for the rough ones: 16² (5.6° texels) for roughness 0.5, whose
+ * lobe is 36° wide, and 8² for roughness 1, the cosine lobe.
+ */
+const LEVEL_FILTERS: readonly ({ samples: number } | { texels: number })[] = [
+  { samples: 1 }, { samples: 32 }, { samples: 64 }, { texels: 16 }, { texels: 8 },
+];
+/** An image is averaged down to this width before upload: two pixels a source texel at the equator. */
+const IMAGE_MAX_WIDTH = 8 * ENVIRONMENT_SOURCE_SIZE;
 /** The split sum's table: 32 x 32 (n·v, roughness) pairs of 128 samples. */
 export const BRDF_TABLE_SIZE = 32;
 /** Samples per (n·v, roughness) pair of the table. */
@@ -30,7 +46,7 @@ const IMAGE_UNIT = 1;
 /**
  * The image-based light of a context (one, from its GPU cache): the built-in neutral studio or
  * an equirectangular image ({@link setImage}, from `Renderer.environment`; shared by every
- * renderer on the context, so the last image set wins), prefiltered on the GPU into a cube whose mip k is the GGX lobe of roughness k / maxLod (as
+ * renderer on the context, so the last image set wins), prefiltered on the GPU into a cube whose mip k is the GGX lobe of roughness 1 − √(1 − k / maxLod) (as
  * three.js's PMREM does), and the split sum's BRDF table. Made once per context, in about
  * 0.4 M texture reads; rebuilt with the context after a loss. Float (RGBA16F) targets where
  * EXT_color_buffer_float allows, so the studio's panels keep their brightness; else RGBA8
@@ -43,6 +59,11 @@ export class EnvironmentMaps implements GpuResource {
   readonly maxLod = ENVIRONMENT_LEVELS - 1;
   /** Whether the cubes hold half floats (false: 8-bit, clamped). */
   readonly highDynamicRange: boolean;
+  /**
+   * What the light read from the cube is multiplied by: 1, or more for an image brighter than a
+   * half float holds, which was scaled down to fit (the programs fold it into the intensity).
+   */
+  radianceScale = 1;
   private disposed = false;
 
   constructor(private readonly device: GLDevice) {
@@ -89,10 +110,12 @@ export class EnvironmentMaps implements GpuResource {
     const framebuffer = device.resources.track(gl.createFramebuffer(), 'the environment framebuffer');
     const source = this.createCube(ENVIRONMENT_SOURCE_SIZE, Math.log2(ENVIRONMENT_SOURCE_SIZE) + 1);
     const picture = image ? this.createImageTexture(image) : null;
+    this.radianceScale = picture ? 1 / picture.scale : 1;
     const draw = picture
       ? new Program(device, 'equirectangular environment', FULLSCREEN_VERTEX, EQUIRECT_FRAGMENT)
       : new Program(device, 'studio environment', FULLSCREEN_VERTEX, STUDIO_FRAGMENT);
     const prefilter = new Program(device, 'environment prefilter', FULLSCREEN_VERTEX, PREFILTER_FRAGMENT);
+    const integrate = new Program(device, 'environment integration', FULLSCREEN_VERTEX, INTEGRATE_FRAGMENT);
     try {
       const state = device.state;
       state.bindFramebuffer(framebuffer);
@@ -100,7 +123,9 @@ export class EnvironmentMaps implements GpuResource {
       state.apply(ENVIRONMENT_PASS);
       state.bindVertexArray(null);
       this.drawFaces(draw, source, ENVIRONMENT_SOURCE_SIZE, 0, () => {
-        if (picture) gl.uniform1i(draw.uniform('uImage'), IMAGE_UNIT);
+        if (!picture) return;
+        gl.uniform1i(draw.uniform('uImage'), IMAGE_UNIT);
+        gl.uniform1f(draw.uniform('uImageHeight'), picture.height);
       });
       // generateMipmap acts on the active unit: unbinding first makes the cache select unit 0
       // (it skips a bind it has made already, so the image's upload on unit 1 or the frame
@@ -108,23 +133,31 @@ export class EnvironmentMaps implements GpuResource {
       state.bindTexture(0, gl.TEXTURE_CUBE_MAP, null);
       state.bindTexture(0, gl.TEXTURE_CUBE_MAP, source);
       gl.generateMipmap(gl.TEXTURE_CUBE_MAP);
-      prefilter.use();
-      gl.uniform1i(prefilter.uniform('uSource'), 0);
-      gl.uniform1f(prefilter.uniform('uSourceSize'), ENVIRONMENT_SOURCE_SIZE);
       for (let level = 0; level < ENVIRONMENT_LEVELS; level++) {
-        const roughness = level / this.maxLod;
-        this.drawFaces(prefilter, this.environment, ENVIRONMENT_SIZE >> level, level, () => {
-          gl.uniform1f(prefilter.uniform('uRoughness'), roughness);
+        const roughness = 1 - Math.sqrt(1 - level / this.maxLod);
+        const filter = LEVEL_FILTERS[level];
+        const program = 'texels' in filter ? integrate : prefilter;
+        this.drawFaces(program, this.environment, ENVIRONMENT_SIZE >> level, level, () => {
+          gl.uniform1i(program.uniform('uSource'), 0);
+          gl.uniform1f(program.uniform('uRoughness'), roughness);
+          if ('texels' in filter) {
+            gl.uniform1f(program.uniform('uSourceLod'), Math.log2(ENVIRONMENT_SOURCE_SIZE / filter.texels));
+            gl.uniform1i(program.uniform('uSourceTexels'), filter.texels);
+          } else {
+            gl.uniform1f(program.uniform('uSourceSize'), ENVIRONMENT_SOURCE_SIZE);
+            gl.uniform1i(program.uniform('uSamples'), filter.samples);
+          }
         });
       }
       state.bindFramebuffer(null);
     } finally {
       draw.dispose();
       prefilter.dispose();
+      integrate.dispose();
       device.state.forget(framebuffer);
       gl.deleteFramebuffer(framebuffer);
       device.resources.release();
-      for (const texture of picture ? [source, picture] : [source]) {
+      for (const texture of picture ? [source, picture.texture] : [source]) {
         device.state.forget(texture);
         gl.deleteTexture(texture);
         device.resources.release();
@@ -188,17 +221,25 @@ export class EnvironmentMaps implements GpuResource {
     return texture;
   }
 
-  /** The panorama as a float texture (RGB16F from floats, which WebGL2 converts), wrapping round in u. */
-  private createImageTexture(image: EnvironmentImage): WebGLTexture {
+  /**
+   * The panorama as a half-float texture, wrapping round in u: averaged down to at most
+   * {@link IMAGE_MAX_WIDTH} and scaled to what a half float holds (environmentTexels), then
+   * mipmapped where half floats can be rendered to (the source cube's taps read the level that
+   * matches its texels). RGBA, since RGB16F cannot be rendered to, so not mipmapped.
+   */
+  private createImageTexture(image: EnvironmentImage): { texture: WebGLTexture; height: number; scale: number } {
     const gl = this.device.gl;
+    // 8-bit cubes clamp at 1 anyway: scaled down, their light would only lose precision.
+    const texels = environmentTexels(image.width, image.height, image.data, IMAGE_MAX_WIDTH, this.highDynamicRange ? BRIGHTEST_TEXEL : Infinity);
     const texture = this.device.resources.track(gl.createTexture(), 'the environment image');
     this.device.state.bindTexture(IMAGE_UNIT, gl.TEXTURE_2D, texture);
-    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGB16F, image.width, image.height, 0, gl.RGB, gl.FLOAT, image.data);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA16F, texels.width, texels.height, 0, gl.RGBA, gl.FLOAT, texels.data);
+    if (this.highDynamicRange) gl.generateMipmap(gl.TEXTURE_2D);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, this.highDynamicRange ? gl.LINEAR_MIPMAP_LINEAR : gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.REPEAT);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-    return texture;
+    return { texture, height: texels.height, scale: texels.scale };
   }
 
   private createBRDFTable(): WebGLTexture {

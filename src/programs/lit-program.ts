@@ -182,7 +182,7 @@ export class LitProgram {
     this.rotation = lighting.environmentRotation;
     if (
       setChanged(this.sunRadiance, c[0] * i, c[1] * i, c[2] * i) |
-      setChanged(this.scalars, lighting.shadowIntensity, lighting.environmentIntensity, lighting.exposure) |
+      setChanged(this.scalars, lighting.shadowIntensity, lighting.environmentIntensity * this.environment.radianceScale, lighting.exposure) |
       (turned ? 1 : 0)
     ) {
       this.invalidate();

@@ -66,7 +66,7 @@ export class PanelProgram {
     gl.uniform3fv(p.uniform('uNormal'), panelNormal);
     gl.uniform1f(p.uniform('uShadows'), shadowMap ? 1 : 0);
     gl.uniform1f(p.uniform('uShadowIntensity'), lighting.shadowIntensity);
-    gl.uniform1f(p.uniform('uEnvironmentIntensity'), lighting.environmentIntensity);
+    gl.uniform1f(p.uniform('uEnvironmentIntensity'), lighting.environmentIntensity * this.environment.radianceScale);
     gl.uniform1f(p.uniform('uExposure'), lighting.exposure);
     this.device.state.bindTexture(1, gl.TEXTURE_2D, shadowMap);
     this.environment.bind();

@@ -34,10 +34,11 @@ export class SkyProgram {
     gl.uniformMatrix4fv(p.uniform('uRenderedFromClip'), false, renderedFromClip);
     gl.uniformMatrix3fv(p.uniform('uEnvironmentFrame'), false, environmentFrame);
     gl.uniform3fv(p.uniform('uCameraPosition'), cameraPosition);
-    gl.uniform1f(p.uniform('uEnvironmentIntensity'), lighting.environmentIntensity);
+    gl.uniform1f(p.uniform('uEnvironmentIntensity'), lighting.environmentIntensity * this.environment.radianceScale);
     gl.uniform1f(p.uniform('uExposure'), lighting.exposure);
-    // A touch of blur: the sharpest level is 64² a face, softer blurred than aliased.
-    gl.uniform1f(p.uniform('uBlur'), 0.5);
+    // The sharpest level, 128² a face (a 0.7° texel), as it is: half a level more would mix in the
+    // lobe of roughness 0.13 (a halo round the sun).
+    gl.uniform1f(p.uniform('uBlur'), 0);
     this.environment.bind();
     this.device.state.bindVertexArray(null);
     gl.drawArrays(gl.TRIANGLES, 0, 3);

@@ -114,7 +114,7 @@ export class SurfaceProgram {
     gl.uniform1f(this.shadows, pass.shadows && pass.shadowMap ? 1 : 0);
     gl.uniform1f(this.shadowIntensity, lighting.shadowIntensity);
     gl.uniform1f(this.shadowTexel, 1 / shadowMapSize);
-    gl.uniform1f(this.environmentIntensity, lighting.environmentIntensity);
+    gl.uniform1f(this.environmentIntensity, lighting.environmentIntensity * this.environment.radianceScale);
     gl.uniform1f(this.exposure, lighting.exposure);
     this.device.state.bindTexture(1, gl.TEXTURE_2D, pass.shadowMap);
     this.environment.bind();

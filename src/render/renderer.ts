@@ -151,11 +151,12 @@ export class Renderer {
     for (let i = 0; i < this.mirrors.length; i++) this.mirrors[i].updateDetail(this.camera.position, pixelsPerUnit);
     this.fitDepthRange();
     this.light.update();
-    this.lit.setLighting(settings.lighting);
     if (this.appliedEnvironment !== this.environmentImage) {
       this.appliedEnvironment = this.environmentImage;
       this.environmentMaps.setImage(this.environmentImage);
     }
+    // After the image: its radiance scale is part of the light's intensity.
+    this.lit.setLighting(settings.lighting);
 
     const shadows = settings.shadows;
     if (shadows) this.shadow.draw(settings.shadowMapSize, this.light, this.scene.objects);

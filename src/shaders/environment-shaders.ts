@@ -73,28 +73,45 @@ void main() {
  * An equirectangular image as the source cube, in three.js's orientation (which model-viewer and
  * most panoramas' authors assume): direction d reads the image at u = 0.5 + atan(d.z, d.x) / 2π
  * (the image's centre column lies towards +X, +Z a quarter to its right, −Z a quarter to its
- * left), v = 0.5 − asin(d.y) / π (the top row is +Y, straight up).
+ * left), v = 0.5 − asin(d.y) / π (the top row is +Y, straight up). Four bilinear taps a quarter
+ * of a cube texel about its centre, from the image's mip whose pixels are half the texel's angle:
+ * the taps then fall one pixel apart, and their tents sum to 1 (a small bright source, a sun,
+ * keeps its energy in the cube wherever it lies between pixels).
  */
 export const EQUIRECT_FRAGMENT = /* glsl */ `#version 300 es
 precision highp float;
 ${FACE_DIRECTION}
 uniform sampler2D uImage;
+uniform float uImageHeight;
 out vec4 outColor;
 
 const float PI = 3.14159265359;
 
+vec3 panorama(vec3 d, float lod) {
+  d = normalize(d);
+  vec2 uv = vec2(0.5 + atan(d.z, d.x) / (2.0 * PI), 0.5 - asin(clamp(d.y, -1.0, 1.0)) / PI);
+  return textureLod(uImage, uv, lod).rgb;
+}
+
 void main() {
   vec3 d = faceDirection();
-  vec2 uv = vec2(0.5 + atan(d.z, d.x) / (2.0 * PI), 0.5 - asin(clamp(d.y, -1.0, 1.0)) / PI);
-  outColor = vec4(textureLod(uImage, uv, 0.0).rgb, 1.0);
+  vec3 dx = dFdx(d);
+  vec3 dy = dFdy(d);
+  // The texel's angle over a pixel's (pi / height): the taps read pixels of half the texel.
+  float lod = max(log2(max(length(dx), length(dy)) * uImageHeight / PI) - 1.0, 0.0);
+  dx *= 0.25;
+  dy *= 0.25;
+  vec3 color = panorama(d - dx - dy, lod) + panorama(d + dx - dy, lod) + panorama(d - dx + dy, lod) + panorama(d + dx + dy, lod);
+  outColor = vec4(color * 0.25, 1.0);
 }
 `;
 
 /**
- * One mip level of the prefiltered cube: the source (with its own mip chain) integrated over
- * the GGX lobe of uRoughness about this texel's direction (n = v = r), with SAMPLES Hammersley
- * samples read from the source mip whose texels match each sample's solid angle (filtered
- * importance sampling), so few samples give a smooth result. Roughness 0 copies the source.
+ * The sharper levels of the prefiltered cube: the source (with its own mip chain) integrated over
+ * the GGX lobe of uRoughness about this texel's direction (n = v = r), with uSamples Hammersley
+ * samples read from the source mip whose texels match each sample's solid angle, half a level
+ * blurrier (filtered importance sampling, as three.js's PMREM), so few samples give a smooth
+ * result. Roughness 0 copies the source.
  */
 export const PREFILTER_FRAGMENT = /* glsl */ `#version 300 es
 precision highp float;
@@ -102,9 +119,9 @@ ${FACE_DIRECTION}
 uniform samplerCube uSource;
 uniform float uSourceSize;
 uniform float uRoughness;
+uniform int uSamples;
 out vec4 outColor;
 
-const int SAMPLES = 48;
 const float PI = 3.14159265359;
 
 vec2 hammersley(uint i) {
@@ -114,7 +131,7 @@ vec2 hammersley(uint i) {
   bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xCCCCCCCCu) >> 2u);
   bits = ((bits & 0x0F0F0F0Fu) << 4u) | ((bits & 0xF0F0F0F0u) >> 4u);
   bits = ((bits & 0x00FF00FFu) << 8u) | ((bits & 0xFF00FF00u) >> 8u);
-  return vec2(float(i) / float(SAMPLES), float(bits) * 2.3283064365386963e-10);
+  return vec2(float(i) / float(uSamples), float(bits) * 2.3283064365386963e-10);
 }
 
 void main() {
@@ -131,7 +148,7 @@ void main() {
   float texelSolidAngle = 4.0 * PI / (6.0 * uSourceSize * uSourceSize);
   vec3 sum = vec3(0.0);
   float weight = 0.0;
-  for (int i = 0; i < SAMPLES; i++) {
+  for (int i = 0; i < uSamples; i++) {
     vec2 xi = hammersley(uint(i));
     float cosTheta = sqrt((1.0 - xi.y) / (1.0 + (a2 - 1.0) * xi.y));
     float sinTheta = sqrt(max(0.0, 1.0 - cosTheta * cosTheta));
@@ -142,10 +159,56 @@ void main() {
     if (nDotL <= 0.0) continue;
     float f = cosTheta * cosTheta * (a2 - 1.0) + 1.0;
     float pdf = a2 / (PI * f * f) / 4.0;
-    float lod = max(0.5 * log2(1.0 / (float(SAMPLES) * pdf + 1e-4) / texelSolidAngle), 0.0);
+    float lod = max(0.5 * log2(1.0 / (float(uSamples) * pdf + 1e-4) / texelSolidAngle) + 0.5, 0.0);
     sum += textureLod(uSource, l, lod).rgb * nDotL;
     weight += nDotL;
   }
   outColor = vec4(sum / max(weight, 1e-4), 1.0);
+}
+`;
+
+/**
+ * The roughest levels of the prefiltered cube (as three.js's PMREM makes them): every texel of
+ * the source's small mip uSourceLod (uSourceTexels a side) weighed by the GGX lobe of uRoughness
+ * about this texel's direction, its n·l and its solid angle: no samples, so a sun gives neither
+ * fireflies nor bands. At roughness 1 the lobe (D = 1/π, n = v) is the cosine: this level is then
+ * the irradiance over π, exactly Lambert's, which the diffuse light reads. Opposite texels are
+ * paired: only the one in n's hemisphere counts.
+ */
+export const INTEGRATE_FRAGMENT = /* glsl */ `#version 300 es
+precision highp float;
+${FACE_DIRECTION}
+uniform samplerCube uSource;
+uniform float uSourceLod;
+uniform int uSourceTexels;    // a uniform, so the loops are not unrolled
+uniform float uRoughness;
+out vec4 outColor;
+
+void main() {
+  vec3 n = faceDirection();
+  float alpha = uRoughness * uRoughness;
+  float a2 = alpha * alpha;
+  float texel = 2.0 / float(uSourceTexels);
+  vec3 sum = vec3(0.0);
+  float total = 0.0;
+  for (int face = 0; face < 3; face++) {
+    for (int y = 0; y < uSourceTexels; y++) {
+      for (int x = 0; x < uSourceTexels; x++) {
+        vec2 st = (vec2(x, y) + 0.5) * texel - 1.0;
+        vec3 l = face == 0 ? vec3(1.0, st) : (face == 1 ? vec3(st.x, 1.0, st.y) : vec3(st, 1.0));
+        float inverseDistance = inversesqrt(1.0 + dot(st, st));
+        float nDotL = dot(n, l);
+        l *= nDotL < 0.0 ? -1.0 : 1.0;
+        nDotL = abs(nDotL) * inverseDistance;
+        // With n = v, (n.h)^2 = (1 + n.l) / 2: D's denominator; the texel's solid angle is
+        // inverseDistance^3 times a constant that cancels in the normalisation.
+        float d = 1.0 + a2 + (a2 - 1.0) * nDotL;
+        float w = nDotL * inverseDistance * inverseDistance * inverseDistance / (d * d);
+        sum += textureLod(uSource, l, uSourceLod).rgb * w;
+        total += w;
+      }
+    }
+  }
+  outColor = vec4(sum / total, 1.0);
 }
 `;

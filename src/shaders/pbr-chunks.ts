@@ -71,7 +71,8 @@ vec3 outputColor(vec3 linear) {
 `;
 
 export const ENVIRONMENT_CHUNK = /* glsl */ `
-// The prefiltered environment: mip level k holds the GGX lobe of roughness k / uEnvironmentMaxLod.
+// The prefiltered environment: mip level k holds the GGX lobe of roughness 1 - sqrt(1 - k / maxLod),
+// so roughness r is read at maxLod r (2 - r) (three.js's and Filament's mapping).
 uniform samplerCube uEnvironment;
 uniform float uEnvironmentMaxLod;
 uniform float uEnvironmentIntensity;
@@ -81,7 +82,7 @@ uniform mat3 uEnvironmentFrame;
 
 vec3 environmentRadiance(vec3 renderedDirection, float roughness) {
   vec3 d = uEnvironmentFrame * renderedDirection;
-  return textureLod(uEnvironment, d, roughness * uEnvironmentMaxLod).rgb * uEnvironmentIntensity;
+  return textureLod(uEnvironment, d, uEnvironmentMaxLod * roughness * (2.0 - roughness)).rgb * uEnvironmentIntensity;
 }
 
 // Diffuse light from the environment: its roughest level, a cosine-like average of the sphere
