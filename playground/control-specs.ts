@@ -107,6 +107,7 @@ export const CONTROL_GROUPS: readonly { title: string; specs: readonly ControlSp
       control('antialias', { options: ['auto', 'off', '2', '4', '8'], hint: 'multisampling: auto is 4 samples on a GPU, none on a software rasterizer' }),
       control('preset'),
       control('src', { options: MODELS, hint: 'a glTF model instead of the preset (or drop your own .glb onto the scene)' }),
+      control('floor'),
     ],
   },
   {

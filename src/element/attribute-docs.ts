@@ -11,7 +11,7 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
   'plane': {
     type: '[number, number, number, number] | null',
     summary: 'a b c d: a·x + b·y + c·z + d = 0, normal to the reflecting side; none: no floor mirror',
-    doc: "the mirror's plane `a b c d` (`ax + by + cz + d = 0`, normal towards the reflecting side; commas or spaces). On `<planar-mirror>` also `none`: the stage has no mirror of its own (only its `<mirror-surface>` children and script mirrors; the teapot preset then stands on an opaque floor, and `element.plane` reads `null`)",
+    doc: "the mirror's plane `a b c d` (`ax + by + cz + d = 0`, normal towards the reflecting side; commas or spaces). On `<planar-mirror>` also `none`: the stage has no mirror of its own (only its `<mirror-surface>` children and script mirrors; the teapot preset or the `src` model then stands on an opaque floor, unless `floor=\"none\"`, and `element.plane` reads `null`)",
   },
   'size': {
     type: '[number, number]',
@@ -92,6 +92,11 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
     type: 'string | null',
     summary: 'a glTF model instead of the preset',
     doc: "the URL of a glTF 2.0 model (`.glb`, or `.gltf` with its files beside it) shown instead of the preset: it stands on the floor mirror (its lowest point on the plane), centred; unless the page set them, `camera-orbit`'s distance and `camera-target` frame it with its reflection, and the mirror's `size` becomes three times its footprint. A model too large to frame from 250 units (a quarter of the camera's reach: a CAD file in millimetres, one 1e6 units wide) is scaled down until it is (`element.model.scale` says by how much); one without extent (every vertex at one point) is refused with an `error`. Changing it swaps the model (the old load is aborted, as it is when the element leaves the page); removing it brings the preset back; `element.model` is the loaded model. A file that fails fires `error` (type `model`, with `url`) and keeps what was shown",
+  },
+  'floor': {
+    type: "'auto' | 'none'",
+    summary: 'auto: an opaque floor where there is no floor mirror; none: nothing under the model',
+    doc: '`auto`: where the element has no mirror of its own (`plane="none"`) the teapot or the `src` model stands on an opaque grey floor; `none`: no such floor, so with `plane="none"` nothing is under the model, as model-viewer shows a bare model (and a `src` model is framed without a reflection). A floor mirror (`plane`) is not a floor: `floor` leaves it be',
   },
   'background': {
     type: 'string',

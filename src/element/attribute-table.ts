@@ -13,7 +13,7 @@ import { MAX_TIME } from './draw-frames.js';
 import type { ElementParts } from './element-parts.js';
 import { LOADING_MODES, REVEAL_MODES } from './loading-gate.js';
 import { MIRROR_ATTRIBUTE_SPECS, PLANE_TYPE } from './mirror-attribute-table.js';
-import { PRESETS } from './scene-stage.js';
+import { FLOOR_MODES, PRESETS } from './scene-stage.js';
 
 // Every attribute of <planar-mirror>, once: its name, property, value type (parser and range),
 // typed default and the part it reaches. The element applies each row the one generic way
@@ -63,6 +63,7 @@ const ELEMENT_ROWS: readonly AnyAttributeSpec<ElementParts>[] = [
   row('antialias', 'rendering', antialiasType, 'auto', (p, v) => (p.options.antialias = v), (p) => antialiasType.format(p.options.antialias)),
   row('preset', 'rendering', choiceType(PRESETS), 'teapot', (p, v) => p.stage.setPreset(v), (p) => p.stage.preset),
   row('src', 'rendering', urlType, null, (p, v) => p.stage.setSource(v), (p) => p.host.getAttribute('src')),
+  row('floor', 'rendering', choiceType(FLOOR_MODES), 'auto', (p, v) => p.stage.setFloor(v), (p) => p.stage.floor),
   // ---- light and background ----
   row('background', 'light', backgroundType, backgroundType.parse('transparent', 'background'), (p, v) => (p.look.background = v), (p) => p.look.background.text),
   row('exposure', 'light', numberType(0, 100), LIGHTING.exposure, (p, v) => (p.look.lighting.exposure = v), (p) => p.look.lighting.exposure),

@@ -34,7 +34,7 @@ const MIN_MIRROR_SIZE = 1e-3;
 /**
  * Stands a model (its bounds in its own space, at scale 1) on the floor at height `floorY`,
  * centred on the origin in x and z, and frames it as model-viewer frames its models, but with
- * its reflection: the camera, at vertical field of view `fovY` (radians) on a canvas of aspect
+ * its reflection (unless `reflected` is false: nothing under the model shows one): the camera, at vertical field of view `fovY` (radians) on a canvas of aspect
  * `aspect` (width / height), fits the bounding sphere of the model and its mirror image below
  * the floor, whatever direction it looks from (a narrow canvas fits the horizontal field), from
  * {@link FRAMING_MARGIN} times the distance at which that sphere would touch the frame. A model
@@ -44,24 +44,24 @@ const MIN_MIRROR_SIZE = 1e-3;
  * @throws PlanarMirrorError for a model without extent (every vertex at one point, or bounds
  *   that are not finite): there is nothing to frame
  */
-export function stageModel(bounds: Bounds, floorY: number, fovY: number, aspect: number): ModelStage {
+export function stageModel(bounds: Bounds, floorY: number, fovY: number, aspect: number, reflected = true): ModelStage {
   const { min, max } = bounds;
   const extent = Math.max(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
   if (!(extent > 0 && Number.isFinite(extent))) {
     throw new PlanarMirrorError(`the model has no extent (every vertex at ${JSON.stringify(min)}): there is nothing to frame or to show`);
   }
-  const atOwnSize = stageAt(bounds, 1, floorY, fovY, aspect);
+  const atOwnSize = stageAt(bounds, 1, floorY, fovY, aspect, reflected);
   if (atOwnSize.distance <= MAX_FRAMED_DISTANCE) return atOwnSize;
-  return stageAt(bounds, MAX_FRAMED_DISTANCE / atOwnSize.distance, floorY, fovY, aspect);
+  return stageAt(bounds, MAX_FRAMED_DISTANCE / atOwnSize.distance, floorY, fovY, aspect, reflected);
 }
 
-function stageAt({ min, max }: Bounds, scale: number, floorY: number, fovY: number, aspect: number): ModelStage {
+function stageAt({ min, max }: Bounds, scale: number, floorY: number, fovY: number, aspect: number, reflected: boolean): ModelStage {
   const position: [number, number, number] = [(-scale * (min[0] + max[0])) / 2, floorY - scale * min[1], (-scale * (min[2] + max[2])) / 2];
   const height = scale * (max[1] - min[1]);
   const halfWidth = (scale * (max[0] - min[0])) / 2;
   const halfDepth = (scale * (max[2] - min[2])) / 2;
-  // The model from the floor up, and its image from the floor down.
-  const withImage: Bounds = { min: [-halfWidth, floorY - height, -halfDepth], max: [halfWidth, floorY + height, halfDepth] };
+  // The model from the floor up, and (on a mirror) its image from the floor down.
+  const withImage: Bounds = { min: [-halfWidth, reflected ? floorY - height : floorY, -halfDepth], max: [halfWidth, floorY + height, halfDepth] };
   const horizontal = 2 * Math.atan(Math.tan(fovY / 2) * (aspect > 0 ? aspect : 1));
   const framing = frameBounds(withImage, Math.min(fovY, horizontal));
   return {

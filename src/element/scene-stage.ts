@@ -10,6 +10,10 @@ import type { MirrorList } from './mirror-list.js';
 import { ModelSource, type ModelSourceHost } from './model-source.js';
 import { stageModel } from './model-stage.js';
 
+/** `floor`: `auto`, an opaque floor where the element has no mirror of its own; `none`, no floor at all. */
+export type FloorMode = 'auto' | 'none';
+export const FLOOR_MODES: readonly FloorMode[] = ['auto', 'none'];
+
 /** Scene presets: the built-in teapot scene, or an empty stage for the page to fill. */
 export type ScenePreset = 'teapot' | 'none';
 export const PRESETS: readonly ScenePreset[] = ['teapot', 'none'];
@@ -23,11 +27,13 @@ export interface StageHost extends ModelSourceHost {
 /**
  * What stands on the stage: the preset (the teapot, or nothing) or the `src` model in its
  * place, and, while the element has no mirror of its own (plane="none"), the preset's opaque
- * floor. A model stands on the floor mirror, centred, and unless the page set them, the camera
- * and the mirror's size frame it.
+ * floor unless `floor="none"`. A model stands on the floor mirror, centred, and unless the page
+ * set them, the camera and the mirror's size frame it (with its reflection on the element's own
+ * mirror, without one where there is none).
  */
 export class SceneStage {
   preset: ScenePreset = 'teapot';
+  floor: FloorMode = 'auto';
   /** The `src` model in the scene, or null. */
   model: GLTFModel | null = null;
   readonly source: ModelSource;
@@ -59,6 +65,17 @@ export class SceneStage {
     this.apply();
   }
 
+  /** `floor`: whether an opaque floor stands where the element has no mirror of its own. */
+  setFloor(floor: FloorMode): void {
+    this.floor = floor;
+    this.apply();
+  }
+
+  /** Whether anything under the model shows its reflection (a floor mirror of the element's own). */
+  private reflected(): boolean {
+    return this.mirrors.hasOwnMirror;
+  }
+
   /** `src`: a URL to load, or null for none. */
   setSource(url: string | null): void {
     this.source.set(url);
@@ -83,8 +100,9 @@ export class SceneStage {
     const showsModel = this.model !== null;
     if (!showsModel && (this.preset !== 'teapot' || this.source.pending)) return;
     if (!showsModel) for (const object of this.presetObjects) scene.add(object);
-    // Without its floor mirror the teapot (or the model) stands on an opaque floor, drawn before it.
-    if (!this.mirrors.hasOwnMirror) scene.add(this.presetFloor);
+    // Without its floor mirror the teapot (or the model) stands on an opaque floor, drawn before
+    // it, unless floor="none": then nothing is under it (model-viewer's bare model).
+    if (!this.mirrors.hasOwnMirror && this.floor !== 'none') scene.add(this.presetFloor);
   }
 
   /**
@@ -93,7 +111,8 @@ export class SceneStage {
    */
   show(model: GLTFModel | null): void {
     const host = this.host;
-    const stage = model && stageModel(model.localBounds, this.mirrors.floorHeight(), (DEFAULT_FOV_DEGREES * Math.PI) / 180, this.aspect());
+    const fovY = (DEFAULT_FOV_DEGREES * Math.PI) / 180;
+    const stage = model && stageModel(model.localBounds, this.mirrors.floorHeight(), fovY, this.aspect(), this.reflected());
     if (this.model) host.scene.remove(this.model);
     this.model = model;
     if (model && stage) {

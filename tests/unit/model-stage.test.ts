@@ -24,6 +24,13 @@ describe('stageModel', () => {
     expect(stage.mirrorSize).toBe(12);
   });
 
+  it('with nothing under it to reflect it (floor="none", no mirror), frames the model alone', () => {
+    const stage = stageModel(bounds, 0, 45 * DEG, 4 / 3, false);
+    // The model alone: 2 x 4 x 4 from the floor up, centred at half its height.
+    expect(stage.target).toEqual([0, 2, 0]);
+    expect(stage.distance).toBeCloseTo((FRAMING_MARGIN * Math.sqrt(1 + 4 + 4)) / Math.sin(22.5 * DEG), 10);
+  });
+
   it('fits the narrower field on a portrait canvas', () => {
     const wide = stageModel(bounds, 0, 45 * DEG, 2);
     const tall = stageModel(bounds, 0, 45 * DEG, 0.5);

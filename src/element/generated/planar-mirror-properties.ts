@@ -53,6 +53,9 @@ export interface PlanarMirrorProperties {
   /** a glTF model instead of the preset (`src`) */
   get src(): string | null;
   set src(value: string | null | undefined);
+  /** auto: an opaque floor where there is no floor mirror; none: nothing under the model (`floor`) */
+  get floor(): 'auto' | 'none';
+  set floor(value: 'auto' | 'none' | null | undefined);
   /** transparent (the page shows through), environment, or a CSS colour (`background`) */
   get background(): string;
   set background(value: string | null | undefined);
