@@ -19,6 +19,7 @@ export type { PlanarMirrorProperties } from './element/generated/planar-mirror-p
 export type { MirrorSurfaceProperties } from './element/generated/mirror-surface-properties.js';
 export type { PlanarMirrorErrorDetail } from './element/report-error.js';
 export type { PlanarMirrorProgressDetail } from './element/model-source.js';
+export type { PlanarMirrorEnvironmentChangeDetail } from './element/environment-source.js';
 export { PlanarMirrorError } from './errors.js';
 export { WebGLUnavailableError } from './gl/webgl-unavailable-error.js';
 // What the element's script API takes and gives: addMirror's mirrors, the scene, the model, the stats.

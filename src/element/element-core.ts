@@ -103,6 +103,7 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     this.rig.applyTo(renderer.camera);
     renderer.mirrors = this.mirrors.list;
     if (!this.view.render(this.guard, this.loop.time)) return moving && this.view.renderer !== null;
+    this.environment.frameDrawn();
     // A model on its way is what the page waits for: its first frame is the one announced.
     if (!this.loaded && !this.stage.source.pending) {
       this.loaded = true;

@@ -5,6 +5,12 @@ import { messageOf } from '../errors.js';
 import { quoteURL } from '../text/url-text.js';
 import { reportError } from './report-error.js';
 
+/** What an `environment-change` event carries in its `detail`. */
+export interface PlanarMirrorEnvironmentChangeDetail {
+  /** The `environment-image` now lighting the scene, or null for the built-in studio. */
+  url: string | null;
+}
+
 /**
  * The `environment-image` attribute: loads the URL (a newer value aborts an older load), keeps
  * the image once decoded and hands it to the renderer (`Renderer.environment`) on the next frame.
@@ -19,6 +25,8 @@ export class EnvironmentSource implements ReactiveController {
   private image: EnvironmentImage | null = null;
   /** The maps do not yet show {@link image}. */
   private stale = false;
+  /** A new light was given that no `environment-change` has announced yet. */
+  private unannounced = false;
   private loading: AbortController | null = null;
 
   /** A URL waiting for a lazy element to near the viewport. */
@@ -94,6 +102,7 @@ export class EnvironmentSource implements ReactiveController {
     try {
       renderer.environment = this.image;
     } catch (error) {
+      this.unannounced = false;
       reportError(this.host, { type: 'environment', message: `environment-image ${quoteURL(this.url ?? '')}: ${messageOf(error)}` });
     }
   }
@@ -107,6 +116,19 @@ export class EnvironmentSource implements ReactiveController {
     this.url = url;
     this.image = image;
     this.stale = true;
+    this.unannounced = true;
     this.host.requestRender();
+  }
+
+  /**
+   * A frame was drawn: if it was the first with a new light (an image, or the studio again),
+   * fires `environment-change` (model-viewer's name; detail `{ url }`, null for the studio), so a
+   * page or a screenshot tool knows the final light is on.
+   */
+  frameDrawn(): void {
+    if (!this.unannounced || this.stale) return;
+    this.unannounced = false;
+    const detail: PlanarMirrorEnvironmentChangeDetail = { url: this.url };
+    this.host.dispatchEvent(new CustomEvent('environment-change', { detail }));
   }
 }

@@ -1,3 +1,4 @@
+import type { PlanarMirrorEnvironmentChangeDetail } from './environment-source.js';
 import type { PlanarMirrorProgressDetail } from './model-source.js';
 import type { PlanarMirrorErrorDetail } from './report-error.js';
 
@@ -20,6 +21,11 @@ export interface PlanarMirrorElementEventMap extends Omit<HTMLElementEventMap, '
   error: CustomEvent<PlanarMirrorErrorDetail>;
   /** The user moved the camera with the controls. */
   'camera-change': CustomEvent<PlanarMirrorCameraChangeDetail>;
+  /**
+   * A new light is on: the first frame lit by a new `environment-image` (or by the studio again,
+   * once the attribute is removed) has been drawn. As model-viewer's.
+   */
+  'environment-change': CustomEvent<PlanarMirrorEnvironmentChangeDetail>;
   /** The lost WebGL context came back; the scene is drawn again. */
   'context-restored': Event;
 }

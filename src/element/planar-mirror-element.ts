@@ -30,6 +30,7 @@ import { LateErrors } from './typed-events.js';
  * @fires {CustomEvent<PlanarMirrorErrorDetail>} error - A bad attribute value, no WebGL2, a lost context, a model or image that did not load.
  * @fires {Event} context-restored - The WebGL context came back after a loss; the scene is drawn again.
  * @fires {CustomEvent<PlanarMirrorCameraChangeDetail>} camera-change - After the user moved the camera with the controls.
+ * @fires {CustomEvent<PlanarMirrorEnvironmentChangeDetail>} environment-change - After the first frame lit by a new `environment-image` (or by the studio again) is drawn.
  * @csspart canvas - The canvas the scene is drawn in.
  * @csspart poster - The poster's box, over the canvas until the first frame.
  * @cssprop [--planar-mirror-focus-ring=2px solid #4c9ffe] - The focus ring with camera-controls.

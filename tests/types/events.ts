@@ -10,6 +10,7 @@ element.addEventListener('error', (event) => {
 });
 element.addEventListener('progress', (event) => console.log(event.detail.totalProgress.toFixed(2), event.detail.url));
 element.addEventListener('camera-change', (event) => console.log(event.detail.source === 'user-interaction'));
+element.addEventListener('environment-change', (event) => console.log(event.detail.url?.length));
 element.addEventListener('load', (event) => console.log(event.type));
 // Events of HTMLElement keep their types.
 element.addEventListener('click', (event) => console.log(event.clientX));
