@@ -6,11 +6,13 @@
 //   card to the right (product-shot lighting, the kind the built-in studio approximates).
 // A deep blue zenith fading to an orange horizon, a dark warm ground, and a sun disc about
 // 3° across, 11° up, behind and to the right of the default camera (radiance ~60: it shows as a
-// highlight on metals). Direction d <-> pixel as the renderer reads it
-// (src/shaders/environment-shaders.ts): u = 0.5 + atan(d.x, -d.z) / 2π, v = 0.5 - asin(d.y) / π.
+// highlight on metals). Direction d <-> pixel as the renderer reads it (three.js's orientation,
+// scripts/rgbe.mjs): u = 0.5 + atan(d.z, d.x) / 2π, v = 0.5 - asin(d.y) / π. The scenes are
+// described by world direction, so they look as they did before the orientation changed (#31).
 // Run: node scripts/make-sample-hdr.mjs
 import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { encodeHDR } from './rgbe.mjs';
 
 const WIDTH = 256;
 const HEIGHT = 128;
@@ -41,38 +43,10 @@ function radiance(d) {
   return color;
 }
 
-function rgbe([r, g, b]) {
-  const m = Math.max(r, g, b);
-  if (m < 1e-32) return [0, 0, 0, 0];
-  // m = f * 2^exponent with f in [0.5, 1): the largest channel keeps 8 bits.
-  const exponent = Math.floor(Math.log2(m)) + 1;
-  const scale = 2 ** (8 - exponent);
-  return [Math.min(255, Math.floor(r * scale)), Math.min(255, Math.floor(g * scale)), Math.min(255, Math.floor(b * scale)), exponent + 128];
-}
-
-/** One channel of a scanline as new-style runs: repeats of 3 or more as runs, the rest literal. */
-function encodeChannel(values, out) {
-  let x = 0;
-  while (x < values.length) {
-    let run = 1;
-    while (x + run < values.length && run < 127 && values[x + run] === values[x]) run++;
-    if (run >= 3) {
-      out.push(128 + run, values[x]);
-      x += run;
-      continue;
-    }
-    const start = x;
-    while (x < values.length && x - start < 128) {
-      if (x + 2 < values.length && values[x] === values[x + 1] && values[x] === values[x + 2]) break;
-      x++;
-    }
-    out.push(x - start, ...values.slice(start, x));
-  }
-}
-
 /** Linear radiance of the studio: rectangles of light on a dim neutral room. */
 function softboxRadiance(d) {
   let color = mix([0.05, 0.05, 0.055], [0.2, 0.2, 0.21], smoothstep(-0.4, 0.6, d[1]));
+  // Angles about the default camera's view (towards -Z), as the studio was designed.
   const azimuth = Math.atan2(d[0], -d[2]);
   const elevation = Math.asin(Math.max(-1, Math.min(1, d[1])));
   // Soft-edged rectangles in (azimuth, elevation), radiance per channel.
@@ -87,25 +61,9 @@ function softboxRadiance(d) {
   return color;
 }
 
-function makeHDR(title, radianceOf) {
-  const out = [...Buffer.from(`#?RADIANCE\n# planar-mirror sample: ${title}\nFORMAT=32-bit_rle_rgbe\n\n-Y ${HEIGHT} +X ${WIDTH}\n`, 'ascii')];
-  for (let y = 0; y < HEIGHT; y++) {
-    const pixels = [];
-    for (let x = 0; x < WIDTH; x++) {
-      const azimuth = ((x + 0.5) / WIDTH - 0.5) * 2 * Math.PI;
-      const elevation = (0.5 - (y + 0.5) / HEIGHT) * Math.PI;
-      const d = [Math.cos(elevation) * Math.sin(azimuth), Math.sin(elevation), -Math.cos(elevation) * Math.cos(azimuth)];
-      pixels.push(rgbe(radianceOf(d)));
-    }
-    out.push(2, 2, WIDTH >> 8, WIDTH & 255);
-    for (let channel = 0; channel < 4; channel++) encodeChannel(pixels.map((p) => p[channel]), out);
-  }
-  return Uint8Array.from(out);
-}
-
 for (const [name, title, radianceOf] of [['sunset', 'a sunset', radiance], ['softbox', 'a softbox studio', softboxRadiance]]) {
   const target = fileURLToPath(new URL(`../public/environments/${name}.hdr`, import.meta.url));
-  const bytes = makeHDR(title, radianceOf);
+  const bytes = encodeHDR(`sample: ${title}`, WIDTH, HEIGHT, radianceOf);
   writeFileSync(target, bytes);
   console.log(`wrote ${target}: ${bytes.length} bytes`);
 }
