@@ -25,7 +25,7 @@ export const ENVIRONMENT_LEVELS = 5;
  * lobe is 36° wide, and 8² for roughness 1, the cosine lobe.
  */
 const LEVEL_FILTERS: readonly ({ samples: number } | { texels: number })[] = [
-  { samples: 1 }, { samples: 32 }, { samples: 64 }, { texels: 16 }, { texels: 8 },
+  { samples: 1 }, { samples: 32 }, { samples: 64 }, { texels: 16 }, { texels: 32 },
 ];
 /** An image is averaged down to this width before upload: two pixels a source texel at the equator. */
 const IMAGE_MAX_WIDTH = 8 * ENVIRONMENT_SOURCE_SIZE;

@@ -74,9 +74,9 @@ void main() {
  * most panoramas' authors assume): direction d reads the image at u = 0.5 + atan(d.z, d.x) / 2π
  * (the image's centre column lies towards +X, +Z a quarter to its right, −Z a quarter to its
  * left), v = 0.5 − asin(d.y) / π (the top row is +Y, straight up). Four bilinear taps a quarter
- * of a cube texel about its centre, from the image's mip whose pixels are half the texel's angle:
- * the taps then fall one pixel apart, and their tents sum to 1 (a small bright source, a sun,
- * keeps its energy in the cube wherever it lies between pixels).
+ * of a cube texel about its centre, from the image's first mip whose pixels are at least half the
+ * texel's angle: the taps then fall at most a pixel apart, and their tents sum to the same
+ * everywhere (a small bright source, a sun, keeps its energy in the cube wherever it lies).
  */
 export const EQUIRECT_FRAGMENT = /* glsl */ `#version 300 es
 precision highp float;
@@ -97,8 +97,9 @@ void main() {
   vec3 d = faceDirection();
   vec3 dx = dFdx(d);
   vec3 dy = dFdy(d);
-  // The texel's angle over a pixel's (pi / height): the taps read pixels of half the texel.
-  float lod = max(log2(max(length(dx), length(dy)) * uImageHeight / PI) - 1.0, 0.0);
+  // The texel's angle over a pixel's (pi / height): the taps, half a texel apart, read a whole mip
+  // whose pixels are at least that wide (trilinear between two would undersample the finer one).
+  float lod = max(ceil(log2(max(length(dx), length(dy)) * uImageHeight / PI) - 1.0), 0.0);
   dx *= 0.25;
   dy *= 0.25;
   vec3 color = panorama(d - dx - dy, lod) + panorama(d + dx - dy, lod) + panorama(d - dx + dy, lod) + panorama(d + dx + dy, lod);
