@@ -22,7 +22,8 @@ export const ENVIRONMENT_LEVELS = 5;
  * How each level is made: GGX samples (filtered importance sampling) for the sharper ones, or
  * every texel of the source's small mip of `texels` a side weighed by the lobe (no samples: no
  * fireflies or bands from a sun) for the rough ones: 16² (5.6° texels) for roughness 0.5, whose
- * lobe is 36° wide, and 8² for roughness 1, the cosine lobe.
+ * lobe is 36° wide, and 32² for roughness 1, the cosine lobe that the diffuse light reads, where a
+ * sun's direction matters most (from 16², a face at 63° from the sun was lit 16% too little).
  */
 const LEVEL_FILTERS: readonly ({ samples: number } | { texels: number })[] = [
   { samples: 1 }, { samples: 32 }, { samples: 64 }, { texels: 16 }, { texels: 32 },
@@ -48,7 +49,8 @@ const IMAGE_UNIT = 1;
  * an equirectangular image ({@link setImage}, from `Renderer.environment`; shared by every
  * renderer on the context, so the last image set wins), prefiltered on the GPU into a cube whose mip k is the GGX lobe of roughness 1 − √(1 − k / maxLod) (as
  * three.js's PMREM does), and the split sum's BRDF table. Made once per context, in about
- * 0.4 M texture reads; rebuilt with the context after a loss. Float (RGBA16F) targets where
+ * 3.7 M texture reads (about 210 ms on a 2-core software rasterizer, 110 ms before #31); rebuilt with the
+ * context after a loss. Float (RGBA16F) targets where
  * EXT_color_buffer_float allows, so the studio's panels keep their brightness; else RGBA8
  * (values clamped at 1: highlights dimmer, nothing else changes).
  */
