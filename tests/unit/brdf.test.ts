@@ -10,6 +10,7 @@ import {
   linearToSRGB,
   MIN_ALPHA,
   prefilterSourceLod,
+  sampleVisibleNormalGGX,
   srgbToLinear,
   toneMapPBRNeutral,
   visibilitySmithGGX,
@@ -155,5 +156,38 @@ describe('prefilter sampling', () => {
     expect(lod(0.8, 32)).toBeGreaterThan(lod(0.3, 32));
     expect(lod(0.5, 16)).toBeGreaterThan(lod(0.5, 64));
     expect(prefilterSourceLod(1, MIN_ALPHA, 32, 128)).toBe(0);
+  });
+});
+
+describe('visible-normal sampling (Heitz 2018)', () => {
+  it('gives unit half vectors in the upper hemisphere, facing the view', () => {
+    const h = [0, 0, 0];
+    const point = [0, 0];
+    for (const [nDotV, alpha] of [[1, 0.3], [0.2, 1], [0.6, 0.05]]) {
+      const vx = Math.sqrt(1 - nDotV * nDotV);
+      for (let i = 0; i < 64; i++) {
+        hammersley(point, i, 64);
+        sampleVisibleNormalGGX(h, vx, nDotV, point[0], point[1], alpha);
+        expect(Math.hypot(h[0], h[1], h[2])).toBeCloseTo(1, 12);
+        expect(h[2]).toBeGreaterThanOrEqual(0);
+        expect(vx * h[0] + nDotV * h[2]).toBeGreaterThan(-1e-9);
+      }
+    }
+  });
+
+  it('seen head-on, its density is D(h)(n·h): the same median angle as importanceSampleGGX', () => {
+    // For v = n, G1 = 1 and v·h = n·h: the visible normals are GGX's normals.
+    const alpha = 0.4;
+    const cosines: number[] = [];
+    const h = [0, 0, 0];
+    const point = [0, 0];
+    for (let i = 0; i < 1024; i++) {
+      hammersley(point, i, 1024);
+      sampleVisibleNormalGGX(h, 0, 1, point[0], point[1], alpha);
+      cosines.push(h[2]);
+    }
+    cosines.sort((a, b) => a - b);
+    // GGX's median half vector has cos²θ = 1 / (1 + α²) (importanceSampleGGX at v = 0.5).
+    expect(cosines[512]).toBeCloseTo(Math.sqrt(1 / (1 + alpha * alpha)), 2);
   });
 });
