@@ -56,10 +56,11 @@ test.describe('context loss', () => {
     const after = await readPixels(page);
     const objects = (await gpuObjects(page))!;
     expect(objects.live, 'the same GPU objects, rebuilt on the new context').toBe(liveBefore);
-    // Counted from the restore: all that was deleted since are the environment's 4 set-up
-    // temporaries (the studio and prefilter programs, their framebuffer and the source cube).
-    expect(objects.deleted, 'deleted since the restore').toBe(4);
-    expect(objects.created, 'created since the restore').toBe(objects.live + 4);
+    // Counted from the restore: all that was deleted since are the environment's 5 set-up
+    // temporaries (the studio, prefilter and integration programs, their framebuffer and the
+    // source cube).
+    expect(objects.deleted, 'deleted since the restore').toBe(5);
+    expect(objects.created, 'created since the restore').toBe(objects.live + 5);
     expect(meanDifference(before, after), 'the image after the restore').toBeLessThan(1);
     expect(await page.evaluate(() => window.planarMirrorDebug()!.gl.getError())).toBe(0);
     expect(problems).toEqual([]);
