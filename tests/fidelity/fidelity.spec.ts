@@ -59,6 +59,7 @@ for (const spec of CASES) {
     const element = { width: WIDTH, height: HEIGHT, data: frames.element };
     const reference = { width: WIDTH, height: HEIGHT, data: frames.reference };
     const comparison = compareImages(element, reference);
+    // FIDELITY_FRAMES=<folder>: both frames as JSON too, to look into a difference by hand.
     if (process.env.FIDELITY_FRAMES) writeFileSync(`${process.env.FIDELITY_FRAMES}/${slug(spec.name)}.json`, JSON.stringify(frames));
     rows.push({ name: spec.name, held: spec.held !== false, ...comparison, elementMs: frames.elementMs, referenceMs: frames.referenceMs });
     console.log(JSON.stringify({ ...rows[rows.length - 1], pmrem: frames.referencePmremMs, frame: frames.referenceFrameMs }));
