@@ -185,3 +185,39 @@ test('orientation: the image\'s centre is seen towards +X, +Z a quarter to its r
     expect(view.asymmetry, `${name}: rows below the horizon mirror those above (mean difference /255)`).toBeLessThan(1);
   }
 });
+
+test('floor="none" with plane="none": nothing under the teapot; floor="auto" brings the opaque floor back; the studio again is announced', async ({ page }) => {
+  await openBlankPage(page);
+  const orbit: [number, number, number] = [30, 25, 9];
+  await mountElement(page, `paused time="1" disable-shadows plane="none" floor="none" background="#ff00ff" camera-orbit="${orbit.join(' ')}"`);
+  const projector = new ScreenProjector(orbit);
+  // The 8 x 8 floor, less a margin for its edge pixels.
+  const corners: [number, number, number][] = [[-3.8, 0, 3.8], [3.8, 0, 3.8], [3.8, 0, -3.8], [-3.8, 0, -3.8]];
+  const magentaOnFloor = (pixels: Pixels) => {
+    let count = 0;
+    for (let y = 0; y < HEIGHT; y++) {
+      for (let x = 0; x < WIDTH; x++) {
+        const [r, g, b] = pixelAt(pixels, x, y);
+        if (projector.insidePolygon(corners, x, y) && r > 240 && g < 15 && b > 240) count++;
+      }
+    }
+    return count;
+  };
+  const bare = await readPixels(page);
+  expect(await page.evaluate(() => document.querySelector('planar-mirror')!.scene.objects.length), 'the teapot alone').toBe(1);
+  expect(await page.evaluate(() => document.querySelector('planar-mirror')!.floor)).toBe('none');
+  await page.evaluate(() => (document.querySelector('planar-mirror')!.floor = 'auto'));
+  const floored = await readPixels(page);
+  expect(magentaOnFloor(bare), 'background where the floor would be').toBeGreaterThan(3000);
+  expect(magentaOnFloor(floored), 'background on the opaque floor').toBe(0);
+
+  // An image, then the studio again: environment-change each time, with the URL, then null.
+  expect(await useHDR(page, 'grey', encodeHDR('grey', 64, 32, () => [0.5, 0.5, 0.5]))).toBe('/generated/grey.hdr');
+  const studio = await page.evaluate(async () => {
+    const element = document.querySelector('planar-mirror')!;
+    const changed = new Promise<string | null>((resolve) => element.addEventListener('environment-change', (event) => resolve(event.detail.url), { once: true }));
+    element.removeAttribute('environment-image');
+    return changed;
+  });
+  expect(studio).toBeNull();
+});
