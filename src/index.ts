@@ -21,6 +21,7 @@ export type { PlanarMirrorErrorDetail } from './element/report-error.js';
 export type { PlanarMirrorProgressDetail } from './element/model-source.js';
 export type { PlayAnimationOptions, PlanarMirrorLoopDetail } from './element/animation-player.js';
 export type { PlanarMirrorAnimationAPI } from './element/animation-api.js';
+export type { PlanarMirrorEnvironmentChangeDetail } from './element/environment-source.js';
 export { PlanarMirrorError } from './errors.js';
 export { WebGLUnavailableError } from './gl/webgl-unavailable-error.js';
 // What the element's script API takes and gives: addMirror's mirrors, the scene, the model, the stats.

@@ -13,7 +13,7 @@ import { MAX_TIME } from './draw-frames.js';
 import type { ElementParts } from './element-parts.js';
 import { LOADING_MODES, REVEAL_MODES } from './loading-gate.js';
 import { MIRROR_ATTRIBUTE_SPECS, PLANE_TYPE } from './mirror-attribute-table.js';
-import { PRESETS } from './scene-stage.js';
+import { FLOOR_MODES, PRESETS } from './scene-stage.js';
 
 // Every attribute of <planar-mirror>, once: its name, property, value type (parser and range),
 // typed default and the part it reaches. The element applies each row the one generic way
@@ -24,6 +24,8 @@ import { PRESETS } from './scene-stage.js';
 // (attribute-docs.ts, kept apart so that the element's bundle carries no documentation).
 
 const LIGHTING = defaultLighting();
+/** environment-rotation's bound, in degrees: a page that turns the light on and on need not wrap it. */
+const MAX_ROTATION = 1e6;
 
 /** A row whose part takes its typed value (`set` gets null only where `fallback` is null: unset). */
 function row<T>(name: string, group: AttributeGroup, type: ValueType<T>, fallback: T | null, set: (parts: ElementParts, value: T) => void, get: (parts: ElementParts) => unknown): AttributeSpec<ElementParts, T> {
@@ -61,11 +63,13 @@ const ELEMENT_ROWS: readonly AnyAttributeSpec<ElementParts>[] = [
   row('antialias', 'rendering', antialiasType, 'auto', (p, v) => (p.options.antialias = v), (p) => antialiasType.format(p.options.antialias)),
   row('preset', 'rendering', choiceType(PRESETS), 'teapot', (p, v) => p.stage.setPreset(v), (p) => p.stage.preset),
   row('src', 'rendering', urlType, null, (p, v) => p.stage.setSource(v), (p) => p.host.getAttribute('src')),
+  row('floor', 'rendering', choiceType(FLOOR_MODES), 'auto', (p, v) => p.stage.setFloor(v), (p) => p.stage.floor),
   // ---- light and background ----
   row('background', 'light', backgroundType, backgroundType.parse('transparent', 'background'), (p, v) => (p.look.background = v), (p) => p.look.background.text),
   row('exposure', 'light', numberType(0, 100), LIGHTING.exposure, (p, v) => (p.look.lighting.exposure = v), (p) => p.look.lighting.exposure),
   row('environment-intensity', 'light', numberType(0, 100), LIGHTING.environmentIntensity, (p, v) => (p.look.lighting.environmentIntensity = v), (p) => p.look.lighting.environmentIntensity),
   row('environment-image', 'light', urlType, null, (p, v) => p.environment.set(v), (p) => p.environment.url),
+  row('environment-rotation', 'light', numberType(-MAX_ROTATION, MAX_ROTATION), LIGHTING.environmentRotation, (p, v) => (p.look.lighting.environmentRotation = v), (p) => p.look.lighting.environmentRotation),
   row('sun-intensity', 'light', numberType(0, 1000), LIGHTING.sunIntensity, (p, v) => (p.look.lighting.sunIntensity = v), (p) => p.look.lighting.sunIntensity),
   row('sun-color', 'light', colorType, { text: '#ffffff', rgba: [1, 1, 1, 1] }, (p, v) => p.look.setSunColor(v), (p) => p.look.sunColor.text),
   row('sun-direction', 'light', directionType, [...DEFAULT_SUN_POSITION], (p, v) => p.look.setSunDirection(v), (p) => [...p.look.sunDirection]),

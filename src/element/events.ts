@@ -1,4 +1,5 @@
 import type { PlanarMirrorLoopDetail } from './animation-player.js';
+import type { PlanarMirrorEnvironmentChangeDetail } from './environment-source.js';
 import type { PlanarMirrorProgressDetail } from './model-source.js';
 import type { PlanarMirrorErrorDetail } from './report-error.js';
 
@@ -21,6 +22,11 @@ export interface PlanarMirrorElementEventMap extends Omit<HTMLElementEventMap, '
   error: CustomEvent<PlanarMirrorErrorDetail>;
   /** The user moved the camera with the controls. */
   'camera-change': CustomEvent<PlanarMirrorCameraChangeDetail>;
+  /**
+   * A new light is on: the first frame lit by a new `environment-image` (or by the studio again,
+   * once the attribute is removed) has been drawn. As model-viewer's.
+   */
+  'environment-change': CustomEvent<PlanarMirrorEnvironmentChangeDetail>;
   /** The lost WebGL context came back; the scene is drawn again. */
   'context-restored': Event;
   /** The `src` model's animation started playing (`play()`, `autoplay`). */

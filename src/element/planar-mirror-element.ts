@@ -30,6 +30,7 @@ import { defineAnimationAPI, type PlanarMirrorAnimationAPI } from './animation-a
  * @fires {CustomEvent<PlanarMirrorErrorDetail>} error - A bad attribute value, no WebGL2, a lost context, a model or image that did not load.
  * @fires {Event} context-restored - The WebGL context came back after a loss; the scene is drawn again.
  * @fires {CustomEvent<PlanarMirrorCameraChangeDetail>} camera-change - After the user moved the camera with the controls.
+ * @fires {CustomEvent<PlanarMirrorEnvironmentChangeDetail>} environment-change - After the first frame lit by a new `environment-image` (or by the studio again) is drawn.
  * @fires {Event} play - The `src` model's animation started playing (`play()`, `autoplay`).
  * @fires {Event} pause - `pause()` stopped it.
  * @fires {CustomEvent<PlanarMirrorLoopDetail>} loop - The animation began a repetition anew.

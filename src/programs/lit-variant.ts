@@ -40,7 +40,7 @@ export class LitVariant {
   readonly shadowIntensity: WebGLUniformLocation | null;
   readonly environmentIntensity: WebGLUniformLocation | null;
   readonly exposure: WebGLUniformLocation | null;
-  readonly worldFromRendered: WebGLUniformLocation | null;
+  readonly environmentFrame: WebGLUniformLocation | null;
   readonly shadows: WebGLUniformLocation | null;
   readonly shadowTexel: WebGLUniformLocation | null;
   /** The skinning and morphing uniforms of a deform variant; null for the others. */
@@ -80,7 +80,7 @@ export class LitVariant {
     this.shadowIntensity = p.uniform('uShadowIntensity');
     this.environmentIntensity = p.uniform('uEnvironmentIntensity');
     this.exposure = p.uniform('uExposure');
-    this.worldFromRendered = p.uniform('uWorldFromRendered');
+    this.environmentFrame = p.uniform('uEnvironmentFrame');
     this.shadows = p.uniform('uShadows');
     this.shadowTexel = p.uniform('uShadowTexel');
     device.cache.shared(EnvironmentMaps).setUp(p);

@@ -1,4 +1,5 @@
 import { mat3, mat4, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
+import { environmentFromRendered } from '../math/environment-frame.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import type { LightingSettings } from '../scene/lighting.js';
@@ -6,7 +7,7 @@ import { SKY_FRAGMENT, SKY_VERTEX } from '../shaders/sky-shader.js';
 import { ENVIRONMENT_UNIT, EnvironmentMaps } from '../gl/environment-maps.js';
 
 const renderedFromClip = mat4.create();
-const worldFromRendered = mat3.create();
+const environmentFrame = mat3.create();
 
 /** The environment as the background (background="environment"), one per device. */
 export class SkyProgram {
@@ -29,15 +30,15 @@ export class SkyProgram {
     const p = this.program;
     p.use();
     mat4.invert(renderedFromClip, viewProjection);
-    mat3.fromMat4(worldFromRendered, reflection);
-    mat3.transpose(worldFromRendered, worldFromRendered);
+    environmentFromRendered(environmentFrame, reflection, lighting.environmentRotation);
     gl.uniformMatrix4fv(p.uniform('uRenderedFromClip'), false, renderedFromClip);
-    gl.uniformMatrix3fv(p.uniform('uWorldFromRendered'), false, worldFromRendered);
+    gl.uniformMatrix3fv(p.uniform('uEnvironmentFrame'), false, environmentFrame);
     gl.uniform3fv(p.uniform('uCameraPosition'), cameraPosition);
-    gl.uniform1f(p.uniform('uEnvironmentIntensity'), lighting.environmentIntensity);
+    gl.uniform1f(p.uniform('uEnvironmentIntensity'), lighting.environmentIntensity * this.environment.radianceScale);
     gl.uniform1f(p.uniform('uExposure'), lighting.exposure);
-    // A touch of blur: the sharpest level is 64² a face, softer blurred than aliased.
-    gl.uniform1f(p.uniform('uBlur'), 0.5);
+    // The sharpest level, 128² a face (a 0.7° texel), as it is: half a level more would mix in the
+    // lobe of roughness 0.13 (a halo round the sun).
+    gl.uniform1f(p.uniform('uBlur'), 0);
     this.environment.bind();
     this.device.state.bindVertexArray(null);
     gl.drawArrays(gl.TRIANGLES, 0, 3);

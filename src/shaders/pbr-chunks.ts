@@ -1,5 +1,6 @@
 // GLSL shared by the lit, surface and panel shaders: the glTF metallic-roughness BRDF (appendix B of the
-// glTF 2.0 specification; the same terms as src/math/brdf.ts, which the unit tests check), the
+// glTF 2.0 specification; the same terms as src/math/brdf.ts and src/math/multiple-scattering.ts,
+// which the unit tests check), the
 // image-based light's lookups and the output transform (exposure, Khronos PBR Neutral, sRGB).
 
 export const BRDF_CHUNK = /* glsl */ `
@@ -26,6 +27,16 @@ vec3 fresnelSchlick(vec3 f0, float vDotH) {
   float m = clamp(1.0 - vDotH, 0.0, 1.0);
   float m2 = m * m;
   return f0 + (1.0 - f0) * (m2 * m2 * m);
+}
+
+// The environment's specular light with multiple scattering (Fdez-Agüera 2019, as three.js's
+// computeMultiscattering; src/math/multiple-scattering.ts): single times the prefiltered
+// radiance, multiple times the irradiance. brdf is the split sum's (scale, bias) of f0.
+void multipleScattering(vec2 brdf, vec3 f0, out vec3 single, out vec3 multiple) {
+  single = f0 * brdf.x + brdf.y;
+  float ems = 1.0 - (brdf.x + brdf.y);
+  vec3 favg = f0 + (1.0 - f0) * 0.047619; // 1 / 21
+  multiple = single * favg / (1.0 - ems * favg) * ems;
 }
 `;
 
@@ -60,17 +71,18 @@ vec3 outputColor(vec3 linear) {
 `;
 
 export const ENVIRONMENT_CHUNK = /* glsl */ `
-// The prefiltered environment: mip level k holds the GGX lobe of roughness k / uEnvironmentMaxLod.
+// The prefiltered environment: mip level k holds the GGX lobe of roughness 1 - sqrt(1 - k / maxLod),
+// so roughness r is read at maxLod r (2 - r) (three.js's and Filament's mapping).
 uniform samplerCube uEnvironment;
 uniform float uEnvironmentMaxLod;
 uniform float uEnvironmentIntensity;
 // World from rendered space: the transposed linear part of the reflection product (orthogonal),
 // so a reflected pass looks the environment up where the mirror sends the ray.
-uniform mat3 uWorldFromRendered;
+uniform mat3 uEnvironmentFrame;
 
 vec3 environmentRadiance(vec3 renderedDirection, float roughness) {
-  vec3 d = uWorldFromRendered * renderedDirection;
-  return textureLod(uEnvironment, d, roughness * uEnvironmentMaxLod).rgb * uEnvironmentIntensity;
+  vec3 d = uEnvironmentFrame * renderedDirection;
+  return textureLod(uEnvironment, d, uEnvironmentMaxLod * roughness * (2.0 - roughness)).rgb * uEnvironmentIntensity;
 }
 
 // Diffuse light from the environment: its roughest level, a cosine-like average of the sphere
