@@ -28,7 +28,7 @@ const FRAMES = Number(args.frames ?? 150);
 /** three.js's default three-mirror case is ~1 s a frame here: fewer frames for it alone (and its antialiased twin). */
 const SLOW_WARM = Math.min(WARM, 5);
 const SLOW_FRAMES = Math.min(FRAMES, 40);
-const SLOW_THREE = new Set(['three3', 'three3AA', 'pbrThree3', 'pbrThree3AA']);
+const SLOW_THREE = new Set(['three3', 'three3AA', 'pbrThree3', 'pbrThree3AA', 'pbrThree3Ms0']);
 /** The glTF model's frames are 0.7-1 s each here (300k triangles, antialiased), on both sides: at most this many. */
 const MODEL_WARM = Math.min(WARM, 10);
 const MODEL_FRAMES = Math.min(FRAMES, 50);
@@ -43,15 +43,19 @@ const HEAP_FRAMES = 1000;
 const three = (v) => ['three', v];
 const pm = (v) => ['pm', v];
 const THREE_AA = 'three.js MeshStandardMaterial + RoomEnvironment, antialias: true (Reflector multisample 4)';
-const THREE_DEFAULT = 'three.js MeshStandardMaterial + RoomEnvironment, canvas not antialiased (Reflector multisample 4)';
+const THREE_DEFAULT = 'three.js MeshStandardMaterial + RoomEnvironment, canvas not antialiased (Reflector multisample 4: its default)';
+const THREE_NO_AA = 'three.js MeshStandardMaterial + RoomEnvironment, no antialiasing anywhere (canvas not antialiased, Reflector multisample 0)';
 const ROWS = [
   { id: 'elFloor', group: 'element', subject: pm(V.elFloor), against: three(V.pbrFloorAA), vs: THREE_AA },
-  { id: 'elFloorOff', group: 'element', subject: pm(V.elFloorOff), against: three(V.pbrFloor), vs: THREE_DEFAULT },
+  { id: 'elFloorOff', group: 'element', subject: pm(V.elFloorOff), against: three(V.pbrFloorMs0), vs: THREE_NO_AA },
+  { id: 'elFloorOffDefault', group: 'element', subject: pm(V.elFloorOff), against: three(V.pbrFloor), vs: THREE_DEFAULT },
   { id: 'elVsRenderer', group: 'element', subject: pm(V.elFloorOff), against: pm(V.floor), vs: 'pm `Renderer`, context not antialiased (bench/pm.ts)' },
   { id: 'elThree1', group: 'element', subject: pm(V.elThree1), against: three(V.pbrThree1AA), vs: `${THREE_AA}, single bounce (1 + 3 passes)` },
-  { id: 'elThree1Off', group: 'element', subject: pm(V.elThree1Off), against: three(V.pbrThree1), vs: `${THREE_DEFAULT}, single bounce (1 + 3 passes)` },
+  { id: 'elThree1Off', group: 'element', subject: pm(V.elThree1Off), against: three(V.pbrThree1Ms0), vs: `${THREE_NO_AA}, single bounce (1 + 3 passes)` },
+  { id: 'elThree1OffDefault', group: 'element', subject: pm(V.elThree1Off), against: three(V.pbrThree1), vs: `${THREE_DEFAULT}, single bounce (1 + 3 passes)` },
   { id: 'elThree3', group: 'element', subject: pm(V.elThree3), against: three(V.pbrThree3AA), vs: `${THREE_AA}, mirrors see each other (1 + 15 passes)` },
-  { id: 'elThree3Off', group: 'element', subject: pm(V.elThree3Off), against: three(V.pbrThree3), vs: `${THREE_DEFAULT}, mirrors see each other (1 + 15 passes)` },
+  { id: 'elThree3Off', group: 'element', subject: pm(V.elThree3Off), against: three(V.pbrThree3Ms0), vs: `${THREE_NO_AA}, mirrors see each other (1 + 15 passes)` },
+  { id: 'elThree3OffDefault', group: 'element', subject: pm(V.elThree3Off), against: three(V.pbrThree3), vs: `${THREE_DEFAULT}, mirrors see each other (1 + 15 passes)` },
   { id: 'elNoneOff', group: 'element', subject: pm(V.elNoneOff), against: three(V.pbrNone), vs: 'three.js MeshStandardMaterial + RoomEnvironment, canvas not antialiased' },
   { id: 'many8', group: 'element', subject: pm(V.many8), against: pm(V.many1), per: 8, vs: '8 x the same page with 1 element' },
   { id: 'gltfFloor', group: 'element', subject: pm(V.gltfElement), against: three(V.gltfThree), vs: 'three.js GLTFLoader + Reflector, antialias: true' },

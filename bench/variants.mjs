@@ -17,6 +17,11 @@ export const V = {
   pbrThree1: { ...base, id: 'pbrThree1', label: 'PBR teapot, three mirrors, single bounce', mirrors: ['floor', 'wallX', 'wallZ'], singleBounce: true, pbr: true },
   pbrThree1AA: { ...base, id: 'pbrThree1AA', label: 'PBR teapot, three mirrors, single bounce, antialias: true', mirrors: ['floor', 'wallX', 'wallZ'], singleBounce: true, pbr: true, antialias: true },
   pbrThree3: { ...base, id: 'pbrThree3', label: 'PBR teapot, three mirrors, recursion 3 / three.js default', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3, pbr: true },
+  // The same with the Reflector's targets not multisampled either (multisample 0): equal
+  // antialiasing (none) against the element's antialias="off" rows (#33).
+  pbrFloorMs0: { ...base, id: 'pbrFloorMs0', label: 'PBR teapot, one floor mirror, Reflector multisample 0', mirrors: ['floor'], pbr: true, multisample: 0 },
+  pbrThree1Ms0: { ...base, id: 'pbrThree1Ms0', label: 'PBR teapot, three mirrors, single bounce, Reflector multisample 0', mirrors: ['floor', 'wallX', 'wallZ'], singleBounce: true, pbr: true, multisample: 0 },
+  pbrThree3Ms0: { ...base, id: 'pbrThree3Ms0', label: 'PBR teapot, three mirrors, recursion 3, Reflector multisample 0', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3, pbr: true, multisample: 0 },
   pbrThree3AA: { ...base, id: 'pbrThree3AA', label: 'PBR teapot, three mirrors, recursion 3 / three.js default, antialias: true', mirrors: ['floor', 'wallX', 'wallZ'], recursion: 3, pbr: true, antialias: true },
   // `<planar-mirror>` through its public API (bench/pm-element.ts, pm-element-scene.ts): the teapot
   // preset on its clock, the floor mirror its own, the walls <mirror-surface> children;
