@@ -16,10 +16,16 @@ export function chromiumArgs(extra = []) {
   return [...flags, ...extra];
 }
 
-/** A Vite dev server for the repository on 127.0.0.1:`port` (no HMR, no watcher), listening. */
+/**
+ * A Vite dev server for the repository on 127.0.0.1:`port` (no HMR, no watcher), listening. Its
+ * pre-bundled dependencies go to a cache of the port's own: servers of other checkouts that share
+ * one node_modules (worktrees) would otherwise re-bundle node_modules/.vite under it, and its
+ * pages then fail with "Outdated Optimize Dep".
+ */
 export async function startServer(port, optimizeDeps) {
   const server = await createServer({
     root,
+    cacheDir: join(root, 'node_modules', `.vite-bench-${port}`),
     configFile: false,
     logLevel: 'warn',
     server: { host: '127.0.0.1', port, strictPort: true, hmr: false, watch: null },

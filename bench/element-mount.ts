@@ -61,9 +61,13 @@ export function makeElement(markup: ElementMarkup, width: number, height: number
   return { element, loaded };
 }
 
-/** Puts a `<planar-mirror>` of `markup` in the canvas's place, of the canvas's size, and resolves after its `load`. */
-export async function mountElement(canvas: HTMLCanvasElement, markup: ElementMarkup): Promise<PlanarMirrorElement> {
+/**
+ * Puts a `<planar-mirror>` of `markup` in the canvas's place, of the canvas's size, and resolves
+ * after its `load`; `populate` fills its scene first (a page's own objects), so the first frame has them.
+ */
+export async function mountElement(canvas: HTMLCanvasElement, markup: ElementMarkup, populate?: (element: PlanarMirrorElement) => void): Promise<PlanarMirrorElement> {
   const { element, loaded } = makeElement(markup, canvas.width, canvas.height);
+  populate?.(element);
   canvas.replaceWith(element);
   await loaded;
   return element;

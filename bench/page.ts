@@ -1,4 +1,4 @@
-// One benchmark run per page load: ?impl=pm|three&variant=<json>&warm=20&frames=150&mode=time|heap
+// One benchmark run per page load: ?impl=pm|three&variant=<json>&warm=20&frames=150&mode=time|heap|profile[&lead=N]
 // BENCH-SCENE.md "Measuring": after load, in one task, warm-up frames each followed by a
 // 1-pixel readPixels, then timed frames from before the scene update to after the readPixels.
 // Two pages measure otherwise: several elements drawn by their animation frames (variant.many,
@@ -19,9 +19,13 @@ interface Result {
   setupToFirstFrame: number;
   /** Navigation start -> first frame read back (ms; dev server, unminified modules). */
   navigationToFirstFrame: number;
-  heap?: { before: number; afterFrames: number; afterGC: number; frames: number };
+  heap?: { before: number; afterFrames: number; afterGC: number; frames: number; frameMs: number };
   /** The animated case: the animation's CPU cost a frame (ms), measured before the timed frames. */
   animationMs?: number;
+  /** Each timed frame's JS time in ms (the synchronous draw call alone), where the runner measures it. */
+  jsTimes?: number[];
+  /** Shadow-map passes over the frames after the first (warm-up and timed), and how many frames those were. */
+  shadowPasses?: { passes: number; frames: number };
   /** mode 'profile': per pass kind, ms and scissored pixels a frame (src/render/pass-profile.ts). */
   profile?: { milliseconds: Record<string, number>; pixels: Record<string, number> };
   idle?: IdleCounts;
@@ -44,6 +48,8 @@ const variant = JSON.parse(params.get('variant') ?? '{}') as Variant;
 const warm = Number(params.get('warm') ?? 20);
 const frames = Number(params.get('frames') ?? 150);
 const mode = params.get('mode') ?? 'time';
+/** Heap mode: frames drawn before the baseline (default as many as are measured). */
+const lead = Number(params.get('lead') ?? frames);
 // The heap run measures JS allocations, not pixels: a small canvas keeps it short.
 const scale = mode === 'heap' ? 0.1 : 1;
 
@@ -64,10 +70,11 @@ async function main(): Promise<void> {
     return;
   }
   // 'pm' with variant.element: `<planar-mirror>` itself (bench/pm-element.ts) in the canvas's place.
+  // variant.built: the generated scenes (bench/built-scenes.ts), through the element or three.js.
   const module: { create(canvas: HTMLCanvasElement, variant: Variant): Runner | Promise<Runner> } =
     impl === 'pm'
-      ? variant.element ? await import('./pm-element.js') : await import('./pm.js')
-      : impl === 'pmbase' ? await import(/* @vite-ignore */ basePath) : await import('./three.js');
+      ? variant.built ? await import('./pm-element-built.js') : variant.element ? await import('./pm-element.js') : await import('./pm.js')
+      : impl === 'pmbase' ? await import(/* @vite-ignore */ basePath) : variant.built ? await import('./three-built.js') : await import('./three.js');
   const start = performance.now();
   // Loading a model makes create() asynchronous; the other cases resolve at once.
   const runner: Runner = await module.create(canvas, variant);
@@ -90,26 +97,34 @@ async function main(): Promise<void> {
   // The animation's CPU cost, measured on its own before the frames (which then pose it again).
   if (runner.animationCost) result.animationMs = runner.animationCost();
   // From here on: one task.
+  const shadows = { passes: 0, frames: 0 };
+  const countShadows = () => {
+    shadows.passes += runner.shadowPasses?.() ?? 0;
+    shadows.frames++;
+  };
   for (let i = 0; i < warm; i++) {
     runner.frame(i / FPS);
     runner.read();
+    countShadows();
   }
   if (mode === 'heap') {
-    // Steady state: as many frames again first, so that what V8 keeps once (optimised code, its
+    // Steady state: as many frames again first (or `lead`), so that what V8 keeps once (optimised code, its
     // feedback) is there before the baseline; then the 1,000 measured frames.
     const heapFrame = (i: number) => {
       // Time wraps so the teapot stays above the floor (frames at or under 188).
       runner.frame(((i % 150) + warm) / FPS);
       runner.read();
     };
-    for (let i = 0; i < frames; i++) heapFrame(i);
+    for (let i = 0; i < lead; i++) heapFrame(i);
     window.gc?.();
     const before = performance.memory?.usedJSHeapSize ?? 0;
+    const t0 = performance.now();
     for (let i = 0; i < frames; i++) heapFrame(i);
+    const frameMs = (performance.now() - t0) / frames;
     const afterFrames = performance.memory?.usedJSHeapSize ?? 0;
     window.gc?.();
     const afterGC = performance.memory?.usedJSHeapSize ?? 0;
-    result.heap = { before, afterFrames, afterGC, frames };
+    result.heap = { before, afterFrames, afterGC, frames, frameMs };
   } else if (mode === 'profile') {
     // Timed first as usual, then the same frames again with the per-pass profile on (its
     // gl.finish() calls serialise the frame, so its total is a little over the timed one).
@@ -132,12 +147,17 @@ async function main(): Promise<void> {
     result.profile = { milliseconds: per(passProfile.milliseconds), pixels: per(passProfile.pixels) };
   } else {
     const times = result.times;
+    const jsTimes: number[] = [];
     for (let i = warm; i < warm + frames; i++) {
       const t0 = performance.now();
       runner.frame(i / FPS);
       runner.read();
       times.push(performance.now() - t0);
+      if (runner.jsTime) jsTimes.push(runner.jsTime());
+      countShadows();
     }
+    if (runner.jsTime) result.jsTimes = jsTimes;
+    if (runner.shadowPasses) result.shadowPasses = shadows;
   }
   result.drawCalls = runner.drawCalls();
   result.triangles = runner.triangles();

@@ -31,16 +31,24 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
   const element = await mountElement(canvas, elementScene(variant, orbit));
   const model = element.model;
   if ((variant.model || variant.walker) && !model) throw new Error('the element has no model after load');
+  let js = 0;
   return {
     drewFirstFrame: true,
     frame(t: number): void {
       element.cameraOrbit = benchOrbit(orbit, t);
       // The preset's teapot bobs and turns with the clock as BENCH-SCENE's does (teapotY, teapotTurn);
-      // the walker walks on it (autoplay); the glTF model turns.
-      if (model && !variant.walker) model.rotation[1] = modelTurn(t);
-      else element.time = t;
+      // the walker walks on it (autoplay); the glTF model turns, unless it stands still.
+      if (model && !variant.walker) {
+        if (!variant.still) model.rotation[1] = modelTurn(t);
+      } else {
+        element.time = t;
+      }
+      const t0 = performance.now();
       element.drawFrames(1, 0);
+      js = performance.now() - t0;
     },
+    jsTime: () => js,
+    shadowPasses: () => element.stats?.shadowPasses ?? 0,
     read: pixelReader(element),
     animationCost: variant.walker && model ? () => animationCost(model) : undefined,
     drawCalls: () => element.stats?.drawCalls ?? 0,

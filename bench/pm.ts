@@ -44,6 +44,10 @@ export interface Runner {
   read(): void;
   drawCalls(): number;
   triangles(): number;
+  /** The last frame's synchronous draw call in ms (JS time: `drawFrames` or `render()`), where the page times it apart. */
+  jsTime?: () => number;
+  /** Shadow-map passes the last frame drew (the element's `stats.shadowPasses`). */
+  shadowPasses?: () => number;
   /** The animated case: the animation's CPU cost a frame in ms (sampling and joint matrices), measured apart from the frames. */
   animationCost?: () => number;
 }

@@ -4,7 +4,7 @@
 // charged to the kind that ran; on SwiftShader that is the rasterizer's work), and reports ms and
 // scissored megapixels a frame per kind, beside the mirrors' own screen area.
 // Options: --variants=<id>,<id> (default: the element cases below), --runs=N (default 2),
-// --warm=N --frames=N (default 10 + 40), --json (print the raw results).
+// --warm=N --frames=N (default 10 + 40; the generated scenes of #26 and the still model 2 + 5), --json (print the raw results).
 import { launchBrowser, startServer } from './bench-browser.mjs';
 import { V } from './variants.mjs';
 
@@ -20,9 +20,17 @@ const DEFAULT = ['elNoneOff', 'elFloorOff', 'elFloor', 'elThree1Off', 'elThree3O
 const ids = args.variants ? args.variants.split(',') : DEFAULT;
 const KINDS = ['shadow', 'clear', 'main', 'mask', 'reset', 'reflection', 'sky', 'gloss', 'surface', 'panel', 'resolve'];
 
+/**
+ * The generated scenes of #26 (variant.built) and the still model take seconds a frame here:
+ * 2 + 5 frames of theirs unless --warm / --frames say otherwise.
+ */
+const counts = (variant) =>
+  variant.built || variant.still ? { warm: args.warm ? WARM : 2, frames: args.frames ? FRAMES : 5 } : { warm: WARM, frames: FRAMES };
+
 async function runPage(browser, variant) {
   const page = await browser.newPage({ viewport: { width: 960, height: 540 }, deviceScaleFactor: 1 });
-  const q = new URLSearchParams({ impl: 'pm', variant: JSON.stringify(variant), warm: String(WARM), frames: String(FRAMES), mode: 'profile' });
+  const { warm, frames } = counts(variant);
+  const q = new URLSearchParams({ impl: 'pm', variant: JSON.stringify(variant), warm: String(warm), frames: String(frames), mode: 'profile' });
   await page.goto(`http://127.0.0.1:${PORT}/bench/index.html?${q}`);
   await page.waitForFunction(() => window.__bench !== undefined, null, { timeout: 600_000, polling: 500 });
   const result = await page.evaluate(() => window.__bench);

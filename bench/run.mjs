@@ -3,7 +3,8 @@
 // `<planar-mirror>` element's rows (what users run) come first, then the `Renderer`'s.
 // Options: --runs=N (default 2), --only=pm|three, --variants=<row id>,<row id>, --skip-extras (no size/heap),
 // --warm=N --frames=N (default 20 + 150 per page; fewer for a quick partial run),
-// --screenshots (each page's last frame to bench/out/<impl>-<variant>.png, to look at).
+// --screenshots (each page's last frame to bench/out/<impl>-<variant>.png, to look at),
+// --heap-frames=N (default 1,000: the heap runs' frames, fewer for a quick check).
 import { execFileSync, execSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
@@ -32,14 +33,26 @@ const SLOW_THREE = new Set(['three3', 'three3AA', 'pbrThree3', 'pbrThree3AA', 'p
 /** The glTF model's frames are 0.7-1 s each here (300k triangles, antialiased), on both sides: at most this many. */
 const MODEL_WARM = Math.min(WARM, 10);
 const MODEL_FRAMES = Math.min(FRAMES, 50);
+/** The generated scenes of #26 and the still model: a few frames, so each of their rows takes under 2 min a round here. */
+const BUILT_WARM = Math.min(WARM, 2);
+const BUILT_FRAMES = Math.min(FRAMES, 8);
+const HEAP_FRAMES = Number(args['heap-frames'] ?? 1000);
+/**
+ * The showroom's heap row: its 1,000 frames are ~0.66 s each here even at 96 x 54 (the vertex
+ * work of 2,000 meshes in five passes), so only 100 frames lead in before the baseline (V8 has
+ * optimised the frame's code by then), not 1,000: ~12 min for the row, the bench's longest.
+ */
+const BUILT_HEAP_LEAD = Math.min(HEAP_FRAMES, 100);
 const frameCounts = (impl, v) =>
-  v.model ? { warm: MODEL_WARM, frames: MODEL_FRAMES } : impl === 'three' && SLOW_THREE.has(v.id) ? { warm: SLOW_WARM, frames: SLOW_FRAMES } : {};
-const HEAP_FRAMES = 1000;
+  v.built || v.still ? { warm: BUILT_WARM, frames: BUILT_FRAMES } : v.model ? { warm: MODEL_WARM, frames: MODEL_FRAMES } : impl === 'three' && SLOW_THREE.has(v.id) ? { warm: SLOW_WARM, frames: SLOW_FRAMES } : {};
 
 // Rows of the tables. `subject`: the planar-mirror case measured; `against`: what it is compared
 // with ([impl, variant]; null: nothing), `vs` says so in the table. `per`: the against side's time
-// is multiplied by it (8 elements against 8 x one). group 'element': `<planar-mirror>` (led
-// with); 'idle': an element's draw calls while nothing changes; 'renderer': the `Renderer`.
+// is multiplied by it (8 elements against 8 x one). `mode`: the page's (default 'time'; 'heap':
+// 1,000 frames' heap growth). group 'element': `<planar-mirror>` (led
+// with); 'idle': an element's draw calls while nothing changes; 'static': the shadow passes of a scene
+// where nothing moves; 'js': the JS time of a frame's draw call; 'heap': the heap over 1,000
+// frames; 'renderer': the `Renderer`.
 const three = (v) => ['three', v];
 const pm = (v) => ['pm', v];
 const THREE_AA = 'three.js MeshStandardMaterial + RoomEnvironment, antialias: true (Reflector multisample 4)';
@@ -62,6 +75,16 @@ const ROWS = [
   { id: 'walkFloor', group: 'element', subject: pm(V.walkElement), against: three(V.walkThree), vs: 'three.js GLTFLoader + AnimationMixer + Reflector, antialias: true' },
   { id: 'glossSharp', group: 'element', subject: pm(V.glossSharp), against: three(V.pbrFloorAA), vs: THREE_AA },
   { id: 'glossFloor', group: 'element', subject: pm(V.glossFloor), against: three(V.glossThree), vs: 'three.js Reflector + two-pass Gaussian blur, antialias: true' },
+  // Issue #26's scenes (bench/built-scenes.ts): the showroom at both antialiasing pairs, and what
+  // its element runs say about static shadows, JS time and the heap.
+  { id: 'showroomOff', group: 'element', subject: pm(V.showroomOff), against: three(V.showroomThreeMs0), vs: `${THREE_NO_AA}, a Reflector per mirror, single bounce (1 + 3 passes)` },
+  { id: 'showroom', group: 'element', subject: pm(V.showroomEl), against: three(V.showroomThreeAA), vs: `${THREE_AA}, a Reflector per mirror, single bounce (1 + 3 passes)` },
+  // The pebbles (10,000 instances on the floor mirror) await 'planar-mirror/core' InstancedMesh
+  // (issue #26): three.js's side is built (V.pebblesThreeMs0, V.pebblesThreeAA), the element's not yet.
+  { id: 'showroomStatic', group: 'static', subject: pm(V.showroomOff), against: null },
+  { id: 'gltfStatic', group: 'static', subject: pm(V.gltfStill), against: null },
+  { id: 'showroomJs', group: 'js', subject: pm(V.showroomOff), against: three(V.showroomThreeMs0), label: 'showroom, not antialiased: element `drawFrames(1, 0)` / three.js `render()`' },
+  { id: 'showroomHeap', group: 'heap', subject: pm(V.showroomHeap), against: null, mode: 'heap' },
   { id: 'idlePaused', group: 'idle', subject: pm(V.idlePaused), against: null },
   { id: 'idleOffscreen', group: 'idle', subject: pm(V.idleOffscreen), against: null },
   { id: 'none', group: 'renderer', subject: pm(V.none), against: three(V.none) },
@@ -97,10 +120,10 @@ const fmt = (x, d = 1) => (x === undefined || Number.isNaN(x) ? '-' : x.toFixed(
 /** The many-elements pages: 8 elements of 320 x 240 in 4 x 2, all on screen (bench/many-elements.ts). */
 const MANY_VIEWPORT = { width: 1280, height: 480 };
 
-async function runPage(browser, impl, variant, { warm = WARM, frames = FRAMES, mode = 'time' } = {}) {
+async function runPage(browser, impl, variant, { warm = WARM, frames = FRAMES, mode = 'time', lead = frames } = {}) {
   const viewport = variant.many ? MANY_VIEWPORT : { width: 960, height: 540 };
   const page = await browser.newPage({ viewport, deviceScaleFactor: 1 });
-  const q = new URLSearchParams({ impl, variant: JSON.stringify(variant), warm: String(warm), frames: String(frames), mode });
+  const q = new URLSearchParams({ impl, variant: JSON.stringify(variant), warm: String(warm), frames: String(frames), mode, lead: String(lead) });
   await page.goto(`http://127.0.0.1:${PORT}/bench/index.html?${q}`);
   await page.waitForFunction(() => window.__bench !== undefined, null, { timeout: 600_000, polling: 500 });
   const result = await page.evaluate(() => window.__bench);
@@ -171,7 +194,9 @@ async function main() {
     const runs = {}; // key `${impl}:${variantId}` -> results[]
     const push = (key, r) => (runs[key] ??= []).push(r);
     const measured = (r) =>
-      r.idle
+      r.heap
+        ? `heap ${JSON.stringify(r.heap)}`
+        : r.idle
         ? `${r.idle.drawCalls} draws and ${r.idle.frames} frames in ${fmt(r.idle.seconds, 2)} s`
         : `median ${fmt(stats(r.times).median)} ms, ${r.drawCalls} draws`;
     for (let round = 0; round < RUNS; round++) {
@@ -180,7 +205,7 @@ async function main() {
         for (const [impl, v] of sides(row)) {
           const key = `${impl}:${v.id}`;
           if ((runs[key]?.length ?? 0) <= round) {
-            const r = await runPage(browser, impl, v, frameCounts(impl, v));
+            const r = await runPage(browser, impl, v, row.mode === 'heap' ? { warm: BUILT_WARM, frames: HEAP_FRAMES, lead: BUILT_HEAP_LEAD, mode: 'heap' } : frameCounts(impl, v));
             push(key, r);
             log(`round ${round + 1} ${impl} ${v.id}: ${measured(r)}`);
           }
@@ -215,8 +240,13 @@ async function main() {
         const worst = (f) => Math.max(...list.map((r) => f(r.idle)));
         return { runs: list.map((r) => r.idle), framesPerSecond: worst((x) => x.framesPerSecond), drawCalls: worst((x) => x.drawCalls), frames: worst((x) => x.frames), seconds: avg(list.map((r) => r.idle.seconds)) };
       }
+      if (list[0].heap) return { heap: list.map((r) => r.heap), retainedKB: avg(list.map((r) => (r.heap.afterGC - r.heap.before) / 1024)), grownKB: avg(list.map((r) => (r.heap.afterFrames - r.heap.before) / 1024)), frames: list[0].heap.frames, frameMs: avg(list.map((r) => r.heap.frameMs)) };
       const s = list.map((r) => stats(r.times));
+      const js = list[0].jsTimes ? list.map((r) => stats(r.jsTimes)) : null;
+      const shadows = list[0].shadowPasses ? list.map((r) => r.shadowPasses) : null;
       return {
+        ...(js ? { jsMedian: avg(js.map((x) => x.median)), jsP90: avg(js.map((x) => x.p90)) } : {}),
+        ...(shadows ? { shadowPasses: shadows.reduce((n, x) => n + x.passes, 0), shadowFrames: shadows.reduce((n, x) => n + x.frames, 0), shadowPassesPerFrame: shadows.reduce((n, x) => n + x.passes, 0) / shadows.reduce((n, x) => n + x.frames, 0) } : {}),
         runs: s.map((x) => ({ median: x.median, p90: x.p90, mean: x.mean, frames: x.n })),
         median: avg(s.map((x) => x.median)),
         p90: avg(s.map((x) => x.p90)),
@@ -256,7 +286,7 @@ async function main() {
     const browserVersion = browser.version();
     const result = {
       machine: machine(`Chromium ${browserVersion}`),
-      config: { runs: RUNS, warm: WARM, frames: FRAMES, slowThreeDefault: { warm: SLOW_WARM, frames: SLOW_FRAMES }, model: { warm: MODEL_WARM, frames: MODEL_FRAMES }, heapFrames: HEAP_FRAMES },
+      config: { runs: RUNS, warm: WARM, frames: FRAMES, slowThreeDefault: { warm: SLOW_WARM, frames: SLOW_FRAMES }, model: { warm: MODEL_WARM, frames: MODEL_FRAMES }, built: { warm: BUILT_WARM, frames: BUILT_FRAMES }, builtHeapLead: BUILT_HEAP_LEAD, heapFrames: HEAP_FRAMES },
       table,
       mirrorOwnCost: own,
       pbrMirrorOwnCost: ownPbr,
@@ -368,6 +398,39 @@ const DOC_NOTES = `## What each row drives
   \`antialias: true\` canvas and the Reflector's default multisample 4. Time to first frame:
   from the module's start (after imports; planar-mirror's glTF-Transform chunk is fetched after
   it) to the first frame read back, the element's being the one its \`load\` event announces.
+- The showroom (rows \`showroomOff\`, \`showroom\`, \`showroomStatic\`, \`showroomJs\`,
+  \`showroomHeap\`; bench/built-scenes.ts, issue #26): 2,000 separate meshes on a jittered 50 x 40
+  grid over a 30 x 30 floor mirror, 10 low-poly shapes (lathed vases, columns, cones, bottles,
+  pawns, UV spheres, tori) of 224-1,840 triangles, mostly the small ones (840,000 triangles in
+  all), 32 materials (a quarter metals), each turned about y and scaled 0.3-0.5; wall mirrors
+  30 x 4 at x = -15 facing +x and z = -15 facing +z; the camera inside, 7 from the centre and 14
+  degrees up, looking at (0, 0.6, 0), at BENCH-SCENE's azimuth. Nothing moves. The element:
+  \`preset="none"\`, \`paused\`, its own mirror the floor (\`plane="0 1 0 0" size="30 30"
+  alpha="0.4"\`), the walls \`<mirror-surface>\` children, recursion 1, BENCH-SCENE's look; the
+  page adds \`new MeshObject(shape, { position, rotation, scale, color, metalness, roughness })\`
+  to \`element.scene\` before the element is in the page (one MeshData per shape, shared).
+  three.js: the same arrays as one \`BufferGeometry\` per shape, one \`MeshStandardMaterial\` per
+  material, \`RoomEnvironment\` through PMREM, Neutral tone mapping, a \`Reflector\` per mirror
+  (960 x 540, clip bias 0.003), each mirror's pass without the others (single bounce, as the
+  element's recursion 1), frustum culling on (its default), a transparent floor at opacity 0.4
+  over the floor Reflector, the shadow camera around the whole room (+-21.5, the sun 30 away in
+  BENCH-SCENE's direction), as a page sets it for a static scene; the element's sun keeps its
+  own shadow frustum. Antialiasing: \`antialias="off"\` against a canvas not antialiased and
+  Reflector multisample 0; \`antialias="4"\` against \`antialias: true\` and multisample 4.
+  2 warm-up + 8 timed frames a page (a few seconds a frame here).
+- Static scenes (\`showroomStatic\`, \`gltfStatic\`): the element's \`stats.shadowPasses\` after each
+  frame, summed over the frames after its \`load\` frame (warm-up and timed), the clock paused,
+  only \`cameraOrbit\` changing; the glTF model (bench/models/bench-knot.glb) standing still.
+- JS time (\`showroomJs\`): \`performance.now()\` around the synchronous draw call alone, the
+  element's \`drawFrames(1, 0)\` (culling, uniforms, the GL calls issued; the GPU's work is
+  not waited for) and three.js's \`renderer.render()\`, in the timed frames of the
+  not-antialiased pair.
+- Heap (\`showroomHeap\`): the heap mode's page at 96 x 54, 100 frames, a forced GC, the baseline,
+  1,000 frames, the heap, a forced GC, the heap again.
+- The pebbles (three.js side only for now, variants \`pebblesThreeMs0\`, \`pebblesThreeAA\`):
+  10,000 instances of one 36-triangle flattened sphere on a jittered 100 x 100 grid over the
+  8 x 8 floor mirror, BENCH-SCENE's camera, one \`InstancedMesh\`; the element's row awaits
+  \`InstancedMesh\` in 'planar-mirror/core'.
 - Draw calls: planar-mirror \`renderer.stats.drawCalls\`; three.js \`renderer.info.render.calls\` with
   \`info.autoReset = false\` and a reset before each frame, so shadow and Reflector passes count.
 - Time to first frame: from the module's start (after imports) to the first frame read back; the
@@ -486,6 +549,13 @@ function targets(r) {
   add("Renderer: a mirror's own cost (pm floor / pm none)", r.mirrorOwnCost, 1.4);
   add('Renderer, PBR: one floor mirror vs three.js MeshStandardMaterial + RoomEnvironment', row('pbrFloor')?.ratio, 0.5);
   add("Renderer, PBR: a mirror's own cost (pm pbrFloor / pm pbrNone)", r.pbrMirrorOwnCost, 1.5);
+  // Issue #26: the large scene, the static shadow map, the frame's JS time, the heap.
+  add('showroom (2,000 meshes, floor + 2 wall mirrors), element antialias="off" / three.js no antialiasing, single bounce', row('showroomOff')?.ratio, 0.5);
+  add('showroom, element antialias="4" / three.js antialias: true, single bounce', row('showroom')?.ratio, 0.5);
+  add('static showroom, camera orbiting: shadow passes a frame after the first (element stats)', row('showroomStatic')?.subject?.shadowPassesPerFrame, 0, 'passes');
+  add('static glTF model, camera orbiting: shadow passes a frame after the first (element stats)', row('gltfStatic')?.subject?.shadowPassesPerFrame, 0, 'passes');
+  add('showroom: JS time a frame, drawFrames(1, 0), median', row('showroomJs')?.subject?.jsMedian, 2, 'ms');
+  add('showroom: heap retained over 1,000 frames, GC before and after', row('showroomHeap')?.subject?.retainedKB, 16, 'KB');
   if (r.heap?.['pm:floor']) {
     const h = r.heap['pm:floor'];
     // "Heap flat": what is still there after a second forced GC (young garbage is listed apart).
@@ -528,6 +598,39 @@ function toMarkdown(r) {
       const s = x.subject;
       lines.push(`| ${x.label} | ${s?.drawCalls ?? '-'} | ${s?.frames ?? '-'} | ${fmt(s?.seconds, 2)} | ${fmt(s?.framesPerSecond, 2)} |`);
     }
+    lines.push('');
+  }
+  const still = group('static');
+  const js = group('js');
+  const heapRows = group('heap');
+  if (still.length || js.length || heapRows.length) {
+    lines.push('## Large and static scenes (issue #26)');
+    lines.push('');
+    lines.push(`The generated scenes (bench/built-scenes.ts): ${r.config.built.warm} warm-up + ${r.config.built.frames} timed frames a page (the still glTF model too). Nothing moves in them; the camera orbits.`);
+    lines.push('');
+  }
+  if (still.length) {
+    lines.push('Shadow-map passes a frame after the first (the element\'s `stats.shadowPasses`, summed over the warm-up and timed frames after its `load` frame), clock paused:');
+    lines.push('');
+    lines.push('| case | frames | shadow passes | per frame | frame median ms |');
+    lines.push('|---|---:|---:|---:|---:|');
+    for (const x of still) lines.push(`| ${x.label} | ${x.subject?.shadowFrames ?? '-'} | ${x.subject?.shadowPasses ?? '-'} | ${fmt(x.subject?.shadowPassesPerFrame, 2)} | ${fmt(x.subject?.median)} |`);
+    lines.push('');
+  }
+  if (js.length) {
+    lines.push('JS time a frame: `performance.now()` around the synchronous draw call alone (the element\'s `drawFrames(1, 0)`, three.js\'s `renderer.render()`), no read-back; median and p90 of the timed frames.');
+    lines.push('');
+    lines.push('| case | element JS median | p90 | three.js JS median | p90 | element frame median | three.js frame median |');
+    lines.push('|---|---:|---:|---:|---:|---:|---:|');
+    for (const x of js) lines.push(`| ${x.label} | ${fmt(x.subject?.jsMedian, 2)} | ${fmt(x.subject?.jsP90, 2)} | ${fmt(x.against?.jsMedian, 2)} | ${fmt(x.against?.jsP90, 2)} | ${fmt(x.subject?.median)} | ${fmt(x.against?.median)} |`);
+    lines.push('');
+  }
+  if (heapRows.length) {
+    lines.push(`JS heap (\`performance.memory.usedJSHeapSize\`) over ${r.config.heapFrames} frames on a 96 x 54 canvas, after ${r.config.builtHeapLead} frames and a forced GC: without GC, and after a second forced GC.`);
+    lines.push('');
+    lines.push('| case | frames | ms a frame | grown, no GC (KB) | retained after GC (KB) |');
+    lines.push('|---|---:|---:|---:|---:|');
+    for (const x of heapRows) lines.push(`| ${x.label} | ${x.subject?.frames ?? '-'} | ${fmt(x.subject?.frameMs)} | ${fmt(x.subject?.grownKB)} | ${fmt(x.subject?.retainedKB)} |`);
     lines.push('');
   }
   const renderer = group('renderer');

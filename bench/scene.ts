@@ -79,6 +79,14 @@ export interface Variant {
    * autoplay>` on its clock; three.js: GLTFLoader + AnimationMixer.setTime), lit as the PBR case.
    */
   walker?: boolean;
+  /**
+   * The generated scenes of issue #26 (bench/built-scenes.ts), in place of the teapot: the
+   * showroom (2,000 meshes, a 30 x 30 floor mirror and two wall mirrors, the camera inside) or
+   * the pebbles (10,000 instances of one small mesh on the floor mirror). Nothing moves in them.
+   */
+  built?: 'showroom' | 'pebbles';
+  /** The glTF model stands still (the camera orbits): the static case of the shadow map. */
+  still?: boolean;
   /** Both canvases multisampled (`antialias: true`; the element's default). Default false. */
   antialias?: boolean;
 }

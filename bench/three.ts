@@ -1,27 +1,12 @@
 // three.js side of the benchmark: WebGLRenderer, Reflector and TeapotGeometry (GLTFLoader for
 // the glTF case), r187.
-import {
-  AnimationMixer,
-  DirectionalLight,
-  HemisphereLight,
-  Mesh,
-  MeshPhongMaterial,
-  MeshStandardMaterial,
-  NeutralToneMapping,
-  PCFShadowMap,
-  PMREMGenerator,
-  PerspectiveCamera,
-  PlaneGeometry,
-  Scene,
-  WebGLRenderer,
-  type Object3D,
-} from 'three';
-import { RoomEnvironment } from 'three/examples/jsm/environments/RoomEnvironment.js';
+import { AnimationMixer, Mesh, MeshPhongMaterial, MeshStandardMaterial, PlaneGeometry, type Object3D } from 'three';
 import { TeapotGeometry } from 'three/examples/jsm/geometries/TeapotGeometry.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
 import type { Runner } from './pm.js';
 import { blurReflector } from './three-blur.js';
+import { singleBounce, threeStage } from './three-stage.js';
 import {
   CAMERA_HEIGHT,
   CAMERA_RADIUS,
@@ -39,41 +24,8 @@ import {
 } from './scene.js';
 
 export async function create(canvas: HTMLCanvasElement, variant: Variant): Promise<Runner> {
-  const renderer = new WebGLRenderer({ canvas, antialias: variant.antialias === true, stencil: true });
-  renderer.setPixelRatio(1);
-  renderer.setSize(canvas.width, canvas.height, false);
-  renderer.setClearColor(0x202020);
-  renderer.shadowMap.enabled = true;
-  renderer.shadowMap.type = PCFShadowMap;
-  // Count every draw of the frame (shadow map and reflector passes too): reset per frame by hand.
-  renderer.info.autoReset = false;
-  const gl = renderer.getContext();
-
-  const scene = new Scene();
-  const camera = new PerspectiveCamera(45, canvas.width / canvas.height, 0.1, 100);
   const physical = variant.pbr === true || variant.model === true || variant.walker === true;
-  if (physical) {
-    // The PBR and glTF cases: image-based light from RoomEnvironment, prefiltered once by PMREM
-    // (as the three.js examples do), instead of the hemisphere light; Neutral tone mapping, as ours.
-    const pmrem = new PMREMGenerator(renderer);
-    scene.environment = pmrem.fromScene(new RoomEnvironment(), 0.04).texture;
-    pmrem.dispose();
-    renderer.toneMapping = NeutralToneMapping;
-  } else {
-    scene.add(new HemisphereLight(0xffffff, 0x404040, 1));
-  }
-  const sun = new DirectionalLight(0xffffff, 2.5);
-  sun.position.set(3, 8, 4);
-  sun.castShadow = true;
-  sun.shadow.mapSize.set(1024, 1024);
-  const sc = sun.shadow.camera;
-  sc.left = -4;
-  sc.right = 4;
-  sc.top = 4;
-  sc.bottom = -4;
-  sc.near = 1;
-  sc.far = 20;
-  scene.add(sun);
+  const { renderer, scene, camera, gl } = threeStage(canvas, variant.antialias === true, physical);
 
   const teapots: Mesh[] = [];
   // The glTF case: the model in place of the teapot, its MeshStandardMaterials from the loader
@@ -147,18 +99,7 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
     }
   }
   for (const r of reflectors) scene.add(r);
-  if (variant.singleBounce) {
-    // Each reflector's own pass renders the scene with the other reflectors hidden: 1 + N passes.
-    for (const r of reflectors) {
-      const others: Object3D[] = reflectors.filter((o) => o !== r);
-      const original = r.onBeforeRender;
-      r.onBeforeRender = function (...args: Parameters<typeof original>) {
-        for (const o of others) o.visible = false;
-        original.apply(this, args);
-        for (const o of others) o.visible = true;
-      };
-    }
-  }
+  if (variant.singleBounce) singleBounce(reflectors);
   const pixel = new Uint8Array(4);
   let calls = 0;
   let triangles = 0;

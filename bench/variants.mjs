@@ -63,5 +63,21 @@ export const V = {
   // antialiased: the element with src + autoplay on its clock; three.js GLTFLoader + AnimationMixer + Reflector.
   walkElement: { ...base, id: 'walkElement', label: 'walking figure (20 joints, 5,355 vertices), one floor mirror, element antialias="4"', mirrors: ['floor'], walker: true, element: true, elementAntialias: '4' },
   walkThree: { ...base, id: 'walkThree', label: 'walking figure, one floor mirror, antialiased', mirrors: ['floor'], walker: true, antialias: true },
+  // The generated scenes of issue #26 (bench/built-scenes.ts; nothing moves, the camera orbits):
+  // the showroom, 2,000 meshes on a 30 x 30 floor mirror with two 30 x 4 wall mirrors, the camera
+  // inside, through `<planar-mirror preset="none">` whose scene the page fills with MeshObjects
+  // (bench/pm-element-built.ts), against three.js (bench/three-built.ts: a Reflector per mirror,
+  // single bounce, frustum culling on) at equal quality and antialiasing; and the pebbles,
+  // 10,000 instances of one 36-triangle mesh on the 8 x 8 floor mirror (three.js: InstancedMesh).
+  showroomOff: { ...base, id: 'showroomOff', label: 'showroom: 2,000 meshes, floor + 2 wall mirrors, camera inside, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off' },
+  showroomEl: { ...base, id: 'showroomEl', label: 'showroom: 2,000 meshes, floor + 2 wall mirrors, camera inside, element antialias="4"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: '4' },
+  // The same page for the heap row: 1,000 frames on a 96 x 54 canvas (its own id: another mode).
+  showroomHeap: { ...base, id: 'showroomHeap', label: 'showroom, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off' },
+  showroomThreeMs0: { ...base, id: 'showroomThreeMs0', label: 'showroom, three.js, no antialiasing (Reflector multisample 0)', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', pbr: true, singleBounce: true, multisample: 0 },
+  showroomThreeAA: { ...base, id: 'showroomThreeAA', label: 'showroom, three.js antialias: true (Reflector multisample 4)', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', pbr: true, singleBounce: true, antialias: true },
+  pebblesThreeMs0: { ...base, id: 'pebblesThreeMs0', label: 'pebbles, three.js InstancedMesh, no antialiasing (Reflector multisample 0)', mirrors: ['floor'], built: 'pebbles', pbr: true, multisample: 0 },
+  pebblesThreeAA: { ...base, id: 'pebblesThreeAA', label: 'pebbles, three.js InstancedMesh, antialias: true (Reflector multisample 4)', mirrors: ['floor'], built: 'pebbles', pbr: true, antialias: true },
+  // The glTF model standing still while the camera orbits: the shadow map's static case.
+  gltfStill: { ...base, id: 'gltfStill', label: 'glTF model standing still (camera orbits), one floor mirror, element antialias="off"', mirrors: ['floor'], model: true, still: true, element: true, elementAntialias: 'off' },
   gltfThree: { ...base, id: 'gltfThree', label: 'glTF model (100,800 triangles), one floor mirror, antialiased', mirrors: ['floor'], model: true, antialias: true },
 };

@@ -1,0 +1,82 @@
+// planar-mirror side of the generated scenes (bench/built-scenes.ts, issue #26) as a page builds
+// them: a `<planar-mirror preset="none">` whose scene the page fills with
+// `element.scene.add(new MeshObject(geometry, options))` ('planar-mirror/core'), its own mirror
+// the floor mirror, the walls `<mirror-surface>` children, the clock paused; each frame
+// `cameraOrbit`, `drawFrames(1, 0)` (timed on its own: the frame's JS time) and the one-pixel
+// read-back of what it shows.
+import { MeshObject, type MeshData } from '../src/core.js';
+import type { PlanarMirrorElement } from '../src/index.js';
+import { SHOWROOM_CAMERA, SHOWROOM_HALF, SHOWROOM_WALL_HEIGHT, showroom } from './built-scenes.js';
+import { benchLook, mountElement, pixelReader, type ElementMarkup } from './element-mount.js';
+import type { Runner } from './pm.js';
+import { cameraAzimuth, type Variant } from './scene.js';
+
+const DEG = 180 / Math.PI;
+
+/** The showroom's element: preset="none", a 30 x 30 floor mirror of its own, two 30 x 4 walls, BENCH-SCENE's look. */
+function showroomMarkup(variant: Variant, orbit: readonly number[]): ElementMarkup {
+  const side = 2 * SHOWROOM_HALF;
+  const h = SHOWROOM_WALL_HEIGHT;
+  const wall = (plane: string, center: string) => ({ plane, size: `${side} ${h}`, center, up: '0 1 0' });
+  return {
+    attributes: {
+      preset: 'none',
+      paused: '',
+      time: '0',
+      antialias: variant.elementAntialias ?? '4',
+      recursion: String(variant.recursion),
+      plane: '0 1 0 0',
+      size: `${side} ${side}`,
+      alpha: '0.4',
+      ...benchLook(orbit),
+      'camera-target': SHOWROOM_CAMERA.target.join(' '),
+    },
+    surfaces: [wall(`1 0 0 ${SHOWROOM_HALF}`, `${-SHOWROOM_HALF} ${h / 2} 0`), wall(`0 0 1 ${SHOWROOM_HALF}`, `0 ${h / 2} ${-SHOWROOM_HALF}`)],
+  };
+}
+
+/** The 2,000 meshes, sharing one MeshData per shape (one upload each). */
+function addShowroom(element: PlanarMirrorElement): void {
+  const built = showroom();
+  const shapes: MeshData[] = built.shapes;
+  for (const item of built.items) {
+    const material = built.materials[item.material];
+    const s = item.scale;
+    element.scene.add(
+      new MeshObject(shapes[item.shape], {
+        position: item.position,
+        rotation: [0, item.turn, 0],
+        scale: [s, s, s],
+        color: material.color,
+        metalness: material.metalness,
+        roughness: material.roughness,
+      }),
+    );
+  }
+}
+
+/** Mounts the element with its scene filled; resolves once its `load` says frame 0 is on screen. */
+export async function create(canvas: HTMLCanvasElement, variant: Variant): Promise<Runner> {
+  if (variant.built !== 'showroom') {
+    // The pebbles wait for 'planar-mirror/core' InstancedMesh (issue #26): three.js's side only for now.
+    throw new Error(`no element side for the ${variant.built} scene yet`);
+  }
+  const orbit: [number, number, number] = [cameraAzimuth(0) * DEG, SHOWROOM_CAMERA.elevation, SHOWROOM_CAMERA.distance];
+  const element = await mountElement(canvas, showroomMarkup(variant, orbit), addShowroom);
+  let js = 0;
+  return {
+    drewFirstFrame: true,
+    frame(t: number): void {
+      orbit[0] = cameraAzimuth(t) * DEG;
+      element.cameraOrbit = orbit;
+      const t0 = performance.now();
+      element.drawFrames(1, 0);
+      js = performance.now() - t0;
+    },
+    read: pixelReader(element),
+    drawCalls: () => element.stats?.drawCalls ?? 0,
+    triangles: () => element.stats?.triangles ?? 0,
+    jsTime: () => js,
+    shadowPasses: () => element.stats?.shadowPasses ?? 0,
+  };
+}
