@@ -4,9 +4,11 @@ import type { SceneObject } from '../scene/scene-object.js';
 
 /**
  * What the shadow map was last drawn from: the light's matrix and, for each caster, its
- * identity and model matrix. When none of it changed (a paused scene while the camera orbits),
- * the frame can keep the map and skip the shadow pass. A caster it cannot see into (a custom
- * SceneObject: its draw may change without its transform) makes every frame draw the map.
+ * identity and model matrix (a MeshObject) or its {@link SceneObject.drawVersion} (a glTF model,
+ * whose version counts its moves and poses). When none of it changed (a paused scene while the
+ * camera orbits), the frame can keep the map and skip the shadow pass. A caster it cannot see
+ * into (a custom SceneObject without `drawVersion`: its draw may change without its transform)
+ * makes every frame draw the map.
  * Storage grows with the number of casters and is then reused: nothing is allocated per frame.
  */
 export class ShadowCache {
@@ -30,7 +32,8 @@ export class ShadowCache {
     for (let i = 0; i < objects.length; i++) {
       const object = objects[i];
       if (!object.visible || !object.castsShadow) continue;
-      if (!(object instanceof MeshObject)) {
+      const mesh = object instanceof MeshObject;
+      if (!mesh && !object.drawVersion) {
         opaque = true;
         continue;
       }
@@ -39,8 +42,12 @@ export class ShadowCache {
         this.changed = true;
       }
       casters++;
-      const model = object.modelMatrix();
-      for (let k = 0; k < 16; k++) this.write(n++, model[k]);
+      if (mesh) {
+        const model = object.modelMatrix();
+        for (let k = 0; k < 16; k++) this.write(n++, model[k]);
+      } else {
+        this.write(n++, object.drawVersion!());
+      }
     }
     if (this.casters.length !== casters) {
       this.casters.length = casters;

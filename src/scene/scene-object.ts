@@ -24,6 +24,13 @@ export interface SceneObject {
    * Return false when the object has no bounds (it is then never culled).
    */
   getBoundingSphere(out: vec4): boolean;
+  /**
+   * A number that changes whenever what the object draws may have changed (it moved, was posed,
+   * its geometry or visibility changed). An object that has it lets the renderer keep last
+   * frame's shadow map while the number and the light stay the same; a custom object without it
+   * makes the map draw every frame (the renderer cannot see into its draw).
+   */
+  drawVersion?(): number;
   /** Draws the object for one pass. */
   draw(context: DrawContext): void;
   /** Advances an animation to `time` seconds; return true when anything changed. */

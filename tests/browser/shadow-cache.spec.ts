@@ -87,3 +87,37 @@ test('an element redraws its map when another element drew into the shared one',
   expect(steps.b.image).not.toBe(steps.a.image);
   expect(problems).toEqual([]);
 });
+
+test('a glTF model keeps the shadow map while it stands still, and redraws it as it is posed or moved', async ({ page }) => {
+  const problems = await openBlankPage(page);
+  await mountElement(page, 'src="/models/walker.glb" paused time="0" camera-orbit="30 20 6"');
+  const first = await frame(page);
+  // Standing still, the camera moving: the map is kept, and gives the same frame back.
+  const moved = await frame(page, 0, { 'camera-orbit': '60 25 5' });
+  expect(moved.shadowPasses).toBe(0);
+  const back = await frame(page, 0, { 'camera-orbit': '30 20 6' });
+  expect(back.shadowPasses).toBe(0);
+  expect(back.image).toBe(first.image);
+  // Posed at another time of its walk: drawn again, once.
+  const posed = await page.evaluate(() => {
+    const element = document.querySelector('planar-mirror')!;
+    element.currentTime = 0.4;
+    const image = element.toDataURL();
+    const passes = element.stats!.shadowPasses;
+    element.toDataURL();
+    return { passes, image, againPasses: element.stats!.shadowPasses };
+  });
+  expect(posed.passes).toBe(1);
+  expect(posed.againPasses).toBe(0);
+  expect(posed.image).not.toBe(first.image);
+  // Moved by script (the page's own handle on the model): drawn again.
+  const shifted = await page.evaluate(() => {
+    const element = document.querySelector('planar-mirror')!;
+    const model = element.model!;
+    model.position[0] += 0.5;
+    element.toDataURL();
+    return element.stats!.shadowPasses;
+  });
+  expect(shifted).toBe(1);
+  expect(problems).toEqual([]);
+});

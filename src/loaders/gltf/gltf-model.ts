@@ -66,6 +66,9 @@ export class GLTFModel implements SceneObject {
   private readonly posedParts: ModelPart[];
   private builtVersion = -1;
   private posed = true;
+  /** Counts poses and moves: {@link GLTFModel.drawVersion}. */
+  private version = 0;
+  private versionTransform = -1;
   private blender: PoseBlender | null = null;
 
   /** Made by loadGLTF from what it read and checked (a page gets its models from loadGLTF). */
@@ -108,6 +111,7 @@ export class GLTFModel implements SceneObject {
       this.clipOf(animation).pose(this.nodes, time);
     }
     this.posed = true;
+    this.version++;
   }
 
   /** Poses the model between two animations: `from` at `fromTime` mixed with `to` at `toTime`, `amount` of the way (0 to 1). */
@@ -115,6 +119,20 @@ export class GLTFModel implements SceneObject {
     this.blender ??= new PoseBlender(this.nodes);
     this.blender.pose(this.nodes, this.clipOf(from), fromTime, this.clipOf(to), toTime, amount);
     this.posed = true;
+    this.version++;
+  }
+
+  /**
+   * Changes when the model is posed or moved (its position, rotation or scale): while it stays,
+   * the renderer keeps the shadow map (a paused or still model costs no shadow pass).
+   */
+  drawVersion(): number {
+    this.modelMatrix();
+    if (this.versionTransform !== this.transform.version) {
+      this.versionTransform = this.transform.version;
+      this.version++;
+    }
+    return this.version;
   }
 
   /** The model's matrix from position, rotation and scale (cached). */
