@@ -11,8 +11,10 @@ export interface FrameStats {
   reflectionPasses: number;
   /** Mirrors skipped because they faced away from the viewer or were outside the view. */
   mirrorsCulled: number;
-  /** Objects skipped by frustum culling, over all passes. */
+  /** Objects skipped by frustum culling, over all passes (the shadow pass's light frustum included). */
   objectsCulled: number;
+  /** Parts of objects (a glTF model's primitives) skipped by frustum culling, over all passes. */
+  partsCulled: number;
   /** 1 when the shadow map was drawn this frame, 0 when last frame's still held (nothing moved). */
   shadowPasses: number;
 }
@@ -28,7 +30,7 @@ export class GLDevice {
   readonly state: GLState;
   readonly resources = new GLResources();
   readonly cache: GpuCache = new GpuCache(this);
-  readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, shadowPasses: 0 };
+  readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, partsCulled: 0, shadowPasses: 0 };
 
   private samplesLimit = -1;
   private software: boolean | null = null;
@@ -72,6 +74,6 @@ export class GLDevice {
 
   resetStats(): void {
     const stats = this.stats;
-    stats.drawCalls = stats.triangles = stats.reflectionPasses = stats.mirrorsCulled = stats.objectsCulled = stats.shadowPasses = 0;
+    stats.drawCalls = stats.triangles = stats.reflectionPasses = stats.mirrorsCulled = stats.objectsCulled = stats.partsCulled = stats.shadowPasses = 0;
   }
 }

@@ -103,7 +103,7 @@ export class DrawQueue {
       if (object.getBoundingSphere(bounds)) {
         vec3.set(center, bounds[0], bounds[1], bounds[2]);
         vec3.transformMat4(center, center, level.reflection);
-        if (!sphereInFrustum(level.frustum, center, bounds[3])) {
+        if (this.settings.culling && !sphereInFrustum(level.frustum, center, bounds[3])) {
           stats.objectsCulled++;
           continue;
         }

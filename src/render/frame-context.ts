@@ -1,10 +1,11 @@
-import { mat4, vec3, type ReadonlyMat4, type ReadonlyVec4 } from 'gl-matrix';
+import { mat4, vec3, type ReadonlyMat4, type ReadonlyVec3, type ReadonlyVec4 } from 'gl-matrix';
 import { PlanarMirrorError } from '../errors.js';
 import type { MeshData } from '../geometry/mesh-data.js';
-import type { GLDevice } from '../gl/gl-device.js';
+import type { FrameStats, GLDevice } from '../gl/gl-device.js';
 import type { GLState } from '../gl/gl-state.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
 import type { GpuTexture } from '../gl/gpu-texture.js';
+import { createFrustumPlanes, sphereInFrustum, type FrustumPlanes } from '../math/frustum.js';
 import { KEEP_ALL_PLANE } from '../math/plane.js';
 import { DepthProgram } from '../programs/depth-program.js';
 import { LitProgram, type LitPass } from '../programs/lit-program.js';
@@ -14,6 +15,8 @@ import type { Texture } from '../scene/texture.js';
 import type { SceneObject } from '../scene/scene-object.js';
 import type { MeshDeformation } from '../scene/mesh-deformation.js';
 import type { GpuUses } from './gpu-uses.js';
+
+const renderedCenter = vec3.create();
 
 /** The renderer's one mutable {@link DrawContext}, re-pointed at each pass (no per-frame objects). */
 export class FrameContext implements DrawContext, LitPass {
@@ -30,12 +33,17 @@ export class FrameContext implements DrawContext, LitPass {
   shadows = true;
   passSerial = 0;
   pixelRadius = Infinity;
+  /** The pass's culling frustum, in its rendered space (set by {@link beginPass}). */
+  frustum: FrustumPlanes = createFrustumPlanes();
+  /** Whether {@link sphereVisible} culls (the renderer's `culling` setting). */
+  culling = true;
   /** The object being drawn (whose meshes {@link drawMesh} records), null between draws. */
   object: SceneObject | null = null;
   readonly gl: WebGL2RenderingContext;
   private readonly lit: LitProgram;
   private readonly depthProgram: DepthProgram;
   private readonly state: GLState;
+  private readonly stats: FrameStats;
   /** One draw's material textures on the GPU, in MATERIAL_MAPS order (reused: no per-draw array). */
   private readonly maps: (GpuTexture | null)[] = MATERIAL_MAPS.map(() => null);
 
@@ -45,18 +53,28 @@ export class FrameContext implements DrawContext, LitPass {
   ) {
     this.gl = device.gl;
     this.state = device.state;
+    this.stats = device.stats;
     this.lit = device.cache.shared(LitProgram);
     this.depthProgram = device.cache.shared(DepthProgram);
   }
 
-  beginPass(pass: PassKind, depth: number, viewProjection: ReadonlyMat4, reflection: ReadonlyMat4): void {
+  beginPass(pass: PassKind, depth: number, viewProjection: ReadonlyMat4, reflection: ReadonlyMat4, frustum: FrustumPlanes): void {
     this.pass = pass;
+    this.frustum = frustum;
     this.depth = depth;
     this.viewProjection = viewProjection;
     this.reflection = reflection;
     this.clipPlane = KEEP_ALL_PLANE;
     this.pixelRadius = Infinity;
     this.passSerial++;
+  }
+
+  sphereVisible(center: ReadonlyVec3, radius: number): boolean {
+    if (!this.culling) return true;
+    vec3.transformMat4(renderedCenter, center, this.reflection);
+    if (sphereInFrustum(this.frustum, renderedCenter, radius)) return true;
+    this.stats.partsCulled++;
+    return false;
   }
 
   drawMesh(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation): void {

@@ -162,7 +162,7 @@ export class MirrorRecursion {
     const context = this.context;
     transformDirection(level.lightDirection, this.light.direction, level.reflection);
     transformDirection(level.up, Y_AXIS, level.reflection);
-    context.beginPass('color', depth, level.viewProjection, level.reflection);
+    context.beginPass('color', depth, level.viewProjection, level.reflection, level.frustum);
     context.clipPlane = level.discardPlane;
     vec3.copy(context.lightDirection, level.lightDirection);
     vec3.copy(context.up, level.up);

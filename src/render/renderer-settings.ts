@@ -31,6 +31,12 @@ export interface RendererSettings {
    */
   scissor: boolean;
   /**
+   * Skip, in every pass, the objects and parts whose bounding spheres miss its frustum (the
+   * view's, each reflection's narrowed to its mirror and cut by its plane, the light's). True by
+   * default; turning it off changes no pixel, only the cost (a testing aid, as `scissor`).
+   */
+  culling: boolean;
+  /**
    * Samples per pixel: 0 (the default) draws into the context's own framebuffer, with whatever
    * antialiasing the context was made with; 2, 4, 8… draw into a multisampled view target that
    * is resolved into the canvas at the end of the frame (clamped to the device's MAX_SAMPLES).

@@ -46,6 +46,7 @@ export class Renderer {
     sky: false,
     lighting: defaultLighting(),
     scissor: true,
+    culling: true,
     samples: 0,
   };
   width = 1;
@@ -160,6 +161,7 @@ export class Renderer {
     this.lit.setLighting(settings.lighting);
 
     const shadows = settings.shadows;
+    this.context.culling = settings.culling;
     if (shadows) this.shadow.draw(settings.shadowMapSize, this.light, this.scene.objects);
 
     const view = this.viewTarget();

@@ -1,7 +1,8 @@
-import { mat4 } from 'gl-matrix';
+import { mat4, vec3, vec4 } from 'gl-matrix';
 import type { GLDevice } from '../gl/gl-device.js';
 import { createShadowTarget, shadowMapKey, type ShadowMapKey, type ShadowTarget } from '../gl/shadow-target.js';
 import { TargetHold } from '../gl/target-hold.js';
+import { createFrustumPlanes, frustumPlanes, sphereInFrustum } from '../math/frustum.js';
 import { LitProgram } from '../programs/lit-program.js';
 import type { SceneObject } from '../scene/scene-object.js';
 import type { DirectionalLight } from './directional-light.js';
@@ -12,6 +13,8 @@ import { SHADOW_PASS } from './pass-states.js';
 import { ShadowCache } from './shadow-cache.js';
 
 const identity = mat4.create();
+const bounds = vec4.create();
+const center = vec3.create();
 
 /**
  * The light's depth pass into the shadow map (TECHNIQUE.md, the scene it starts from). One map
@@ -24,6 +27,8 @@ export class ShadowPass {
   private readonly hold: TargetHold<ShadowMapKey, ShadowTarget>;
   private readonly casters = new ShadowCache();
   private readonly lit: LitProgram;
+  /** The light's frustum (world space): a caster wholly outside it leaves nothing in the map. */
+  private readonly frustum = createFrustumPlanes();
 
   constructor(
     private readonly device: GLDevice,
@@ -54,10 +59,21 @@ export class ShadowPass {
     state.setFrontFaceClockwise(false);
     state.apply(SHADOW_PASS);
     state.clearDepth();
-    this.context.beginPass('shadow', 0, light.viewProjection, identity);
+    const frustum = frustumPlanes(this.frustum, light.viewProjection);
+    this.context.beginPass('shadow', 0, light.viewProjection, identity, frustum);
+    const culling = this.context.culling;
+    const stats = this.device.stats;
     for (let i = 0; i < objects.length; i++) {
       const object = objects[i];
-      if (object.visible && object.castsShadow) this.queue.drawObject(object);
+      if (!object.visible || !object.castsShadow) continue;
+      if (culling && object.getBoundingSphere(bounds)) {
+        vec3.set(center, bounds[0], bounds[1], bounds[2]);
+        if (!sphereInFrustum(frustum, center, bounds[3])) {
+          stats.objectsCulled++;
+          continue;
+        }
+      }
+      this.queue.drawObject(object);
     }
   }
 

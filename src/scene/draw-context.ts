@@ -54,6 +54,14 @@ export interface DrawContext {
    */
   readonly pixelRadius: number;
   /**
+   * Whether a world-space sphere can show in this pass: it touches the pass's frustum (the
+   * view's; a reflection's, narrowed to its mirror's screen rectangle and cut by its plane; or
+   * the light's in the shadow pass). An object made of parts may skip those that cannot: the
+   * image is the same. A false answer is counted in `stats.partsCulled`; always true while the
+   * renderer's `culling` setting is off.
+   */
+  sphereVisible(center: ReadonlyVec3, radius: number): boolean;
+  /**
    * Draws `mesh` with the built-in lit shader (colour passes: lit, shadowed, clipped as the
    * pass says) or into the shadow map (shadow pass), `model` placing it in the world. The mesh
    * is uploaded on first use and shared with every object and element that draws the same

@@ -1,4 +1,5 @@
 import { vec3, vec4, type mat4 } from 'gl-matrix';
+import { boundingSphere } from '../geometry/bounding-sphere.js';
 import { ModelTransform } from './model-transform.js';
 import type { MeshData } from '../geometry/mesh-data.js';
 import { parseColor, type ColorValue } from '../text/css-color.js';
@@ -97,7 +98,7 @@ export class MeshObject implements SceneObject {
     };
     this.castsShadow = options.castsShadow ?? true;
     this.visible = options.visible ?? true;
-    computeLocalBounds(this.localBounds, geometry.positions);
+    boundingSphere(this.localBounds, geometry.positions);
   }
 
   /** Sets the colour from '#rrggbb' or [r, g, b] (sRGB, 0..1). */
@@ -133,31 +134,4 @@ export class MeshObject implements SceneObject {
     const mesh = coarse !== null && context.pixelRadius < COARSE_BELOW_PIXEL_RADIUS ? coarse : this.geometry;
     context.drawMesh(mesh, this.modelMatrix(), this.material);
   }
-}
-
-
-
-
-/** Centre of the axis-aligned box and the radius that encloses every vertex. */
-function computeLocalBounds(out: vec4, positions: Float32Array): void {
-  let minX = Infinity, minY = Infinity, minZ = Infinity;
-  let maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
-  for (let i = 0; i < positions.length; i += 3) {
-    minX = Math.min(minX, positions[i]);
-    maxX = Math.max(maxX, positions[i]);
-    minY = Math.min(minY, positions[i + 1]);
-    maxY = Math.max(maxY, positions[i + 1]);
-    minZ = Math.min(minZ, positions[i + 2]);
-    maxZ = Math.max(maxZ, positions[i + 2]);
-  }
-  if (positions.length === 0) {
-    vec4.set(out, 0, 0, 0, 0);
-    return;
-  }
-  const cx = (minX + maxX) / 2, cy = (minY + maxY) / 2, cz = (minZ + maxZ) / 2;
-  let radius = 0;
-  for (let i = 0; i < positions.length; i += 3) {
-    radius = Math.max(radius, Math.hypot(positions[i] - cx, positions[i + 1] - cy, positions[i + 2] - cz));
-  }
-  vec4.set(out, cx, cy, cz, radius);
 }

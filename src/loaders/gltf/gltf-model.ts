@@ -4,6 +4,7 @@ import { PlanarMirrorError } from '../../errors.js';
 import type { NodeTree } from '../../animation/node-tree.js';
 import { PoseBlender } from '../../animation/pose-blend.js';
 import type { Skin } from '../../animation/skin.js';
+import { boundingSphere, transformSphere } from '../../geometry/bounding-sphere.js';
 import type { Bounds } from '../../geometry/mesh-data.js';
 import type { DrawContext } from '../../scene/draw-context.js';
 import { ModelTransform } from '../../scene/model-transform.js';
@@ -64,6 +65,9 @@ export class GLTFModel implements SceneObject {
   private poseBounds: PoseBounds | null = null;
   /** One part per distinct deformation (parts of one node share theirs): what a pose updates. */
   private readonly posedParts: ModelPart[];
+  /** Each part's bounding sphere (x, y, z, r) in its mesh's space, and in the world as last drawn. */
+  private readonly partSpheres: vec4[];
+  private readonly worldSpheres: vec4[];
   private builtVersion = -1;
   private posed = true;
   /** Counts poses and moves: {@link GLTFModel.drawVersion}. */
@@ -88,6 +92,8 @@ export class GLTFModel implements SceneObject {
       (min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2,
       Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]) / 2,
     );
+    this.partSpheres = this.parts.map((part) => boundingSphere(vec4.create(), part.mesh.positions));
+    this.worldSpheres = this.parts.map(() => vec4.create());
     this.syncParts();
   }
 
@@ -171,13 +177,21 @@ export class GLTFModel implements SceneObject {
         const part = parts[i];
         if (part.skin >= 0) mat4.copy(part.world, model);
         else mat4.multiply(part.world, model, part.matrix);
+        transformSphere(this.worldSpheres[i], this.partSpheres[i], part.world);
       }
       this.builtVersion = this.transform.version;
     }
+    const spheres = this.worldSpheres;
     for (let i = 0; i < parts.length; i++) {
       const part = parts[i];
-      if (part.deformation) context.drawMesh(part.mesh, part.world, part.material, part.deformation);
-      else context.drawMesh(part.mesh, part.world, part.material);
+      if (part.deformation) {
+        // Posed vertices leave the rest pose's sphere: culled with the whole model's motion bounds only.
+        context.drawMesh(part.mesh, part.world, part.material, part.deformation);
+        continue;
+      }
+      const sphere = spheres[i];
+      vec3.set(center, sphere[0], sphere[1], sphere[2]);
+      if (context.sphereVisible(center, sphere[3])) context.drawMesh(part.mesh, part.world, part.material);
     }
   }
 

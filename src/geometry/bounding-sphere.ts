@@ -1,0 +1,59 @@
+import { vec3, type ReadonlyMat4, type ReadonlyVec4, type vec4 } from 'gl-matrix';
+
+const center = vec3.create();
+
+/**
+ * A sphere (x, y, z, r) around every position: centred on their bounding box, with the radius
+ * of the farthest. Not the smallest sphere, but within √3 of it and found in two passes, which
+ * is what culling needs. No positions: the point sphere at the origin.
+ */
+export function boundingSphere(out: vec4, positions: ArrayLike<number>): vec4 {
+  let minX = Infinity, minY = Infinity, minZ = Infinity;
+  let maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+  for (let i = 0; i + 2 < positions.length; i += 3) {
+    const x = positions[i], y = positions[i + 1], z = positions[i + 2];
+    if (x < minX) minX = x;
+    if (x > maxX) maxX = x;
+    if (y < minY) minY = y;
+    if (y > maxY) maxY = y;
+    if (z < minZ) minZ = z;
+    if (z > maxZ) maxZ = z;
+  }
+  if (positions.length < 3) {
+    out[0] = out[1] = out[2] = out[3] = 0;
+    return out;
+  }
+  const cx = (minX + maxX) / 2, cy = (minY + maxY) / 2, cz = (minZ + maxZ) / 2;
+  let radiusSquared = 0;
+  for (let i = 0; i + 2 < positions.length; i += 3) {
+    const dx = positions[i] - cx, dy = positions[i + 1] - cy, dz = positions[i + 2] - cz;
+    const d = dx * dx + dy * dy + dz * dz;
+    if (d > radiusSquared) radiusSquared = d;
+  }
+  out[0] = cx;
+  out[1] = cy;
+  out[2] = cz;
+  out[3] = Math.sqrt(radiusSquared);
+  return out;
+}
+
+/**
+ * `sphere` under the affine `matrix`: its centre transformed, its radius times the matrix's
+ * largest column length (the most any direction is stretched), so the result holds every point
+ * the transformed sphere holds.
+ */
+export function transformSphere(out: vec4, sphere: ReadonlyVec4, matrix: ReadonlyMat4): vec4 {
+  vec3.set(center, sphere[0], sphere[1], sphere[2]);
+  vec3.transformMat4(center, center, matrix);
+  const m = matrix;
+  const stretch = Math.sqrt(Math.max(
+    m[0] * m[0] + m[1] * m[1] + m[2] * m[2],
+    m[4] * m[4] + m[5] * m[5] + m[6] * m[6],
+    m[8] * m[8] + m[9] * m[9] + m[10] * m[10],
+  ));
+  out[0] = center[0];
+  out[1] = center[1];
+  out[2] = center[2];
+  out[3] = sphere[3] * stretch;
+  return out;
+}
