@@ -38,19 +38,25 @@ export function boundingSphere(out: vec4, positions: ArrayLike<number>): vec4 {
 }
 
 /**
- * `sphere` under the affine `matrix`: its centre transformed, its radius times the matrix's
- * largest column length (the most any direction is stretched), so the result holds every point
- * the transformed sphere holds.
+ * `sphere` under the affine `matrix`: its centre transformed, its radius times the most the
+ * matrix stretches any direction, so the result holds every point the transformed sphere holds.
+ * For a rotation and scale (orthogonal columns: every TRS node) that is the longest column,
+ * exactly; for a sheared matrix (a child turned under a parent's non-uniform scale) the
+ * Frobenius norm, which bounds it from above.
  */
 export function transformSphere(out: vec4, sphere: ReadonlyVec4, matrix: ReadonlyMat4): vec4 {
   vec3.set(center, sphere[0], sphere[1], sphere[2]);
   vec3.transformMat4(center, center, matrix);
   const m = matrix;
-  const stretch = Math.sqrt(Math.max(
-    m[0] * m[0] + m[1] * m[1] + m[2] * m[2],
-    m[4] * m[4] + m[5] * m[5] + m[6] * m[6],
-    m[8] * m[8] + m[9] * m[9] + m[10] * m[10],
-  ));
+  const xx = m[0] * m[0] + m[1] * m[1] + m[2] * m[2];
+  const yy = m[4] * m[4] + m[5] * m[5] + m[6] * m[6];
+  const zz = m[8] * m[8] + m[9] * m[9] + m[10] * m[10];
+  const xy = m[0] * m[4] + m[1] * m[5] + m[2] * m[6];
+  const yz = m[4] * m[8] + m[5] * m[9] + m[6] * m[10];
+  const zx = m[8] * m[0] + m[9] * m[1] + m[10] * m[2];
+  const largest = Math.max(xx, yy, zz);
+  const orthogonal = Math.max(xy * xy, yz * yz, zx * zx) <= 1e-12 * largest * largest;
+  const stretch = Math.sqrt(orthogonal ? largest : xx + yy + zz);
   out[0] = center[0];
   out[1] = center[1];
   out[2] = center[2];

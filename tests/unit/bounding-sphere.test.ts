@@ -40,3 +40,10 @@ describe('transformSphere', () => {
     }
   });
 });
+
+describe('transformSphere on a rotation and scale', () => {
+  it('is exact: the radius times the largest scale, not more', () => {
+    const m = mat4.fromRotationTranslationScale(mat4.create(), [0.2, 0.3, 0.1, Math.sqrt(1 - 0.14)], [0, 0, 0], [1, 3, 2]);
+    expect(transformSphere(vec4.create(), vec4.fromValues(0, 0, 0, 1), m)[3]).toBeCloseTo(3, 5);
+  });
+});
