@@ -92,7 +92,3 @@ export function torus(ring: number, tube: number, segments: number, sides: numbe
   return { positions, normals, indices };
 }
 
-/** The number of triangles of `mesh`. */
-export function triangleCount(mesh: MeshData): number {
-  return mesh.indices.length / 3;
-}

@@ -33,9 +33,16 @@ const SLOW_THREE = new Set(['three3', 'three3AA', 'pbrThree3', 'pbrThree3AA', 'p
 /** The glTF model's frames are 0.7-1 s each here (300k triangles, antialiased), on both sides: at most this many. */
 const MODEL_WARM = Math.min(WARM, 10);
 const MODEL_FRAMES = Math.min(FRAMES, 50);
-/** The generated scenes of #26 and the still model: a few frames, so each of their rows takes under 2 min a round here. */
-const BUILT_WARM = Math.min(WARM, 2);
-const BUILT_FRAMES = Math.min(FRAMES, 8);
+/**
+ * The generated scenes of #26 and the still model: a few frames. The showroom's are 5-6 s each
+ * here not antialiased, 23-26 s antialiased (both sides), and a page's set-up 12-50 s: 1 + 5
+ * frames a page (1 + 3 antialiased) keep its not-antialiased row near 2 min a round, the
+ * antialiased one near 4.
+ */
+const BUILT_WARM = Math.min(WARM, 1);
+const BUILT_FRAMES = Math.min(FRAMES, 5);
+const BUILT_AA_FRAMES = Math.min(FRAMES, 3);
+const antialiased = (v) => v.antialias === true || (v.element === true && v.elementAntialias !== 'off');
 const HEAP_FRAMES = Number(args['heap-frames'] ?? 1000);
 /**
  * The showroom's heap row: its 1,000 frames are ~0.66 s each here even at 96 x 54 (the vertex
@@ -44,7 +51,7 @@ const HEAP_FRAMES = Number(args['heap-frames'] ?? 1000);
  */
 const BUILT_HEAP_LEAD = Math.min(HEAP_FRAMES, 100);
 const frameCounts = (impl, v) =>
-  v.built || v.still ? { warm: BUILT_WARM, frames: BUILT_FRAMES } : v.model ? { warm: MODEL_WARM, frames: MODEL_FRAMES } : impl === 'three' && SLOW_THREE.has(v.id) ? { warm: SLOW_WARM, frames: SLOW_FRAMES } : {};
+  v.built || v.still ? { warm: BUILT_WARM, frames: v.built && antialiased(v) ? BUILT_AA_FRAMES : BUILT_FRAMES } : v.model ? { warm: MODEL_WARM, frames: MODEL_FRAMES } : impl === 'three' && SLOW_THREE.has(v.id) ? { warm: SLOW_WARM, frames: SLOW_FRAMES } : {};
 
 // Rows of the tables. `subject`: the planar-mirror case measured; `against`: what it is compared
 // with ([impl, variant]; null: nothing), `vs` says so in the table. `per`: the against side's time
@@ -286,7 +293,7 @@ async function main() {
     const browserVersion = browser.version();
     const result = {
       machine: machine(`Chromium ${browserVersion}`),
-      config: { runs: RUNS, warm: WARM, frames: FRAMES, slowThreeDefault: { warm: SLOW_WARM, frames: SLOW_FRAMES }, model: { warm: MODEL_WARM, frames: MODEL_FRAMES }, built: { warm: BUILT_WARM, frames: BUILT_FRAMES }, builtHeapLead: BUILT_HEAP_LEAD, heapFrames: HEAP_FRAMES },
+      config: { runs: RUNS, warm: WARM, frames: FRAMES, slowThreeDefault: { warm: SLOW_WARM, frames: SLOW_FRAMES }, model: { warm: MODEL_WARM, frames: MODEL_FRAMES }, built: { warm: BUILT_WARM, frames: BUILT_FRAMES, antialiasedFrames: BUILT_AA_FRAMES }, builtHeapLead: BUILT_HEAP_LEAD, heapFrames: HEAP_FRAMES },
       table,
       mirrorOwnCost: own,
       pbrMirrorOwnCost: ownPbr,
@@ -417,7 +424,7 @@ const DOC_NOTES = `## What each row drives
   BENCH-SCENE's direction), as a page sets it for a static scene; the element's sun keeps its
   own shadow frustum. Antialiasing: \`antialias="off"\` against a canvas not antialiased and
   Reflector multisample 0; \`antialias="4"\` against \`antialias: true\` and multisample 4.
-  2 warm-up + 8 timed frames a page (a few seconds a frame here).
+  1 warm-up + 5 timed frames a page, 1 + 3 antialiased (5-26 s a frame here).
 - Static scenes (\`showroomStatic\`, \`gltfStatic\`): the element's \`stats.shadowPasses\` after each
   frame, summed over the frames after its \`load\` frame (warm-up and timed), the clock paused,
   only \`cameraOrbit\` changing; the glTF model (bench/models/bench-knot.glb) standing still.
@@ -606,7 +613,7 @@ function toMarkdown(r) {
   if (still.length || js.length || heapRows.length) {
     lines.push('## Large and static scenes (issue #26)');
     lines.push('');
-    lines.push(`The generated scenes (bench/built-scenes.ts): ${r.config.built.warm} warm-up + ${r.config.built.frames} timed frames a page (the still glTF model too). Nothing moves in them; the camera orbits.`);
+    lines.push(`The generated scenes (bench/built-scenes.ts): ${r.config.built.warm} warm-up + ${r.config.built.frames} timed frames a page (the still glTF model too; the antialiased showroom pages ${r.config.built.warm} + ${r.config.built.antialiasedFrames}). Nothing moves in them; the camera orbits.`);
     lines.push('');
   }
   if (still.length) {

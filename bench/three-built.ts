@@ -9,7 +9,7 @@ import { PEBBLE_COUNT, PEBBLE_MATERIAL, SHOWROOM_CAMERA, SHOWROOM_HALF, SHOWROOM
 import type { Triangles } from './low-poly.js';
 import type { Runner } from './pm.js';
 import { CAMERA_HEIGHT, CAMERA_RADIUS, CAMERA_TARGET, cameraAzimuth, type Variant } from './scene.js';
-import { singleBounce, threeStage } from './three-stage.js';
+import { singleBounce, threeRunner, threeStage } from './three-stage.js';
 
 function bufferGeometry(mesh: Triangles): BufferGeometry {
   const geometry = new BufferGeometry();
@@ -25,7 +25,8 @@ function reflector(variant: Variant, width: number, height: number): Reflector {
 }
 
 export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
-  const { renderer, scene, camera, sun, gl } = threeStage(canvas, variant.antialias === true, true);
+  const stage = threeStage(canvas, variant.antialias === true, true);
+  const { scene, camera, sun } = stage;
   const room = variant.built === 'showroom';
   const half = room ? SHOWROOM_HALF : 4;
   const casters: Object3D[] = [];
@@ -84,34 +85,16 @@ export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {
   for (const r of reflectors) scene.add(r);
 
   const DEG = Math.PI / 180;
-  const pixel = new Uint8Array(4);
-  let calls = 0;
-  let triangles = 0;
-  let js = 0;
-  return {
-    frame(t: number): void {
-      const a = cameraAzimuth(t);
-      if (room) {
-        const { target, distance, elevation } = SHOWROOM_CAMERA;
-        const e = elevation * DEG;
-        camera.position.set(target[0] + distance * Math.cos(e) * Math.sin(a), target[1] + distance * Math.sin(e), target[2] + distance * Math.cos(e) * Math.cos(a));
-        camera.lookAt(target[0], target[1], target[2]);
-      } else {
-        camera.position.set(CAMERA_RADIUS * Math.sin(a), CAMERA_HEIGHT, CAMERA_RADIUS * Math.cos(a));
-        camera.lookAt(CAMERA_TARGET[0], CAMERA_TARGET[1], CAMERA_TARGET[2]);
-      }
-      renderer.info.reset();
-      const t0 = performance.now();
-      renderer.render(scene, camera);
-      js = performance.now() - t0;
-      calls = renderer.info.render.calls;
-      triangles = renderer.info.render.triangles;
-    },
-    read(): void {
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-    },
-    drawCalls: () => calls,
-    triangles: () => triangles,
-    jsTime: () => js,
-  };
+  return threeRunner(stage, (t) => {
+    const a = cameraAzimuth(t);
+    if (room) {
+      const { target, distance, elevation } = SHOWROOM_CAMERA;
+      const e = elevation * DEG;
+      camera.position.set(target[0] + distance * Math.cos(e) * Math.sin(a), target[1] + distance * Math.sin(e), target[2] + distance * Math.cos(e) * Math.cos(a));
+      camera.lookAt(target[0], target[1], target[2]);
+    } else {
+      camera.position.set(CAMERA_RADIUS * Math.sin(a), CAMERA_HEIGHT, CAMERA_RADIUS * Math.cos(a));
+      camera.lookAt(CAMERA_TARGET[0], CAMERA_TARGET[1], CAMERA_TARGET[2]);
+    }
+  });
 }

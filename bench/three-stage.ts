@@ -15,6 +15,7 @@ import {
 } from 'three';
 import { RoomEnvironment } from 'three/examples/jsm/environments/RoomEnvironment.js';
 import type { Reflector } from 'three/examples/jsm/objects/Reflector.js';
+import type { Runner } from './pm.js';
 
 export interface ThreeStage {
   readonly renderer: WebGLRenderer;
@@ -72,4 +73,35 @@ export function singleBounce(reflectors: readonly Reflector[]): void {
       for (const o of others) o.visible = true;
     };
   }
+}
+
+/**
+ * The bench's runner over a stage: each frame `place(t)` sets the camera and the scene, then one
+ * `render()`, timed on its own (its JS time) with every draw of it counted; `read` is the
+ * one-pixel read-back that waits for the frame.
+ */
+export function threeRunner(stage: ThreeStage, place: (t: number) => void, extra: Partial<Runner> = {}): Runner {
+  const { renderer, scene, camera, gl } = stage;
+  const pixel = new Uint8Array(4);
+  let calls = 0;
+  let triangles = 0;
+  let js = 0;
+  return {
+    ...extra,
+    frame(t: number): void {
+      place(t);
+      renderer.info.reset();
+      const t0 = performance.now();
+      renderer.render(scene, camera);
+      js = performance.now() - t0;
+      calls = renderer.info.render.calls;
+      triangles = renderer.info.render.triangles;
+    },
+    read(): void {
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    },
+    drawCalls: () => calls,
+    triangles: () => triangles,
+    jsTime: () => js,
+  };
 }

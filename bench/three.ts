@@ -6,7 +6,7 @@ import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
 import type { Runner } from './pm.js';
 import { blurReflector } from './three-blur.js';
-import { singleBounce, threeStage } from './three-stage.js';
+import { singleBounce, threeRunner, threeStage } from './three-stage.js';
 import {
   CAMERA_HEIGHT,
   CAMERA_RADIUS,
@@ -25,7 +25,8 @@ import {
 
 export async function create(canvas: HTMLCanvasElement, variant: Variant): Promise<Runner> {
   const physical = variant.pbr === true || variant.model === true || variant.walker === true;
-  const { renderer, scene, camera, gl } = threeStage(canvas, variant.antialias === true, physical);
+  const stage = threeStage(canvas, variant.antialias === true, physical);
+  const { renderer, scene, camera } = stage;
 
   const teapots: Mesh[] = [];
   // The glTF case: the model in place of the teapot, its MeshStandardMaterials from the loader
@@ -100,11 +101,9 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
   }
   for (const r of reflectors) scene.add(r);
   if (variant.singleBounce) singleBounce(reflectors);
-  const pixel = new Uint8Array(4);
-  let calls = 0;
-  let triangles = 0;
-  return {
-    frame(t: number): void {
+  return threeRunner(
+    stage,
+    (t) => {
       const a = cameraAzimuth(t);
       camera.position.set(CAMERA_RADIUS * Math.sin(a), CAMERA_HEIGHT, CAMERA_RADIUS * Math.cos(a));
       camera.lookAt(CAMERA_TARGET[0], CAMERA_TARGET[1], CAMERA_TARGET[2]);
@@ -118,18 +117,9 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
       } else {
         for (let k = 0; k < teapots.length; k++) teapots[k].rotation.y = teapotTurn(t) + k;
       }
-      renderer.info.reset();
-      renderer.render(scene, camera);
-      calls = renderer.info.render.calls;
-      triangles = renderer.info.render.triangles;
     },
-    read(): void {
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-    },
-    drawCalls: () => calls,
-    triangles: () => triangles,
-    animationCost: mixer && model ? () => animationCost(mixer!, model!) : undefined,
-  };
+    { animationCost: mixer && model ? () => animationCost(mixer!, model!) : undefined },
+  );
 }
 
 /**
