@@ -35,11 +35,29 @@ function showroomMarkup(variant: Variant, orbit: readonly number[]): ElementMark
   };
 }
 
-/** The 2,000 meshes, sharing one MeshData per shape (one upload each). */
-function addShowroom(element: PlanarMirrorElement): void {
+/** Where the camera stands at t = 0 (OrbitCamera's placement). */
+function cameraAtStart(): [number, number, number] {
+  const { target, distance, elevation } = SHOWROOM_CAMERA;
+  const a = cameraAzimuth(0);
+  const e = elevation / DEG;
+  return [target[0] + distance * Math.cos(e) * Math.sin(a), target[1] + distance * Math.sin(e), target[2] + distance * Math.cos(e) * Math.cos(a)];
+}
+
+/**
+ * The 2,000 meshes, sharing one MeshData per shape (one upload each), in grid order or, with
+ * `nearFirst`, nearest the camera's start first (the element draws opaque objects in scene
+ * order: a diagnosis of what drawing order is worth, the camera moving 1.4 degrees in the frames timed).
+ */
+function addShowroom(element: PlanarMirrorElement, nearFirst: boolean): void {
   const built = showroom();
   const shapes: MeshData[] = built.shapes;
-  for (const item of built.items) {
+  const items = [...built.items];
+  if (nearFirst) {
+    const eye = cameraAtStart();
+    const distance = (p: readonly number[]) => Math.hypot(p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]);
+    items.sort((x, y) => distance(x.position) - distance(y.position));
+  }
+  for (const item of items) {
     const material = built.materials[item.material];
     const s = item.scale;
     element.scene.add(
@@ -62,7 +80,7 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
     throw new Error(`no element side for the ${variant.built} scene yet`);
   }
   const orbit: [number, number, number] = [cameraAzimuth(0) * DEG, SHOWROOM_CAMERA.elevation, SHOWROOM_CAMERA.distance];
-  const element = await mountElement(canvas, showroomMarkup(variant, orbit), addShowroom);
+  const element = await mountElement(canvas, showroomMarkup(variant, orbit), (el) => addShowroom(el, variant.nearFirst === true));
   let js = 0;
   return {
     drewFirstFrame: true,

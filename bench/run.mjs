@@ -86,6 +86,8 @@ const ROWS = [
   // its element runs say about static shadows, JS time and the heap.
   { id: 'showroomOff', group: 'element', subject: pm(V.showroomOff), against: three(V.showroomThreeMs0), vs: `${THREE_NO_AA}, a Reflector per mirror, single bounce (1 + 3 passes)` },
   { id: 'showroom', group: 'element', subject: pm(V.showroomEl), against: three(V.showroomThreeAA), vs: `${THREE_AA}, a Reflector per mirror, single bounce (1 + 3 passes)` },
+  // A diagnosis: the same element page with its meshes in the scene nearest the camera first.
+  { id: 'showroomNearFirst', group: 'element', subject: pm(V.showroomNearFirst), against: pm(V.showroomOff), vs: 'the same element page, meshes in grid order' },
   // The pebbles (10,000 instances on the floor mirror) await 'planar-mirror/core' InstancedMesh
   // (issue #26): three.js's side is built (V.pebblesThreeMs0, V.pebblesThreeAA), the element's not yet.
   { id: 'showroomStatic', group: 'static', subject: pm(V.showroomOff), against: null },
@@ -132,7 +134,8 @@ async function runPage(browser, impl, variant, { warm = WARM, frames = FRAMES, m
   const page = await browser.newPage({ viewport, deviceScaleFactor: 1 });
   const q = new URLSearchParams({ impl, variant: JSON.stringify(variant), warm: String(warm), frames: String(frames), mode, lead: String(lead) });
   await page.goto(`http://127.0.0.1:${PORT}/bench/index.html?${q}`);
-  await page.waitForFunction(() => window.__bench !== undefined, null, { timeout: 600_000, polling: 500 });
+  // A heap page draws 1,100-2,000 frames: the showroom's take ~13 min here.
+  await page.waitForFunction(() => window.__bench !== undefined, null, { timeout: mode === 'heap' ? 3_600_000 : 600_000, polling: 500 });
   const result = await page.evaluate(() => window.__bench);
   if (!result.error && args.screenshots) await page.screenshot({ path: join(outDir, `${impl}-${variant.id}.png`) });
   await page.close();

@@ -85,6 +85,8 @@ export interface Variant {
    * the pebbles (10,000 instances of one small mesh on the floor mirror). Nothing moves in them.
    */
   built?: 'showroom' | 'pebbles';
+  /** The showroom's meshes added to the element's scene nearest the camera first (a diagnosis of drawing order). */
+  nearFirst?: boolean;
   /** The glTF model stands still (the camera orbits): the static case of the shadow map. */
   still?: boolean;
   /** Both canvases multisampled (`antialias: true`; the element's default). Default false. */

@@ -71,6 +71,8 @@ export const V = {
   // 10,000 instances of one 36-triangle mesh on the 8 x 8 floor mirror (three.js: InstancedMesh).
   showroomOff: { ...base, id: 'showroomOff', label: 'showroom: 2,000 meshes, floor + 2 wall mirrors, camera inside, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off' },
   showroomEl: { ...base, id: 'showroomEl', label: 'showroom: 2,000 meshes, floor + 2 wall mirrors, camera inside, element antialias="4"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: '4' },
+  // The same page with the meshes added nearest the camera first: what drawing order is worth (the element draws in scene order).
+  showroomNearFirst: { ...base, id: 'showroomNearFirst', label: 'showroom, element antialias="off", meshes added nearest the camera first', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off', nearFirst: true },
   // The same page for the heap row: 1,000 frames on a 96 x 54 canvas (its own id: another mode).
   showroomHeap: { ...base, id: 'showroomHeap', label: 'showroom, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off' },
   showroomThreeMs0: { ...base, id: 'showroomThreeMs0', label: 'showroom, three.js, no antialiasing (Reflector multisample 0)', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', pbr: true, singleBounce: true, multisample: 0 },
