@@ -1,4 +1,4 @@
-import { mat4, vec3 } from 'gl-matrix';
+import { mat4, vec3, type ReadonlyVec4 } from 'gl-matrix';
 
 /** Maps clip space -1..1 to texture space 0..1, for shadow-map lookups. */
 /** Where the sun stands by default (the benchmark scene's light), seen from its target at the origin. */
@@ -8,7 +8,10 @@ const CLIP_TO_TEXTURE = mat4.fromValues(0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0
 
 /**
  * The scene's sun: a directional light at `position` aimed at `target`, with an orthographic
- * shadow frustum of half-size `extent` (the benchmark scene's light: (3, 8, 4), extent 4).
+ * shadow frustum of half-size `extent` between `near` and `far` (the benchmark scene's light:
+ * (3, 8, 4), extent 5). The frustum grows past those to hold the casters it is given, so a
+ * model wider than it still casts its whole shadow; it never shrinks below them (a small scene
+ * keeps the shadow's texel size, and its image).
  */
 export class DirectionalLight {
   readonly position = vec3.fromValues(DEFAULT_SUN_POSITION[0], DEFAULT_SUN_POSITION[1], DEFAULT_SUN_POSITION[2]);
@@ -36,12 +39,30 @@ export class DirectionalLight {
     vec3.set(p, t[0] + towards[0] * distance, t[1] + towards[1] * distance, t[2] + towards[2] * distance);
   }
 
-  update(): void {
+  /**
+   * Rebuilds the matrices. `casters`, when given, is a world-space sphere (x, y, z, r) around
+   * every shadow caster: the frustum is widened (about the target) and deepened to hold it.
+   */
+  update(casters?: ReadonlyVec4): void {
     vec3.subtract(this.direction, this.position, this.target);
     vec3.normalize(this.direction, this.direction);
     mat4.lookAt(this.view, this.position, this.target, DirectionalLight.UP);
-    const e = this.extent;
-    mat4.orthoNO(this.projection, -e, e, -e, e, this.near, this.far);
+    let e = this.extent;
+    let near = this.near;
+    let far = this.far;
+    if (casters && casters[3] > 0) {
+      // The sphere's centre in the light's view space (looking down -Z): its extent across and
+      // its depth range.
+      const v = this.view;
+      const x = v[0] * casters[0] + v[4] * casters[1] + v[8] * casters[2] + v[12];
+      const y = v[1] * casters[0] + v[5] * casters[1] + v[9] * casters[2] + v[13];
+      const z = v[2] * casters[0] + v[6] * casters[1] + v[10] * casters[2] + v[14];
+      const r = casters[3];
+      e = Math.max(e, Math.abs(x) + r, Math.abs(y) + r);
+      near = Math.min(near, -z - r);
+      far = Math.max(far, -z + r);
+    }
+    mat4.orthoNO(this.projection, -e, e, -e, e, near, far);
     mat4.multiply(this.viewProjection, this.projection, this.view);
     mat4.multiply(this.shadowMatrix, CLIP_TO_TEXTURE, this.viewProjection);
   }

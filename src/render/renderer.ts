@@ -9,6 +9,7 @@ import { fitDepthRange, ViewContent } from '../math/depth-range.js';
 import { LitProgram } from '../programs/lit-program.js';
 import { defaultLighting } from '../scene/lighting.js';
 import type { Scene } from '../scene/scene.js';
+import { casterSphere } from './caster-bounds.js';
 import { DirectionalLight } from './directional-light.js';
 import { DrawQueue } from './draw-queue.js';
 import { FrameContext } from './frame-context.js';
@@ -25,6 +26,7 @@ import { ShadowPass } from './shadow-pass.js';
 export { MASKING_MODES, MAX_RECURSION, type MaskingMode, type RendererSettings } from './renderer-settings.js';
 
 const bounds = vec4.create();
+const casters = vec4.create();
 const depthRange = new Float64Array(2);
 
 /**
@@ -152,7 +154,7 @@ export class Renderer {
     const pixelsPerUnit = (this.camera.projection[5] * this.height) / 2;
     for (let i = 0; i < this.mirrors.length; i++) this.mirrors[i].updateDetail(this.camera.position, pixelsPerUnit);
     this.fitDepthRange();
-    this.light.update();
+    this.light.update(casterSphere(casters, this.scene.objects) ?? undefined);
     if (this.appliedEnvironment !== this.environmentImage) {
       this.appliedEnvironment = this.environmentImage;
       this.environmentMaps.setImage(this.environmentImage);

@@ -5,7 +5,7 @@ import { boundingSphere, transformSphere } from '../../src/geometry/bounding-sph
 describe('boundingSphere', () => {
   it('centres on the bounding box and reaches the farthest point', () => {
     const s = boundingSphere(vec4.create(), [0, 0, 0, 2, 0, 0, 0, 4, 0]);
-    expect(Array.from(s.subarray(0, 3))).toEqual([1, 2, 0]);
+    expect(Array.from(s).slice(0, 3)).toEqual([1, 2, 0]);
     expect(s[3]).toBeCloseTo(Math.hypot(1, 2), 6);
   });
 
