@@ -250,6 +250,7 @@ async function main() {
     }));
     // The mirror's own cost: pm floor / pm none in the same round.
     const own = ratio('pm:floor', 'pm:none');
+    const ownElement = ratio('pm:elFloorOff', 'pm:elNoneOff');
     const ownPbr = ratio('pm:pbrFloor', 'pm:pbrNone');
     const ownGltf = ratio('pm:gltfRenderer', 'pm:gltfNone');
     const before = [...AB].map((id) => ({ id, before: summarize(`pmbase:${id}`), after: summarize(`pm:${id}`), ratio: ratio(`pm:${id}`, `pmbase:${id}`) }));
@@ -259,6 +260,7 @@ async function main() {
       config: { runs: RUNS, warm: WARM, frames: FRAMES, slowThreeDefault: { warm: SLOW_WARM, frames: SLOW_FRAMES }, model: { warm: MODEL_WARM, frames: MODEL_FRAMES }, heapFrames: HEAP_FRAMES },
       table,
       mirrorOwnCost: own,
+      elementMirrorOwnCost: ownElement,
       pbrMirrorOwnCost: ownPbr,
       gltfMirrorOwnCost: ownGltf,
       beforeAfter: before,
@@ -466,12 +468,20 @@ function targets(r) {
   const add = (name, value, limit, unit = 'x') => t.push({ name, value, limit, unit, pass: value == null ? null : value <= limit });
   // What users run: the element, at equal antialiasing (issue #14).
   add('element antialias="4", one floor mirror / three.js antialias: true', row('elFloor')?.ratio, 0.3);
-  add('element antialias="off", one floor mirror / three.js defaults', row('elFloorOff')?.ratio, 0.4);
+  // Equal antialiasing, none anywhere (issue #33): the element's antialias="off" against three.js's
+  // canvas without antialiasing and its Reflector with multisample 0.
+  add('element antialias="off", one floor mirror / three.js, no antialiasing anywhere', row('elFloorOff')?.ratio, 0.5);
+  add('element antialias="off", one floor mirror / three.js defaults (Reflector multisample 4)', row('elFloorOffDefault')?.ratio, 0.4);
+  // A mirror's own cost through the element (#33): ≤ 1 + its share of the pixels + 0.15; the
+  // limit here takes the share as 0, so a pass holds whatever the share is.
+  add('element: one floor mirror / plane="none" (the opaque floor), antialias="off"', r.elementMirrorOwnCost, 1.15);
   add('element path / Renderer path, one floor mirror, both not antialiased', row('elVsRenderer')?.ratio, 1.1);
   add('element antialias="4", three mirrors single bounce / three.js single bounce, antialias: true', row('elThree1')?.ratio, 0.25);
-  add('element antialias="off", three mirrors single bounce / three.js single bounce, defaults', row('elThree1Off')?.ratio, 0.25);
+  add('element antialias="off", three mirrors single bounce / three.js single bounce, no antialiasing anywhere', row('elThree1Off')?.ratio, 0.6);
+  add('element antialias="off", three mirrors single bounce / three.js single bounce, defaults', row('elThree1OffDefault')?.ratio, 0.25);
   add('element antialias="4", recursion 3 / three.js default three mirrors, antialias: true', row('elThree3')?.ratio, 0.1);
-  add('element antialias="off", recursion 3 / three.js default three mirrors, defaults', row('elThree3Off')?.ratio, 0.1);
+  add('element antialias="off", recursion 3 / three.js three mirrors, no antialiasing anywhere', row('elThree3Off')?.ratio, 0.5);
+  add('element antialias="off", recursion 3 / three.js default three mirrors, defaults', row('elThree3OffDefault')?.ratio, 0.1);
   add('8 elements of 320x240 on one page: frame of all / 8 x one alone', row('many8')?.ratio, 1.2);
   add('a paused, unchanged element: frames drawn per second (worst round)', row('idlePaused')?.subject?.framesPerSecond, 0, 'frames/s');
   add('an element scrolled off screen, not paused: frames drawn per second (worst round)', row('idleOffscreen')?.subject?.framesPerSecond, 0, 'frames/s');

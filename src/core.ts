@@ -18,6 +18,8 @@ export { Scene, type SceneListener } from './scene/scene.js';
 export type { SceneObject } from './scene/scene-object.js';
 export type { DrawContext, PassKind } from './scene/draw-context.js';
 export { MeshObject, type MeshObjectOptions } from './scene/mesh-object.js';
+export { InstancedMesh } from './scene/instanced-mesh.js';
+export { MeshInstances, MAX_INSTANCES } from './scene/mesh-instances.js';
 export { Teapot, Box, Sphere, Quad, Mesh, type MeshArrays } from './scene/shapes.js';
 export { loadOBJ, type LoadOBJOptions } from './loaders/obj/load-obj.js';
 export { loadGLTF, type LoadGLTFOptions, type GLTFModel, type GLTFModelContents, type GLTFSource, type ModelPart, type ImageDecoder } from './loaders/gltf/load-gltf.js';

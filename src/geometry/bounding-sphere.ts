@@ -47,19 +47,27 @@ export function boundingSphere(out: vec4, positions: ArrayLike<number>): vec4 {
 export function transformSphere(out: vec4, sphere: ReadonlyVec4, matrix: ReadonlyMat4): vec4 {
   vec3.set(center, sphere[0], sphere[1], sphere[2]);
   vec3.transformMat4(center, center, matrix);
-  const m = matrix;
-  const xx = m[0] * m[0] + m[1] * m[1] + m[2] * m[2];
-  const yy = m[4] * m[4] + m[5] * m[5] + m[6] * m[6];
-  const zz = m[8] * m[8] + m[9] * m[9] + m[10] * m[10];
-  const xy = m[0] * m[4] + m[1] * m[5] + m[2] * m[6];
-  const yz = m[4] * m[8] + m[5] * m[9] + m[6] * m[10];
-  const zx = m[8] * m[0] + m[9] * m[1] + m[10] * m[2];
-  const largest = Math.max(xx, yy, zz);
-  const orthogonal = Math.max(xy * xy, yz * yz, zx * zx) <= 1e-12 * largest * largest;
-  const stretch = Math.sqrt(orthogonal ? largest : xx + yy + zz);
   out[0] = center[0];
   out[1] = center[1];
   out[2] = center[2];
-  out[3] = sphere[3] * stretch;
+  out[3] = sphere[3] * maxStretch(matrix, 0);
   return out;
+}
+
+/**
+ * The most the 4 x 4 matrix at `offset` in `m` (column-major) stretches any direction: its
+ * longest column when the columns are orthogonal (a rotation and scale), else its Frobenius
+ * norm, which bounds it from above.
+ */
+export function maxStretch(m: ArrayLike<number>, offset: number): number {
+  const k = offset;
+  const xx = m[k] * m[k] + m[k + 1] * m[k + 1] + m[k + 2] * m[k + 2];
+  const yy = m[k + 4] * m[k + 4] + m[k + 5] * m[k + 5] + m[k + 6] * m[k + 6];
+  const zz = m[k + 8] * m[k + 8] + m[k + 9] * m[k + 9] + m[k + 10] * m[k + 10];
+  const xy = m[k] * m[k + 4] + m[k + 1] * m[k + 5] + m[k + 2] * m[k + 6];
+  const yz = m[k + 4] * m[k + 8] + m[k + 5] * m[k + 9] + m[k + 6] * m[k + 10];
+  const zx = m[k + 8] * m[k] + m[k + 9] * m[k + 1] + m[k + 10] * m[k + 2];
+  const largest = Math.max(xx, yy, zz);
+  const orthogonal = Math.max(xy * xy, yz * yz, zx * zx) <= 1e-12 * largest * largest;
+  return Math.sqrt(orthogonal ? largest : xx + yy + zz);
 }

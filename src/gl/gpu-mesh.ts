@@ -1,3 +1,4 @@
+import { ATTRIBUTE_INSTANCE_MATRIX, type GpuInstances } from './gpu-instances.js';
 import type { MeshData } from '../geometry/mesh-data.js';
 import type { GLDevice } from './gl-device.js';
 import { computeTangents } from '../geometry/tangents.js';
@@ -102,6 +103,30 @@ export class GpuMesh {
     this.device.gl.drawElements(this.device.gl.TRIANGLES, this.indexCount, this.indexType, 0);
     this.device.stats.drawCalls++;
     this.device.stats.triangles += this.indexCount / 3;
+  }
+
+  /**
+   * Binds this mesh and draws every copy of `instances` (uploaded) in one call: the copy's matrix
+   * at ATTRIBUTE_INSTANCE_MATRIX (four locations, one column each, advancing once a copy),
+   * pointed at for this draw and switched off after it, so the mesh's vertex array stays as it
+   * was for plain draws.
+   */
+  drawInstanced(instances: GpuInstances): void {
+    const gl = this.device.gl;
+    const count = instances.instances.count;
+    if (count === 0) return;
+    this.device.state.bindVertexArray(this.vertexArray);
+    gl.bindBuffer(gl.ARRAY_BUFFER, instances.buffer);
+    for (let column = 0; column < 4; column++) {
+      const location = ATTRIBUTE_INSTANCE_MATRIX + column;
+      gl.enableVertexAttribArray(location);
+      gl.vertexAttribPointer(location, 4, gl.FLOAT, false, 64, column * 16);
+      gl.vertexAttribDivisor(location, 1);
+    }
+    gl.drawElementsInstanced(gl.TRIANGLES, this.indexCount, this.indexType, 0, count);
+    for (let column = 0; column < 4; column++) gl.disableVertexAttribArray(ATTRIBUTE_INSTANCE_MATRIX + column);
+    this.device.stats.drawCalls++;
+    this.device.stats.triangles += (this.indexCount / 3) * count;
   }
 
   /** Deletes the buffers and the vertex array; safe to call twice. */

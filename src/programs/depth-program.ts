@@ -75,6 +75,8 @@ export class DepthProgram {
   private masking: MaskVariant | null = null;
   private deforming: DepthVariant | null = null;
   private maskingDeformed: MaskVariant | null = null;
+  /** The shadow map's variants that read a matrix a copy: [plain, deform, mask, mask + deform]. */
+  private readonly instanced: (DepthVariant | null)[] = [null, null, null, null];
   private current: DepthVariant;
 
   constructor(private readonly device: GLDevice) {
@@ -102,6 +104,16 @@ export class DepthProgram {
     this.use(v, viewProjection);
   }
 
+  /** Binds the shadow map's variant for an instanced draw (a matrix a copy), with the deform vertex path if `deforms`. */
+  bindInstanced(viewProjection: ReadonlyMat4, deforms: boolean): void {
+    const slot = deforms ? 1 : 0;
+    const v = (this.instanced[slot] ??= new DepthVariant(
+      new Program(this.device, deforms ? 'depth (instanced, deform)' : 'depth (instanced)', withDefines(DEPTH_VERTEX, 'INSTANCED', ...(deforms ? ['DEFORM'] : [])), DEPTH_FRAGMENT),
+      deforms ? this.device : null,
+    ));
+    this.use(v, viewProjection);
+  }
+
   private use(v: DepthVariant, viewProjection: ReadonlyMat4): void {
     this.current = v;
     v.program.use();
@@ -112,13 +124,19 @@ export class DepthProgram {
    * Binds the shadow map's variant for an alpha-masked material (compiled on first use) and
    * sets what it cuts away by: opacity times the base colour map's alpha (`map`, null for none)
    * times the vertex colours' (when `vertexColors`), below `alphaCutoff`; `deforms`: with the
-   * deform vertex path (then call {@link setDeformation}).
+   * deform vertex path (then call {@link setDeformation}); `instanced`: reading a matrix a copy.
    */
-  bindMasked(viewProjection: ReadonlyMat4, material: MeshMaterial, map: GpuTexture | null, vertexColors: boolean, deforms = false): void {
+  bindMasked(viewProjection: ReadonlyMat4, material: MeshMaterial, map: GpuTexture | null, vertexColors: boolean, deforms = false, instanced = false): void {
     const gl = this.device.gl;
-    const v = deforms
-      ? (this.maskingDeformed ??= new MaskVariant(this.device, new Program(this.device, 'depth (alpha mask, deform)', withDefines(DEPTH_VERTEX_MASK, 'DEFORM'), DEPTH_FRAGMENT_MASK), true))
-      : (this.masking ??= new MaskVariant(this.device, new Program(this.device, 'depth (alpha mask)', DEPTH_VERTEX_MASK, DEPTH_FRAGMENT_MASK), false));
+    const v = instanced
+      ? ((this.instanced[deforms ? 3 : 2] ??= new MaskVariant(
+          this.device,
+          new Program(this.device, deforms ? 'depth (alpha mask, instanced, deform)' : 'depth (alpha mask, instanced)', withDefines(DEPTH_VERTEX_MASK, 'INSTANCED', ...(deforms ? ['DEFORM'] : [])), DEPTH_FRAGMENT_MASK),
+          deforms,
+        )) as MaskVariant)
+      : deforms
+        ? (this.maskingDeformed ??= new MaskVariant(this.device, new Program(this.device, 'depth (alpha mask, deform)', withDefines(DEPTH_VERTEX_MASK, 'DEFORM'), DEPTH_FRAGMENT_MASK), true))
+        : (this.masking ??= new MaskVariant(this.device, new Program(this.device, 'depth (alpha mask)', DEPTH_VERTEX_MASK, DEPTH_FRAGMENT_MASK), false));
     this.use(v, viewProjection);
     gl.uniform1f(v.opacity, material.opacity);
     gl.uniform1f(v.alphaCutoff, material.alphaCutoff ?? 0.5);
@@ -147,7 +165,8 @@ export class DepthProgram {
   /** Deletes every variant; safe to call twice. */
   dispose(): void {
     this.plain.program.dispose();
-    for (const v of [this.discarding, this.masking, this.deforming, this.maskingDeformed]) v?.program.dispose();
+    for (const v of [this.discarding, this.masking, this.deforming, this.maskingDeformed, ...this.instanced]) v?.program.dispose();
+    this.instanced.fill(null);
     this.discarding = null;
     this.masking = null;
     this.deforming = null;

@@ -37,7 +37,13 @@ const environmentFrame = mat3.create();
 /** Bits of a variant's index in LitProgram's list. */
 const DISCARDS = 1;
 const DEFORMS = 2;
-const VARIANT_LABELS = ['lit', 'lit (discard)', 'lit (deform)', 'lit (deform, discard)'];
+const INSTANCES = 4;
+
+/** A variant's name in shader errors, from its bits. */
+function variantLabel(index: number): string {
+  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : ''].filter(Boolean);
+  return traits.length ? `lit (${traits.join(', ')})` : 'lit';
+}
 
 /**
  * The lit program (one per device, from its GPU cache), with per-pass uniforms uploaded once
@@ -47,7 +53,7 @@ const VARIANT_LABELS = ['lit', 'lit (discard)', 'lit (deform)', 'lit (deform, di
  * them; all but the first compiled on first use.
  */
 export class LitProgram {
-  private readonly variants: (LitVariant | null)[] = [null, null, null, null];
+  private readonly variants: (LitVariant | null)[] = [null, null, null, null, null, null, null, null];
   private current: LitVariant;
   private shadowTexel = 1 / DEFAULT_SHADOW_MAP_SIZE;
   private readonly sunRadiance = new Float32Array([3, 3, 3]);
@@ -67,10 +73,11 @@ export class LitProgram {
    * @param discards take the variant that can discard (an alpha-masked draw) even where the pass
    *   has no discard plane
    * @param deforms take the variant with the deform vertex path (then call {@link setDeformation})
+   * @param instanced take the variant that reads a matrix a copy (an instanced draw)
    */
-  bindPass(pass: LitPass, discards = false, deforms = false): void {
+  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false): void {
     const gl = this.device.gl;
-    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0));
+    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0));
     this.current = v;
     v.program.use();
     // Through the state cache, so cheap when bound: a custom object may have used the units.
@@ -198,9 +205,10 @@ export class LitProgram {
     let v = this.variants[index];
     if (v === null) {
       const deforms = (index & DEFORMS) !== 0;
-      const vertex = deforms ? withDefines(LIT_VERTEX, 'DEFORM') : LIT_VERTEX;
+      const defines = [deforms ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : ''].filter(Boolean);
+      const vertex = withDefines(LIT_VERTEX, ...defines);
       const fragment = index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT;
-      v = new LitVariant(this.device, new Program(this.device, VARIANT_LABELS[index], vertex, fragment), deforms);
+      v = new LitVariant(this.device, new Program(this.device, variantLabel(index), vertex, fragment), deforms);
       this.variants[index] = v;
     }
     return v;

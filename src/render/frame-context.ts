@@ -14,6 +14,7 @@ import { MATERIAL_MAPS, NORMAL_MAP_SLOT, type MeshMaterial } from '../scene/mate
 import type { Texture } from '../scene/texture.js';
 import type { SceneObject } from '../scene/scene-object.js';
 import type { MeshDeformation } from '../scene/mesh-deformation.js';
+import type { MeshInstances } from '../scene/mesh-instances.js';
 import type { GpuUses } from './gpu-uses.js';
 
 const renderedCenter = vec3.create();
@@ -77,18 +78,22 @@ export class FrameContext implements DrawContext, LitPass {
     return false;
   }
 
-  drawMesh(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation): void {
+  drawMesh(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation | null, instances?: MeshInstances): void {
     const object = this.object;
     if (object === null) throw new PlanarMirrorError('drawMesh() draws only from inside a SceneObject\'s draw()');
     const mesh = this.uses.mesh(object, data);
     // The deform path only where the mesh has something it moves: a pose for a rigid mesh is ignored.
-    const deforms = deformation !== undefined && (mesh.skinSets > 0 || mesh.morphTargets !== null);
+    const deforms = deformation != null && (mesh.skinSets > 0 || mesh.morphTargets !== null);
     const gpuDeformation = deforms ? this.uses.deformation(object, deformation) : null;
+    const gpuInstances = instances ? this.uses.instances(object, instances) : null;
+    gpuInstances?.update();
     this.state.setDoubleSided(material.doubleSided === true);
     if (this.pass === 'shadow') {
       const depth = this.depthProgram;
       if (material.alphaMode === 'mask') {
-        depth.bindMasked(this.viewProjection, material, this.gpuMap(object, mesh, material.map), mesh.hasColors, deforms);
+        depth.bindMasked(this.viewProjection, material, this.gpuMap(object, mesh, material.map), mesh.hasColors, deforms, gpuInstances !== null);
+      } else if (gpuInstances) {
+        depth.bindInstanced(this.viewProjection, deforms);
       } else if (deforms) {
         depth.bindDeformed(this.viewProjection);
       } else {
@@ -100,11 +105,12 @@ export class FrameContext implements DrawContext, LitPass {
       const maps = this.maps;
       for (let i = 0; i < MATERIAL_MAPS.length; i++) maps[i] = this.gpuMap(object, mesh, material[MATERIAL_MAPS[i]]);
       if (maps[NORMAL_MAP_SLOT] !== null && material.normalMap) mesh.ensureTangents(material.normalMap.uvSet);
-      this.lit.bindPass(this, material.alphaMode === 'mask', deforms);
+      this.lit.bindPass(this, material.alphaMode === 'mask', deforms, gpuInstances !== null);
       this.lit.setDraw(model, material, null, maps, mesh.hasColors);
       if (gpuDeformation) this.lit.setDeformation(mesh, gpuDeformation);
     }
-    mesh.draw();
+    if (gpuInstances) mesh.drawInstanced(gpuInstances);
+    else mesh.draw();
   }
 
   /** The GPU copy of a material's texture, or null when unset or the mesh lacks its uv set. */

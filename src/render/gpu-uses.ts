@@ -2,7 +2,9 @@ import { checkMeshData, type MeshData } from '../geometry/mesh-data.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import type { GpuResource } from '../gl/gpu-cache.js';
 import { GpuDeformation } from '../gl/gpu-deformation.js';
+import { GpuInstances } from '../gl/gpu-instances.js';
 import { GpuMesh } from '../gl/gpu-mesh.js';
+import type { MeshInstances } from '../scene/mesh-instances.js';
 import type { MeshDeformation } from '../scene/mesh-deformation.js';
 import { GpuTexture } from '../gl/gpu-texture.js';
 import type { Texture } from '../scene/texture.js';
@@ -21,6 +23,10 @@ function createObjectHold(device: GLDevice, object: SceneObject): GpuResource {
 
 function createGpuDeformation(device: GLDevice, deformation: MeshDeformation): GpuDeformation {
   return new GpuDeformation(device, deformation);
+}
+
+function createGpuInstances(device: GLDevice, instances: MeshInstances): GpuInstances {
+  return new GpuInstances(device, instances);
 }
 
 function createGpuTexture(device: GLDevice, texture: Texture): GpuTexture {
@@ -59,6 +65,11 @@ export class GpuUses {
   /** The GPU copy of a posed instance's joint matrices and morph weights, drawn by `object`. */
   deformation(object: SceneObject, deformation: MeshDeformation): GpuDeformation {
     return this.resource(object, deformation, createGpuDeformation);
+  }
+
+  /** The GPU copy of a set of instance matrices, drawn by `object`. */
+  instances(object: SceneObject, instances: MeshInstances): GpuInstances {
+    return this.resource(object, instances, createGpuInstances);
   }
 
   /** The GPU copy of `texture`, drawn by `object`. */

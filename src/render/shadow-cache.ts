@@ -45,9 +45,10 @@ export class ShadowCache {
       if (mesh) {
         const model = object.modelMatrix();
         for (let k = 0; k < 16; k++) this.write(n++, model[k]);
-      } else {
-        this.write(n++, object.drawVersion!());
       }
+      // An instanced mesh's copies, a glTF model's pose.
+      const versioned = object as SceneObject;
+      if (versioned.drawVersion) this.write(n++, versioned.drawVersion());
     }
     if (this.casters.length !== casters) {
       this.casters.length = casters;

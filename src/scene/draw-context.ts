@@ -2,6 +2,7 @@ import type { ReadonlyMat4, ReadonlyVec3, ReadonlyVec4 } from 'gl-matrix';
 import type { MeshData } from '../geometry/mesh-data.js';
 import type { MeshMaterial } from './material.js';
 import type { MeshDeformation } from './mesh-deformation.js';
+import type { MeshInstances } from './mesh-instances.js';
 import type { SceneObject } from './scene-object.js';
 
 /** Which kind of pass is drawing: the light's depth pass, or a colour pass (main or reflected). */
@@ -71,7 +72,9 @@ export interface DrawContext {
    * @param deformation for a skinned or morphed mesh (its `joints` and `weights`, its
    *   `morphTargets`): the pose to draw it in, its joint matrices taking the mesh's vertices to
    *   the space `model` takes on from. The same vertex path serves every pass (views,
-   *   reflections, the shadow map). Left out, the mesh is drawn as its arrays stand.
+   *   reflections, the shadow map). Left out (or null), the mesh is drawn as its arrays stand.
+   * @param instances copies of the mesh, drawn in one call: each copy's matrix places it in the
+   *   space `model` takes on from. Cull them as a group (their bounds under `model`).
    */
-  drawMesh(mesh: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation): void;
+  drawMesh(mesh: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation | null, instances?: MeshInstances): void;
 }

@@ -3,6 +3,7 @@
 // drop fragments behind the pass's discard plane, as every other draw of that pass does.
 
 import { DEFORM_CHUNK } from './deform-chunk.js';
+import { INSTANCE_CHUNK } from './instance-chunk.js';
 import { withDefines } from './shader-defines.js';
 
 export const DEPTH_VERTEX = /* glsl */ `#version 300 es
@@ -26,6 +27,7 @@ layout(location = 1) in vec3 normal;
 layout(location = 4) in vec4 tangent;
 #endif
 ${DEFORM_CHUNK}
+${INSTANCE_CHUNK}
 void main() {
 #ifdef ALPHA_MASK
   vUv = (uUvTransform * vec3(uUvSet == 1 ? uv1 : uv, 1.0)).xy;
@@ -38,7 +40,7 @@ void main() {
   vec3 meshTangent = tangent.xyz;
   deform(meshPosition, meshNormal, meshTangent);
 #endif
-  vec4 rendered = uModel * vec4(meshPosition, 1.0);
+  vec4 rendered = instanceModel() * vec4(meshPosition, 1.0);
 #ifdef CLIP_DISCARD
   vRendered = rendered.xyz;
 #endif

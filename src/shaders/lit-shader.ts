@@ -5,6 +5,7 @@
 
 import { BRDF_CHUNK, ENVIRONMENT_CHUNK, OUTPUT_CHUNK, SHADOW_PCF_CHUNK } from './pbr-chunks.js';
 import { DEFORM_CHUNK } from './deform-chunk.js';
+import { INSTANCE_CHUNK } from './instance-chunk.js';
 import { withDefines } from './shader-defines.js';
 
 export const LIT_VERTEX = /* glsl */ `#version 300 es
@@ -30,7 +31,14 @@ out vec4 vColor;
 out vec3 vTangent;
 out vec3 vBitangent;
 ${DEFORM_CHUNK}
+${INSTANCE_CHUNK}
 void main() {
+  mat4 model = instanceModel();
+#ifdef INSTANCED
+  mat3 normalMatrix = normalMatrixOf(model);
+#else
+  mat3 normalMatrix = uNormalMatrix;
+#endif
   vUv = uv;
   vUv1 = uv1;
   vColor = color;
@@ -42,14 +50,14 @@ void main() {
 #endif
   // Tangent and bitangent are directions on the surface: they move with the model matrix (not
   // the normal matrix) and with the reflections, which also carries any mirroring's handedness.
-  mat3 renderedFromModel = mat3(uReflection) * mat3(uModel);
+  mat3 renderedFromModel = mat3(uReflection) * mat3(model);
   vTangent = renderedFromModel * meshTangent;
   vBitangent = renderedFromModel * (cross(meshNormal, meshTangent) * tangent.w);
-  vec4 world = uModel * vec4(meshPosition, 1.0);
+  vec4 world = model * vec4(meshPosition, 1.0);
   vec4 rendered = uReflection * world;
   vRendered = rendered.xyz;
   // A reflection is orthogonal, so its linear part is its own inverse transpose.
-  vNormal = mat3(uReflection) * (uNormalMatrix * meshNormal);
+  vNormal = mat3(uReflection) * (normalMatrix * meshNormal);
   // Shadows are looked up at the unreflected position, in the original light's map.
   vShadow = uShadowMatrix * world;
   gl_Position = uViewProjection * rendered;

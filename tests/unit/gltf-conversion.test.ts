@@ -124,6 +124,7 @@ function part(positions: number[], matrix: mat4): ModelPart {
     matrix,
     world: mat4.create(),
     deformation: null,
+    instances: null,
   };
 }
 

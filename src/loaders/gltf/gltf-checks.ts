@@ -6,6 +6,7 @@ import { COMPONENT_BYTES, TYPE_COMPONENTS, type GLTFAccessorJSON, type GLTFJSON 
 export const SUPPORTED_EXTENSIONS: readonly string[] = [
   'KHR_draco_mesh_compression',
   'EXT_meshopt_compression',
+  'EXT_mesh_gpu_instancing',
   'KHR_mesh_quantization',
   'KHR_texture_transform',
   'KHR_materials_unlit',

@@ -92,7 +92,13 @@ export class GLTFModel implements SceneObject {
       (min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2,
       Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]) / 2,
     );
-    this.partSpheres = this.parts.map((part) => boundingSphere(vec4.create(), part.mesh.positions));
+    this.partSpheres = this.parts.map((part) => {
+      const sphere = boundingSphere(vec4.create(), part.mesh.positions);
+      if (!part.instances) return sphere;
+      // Copies are culled as a group: a sphere around all of them, in the node's space.
+      part.instances.updateBounds(sphere);
+      return vec4.clone(part.instances.bounds);
+    });
     this.worldSpheres = this.parts.map(() => vec4.create());
     this.syncParts();
   }
@@ -186,12 +192,14 @@ export class GLTFModel implements SceneObject {
       const part = parts[i];
       if (part.deformation) {
         // Posed vertices leave the rest pose's sphere: culled with the whole model's motion bounds only.
-        context.drawMesh(part.mesh, part.world, part.material, part.deformation);
+        context.drawMesh(part.mesh, part.world, part.material, part.deformation, part.instances ?? undefined);
         continue;
       }
       const sphere = spheres[i];
       vec3.set(center, sphere[0], sphere[1], sphere[2]);
-      if (context.sphereVisible(center, sphere[3])) context.drawMesh(part.mesh, part.world, part.material);
+      if (!context.sphereVisible(center, sphere[3])) continue;
+      if (part.instances) context.drawMesh(part.mesh, part.world, part.material, null, part.instances);
+      else context.drawMesh(part.mesh, part.world, part.material);
     }
   }
 

@@ -1,5 +1,6 @@
 import { Logger, WebIO } from '@gltf-transform/core';
 import {
+  EXTMeshGPUInstancing,
   EXTMeshoptCompression,
   KHRDracoMeshCompression,
   KHRMaterialsEmissiveStrength,
@@ -39,6 +40,7 @@ import { readSource, type GLTFSource } from './read-source.js';
 const EXTENSIONS = [
   KHRDracoMeshCompression,
   EXTMeshoptCompression,
+  EXTMeshGPUInstancing,
   KHRMeshQuantization,
   KHRTextureTransform,
   KHRMaterialsUnlit,

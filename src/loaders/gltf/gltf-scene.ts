@@ -1,3 +1,5 @@
+import { readNodeInstances } from './gltf-instancing.js';
+import type { MeshInstances } from '../../scene/mesh-instances.js';
 import type { Document, Node, Primitive, Skin as GLTFSkin } from '@gltf-transform/core';
 import { mat4 } from 'gl-matrix';
 import type { MeshData } from '../../geometry/mesh-data.js';
@@ -78,6 +80,8 @@ export async function documentToModel(
   const mirrored = new Map<MeshData, MeshData>();
   const parts: ModelPart[] = [];
   const deformations = new Map<string, MeshDeformation>();
+  /** Each node's copies, read once for all its primitives (null: none, or a skinned node's, which are not drawn as copies). */
+  const instancesRead = new Map<number, MeshInstances | null>();
   const problems: string[] = [];
   let vertices = 0;
   let triangles = 0;
@@ -103,8 +107,15 @@ export async function documentToModel(
           if (slicer.due) await slicer.yield();
         }
         if (data === null) continue;
-        vertices += fileVertices.get(primitive)!;
-        triangles += data.indices.length / 3;
+        // The node's copies (EXT_mesh_gpu_instancing) count as many times as they are drawn.
+        if (!instancesRead.has(index)) {
+          const room = Math.floor((limits.maxTriangles - triangles) / Math.max(1, data.indices.length / 3));
+          instancesRead.set(index, skin !== null ? null : readNodeInstances(node, `glTF ${name}: node ${index}`, room));
+        }
+        const instances = instancesRead.get(index) ?? null;
+        const copies = instances ? instances.count : 1;
+        vertices += fileVertices.get(primitive)! * copies;
+        triangles += (data.indices.length / 3) * copies;
         if (vertices > limits.maxVertices) throw new PlanarMirrorError(`${where} takes the vertices drawn to ${vertices}, over the limit of ${limits.maxVertices} (maxVertices)`);
         if (triangles > limits.maxTriangles) throw new PlanarMirrorError(`${where} takes the triangles drawn to ${triangles}, over the limit of ${limits.maxTriangles} (maxTriangles)`);
         const skinned = skin !== null && data.joints !== undefined;
@@ -119,7 +130,7 @@ export async function documentToModel(
           deformation = new MeshDeformation(skinned ? new Float32Array(16 * skins[skinAt].jointCount) : null, targets > 0 ? new Float32Array(targets) : null);
           deformations.set(key, deformation);
         }
-        parts.push({ mesh: data, material: await materials.convert(primitive.getMaterial()), node: index, skin: skinAt, matrix, world: mat4.create(), deformation });
+        parts.push({ mesh: data, material: await materials.convert(primitive.getMaterial()), node: index, skin: skinAt, matrix, world: mat4.create(), deformation, instances });
       }
     }
     const children = node.listChildren();

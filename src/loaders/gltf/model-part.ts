@@ -2,6 +2,7 @@ import type { mat4 } from 'gl-matrix';
 import type { MeshData } from '../../geometry/mesh-data.js';
 import type { MeshDeformation } from '../../scene/mesh-deformation.js';
 import type { MeshMaterial } from '../../scene/material.js';
+import type { MeshInstances } from '../../scene/mesh-instances.js';
 
 /** One glTF primitive under one node: what a model draws with one `drawMesh`. */
 export interface ModelPart {
@@ -20,4 +21,9 @@ export interface ModelPart {
   readonly world: mat4;
   /** Its joint matrices and morph weights in the pose shown; null for a rigid part. */
   readonly deformation: MeshDeformation | null;
+  /**
+   * Its node's copies (EXT_mesh_gpu_instancing): a matrix a copy in the node's space, drawn in
+   * one call a pass; null for a single mesh. Shared by the node's primitives.
+   */
+  readonly instances: MeshInstances | null;
 }

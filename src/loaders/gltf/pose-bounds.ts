@@ -22,6 +22,7 @@ interface PartShape {
 
 const expanded = new Float32Array(BOX);
 const partMatrix = mat4.create();
+const instanceMatrix = mat4.create();
 
 /**
  * A model's bounds in any pose, cheaply enough to sample a clip at hundreds of times: each
@@ -63,11 +64,20 @@ export class PoseBounds {
       if (shape.box[0] > shape.box[3]) continue;
       nodes.worldInto(partMatrix, part.node);
       if (model) mat4.multiply(partMatrix, model, partMatrix);
-      if (exact && !shape.morphRanges) {
+      if (exact && !shape.morphRanges && !part.instances) {
         addPoints(min, max, part.mesh.positions, partMatrix);
         continue;
       }
       morphWidened(expanded, shape.box, 0, shape.morphRanges, weights);
+      const instances = part.instances;
+      if (instances) {
+        // Every copy's box (EXT_mesh_gpu_instancing): the copy's matrix, then the node's.
+        const m = instances.matrices;
+        for (let k = 0; k < m.length; k += 16) {
+          addBox(min, max, expanded, mat4.multiply(instanceMatrix, partMatrix, m.subarray(k, k + 16) as unknown as mat4));
+        }
+        continue;
+      }
       addBox(min, max, expanded, partMatrix);
     }
   }
