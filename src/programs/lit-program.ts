@@ -159,22 +159,22 @@ export class LitProgram {
     mat3.normalFromMat4(normalMatrix, model);
     gl.uniformMatrix3fv(v.normal, false, normalMatrix);
     const c = material.color;
-    gl.uniform4f(v.color, c[0], c[1], c[2], opacity);
-    gl.uniform1f(v.metalness, material.metalness);
-    gl.uniform1f(v.roughness, material.roughness);
+    v.vector(v.color, c[0], c[1], c[2], opacity);
+    v.float(v.metalness, material.metalness);
+    v.float(v.roughness, material.roughness);
     const e = material.emissive;
     const glow = material.emissiveIntensity ?? 1;
-    gl.uniform3f(v.emissive, e[0] * glow, e[1] * glow, e[2] * glow);
-    gl.uniform1f(v.fresnel, surface === 'fresnel' ? 1 : 0);
-    gl.uniform1f(v.mirrorSurface, surface === null ? 0 : 1);
-    gl.uniform1f(v.hasVertexColors, vertexColors ? 1 : 0);
-    gl.uniform1f(v.unlit, material.unlit ? 1 : 0);
-    gl.uniform1f(v.normalScale, material.normalScale ?? 1);
-    gl.uniform1f(v.occlusionStrength, material.occlusionStrength ?? 1);
+    v.vector(v.emissive, e[0] * glow, e[1] * glow, e[2] * glow);
+    v.float(v.fresnel, surface === 'fresnel' ? 1 : 0);
+    v.float(v.mirrorSurface, surface === null ? 0 : 1);
+    v.float(v.hasVertexColors, vertexColors ? 1 : 0);
+    v.float(v.unlit, material.unlit ? 1 : 0);
+    v.float(v.normalScale, material.normalScale ?? 1);
+    v.float(v.occlusionStrength, material.occlusionStrength ?? 1);
     // A mirror's surface is blended with its own alpha.
     const mode = surface !== null ? 'blend' : (material.alphaMode ?? 'opaque');
-    gl.uniform1i(v.alphaMode, mode === 'opaque' ? 0 : mode === 'mask' ? 1 : 2);
-    gl.uniform1f(v.alphaCutoff, material.alphaCutoff ?? 0.5);
+    v.int(v.alphaMode, mode === 'opaque' ? 0 : mode === 'mask' ? 1 : 2);
+    v.float(v.alphaCutoff, material.alphaCutoff ?? 0.5);
     let bound = 0;
     let uvSets = 0;
     if (maps !== null) {
@@ -188,8 +188,8 @@ export class LitProgram {
         this.device.state.bindTexture(FIRST_MAP_UNIT + i, gl.TEXTURE_2D, gpu.texture);
       }
     }
-    gl.uniform1i(v.maps, bound);
-    gl.uniform1i(v.uvSets, uvSets);
+    v.int(v.maps, bound);
+    v.int(v.uvSets, uvSets);
   }
 
   /** Deletes every variant; safe to call twice. */

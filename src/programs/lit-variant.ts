@@ -45,6 +45,14 @@ export class LitVariant {
   readonly shadowTexel: WebGLUniformLocation | null;
   /** The skinning and morphing uniforms of a deform variant; null for the others. */
   readonly deform: DeformUniforms | null;
+  /**
+   * What the per-draw scalar and vector uniforms hold now (a uniform is the program's state, and
+   * only this variant sets its material uniforms): a draw uploads only what differs from the
+   * draw before, so a thousand boxes that differ in colour cost a call each for their colour.
+   */
+  private readonly held = new Map<WebGLUniformLocation, number>();
+  private readonly heldVectors = new Map<WebGLUniformLocation, Float32Array>();
+  private readonly gl: WebGL2RenderingContext;
 
   constructor(
     device: GLDevice,
@@ -52,6 +60,7 @@ export class LitVariant {
     deforms: boolean,
   ) {
     const p = program;
+    this.gl = device.gl;
     this.deform = deforms ? new DeformUniforms(device, p) : null;
     this.model = p.uniform('uModel');
     this.normal = p.uniform('uNormalMatrix');
@@ -89,5 +98,36 @@ export class LitVariant {
     gl.uniform1i(p.uniform('uBRDFTable'), BRDF_TABLE_UNIT);
     for (let i = 0; i < MAP_SAMPLERS.length; i++) gl.uniform1i(p.uniform(MAP_SAMPLERS[i]), FIRST_MAP_UNIT + i);
   }
-}
 
+  /** Sets a float uniform of this variant (bound) unless it holds `x` already. */
+  float(location: WebGLUniformLocation | null, x: number): void {
+    if (location === null || this.held.get(location) === x) return;
+    this.held.set(location, x);
+    this.gl.uniform1f(location, x);
+  }
+
+  /** Sets an int uniform of this variant (bound) unless it holds `x` already. */
+  int(location: WebGLUniformLocation | null, x: number): void {
+    if (location === null || this.held.get(location) === x) return;
+    this.held.set(location, x);
+    this.gl.uniform1i(location, x);
+  }
+
+  /** Sets a vec3 or vec4 uniform (`w` undefined: vec3) of this variant (bound) unless it holds the value already. */
+  vector(location: WebGLUniformLocation | null, x: number, y: number, z: number, w?: number): void {
+    if (location === null) return;
+    let held = this.heldVectors.get(location);
+    const four = w !== undefined;
+    if (held && held[0] === Math.fround(x) && held[1] === Math.fround(y) && held[2] === Math.fround(z) && (!four || held[3] === Math.fround(w))) return;
+    if (!held) this.heldVectors.set(location, (held = new Float32Array(4)));
+    held[0] = x;
+    held[1] = y;
+    held[2] = z;
+    if (four) {
+      held[3] = w;
+      this.gl.uniform4f(location, x, y, z, w);
+    } else {
+      this.gl.uniform3f(location, x, y, z);
+    }
+  }
+}
