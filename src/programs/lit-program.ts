@@ -37,7 +37,13 @@ const environmentFrame = mat3.create();
 /** Bits of a variant's index in LitProgram's list. */
 const DISCARDS = 1;
 const DEFORMS = 2;
-const VARIANT_LABELS = ['lit', 'lit (discard)', 'lit (deform)', 'lit (deform, discard)'];
+const INSTANCES = 4;
+
+/** A variant's name in shader errors, from its bits. */
+function variantLabel(index: number): string {
+  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : ''].filter(Boolean);
+  return traits.length ? `lit (${traits.join(', ')})` : 'lit';
+}
 
 /**
  * The lit program (one per device, from its GPU cache), with per-pass uniforms uploaded once
@@ -47,7 +53,7 @@ const VARIANT_LABELS = ['lit', 'lit (discard)', 'lit (deform)', 'lit (deform, di
  * them; all but the first compiled on first use.
  */
 export class LitProgram {
-  private readonly variants: (LitVariant | null)[] = [null, null, null, null];
+  private readonly variants: (LitVariant | null)[] = [null, null, null, null, null, null, null, null];
   private current: LitVariant;
   private shadowTexel = 1 / DEFAULT_SHADOW_MAP_SIZE;
   private readonly sunRadiance = new Float32Array([3, 3, 3]);
@@ -67,10 +73,11 @@ export class LitProgram {
    * @param discards take the variant that can discard (an alpha-masked draw) even where the pass
    *   has no discard plane
    * @param deforms take the variant with the deform vertex path (then call {@link setDeformation})
+   * @param instanced take the variant that reads a matrix a copy (an instanced draw)
    */
-  bindPass(pass: LitPass, discards = false, deforms = false): void {
+  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false): void {
     const gl = this.device.gl;
-    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0));
+    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0));
     this.current = v;
     v.program.use();
     // Through the state cache, so cheap when bound: a custom object may have used the units.
@@ -152,22 +159,22 @@ export class LitProgram {
     mat3.normalFromMat4(normalMatrix, model);
     gl.uniformMatrix3fv(v.normal, false, normalMatrix);
     const c = material.color;
-    gl.uniform4f(v.color, c[0], c[1], c[2], opacity);
-    gl.uniform1f(v.metalness, material.metalness);
-    gl.uniform1f(v.roughness, material.roughness);
+    v.vector(v.color, c[0], c[1], c[2], opacity);
+    v.float(v.metalness, material.metalness);
+    v.float(v.roughness, material.roughness);
     const e = material.emissive;
     const glow = material.emissiveIntensity ?? 1;
-    gl.uniform3f(v.emissive, e[0] * glow, e[1] * glow, e[2] * glow);
-    gl.uniform1f(v.fresnel, surface === 'fresnel' ? 1 : 0);
-    gl.uniform1f(v.mirrorSurface, surface === null ? 0 : 1);
-    gl.uniform1f(v.hasVertexColors, vertexColors ? 1 : 0);
-    gl.uniform1f(v.unlit, material.unlit ? 1 : 0);
-    gl.uniform1f(v.normalScale, material.normalScale ?? 1);
-    gl.uniform1f(v.occlusionStrength, material.occlusionStrength ?? 1);
+    v.vector(v.emissive, e[0] * glow, e[1] * glow, e[2] * glow);
+    v.float(v.fresnel, surface === 'fresnel' ? 1 : 0);
+    v.float(v.mirrorSurface, surface === null ? 0 : 1);
+    v.float(v.hasVertexColors, vertexColors ? 1 : 0);
+    v.float(v.unlit, material.unlit ? 1 : 0);
+    v.float(v.normalScale, material.normalScale ?? 1);
+    v.float(v.occlusionStrength, material.occlusionStrength ?? 1);
     // A mirror's surface is blended with its own alpha.
     const mode = surface !== null ? 'blend' : (material.alphaMode ?? 'opaque');
-    gl.uniform1i(v.alphaMode, mode === 'opaque' ? 0 : mode === 'mask' ? 1 : 2);
-    gl.uniform1f(v.alphaCutoff, material.alphaCutoff ?? 0.5);
+    v.int(v.alphaMode, mode === 'opaque' ? 0 : mode === 'mask' ? 1 : 2);
+    v.float(v.alphaCutoff, material.alphaCutoff ?? 0.5);
     let bound = 0;
     let uvSets = 0;
     if (maps !== null) {
@@ -181,8 +188,8 @@ export class LitProgram {
         this.device.state.bindTexture(FIRST_MAP_UNIT + i, gl.TEXTURE_2D, gpu.texture);
       }
     }
-    gl.uniform1i(v.maps, bound);
-    gl.uniform1i(v.uvSets, uvSets);
+    v.int(v.maps, bound);
+    v.int(v.uvSets, uvSets);
   }
 
   /** Deletes every variant; safe to call twice. */
@@ -198,9 +205,10 @@ export class LitProgram {
     let v = this.variants[index];
     if (v === null) {
       const deforms = (index & DEFORMS) !== 0;
-      const vertex = deforms ? withDefines(LIT_VERTEX, 'DEFORM') : LIT_VERTEX;
+      const defines = [deforms ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : ''].filter(Boolean);
+      const vertex = withDefines(LIT_VERTEX, ...defines);
       const fragment = index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT;
-      v = new LitVariant(this.device, new Program(this.device, VARIANT_LABELS[index], vertex, fragment), deforms);
+      v = new LitVariant(this.device, new Program(this.device, variantLabel(index), vertex, fragment), deforms);
       this.variants[index] = v;
     }
     return v;
