@@ -1,13 +1,14 @@
 // planar-mirror side of the generated scenes (bench/built-scenes.ts, issue #26) as a page builds
 // them: a `<planar-mirror preset="none">` whose scene the page fills with
-// `element.scene.add(new MeshObject(geometry, options))` ('planar-mirror/core'), its own mirror
-// the floor mirror, the walls `<mirror-surface>` children, the clock paused; each frame
+// `element.scene.add(new MeshObject(geometry, options))` or one `new InstancedMesh(geometry,
+// matrices, options)` ('planar-mirror/core'), its own mirror the floor mirror, the walls
+// `<mirror-surface>` children, the clock paused; each frame
 // `cameraOrbit`, `drawFrames(1, 0)` (timed on its own: the frame's JS time) and the one-pixel
 // read-back of what it shows.
-import { MeshObject, type MeshData } from '../src/core.js';
+import { InstancedMesh, MeshObject, type MeshData } from '../src/core.js';
 import type { PlanarMirrorElement } from '../src/index.js';
-import { SHOWROOM_CAMERA, SHOWROOM_HALF, SHOWROOM_WALL_HEIGHT, showroom } from './built-scenes.js';
-import { benchLook, mountElement, pixelReader, type ElementMarkup } from './element-mount.js';
+import { PEBBLE_MATERIAL, SHOWROOM_CAMERA, SHOWROOM_HALF, SHOWROOM_WALL_HEIGHT, pebbles, showroom } from './built-scenes.js';
+import { benchLook, benchOrbit, mountElement, pixelReader, type ElementMarkup } from './element-mount.js';
 import type { Runner } from './pm.js';
 import { cameraAzimuth, type Variant } from './scene.js';
 
@@ -33,6 +34,30 @@ function showroomMarkup(variant: Variant, orbit: readonly number[]): ElementMark
     },
     surfaces: [wall(`1 0 0 ${SHOWROOM_HALF}`, `${-SHOWROOM_HALF} ${h / 2} 0`), wall(`0 0 1 ${SHOWROOM_HALF}`, `0 ${h / 2} ${-SHOWROOM_HALF}`)],
   };
+}
+
+/** The pebbles' element: preset="none", BENCH-SCENE's 8 x 8 floor mirror of its own, its camera and look. */
+function pebblesMarkup(variant: Variant, orbit: readonly number[]): ElementMarkup {
+  return {
+    attributes: {
+      preset: 'none',
+      paused: '',
+      time: '0',
+      antialias: variant.elementAntialias ?? '4',
+      recursion: String(variant.recursion),
+      plane: '0 1 0 0',
+      size: '8 8',
+      alpha: '0.4',
+      ...benchLook(orbit),
+    },
+    surfaces: [],
+  };
+}
+
+/** The 10,000 pebbles as one InstancedMesh: one draw a pass, culled as a group. */
+function addPebbles(element: PlanarMirrorElement): void {
+  const built = pebbles();
+  element.scene.add(new InstancedMesh(built.mesh, built.matrices, { ...PEBBLE_MATERIAL }));
 }
 
 /** Where the camera stands at t = 0 (OrbitCamera's placement). */
@@ -75,18 +100,24 @@ function addShowroom(element: PlanarMirrorElement, nearFirst: boolean): void {
 
 /** Mounts the element with its scene filled; resolves once its `load` says frame 0 is on screen. */
 export async function create(canvas: HTMLCanvasElement, variant: Variant): Promise<Runner> {
-  if (variant.built !== 'showroom') {
-    // The pebbles wait for 'planar-mirror/core' InstancedMesh (issue #26): three.js's side only for now.
-    throw new Error(`no element side for the ${variant.built} scene yet`);
-  }
-  const orbit: [number, number, number] = [cameraAzimuth(0) * DEG, SHOWROOM_CAMERA.elevation, SHOWROOM_CAMERA.distance];
-  const element = await mountElement(canvas, showroomMarkup(variant, orbit), (el) => addShowroom(el, variant.nearFirst === true));
+  const room = variant.built === 'showroom';
+  // The showroom's camera inside the room; the pebbles' BENCH-SCENE's.
+  const place = (out: [number, number, number], t: number) => {
+    if (!room) return benchOrbit(out, t);
+    out[0] = cameraAzimuth(t) * DEG;
+    out[1] = SHOWROOM_CAMERA.elevation;
+    out[2] = SHOWROOM_CAMERA.distance;
+    return out;
+  };
+  const orbit = place([0, 0, 0], 0);
+  const element = room
+    ? await mountElement(canvas, showroomMarkup(variant, orbit), (el) => addShowroom(el, variant.nearFirst === true))
+    : await mountElement(canvas, pebblesMarkup(variant, orbit), addPebbles);
   let js = 0;
   return {
     drewFirstFrame: true,
     frame(t: number): void {
-      orbit[0] = cameraAzimuth(t) * DEG;
-      element.cameraOrbit = orbit;
+      element.cameraOrbit = place(orbit, t);
       const t0 = performance.now();
       element.drawFrames(1, 0);
       js = performance.now() - t0;

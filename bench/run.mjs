@@ -88,8 +88,9 @@ const ROWS = [
   { id: 'showroom', group: 'element', subject: pm(V.showroomEl), against: three(V.showroomThreeAA), vs: `${THREE_AA}, a Reflector per mirror, single bounce (1 + 3 passes)` },
   // A diagnosis: the same element page with its meshes in the scene nearest the camera first.
   { id: 'showroomNearFirst', group: 'element', subject: pm(V.showroomNearFirst), against: pm(V.showroomOff), vs: 'the same element page, meshes in grid order' },
-  // The pebbles (10,000 instances on the floor mirror) await 'planar-mirror/core' InstancedMesh
-  // (issue #26): three.js's side is built (V.pebblesThreeMs0, V.pebblesThreeAA), the element's not yet.
+  // The pebbles: 10,000 instances on the floor mirror, the element's InstancedMesh against three.js's.
+  { id: 'pebblesOff', group: 'element', subject: pm(V.pebblesOff), against: three(V.pebblesThreeMs0), vs: `${THREE_NO_AA}, one InstancedMesh` },
+  { id: 'pebbles', group: 'element', subject: pm(V.pebblesEl), against: three(V.pebblesThreeAA), vs: `${THREE_AA}, one InstancedMesh` },
   { id: 'showroomStatic', group: 'static', subject: pm(V.showroomOff), against: null },
   { id: 'gltfStatic', group: 'static', subject: pm(V.gltfStill), against: null },
   { id: 'showroomJs', group: 'js', subject: pm(V.showroomOff), against: three(V.showroomThreeMs0), label: 'showroom, not antialiased: element `drawFrames(1, 0)` / three.js `render()`' },
@@ -426,8 +427,8 @@ const DOC_NOTES = `## What each row drives
   (960 x 540, clip bias 0.003), each mirror's pass without the others (single bounce, as the
   element's recursion 1), frustum culling on (its default), a transparent floor at opacity 0.4
   over the floor Reflector, the shadow camera around the whole room (+-21.5, the sun 30 away in
-  BENCH-SCENE's direction), as a page sets it for a static scene; the element's sun keeps its
-  own shadow frustum. Antialiasing: \`antialias="off"\` against a canvas not antialiased and
+  BENCH-SCENE's direction), as a page sets it for a static scene (the element's sun frustum grows to
+  hold every caster by itself). Antialiasing: \`antialias="off"\` against a canvas not antialiased and
   Reflector multisample 0; \`antialias="4"\` against \`antialias: true\` and multisample 4.
   1 warm-up + 5 timed frames a page, 1 + 3 antialiased (5-26 s a frame here).
 - Static scenes (\`showroomStatic\`, \`gltfStatic\`): the element's \`stats.shadowPasses\` after each
@@ -439,10 +440,13 @@ const DOC_NOTES = `## What each row drives
   not-antialiased pair.
 - Heap (\`showroomHeap\`): the heap mode's page at 96 x 54, 100 frames, a forced GC, the baseline,
   1,000 frames, the heap, a forced GC, the heap again.
-- The pebbles (three.js side only for now, variants \`pebblesThreeMs0\`, \`pebblesThreeAA\`):
-  10,000 instances of one 36-triangle flattened sphere on a jittered 100 x 100 grid over the
-  8 x 8 floor mirror, BENCH-SCENE's camera, one \`InstancedMesh\`; the element's row awaits
-  \`InstancedMesh\` in 'planar-mirror/core'.
+- The pebbles (rows \`pebblesOff\`, \`pebbles\`): 10,000 instances of one 36-triangle flattened
+  sphere on a jittered 100 x 100 grid over the 8 x 8 floor mirror (360,000 triangles), each
+  turned about y and scaled 0.7-1.3, BENCH-SCENE's camera. The element: \`preset="none"\`, its own
+  floor mirror (\`plane="0 1 0 0" size="8 8" alpha="0.4"\`), one \`new InstancedMesh(mesh,
+  matrices, { color, metalness, roughness })\` in \`element.scene\`; three.js: one
+  \`InstancedMesh\` of the same matrices (its bounding sphere computed: culled as a group), the
+  floor Reflector and the transparent floor as the teapot scene's, BENCH-SCENE's shadow frustum.
 - Draw calls: planar-mirror \`renderer.stats.drawCalls\`; three.js \`renderer.info.render.calls\` with
   \`info.autoReset = false\` and a reset before each frame, so shadow and Reflector passes count.
 - Time to first frame: from the module's start (after imports) to the first frame read back; the
@@ -572,6 +576,8 @@ function targets(r) {
   // Issue #26: the large scene, the static shadow map, the frame's JS time, the heap.
   add('showroom (2,000 meshes, floor + 2 wall mirrors), element antialias="off" / three.js no antialiasing, single bounce', row('showroomOff')?.ratio, 0.5);
   add('showroom, element antialias="4" / three.js antialias: true, single bounce', row('showroom')?.ratio, 0.5);
+  add('pebbles (10,000 instances, one floor mirror), element antialias="off" / three.js InstancedMesh, no antialiasing', row('pebblesOff')?.ratio, 0.7);
+  add('pebbles, element antialias="4" / three.js InstancedMesh, antialias: true', row('pebbles')?.ratio, 0.7);
   add('static showroom, camera orbiting: shadow passes a frame after the first (element stats)', row('showroomStatic')?.subject?.shadowPassesPerFrame, 0, 'passes');
   add('static glTF model, camera orbiting: shadow passes a frame after the first (element stats)', row('gltfStatic')?.subject?.shadowPassesPerFrame, 0, 'passes');
   add('showroom: JS time a frame, drawFrames(1, 0), median', row('showroomJs')?.subject?.jsMedian, 2, 'ms');

@@ -68,7 +68,8 @@ export const V = {
   // inside, through `<planar-mirror preset="none">` whose scene the page fills with MeshObjects
   // (bench/pm-element-built.ts), against three.js (bench/three-built.ts: a Reflector per mirror,
   // single bounce, frustum culling on) at equal quality and antialiasing; and the pebbles,
-  // 10,000 instances of one 36-triangle mesh on the 8 x 8 floor mirror (three.js: InstancedMesh).
+  // 10,000 instances of one 36-triangle mesh on the 8 x 8 floor mirror (the element's
+  // InstancedMesh, three.js's InstancedMesh).
   showroomOff: { ...base, id: 'showroomOff', label: 'showroom: 2,000 meshes, floor + 2 wall mirrors, camera inside, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off' },
   showroomEl: { ...base, id: 'showroomEl', label: 'showroom: 2,000 meshes, floor + 2 wall mirrors, camera inside, element antialias="4"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: '4' },
   // The same page with the meshes added nearest the camera first: what drawing order is worth (the element draws in scene order).
@@ -77,6 +78,8 @@ export const V = {
   showroomHeap: { ...base, id: 'showroomHeap', label: 'showroom, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off' },
   showroomThreeMs0: { ...base, id: 'showroomThreeMs0', label: 'showroom, three.js, no antialiasing (Reflector multisample 0)', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', pbr: true, singleBounce: true, multisample: 0 },
   showroomThreeAA: { ...base, id: 'showroomThreeAA', label: 'showroom, three.js antialias: true (Reflector multisample 4)', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', pbr: true, singleBounce: true, antialias: true },
+  pebblesOff: { ...base, id: 'pebblesOff', label: 'pebbles: 10,000 instances of a 36-triangle mesh (InstancedMesh), one floor mirror, element antialias="off"', mirrors: ['floor'], built: 'pebbles', element: true, elementAntialias: 'off' },
+  pebblesEl: { ...base, id: 'pebblesEl', label: 'pebbles: 10,000 instances of a 36-triangle mesh (InstancedMesh), one floor mirror, element antialias="4"', mirrors: ['floor'], built: 'pebbles', element: true, elementAntialias: '4' },
   pebblesThreeMs0: { ...base, id: 'pebblesThreeMs0', label: 'pebbles, three.js InstancedMesh, no antialiasing (Reflector multisample 0)', mirrors: ['floor'], built: 'pebbles', pbr: true, multisample: 0 },
   pebblesThreeAA: { ...base, id: 'pebblesThreeAA', label: 'pebbles, three.js InstancedMesh, antialias: true (Reflector multisample 4)', mirrors: ['floor'], built: 'pebbles', pbr: true, antialias: true },
   // The glTF model standing still while the camera orbits: the shadow map's static case.
