@@ -14,9 +14,14 @@ import { cameraAzimuth, type Variant } from './scene.js';
 
 const DEG = 180 / Math.PI;
 
-/** The showroom's element: preset="none", a 30 x 30 floor mirror of its own, two 30 x 4 walls, BENCH-SCENE's look. */
-function showroomMarkup(variant: Variant, orbit: readonly number[]): ElementMarkup {
-  const side = 2 * SHOWROOM_HALF;
+/**
+ * The element of a generated scene: preset="none", paused, its own floor mirror at opacity 0.4
+ * (the showroom's 30 x 30 with two 30 x 4 wall mirrors and its camera target; the pebbles'
+ * BENCH-SCENE's 8 x 8), BENCH-SCENE's look.
+ */
+function builtMarkup(variant: Variant, orbit: readonly number[]): ElementMarkup {
+  const room = variant.built === 'showroom';
+  const side = room ? 2 * SHOWROOM_HALF : 8;
   const h = SHOWROOM_WALL_HEIGHT;
   const wall = (plane: string, center: string) => ({ plane, size: `${side} ${h}`, center, up: '0 1 0' });
   return {
@@ -30,27 +35,9 @@ function showroomMarkup(variant: Variant, orbit: readonly number[]): ElementMark
       size: `${side} ${side}`,
       alpha: '0.4',
       ...benchLook(orbit),
-      'camera-target': SHOWROOM_CAMERA.target.join(' '),
+      ...(room ? { 'camera-target': SHOWROOM_CAMERA.target.join(' ') } : {}),
     },
-    surfaces: [wall(`1 0 0 ${SHOWROOM_HALF}`, `${-SHOWROOM_HALF} ${h / 2} 0`), wall(`0 0 1 ${SHOWROOM_HALF}`, `0 ${h / 2} ${-SHOWROOM_HALF}`)],
-  };
-}
-
-/** The pebbles' element: preset="none", BENCH-SCENE's 8 x 8 floor mirror of its own, its camera and look. */
-function pebblesMarkup(variant: Variant, orbit: readonly number[]): ElementMarkup {
-  return {
-    attributes: {
-      preset: 'none',
-      paused: '',
-      time: '0',
-      antialias: variant.elementAntialias ?? '4',
-      recursion: String(variant.recursion),
-      plane: '0 1 0 0',
-      size: '8 8',
-      alpha: '0.4',
-      ...benchLook(orbit),
-    },
-    surfaces: [],
+    surfaces: room ? [wall(`1 0 0 ${SHOWROOM_HALF}`, `${-SHOWROOM_HALF} ${h / 2} 0`), wall(`0 0 1 ${SHOWROOM_HALF}`, `0 ${h / 2} ${-SHOWROOM_HALF}`)] : [],
   };
 }
 
@@ -110,9 +97,7 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
     return out;
   };
   const orbit = place([0, 0, 0], 0);
-  const element = room
-    ? await mountElement(canvas, showroomMarkup(variant, orbit), (el) => addShowroom(el, variant.nearFirst === true))
-    : await mountElement(canvas, pebblesMarkup(variant, orbit), addPebbles);
+  const element = await mountElement(canvas, builtMarkup(variant, orbit), room ? (el) => addShowroom(el, variant.nearFirst === true) : addPebbles);
   let js = 0;
   return {
     drewFirstFrame: true,
