@@ -45,9 +45,9 @@ const BUILT_AA_FRAMES = Math.min(FRAMES, 3);
 const antialiased = (v) => v.antialias === true || (v.element === true && v.elementAntialias !== 'off');
 const HEAP_FRAMES = Number(args['heap-frames'] ?? 1000);
 /**
- * The showroom's heap row: its 1,000 frames are ~0.66 s each here even at 96 x 54 (the vertex
- * work of 2,000 meshes in five passes), so only 100 frames lead in before the baseline (V8 has
- * optimised the frame's code by then), not 1,000: ~12 min for the row, the bench's longest.
+ * The showroom's heap row: its frames take 0.66-1.8 s each here even at 96 x 54 (the vertex
+ * work of 2,000 meshes in their passes), so only 100 frames lead in before the baseline, not
+ * 1,000 as the other heap runs: still 12-37 min for the row, the bench's longest.
  */
 const BUILT_HEAP_LEAD = Math.min(HEAP_FRAMES, 100);
 const frameCounts = (impl, v) =>
