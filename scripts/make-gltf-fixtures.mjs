@@ -200,7 +200,7 @@ overrun.accessors[0].count = 100;
 writeJSON('overrun.gltf', overrun);
 writeJSON('index-out-of-range.gltf', simple(triangle, new Uint16Array([0, 1, 5])));
 writeJSON('nan-positions.gltf', simple(new Float32Array([0, 0, 0, NaN, 0, 0, 0, 1, 0])));
-writeJSON('unsupported-extension.gltf', { ...simple(triangle), extensionsUsed: ['KHR_texture_basisu'], extensionsRequired: ['KHR_texture_basisu'] });
+writeJSON('unsupported-extension.gltf', { ...simple(triangle), extensionsUsed: ['EXT_lights_image_based'], extensionsRequired: ['EXT_lights_image_based'] });
 writeJSON('node-cycle.gltf', { ...simple(triangle), nodes: [{ mesh: 0, children: [1] }, { children: [0] }] });
 
 // A strip and a fan with 8-bit indices: each a unit square in z = 0, at x 0..1 and x 2..3.

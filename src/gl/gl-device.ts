@@ -15,6 +15,12 @@ export interface FrameStats {
   objectsCulled: number;
   /** 1 when the shadow map was drawn this frame, 0 when last frame's still held (nothing moved). */
   shadowPasses: number;
+  /**
+   * Bytes the textures on the context take now, mip levels included: 4 a texel (and a third
+   * more for the mipmaps) for an RGBA8 image, 1 a texel for a KTX2 one transcoded to ASTC, BC7
+   * or ETC2. Not a per-frame cost: shared by every element on the page.
+   */
+  textureBytes: number;
 }
 
 /** The device of each context: renderers on one context share it (and its cache). */
@@ -28,7 +34,7 @@ export class GLDevice {
   readonly state: GLState;
   readonly resources = new GLResources();
   readonly cache: GpuCache = new GpuCache(this);
-  readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, shadowPasses: 0 };
+  readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, shadowPasses: 0, textureBytes: 0 };
 
   private samplesLimit = -1;
   private software: boolean | null = null;

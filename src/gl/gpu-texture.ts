@@ -1,6 +1,7 @@
 import type { Texture, TextureWrap } from '../scene/texture.js';
 import type { GLDevice } from './gl-device.js';
 import type { GpuResource } from './gpu-cache.js';
+import { isKTX2Image, uploadKTX2 } from './ktx2-upload.js';
 
 const MAX_ANISOTROPY = 8;
 
@@ -11,7 +12,10 @@ const MAX_ANISOTROPY = 8;
  */
 export class GpuTexture implements GpuResource {
   readonly texture: WebGLTexture;
-  /** RGBA8 texels and their mipmap chain (a third more), counted in `resources.dataBytes` while it lives. */
+  /**
+   * RGBA8 texels and their mipmap chain (a third more), or a KTX2 image's transcoded levels,
+   * counted in `resources.dataBytes` and `stats.textureBytes` while it lives.
+   */
   private readonly bytes: number;
   private disposed = false;
 
@@ -25,12 +29,18 @@ export class GpuTexture implements GpuResource {
     // Uploads only: restored below, so nothing else sees them.
     gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
     gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.NONE);
-    const internal = source.colorSpace === 'srgb' ? gl.SRGB8_ALPHA8 : gl.RGBA8;
-    gl.texImage2D(gl.TEXTURE_2D, 0, internal, gl.RGBA, gl.UNSIGNED_BYTE, source.image as TexImageSource);
+    if (isKTX2Image(source.image)) {
+      // Transcoded for this device, with the file's own mip levels.
+      this.bytes = uploadKTX2(gl, source.image, source.colorSpace).bytes;
+    } else {
+      const internal = source.colorSpace === 'srgb' ? gl.SRGB8_ALPHA8 : gl.RGBA8;
+      gl.texImage2D(gl.TEXTURE_2D, 0, internal, gl.RGBA, gl.UNSIGNED_BYTE, source.image as TexImageSource);
+      gl.generateMipmap(gl.TEXTURE_2D);
+      this.bytes = Math.round((source.width * source.height * 4 * 4) / 3);
+    }
     gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.BROWSER_DEFAULT_WEBGL);
-    gl.generateMipmap(gl.TEXTURE_2D);
-    this.bytes = Math.round((source.width * source.height * 4 * 4) / 3);
     device.resources.dataBytes += this.bytes;
+    device.stats.textureBytes += this.bytes;
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, wrapMode(gl, source.wrapU));
@@ -50,6 +60,7 @@ export class GpuTexture implements GpuResource {
     this.device.gl.deleteTexture(this.texture);
     this.device.resources.release();
     this.device.resources.dataBytes -= this.bytes;
+    this.device.stats.textureBytes -= this.bytes;
   }
 }
 

@@ -1,4 +1,5 @@
 import { PlanarMirrorError } from '../errors.js';
+import type { KTX2Image } from '../loaders/ktx2/ktx2-image.js';
 import { quoteText } from '../text/quote-text.js';
 
 /** How texture coordinates outside 0..1 read the image. */
@@ -6,8 +7,8 @@ export type TextureWrap = 'repeat' | 'clamp' | 'mirror';
 /** 'srgb' for colour (base colour, emissive): decoded to linear light when sampled; 'linear' for data. */
 export type TextureColorSpace = 'srgb' | 'linear';
 
-/** An image a texture can be made from. */
-export type TextureImage = ImageBitmap | HTMLImageElement | HTMLCanvasElement | OffscreenCanvas | ImageData;
+/** An image a texture can be made from (a {@link KTX2Image}: a glTF's KHR_texture_basisu texture, transcoded per device). */
+export type TextureImage = ImageBitmap | HTMLImageElement | HTMLCanvasElement | OffscreenCanvas | ImageData | KTX2Image;
 
 export interface TextureOptions {
   /** Both axes, or [u, v] (glTF's wrapS, wrapT). Default 'repeat'. */

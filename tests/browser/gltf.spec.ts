@@ -179,7 +179,7 @@ const BAD: [string, string, RegExp][] = [
   ['an accessor that overruns its buffer', '/tests/fixtures/gltf/overrun.gltf', /overrun\.gltf": accessors\[0\] overruns its buffer/],
   ['an index out of range', '/tests/fixtures/gltf/index-out-of-range.gltf', /index 5 \(at 2\) names no vertex \(there are 3\)/],
   ['NaN positions', '/tests/fixtures/gltf/nan-positions.gltf', /POSITION of vertex 1 is not finite \(NaN\)/],
-  ['an unsupported required extension', '/tests/fixtures/gltf/unsupported-extension.gltf', /requires the extension "KHR_texture_basisu"/],
+  ['an unsupported required extension', '/tests/fixtures/gltf/unsupported-extension.gltf', /requires the extension "EXT_lights_image_based"/],
   ['a file over maxBytes', '/models/textured-box.glb?limit', /over the 1000-byte limit \(maxBytes\)|past 1000 bytes \(maxBytes\)/],
 ];
 

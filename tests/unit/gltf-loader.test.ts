@@ -182,7 +182,7 @@ describe('loadGLTF: bad files', () => {
     ['overrun.gltf', /glTF "overrun.gltf": accessors\[0\] overruns its buffer: 100 elements of 12 bytes \(stride 12\) end at byte 1200 of bufferView 0, which has 36/],
     ['index-out-of-range.gltf', /glTF "index-out-of-range.gltf": mesh 0 primitive 0: index 5 \(at 2\) names no vertex \(there are 3\)/],
     ['nan-positions.gltf', /glTF "nan-positions.gltf": mesh 0 primitive 0: POSITION of vertex 1 is not finite \(NaN\)/],
-    ['unsupported-extension.gltf', /glTF "unsupported-extension.gltf": requires the extension "KHR_texture_basisu", which is not supported/],
+    ['unsupported-extension.gltf', /glTF "unsupported-extension.gltf": requires the extension "EXT_lights_image_based", which is not supported/],
     ['node-cycle.gltf', /glTF "node-cycle.gltf": node 0 has two parents|is its own ancestor/],
   ];
   it.each(cases)('%s is refused with its name and problem', async (file, message) => {

@@ -10,3 +10,9 @@ declare module 'draco3dgltf/draco_decoder_gltf.wasm?url' {
   const url: string;
   export default url;
 }
+
+// The Basis Universal transcoder's wasm (ktx2/basis-module.ts), three's build.
+declare module 'three/examples/jsm/libs/basis/basis_transcoder.wasm?url' {
+  const url: string;
+  export default url;
+}

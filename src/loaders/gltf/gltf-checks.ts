@@ -10,6 +10,9 @@ export const SUPPORTED_EXTENSIONS: readonly string[] = [
   'KHR_texture_transform',
   'KHR_materials_unlit',
   'KHR_materials_emissive_strength',
+  'KHR_texture_basisu',
+  'EXT_texture_webp',
+  'EXT_texture_avif',
 ];
 
 /** Throws a PlanarMirrorError with a problem of the file (the checks' way to refuse). */

@@ -47,6 +47,26 @@ export function checkImages(
   }
 }
 
+/** The extensions that give a texture an image in a format of their own, its plain `source` being the fallback. */
+const IMAGE_EXTENSIONS = ['KHR_texture_basisu', 'EXT_texture_webp', 'EXT_texture_avif'];
+
+/**
+ * For each image that a texture takes through an image extension (KTX2, WebP, AVIF) and that
+ * has a fallback (the texture's own `source`, a PNG or JPEG for viewers without the
+ * extension): image index → fallback image index.
+ */
+export function imageFallbacks(json: GLTFJSON): Map<number, number> {
+  const fallbacks = new Map<number, number>();
+  for (const texture of json.textures ?? []) {
+    const extensions = (texture as { extensions?: Record<string, { source?: unknown } | undefined> }).extensions ?? {};
+    for (const name of IMAGE_EXTENSIONS) {
+      const source = extensions[name]?.source;
+      if (typeof source === 'number' && typeof texture.source === 'number' && texture.source !== source) fallbacks.set(source, texture.source);
+    }
+  }
+  return fallbacks;
+}
+
 /** Calls `visit` with the `index` of every `…Texture` object in `value`, `depth` levels down at most. */
 function forEachTextureIndex(value: unknown, depth: number, visit: (index: number) => void): void {
   if (depth === 0 || value === null || typeof value !== 'object') return;

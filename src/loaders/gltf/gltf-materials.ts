@@ -5,6 +5,7 @@ import type { AlphaMode, MeshMaterial } from '../../scene/material.js';
 import { Texture, type TextureColorSpace, type TextureImage, type TextureWrap } from '../../scene/texture.js';
 import { quoteURL } from '../../text/url-text.js';
 import type { ImageDecoder } from './image-decoder.js';
+import { decodeKTX2 } from '../ktx2/decode-ktx2.js';
 
 /** glTF's sampler wrap modes (WebGL's enums). */
 const WRAPS: Readonly<Record<number, TextureWrap>> = { 33071: 'clamp', 33648: 'mirror', 10497: 'repeat' };
@@ -35,12 +36,22 @@ export class MaterialConverter {
 
   /** Each texture's image index in the file, for messages. */
   private readonly fileIndex: Map<GLTFTexture, number>;
+  /**
+   * The textures left out, each a sentence naming its image and why (it did not decode, no
+   * fallback did): the materials are drawn without them. Read after the last `convert`.
+   */
+  readonly problems: string[] = [];
 
-  /** @param fileTextures the document's textures in file order (glTF-Transform's, one per glTF image) */
+  /**
+   * @param fileTextures the document's textures in file order (glTF-Transform's, one per glTF image)
+   * @param fallbacks for an image given through EXT_texture_webp, EXT_texture_avif or
+   *   KHR_texture_basisu, the texture's plain `source` (its fallback), decoded when it is not
+   */
   constructor(
     private readonly decode: ImageDecoder,
     private readonly name: string,
     fileTextures: readonly GLTFTexture[] = [],
+    private readonly fallbacks: ReadonlyMap<GLTFTexture, GLTFTexture> = new Map(),
   ) {
     this.fileIndex = new Map(fileTextures.map((texture, i) => [texture, i]));
   }
@@ -118,7 +129,17 @@ export class MaterialConverter {
     const key = [this.imageId(texture), colorSpace, uvSet, wrap, offset, repeat, rotation].join('|');
     const known = this.textures.get(key);
     if (known !== undefined) return known;
-    const image = await this.image(texture, where);
+    let image: TextureImage;
+    try {
+      image = await this.image(texture, where);
+    } catch (error) {
+      // One texture that does not decode costs that texture, not the model: it is named in the
+      // model's problems (the element's `model` error) and the material draws with its factors.
+      if (!(error instanceof PlanarMirrorError)) throw error;
+      const problem = `${error.message.replace(/^planar-mirror:\s*/, '')}; the material is drawn without it`;
+      if (!this.problems.includes(problem)) this.problems.push(problem);
+      return null;
+    }
     // Another material may have made the same texture while this one waited for the image.
     const made = this.textures.get(key);
     if (made !== undefined) return made;
@@ -150,9 +171,16 @@ export class MaterialConverter {
     let image = this.images.get(texture);
     if (image === undefined) {
       const bytes = texture.getImage();
+      const mimeType = texture.getMimeType();
       image = bytes === null || bytes.byteLength === 0
         ? Promise.reject(new PlanarMirrorError(`${where} has no image data`))
-        : this.decode(bytes, texture.getMimeType(), where);
+        : mimeType === 'image/ktx2' ? decodeKTX2(bytes, where) : this.decode(bytes, mimeType, where);
+      const fallback = this.fallbacks.get(texture);
+      if (fallback !== undefined) {
+        // WebP, AVIF or KTX2 this browser cannot decode: the file's own fallback image instead.
+        const fallbackWhere = `glTF ${this.name}: image ${this.fileIndex.get(fallback) ?? '?'} (the fallback of image ${this.fileIndex.get(texture) ?? '?'})`;
+        image = image.catch((error: unknown) => this.image(fallback, fallbackWhere).catch(() => Promise.reject(error)));
+      }
       this.images.set(texture, image);
     }
     return image;

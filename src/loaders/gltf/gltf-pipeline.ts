@@ -1,10 +1,13 @@
 import { Logger, WebIO } from '@gltf-transform/core';
 import {
   EXTMeshoptCompression,
+  EXTTextureAVIF,
+  EXTTextureWebP,
   KHRDracoMeshCompression,
   KHRMaterialsEmissiveStrength,
   KHRMaterialsUnlit,
   KHRMeshQuantization,
+  KHRTextureBasisu,
   KHRTextureTransform,
 } from '@gltf-transform/extensions';
 import type { Document } from '@gltf-transform/core';
@@ -17,7 +20,7 @@ import { ByteBudget } from './byte-budget.js';
 import { readGLB, isGLB } from './glb-container.js';
 import { checkBufferRanges, checkStructure, declaredBufferLengths, failer } from './gltf-checks.js';
 import { checkHierarchy } from './gltf-hierarchy.js';
-import { checkImages } from './gltf-images.js';
+import { checkImages, imageFallbacks } from './gltf-images.js';
 import { modelLimits } from './gltf-limits.js';
 import { checkTotals, zeroFilledBytes } from './gltf-totals.js';
 import { decodersFor } from './gltf-decoders.js';
@@ -43,6 +46,9 @@ const EXTENSIONS = [
   KHRTextureTransform,
   KHRMaterialsUnlit,
   KHRMaterialsEmissiveStrength,
+  KHRTextureBasisu,
+  EXTTextureWebP,
+  EXTTextureAVIF,
 ];
 
 /** Reads, checks, decodes and converts a glTF source into a model (see loadGLTF). */
@@ -73,6 +79,8 @@ export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions
     checkBufferRanges(json, declaredBufferLengths(json, bin !== null, name), Math.max(limits.maxVertices, limits.maxTriangles * 3), name);
     const { resources, buffers } = await gatherResources(json, bin, base, name, budget, signal, (done, total) => progress(0.3 + (0.4 * done) / total));
     checkImages(json, (image) => imageBytes(json, image, resources, buffers), limits.maxTexturePixels, `glTF ${name}`, fail);
+    // Before the parser reads it: its image extensions replace each texture's source with theirs.
+    const fallbackImages = imageFallbacks(json);
     const io = new WebIO()
       .setLogger(new Logger(Logger.Verbosity.ERROR))
       .registerExtensions(EXTENSIONS)
@@ -81,10 +89,12 @@ export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions
     const document: Document = await io.readJSON({ json: json as never, resources: resources as Record<string, Uint8Array<ArrayBuffer>> });
     progress(0.8);
     signal?.throwIfAborted();
-    materials = new MaterialConverter(options.decodeImage ?? decodeImageInBrowser, name, document.getRoot().listTextures());
+    const fileTextures = document.getRoot().listTextures();
+    const fallbacks = new Map([...fallbackImages].map(([image, fallback]) => [fileTextures[image], fileTextures[fallback]]));
+    materials = new MaterialConverter(options.decodeImage ?? decodeImageInBrowser, name, fileTextures, fallbacks);
     const root = document.getRoot();
     const structure = await documentToModel(document, materials, limits, name, slicer);
-    const problems = [...keptAnimations.problems.map((problem) => `glTF ${name}: ${problem}`), ...structure.problems];
+    const problems = [...keptAnimations.problems.map((problem) => `glTF ${name}: ${problem}`), ...materials.problems, ...structure.problems];
     const animationProblems: string[] = [];
     const animations = readAnimations(root.listAnimations(), keptAnimations, root.listNodes(), structure.nodeIndex, structure.nodes, animationProblems);
     problems.push(...animationProblems.map((problem) => `glTF ${name}: ${problem}`));

@@ -1,0 +1,109 @@
+// Writes the fixtures of production glTF extensions (#28; committed; run again after changing
+// this file): node scripts/make-production-fixtures.mjs
+// Each is public/models/textured-box.glb (make-gltf-fixtures.mjs: the box with the asymmetric
+// quadrant texture) with its image in another format, so the browser tests compare each with
+// the PNG original:
+// - textured-box-ktx2.glb: KHR_texture_basisu, the quadrants as UASTC (scripts/uastc-solid.mjs:
+//   exact, the quadrants being whole 4 x 4 blocks), with its mip chain;
+// - textured-box-webp.glb: EXT_texture_webp, encoded by Chromium (Playwright's) losslessly;
+// - textured-box-avif-fallback.glb: EXT_texture_avif whose AVIF holds a header and no image
+//   (no browser decodes it) and the PNG as the texture's fallback `source`;
+// - tests/fixtures/gltf/corrupt-ktx2.glb: the KTX2 box with its level data cut off.
+// No ETC1S fixture: writing ETC1S needs the Basis encoder (BasisLZ codebooks), which no package
+// here ships; see docs/production-gltf.md.
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import { NodeIO } from '@gltf-transform/core';
+import { ALL_EXTENSIONS, EXTTextureAVIF, EXTTextureWebP, KHRTextureBasisu } from '@gltf-transform/extensions';
+import { cloneDocument } from '@gltf-transform/functions';
+import { chromium } from '@playwright/test';
+import { uastcKTX2 } from './uastc-solid.mjs';
+
+const root = new URL('../', import.meta.url);
+const models = new URL('public/models/', root);
+const fixtures = new URL('tests/fixtures/gltf/', root);
+const io = new NodeIO().registerExtensions(ALL_EXTENSIONS);
+const box = await io.read(new URL('textured-box.glb', models).pathname);
+
+// The quadrants of make-gltf-fixtures.mjs: red top-left, green top-right, blue bottom-left, white.
+const quadrant = (x, y, size) => (y < size / 2 ? (x < size / 2 ? [230, 20, 20, 255] : [20, 200, 40, 255]) : x < size / 2 ? [30, 40, 230, 255] : [240, 240, 240, 255]);
+const mean = [130, 125, 133, 255];
+// Levels 8 x 8 (the quadrants, exact), then 4 x 4, 2 x 2, 1 x 1: one block each, their mean colour.
+const ktx2 = uastcKTX2(8, 8, (level, x, y) => (level === 0 ? quadrant(x, y, 8) : mean));
+
+/** The box with its one image replaced by `bytes` of `mimeType` through `Extension`. */
+async function boxWith(bytes, mimeType, Extension) {
+  const doc = cloneDocument(box);
+  doc.createExtension(Extension).setRequired(true);
+  const texture = doc.getRoot().listTextures()[0];
+  texture.setImage(bytes).setMimeType(mimeType).setURI('');
+  return io.writeBinary(doc);
+}
+
+/** A GLB whose JSON chunk `edit` changed (the BIN chunk kept). */
+function editGLB(glb, edit) {
+  const view = new DataView(glb.buffer, glb.byteOffset, glb.byteLength);
+  const jsonLength = view.getUint32(12, true);
+  const json = JSON.parse(new TextDecoder().decode(glb.subarray(20, 20 + jsonLength)));
+  edit(json);
+  let text = JSON.stringify(json);
+  while (text.length % 4 !== 0) text += ' ';
+  const jsonBytes = new TextEncoder().encode(text);
+  const bin = glb.subarray(20 + jsonLength);
+  const out = new Uint8Array(20 + jsonBytes.byteLength + bin.byteLength);
+  const outView = new DataView(out.buffer);
+  out.set(glb.subarray(0, 20));
+  outView.setUint32(8, out.byteLength, true);
+  outView.setUint32(12, jsonBytes.byteLength, true);
+  out.set(jsonBytes, 20);
+  out.set(bin, 20 + jsonBytes.byteLength);
+  return out;
+}
+
+/** An AVIF header (ftyp, meta > iprp > ipco > ispe 8 x 8) without any image in it. */
+function emptyAVIF() {
+  const box = (type, ...payload) => {
+    const body = Buffer.concat(payload);
+    const head = Buffer.alloc(8);
+    head.writeUInt32BE(8 + body.length);
+    head.write(type, 4, 'ascii');
+    return Buffer.concat([head, body]);
+  };
+  const u32 = (...values) => Buffer.from(new Uint32Array(values.length).map((_, i) => values[i]).buffer).swap32();
+  const ftyp = box('ftyp', Buffer.from('avif', 'ascii'), u32(0), Buffer.from('avifmif1', 'ascii'));
+  const ispe = box('ispe', u32(0, 8, 8));
+  return new Uint8Array(Buffer.concat([ftyp, box('meta', u32(0), box('iprp', box('ipco', ispe)))]));
+}
+
+// WebP from Chromium's encoder: quality 1 is its lossless mode.
+// Debian's Chromium where it exists, as playwright.config.ts chooses.
+const executablePath = process.env.PLANAR_MIRROR_CHROMIUM ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
+const browser = await chromium.launch({ executablePath });
+const page = await browser.newPage();
+const webpBase64 = await page.evaluate(() => {
+  const canvas = document.createElement('canvas');
+  canvas.width = canvas.height = 8;
+  const context = canvas.getContext('2d');
+  const colours = [['#e61414', 0, 0], ['#14c828', 4, 0], ['#1e28e6', 0, 4], ['#f0f0f0', 4, 4]];
+  for (const [colour, x, y] of colours) {
+    context.fillStyle = colour;
+    context.fillRect(x, y, 4, 4);
+  }
+  return canvas.toDataURL('image/webp', 1).split(',')[1];
+});
+await browser.close();
+const webp = new Uint8Array(Buffer.from(webpBase64, 'base64'));
+if (!(webp[8] === 0x57 && webp[9] === 0x45 && webp[12] === 0x56)) throw new Error('make-production-fixtures: Chromium did not write WebP');
+
+writeFileSync(new URL('textured-box-ktx2.glb', models), await boxWith(ktx2, 'image/ktx2', KHRTextureBasisu));
+writeFileSync(new URL('textured-box-webp.glb', models), await boxWith(webp, 'image/webp', EXTTextureWebP));
+const png = readFileSync(new URL('external/textured-box.png', models));
+writeFileSync(new URL('textured-box-avif-fallback.glb', models), editGLB(await boxWith(emptyAVIF(), 'image/avif', EXTTextureAVIF), (json) => {
+  // The PNG as image 1, the texture's plain source: what a viewer without AVIF draws.
+  json.images.push({ uri: `data:image/png;base64,${png.toString('base64')}`, name: 'quadrants-png' });
+  json.textures[0].source = json.images.length - 1;
+  json.extensionsRequired = json.extensionsRequired.filter((name) => name !== 'EXT_texture_avif');
+}));
+// Cut the level data: the header and the level index still say 4 levels.
+const corrupt = ktx2.slice(0, ktx2.byteLength - 40);
+writeFileSync(new URL('corrupt-ktx2.glb', fixtures), await boxWith(corrupt, 'image/ktx2', KHRTextureBasisu));
+console.log(`make-production-fixtures: KTX2 ${ktx2.byteLength} bytes, WebP ${webp.byteLength} bytes`);

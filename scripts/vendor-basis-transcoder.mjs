@@ -1,0 +1,30 @@
+// Copies the Basis Universal transcoder (Binomial LLC, Apache-2.0; the build three.js ships in
+// three/examples/jsm/libs/basis) into src/loaders/ktx2/basis-transcoder.js as an ES module
+// (committed; run again after updating three):
+//   node scripts/vendor-basis-transcoder.mjs
+// The file is an Emscripten script that exports through CommonJS only, which an ES module
+// graph cannot import, so two lines change and nothing else:
+// - `export default BASIS` is appended (the factory, as `module.exports` had it);
+// - its Node detection is turned off: as an ES module it has no `require`, and the caller
+//   passes the wasm's bytes in Node (`wasmBinary`) or its URL in a browser (`locateFile`).
+// The wasm is not copied: builds take it from three (scripts/dist-draco-wasm.mjs, the bundle's
+// Vite plugin), as they take Draco's from draco3dgltf.
+import { readFileSync, writeFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+
+const require = createRequire(import.meta.url);
+const from = require.resolve('three/examples/jsm/libs/basis/basis_transcoder.js');
+const { version } = JSON.parse(readFileSync(new URL('../../../../package.json', `file://${from}`), 'utf8'));
+let source = readFileSync(from, 'utf8');
+const NODE = /var ENVIRONMENT_IS_NODE=typeof process=="object"[^;]*;/;
+if (!NODE.test(source)) throw new Error('vendor-basis-transcoder: the Node detection was not found; check the new build by hand');
+source = source.replace(NODE, 'var ENVIRONMENT_IS_NODE=false;');
+const header = `/* Basis Universal transcoder, Copyright (C) 2019-2024 Binomial LLC, Apache License 2.0
+ * (https://github.com/BinomialLLC/basis_universal/blob/master/LICENSE), the WebAssembly build
+ * shipped in three@${version} (examples/jsm/libs/basis). Vendored by
+ * scripts/vendor-basis-transcoder.mjs: made an ES module, Node detection off. Do not edit. */
+/* eslint-disable */
+// @ts-nocheck
+`;
+writeFileSync(new URL('../src/loaders/ktx2/basis-transcoder.js', import.meta.url), `${header}${source}\nexport default BASIS;\n`);
+console.log(`vendor-basis-transcoder: src/loaders/ktx2/basis-transcoder.js from three@${version}`);

@@ -1,0 +1,133 @@
+import { expect, test, type Page } from '@playwright/test';
+import { countPixels, differingPixels, isRed, mountElement, openBlankPage, readPixels, ScreenProjector, type Pixels } from './helpers/element-page';
+
+// Production glTF (#28): the quadrant box (make-gltf-fixtures.mjs) with its texture as KTX2
+// (UASTC), WebP and an undecodable AVIF with a PNG fallback (make-production-fixtures.mjs), each
+// drawn as the PNG original is, on the model and in the floor mirror; a corrupt KTX2 costs its
+// texture, not the model. Screenshots: test-results/production-*.png.
+
+type Vec3 = [number, number, number];
+const ORBIT: Vec3 = [0, 12, 4];
+const TARGET: Vec3 = [0, 0.2, 0];
+const ATTRIBUTES = `background="#202020" paused preset="none" alpha="0.2" disable-shadows camera-orbit="${ORBIT.join(' ')}" camera-target="${TARGET.join(' ')}"`;
+
+/** Shows the model at `url` in place of the last one; resolves with the model's problems and the time the load took. */
+async function show(page: Page, url: string): Promise<{ problems: string[]; ms: number }> {
+  return page.evaluate(async (url) => {
+    const element = document.querySelector('planar-mirror')!;
+    const start = performance.now();
+    const model = await window.planarMirror.loadGLTF(url);
+    for (const old of [...element.scene.objects]) element.scene.remove(old);
+    element.scene.add(model);
+    element.requestRender();
+    await new Promise(requestAnimationFrame);
+    await new Promise(requestAnimationFrame);
+    return { problems: [...model.problems], ms: performance.now() - start };
+  }, url);
+}
+
+const isBlue = ([r, g, b]: [number, number, number]) => b > 60 && b > 2 * r + 20 && b > g + 30;
+const inside = (rect: number[], x: number, y: number) => x >= rect[0] && x <= rect[2] && y >= rect[1] && y <= rect[3];
+
+/** Red top-left and blue bottom-left on the front face, swapped top to bottom in the floor mirror. */
+function expectQuadrants(pixels: Pixels, name: string): void {
+  const projector = new ScreenProjector(ORBIT, TARGET);
+  const face = (y0: number, y1: number) => {
+    const [ax, ay] = projector.project([-0.5, y1, 0.5]);
+    const [bx, by] = projector.project([0.5, y0, 0.5]);
+    return [Math.min(ax, bx) + 2, Math.min(ay, by) + 2, Math.max(ax, bx) - 2, Math.max(ay, by) - 2];
+  };
+  const count = (rect: number[], test: (p: [number, number, number]) => boolean, upper: boolean) => {
+    const middle = (rect[1] + rect[3]) / 2;
+    return countPixels(pixels, test, (x, y) => inside(rect, x, y) && (upper ? y < middle : y > middle));
+  };
+  const front = face(0.25, 1.25);
+  const image = face(-1.25, -0.25);
+  expect(count(front, isRed, true), `${name}: red in the upper half of the face`).toBeGreaterThan(20);
+  expect(count(front, isRed, false), `${name}: red in its lower half`).toBe(0);
+  expect(count(front, isBlue, false), `${name}: blue in the lower half of the face`).toBeGreaterThan(20);
+  expect(count(image, isRed, false), `${name}: red in the lower half of the reflection`).toBeGreaterThan(10);
+  expect(count(image, isRed, true), `${name}: red in its upper half`).toBe(0);
+  expect(count(image, isBlue, true), `${name}: blue in the upper half of the reflection`).toBeGreaterThan(10);
+}
+
+// The tolerance against the PNG: 12 levels a channel covers ETC2's 5-bit base colours and
+// modifiers (the farthest quadrant colour is 2 levels off; filtering between quadrants adds to it).
+const TOLERANCE = 12;
+
+test('KTX2 (UASTC), WebP and an AVIF falling back to PNG draw the quadrants as the PNG does, upright and mirrored', async ({ page }) => {
+  test.setTimeout(90_000);
+  const problems = await openBlankPage(page);
+  await mountElement(page, ATTRIBUTES);
+  await show(page, '/models/textured-box.glb');
+  const png = await readPixels(page);
+  expectQuadrants(png, 'PNG');
+  for (const [name, url] of [['ktx2', '/models/textured-box-ktx2.glb'], ['webp', '/models/textured-box-webp.glb'], ['avif-fallback', '/models/textured-box-avif-fallback.glb']]) {
+    const shown = await show(page, url);
+    expect(shown.problems, name).toEqual([]);
+    const pixels = await readPixels(page);
+    await page.locator('planar-mirror').screenshot({ path: `test-results/production-${name}.png` });
+    expectQuadrants(pixels, name);
+    expect(differingPixels(pixels, png, TOLERANCE), `${name}: pixels more than ${TOLERANCE} levels from the PNG box`).toBe(0);
+  }
+  expect(problems).toEqual([]);
+});
+
+test('each transcode target this device has: the same picture, its GPU bytes and load time', async ({ page }) => {
+  test.setTimeout(90_000);
+  const problems = await openBlankPage(page);
+  await mountElement(page, ATTRIBUTES);
+  await show(page, '/models/textured-box.glb');
+  const png = await readPixels(page);
+  const pngBytes = (await page.evaluate(() => document.querySelector('planar-mirror')!.stats!.textureBytes));
+  // RGBA8 with a generated mip chain: 8 x 8 x 4 bytes and a third more.
+  expect(pngBytes).toBe(Math.round((8 * 8 * 4 * 4) / 3));
+  const available = await page.evaluate(() => {
+    const gl = window.planarMirrorDebug()!.gl;
+    return { astc: gl.getExtension('WEBGL_compressed_texture_astc') !== null, bc7: gl.getExtension('EXT_texture_compression_bptc') !== null, etc2: gl.getExtension('WEBGL_compressed_texture_etc') !== null, rgba8: true };
+  });
+  const measured: string[] = [];
+  for (const target of ['astc', 'bc7', 'etc2', 'rgba8'] as const) {
+    if (!available[target]) {
+      measured.push(`${target}: not on this device`);
+      continue;
+    }
+    await page.evaluate(async (target) => {
+      const { restrictTranscodeTargets } = await import('/src/gl/compressed-formats.ts' as string) as typeof import('../../src/gl/compressed-formats');
+      restrictTranscodeTargets([target]);
+    }, target);
+    const shown = await show(page, '/models/textured-box-ktx2.glb');
+    const pixels = await readPixels(page);
+    const bytes = await page.evaluate(() => document.querySelector('planar-mirror')!.stats!.textureBytes);
+    const gpuError = await page.evaluate(() => window.planarMirrorDebug()!.gl.getError());
+    expect(gpuError, target).toBe(0);
+    // Levels 8², 4², 2², 1²: 4 + 1 + 1 + 1 blocks of 16 bytes; RGBA8: 4 bytes a texel.
+    expect(bytes, target).toBe(target === 'rgba8' ? (64 + 16 + 4 + 1) * 4 : 7 * 16);
+    expect(differingPixels(pixels, png, TOLERANCE), `${target}: pixels off the PNG box`).toBe(0);
+    measured.push(`${target}: ${bytes} bytes on the GPU, load and first frame ${shown.ms.toFixed(0)} ms`);
+  }
+  await page.evaluate(async () => {
+    const { restrictTranscodeTargets } = await import('/src/gl/compressed-formats.ts' as string) as typeof import('../../src/gl/compressed-formats');
+    restrictTranscodeTargets(null);
+  });
+  console.log(`KTX2 box, per target (PNG: ${pngBytes} bytes): ${measured.join('; ')}`);
+  expect(problems).toEqual([]);
+});
+
+test('a corrupt KTX2 texture fires a model error naming its image; the model still draws, without the texture', async ({ page }) => {
+  const problems = await openBlankPage(page);
+  const url = '/tests/fixtures/gltf/corrupt-ktx2.glb';
+  const detail = page.evaluate(() => new Promise<{ type: string; message: string }>((resolve) => {
+    document.addEventListener('error', (event) => resolve((event as unknown as CustomEvent).detail), { capture: true, once: true });
+  }));
+  await mountElement(page, `src="${url}" ${ATTRIBUTES}`);
+  const error = await detail;
+  expect(error.type).toBe('model');
+  expect(error.message).toMatch(/image 0 \("quadrants"\) \(KTX2, \d+ bytes\) is not a KTX2 file the Basis Universal transcoder can read .*drawn without it/);
+  await page.waitForFunction(() => document.querySelector('planar-mirror')!.model !== null);
+  const pixels = await readPixels(page);
+  // The box draws in its material's white: no red, but lit pixels on its face.
+  expect(countPixels(pixels, isRed)).toBe(0);
+  expect(countPixels(pixels, ([r, g, b]) => r > 120 && g > 120 && b > 120)).toBeGreaterThan(200);
+  expect(problems).toEqual([]);
+});
