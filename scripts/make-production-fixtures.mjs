@@ -8,12 +8,15 @@
 // - textured-box-webp.glb: EXT_texture_webp, encoded by Chromium (Playwright's) losslessly;
 // - textured-box-avif-fallback.glb: EXT_texture_avif whose AVIF holds a header and no image
 //   (no browser decodes it) and the PNG as the texture's fallback `source`;
-// - tests/fixtures/gltf/corrupt-ktx2.glb: the KTX2 box with its level data cut off.
+// - tests/fixtures/gltf/corrupt-ktx2.glb: the KTX2 box with its level data cut off;
+// - variants-box.glb: a grey box with three KHR_materials_variants (crimson, emerald, sapphire);
+// - lights.glb: a small white box between a point light (left, low, range 2) and a spot light
+//   (right, 1.5 m up, shining down, cone 0.2 to 0.35 rad), KHR_lights_punctual.
 // No ETC1S fixture: writing ETC1S needs the Basis encoder (BasisLZ codebooks), which no package
 // here ships; see docs/production-gltf.md.
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
-import { NodeIO } from '@gltf-transform/core';
-import { ALL_EXTENSIONS, EXTTextureAVIF, EXTTextureWebP, KHRTextureBasisu } from '@gltf-transform/extensions';
+import { Document, NodeIO } from '@gltf-transform/core';
+import { ALL_EXTENSIONS, EXTTextureAVIF, EXTTextureWebP, KHRLightsPunctual, KHRMaterialsVariants, KHRTextureBasisu } from '@gltf-transform/extensions';
 import { cloneDocument } from '@gltf-transform/functions';
 import { chromium } from '@playwright/test';
 import { uastcKTX2 } from './uastc-solid.mjs';
@@ -106,4 +109,58 @@ writeFileSync(new URL('textured-box-avif-fallback.glb', models), editGLB(await b
 // Cut the level data: the header and the level index still say 4 levels.
 const corrupt = ktx2.slice(0, ktx2.byteLength - 40);
 writeFileSync(new URL('corrupt-ktx2.glb', fixtures), await boxWith(corrupt, 'image/ktx2', KHRTextureBasisu));
+/** A box of `size` (24 vertices, normals) under a node at `translation`, with `material`. */
+function addBox(doc, size, translation, material) {
+  const h = size / 2;
+  const faces = [[[0, 0, 1], [1, 0, 0], [0, 1, 0]], [[0, 0, -1], [-1, 0, 0], [0, 1, 0]], [[1, 0, 0], [0, 0, -1], [0, 1, 0]], [[-1, 0, 0], [0, 0, 1], [0, 1, 0]], [[0, 1, 0], [1, 0, 0], [0, 0, -1]], [[0, -1, 0], [1, 0, 0], [0, 0, 1]]];
+  const positions = [], normals = [], indices = [];
+  faces.forEach(([n, r, u], f) => {
+    for (const [sx, sy] of [[-1, -1], [1, -1], [1, 1], [-1, 1]]) {
+      for (let k = 0; k < 3; k++) positions.push(h * (n[k] + sx * r[k] + sy * u[k]));
+      normals.push(...n);
+    }
+    indices.push(f * 4, f * 4 + 1, f * 4 + 2, f * 4, f * 4 + 2, f * 4 + 3);
+  });
+  const buffer = doc.getRoot().listBuffers()[0] ?? doc.createBuffer();
+  const accessor = (type, array) => doc.createAccessor().setType(type).setArray(array).setBuffer(buffer);
+  const primitive = doc.createPrimitive()
+    .setAttribute('POSITION', accessor('VEC3', new Float32Array(positions)))
+    .setAttribute('NORMAL', accessor('VEC3', new Float32Array(normals)))
+    .setIndices(accessor('SCALAR', new Uint16Array(indices)))
+    .setMaterial(material);
+  const node = doc.createNode('box').setMesh(doc.createMesh('box').addPrimitive(primitive)).setTranslation(translation);
+  return { node, primitive };
+}
+
+function variantsBox() {
+  const doc = new Document();
+  const grey = doc.createMaterial('grey').setBaseColorFactor([0.5, 0.5, 0.5, 1]).setRoughnessFactor(0.7).setMetallicFactor(0);
+  const { node, primitive } = addBox(doc, 1, [0, 0.75, 0], grey);
+  doc.createScene('scene').addChild(node);
+  const extension = doc.createExtension(KHRMaterialsVariants);
+  const list = extension.createMappingList();
+  for (const [name, color] of [['crimson', [0.8, 0.03, 0.03, 1]], ['emerald', [0.03, 0.6, 0.08, 1]], ['sapphire', [0.03, 0.08, 0.8, 1]]]) {
+    const material = doc.createMaterial(name).setBaseColorFactor(color).setRoughnessFactor(0.7).setMetallicFactor(0);
+    list.addMapping(extension.createMapping().setMaterial(material).addVariant(extension.createVariant(name)));
+  }
+  primitive.setExtension('KHR_materials_variants', list);
+  return doc;
+}
+
+function lightsScene() {
+  const doc = new Document();
+  const white = doc.createMaterial('white').setBaseColorFactor([0.9, 0.9, 0.9, 1]).setRoughnessFactor(1).setMetallicFactor(0);
+  const { node } = addBox(doc, 0.4, [0, 0.2, 0], white);
+  const scene = doc.createScene('scene').addChild(node);
+  const extension = doc.createExtension(KHRLightsPunctual);
+  const point = extension.createLight('point').setType('point').setColor([1, 0.9, 0.8]).setIntensity(3).setRange(2);
+  // A spot shines down its node's -Z: turned -90 degrees about X, -Z becomes -Y.
+  const spot = extension.createLight('spot').setType('spot').setColor([1, 1, 1]).setIntensity(8).setRange(5).setInnerConeAngle(0.2).setOuterConeAngle(0.35);
+  scene.addChild(doc.createNode('point light').setTranslation([-1.2, 0.4, 0]).setExtension('KHR_lights_punctual', point));
+  scene.addChild(doc.createNode('spot light').setTranslation([1.2, 1.5, 0]).setRotation([-Math.SQRT1_2, 0, 0, Math.SQRT1_2]).setExtension('KHR_lights_punctual', spot));
+  return doc;
+}
+
+writeFileSync(new URL('variants-box.glb', models), await io.writeBinary(variantsBox()));
+writeFileSync(new URL('lights.glb', models), await io.writeBinary(lightsScene()));
 console.log(`make-production-fixtures: KTX2 ${ktx2.byteLength} bytes, WebP ${webp.byteLength} bytes`);

@@ -3,8 +3,8 @@
 // (committed; run again after updating three):
 //   node scripts/vendor-basis-transcoder.mjs
 // The file is an Emscripten script that exports through CommonJS only, which an ES module
-// graph cannot import, so two lines change and nothing else:
-// - `export default BASIS` is appended (the factory, as `module.exports` had it);
+// graph cannot import, so two things change and nothing else:
+// - its CommonJS/AMD export lines become `export default BASIS` (the factory);
 // - its Node detection is turned off: as an ES module it has no `require`, and the caller
 //   passes the wasm's bytes in Node (`wasmBinary`) or its URL in a browser (`locateFile`).
 // The wasm is not copied: builds take it from three (scripts/dist-draco-wasm.mjs, the bundle's
@@ -19,6 +19,10 @@ let source = readFileSync(from, 'utf8');
 const NODE = /var ENVIRONMENT_IS_NODE=typeof process=="object"[^;]*;/;
 if (!NODE.test(source)) throw new Error('vendor-basis-transcoder: the Node detection was not found; check the new build by hand');
 source = source.replace(NODE, 'var ENVIRONMENT_IS_NODE=false;');
+// Its CommonJS and AMD exports at the end give way to the ES export.
+const EXPORTS = /if \(typeof exports === 'object' && typeof module === 'object'\)[\s\S]*$/;
+if (!EXPORTS.test(source)) throw new Error('vendor-basis-transcoder: the CommonJS export was not found; check the new build by hand');
+source = source.replace(EXPORTS, '');
 const header = `/* Basis Universal transcoder, Copyright (C) 2019-2024 Binomial LLC, Apache License 2.0
  * (https://github.com/BinomialLLC/basis_universal/blob/master/LICENSE), the WebAssembly build
  * shipped in three@${version} (examples/jsm/libs/basis). Vendored by

@@ -138,6 +138,11 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
     summary: 'x y z towards the sun',
     doc: 'the direction `x y z` towards the sun (not zero); it casts the shadow map. The property reads the unit vector',
   },
+  'model-lights': {
+    type: "'on' | 'off'",
+    summary: "whether the `src` model's own lights shade the scene",
+    doc: "`on`: the `src` model's KHR_lights_punctual lights (directional, point and spot, with their range and cone; at most 8, a model with more is reported and its first 8 used) shade every pass besides the sun and the environment, and its mirror images are lit by the mirrored lights. They cast no shadows (only the sun does). `off`: the model's lights are ignored",
+  },
   'shadow-intensity': {
     type: 'number',
     summary: '0 no shadows .. 1 full',
@@ -152,6 +157,11 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
     type: 'number',
     summary: 'the clock in seconds (runs on unless paused)',
     doc: "the element's clock in seconds (with `paused`: an exact, repeatable frame). A playing animation advances with it (times `timeScale`), so `drawFrames` and a set `time` pose it exactly",
+  },
+  'variant-name': {
+    type: 'string | null',
+    summary: "the `src` model's material variant to show (empty: its own materials)",
+    doc: "which of the `src` model's material variants (KHR_materials_variants, as model-viewer's attribute) its primitives wear; `element.availableVariants` lists them. Unset or empty, each primitive's own material. Only materials change (every variant's textures were read with the model), so the next frame shows it; a name the model lacks fires `error` and the variant shown stays",
   },
   'animation-name': {
     type: 'string | null',

@@ -24,6 +24,8 @@ import { FLOOR_MODES, PRESETS } from './scene-stage.js';
 // (attribute-docs.ts, kept apart so that the element's bundle carries no documentation).
 
 const LIGHTING = defaultLighting();
+/** `model-lights`: the `src` model's own lights used or not. */
+const MODEL_LIGHTS = ['on', 'off'] as const;
 /** environment-rotation's bound, in degrees: a page that turns the light on and on need not wrap it. */
 const MAX_ROTATION = 1e6;
 
@@ -64,6 +66,7 @@ const ELEMENT_ROWS: readonly AnyAttributeSpec<ElementParts>[] = [
   row('preset', 'rendering', choiceType(PRESETS), 'teapot', (p, v) => p.stage.setPreset(v), (p) => p.stage.preset),
   row('src', 'rendering', urlType, null, (p, v) => p.stage.setSource(v), (p) => p.host.getAttribute('src')),
   row('floor', 'rendering', choiceType(FLOOR_MODES), 'auto', (p, v) => p.stage.setFloor(v), (p) => p.stage.floor),
+  row('variant-name', 'rendering', nameType, null, (p, v) => p.variants.setName(v), (p) => p.variants.name),
   // ---- light and background ----
   row('background', 'light', backgroundType, backgroundType.parse('transparent', 'background'), (p, v) => (p.look.background = v), (p) => p.look.background.text),
   row('exposure', 'light', numberType(0, 100), LIGHTING.exposure, (p, v) => (p.look.lighting.exposure = v), (p) => p.look.lighting.exposure),
@@ -73,6 +76,7 @@ const ELEMENT_ROWS: readonly AnyAttributeSpec<ElementParts>[] = [
   row('sun-intensity', 'light', numberType(0, 1000), LIGHTING.sunIntensity, (p, v) => (p.look.lighting.sunIntensity = v), (p) => p.look.lighting.sunIntensity),
   row('sun-color', 'light', colorType, { text: '#ffffff', rgba: [1, 1, 1, 1] }, (p, v) => p.look.setSunColor(v), (p) => p.look.sunColor.text),
   row('sun-direction', 'light', directionType, [...DEFAULT_SUN_POSITION], (p, v) => p.look.setSunDirection(v), (p) => [...p.look.sunDirection]),
+  row('model-lights', 'light', choiceType(MODEL_LIGHTS), 'on', (p, v) => (p.look.modelLights = v), (p) => p.look.modelLights),
   row('shadow-intensity', 'light', numberType(0, 1), LIGHTING.shadowIntensity, (p, v) => (p.look.lighting.shadowIntensity = v), (p) => p.look.lighting.shadowIntensity),
   // ---- animation ----
   // Read back, paused is model-viewer's: true unless something plays (the clock runs, and a model's animation plays).

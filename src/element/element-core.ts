@@ -15,6 +15,7 @@ import { FrameGuard } from './frame-guard.js';
 import { FrameLoop, type FrameLoopClient } from './frame-loop.js';
 import { LoadingGate } from './loading-gate.js';
 import { MirrorList } from './mirror-list.js';
+import { ModelVariants } from './model-variants.js';
 import { RenderOptions } from './render-options.js';
 import { SceneLook } from './scene-look.js';
 import { SceneStage } from './scene-stage.js';
@@ -46,6 +47,7 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
   readonly animation: AnimationPlayer;
   readonly controls: CameraControlsController;
   readonly description: ElementDescription;
+  readonly variants: ModelVariants;
   readonly attributes: ElementAttributes<ElementParts>;
   private readonly guard: FrameGuard;
   /** The first frame (of the model, with `src`) was drawn and announced. */
@@ -64,6 +66,7 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     this.view = new ElementView(host, host.scene, this);
     this.controls = new CameraControlsController(host, this.rig);
     this.description = new ElementDescription(host);
+    this.variants = new ModelVariants(host);
     this.guard = new FrameGuard(host);
     this.attributes = new ElementAttributes<ElementParts>(host, PLANAR_MIRROR_ATTRIBUTE_SPECS, this, () => host.requestRender());
     this.attributes.applyDefaults();
@@ -108,6 +111,7 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     this.rig.applyTo(renderer.camera);
     renderer.mirrors = this.mirrors.list;
     this.animation.update(this.loop.time);
+    this.look.copyModelLights(renderer, this.stage.model);
     if (!this.view.render(this.guard, this.loop.time)) return moving && this.view.renderer !== null;
     this.environment.frameDrawn();
     // A model on its way is what the page waits for: its first frame is the one announced.
@@ -123,6 +127,7 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
   private modelShown(model: GLTFModel | null): void {
     if (model) this.loaded = false;
     this.animation.setModel(model);
+    this.variants.setModel(model);
     for (const problem of model?.problems ?? []) reportError(this.host, { type: 'model', url: this.stage.source.url ?? undefined, message: problem });
   }
 

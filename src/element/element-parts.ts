@@ -6,6 +6,7 @@ import type { EnvironmentSource } from './environment-source.js';
 import type { FrameLoop } from './frame-loop.js';
 import type { LoadingGate } from './loading-gate.js';
 import type { MirrorList } from './mirror-list.js';
+import type { ModelVariants } from './model-variants.js';
 import type { RenderOptions } from './render-options.js';
 import type { SceneLook } from './scene-look.js';
 import type { SceneStage } from './scene-stage.js';
@@ -30,4 +31,5 @@ export interface ElementParts {
   readonly controls: CameraControlsController;
   readonly gate: LoadingGate;
   readonly description: ElementDescription;
+  readonly variants: ModelVariants;
 }

@@ -86,6 +86,11 @@ export class PlanarMirrorElement extends LitElement {
     return this.core.stage.model;
   }
 
+  /** The names of the `src` model's material variants (KHR_materials_variants), in the file's order, for `variant-name` ([] without). */
+  get availableVariants(): string[] {
+    return this.core.variants.available;
+  }
+
   /** Every mirror drawn: the element's own first (unless plane="none"), then the `<mirror-surface>` children and script-added ones. */
   get mirrors(): readonly Mirror[] {
     return this.core.mirrors.list;

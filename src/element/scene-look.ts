@@ -1,4 +1,5 @@
 import { srgbToLinear } from '../math/brdf.js';
+import type { GLTFModel } from '../loaders/gltf/gltf-model.js';
 import type { Renderer } from '../render/renderer.js';
 import { defaultLighting, type LightingSettings } from '../scene/lighting.js';
 import type { GivenColor } from './attribute-types.js';
@@ -16,6 +17,8 @@ export class SceneLook {
   sunColor!: GivenColor;
   /** Unit vector towards the sun. */
   readonly sunDirection: [number, number, number] = [0, 0, 0];
+  /** `model-lights`: whether the `src` model's own lights (KHR_lights_punctual) shade the scene. */
+  modelLights: 'on' | 'off' = 'on';
 
   /** A light has no alpha: a translucent colour's alpha is ignored. */
   setSunColor(color: GivenColor): void {
@@ -29,6 +32,17 @@ export class SceneLook {
     this.sunDirection[0] = v[0] / length;
     this.sunDirection[1] = v[1] / length;
     this.sunDirection[2] = v[2] / length;
+  }
+
+  /**
+   * The `src` model's lights into the renderer's set, as the model stands now (after its pose),
+   * or none with `model-lights="off"` (no allocation: frame loop).
+   */
+  copyModelLights(renderer: Renderer, model: GLTFModel | null): void {
+    const lights = renderer.punctualLights;
+    if (lights.count === 0 && (model === null || model.lights.length === 0 || this.modelLights === 'off')) return;
+    lights.clear();
+    if (model !== null && this.modelLights === 'on') model.addLightsTo(lights);
   }
 
   /** The background and light into the renderer (no allocation: frame loop). */

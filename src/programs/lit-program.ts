@@ -10,6 +10,7 @@ import { keepsAll } from '../math/plane.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import type { LightingSettings } from '../scene/lighting.js';
+import type { PunctualLightSet } from '../scene/punctual-lights.js';
 import { MATERIAL_MAPS, type MeshMaterial } from '../scene/material.js';
 import { LIT_FRAGMENT, LIT_FRAGMENT_DISCARD, LIT_VERTEX } from '../shaders/lit-shader.js';
 import { withDefines } from '../shaders/shader-defines.js';
@@ -37,6 +38,8 @@ const environmentFrame = mat3.create();
 /** Bits of a variant's index in LitProgram's list. */
 const DISCARDS = 1;
 const DEFORMS = 2;
+/** With KHR_lights_punctual's lights (punctual-chunk.ts): compiled only when a frame has some. */
+const PUNCTUAL = 4;
 const VARIANT_LABELS = ['lit', 'lit (discard)', 'lit (deform)', 'lit (deform, discard)'];
 
 /**
@@ -44,10 +47,14 @@ const VARIANT_LABELS = ['lit', 'lit (discard)', 'lit (deform)', 'lit (deform, di
  * per pass. Four variants: one that never discards (so the rasterizer keeps its early depth and
  * stencil tests) for every pass without a discard plane, one for the passes that have one, and
  * each of those with the deform vertex path (skins, morph targets) for the meshes that have
- * them; all but the first compiled on first use.
+ * them; and each of the four with KHR_lights_punctual's lights for frames that have some. All
+ * but the first compiled on first use.
  */
 export class LitProgram {
-  private readonly variants: (LitVariant | null)[] = [null, null, null, null];
+  private readonly variants: (LitVariant | null)[] = [null, null, null, null, null, null, null, null];
+  /** The frame's punctual lights (null or empty: the variants without them), and the version last uploaded. */
+  private punctual: PunctualLightSet | null = null;
+  private punctualVersion = -1;
   private current: LitVariant;
   private shadowTexel = 1 / DEFAULT_SHADOW_MAP_SIZE;
   private readonly sunRadiance = new Float32Array([3, 3, 3]);
@@ -70,7 +77,8 @@ export class LitProgram {
    */
   bindPass(pass: LitPass, discards = false, deforms = false): void {
     const gl = this.device.gl;
-    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0));
+    const lights = this.punctual !== null && this.punctual.count > 0 ? PUNCTUAL : 0;
+    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | lights);
     this.current = v;
     v.program.use();
     // Through the state cache, so cheap when bound: a custom object may have used the units.
@@ -98,6 +106,16 @@ export class LitProgram {
     // honours it, mirror surfaces and panels included: it is the plane of the mirror the pass
     // is seen through, and any other mirror may reach behind it.
     if (v.clipPlane !== null) gl.uniform4fv(v.clipPlane, pass.clipPlane);
+    if (v.punctual !== null) v.punctual.upload(gl, this.punctual!);
+  }
+
+  /** Takes the frame's punctual lights (null: none); re-uploads them on the next pass only when they changed. */
+  setPunctualLights(lights: PunctualLightSet | null): void {
+    const version = lights === null ? -1 : lights.version;
+    if (this.punctual === lights && this.punctualVersion === version) return;
+    this.punctual = lights;
+    this.punctualVersion = version;
+    this.invalidate();
   }
 
   /** The skinned or morphed mesh's joints, targets and pose for the next draw; after {@link bindPass} with `deforms`. */
@@ -198,9 +216,11 @@ export class LitProgram {
     let v = this.variants[index];
     if (v === null) {
       const deforms = (index & DEFORMS) !== 0;
+      const punctual = (index & PUNCTUAL) !== 0;
       const vertex = deforms ? withDefines(LIT_VERTEX, 'DEFORM') : LIT_VERTEX;
       const fragment = index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT;
-      v = new LitVariant(this.device, new Program(this.device, VARIANT_LABELS[index], vertex, fragment), deforms);
+      const label = `${VARIANT_LABELS[index & 3]}${punctual ? ' with punctual lights' : ''}`;
+      v = new LitVariant(this.device, new Program(this.device, label, vertex, punctual ? withDefines(fragment, 'PUNCTUAL_LIGHTS') : fragment), deforms, punctual);
       this.variants[index] = v;
     }
     return v;

@@ -3,6 +3,7 @@ import type { GLDevice } from '../gl/gl-device.js';
 import type { Program } from '../gl/program.js';
 import { DeformUniforms } from './deform-uniforms.js';
 import type { LitPass } from './lit-program.js';
+import { PunctualUniforms } from './punctual-uniforms.js';
 
 /** The texture unit of a draw's first material map ({@link MATERIAL_MAPS} order from there). */
 export const FIRST_MAP_UNIT = 4;
@@ -45,14 +46,18 @@ export class LitVariant {
   readonly shadowTexel: WebGLUniformLocation | null;
   /** The skinning and morphing uniforms of a deform variant; null for the others. */
   readonly deform: DeformUniforms | null;
+  /** The punctual lights' uniforms of a variant compiled with them; null for the others. */
+  readonly punctual: PunctualUniforms | null;
 
   constructor(
     device: GLDevice,
     readonly program: Program,
     deforms: boolean,
+    punctual = false,
   ) {
     const p = program;
     this.deform = deforms ? new DeformUniforms(device, p) : null;
+    this.punctual = punctual ? new PunctualUniforms(p) : null;
     this.model = p.uniform('uModel');
     this.normal = p.uniform('uNormalMatrix');
     this.color = p.uniform('uColor');

@@ -10,6 +10,9 @@ import { SURFACE_FRAGMENT, SURFACE_VERTEX } from '../shaders/surface-shader.js';
 import { EnvironmentMaps } from '../gl/environment-maps.js';
 import type { LitPass } from './lit-program.js';
 import { surfaceLighting } from './surface-lighting.js';
+import type { PunctualLightSet } from '../scene/punctual-lights.js';
+import { withDefines } from '../shaders/shader-defines.js';
+import { PunctualUniforms } from './punctual-uniforms.js';
 
 const plane = vec4.create();
 const normal = vec3.create();
@@ -45,9 +48,17 @@ export class SurfaceProgram {
   private readonly environmentIntensity: WebGLUniformLocation | null;
   private readonly exposure: WebGLUniformLocation | null;
 
-  constructor(private readonly device: GLDevice) {
+  /** The variant with punctual lights, compiled on the first frame that has some. */
+  private lit: SurfaceProgram | null = null;
+  private lights: PunctualLightSet | null = null;
+  private readonly punctual: PunctualUniforms | null;
+
+  constructor(private readonly device: GLDevice, punctual = false) {
     this.environment = device.cache.shared(EnvironmentMaps);
-    const p = (this.program = new Program(device, 'surface', SURFACE_VERTEX, SURFACE_FRAGMENT));
+    const p = (this.program = punctual
+      ? new Program(device, 'surface with punctual lights', SURFACE_VERTEX, withDefines(SURFACE_FRAGMENT, 'PUNCTUAL_LIGHTS'))
+      : new Program(device, 'surface', SURFACE_VERTEX, SURFACE_FRAGMENT));
+    this.punctual = punctual ? new PunctualUniforms(p) : null;
     this.reflection = p.uniform('uReflection');
     this.viewProjection = p.uniform('uViewProjection');
     this.shadowMatrix = p.uniform('uShadowMatrix');
@@ -87,6 +98,12 @@ export class SurfaceProgram {
     lighting: LightingSettings,
     shadowMapSize: number,
   ): void {
+    if (this.lights !== null && this.lights.count > 0 && this.punctual === null) {
+      this.lit ??= new SurfaceProgram(this.device, true);
+      this.lit.lights = this.lights;
+      this.lit.draw(mesh, pass, mirrorPlane, material, opacity, fresnel, lighting, shadowMapSize);
+      return;
+    }
     const gl = this.device.gl;
     // The plane in the pass's rendered space, its normal turned to the eye: the side the lit
     // shader shades (it flips the normal on back faces).
@@ -116,13 +133,21 @@ export class SurfaceProgram {
     gl.uniform1f(this.shadowTexel, 1 / shadowMapSize);
     gl.uniform1f(this.environmentIntensity, lighting.environmentIntensity * this.environment.radianceScale);
     gl.uniform1f(this.exposure, lighting.exposure);
+    if (this.punctual !== null && this.lights !== null) this.punctual.upload(gl, this.lights);
     this.device.state.bindTexture(1, gl.TEXTURE_2D, pass.shadowMap);
     this.environment.bind();
     mesh.draw();
   }
 
-  /** Deletes the program; safe to call twice. */
+  /** The frame's punctual lights (null or empty: none), for the draws that follow. */
+  setPunctualLights(lights: PunctualLightSet | null): void {
+    this.lights = lights;
+  }
+
+  /** Deletes the program (and its variant with lights); safe to call twice. */
   dispose(): void {
     this.program.dispose();
+    this.lit?.dispose();
+    this.lit = null;
   }
 }

@@ -8,6 +8,7 @@ import { PanelProgram } from '../programs/panel-program.js';
 import { SkyProgram } from '../programs/sky-program.js';
 import { surfaceShaderApplies } from '../programs/surface-lighting.js';
 import { SurfaceProgram } from '../programs/surface-program.js';
+import type { PunctualLightSet } from '../scene/punctual-lights.js';
 import { MeshObject } from '../scene/mesh-object.js';
 import type { Scene } from '../scene/scene.js';
 import type { SceneObject } from '../scene/scene-object.js';
@@ -59,6 +60,11 @@ export class DrawQueue {
     this.depthProgram = device.cache.shared(DepthProgram);
     this.panels = device.cache.shared(PanelProgram);
     this.surfaces = device.cache.shared(SurfaceProgram);
+  }
+
+  /** The frame's punctual lights, for the mirrors' surfaces (the lit program takes them from the renderer). */
+  setPunctualLights(lights: PunctualLightSet): void {
+    this.surfaces.setPunctualLights(lights);
   }
 
   /** The frame's view height in pixels, and the size of the shadow map its surfaces sample. */

@@ -11,6 +11,7 @@ import { defaultLighting } from '../scene/lighting.js';
 import type { Scene } from '../scene/scene.js';
 import { DirectionalLight } from './directional-light.js';
 import { DrawQueue } from './draw-queue.js';
+import { PunctualLightSet } from '../scene/punctual-lights.js';
 import { FrameContext } from './frame-context.js';
 import { GlossyPass } from './glossy-pass.js';
 import { GpuUses } from './gpu-uses.js';
@@ -53,6 +54,12 @@ export class Renderer {
 
   /** The mirrors drawn, in order; a mirror left out of a new list frees its surface on the GPU. */
   mirrors: readonly Mirror[] = [];
+
+  /**
+   * Punctual lights (KHR_lights_punctual) shading every pass besides the sun, in world space,
+   * at most MAX_PUNCTUAL_LIGHTS (8); unshadowed. A `<planar-mirror>` fills it from its model.
+   */
+  readonly punctualLights = new PunctualLightSet();
 
   private readonly device: GLDevice;
   /** The list whose removed mirrors' quads were last let go of. */
@@ -158,6 +165,8 @@ export class Renderer {
     }
     // After the image: its radiance scale is part of the light's intensity.
     this.lit.setLighting(settings.lighting);
+    this.lit.setPunctualLights(this.punctualLights);
+    this.queue.setPunctualLights(this.punctualLights);
 
     const shadows = settings.shadows;
     if (shadows) this.shadow.draw(settings.shadowMapSize, this.light, this.scene.objects);

@@ -6,6 +6,7 @@
 import { BRDF_CHUNK, ENVIRONMENT_CHUNK, OUTPUT_CHUNK, SHADOW_PCF_CHUNK } from './pbr-chunks.js';
 import { DEFORM_CHUNK } from './deform-chunk.js';
 import { withDefines } from './shader-defines.js';
+import { PUNCTUAL_LIT_CHUNK } from './punctual-chunk.js';
 
 export const LIT_VERTEX = /* glsl */ `#version 300 es
 layout(location = 0) in vec3 position;
@@ -110,6 +111,7 @@ ${OUTPUT_CHUNK}
 out vec4 outColor;
 
 ${SHADOW_PCF_CHUNK}
+${PUNCTUAL_LIT_CHUNK}
 bool hasMap(int i) {
   return ((uMaps >> i) & 1) == 1;
 }
@@ -195,6 +197,9 @@ void main() {
     float shadow = mix(1.0, shadowFactor(), uShadowIntensity);
     color += (diffuse + specular) * uSunRadiance * (nDotL * shadow);
   }
+#ifdef PUNCTUAL_LIGHTS
+  color += punctualLights(vRendered, n, v, nDotV, f0, diffuseColor, alpha, brdf, specularOn);
+#endif
   // The environment: the split sum with multiple scattering for specular (for the dielectric
   // and the metal, mixed by metalness, as three.js), its roughest level (the irradiance) for
   // diffuse; occlusion darkens this light only (glTF: the sun's is shadowed instead).

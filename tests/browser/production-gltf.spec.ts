@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { countPixels, differingPixels, isRed, mountElement, openBlankPage, readPixels, ScreenProjector, type Pixels } from './helpers/element-page';
+import { countPixels, differingPixels, isRed, luminance, mountElement, openBlankPage, pixelAt, readPixels, ScreenProjector, type Pixels } from './helpers/element-page';
 
 // Production glTF (#28): the quadrant box (make-gltf-fixtures.mjs) with its texture as KTX2
 // (UASTC), WebP and an undecodable AVIF with a PNG fallback (make-production-fixtures.mjs), each
@@ -129,5 +129,97 @@ test('a corrupt KTX2 texture fires a model error naming its image; the model sti
   // The box draws in its material's white: no red, but lit pixels on its face.
   expect(countPixels(pixels, isRed)).toBe(0);
   expect(countPixels(pixels, ([r, g, b]) => r > 120 && g > 120 && b > 120)).toBeGreaterThan(200);
+  expect(problems).toEqual([]);
+});
+
+/** The mean colour of the pixels within `radius` of where `point` projects. */
+function meanAround(pixels: Pixels, projector: ScreenProjector, point: Vec3, radius = 3): [number, number, number] {
+  const [cx, cy] = projector.project(point);
+  const sum = [0, 0, 0];
+  let n = 0;
+  for (let y = Math.round(cy - radius); y <= Math.round(cy + radius); y++) {
+    for (let x = Math.round(cx - radius); x <= Math.round(cx + radius); x++) {
+      const p = pixelAt(pixels, x, y);
+      for (let k = 0; k < 3; k++) sum[k] += p[k];
+      n++;
+    }
+  }
+  return sum.map((s) => s / n) as [number, number, number];
+}
+
+test('variant-name switches the box between three colours in the view and its reflection within one frame; availableVariants lists them', async ({ page }) => {
+  const problems = await openBlankPage(page);
+  const orbit: Vec3 = [0, 12, 5];
+  await mountElement(page, `src="/models/variants-box.glb" background="#202020" paused alpha="0.2" disable-shadows camera-orbit="${orbit.join(' ')}" camera-target="0 0.2 0"`);
+  const info = await page.evaluate(() => {
+    const element = document.querySelector('planar-mirror')!;
+    const bounds = element.model!.worldBounds();
+    return { available: element.availableVariants, variants: [...element.model!.variants], min: [...bounds.min], max: [...bounds.max] };
+  });
+  expect(info.available).toEqual(['crimson', 'emerald', 'sapphire']);
+  expect(info.variants).toEqual(info.available);
+  const projector = new ScreenProjector(orbit, [0, 0.2, 0]);
+  const middle = (info.min[1] + info.max[1]) / 2;
+  const face: Vec3 = [0, middle, info.max[2]];
+  // Just under the floor: the top of the face's mirror image, well inside the floor mirror.
+  const mirrored: Vec3 = [0, -(info.min[1] + 0.25), info.max[2]];
+  const show = async (name: string | null) => page.evaluate(async (name) => {
+    const element = document.querySelector('planar-mirror')!;
+    if (name === null) element.removeAttribute('variant-name');
+    else element.setAttribute('variant-name', name);
+    // One frame: the next animation frame draws it (the element's callback runs before this one).
+    await new Promise(requestAnimationFrame);
+  }, name);
+  const dominant = (p: [number, number, number]) => (p[0] > p[1] + 30 && p[0] > p[2] + 30 ? 'red' : p[1] > p[0] + 30 && p[1] > p[2] + 30 ? 'green' : p[2] > p[0] + 30 && p[2] > p[1] + 30 ? 'blue' : 'grey');
+  for (const [name, colour] of [['crimson', 'red'], ['emerald', 'green'], ['sapphire', 'blue'], [null, 'grey']] as const) {
+    await show(name);
+    const pixels = await readPixels(page);
+    if (name) await page.locator('planar-mirror').screenshot({ path: `test-results/production-variant-${name}.png` });
+    expect(dominant(meanAround(pixels, projector, face)), `${name}: the face`).toBe(colour);
+    const reflected = meanAround(pixels, projector, mirrored, 2);
+    expect(dominant(reflected), `${name}: its reflection (${reflected.map(Math.round).join(', ')})`).toBe(colour);
+  }
+  // A name the model lacks: reported, and the variant shown stays.
+  const error = await page.evaluate(async () => {
+    const element = document.querySelector('planar-mirror')!;
+    element.setAttribute('variant-name', 'emerald');
+    await new Promise(requestAnimationFrame);
+    const detail = new Promise<{ type: string; attribute: string; message: string }>((resolve) => {
+      element.addEventListener('error', (event) => resolve((event as CustomEvent).detail), { once: true });
+    });
+    element.setAttribute('variant-name', 'gold');
+    return detail;
+  });
+  expect(error).toMatchObject({ type: 'attribute', attribute: 'variant-name' });
+  expect(error.message).toContain('it has "crimson", "emerald", "sapphire"');
+  await page.evaluate(() => new Promise(requestAnimationFrame));
+  expect(dominant(meanAround(await readPixels(page), projector, face))).toBe('green');
+  expect(problems.filter((p) => !p.includes('variant-name'))).toEqual([]);
+});
+
+test("the model's point light brightens the floor near it and the box's lit side, also in the reflection; the spot's cone cuts its pool", async ({ page }) => {
+  const problems = await openBlankPage(page);
+  const orbit: Vec3 = [-50, 25, 6];
+  const target: Vec3 = [0, 0.2, 0];
+  await mountElement(page, `src="/models/lights.glb" size="7 7" background="#000000" paused alpha="0.6" disable-shadows sun-intensity="0" environment-intensity="0.15" camera-orbit="${orbit.join(' ')}" camera-target="${target.join(' ')}"`);
+  const lit = await readPixels(page);
+  await page.locator('planar-mirror').screenshot({ path: 'test-results/production-lights.png' });
+  await page.evaluate(async () => {
+    document.querySelector('planar-mirror')!.setAttribute('model-lights', 'off');
+    await new Promise(requestAnimationFrame);
+  });
+  const unlit = await readPixels(page);
+  const projector = new ScreenProjector(orbit, target);
+  const gain = (point: Vec3) => luminance(meanAround(lit, projector, point, 2)) - luminance(meanAround(unlit, projector, point, 2));
+  const brightness = (point: Vec3) => luminance(meanAround(lit, projector, point, 2));
+  // The floor under the point light, and far from it.
+  expect(gain([-1.2, 0, 0.3]), 'floor under the point light').toBeGreaterThan(20);
+  // The spot's pool (its axis meets the floor at x = 1.2; outer cone radius 1.5 tan 0.35 = 0.55 m).
+  expect(gain([1.2, 0, 0]), 'floor inside the spot cone').toBeGreaterThan(20);
+  expect(Math.abs(gain([1.2, 0, 0.9])), 'floor outside the cone (and past the point light range)').toBeLessThanOrEqual(3);
+  // The box's -X face faces the point light, its +Z face does not: both as seen and mirrored.
+  expect(gain([-0.2, 0.2, 0]), 'the lit side').toBeGreaterThan(15);
+  expect(gain([-0.2, -0.2, 0]), 'the lit side, in the reflection').toBeGreaterThan(8);
+  expect(brightness([-0.2, -0.2, 0]) - brightness([0, -0.2, 0.2]), 'lit side against the unlit one, in the reflection').toBeGreaterThan(8);
   expect(problems).toEqual([]);
 });

@@ -13,6 +13,8 @@ export const SUPPORTED_EXTENSIONS: readonly string[] = [
   'KHR_texture_basisu',
   'EXT_texture_webp',
   'EXT_texture_avif',
+  'KHR_materials_variants',
+  'KHR_lights_punctual',
 ];
 
 /** Throws a PlanarMirrorError with a problem of the file (the checks' way to refuse). */

@@ -9,9 +9,13 @@ import type { DrawContext } from '../../scene/draw-context.js';
 import { ModelTransform } from '../../scene/model-transform.js';
 import type { SceneObject } from '../../scene/scene-object.js';
 import type { ModelPart } from './model-part.js';
+import type { PunctualLight, PunctualLightSet } from '../../scene/punctual-lights.js';
 import { PoseBounds } from './pose-bounds.js';
 
 const center = vec3.create();
+const lightWorld = mat4.create();
+const lightPosition = vec3.create();
+const lightDirection = vec3.create();
 
 /** What a loaded model is made of (gltf-scene.ts builds it). */
 export interface GLTFModelContents {
@@ -24,6 +28,10 @@ export interface GLTFModelContents {
   /** The bounds of every vertex in the rest pose and in every pose of every animation, in the model's space. */
   readonly motionBounds: Bounds;
   readonly problems: readonly string[];
+  /** KHR_materials_variants: the variants' names, in the file's order (none: empty). */
+  readonly variants?: readonly string[];
+  /** KHR_lights_punctual: the lights on its nodes (none: empty). */
+  readonly lights?: readonly PunctualLight[];
 }
 
 /**
@@ -49,6 +57,21 @@ export class GLTFModel implements SceneObject {
    * are not increasing, a sampler whose arrays disagree): the model is drawn without it.
    */
   readonly problems: readonly string[];
+  /**
+   * The names of the model's material variants (KHR_materials_variants), in the file's order;
+   * empty for a model without. {@link GLTFModel.setVariant} shows one.
+   */
+  readonly variants: readonly string[];
+  /**
+   * The lights its nodes carry (KHR_lights_punctual), at most 8 (`MAX_PUNCTUAL_LIGHTS`): a
+   * `<planar-mirror>` shades with them (`model-lights`), posed and placed with the model.
+   */
+  readonly lights: readonly PunctualLight[];
+  /** The name of the variant shown, or null for the materials the file gives its primitives. */
+  get variant(): string | null {
+    return this.shownVariant;
+  }
+  private shownVariant: string | null = null;
   /** The bounds of every part in the model's own space, in the rest pose (before position, rotation, scale; as {@link GLTFModel.worldBounds} measures). */
   readonly localBounds: Bounds;
   /** The bounds of every pose of every animation and the rest pose, in the model's own space: what framing, culling and the depth fit use. */
@@ -75,6 +98,8 @@ export class GLTFModel implements SceneObject {
     this.skins = contents.skins;
     this.animations = contents.animations;
     this.problems = contents.problems;
+    this.variants = contents.variants ?? [];
+    this.lights = contents.lights ?? [];
     this.motionBounds = contents.motionBounds;
     this.localBounds = contents.localBounds;
     const seen = new Set<unknown>();
@@ -115,6 +140,43 @@ export class GLTFModel implements SceneObject {
     this.blender ??= new PoseBlender(this.nodes);
     this.blender.pose(this.nodes, this.clipOf(from), fromTime, this.clipOf(to), toTime, amount);
     this.posed = true;
+  }
+
+  /**
+   * Shows the material variant named `name` (one of {@link GLTFModel.variants}), or each
+   * primitive's own material (null). Only materials change: every variant's textures were read
+   * with the model, so the next frame shows it (after `element.requestRender()`).
+   *
+   * @throws PlanarMirrorError for a name that is not one of the model's variants
+   */
+  setVariant(name: string | null): void {
+    const index = name === null ? -1 : this.variants.indexOf(name);
+    if (name !== null && index < 0) {
+      throw new PlanarMirrorError(`the model has no variant ${JSON.stringify(name)} (it has ${this.variants.length}${this.variants.length ? `: ${this.variants.map((v) => JSON.stringify(v)).join(', ')}` : ''})`);
+    }
+    for (const part of this.parts) {
+      if (part.variants === undefined || part.ownMaterial === undefined) continue;
+      part.material = (index >= 0 ? part.variants[index] : null) ?? part.ownMaterial;
+    }
+    this.shownVariant = name;
+  }
+
+  /**
+   * Adds the model's lights to `out` in world space, as the model is placed and posed now
+   * (allocates nothing: the element calls it every frame).
+   */
+  addLightsTo(out: PunctualLightSet): void {
+    const model = this.modelMatrix();
+    for (let i = 0; i < this.lights.length; i++) {
+      const light = this.lights[i];
+      this.nodes.worldInto(lightWorld, light.node);
+      mat4.multiply(lightWorld, model, lightWorld);
+      vec3.set(lightPosition, lightWorld[12], lightWorld[13], lightWorld[14]);
+      // The node's −Z, through its world matrix (directions ignore translation).
+      vec3.set(lightDirection, -lightWorld[8], -lightWorld[9], -lightWorld[10]);
+      vec3.normalize(lightDirection, lightDirection);
+      out.add(light, lightPosition, lightDirection);
+    }
   }
 
   /** The model's matrix from position, rotation and scale (cached). */

@@ -5,7 +5,9 @@ import {
   EXTTextureWebP,
   KHRDracoMeshCompression,
   KHRMaterialsEmissiveStrength,
+  KHRLightsPunctual,
   KHRMaterialsUnlit,
+  KHRMaterialsVariants,
   KHRMeshQuantization,
   KHRTextureBasisu,
   KHRTextureTransform,
@@ -29,6 +31,8 @@ import { MaterialConverter } from './gltf-materials.js';
 import { GLTFModel } from './gltf-model.js';
 import { gatherResources } from './gltf-resources.js';
 import { documentToModel } from './gltf-scene.js';
+import { variantNames } from './gltf-variants.js';
+import { readLights } from './gltf-lights.js';
 import { dropUnreadableAnimations, readAnimations } from './gltf-animations.js';
 import { motionBounds } from './motion-bounds.js';
 import { PoseBounds } from './pose-bounds.js';
@@ -49,6 +53,8 @@ const EXTENSIONS = [
   KHRTextureBasisu,
   EXTTextureWebP,
   EXTTextureAVIF,
+  KHRMaterialsVariants,
+  KHRLightsPunctual,
 ];
 
 /** Reads, checks, decodes and converts a glTF source into a model (see loadGLTF). */
@@ -102,7 +108,10 @@ export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions
     const localBounds = poses.measure(structure.nodes);
     const bounds = await motionBounds(poses, structure.nodes, animations, slicer);
     signal?.throwIfAborted();
-    const model = new GLTFModel({ ...structure, animations, localBounds, motionBounds: bounds, problems });
+    const lightProblems: string[] = [];
+    const lights = readLights(root.listNodes(), structure.nodeIndex, lightProblems);
+    problems.push(...lightProblems.map((problem) => `glTF ${name}: ${problem}`));
+    const model = new GLTFModel({ ...structure, animations, localBounds, motionBounds: bounds, problems, variants: variantNames(document), lights });
     if (placement.position) vec3.copy(model.position, placement.position as vec3);
     if (placement.rotation) vec3.copy(model.rotation, placement.rotation as vec3);
     if (placement.scale) vec3.copy(model.scale, placement.scale as vec3);

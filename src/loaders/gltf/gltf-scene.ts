@@ -3,6 +3,7 @@ import { mat4 } from 'gl-matrix';
 import type { MeshData } from '../../geometry/mesh-data.js';
 import type { TaskSlicer } from '../task-slicer.js';
 import type { MaterialConverter } from './gltf-materials.js';
+import { primitiveVariants } from './gltf-variants.js';
 import type { ModelPart } from './model-part.js';
 import { NodeTree, TRS } from '../../animation/node-tree.js';
 import { Skin } from '../../animation/skin.js';
@@ -119,7 +120,9 @@ export async function documentToModel(
           deformation = new MeshDeformation(skinned ? new Float32Array(16 * skins[skinAt].jointCount) : null, targets > 0 ? new Float32Array(targets) : null);
           deformations.set(key, deformation);
         }
-        parts.push({ mesh: data, material: await materials.convert(primitive.getMaterial()), node: index, skin: skinAt, matrix, world: mat4.create(), deformation });
+        const material = await materials.convert(primitive.getMaterial());
+        const variants = await primitiveVariants(document, primitive, materials);
+        parts.push({ mesh: data, material, node: index, skin: skinAt, matrix, world: mat4.create(), deformation, ...(variants && { ownMaterial: material, variants }) });
       }
     }
     const children = node.listChildren();

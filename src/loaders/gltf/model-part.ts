@@ -6,7 +6,12 @@ import type { MeshMaterial } from '../../scene/material.js';
 /** One glTF primitive under one node: what a model draws with one `drawMesh`. */
 export interface ModelPart {
   readonly mesh: MeshData;
-  readonly material: MeshMaterial;
+  /** The material drawn now: its own, or a variant's (the model's `setVariant`). */
+  material: MeshMaterial;
+  /** KHR_materials_variants: its own material, kept while a variant's is drawn; absent without variants. */
+  readonly ownMaterial?: MeshMaterial;
+  /** KHR_materials_variants: the material of each of the model's variants, null where it keeps its own. */
+  readonly variants?: readonly (MeshMaterial | null)[];
   /** The node it hangs on: an index into the model's `nodes`. */
   readonly node: number;
   /** The skin that poses it (an index into the model's `skins`), or -1. */
