@@ -40,28 +40,28 @@ function litNodeBuilds(): Plugin {
   };
 }
 
-const DRACO_WASM = 'draco_decoder_gltf.wasm';
-
 /**
- * Draco's wasm as a file beside the bundle, not inlined: library mode inlines every asset as a
- * data: URL, and Emscripten fetches its wasm, which a page's `connect-src 'self'` refuses for a
- * data: URL (issue #32). The `?url` import becomes a URL beside the chunk (from a variable, so
- * Vite's own `new URL(literal, import.meta.url)` handling does not inline it again), and the
- * file is emitted under its own name: `script-src 'self' 'wasm-unsafe-eval'` is then enough.
+ * A decoder's wasm as a file beside the bundle, not inlined: library mode inlines every asset as
+ * a data: URL, and Emscripten fetches its wasm, which a page's `connect-src 'self'` refuses for
+ * a data: URL (issue #32). The `?url` import of `specifier` becomes a URL beside the chunk (from
+ * a variable, so Vite's own `new URL(literal, import.meta.url)` handling does not inline it
+ * again), and the file is emitted under its own name: `script-src 'self' 'wasm-unsafe-eval'` is
+ * then enough. Draco's decoder (draco3dgltf) and the Basis transcoder (three's build).
  */
-function dracoWasmBesideBundle(): Plugin {
-  const id = `\0${DRACO_WASM}-url`;
+function wasmBesideBundle(specifier: string): Plugin {
+  const fileName = specifier.slice(specifier.lastIndexOf('/') + 1);
+  const id = `\0${fileName}-url`;
   return {
-    name: 'planar-mirror-draco-wasm-file',
+    name: `planar-mirror-wasm-file-${fileName}`,
     enforce: 'pre',
     resolveId(source) {
-      return source === `draco3dgltf/${DRACO_WASM}?url` ? id : null;
+      return source === `${specifier}?url` ? id : null;
     },
     load(loaded) {
       if (loaded !== id) return null;
-      const file = createRequire(import.meta.url).resolve(`draco3dgltf/${DRACO_WASM}`);
-      this.emitFile({ type: 'asset', fileName: DRACO_WASM, source: readFileSync(file) });
-      return `const file = ${JSON.stringify(DRACO_WASM)};\nexport default new URL(file, import.meta.url).href;`;
+      const file = createRequire(import.meta.url).resolve(specifier);
+      this.emitFile({ type: 'asset', fileName, source: readFileSync(file) });
+      return `const file = ${JSON.stringify(fileName)};\nexport default new URL(file, import.meta.url).href;`;
     },
   };
 }
@@ -72,7 +72,10 @@ function dracoWasmBesideBundle(): Plugin {
 export default defineConfig({
   publicDir: false,
   // The shaders' comments explain the method in the source; the bundle need not carry them.
-  plugins: [glslMinify(), glMatrixPureIIFEs(), litNodeBuilds(), dracoWasmBesideBundle()],
+  plugins: [
+    glslMinify(), glMatrixPureIIFEs(), litNodeBuilds(),
+    wasmBesideBundle('draco3dgltf/draco_decoder_gltf.wasm'), wasmBesideBundle('three/examples/jsm/libs/basis/basis_transcoder.wasm'),
+  ],
   build: {
     target: 'es2022',
     outDir: 'dist',

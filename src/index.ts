@@ -42,4 +42,7 @@ export type { ModelPart } from './loaders/gltf/model-part.js';
 export type { Bounds, MeshData, MorphTarget } from './geometry/mesh-data.js';
 export type { MeshMaterial, AlphaMode } from './scene/material.js';
 export type { Texture, TextureOptions, TextureWrap, TextureColorSpace, TextureImage } from './scene/texture.js';
+export type { KTX2Image, TranscodedLevel } from './loaders/ktx2/ktx2-image.js';
+export type { TranscodeTarget } from './gl/compressed-formats.js';
+export type { PunctualLight, PunctualLightSet, PunctualLightType } from './scene/punctual-lights.js';
 export type { FrameStats } from './gl/gl-device.js';

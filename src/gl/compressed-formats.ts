@@ -37,6 +37,8 @@ let forced: readonly TranscodeTarget[] | null = null;
 /**
  * Limits the targets to `targets` (in that order; RGBA8 is always last), or lifts the limit
  * (null): the tests and the bench measure each format on one device this way.
+ *
+ * @public (for tests/browser/production-gltf.spec.ts, which imports it in the page)
  */
 export function restrictTranscodeTargets(targets: readonly TranscodeTarget[] | null): void {
   forced = targets;

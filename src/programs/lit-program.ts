@@ -11,6 +11,7 @@ import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import type { LightingSettings } from '../scene/lighting.js';
 import type { PunctualLightSet } from '../scene/punctual-lights.js';
+import { withPunctualLights } from './punctual-uniforms.js';
 import { MATERIAL_MAPS, type MeshMaterial } from '../scene/material.js';
 import { LIT_FRAGMENT, LIT_FRAGMENT_DISCARD, LIT_VERTEX } from '../shaders/lit-shader.js';
 import { withDefines } from '../shaders/shader-defines.js';
@@ -220,7 +221,7 @@ export class LitProgram {
       const vertex = deforms ? withDefines(LIT_VERTEX, 'DEFORM') : LIT_VERTEX;
       const fragment = index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT;
       const label = `${VARIANT_LABELS[index & 3]}${punctual ? ' with punctual lights' : ''}`;
-      v = new LitVariant(this.device, new Program(this.device, label, vertex, punctual ? withDefines(fragment, 'PUNCTUAL_LIGHTS') : fragment), deforms, punctual);
+      v = new LitVariant(this.device, new Program(this.device, label, vertex, punctual ? withPunctualLights(fragment) : fragment), deforms, punctual);
       this.variants[index] = v;
     }
     return v;

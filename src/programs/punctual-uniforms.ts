@@ -1,5 +1,11 @@
 import type { Program } from '../gl/program.js';
-import type { PunctualLightSet } from '../scene/punctual-lights.js';
+import { MAX_PUNCTUAL_LIGHTS, type PunctualLightSet } from '../scene/punctual-lights.js';
+import { withDefines } from '../shaders/shader-defines.js';
+
+/** A fragment shader with its punctual-lights code on (punctual-chunk.ts), sized to {@link MAX_PUNCTUAL_LIGHTS}. */
+export function withPunctualLights(fragment: string): string {
+  return withDefines(fragment, 'PUNCTUAL_LIGHTS', `MAX_PUNCTUAL_LIGHTS ${MAX_PUNCTUAL_LIGHTS}`);
+}
 
 /** The punctual lights' uniforms of a program variant compiled with PUNCTUAL_LIGHTS (punctual-chunk.ts). */
 export class PunctualUniforms {

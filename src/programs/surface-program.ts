@@ -11,8 +11,7 @@ import { EnvironmentMaps } from '../gl/environment-maps.js';
 import type { LitPass } from './lit-program.js';
 import { surfaceLighting } from './surface-lighting.js';
 import type { PunctualLightSet } from '../scene/punctual-lights.js';
-import { withDefines } from '../shaders/shader-defines.js';
-import { PunctualUniforms } from './punctual-uniforms.js';
+import { PunctualUniforms, withPunctualLights } from './punctual-uniforms.js';
 
 const plane = vec4.create();
 const normal = vec3.create();
@@ -56,7 +55,7 @@ export class SurfaceProgram {
   constructor(private readonly device: GLDevice, punctual = false) {
     this.environment = device.cache.shared(EnvironmentMaps);
     const p = (this.program = punctual
-      ? new Program(device, 'surface with punctual lights', SURFACE_VERTEX, withDefines(SURFACE_FRAGMENT, 'PUNCTUAL_LIGHTS'))
+      ? new Program(device, 'surface with punctual lights', SURFACE_VERTEX, withPunctualLights(SURFACE_FRAGMENT))
       : new Program(device, 'surface', SURFACE_VERTEX, SURFACE_FRAGMENT));
     this.punctual = punctual ? new PunctualUniforms(p) : null;
     this.reflection = p.uniform('uReflection');

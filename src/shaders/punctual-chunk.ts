@@ -6,11 +6,9 @@
 // Attenuation as the extension recommends: (1 − (d/range)⁴)₊ / d² (1/d² without a range), and
 // the spot's smooth cone (cd · scale + offset)₊², with scale and offset from the cone angles.
 
-import { MAX_PUNCTUAL_LIGHTS } from '../scene/punctual-lights.js';
-
 export const PUNCTUAL_CHUNK = /* glsl */ `
 #ifdef PUNCTUAL_LIGHTS
-#define MAX_PUNCTUAL_LIGHTS ${MAX_PUNCTUAL_LIGHTS}
+// MAX_PUNCTUAL_LIGHTS is defined by the program with PUNCTUAL_LIGHTS (scene/punctual-lights.ts).
 uniform mat4 uReflection;
 uniform int uPunctualCount;
 uniform vec4 uPunctualPosition[MAX_PUNCTUAL_LIGHTS];  // world xyz, w: 0 directional, 1 point, 2 spot

@@ -56,6 +56,9 @@ export interface PlanarMirrorProperties {
   /** auto: an opaque floor where there is no floor mirror; none: nothing under the model (`floor`) */
   get floor(): 'auto' | 'none';
   set floor(value: 'auto' | 'none' | null | undefined);
+  /** the `src` model's material variant to show (empty: its own materials) (`variant-name`) */
+  get variantName(): string | null;
+  set variantName(value: string | null | undefined);
   /** transparent (the page shows through), environment, or a CSS colour (`background`) */
   get background(): string;
   set background(value: string | null | undefined);
@@ -80,6 +83,9 @@ export interface PlanarMirrorProperties {
   /** x y z towards the sun (`sun-direction`) */
   get sunDirection(): [number, number, number];
   set sunDirection(value: readonly number[] | string | [number, number, number] | null | undefined);
+  /** whether the `src` model's own lights shade the scene (`model-lights`) */
+  get modelLights(): 'on' | 'off';
+  set modelLights(value: 'on' | 'off' | null | undefined);
   /** 0 no shadows .. 1 full (`shadow-intensity`) */
   get shadowIntensity(): number;
   set shadowIntensity(value: number | null | undefined);
