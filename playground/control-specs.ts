@@ -79,7 +79,7 @@ function control(attribute: string, extra: Extra = {}): ControlSpec {
   return { ...base, kind: 'text', fallback, placeholder: extra.placeholder ?? (fallback || 'default') };
 }
 
-const MODELS = ['', 'models/vase.glb', 'models/walker.glb', 'models/morph-shape.glb', 'models/textured-box.glb', 'models/hierarchy.glb', 'models/vertex-colors.glb', 'models/alpha-mask.glb', 'models/textured-box-draco.glb', 'models/external/textured-box.gltf'];
+const MODELS = ['', 'models/vase.glb', 'models/walker.glb', 'models/morph-shape.glb', 'models/textured-box.glb', 'models/hierarchy.glb', 'models/vertex-colors.glb', 'models/alpha-mask.glb', 'models/textured-box-draco.glb', 'models/textured-box-ktx2.glb', 'models/textured-box-webp.glb', 'models/variants-box.glb', 'models/lights.glb', 'models/external/textured-box.gltf'];
 
 export const CONTROL_GROUPS: readonly { title: string; specs: readonly ControlSpec[] }[] = Object.freeze([
   {
@@ -108,6 +108,7 @@ export const CONTROL_GROUPS: readonly { title: string; specs: readonly ControlSp
       control('preset'),
       control('src', { options: MODELS, hint: 'a glTF model instead of the preset (or drop your own .glb onto the scene)' }),
       control('floor'),
+      control('variant-name', { placeholder: 'its own materials', hint: "one of the src model's material variants (KHR_materials_variants)" }),
     ],
   },
   {
@@ -122,6 +123,7 @@ export const CONTROL_GROUPS: readonly { title: string; specs: readonly ControlSp
       control('sun-color'),
       control('sun-direction', { placeholder: 'x y z' }),
       control('shadow-intensity', { range: [0, 1, 0.01] }),
+      control('model-lights'),
     ],
   },
   {

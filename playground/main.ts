@@ -1,6 +1,7 @@
 import '../src/index';
 import type { PlanarMirrorElement, PlanarMirrorProgressDetail } from '../src/index';
 import { AnimationControls } from './animation-controls';
+import { productionControls } from './production-controls';
 import { applyAttribute } from './apply-attribute';
 import { AttributeControls } from './attribute-controls';
 import { Demos } from './demos';
@@ -144,6 +145,16 @@ const animation = new AnimationControls(
 );
 byId('animation-walker').addEventListener('click', () => animation.load('models/walker.glb'));
 byId('animation-morph').addEventListener('click', () => animation.load('models/morph-shape.glb'));
+
+productionControls(
+  element,
+  { ktx2: byId('production-ktx2'), lights: byId('production-lights'), variants: byId('production-variants'), variant: byId('production-variant') },
+  (attributes) => {
+    stages.clear();
+    setMany(attributes);
+  },
+  (text) => status.info(text),
+);
 
 new PolygonEditor(
   element,

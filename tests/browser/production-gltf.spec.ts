@@ -55,14 +55,14 @@ function expectQuadrants(pixels: Pixels, name: string): void {
 // modifiers (the farthest quadrant colour is 2 levels off; filtering between quadrants adds to it).
 const TOLERANCE = 12;
 
-test('KTX2 (UASTC), WebP and an AVIF falling back to PNG draw the quadrants as the PNG does, upright and mirrored', async ({ page }) => {
+test('KTX2 (UASTC) on each transcode target, WebP and an AVIF falling back to PNG draw the quadrants as the PNG does, upright and mirrored; a corrupt KTX2 costs its texture only', async ({ page }) => {
   test.setTimeout(90_000);
   const problems = await openBlankPage(page);
   await mountElement(page, ATTRIBUTES);
   await show(page, '/models/textured-box.glb');
   const png = await readPixels(page);
   expectQuadrants(png, 'PNG');
-  for (const [name, url] of [['ktx2', '/models/textured-box-ktx2.glb'], ['webp', '/models/textured-box-webp.glb'], ['avif-fallback', '/models/textured-box-avif-fallback.glb']]) {
+  for (const [name, url] of [['webp', '/models/textured-box-webp.glb'], ['avif-fallback', '/models/textured-box-avif-fallback.glb']]) {
     const shown = await show(page, url);
     expect(shown.problems, name).toEqual([]);
     const pixels = await readPixels(page);
@@ -70,15 +70,7 @@ test('KTX2 (UASTC), WebP and an AVIF falling back to PNG draw the quadrants as t
     expectQuadrants(pixels, name);
     expect(differingPixels(pixels, png, TOLERANCE), `${name}: pixels more than ${TOLERANCE} levels from the PNG box`).toBe(0);
   }
-  expect(problems).toEqual([]);
-});
-
-test('each transcode target this device has: the same picture, its GPU bytes and load time', async ({ page }) => {
-  test.setTimeout(90_000);
-  const problems = await openBlankPage(page);
-  await mountElement(page, ATTRIBUTES);
-  await show(page, '/models/textured-box.glb');
-  const png = await readPixels(page);
+  // Each transcode target this device has: the same picture, its GPU bytes and load time.
   const pngBytes = (await page.evaluate(() => document.querySelector('planar-mirror')!.stats!.textureBytes));
   // RGBA8 with a generated mip chain: 8 x 8 x 4 bytes and a third more.
   expect(pngBytes).toBe(Math.round((8 * 8 * 4 * 4) / 3));
@@ -103,6 +95,8 @@ test('each transcode target this device has: the same picture, its GPU bytes and
     expect(gpuError, target).toBe(0);
     // Levels 8², 4², 2², 1²: 4 + 1 + 1 + 1 blocks of 16 bytes; RGBA8: 4 bytes a texel.
     expect(bytes, target).toBe(target === 'rgba8' ? (64 + 16 + 4 + 1) * 4 : 7 * 16);
+    await page.locator('planar-mirror').screenshot({ path: `test-results/production-ktx2-${target}.png` });
+    expectQuadrants(pixels, `KTX2 as ${target}`);
     expect(differingPixels(pixels, png, TOLERANCE), `${target}: pixels off the PNG box`).toBe(0);
     measured.push(`${target}: ${bytes} bytes on the GPU, load and first frame ${shown.ms.toFixed(0)} ms`);
   }
@@ -111,15 +105,12 @@ test('each transcode target this device has: the same picture, its GPU bytes and
     restrictTranscodeTargets(null);
   });
   console.log(`KTX2 box, per target (PNG: ${pngBytes} bytes): ${measured.join('; ')}`);
-  expect(problems).toEqual([]);
-});
-
-test('a corrupt KTX2 texture fires a model error naming its image; the model still draws, without the texture', async ({ page }) => {
-  const problems = await openBlankPage(page);
+  // A corrupt KTX2 texture: a model error naming its image; the model still draws, without the texture.
   const url = '/tests/fixtures/gltf/corrupt-ktx2.glb';
   const detail = page.evaluate(() => new Promise<{ type: string; message: string }>((resolve) => {
     document.addEventListener('error', (event) => resolve((event as unknown as CustomEvent).detail), { capture: true, once: true });
   }));
+  // A new element on the same page (and context: its programs are compiled already).
   await mountElement(page, `src="${url}" ${ATTRIBUTES}`);
   const error = await detail;
   expect(error.type).toBe('model');
@@ -147,7 +138,8 @@ function meanAround(pixels: Pixels, projector: ScreenProjector, point: Vec3, rad
   return sum.map((s) => s / n) as [number, number, number];
 }
 
-test('variant-name switches the box between three colours in the view and its reflection within one frame; availableVariants lists them', async ({ page }) => {
+test("variant-name switches the box between three colours in the view and its reflection within one frame; the model's point and spot lights light the floor and the box, also mirrored", async ({ page }) => {
+  test.setTimeout(90_000);
   const problems = await openBlankPage(page);
   const orbit: Vec3 = [0, 12, 5];
   await mountElement(page, `src="/models/variants-box.glb" background="#202020" paused alpha="0.2" disable-shadows camera-orbit="${orbit.join(' ')}" camera-target="0 0.2 0"`);
@@ -194,14 +186,12 @@ test('variant-name switches the box between three colours in the view and its re
   expect(error.message).toContain('it has "crimson", "emerald", "sapphire"');
   await page.evaluate(() => new Promise(requestAnimationFrame));
   expect(dominant(meanAround(await readPixels(page), projector, face))).toBe('green');
-  expect(problems.filter((p) => !p.includes('variant-name'))).toEqual([]);
-});
 
-test("the model's point light brightens the floor near it and the box's lit side, also in the reflection; the spot's cone cuts its pool", async ({ page }) => {
-  const problems = await openBlankPage(page);
-  const orbit: Vec3 = [-50, 25, 6];
+  // KHR_lights_punctual, on a new element of the same page: the point light brightens the floor
+  // near it and the box's lit side, also in the reflection; the spot's cone cuts its pool.
+  const lightsOrbit: Vec3 = [-50, 25, 6];
   const target: Vec3 = [0, 0.2, 0];
-  await mountElement(page, `src="/models/lights.glb" size="7 7" background="#000000" paused alpha="0.6" disable-shadows sun-intensity="0" environment-intensity="0.15" camera-orbit="${orbit.join(' ')}" camera-target="${target.join(' ')}"`);
+  await mountElement(page, `src="/models/lights.glb" size="7 7" background="#000000" paused alpha="0.6" disable-shadows sun-intensity="0" environment-intensity="0.15" camera-orbit="${lightsOrbit.join(' ')}" camera-target="${target.join(' ')}"`);
   const lit = await readPixels(page);
   await page.locator('planar-mirror').screenshot({ path: 'test-results/production-lights.png' });
   await page.evaluate(async () => {
@@ -209,9 +199,9 @@ test("the model's point light brightens the floor near it and the box's lit side
     await new Promise(requestAnimationFrame);
   });
   const unlit = await readPixels(page);
-  const projector = new ScreenProjector(orbit, target);
-  const gain = (point: Vec3) => luminance(meanAround(lit, projector, point, 2)) - luminance(meanAround(unlit, projector, point, 2));
-  const brightness = (point: Vec3) => luminance(meanAround(lit, projector, point, 2));
+  const lightsProjector = new ScreenProjector(lightsOrbit, target);
+  const gain = (point: Vec3) => luminance(meanAround(lit, lightsProjector, point, 2)) - luminance(meanAround(unlit, lightsProjector, point, 2));
+  const brightness = (point: Vec3) => luminance(meanAround(lit, lightsProjector, point, 2));
   // The floor under the point light, and far from it.
   expect(gain([-1.2, 0, 0.3]), 'floor under the point light').toBeGreaterThan(20);
   // The spot's pool (its axis meets the floor at x = 1.2; outer cone radius 1.5 tan 0.35 = 0.55 m).
@@ -221,5 +211,5 @@ test("the model's point light brightens the floor near it and the box's lit side
   expect(gain([-0.2, 0.2, 0]), 'the lit side').toBeGreaterThan(15);
   expect(gain([-0.2, -0.2, 0]), 'the lit side, in the reflection').toBeGreaterThan(8);
   expect(brightness([-0.2, -0.2, 0]) - brightness([0, -0.2, 0.2]), 'lit side against the unlit one, in the reflection').toBeGreaterThan(8);
-  expect(problems).toEqual([]);
+  expect(problems.filter((p) => !p.includes('variant-name'))).toEqual([]);
 });
