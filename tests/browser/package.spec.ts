@@ -233,13 +233,13 @@ test.describe('the no-build bundle in a plain HTML page', () => {
     const bundle = createRequire(join(consumer, 'package.json')).resolve('planar-mirror/bundle');
     copyFileSync(bundle, join(site, 'planar-mirror.bundle.js'));
     // The chunks the bundle loads on demand (the OBJ parser, the glTF parser and its decoders,
-    // the environment image loader) lie beside it, named with their content hashes, and the
-    // Draco decoder's wasm under its own name.
+    // the Basis transcoder, the environment image loader) lie beside it, named with their
+    // content hashes, and the Draco decoder's and Basis transcoder's wasm under their own names.
     for (const chunk of readdirSync(dirname(bundle)).filter((name) => /^[\w.-]+-[\w-]{8}\.js$|^[\w.-]+\.wasm$/.test(name))) {
       copyFileSync(join(dirname(bundle), chunk), join(site, chunk));
     }
     writeFileSync(join(site, 'triangle.obj'), 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n');
-    for (const model of ['textured-box.glb', 'textured-box-draco.glb']) copyFileSync(join(root, 'public', 'models', model), join(site, model));
+    for (const model of ['textured-box.glb', 'textured-box-draco.glb', 'textured-box-ktx2.glb']) copyFileSync(join(root, 'public', 'models', model), join(site, model));
     const page = (scripts: string) => `<!doctype html>
 <html lang="en">
   <head><meta charset="utf-8"><link rel="icon" href="data:,"><title>bundle</title></head>
@@ -266,6 +266,9 @@ test.describe('the no-build bundle in a plain HTML page', () => {
       '.js': 'text/javascript; charset=utf-8',
       '.obj': 'text/plain; charset=utf-8',
       '.glb': 'model/gltf-binary',
+      // As servers send it: the Basis transcoder compiles its wasm while it streams in, which
+      // browsers allow only for this type (it falls back, with a console error, for another).
+      '.wasm': 'application/wasm',
     };
     server = createServer((request, response) => {
       const path = normalize(decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname));
@@ -364,9 +367,12 @@ test.describe('the no-build bundle in a plain HTML page', () => {
       const { loadGLTF } = await import(`${location.origin}/planar-mirror.bundle.js`);
       const plain = await loadGLTF('./textured-box.glb');
       const draco = await loadGLTF('./textured-box-draco.glb');
-      return [plain.parts.length, draco.parts.length, draco.parts[0].mesh.indices.length / 3];
+      // KHR_texture_basisu: the transcoder's chunk and wasm from beside the bundle too.
+      const ktx2 = await loadGLTF('./textured-box-ktx2.glb');
+      return [plain.parts.length, draco.parts.length, draco.parts[0].mesh.indices.length / 3, ktx2.problems.length, ktx2.parts[0].material.map?.width];
     });
-    expect(parts).toEqual([1, 1, 12]);
+    expect(parts).toEqual([1, 1, 12, 0, 8]);
+    expect(requested.filter((path) => path.includes('basis')).map((path) => path.replace(/-[\w-]{8}\.js$/, ''))).toEqual(expect.arrayContaining(['/basis-transcoder', '/basis_transcoder.wasm']));
     expect(chunks()).toContain('/gltf-pipeline');
     expect(chunks().some((path) => path.includes('draco'))).toBe(true);
     // The element takes the model too, and announces its first frame.
