@@ -57,7 +57,7 @@ export class PunctualLightSet {
     this.version++;
   }
 
-  /** Appends `light` at `position`, shining along the unit `direction` (both world); ignored past {@link MAX_PUNCTUAL_LIGHTS}. */
+  /** Appends `light` at `position`, shining along the unit `direction` (both world); ignored past `MAX_PUNCTUAL_LIGHTS` (8). */
   add(light: PunctualLight, position: ReadonlyVec3, direction: ReadonlyVec3): void {
     const i = this.count;
     if (i >= MAX_PUNCTUAL_LIGHTS) return;
