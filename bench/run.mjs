@@ -28,7 +28,7 @@ const FRAMES = Number(args.frames ?? 150);
 /** three.js's default three-mirror case is ~1 s a frame here: fewer frames for it alone (and its antialiased twin). */
 const SLOW_WARM = Math.min(WARM, 5);
 const SLOW_FRAMES = Math.min(FRAMES, 40);
-const SLOW_THREE = new Set(['three3', 'three3AA', 'pbrThree3', 'pbrThree3AA']);
+const SLOW_THREE = new Set(['three3', 'three3AA', 'pbrThree3', 'pbrThree3AA', 'pbrThree3Ms0']);
 /** The glTF model's frames are 0.7-1 s each here (300k triangles, antialiased), on both sides: at most this many. */
 const MODEL_WARM = Math.min(WARM, 10);
 const MODEL_FRAMES = Math.min(FRAMES, 50);
@@ -43,15 +43,19 @@ const HEAP_FRAMES = 1000;
 const three = (v) => ['three', v];
 const pm = (v) => ['pm', v];
 const THREE_AA = 'three.js MeshStandardMaterial + RoomEnvironment, antialias: true (Reflector multisample 4)';
-const THREE_DEFAULT = 'three.js MeshStandardMaterial + RoomEnvironment, canvas not antialiased (Reflector multisample 4)';
+const THREE_DEFAULT = 'three.js MeshStandardMaterial + RoomEnvironment, canvas not antialiased (Reflector multisample 4: its default)';
+const THREE_NO_AA = 'three.js MeshStandardMaterial + RoomEnvironment, no antialiasing anywhere (canvas not antialiased, Reflector multisample 0)';
 const ROWS = [
   { id: 'elFloor', group: 'element', subject: pm(V.elFloor), against: three(V.pbrFloorAA), vs: THREE_AA },
-  { id: 'elFloorOff', group: 'element', subject: pm(V.elFloorOff), against: three(V.pbrFloor), vs: THREE_DEFAULT },
+  { id: 'elFloorOff', group: 'element', subject: pm(V.elFloorOff), against: three(V.pbrFloorMs0), vs: THREE_NO_AA },
+  { id: 'elFloorOffDefault', group: 'element', subject: pm(V.elFloorOff), against: three(V.pbrFloor), vs: THREE_DEFAULT },
   { id: 'elVsRenderer', group: 'element', subject: pm(V.elFloorOff), against: pm(V.floor), vs: 'pm `Renderer`, context not antialiased (bench/pm.ts)' },
   { id: 'elThree1', group: 'element', subject: pm(V.elThree1), against: three(V.pbrThree1AA), vs: `${THREE_AA}, single bounce (1 + 3 passes)` },
-  { id: 'elThree1Off', group: 'element', subject: pm(V.elThree1Off), against: three(V.pbrThree1), vs: `${THREE_DEFAULT}, single bounce (1 + 3 passes)` },
+  { id: 'elThree1Off', group: 'element', subject: pm(V.elThree1Off), against: three(V.pbrThree1Ms0), vs: `${THREE_NO_AA}, single bounce (1 + 3 passes)` },
+  { id: 'elThree1OffDefault', group: 'element', subject: pm(V.elThree1Off), against: three(V.pbrThree1), vs: `${THREE_DEFAULT}, single bounce (1 + 3 passes)` },
   { id: 'elThree3', group: 'element', subject: pm(V.elThree3), against: three(V.pbrThree3AA), vs: `${THREE_AA}, mirrors see each other (1 + 15 passes)` },
-  { id: 'elThree3Off', group: 'element', subject: pm(V.elThree3Off), against: three(V.pbrThree3), vs: `${THREE_DEFAULT}, mirrors see each other (1 + 15 passes)` },
+  { id: 'elThree3Off', group: 'element', subject: pm(V.elThree3Off), against: three(V.pbrThree3Ms0), vs: `${THREE_NO_AA}, mirrors see each other (1 + 15 passes)` },
+  { id: 'elThree3OffDefault', group: 'element', subject: pm(V.elThree3Off), against: three(V.pbrThree3), vs: `${THREE_DEFAULT}, mirrors see each other (1 + 15 passes)` },
   { id: 'elNoneOff', group: 'element', subject: pm(V.elNoneOff), against: three(V.pbrNone), vs: 'three.js MeshStandardMaterial + RoomEnvironment, canvas not antialiased' },
   { id: 'many8', group: 'element', subject: pm(V.many8), against: pm(V.many1), per: 8, vs: '8 x the same page with 1 element' },
   { id: 'gltfFloor', group: 'element', subject: pm(V.gltfElement), against: three(V.gltfThree), vs: 'three.js GLTFLoader + Reflector, antialias: true' },
@@ -246,6 +250,7 @@ async function main() {
     }));
     // The mirror's own cost: pm floor / pm none in the same round.
     const own = ratio('pm:floor', 'pm:none');
+    const ownElement = ratio('pm:elFloorOff', 'pm:elNoneOff');
     const ownPbr = ratio('pm:pbrFloor', 'pm:pbrNone');
     const ownGltf = ratio('pm:gltfRenderer', 'pm:gltfNone');
     const before = [...AB].map((id) => ({ id, before: summarize(`pmbase:${id}`), after: summarize(`pm:${id}`), ratio: ratio(`pm:${id}`, `pmbase:${id}`) }));
@@ -255,6 +260,7 @@ async function main() {
       config: { runs: RUNS, warm: WARM, frames: FRAMES, slowThreeDefault: { warm: SLOW_WARM, frames: SLOW_FRAMES }, model: { warm: MODEL_WARM, frames: MODEL_FRAMES }, heapFrames: HEAP_FRAMES },
       table,
       mirrorOwnCost: own,
+      elementMirrorOwnCost: ownElement,
       pbrMirrorOwnCost: ownPbr,
       gltfMirrorOwnCost: ownGltf,
       beforeAfter: before,
@@ -462,12 +468,20 @@ function targets(r) {
   const add = (name, value, limit, unit = 'x') => t.push({ name, value, limit, unit, pass: value == null ? null : value <= limit });
   // What users run: the element, at equal antialiasing (issue #14).
   add('element antialias="4", one floor mirror / three.js antialias: true', row('elFloor')?.ratio, 0.3);
-  add('element antialias="off", one floor mirror / three.js defaults', row('elFloorOff')?.ratio, 0.4);
+  // Equal antialiasing, none anywhere (issue #33): the element's antialias="off" against three.js's
+  // canvas without antialiasing and its Reflector with multisample 0.
+  add('element antialias="off", one floor mirror / three.js, no antialiasing anywhere', row('elFloorOff')?.ratio, 0.5);
+  add('element antialias="off", one floor mirror / three.js defaults (Reflector multisample 4)', row('elFloorOffDefault')?.ratio, 0.4);
+  // A mirror's own cost through the element (#33): ≤ 1 + its share of the pixels + 0.15; the
+  // limit here takes the share as 0, so a pass holds whatever the share is.
+  add('element: one floor mirror / plane="none" (the opaque floor), antialias="off"', r.elementMirrorOwnCost, 1.15);
   add('element path / Renderer path, one floor mirror, both not antialiased', row('elVsRenderer')?.ratio, 1.1);
   add('element antialias="4", three mirrors single bounce / three.js single bounce, antialias: true', row('elThree1')?.ratio, 0.25);
-  add('element antialias="off", three mirrors single bounce / three.js single bounce, defaults', row('elThree1Off')?.ratio, 0.25);
+  add('element antialias="off", three mirrors single bounce / three.js single bounce, no antialiasing anywhere', row('elThree1Off')?.ratio, 0.6);
+  add('element antialias="off", three mirrors single bounce / three.js single bounce, defaults', row('elThree1OffDefault')?.ratio, 0.25);
   add('element antialias="4", recursion 3 / three.js default three mirrors, antialias: true', row('elThree3')?.ratio, 0.1);
-  add('element antialias="off", recursion 3 / three.js default three mirrors, defaults', row('elThree3Off')?.ratio, 0.1);
+  add('element antialias="off", recursion 3 / three.js three mirrors, no antialiasing anywhere', row('elThree3Off')?.ratio, 0.5);
+  add('element antialias="off", recursion 3 / three.js default three mirrors, defaults', row('elThree3OffDefault')?.ratio, 0.1);
   add('8 elements of 320x240 on one page: frame of all / 8 x one alone', row('many8')?.ratio, 1.2);
   add('a paused, unchanged element: frames drawn per second (worst round)', row('idlePaused')?.subject?.framesPerSecond, 0, 'frames/s');
   add('an element scrolled off screen, not paused: frames drawn per second (worst round)', row('idleOffscreen')?.subject?.framesPerSecond, 0, 'frames/s');

@@ -38,6 +38,7 @@ export type { Sampler, Interpolation } from './animation/sampler.js';
 export type { NodeTree } from './animation/node-tree.js';
 export type { Skin } from './animation/skin.js';
 export type { MeshDeformation } from './scene/mesh-deformation.js';
+export type { MeshInstances } from './scene/mesh-instances.js';
 export type { ModelPart } from './loaders/gltf/model-part.js';
 export type { Bounds, MeshData, MorphTarget } from './geometry/mesh-data.js';
 export type { MeshMaterial, AlphaMode } from './scene/material.js';

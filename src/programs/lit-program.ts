@@ -39,20 +39,26 @@ const environmentFrame = mat3.create();
 /** Bits of a variant's index in LitProgram's list. */
 const DISCARDS = 1;
 const DEFORMS = 2;
+const INSTANCES = 4;
 /** With KHR_lights_punctual's lights (punctual-chunk.ts): compiled only when a frame has some. */
-const PUNCTUAL = 4;
-const VARIANT_LABELS = ['lit', 'lit (discard)', 'lit (deform)', 'lit (deform, discard)'];
+const PUNCTUAL = 8;
+
+/** A variant's name in shader errors, from its bits. */
+function variantLabel(index: number): string {
+  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : ''].filter(Boolean);
+  return traits.length ? `lit (${traits.join(', ')})` : 'lit';
+}
 
 /**
  * The lit program (one per device, from its GPU cache), with per-pass uniforms uploaded once
  * per pass. Four variants: one that never discards (so the rasterizer keeps its early depth and
  * stencil tests) for every pass without a discard plane, one for the passes that have one, and
  * each of those with the deform vertex path (skins, morph targets) for the meshes that have
- * them; and each of the four with KHR_lights_punctual's lights for frames that have some. All
+ * them; and each of those with KHR_lights_punctual's lights for frames that have some. All
  * but the first compiled on first use.
  */
 export class LitProgram {
-  private readonly variants: (LitVariant | null)[] = [null, null, null, null, null, null, null, null];
+  private readonly variants: (LitVariant | null)[] = new Array<LitVariant | null>(16).fill(null);
   /** The frame's punctual lights (null or empty: the variants without them), and the version last uploaded. */
   private punctual: PunctualLightSet | null = null;
   private punctualVersion = -1;
@@ -75,11 +81,12 @@ export class LitProgram {
    * @param discards take the variant that can discard (an alpha-masked draw) even where the pass
    *   has no discard plane
    * @param deforms take the variant with the deform vertex path (then call {@link setDeformation})
+   * @param instanced take the variant that reads a matrix a copy (an instanced draw)
    */
-  bindPass(pass: LitPass, discards = false, deforms = false): void {
+  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false): void {
     const gl = this.device.gl;
     const lights = this.punctual !== null && this.punctual.count > 0 ? PUNCTUAL : 0;
-    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | lights);
+    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | lights);
     this.current = v;
     v.program.use();
     // Through the state cache, so cheap when bound: a custom object may have used the units.
@@ -171,22 +178,22 @@ export class LitProgram {
     mat3.normalFromMat4(normalMatrix, model);
     gl.uniformMatrix3fv(v.normal, false, normalMatrix);
     const c = material.color;
-    gl.uniform4f(v.color, c[0], c[1], c[2], opacity);
-    gl.uniform1f(v.metalness, material.metalness);
-    gl.uniform1f(v.roughness, material.roughness);
+    v.vector(v.color, c[0], c[1], c[2], opacity);
+    v.float(v.metalness, material.metalness);
+    v.float(v.roughness, material.roughness);
     const e = material.emissive;
     const glow = material.emissiveIntensity ?? 1;
-    gl.uniform3f(v.emissive, e[0] * glow, e[1] * glow, e[2] * glow);
-    gl.uniform1f(v.fresnel, surface === 'fresnel' ? 1 : 0);
-    gl.uniform1f(v.mirrorSurface, surface === null ? 0 : 1);
-    gl.uniform1f(v.hasVertexColors, vertexColors ? 1 : 0);
-    gl.uniform1f(v.unlit, material.unlit ? 1 : 0);
-    gl.uniform1f(v.normalScale, material.normalScale ?? 1);
-    gl.uniform1f(v.occlusionStrength, material.occlusionStrength ?? 1);
+    v.vector(v.emissive, e[0] * glow, e[1] * glow, e[2] * glow);
+    v.float(v.fresnel, surface === 'fresnel' ? 1 : 0);
+    v.float(v.mirrorSurface, surface === null ? 0 : 1);
+    v.float(v.hasVertexColors, vertexColors ? 1 : 0);
+    v.float(v.unlit, material.unlit ? 1 : 0);
+    v.float(v.normalScale, material.normalScale ?? 1);
+    v.float(v.occlusionStrength, material.occlusionStrength ?? 1);
     // A mirror's surface is blended with its own alpha.
     const mode = surface !== null ? 'blend' : (material.alphaMode ?? 'opaque');
-    gl.uniform1i(v.alphaMode, mode === 'opaque' ? 0 : mode === 'mask' ? 1 : 2);
-    gl.uniform1f(v.alphaCutoff, material.alphaCutoff ?? 0.5);
+    v.int(v.alphaMode, mode === 'opaque' ? 0 : mode === 'mask' ? 1 : 2);
+    v.float(v.alphaCutoff, material.alphaCutoff ?? 0.5);
     let bound = 0;
     let uvSets = 0;
     if (maps !== null) {
@@ -200,8 +207,8 @@ export class LitProgram {
         this.device.state.bindTexture(FIRST_MAP_UNIT + i, gl.TEXTURE_2D, gpu.texture);
       }
     }
-    gl.uniform1i(v.maps, bound);
-    gl.uniform1i(v.uvSets, uvSets);
+    v.int(v.maps, bound);
+    v.int(v.uvSets, uvSets);
   }
 
   /** Deletes every variant; safe to call twice. */
@@ -218,10 +225,10 @@ export class LitProgram {
     if (v === null) {
       const deforms = (index & DEFORMS) !== 0;
       const punctual = (index & PUNCTUAL) !== 0;
-      const vertex = deforms ? withDefines(LIT_VERTEX, 'DEFORM') : LIT_VERTEX;
+      const defines = [deforms ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : ''].filter(Boolean);
+      const vertex = withDefines(LIT_VERTEX, ...defines);
       const fragment = index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT;
-      const label = `${VARIANT_LABELS[index & 3]}${punctual ? ' with punctual lights' : ''}`;
-      v = new LitVariant(this.device, new Program(this.device, label, vertex, punctual ? withPunctualLights(fragment) : fragment), deforms, punctual);
+      v = new LitVariant(this.device, new Program(this.device, variantLabel(index), vertex, punctual ? withPunctualLights(fragment) : fragment), deforms, punctual);
       this.variants[index] = v;
     }
     return v;

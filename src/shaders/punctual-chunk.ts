@@ -71,6 +71,7 @@ vec3 punctualLights(vec3 p, vec3 n, vec3 v, float nDotV, vec3 f0, vec3 diffuseCo
 export const PUNCTUAL_SURFACE_CHUNK = /* glsl */ `
 ${PUNCTUAL_CHUNK}
 #ifdef PUNCTUAL_LIGHTS
+uniform vec3 uDiffuseColor; // the vertex shader's (the film's diffuse colour)
 vec3 punctualDiffuse(vec3 p, vec3 n) {
   vec3 sum = vec3(0.0);
   for (int i = 0; i < MAX_PUNCTUAL_LIGHTS; i++) {
