@@ -120,8 +120,8 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
   },
   'environment-image': {
     type: 'string | null',
-    summary: 'an equirectangular .hdr, PNG or JPEG as the light (empty: the built-in studio)',
-    doc: 'the URL of an equirectangular image lighting the scene instead of the studio: Radiance `.hdr` (RGBE), PNG or JPEG (or another format the browser decodes whose header tells its size: WebP, AVIF, GIF, BMP), at most 4096 x 2048, checked from its header before it is decoded; one light per page (the last element to set one wins); a failed load fires `error` (type `environment`) and keeps the light before',
+    summary: 'an equirectangular .hdr, PNG or JPEG as the light (empty, neutral or legacy: the built-in studio)',
+    doc: 'the URL of an equirectangular image lighting the scene instead of the studio: Radiance `.hdr` (RGBE), PNG or JPEG (or another format the browser decodes whose header tells its size: WebP, AVIF, GIF, BMP), at most 4096 x 2048, checked from its header before it is decoded. `neutral` and `legacy` (model-viewer\'s built-in lights) are the built-in studio. Each element has its own light; elements with the same URL share one download and one prefiltered copy on the GPU. A failed load fires `error` (type `environment`) and keeps the light before',
   },
   'sun-intensity': {
     type: 'number',
@@ -142,6 +142,16 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
     type: 'number',
     summary: '0 no shadows .. 1 full',
     doc: "how dark the sun's shadows are, 0 (none) to 1",
+  },
+  'shadow-softness': {
+    type: 'number',
+    summary: "0 hard .. 1 soft shadow edges (the shadow lookup's filter)",
+    doc: "how soft the sun's shadow edges are, 0..1 (model-viewer's name and default): the shadow lookup's filter spans (1 + 2 × softness) / 3 of its 3 × 3 texel box, one texel at 0, the whole box at 1",
+  },
+  'tone-mapping': {
+    type: "'neutral' | 'aces' | 'agx' | 'linear'",
+    summary: 'the curve from scene light to the screen',
+    doc: "how light beyond the screen's range is shown (model-viewer's names): `neutral` (Khronos PBR Neutral: colours below 0.76 as authored, brighter ones rolled off to white), `aces` (Hill's ACES filmic fit, as three.js's), `agx` (Sobotka's AgX base look, as three.js's), `linear` (clamped at 1). After `exposure`, before the sRGB encoding; the same curve in the view, every mirror and the sky",
   },
   'paused': {
     type: 'boolean',
@@ -170,13 +180,28 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
   },
   'camera-orbit': {
     type: '[number, number, number]',
-    summary: 'azimuth° elevation° distance',
-    doc: `azimuth (degrees from +Z about +Y), elevation (degrees, −89..89), distance (above 0, at most ${MAX_CAMERA_DISTANCE}; the controls zoom out as far). Near and far planes follow the scene, its mirrors and their images. A change is shown at once; the controls' moves are eased (\`interpolation-decay\`)`,
+    summary: "azimuth° elevation° distance, or model-viewer's 0deg 75deg 105%",
+    doc: `where the camera is, in one of two forms told apart by units. Plain numbers: azimuth (degrees from +Z about +Y), elevation (degrees above the horizon, −89..89), distance (above 0, at most ${MAX_CAMERA_DISTANCE}; the controls zoom out as far). model-viewer's form, as soon as one term has a unit: theta (\`deg\` or \`rad\`; a bare number is radians), phi, the polar angle from straight above (elevation = 90° − phi, held within ±89°), radius (\`m\`, \`cm\`, \`mm\`, a bare number in metres, or \`%\` of the framed distance: the default, which frames the model and its reflection). Any term may be \`auto\` (the default's); missing terms are auto. The property reads [azimuth, elevation, distance] in degrees and units. Near and far planes follow the scene, its mirrors and their images. A change is shown at once; the controls' moves are eased (\`interpolation-decay\`)`,
   },
   'camera-target': {
     type: '[number, number, number]',
-    summary: 'x y z the camera looks at',
-    doc: 'the point `x y z` the camera orbits and looks at',
+    summary: 'x y z the camera looks at (m, cm, mm or auto each)',
+    doc: "the point `x y z` the camera orbits and looks at: numbers (units), or model-viewer's form with `m`, `cm`, `mm` and `auto` (the framed target's coordinate) per term",
+  },
+  'field-of-view': {
+    type: 'number',
+    summary: 'the vertical field of view: 30deg, 0.5rad, degrees, or auto (45°)',
+    doc: 'the camera\'s vertical field of view, 1..170 degrees: `30deg`, `0.5rad`, a bare number of degrees, or `auto` (45°). A `src` model is framed for it. The property reads the degrees now (the controls may have zoomed it, within `min-field-of-view`..`max-field-of-view`)',
+  },
+  'min-field-of-view': {
+    type: 'number | null',
+    summary: 'the narrowest field of view the zoom reaches (auto: 25°)',
+    doc: "the narrowest field of view zooming in reaches once the camera is at its least distance, as model-viewer zooms: an angle as `field-of-view` takes, or `auto` (25°, or the field of view when that is narrower). Reads null for auto",
+  },
+  'max-field-of-view': {
+    type: 'number | null',
+    summary: 'the widest field of view the zoom reaches (auto: the field of view)',
+    doc: 'the widest field of view zooming out reaches once the camera is at its greatest distance: an angle, or `auto` (the field of view itself: zooming out widens nothing). Reads null for auto',
   },
   'camera-controls': {
     type: 'boolean',
@@ -191,12 +216,12 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
   'min-camera-orbit': {
     type: 'string',
     summary: 'the least azimuth° elevation° distance the controls reach',
-    doc: 'the least azimuth, elevation and distance the controls reach, each a number or `auto` (azimuth: unlimited, elevation: −89, distance: 0.5)',
+    doc: "the least azimuth, elevation and distance the controls reach, each a number or `auto` (azimuth: unlimited, elevation: −89, distance: 0.5). In model-viewer's form (units, as `camera-orbit`) theta, phi and radius: a least phi is a greatest elevation, and `%` is of the framed distance",
   },
   'max-camera-orbit': {
     type: 'string',
     summary: 'the greatest azimuth° elevation° distance the controls reach',
-    doc: `the greatest azimuth, elevation and distance the controls reach, each a number or \`auto\` (azimuth: unlimited, elevation: 89, distance: ${MAX_CAMERA_DISTANCE})`,
+    doc: `the greatest azimuth, elevation and distance the controls reach, each a number or \`auto\` (azimuth: unlimited, elevation: 89, distance: ${MAX_CAMERA_DISTANCE}). In model-viewer's form (units) theta, phi and radius: a greatest phi is a least elevation`,
   },
   'interpolation-decay': {
     type: 'number',
@@ -206,7 +231,32 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
   'auto-rotate': {
     type: 'boolean',
     summary: 'turn the camera slowly about the target',
-    doc: 'a boolean attribute: the camera turns about the target at 30° a second while nobody drags it; not with `prefers-reduced-motion: reduce`',
+    doc: 'a boolean attribute: the camera turns about the target at `rotation-per-second` once nobody has moved it for `auto-rotate-delay`; not with `prefers-reduced-motion: reduce`',
+  },
+  'auto-rotate-delay': {
+    type: 'number',
+    summary: 'ms after the last interaction (and the start) before auto-rotate turns',
+    doc: "how long, in milliseconds (0..1e6), `auto-rotate` waits after the element starts drawing and after each move of the user's before it turns (model-viewer's 3000)",
+  },
+  'rotation-per-second': {
+    type: 'number',
+    summary: "auto-rotate's speed: 32deg, 0.5rad or degrees a second",
+    doc: "`auto-rotate`'s speed, an angle a second (`32deg`, `0.5rad`, or degrees; −3600..3600, negative turns the other way; model-viewer's 32deg). The property reads degrees",
+  },
+  'orbit-sensitivity': {
+    type: 'number',
+    summary: 'how far a drag or an arrow key turns the camera (1: the usual)',
+    doc: 'multiplies how far a drag and an arrow key turn the camera, 0..100 (0: the controls do not orbit)',
+  },
+  'interaction-prompt': {
+    type: "'auto' | 'when-focused' | 'none'",
+    summary: 'a hint to drag, shown until the user first moves the camera',
+    doc: "with `camera-controls`, a prompt over the scene (a swaying hand, or your own element in `slot=\"interaction-prompt\"`) once `interaction-prompt-threshold` has passed without the user moving the camera: `auto` from the start, `when-focused` from the element's focus, `none` never. The user's first move hides it for good",
+  },
+  'interaction-prompt-threshold': {
+    type: 'number',
+    summary: 'ms before the interaction prompt appears',
+    doc: 'how long, in milliseconds (0..1e6), the interaction prompt waits (model-viewer\'s 3000)',
   },
   'loading': {
     type: "'auto' | 'lazy' | 'eager'",

@@ -4,11 +4,12 @@ import { MASKING_MODES, MAX_RECURSION } from '../render/renderer.js';
 import { defaultLighting } from '../scene/lighting.js';
 import { antialiasType } from './antialias.js';
 import { propertyName, type AnyAttributeSpec, type AttributeGroup, type AttributeSpec } from './attribute-spec.js';
-import {
-  backgroundType, directionType, orbitLimitsType, orbitType, shadowMapSizeType, vector3Type,
-} from './attribute-value-types.js';
+import { backgroundType, directionType, shadowMapSizeType } from './attribute-value-types.js';
+import { angleType, cameraOrbitType, cameraTargetType, FIELD_OF_VIEW_RANGE, orbitLimitsType } from './camera-value-types.js';
 import { booleanType, choiceType, colorType, nameType, numberType, textType, urlType, type ValueType } from './attribute-types.js';
-import { DEFAULT_ORBIT, DEFAULT_TARGET } from './camera-rig.js';
+import { DEFAULT_FIELD_OF_VIEW, DEFAULT_ORBIT, DEFAULT_TARGET } from './camera-rig.js';
+import { INTERACTION_PROMPTS } from './interaction-prompt.js';
+import { TONE_MAPPINGS } from '../math/tone-mapping.js';
 import { MAX_TIME } from './draw-frames.js';
 import type { ElementParts } from './element-parts.js';
 import { LOADING_MODES, REVEAL_MODES } from './loading-gate.js';
@@ -24,6 +25,8 @@ import { FLOOR_MODES, PRESETS } from './scene-stage.js';
 // (attribute-docs.ts, kept apart so that the element's bundle carries no documentation).
 
 const LIGHTING = defaultLighting();
+/** field-of-view and its limits: an angle (30deg, 0.5rad, or degrees) or auto. */
+const FIELD_OF_VIEW = angleType(FIELD_OF_VIEW_RANGE[0], FIELD_OF_VIEW_RANGE[1], true);
 /** environment-rotation's bound, in degrees: a page that turns the light on and on need not wrap it. */
 const MAX_ROTATION = 1e6;
 
@@ -68,12 +71,14 @@ const ELEMENT_ROWS: readonly AnyAttributeSpec<ElementParts>[] = [
   row('background', 'light', backgroundType, backgroundType.parse('transparent', 'background'), (p, v) => (p.look.background = v), (p) => p.look.background.text),
   row('exposure', 'light', numberType(0, 100), LIGHTING.exposure, (p, v) => (p.look.lighting.exposure = v), (p) => p.look.lighting.exposure),
   row('environment-intensity', 'light', numberType(0, 100), LIGHTING.environmentIntensity, (p, v) => (p.look.lighting.environmentIntensity = v), (p) => p.look.lighting.environmentIntensity),
-  row('environment-image', 'light', urlType, null, (p, v) => p.environment.set(v), (p) => p.environment.url),
+  row('environment-image', 'light', urlType, null, (p, v) => p.environment.set(v), (p) => p.environment.value),
   row('environment-rotation', 'light', numberType(-MAX_ROTATION, MAX_ROTATION), LIGHTING.environmentRotation, (p, v) => (p.look.lighting.environmentRotation = v), (p) => p.look.lighting.environmentRotation),
   row('sun-intensity', 'light', numberType(0, 1000), LIGHTING.sunIntensity, (p, v) => (p.look.lighting.sunIntensity = v), (p) => p.look.lighting.sunIntensity),
   row('sun-color', 'light', colorType, { text: '#ffffff', rgba: [1, 1, 1, 1] }, (p, v) => p.look.setSunColor(v), (p) => p.look.sunColor.text),
   row('sun-direction', 'light', directionType, [...DEFAULT_SUN_POSITION], (p, v) => p.look.setSunDirection(v), (p) => [...p.look.sunDirection]),
   row('shadow-intensity', 'light', numberType(0, 1), LIGHTING.shadowIntensity, (p, v) => (p.look.lighting.shadowIntensity = v), (p) => p.look.lighting.shadowIntensity),
+  row('shadow-softness', 'light', numberType(0, 1), LIGHTING.shadowSoftness, (p, v) => (p.look.lighting.shadowSoftness = v), (p) => p.look.lighting.shadowSoftness),
+  row('tone-mapping', 'light', choiceType(TONE_MAPPINGS), LIGHTING.toneMapping, (p, v) => (p.look.lighting.toneMapping = v), (p) => p.look.lighting.toneMapping),
   // ---- animation ----
   // Read back, paused is model-viewer's: true unless something plays (the clock runs, and a model's animation plays).
   row('paused', 'animation', booleanType, false, (p, v) => p.loop.setPaused(v), (p) => p.loop.paused || (p.animation.hasAnimation && !p.animation.playing)),
@@ -82,14 +87,22 @@ const ELEMENT_ROWS: readonly AnyAttributeSpec<ElementParts>[] = [
   row('autoplay', 'animation', booleanType, false, (p, v) => p.animation.setAutoplay(v), (p) => p.animation.autoplay),
   row('animation-crossfade-duration', 'animation', numberType(0, 60_000), 300, (p, v) => (p.animation.crossfadeMs = v), (p) => p.animation.crossfadeMs),
   // ---- camera ----
-  { ...row('camera-orbit', 'camera', orbitType, null, (p, v) => p.rig.setOrbit(v), (p) => p.rig.orbit()), shownDefault: `${DEFAULT_ORBIT.azimuth} ${DEFAULT_ORBIT.elevation} ${DEFAULT_ORBIT.distance}` },
-  { ...row('camera-target', 'camera', vector3Type, null, (p, v) => p.rig.setTarget(v), (p) => [...p.rig.target]), shownDefault: DEFAULT_TARGET.join(' ') },
-  row('camera-controls', 'camera', booleanType, false, (p, v) => p.controls.setEnabled(v), (p) => p.controls.enabled),
+  { ...row('camera-orbit', 'camera', cameraOrbitType, null, (p, v) => p.rig.setOrbit(v), (p) => p.rig.orbit()), shownDefault: `${DEFAULT_ORBIT.azimuth} ${DEFAULT_ORBIT.elevation} ${DEFAULT_ORBIT.distance}` },
+  { ...row('camera-target', 'camera', cameraTargetType, null, (p, v) => p.rig.setTarget(v), (p) => [...p.rig.target]), shownDefault: DEFAULT_TARGET.join(' ') },
+  { ...row('field-of-view', 'camera', FIELD_OF_VIEW, null, (p, v) => p.rig.setFieldOfView('fov', v), (p) => p.rig.goalFov), shownDefault: `auto (${DEFAULT_FIELD_OF_VIEW}deg)` },
+  { ...row('min-field-of-view', 'camera', FIELD_OF_VIEW, null, (p, v) => p.rig.setFieldOfView('min', v), (p) => p.rig.fovLimit('min')), shownDefault: 'auto' },
+  { ...row('max-field-of-view', 'camera', FIELD_OF_VIEW, null, (p, v) => p.rig.setFieldOfView('max', v), (p) => p.rig.fovLimit('max')), shownDefault: 'auto' },
+  row('camera-controls', 'camera', booleanType, false, (p, v) => { p.controls.setEnabled(v); p.prompt.controlsChanged(); }, (p) => p.controls.enabled),
   row('disable-zoom', 'camera', booleanType, false, (p, v) => p.controls.setZoom(!v), (p) => !p.controls.zoom),
   row('min-camera-orbit', 'camera', orbitLimitsType, orbitLimitsType.parse('auto auto auto', 'min-camera-orbit'), (p, v) => p.rig.setLimits('min', v), (p) => p.rig.limitsText('min')),
   row('max-camera-orbit', 'camera', orbitLimitsType, orbitLimitsType.parse('auto auto auto', 'max-camera-orbit'), (p, v) => p.rig.setLimits('max', v), (p) => p.rig.limitsText('max')),
   row('interpolation-decay', 'camera', numberType(0, 10000), 50, (p, v) => (p.rig.decay = v), (p) => p.rig.decay),
   row('auto-rotate', 'camera', booleanType, false, (p, v) => (p.rig.autoRotate = v), (p) => p.rig.autoRotate),
+  row('auto-rotate-delay', 'camera', numberType(0, 1e6), 3000, (p, v) => (p.rig.autoRotateDelay = v), (p) => p.rig.autoRotateDelay),
+  row('rotation-per-second', 'camera', angleType(-3600, 3600, false), 32, (p, v) => (p.rig.rotationPerSecond = v ?? 32), (p) => p.rig.rotationPerSecond),
+  row('orbit-sensitivity', 'camera', numberType(0, 100), 1, (p, v) => (p.rig.orbitSensitivity = v), (p) => p.rig.orbitSensitivity),
+  row('interaction-prompt', 'camera', choiceType(INTERACTION_PROMPTS), 'auto', (p, v) => p.prompt.setMode(v), (p) => p.prompt.mode),
+  row('interaction-prompt-threshold', 'camera', numberType(0, 1e6), 3000, (p, v) => p.prompt.setDelay(v), (p) => p.prompt.delay),
   // ---- loading ----
   row('loading', 'loading', choiceType(LOADING_MODES), 'auto', (p, v) => p.gate.setLoading(v), (p) => p.gate.loading),
   row('poster', 'loading', urlType, null, (p, v) => p.gate.setPoster(v), (p) => p.gate.poster),

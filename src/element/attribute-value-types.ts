@@ -1,7 +1,5 @@
 import { PlanarMirrorError } from '../errors.js';
-import { MAX_CAMERA_DISTANCE } from '../limits.js';
 import { parseCSSColor } from '../text/css-color.js';
-import { parseNumberInRange } from '../text/attribute-parsers.js';
 import { quoteText } from '../text/quote-text.js';
 import { checkString } from '../text/typed-checks.js';
 import { describeValue } from '../text/value-text.js';
@@ -23,16 +21,6 @@ export const directionType = listType(3, (values, name) => {
   const v = vector3Type.accept(values, name);
   if (Math.hypot(v[0], v[1], v[2]) < 1e-8) throw new PlanarMirrorError(`${name} ${describeValue(values)} must not be the zero vector`);
   return v;
-});
-
-/** camera-orbit: azimuth (degrees), elevation (degrees, -89..89), distance (above 0, at most MAX_CAMERA_DISTANCE). */
-export const orbitType = listType(3, (values, name) => {
-  const [azimuth, elevation, distance] = values;
-  if (elevation < -89 || elevation > 89) throw new PlanarMirrorError(`${name} ${describeValue(values)}: elevation must be from -89 to 89 degrees`);
-  if (distance <= 0 || distance > MAX_CAMERA_DISTANCE) {
-    throw new PlanarMirrorError(`${name} ${describeValue(values)}: distance must be above 0 and at most ${MAX_CAMERA_DISTANCE}`);
-  }
-  return [azimuth, elevation, distance] as [number, number, number];
 });
 
 /** The shadow map's size: a power of two from 128 to 4096. */
@@ -75,25 +63,3 @@ function parseBackground(text: string, name: string): [number, number, number, n
     throw new PlanarMirrorError(`${name} ${quoteText(text)} is not a CSS colour, "transparent" or "environment"`);
   }
 }
-
-/** Orbit limits as given, and each entry's number (null: `auto`). */
-export interface OrbitLimits {
-  readonly text: string;
-  readonly values: readonly [number | null, number | null, number | null];
-}
-
-/** The range each entry of an orbit limit may take: azimuth any, elevation -89..89, distance 0.01..MAX_CAMERA_DISTANCE. */
-const LIMIT_RANGES: readonly (readonly [number, number])[] = [[-Infinity, Infinity], [-89, 89], [0.01, MAX_CAMERA_DISTANCE]];
-
-/** min-camera-orbit / max-camera-orbit: "azimuth elevation distance", each a number or `auto`. */
-export const orbitLimitsType: ValueType<OrbitLimits> = {
-  kind: 'text',
-  parse(text, name) {
-    const words = text.trim().split(/[\s,]+/);
-    if (words.length !== 3) throw new PlanarMirrorError(`${name} ${quoteText(text)} must be three values, azimuth elevation distance, each a number or auto`);
-    const values = words.map((word, i) => (word.toLowerCase() === 'auto' ? null : parseNumberInRange(word, name, LIMIT_RANGES[i][0], LIMIT_RANGES[i][1])));
-    return { text, values: values as [number | null, number | null, number | null] };
-  },
-  accept: (value, name) => orbitLimitsType.parse(checkString(value, name), name),
-  format: (value) => value.text,
-};

@@ -114,13 +114,16 @@ export class CameraControls {
   };
 
   private rotate(azimuthDegrees: number, elevationDegrees: number): void {
-    this.rig.rotate(azimuthDegrees, elevationDegrees);
+    const k = this.rig.orbitSensitivity;
+    this.rig.rotate(azimuthDegrees * k, elevationDegrees * k);
+    this.rig.interacted();
     this.onChange();
   }
 
   private zoomBy(factor: number): void {
     if (!this.zoom) return;
     this.rig.zoom(factor);
+    this.rig.interacted();
     this.onChange();
   }
 

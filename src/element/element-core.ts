@@ -1,4 +1,5 @@
 import type { ReactiveControllerHost } from 'lit';
+import type { PlanarMirrorCameraChangeDetail, PlanarMirrorModelVisibilityDetail } from './events.js';
 import type { GLTFModel } from '../loaders/gltf/gltf-model.js';
 import type { Scene } from '../scene/scene.js';
 import { reportError } from './report-error.js';
@@ -13,6 +14,8 @@ import { ElementView, type ElementViewEvents } from './element-view.js';
 import { EnvironmentSource } from './environment-source.js';
 import { FrameGuard } from './frame-guard.js';
 import { FrameLoop, type FrameLoopClient } from './frame-loop.js';
+import { Hotspots } from './hotspots.js';
+import { InteractionPrompt } from './interaction-prompt.js';
 import { LoadingGate } from './loading-gate.js';
 import { MirrorList } from './mirror-list.js';
 import { RenderOptions } from './render-options.js';
@@ -20,9 +23,16 @@ import { SceneLook } from './scene-look.js';
 import { SceneStage } from './scene-stage.js';
 import { Viewport } from './viewport.js';
 
+/** camera-change's details for the changes the element announces (the controls announce the user's). */
+const CHANGE_DETAILS = Object.freeze({
+  none: Object.freeze({ source: 'none' as const }),
+  automatic: Object.freeze({ source: 'automatic' as const }),
+});
+
 /** The element as its parts see it: a lit host with a scene, that draws on request. */
 export interface CoreHost extends ReactiveControllerHost, HTMLElement {
   readonly scene: Scene;
+  readonly renderRoot: ParentNode;
   requestRender(): void;
 }
 
@@ -45,11 +55,15 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
   readonly loop: FrameLoop;
   readonly animation: AnimationPlayer;
   readonly controls: CameraControlsController;
+  readonly prompt: InteractionPrompt;
+  readonly hotspots: Hotspots;
   readonly description: ElementDescription;
   readonly attributes: ElementAttributes<ElementParts>;
   private readonly guard: FrameGuard;
   /** The first frame (of the model, with `src`) was drawn and announced. */
   private loaded = false;
+  /** The last frame drawn showed the `src` model (model-visibility). */
+  private modelVisible = false;
 
   constructor(readonly host: CoreHost) {
     this.mirrors = new MirrorList(host, () => this.stage.apply());
@@ -63,6 +77,8 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     this.animation = new AnimationPlayer(host, this.loop);
     this.view = new ElementView(host, host.scene, this);
     this.controls = new CameraControlsController(host, this.rig);
+    this.prompt = new InteractionPrompt(host, () => this.controls.enabled);
+    this.hotspots = new Hotspots(host);
     this.description = new ElementDescription(host);
     this.guard = new FrameGuard(host);
     this.attributes = new ElementAttributes<ElementParts>(host, PLANAR_MIRROR_ATTRIBUTE_SPECS, this, () => host.requestRender());
@@ -110,6 +126,9 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     this.animation.update(this.loop.time);
     if (!this.view.render(this.guard, this.loop.time)) return moving && this.view.renderer !== null;
     this.environment.frameDrawn();
+    this.hotspots.place(renderer.camera, this.viewport.cssWidth, this.viewport.cssHeight, this.stage.model);
+    this.announceCamera();
+    this.announceModelVisibility();
     // A model on its way is what the page waits for: its first frame is the one announced.
     if (!this.loaded && !this.stage.source.pending) {
       this.loaded = true;
@@ -117,6 +136,21 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
       this.host.dispatchEvent(new Event('load'));
     }
     return moving;
+  }
+
+  /** Fires camera-change for a change the controls did not announce (attributes, framing: `none`; auto-rotate: `automatic`). */
+  private announceCamera(): void {
+    const source = this.rig.takeChange();
+    if (source === null || source === 'user-interaction') return;
+    this.host.dispatchEvent(new CustomEvent<PlanarMirrorCameraChangeDetail>('camera-change', { detail: CHANGE_DETAILS[source] }));
+  }
+
+  /** Fires model-visibility when a drawn frame first shows the `src` model, or no longer does (model-viewer's event). */
+  private announceModelVisibility(): void {
+    const visible = this.stage.model !== null && !this.gate.posterShown;
+    if (visible === this.modelVisible) return;
+    this.modelVisible = visible;
+    this.host.dispatchEvent(new CustomEvent<PlanarMirrorModelVisibilityDetail>('model-visibility', { detail: { visible } }));
   }
 
   /** A new `src` model is on the stage (null: none): `load` waits for its first frame; what it left out is reported. */

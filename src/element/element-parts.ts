@@ -4,6 +4,7 @@ import type { CameraRig } from './camera-rig.js';
 import type { ElementDescription } from './element-description.js';
 import type { EnvironmentSource } from './environment-source.js';
 import type { FrameLoop } from './frame-loop.js';
+import type { InteractionPrompt } from './interaction-prompt.js';
 import type { LoadingGate } from './loading-gate.js';
 import type { MirrorList } from './mirror-list.js';
 import type { RenderOptions } from './render-options.js';
@@ -28,6 +29,7 @@ export interface ElementParts {
   readonly animation: AnimationPlayer;
   readonly rig: CameraRig;
   readonly controls: CameraControlsController;
+  readonly prompt: InteractionPrompt;
   readonly gate: LoadingGate;
   readonly description: ElementDescription;
 }

@@ -60,7 +60,53 @@ export const PLANAR_MIRROR_STYLES = css`
     clip-path: inset(50%);
     white-space: nowrap;
   }
+  .hotspots {
+    position: absolute;
+    inset: 0;
+    overflow: hidden;
+    pointer-events: none;
+  }
+  .hotspot {
+    position: absolute;
+    left: 0;
+    top: 0;
+    pointer-events: auto;
+    opacity: var(--min-hotspot-opacity, 0.25);
+    transition: opacity 0.3s;
+  }
+  .hotspot[data-visible] {
+    opacity: var(--max-hotspot-opacity, 1);
+  }
+  /* Centred on its point. */
+  .hotspot > slot::slotted(*) {
+    display: block;
+    transform: translate(-50%, -50%);
+  }
+  .interaction-prompt {
+    position: absolute;
+    inset: 0;
+    display: flex;
+    align-items: center;
+    justify-content: center;
+    pointer-events: none;
+    color: rgba(255, 255, 255, 0.9);
+    filter: drop-shadow(0 1px 2px rgba(0, 0, 0, 0.6));
+  }
+  .interaction-prompt > slot > svg {
+    animation: planar-mirror-sway 2.5s ease-in-out infinite;
+  }
+  @keyframes planar-mirror-sway {
+    0%, 100% { transform: translateX(0); }
+    25% { transform: translateX(-24px); }
+    75% { transform: translateX(24px); }
+  }
+  @media (prefers-reduced-motion: reduce) {
+    .interaction-prompt > slot > svg {
+      animation: none;
+    }
+  }
   .frame[hidden],
+  .interaction-prompt[hidden],
   .poster[hidden],
   .fallback[hidden] {
     display: none;

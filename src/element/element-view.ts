@@ -222,6 +222,18 @@ export class ElementView implements SharedContextUser, ReactiveController {
     return this.canvas?.toDataURL(type) ?? '';
   }
 
+  /** The frame shown as an image file (drawn just before, as for {@link toDataURL}). */
+  toBlob(type: string, quality: number | undefined): Promise<Blob> {
+    const canvas = this.shown ?? this.canvas;
+    return new Promise((resolve, reject) => {
+      if (!canvas || !this.renderer) {
+        reject(new PlanarMirrorError('toBlob: there is no frame to encode (the element has not started, or WebGL2 is unavailable)'));
+        return;
+      }
+      canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new PlanarMirrorError(`toBlob: the browser did not encode the frame as ${type}`))), type, quality);
+    });
+  }
+
   /**
    * The shared context was lost (called by {@link SharedContext}); the last frame stays shown.
    * GPU objects are gone with the context; the renderer forgets them (deleting on a lost

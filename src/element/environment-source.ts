@@ -4,6 +4,10 @@ import type { Renderer } from '../render/renderer.js';
 import { messageOf } from '../errors.js';
 import { quoteURL } from '../text/url-text.js';
 import { reportError } from './report-error.js';
+import { sharedEnvironmentImage } from '../loaders/shared-environment-load.js';
+
+/** model-viewer's names of its built-in lights: both are our studio. */
+const STUDIO_WORDS: readonly string[] = ['neutral', 'legacy'];
 
 /** What an `environment-change` event carries in its `detail`. */
 export interface PlanarMirrorEnvironmentChangeDetail {
@@ -15,13 +19,16 @@ export interface PlanarMirrorEnvironmentChangeDetail {
  * The `environment-image` attribute: loads the URL (a newer value aborts an older load), keeps
  * the image once decoded and hands it to the renderer (`Renderer.environment`) on the next frame.
  * A failed load is reported (an `error` event of type 'environment' naming the URL and the
- * reason) and the light before it stays. No value (or an empty one) is the built-in studio.
- * The maps are shared by every element on the page's context: the last element to set an
- * image (or to remove its own) wins.
+ * reason) and the light before it stays. No value (or an empty one), `neutral` or `legacy`
+ * (model-viewer's words for its built-in lights) is the built-in studio. Each element's light is
+ * its own; elements with the same URL share the decoded image (shared-environment-load.ts) and
+ * so its prefiltered cube on the GPU.
  */
 export class EnvironmentSource implements ReactiveController {
   /** The URL of the image in use (null: the studio); a load in progress or failed leaves it. */
   url: string | null = null;
+  /** environment-image as given (`neutral` reads back as `neutral`). */
+  given: string | null = null;
   private image: EnvironmentImage | null = null;
   /** The maps do not yet show {@link image}. */
   private stale = false;
@@ -47,6 +54,12 @@ export class EnvironmentSource implements ReactiveController {
     this.connected();
   }
 
+  /** What the property reads: the URL in use, or the studio's word when one was given (null: none). */
+  get value(): string | null {
+    const given = this.given;
+    return given !== null && STUDIO_WORDS.includes(given.toLowerCase()) ? given : this.url;
+  }
+
   /** A lazy element neared the viewport: the image it waited with loads now. */
   connected(): void {
     const url = this.waiting;
@@ -54,11 +67,13 @@ export class EnvironmentSource implements ReactiveController {
     if (url !== null && this.mayLoad()) this.set(url);
   }
 
-  /** Starts using `url`: a URL to load, or null for the studio. */
-  set(url: string | null): void {
+  /** Starts using `url`: a URL to load, or null (`neutral`, `legacy`) for the studio. */
+  set(given: string | null): void {
     this.loading?.abort();
     this.loading = null;
     this.waiting = null;
+    const url = given !== null && STUDIO_WORDS.includes(given.toLowerCase()) ? null : given;
+    this.given = given;
     if (url !== null && !this.mayLoad()) {
       this.waiting = url;
       return;
@@ -71,7 +86,7 @@ export class EnvironmentSource implements ReactiveController {
     this.loading = loading;
     // The decoders load with the first environment image: a page without one never fetches them.
     import('../loaders/load-environment.js')
-      .then(({ loadEnvironmentImage }) => loadEnvironmentImage(url, { signal: loading.signal }))
+      .then(({ loadEnvironmentImage }) => sharedEnvironmentImage(url, loadEnvironmentImage))
       .then(
       (image) => {
         if (loading.signal.aborted) return;

@@ -5,8 +5,18 @@ import type { PlanarMirrorErrorDetail } from './report-error.js';
 
 /** What a `camera-change` event carries in its `detail` (as model-viewer's). */
 export interface PlanarMirrorCameraChangeDetail {
-  /** What moved the camera: the user, with the controls. */
-  source: 'user-interaction';
+  /**
+   * What moved the camera: the user, with the controls (`user-interaction`, at once); `auto-rotate`
+   * (`automatic`, with the frame); an attribute, a property or a model's framing (`none`, with
+   * the frame).
+   */
+  source: 'user-interaction' | 'automatic' | 'none';
+}
+
+/** What a `model-visibility` event carries in its `detail` (as model-viewer's). */
+export interface PlanarMirrorModelVisibilityDetail {
+  /** Whether the drawn frame shows the `src` model (false once it is removed, or while the poster covers it). */
+  visible: boolean;
 }
 
 /**
@@ -20,8 +30,10 @@ export interface PlanarMirrorElementEventMap extends Omit<HTMLElementEventMap, '
   progress: CustomEvent<PlanarMirrorProgressDetail>;
   /** A bad attribute value, no WebGL2, a lost context, a model or image that did not load, a scene object that threw. */
   error: CustomEvent<PlanarMirrorErrorDetail>;
-  /** The user moved the camera with the controls. */
+  /** The camera moved: the user with the controls, auto-rotate, or a camera attribute or property (`detail.source`). */
   'camera-change': CustomEvent<PlanarMirrorCameraChangeDetail>;
+  /** A drawn frame first shows the `src` model, or no longer shows it (`detail.visible`). */
+  'model-visibility': CustomEvent<PlanarMirrorModelVisibilityDetail>;
   /**
    * A new light is on: the first frame lit by a new `environment-image` (or by the studio again,
    * once the attribute is removed) has been drawn. As model-viewer's.

@@ -13,6 +13,8 @@ import type { PlanarMirrorProperties } from './generated/planar-mirror-propertie
 import { registerMirrorHost } from './mirror-hosts.js';
 import { reportError } from './report-error.js';
 import { LateErrors } from './typed-events.js';
+import type { HotspotUpdate, PositionAndNormal } from './hotspots.js';
+import { UNSUPPORTED_NAMES, UnsupportedAttributes } from './unsupported-attributes.js';
 import { defineAnimationAPI, type PlanarMirrorAnimationAPI } from './animation-api.js';
 
 /**
@@ -25,11 +27,15 @@ import { defineAnimationAPI, type PlanarMirrorAnimationAPI } from './animation-a
  * @element planar-mirror
  * @slot - Fallback content, shown when WebGL2 is unavailable.
  * @slot poster - Shown until the first frame is drawn (instead of the `poster` image).
+ * @slot hotspot-* - Hotspots: elements placed over `data-position` on the model each frame, with `data-visible` while the point is in view.
+ * @slot interaction-prompt - Shown over the scene, with `camera-controls`, until the user first moves the camera (`interaction-prompt`).
+ * @csspart interaction-prompt - The interaction prompt's box.
  * @fires {Event} load - When the first frame is on screen, and again when the first frame with a new `src` model is.
  * @fires {CustomEvent<PlanarMirrorProgressDetail>} progress - How much of the `src` model has loaded.
  * @fires {CustomEvent<PlanarMirrorErrorDetail>} error - A bad attribute value, no WebGL2, a lost context, a model or image that did not load.
  * @fires {Event} context-restored - The WebGL context came back after a loss; the scene is drawn again.
- * @fires {CustomEvent<PlanarMirrorCameraChangeDetail>} camera-change - After the user moved the camera with the controls.
+ * @fires {CustomEvent<PlanarMirrorCameraChangeDetail>} camera-change - After the camera moved: the user (at once), auto-rotate or an attribute (with the frame); `detail.source` says which.
+ * @fires {CustomEvent<PlanarMirrorModelVisibilityDetail>} model-visibility - A drawn frame first shows the `src` model, or no longer does.
  * @fires {CustomEvent<PlanarMirrorEnvironmentChangeDetail>} environment-change - After the first frame lit by a new `environment-image` (or by the studio again) is drawn.
  * @fires {Event} play - The `src` model's animation started playing (`play()`, `autoplay`).
  * @fires {Event} pause - `pause()` stopped it.
@@ -38,10 +44,16 @@ import { defineAnimationAPI, type PlanarMirrorAnimationAPI } from './animation-a
  * @csspart canvas - The canvas the scene is drawn in.
  * @csspart poster - The poster's box, over the canvas until the first frame.
  * @cssprop [--planar-mirror-focus-ring=2px solid #4c9ffe] - The focus ring with camera-controls.
+ * @cssprop [--min-hotspot-opacity=0.25] - A hotspot's opacity while its point is hidden (model-viewer's).
  */
 export class PlanarMirrorElement extends LitElement {
   static override styles = PLANAR_MIRROR_STYLES;
   static override properties: PropertyDeclarations = attributeProperties(PLANAR_MIRROR_ATTRIBUTE_SPECS);
+
+  /** The table's attributes, and model-viewer's that are not supported (each warns once when set). */
+  static override get observedAttributes(): string[] {
+    return [...super.observedAttributes, ...UNSUPPORTED_NAMES];
+  }
 
   static {
     // The animation API (animation-api.ts) is the player's; the class keeps its other members.
@@ -54,6 +66,7 @@ export class PlanarMirrorElement extends LitElement {
   /** Read by the accessors defineAttributeAccessors made (hence not a #private field). */
   private readonly elementAttributes = this.core.attributes;
   private readonly lateErrors = new LateErrors(this);
+  private readonly unsupported = new UnsupportedAttributes('planar-mirror');
 
   constructor() {
     super();
@@ -63,6 +76,7 @@ export class PlanarMirrorElement extends LitElement {
   }
 
   override attributeChangedCallback(name: string, old: string | null, value: string | null): void {
+    if (this.unsupported.changed(name, value)) return;
     if (!this.elementAttributes.changed(name, value)) super.attributeChangedCallback(name, old, value);
   }
 
@@ -138,6 +152,36 @@ export class PlanarMirrorElement extends LitElement {
     return this.core.view.toDataURL(type);
   }
 
+  /**
+   * Draws a frame now and returns it as an image file (model-viewer's `toBlob`): PNG unless
+   * `mimeType` names another type the browser encodes (`image/jpeg`, `image/webp`), at
+   * `qualityArgument` (0..1) for the lossy ones.
+   *
+   * @throws PlanarMirrorError (the promise rejects) when there is no frame to encode (no WebGL2, not yet started)
+   */
+  toBlob(options: { mimeType?: string; qualityArgument?: number } = {}): Promise<Blob> {
+    this.core.drawFrame(0);
+    return this.core.view.toBlob(options.mimeType ?? 'image/png', options.qualityArgument);
+  }
+
+  /** Moves the hotspot of slot `name` (model-viewer's updateHotspot: `position` and `normal` as data-position / data-normal text). */
+  updateHotspot(config: HotspotUpdate): void {
+    this.core.hotspots.update(config);
+  }
+
+  /**
+   * The `src` model's surface under a point of the element (`x`, `y` in CSS pixels from its
+   * top-left corner): position and normal in the model's own space, ready for a hotspot's
+   * data-position and data-normal; null where the point shows no part of the model, or before
+   * the first frame.
+   */
+  positionAndNormalFromPoint(x: number, y: number): PositionAndNormal | null {
+    const renderer = this.core.view.renderer;
+    if (!renderer) return null;
+    const { cssWidth, cssHeight } = this.core.viewport;
+    return this.core.hotspots.pick(renderer.camera, cssWidth, cssHeight, this.core.stage.model, x, y);
+  }
+
   /** Asks for a frame (after changing scene objects from script). */
   requestRender(): void {
     this.core.loop.request();
@@ -149,13 +193,14 @@ export class PlanarMirrorElement extends LitElement {
   }
 
   protected override render(): unknown {
-    const { view, gate, controls, description } = this.core;
+    const { view, gate, controls, description, prompt, hotspots } = this.core;
     const failed = view.unavailable;
     const poster = gate.posterShown && !failed;
-    return html`<div class="frame" ?hidden=${failed}><canvas part="canvas" role="img" aria-label=${description.alt} aria-describedby=${controls.enabled ? 'instructions' : nothing}></canvas></div>
+    return html`<div class="frame" ?hidden=${failed}><canvas part="canvas" role="img" aria-label=${description.alt} aria-describedby=${controls.enabled ? 'instructions' : nothing}></canvas>${hotspots.template()}</div>
       <div class="poster" part="poster" ?hidden=${!poster}>
         <slot name="poster">${gate.poster ? html`<img src=${gate.poster} alt="" />` : nothing}</slot>
       </div>
+      ${prompt.template()}
       <div class="fallback" ?hidden=${!failed}><slot></slot></div>
       <div id="instructions" hidden>${controls.instructions}</div>
       <div class="announcer" role="status" aria-live="polite">${controls.announcement}</div>`;

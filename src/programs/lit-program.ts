@@ -9,7 +9,8 @@ import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { keepsAll } from '../math/plane.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
-import type { LightingSettings } from '../scene/lighting.js';
+import { shadowFilterTexel, type LightingSettings } from '../scene/lighting.js';
+import { TONE_MAPPING_INDEX } from '../math/tone-mapping.js';
 import { MATERIAL_MAPS, type MeshMaterial } from '../scene/material.js';
 import { LIT_FRAGMENT, LIT_FRAGMENT_DISCARD, LIT_VERTEX } from '../shaders/lit-shader.js';
 import { withDefines } from '../shaders/shader-defines.js';
@@ -51,7 +52,10 @@ export class LitProgram {
   private current: LitVariant;
   private shadowTexel = 1 / DEFAULT_SHADOW_MAP_SIZE;
   private readonly sunRadiance = new Float32Array([3, 3, 3]);
-  private readonly scalars = new Float32Array([1, 1, 1]);
+  /** Shadow intensity, environment intensity, exposure, tone mapping (TONE_MAPPING_INDEX). */
+  private readonly scalars = new Float32Array([1, 1, 1, 0]);
+  private shadowMapSize = DEFAULT_SHADOW_MAP_SIZE;
+  private shadowSoftness = 1;
   /** The environment's turn about +Y, degrees (LightingSettings.environmentRotation). */
   private rotation = 0;
   private readonly environment: EnvironmentMaps;
@@ -89,6 +93,7 @@ export class LitProgram {
     gl.uniform1f(v.shadowIntensity, this.scalars[0]);
     gl.uniform1f(v.environmentIntensity, this.scalars[1]);
     gl.uniform1f(v.exposure, this.scalars[2]);
+    gl.uniform1i(v.toneMapping, this.scalars[3]);
     // The environment's frame: back through the reflections (orthogonal), then its turn about +Y.
     environmentFromRendered(environmentFrame, pass.reflection, this.rotation);
     gl.uniformMatrix3fv(v.environmentFrame, false, environmentFrame);
@@ -113,8 +118,9 @@ export class LitProgram {
     this.rotation = lighting.environmentRotation;
     if (
       setChanged(this.sunRadiance, c[0] * i, c[1] * i, c[2] * i) |
-      setChanged(this.scalars, lighting.shadowIntensity, lighting.environmentIntensity * this.environment.radianceScale, lighting.exposure) |
-      (turned ? 1 : 0)
+      setChanged(this.scalars, lighting.shadowIntensity, lighting.environmentIntensity * this.environment.radianceScale, lighting.exposure, TONE_MAPPING_INDEX[lighting.toneMapping]) |
+      (turned ? 1 : 0) |
+      this.setShadowFilter(this.shadowMapSize, lighting.shadowSoftness)
     ) {
       this.invalidate();
     }
@@ -122,9 +128,17 @@ export class LitProgram {
 
   /** Sets the shadow map's texel size (after a resize of the map). */
   setShadowMapSize(size: number): void {
-    if (this.shadowTexel === 1 / size) return;
-    this.shadowTexel = 1 / size;
-    this.invalidate();
+    if (this.setShadowFilter(size, this.shadowSoftness)) this.invalidate();
+  }
+
+  /** The shadow lookup's texel step from the map's size and shadow-softness; 1 when it changed. */
+  private setShadowFilter(size: number, softness: number): number {
+    this.shadowMapSize = size;
+    this.shadowSoftness = softness;
+    const texel = shadowFilterTexel(size, softness);
+    if (this.shadowTexel === texel) return 0;
+    this.shadowTexel = texel;
+    return 1;
   }
 
   /**
@@ -213,10 +227,11 @@ export class LitProgram {
 }
 
 /** Writes (x, y, z) into `out`; 1 when a value changed (as float32), else 0. */
-function setChanged(out: Float32Array, x: number, y: number, z: number): number {
-  if (out[0] === Math.fround(x) && out[1] === Math.fround(y) && out[2] === Math.fround(z)) return 0;
+function setChanged(out: Float32Array, x: number, y: number, z: number, w = 0): number {
+  if (out[0] === Math.fround(x) && out[1] === Math.fround(y) && out[2] === Math.fround(z) && (out.length < 4 || out[3] === w)) return 0;
   out[0] = x;
   out[1] = y;
   out[2] = z;
+  if (out.length > 3) out[3] = w;
   return 1;
 }

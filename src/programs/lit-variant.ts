@@ -40,6 +40,7 @@ export class LitVariant {
   readonly shadowIntensity: WebGLUniformLocation | null;
   readonly environmentIntensity: WebGLUniformLocation | null;
   readonly exposure: WebGLUniformLocation | null;
+  readonly toneMapping: WebGLUniformLocation | null;
   readonly environmentFrame: WebGLUniformLocation | null;
   readonly shadows: WebGLUniformLocation | null;
   readonly shadowTexel: WebGLUniformLocation | null;
@@ -80,6 +81,7 @@ export class LitVariant {
     this.shadowIntensity = p.uniform('uShadowIntensity');
     this.environmentIntensity = p.uniform('uEnvironmentIntensity');
     this.exposure = p.uniform('uExposure');
+    this.toneMapping = p.uniform('uToneMapping');
     this.environmentFrame = p.uniform('uEnvironmentFrame');
     this.shadows = p.uniform('uShadows');
     this.shadowTexel = p.uniform('uShadowTexel');

@@ -5,6 +5,7 @@ import { Program } from '../gl/program.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
 import type { LightingSettings } from '../scene/lighting.js';
 import { PANEL_FRAGMENT, PANEL_VERTEX } from '../shaders/panel-shader.js';
+import { TONE_MAPPING_INDEX } from '../math/tone-mapping.js';
 import { EnvironmentMaps } from '../gl/environment-maps.js';
 import { panelLighting } from './panel-lighting.js';
 
@@ -68,6 +69,7 @@ export class PanelProgram {
     gl.uniform1f(p.uniform('uShadowIntensity'), lighting.shadowIntensity);
     gl.uniform1f(p.uniform('uEnvironmentIntensity'), lighting.environmentIntensity * this.environment.radianceScale);
     gl.uniform1f(p.uniform('uExposure'), lighting.exposure);
+    gl.uniform1i(p.uniform('uToneMapping'), TONE_MAPPING_INDEX[lighting.toneMapping]);
     this.device.state.bindTexture(1, gl.TEXTURE_2D, shadowMap);
     this.environment.bind();
     quad.draw();

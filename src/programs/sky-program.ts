@@ -4,6 +4,7 @@ import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import type { LightingSettings } from '../scene/lighting.js';
 import { SKY_FRAGMENT, SKY_VERTEX } from '../shaders/sky-shader.js';
+import { TONE_MAPPING_INDEX } from '../math/tone-mapping.js';
 import { ENVIRONMENT_UNIT, EnvironmentMaps } from '../gl/environment-maps.js';
 
 const renderedFromClip = mat4.create();
@@ -36,6 +37,7 @@ export class SkyProgram {
     gl.uniform3fv(p.uniform('uCameraPosition'), cameraPosition);
     gl.uniform1f(p.uniform('uEnvironmentIntensity'), lighting.environmentIntensity * this.environment.radianceScale);
     gl.uniform1f(p.uniform('uExposure'), lighting.exposure);
+    gl.uniform1i(p.uniform('uToneMapping'), TONE_MAPPING_INDEX[lighting.toneMapping]);
     // The sharpest level, 128² a face (a 0.7° texel), as it is: half a level more would mix in the
     // lobe of roughness 0.13 (a halo round the sun).
     gl.uniform1f(p.uniform('uBlur'), 0);

@@ -4,9 +4,10 @@ import type { GLDevice } from '../gl/gl-device.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
 import { Program } from '../gl/program.js';
 import { planeDistance, transformPlane } from '../math/plane.js';
-import type { LightingSettings } from '../scene/lighting.js';
+import { shadowFilterTexel, type LightingSettings } from '../scene/lighting.js';
 import type { MeshMaterial } from '../scene/material.js';
 import { SURFACE_FRAGMENT, SURFACE_VERTEX } from '../shaders/surface-shader.js';
+import { TONE_MAPPING_INDEX } from '../math/tone-mapping.js';
 import { EnvironmentMaps } from '../gl/environment-maps.js';
 import type { LitPass } from './lit-program.js';
 import { surfaceLighting } from './surface-lighting.js';
@@ -44,6 +45,7 @@ export class SurfaceProgram {
   private readonly shadowTexel: WebGLUniformLocation | null;
   private readonly environmentIntensity: WebGLUniformLocation | null;
   private readonly exposure: WebGLUniformLocation | null;
+  private readonly toneMapping: WebGLUniformLocation | null;
 
   constructor(private readonly device: GLDevice) {
     this.environment = device.cache.shared(EnvironmentMaps);
@@ -65,6 +67,7 @@ export class SurfaceProgram {
     this.shadowTexel = p.uniform('uShadowTexel');
     this.environmentIntensity = p.uniform('uEnvironmentIntensity');
     this.exposure = p.uniform('uExposure');
+    this.toneMapping = p.uniform('uToneMapping');
     this.environment.setUp(p);
     device.gl.uniform1i(p.uniform('uShadowMap'), 1);
   }
@@ -113,9 +116,10 @@ export class SurfaceProgram {
     gl.uniform1f(this.fresnel, fresnel ? 1 : 0);
     gl.uniform1f(this.shadows, pass.shadows && pass.shadowMap ? 1 : 0);
     gl.uniform1f(this.shadowIntensity, lighting.shadowIntensity);
-    gl.uniform1f(this.shadowTexel, 1 / shadowMapSize);
+    gl.uniform1f(this.shadowTexel, shadowFilterTexel(shadowMapSize, lighting.shadowSoftness));
     gl.uniform1f(this.environmentIntensity, lighting.environmentIntensity * this.environment.radianceScale);
     gl.uniform1f(this.exposure, lighting.exposure);
+    gl.uniform1i(this.toneMapping, TONE_MAPPING_INDEX[lighting.toneMapping]);
     this.device.state.bindTexture(1, gl.TEXTURE_2D, pass.shadowMap);
     this.environment.bind();
     mesh.draw();

@@ -1,4 +1,5 @@
 import { vec3, vec4 } from 'gl-matrix';
+import type { EnvironmentCube } from '../gl/environment-cube.js';
 import { EnvironmentMaps } from '../gl/environment-maps.js';
 import { GLDevice, type FrameStats } from '../gl/gl-device.js';
 import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
@@ -60,7 +61,8 @@ export class Renderer {
   private readonly lit: LitProgram;
   private readonly environmentMaps: EnvironmentMaps;
   private environmentImage: EnvironmentImage | null = null;
-  /** The image this renderer last gave the maps (null: the studio, or none given yet). */
+  /** The cube of the image this renderer holds (null: none yet), and that image (null: the studio). */
+  private environmentCube: EnvironmentCube | null = null;
   private appliedEnvironment: EnvironmentImage | null = null;
   private readonly uses: GpuUses;
   private readonly context: FrameContext;
@@ -113,9 +115,9 @@ export class Renderer {
   /**
    * The image-based light: an equirectangular image (linear RGB, as `loadEnvironmentImage`
    * decodes one), or null (the default) for the built-in studio. A new value is prefiltered
-   * into the context's environment maps by the next {@link Renderer.render}. The maps are one
-   * per context: renderers that share a context share them, and the last to give them a new
-   * image wins.
+   * by the next {@link Renderer.render} into a cube of the context's GPU cache, keyed by the
+   * image: renderers given the same image object share its cube (prefiltered once), each
+   * renderer's own image lights only its scene.
    *
    * @throws PlanarMirrorError when the image is larger than the GPU's largest texture (the
    *   value, and the light, before it stay)
@@ -152,10 +154,9 @@ export class Renderer {
     for (let i = 0; i < this.mirrors.length; i++) this.mirrors[i].updateDetail(this.camera.position, pixelsPerUnit);
     this.fitDepthRange();
     this.light.update();
-    if (this.appliedEnvironment !== this.environmentImage) {
-      this.appliedEnvironment = this.environmentImage;
-      this.environmentMaps.setImage(this.environmentImage);
-    }
+    if (this.environmentCube === null || this.appliedEnvironment !== this.environmentImage) this.takeEnvironment();
+    // The programs are the context's: this renderer's light is the one they bind while it draws.
+    this.environmentMaps.select(this.environmentCube!);
     // After the image: its radiance scale is part of the light's intensity.
     this.lit.setLighting(settings.lighting);
 
@@ -190,6 +191,15 @@ export class Renderer {
       state.viewFramebuffer = null;
     }
     passProfile.lap(device.gl, null);
+  }
+
+  /** Holds the cube of the image given (made on first use), then lets go of the one before. */
+  private takeEnvironment(): void {
+    const image = this.environmentImage;
+    const cube = this.environmentMaps.acquire(image);
+    if (this.environmentCube) this.environmentMaps.release(this.appliedEnvironment, this.environmentCube);
+    this.environmentCube = cube;
+    this.appliedEnvironment = image;
   }
 
   /**
@@ -236,6 +246,8 @@ export class Renderer {
     this.shadow.dispose();
     this.gloss.dispose();
     this.view.release();
+    if (this.environmentCube) this.environmentMaps.release(this.appliedEnvironment, this.environmentCube);
+    this.environmentCube = null;
     if (this.ownsDevice) this.device.dispose();
   }
 }

@@ -1,3 +1,5 @@
+import type { ToneMapping } from '../math/tone-mapping.js';
+
 /**
  * The scene's light: the sun (a directional light that casts the shadow map) and the
  * image-based light of the environment, and the exposure both are seen at. Colours are linear
@@ -20,9 +22,21 @@ export interface LightingSettings {
   environmentRotation: number;
   /** Scales everything before tone mapping, > 0. */
   exposure: number;
+  /** The curve from scene light to display (math/tone-mapping.ts): Khronos PBR Neutral by default. */
+  toneMapping: ToneMapping;
+  /**
+   * How soft the sun's shadow edges are, 0..1: the shadow lookup's filter spans (1 + 2 s) / 3 of
+   * its 3 x 3 texel box, one texel at 0 (hard), the whole box at 1 (the default, as model-viewer's).
+   */
+  shadowSoftness: number;
 }
 
-/** The default light: a white sun of intensity 4 with full shadows, the studio at 1 and unturned, exposure 1. */
+/** The default light: a white sun of intensity 4 with full, soft shadows, the studio at 1 and unturned, exposure 1, neutral tone mapping. */
 export function defaultLighting(): LightingSettings {
-  return { sunColor: [1, 1, 1], sunIntensity: 4, shadowIntensity: 1, environmentIntensity: 1, environmentRotation: 0, exposure: 1 };
+  return { sunColor: [1, 1, 1], sunIntensity: 4, shadowIntensity: 1, environmentIntensity: 1, environmentRotation: 0, exposure: 1, toneMapping: 'neutral', shadowSoftness: 1 };
+}
+
+/** The shadow lookup's texel step for a map of `size` texels at `softness` (LightingSettings.shadowSoftness). */
+export function shadowFilterTexel(size: number, softness: number): number {
+  return (1 + 2 * softness) / (3 * size);
 }

@@ -1,3 +1,4 @@
+import { TONE_MAPPING_CHUNK } from './tone-mapping-chunk.js';
 // GLSL shared by the lit, surface and panel shaders: the glTF metallic-roughness BRDF (appendix B of the
 // glTF 2.0 specification; the same terms as src/math/brdf.ts and src/math/multiple-scattering.ts,
 // which the unit tests check), the
@@ -43,22 +44,7 @@ void multipleScattering(vec2 brdf, vec3 f0, out vec3 single, out vec3 multiple) 
 export const OUTPUT_CHUNK = /* glsl */ `
 uniform float uExposure;
 
-// Khronos PBR Neutral: colours below 0.76 pass (less a small toe), brighter ones roll off to white.
-vec3 toneMapPBRNeutral(vec3 color) {
-  const float startCompression = 0.8 - 0.04;
-  const float desaturation = 0.15;
-  float x = min(color.r, min(color.g, color.b));
-  float offset = x < 0.08 ? x - 6.25 * x * x : 0.04;
-  color -= offset;
-  float peak = max(color.r, max(color.g, color.b));
-  if (peak < startCompression) return color;
-  const float d = 1.0 - startCompression;
-  float newPeak = 1.0 - d * d / (peak + d - startCompression);
-  color *= newPeak / peak;
-  float g = 1.0 - 1.0 / (desaturation * (peak - newPeak) + 1.0);
-  return mix(color, vec3(newPeak), g);
-}
-
+${TONE_MAPPING_CHUNK}
 vec3 linearToSRGB(vec3 c) {
   c = clamp(c, 0.0, 1.0);
   return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
@@ -66,7 +52,7 @@ vec3 linearToSRGB(vec3 c) {
 
 // Linear scene colour to what the canvas holds: exposed, tone mapped, sRGB encoded.
 vec3 outputColor(vec3 linear) {
-  return linearToSRGB(toneMapPBRNeutral(linear * uExposure));
+  return linearToSRGB(toneMap(linear * uExposure));
 }
 `;
 

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
-import { directionType, orbitLimitsType, orbitType, shadowMapSizeType } from '../../src/element/attribute-value-types';
+import { directionType, shadowMapSizeType } from '../../src/element/attribute-value-types';
+import { cameraOrbitType, orbitLimitsType } from '../../src/element/camera-value-types';
 import { parseChoice, parseInteger, parseNumberInRange } from '../../src/text/attribute-parsers';
 
 // The attribute parsers and value types at the edges of what they accept (the fuzz suite checks
@@ -37,7 +38,10 @@ describe('attribute parsers: the edges of what they accept', () => {
   });
 
   it('camera-orbit: elevation from -89 to 89, distance above 0 and at most 1000', () => {
-    const orbit = (text: string) => orbitType.parse(text, 'camera-orbit');
+    const orbit = (text: string) => {
+      const { azimuth, elevation, distance } = cameraOrbitType.parse(text, 'camera-orbit');
+      return [azimuth, elevation, distance?.value];
+    };
     expect(orbit('30 25 9')).toEqual([30, 25, 9]);
     expect(orbit('0 -89 1000')).toEqual([0, -89, 1000]);
     expect(orbit('0 89 0.001')).toEqual([0, 89, 0.001]);
@@ -52,8 +56,8 @@ describe('attribute parsers: the edges of what they accept', () => {
 
   it('orbit limits: three entries, each a number in its range or auto', () => {
     const limits = (text: string) => orbitLimitsType.parse(text, 'min-camera-orbit');
-    expect(limits('-90 auto 2')).toEqual({ text: '-90 auto 2', values: [-90, null, 2] });
-    expect(limits('AUTO auto auto').values).toEqual([null, null, null]);
+    expect(limits('-90 auto 2')).toEqual({ text: '-90 auto 2', azimuth: -90, elevation: null, polar: false, distance: { value: 2, relative: false } });
+    expect(limits('AUTO auto auto')).toMatchObject({ azimuth: null, elevation: null, distance: null });
     expect(() => limits('0 0')).toThrow('min-camera-orbit "0 0" must be three values');
     expect(() => limits('0 95 1')).toThrow('min-camera-orbit "95" must be from -89 to 89');
     expect(() => limits('0 0 0')).toThrow('min-camera-orbit "0" must be from 0.01 to 1000');

@@ -26,7 +26,7 @@ describe('a property value, through its row', () => {
     expect(accept('plane', new Float32Array([0, 1, 0, 0.5]))).toEqual([0, 1, 0, 0.5]);
     // 0.1 + 0.2 stays itself: no detour through text.
     expect(accept('camera-target', [0.1 + 0.2, 0, 0])).toEqual([0.30000000000000004, 0, 0]);
-    expect(accept('camera-orbit', '1 2 3')).toEqual([1, 2, 3]);
+    expect(accept('camera-orbit', '1 2 3')).toEqual({ azimuth: 1, elevation: 2, distance: { value: 3, relative: false } });
     expect(() => accept('size', { length: 2 ** 32 })).toThrow(/size an array-like of length 4294967296 must have 2 numbers, got 4294967296/);
     expect(() => accept('camera-orbit', 5)).toThrow(/camera-orbit must be 3 numbers, got 5/);
     expect(() => accept('camera-target', [1, {}, 3])).toThrow(/camera-target\[1\] is an object, not a finite number/);

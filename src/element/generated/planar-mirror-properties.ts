@@ -65,7 +65,7 @@ export interface PlanarMirrorProperties {
   /** the environment’s light and reflections (`environment-intensity`) */
   get environmentIntensity(): number;
   set environmentIntensity(value: number | null | undefined);
-  /** an equirectangular .hdr, PNG or JPEG as the light (empty: the built-in studio) (`environment-image`) */
+  /** an equirectangular .hdr, PNG or JPEG as the light (empty, neutral or legacy: the built-in studio) (`environment-image`) */
   get environmentImage(): string | null;
   set environmentImage(value: string | null | undefined);
   /** turns the environment about +Y, degrees (`environment-rotation`) */
@@ -83,6 +83,12 @@ export interface PlanarMirrorProperties {
   /** 0 no shadows .. 1 full (`shadow-intensity`) */
   get shadowIntensity(): number;
   set shadowIntensity(value: number | null | undefined);
+  /** 0 hard .. 1 soft shadow edges (the shadow lookup's filter) (`shadow-softness`) */
+  get shadowSoftness(): number;
+  set shadowSoftness(value: number | null | undefined);
+  /** the curve from scene light to the screen (`tone-mapping`) */
+  get toneMapping(): 'neutral' | 'aces' | 'agx' | 'linear';
+  set toneMapping(value: 'neutral' | 'aces' | 'agx' | 'linear' | null | undefined);
   /** stop the clock (`paused`) */
   get paused(): boolean;
   set paused(value: boolean | null | undefined);
@@ -98,12 +104,21 @@ export interface PlanarMirrorProperties {
   /** milliseconds one animation fades into the next (`animation-crossfade-duration`) */
   get animationCrossfadeDuration(): number;
   set animationCrossfadeDuration(value: number | null | undefined);
-  /** azimuth° elevation° distance (`camera-orbit`) */
+  /** azimuth° elevation° distance, or model-viewer's 0deg 75deg 105% (`camera-orbit`) */
   get cameraOrbit(): [number, number, number];
   set cameraOrbit(value: readonly number[] | string | [number, number, number] | null | undefined);
-  /** x y z the camera looks at (`camera-target`) */
+  /** x y z the camera looks at (m, cm, mm or auto each) (`camera-target`) */
   get cameraTarget(): [number, number, number];
   set cameraTarget(value: readonly number[] | string | [number, number, number] | null | undefined);
+  /** the vertical field of view: 30deg, 0.5rad, degrees, or auto (45°) (`field-of-view`) */
+  get fieldOfView(): number;
+  set fieldOfView(value: number | string | null | undefined);
+  /** the narrowest field of view the zoom reaches (auto: 25°) (`min-field-of-view`) */
+  get minFieldOfView(): number | null;
+  set minFieldOfView(value: number | string | null | undefined);
+  /** the widest field of view the zoom reaches (auto: the field of view) (`max-field-of-view`) */
+  get maxFieldOfView(): number | null;
+  set maxFieldOfView(value: number | string | null | undefined);
   /** drag, wheel, pinch, arrow keys, +/- (`camera-controls`) */
   get cameraControls(): boolean;
   set cameraControls(value: boolean | null | undefined);
@@ -122,6 +137,21 @@ export interface PlanarMirrorProperties {
   /** turn the camera slowly about the target (`auto-rotate`) */
   get autoRotate(): boolean;
   set autoRotate(value: boolean | null | undefined);
+  /** ms after the last interaction (and the start) before auto-rotate turns (`auto-rotate-delay`) */
+  get autoRotateDelay(): number;
+  set autoRotateDelay(value: number | null | undefined);
+  /** auto-rotate's speed: 32deg, 0.5rad or degrees a second (`rotation-per-second`) */
+  get rotationPerSecond(): number;
+  set rotationPerSecond(value: number | string | null | undefined);
+  /** how far a drag or an arrow key turns the camera (1: the usual) (`orbit-sensitivity`) */
+  get orbitSensitivity(): number;
+  set orbitSensitivity(value: number | null | undefined);
+  /** a hint to drag, shown until the user first moves the camera (`interaction-prompt`) */
+  get interactionPrompt(): 'auto' | 'when-focused' | 'none';
+  set interactionPrompt(value: 'auto' | 'when-focused' | 'none' | null | undefined);
+  /** ms before the interaction prompt appears (`interaction-prompt-threshold`) */
+  get interactionPromptThreshold(): number;
+  set interactionPromptThreshold(value: number | null | undefined);
   /** lazy: nothing is made or fetched until the element nears the viewport (`loading`) */
   get loading(): 'auto' | 'lazy' | 'eager';
   set loading(value: 'auto' | 'lazy' | 'eager' | null | undefined);

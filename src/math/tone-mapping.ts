@@ -1,0 +1,86 @@
+import { toneMapPBRNeutral } from './brdf.js';
+
+// The tone-mapping curves, in TypeScript, for the tests and as the reference the shaders
+// (shaders/tone-mapping-chunk.ts) follow line for line: scene-referred linear RGB (after the
+// exposure) to display-referred linear RGB in 0..1, before the sRGB encoding.
+// - neutral: Khronos PBR Neutral (the glTF sample viewer's and model-viewer's default): colours
+//   below 0.76 pass (less a small toe), brighter ones roll off to white with some desaturation.
+// - aces: Stephen Hill's fit of ACES's RRT and ODT (BakingLab), with three.js's 1 / 0.6 exposure
+//   pre-scale, as three.js's ACESFilmicToneMapping and model-viewer's `aces`.
+// - agx: Troy Sobotka's AgX base look, with Benjamin Wrensch's polynomial sigmoid, as three.js's
+//   AgXToneMapping and model-viewer's `agx` (in sRGB primaries, without the Rec. 2020 round trip).
+// - linear: clamped at 1 (no curve), for comparisons and flat-shaded art.
+
+/** tone-mapping's values (model-viewer's names). */
+export type ToneMapping = 'neutral' | 'aces' | 'agx' | 'linear';
+export const TONE_MAPPINGS: readonly ToneMapping[] = ['neutral', 'aces', 'agx', 'linear'];
+
+/** Each curve's number in the shaders' `uToneMapping`. */
+export const TONE_MAPPING_INDEX: Readonly<Record<ToneMapping, number>> = Object.freeze({ neutral: 0, aces: 1, agx: 2, linear: 3 });
+
+type RGB = [number, number, number];
+
+const clamp01 = (v: number): number => Math.min(1, Math.max(0, v));
+
+/** out = M · c for a row-major 3 x 3 matrix (the GLSL's mat3 literals are their transposes, column-major). */
+function multiply(m: readonly number[], c: Readonly<RGB>): RGB {
+  return [m[0] * c[0] + m[1] * c[1] + m[2] * c[2], m[3] * c[0] + m[4] * c[1] + m[5] * c[2], m[6] * c[0] + m[7] * c[1] + m[8] * c[2]];
+}
+
+/** Khronos PBR Neutral (math/brdf.ts has it, for the BRDF's tests too). */
+export function toneMapNeutral(color: Readonly<RGB>): RGB {
+  return toneMapPBRNeutral([0, 0, 0], color[0], color[1], color[2]) as RGB;
+}
+
+// ACES (Hill): sRGB to the RRT's space (AP1 with the RRT's saturation), and back, row-major.
+export const ACES_INPUT = [0.59719, 0.35458, 0.04823, 0.076, 0.90834, 0.01566, 0.0284, 0.13383, 0.83777];
+export const ACES_OUTPUT = [1.60475, -0.53108, -0.07367, -0.10208, 1.10813, -0.00605, -0.00327, -0.07276, 1.07602];
+
+/** ACES filmic (Hill's fit, three.js's pre-scale). */
+export function toneMapACES(color: Readonly<RGB>): RGB {
+  const c = multiply(ACES_INPUT, [color[0] / 0.6, color[1] / 0.6, color[2] / 0.6]);
+  const fitted = c.map((v) => (v * (v + 0.0245786) - 0.000090537) / (v * (0.983729 * v + 0.432951) + 0.238081)) as RGB;
+  return multiply(ACES_OUTPUT, fitted).map(clamp01) as RGB;
+}
+
+// AgX (Wrensch's fit of Sobotka's base): the inset into AgX's log space and the outset back, row-major.
+export const AGX_INSET = [0.842479062253094, 0.0784335999999992, 0.0792237451477643, 0.0423282422610123, 0.878468636469772, 0.0791661274605434, 0.0423756549057051, 0.0784336, 0.879142973793104];
+export const AGX_OUTSET = [1.19687900512017, -0.0980208811401368, -0.0990297440797205, -0.0528968517574562, 1.15190312990417, -0.0989611768448433, -0.0529716355144438, -0.0980434501171241, 1.15107367264116];
+export const AGX_MIN_EV = -12.47393;
+export const AGX_MAX_EV = 4.026069;
+
+/** AgX's sigmoid, a sixth-order polynomial on the log encoding in 0..1. */
+export function agxContrast(x: number): number {
+  const x2 = x * x;
+  const x4 = x2 * x2;
+  return 15.5 * x4 * x2 - 40.14 * x4 * x + 31.96 * x4 - 6.868 * x2 * x + 0.4298 * x2 + 0.1191 * x - 0.00232;
+}
+
+/** AgX (base look). */
+export function toneMapAgX(color: Readonly<RGB>): RGB {
+  const inset = multiply(AGX_INSET, color).map((v) => {
+    const ev = Math.min(AGX_MAX_EV, Math.max(AGX_MIN_EV, Math.log2(Math.max(v, 1e-10))));
+    return agxContrast((ev - AGX_MIN_EV) / (AGX_MAX_EV - AGX_MIN_EV));
+  }) as RGB;
+  // The sigmoid's output is display-encoded (a 2.2 power): back to linear for the sRGB encoding.
+  return multiply(AGX_OUTSET, inset).map((v) => clamp01(Math.pow(Math.max(v, 0), 2.2))) as RGB;
+}
+
+/** No curve: clamped. */
+export function toneMapLinear(color: Readonly<RGB>): RGB {
+  return color.map(clamp01) as RGB;
+}
+
+/** The curve `mapping` of `color` (linear, exposed). */
+export function toneMap(mapping: ToneMapping, color: Readonly<RGB>): RGB {
+  switch (mapping) {
+    case 'aces':
+      return toneMapACES(color);
+    case 'agx':
+      return toneMapAgX(color);
+    case 'linear':
+      return toneMapLinear(color);
+    default:
+      return toneMapNeutral(color);
+  }
+}
