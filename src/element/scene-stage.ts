@@ -2,7 +2,6 @@ import { vec3 } from 'gl-matrix';
 import type { GLTFModel } from '../loaders/gltf/gltf-model.js';
 import { applyMirrorOptions } from '../render/mirror.js';
 import { MIRROR_DEFAULTS, resolveMirrorOptions } from '../render/mirror-options.js';
-import { DEFAULT_FOV_DEGREES } from '../render/orbit-camera.js';
 import type { Scene } from '../scene/scene.js';
 import { BobbingTeapot, PresetFloor } from '../scene/teapot-preset.js';
 import type { CameraRig } from './camera-rig.js';
@@ -111,7 +110,8 @@ export class SceneStage {
    */
   show(model: GLTFModel | null): void {
     const host = this.host;
-    const fovY = (DEFAULT_FOV_DEGREES * Math.PI) / 180;
+    // Framed for the field of view the page asked for (field-of-view), as model-viewer frames.
+    const fovY = (this.rig.framingFov * Math.PI) / 180;
     const stage = model && stageModel(model.localBounds, this.mirrors.floorHeight(), fovY, this.aspect(), this.reflected(), model.motionBounds);
     if (this.model) host.scene.remove(this.model);
     this.model = model;

@@ -7,8 +7,9 @@ import { toneMapPBRNeutral } from './brdf.js';
 //   below 0.76 pass (less a small toe), brighter ones roll off to white with some desaturation.
 // - aces: Stephen Hill's fit of ACES's RRT and ODT (BakingLab), with three.js's 1 / 0.6 exposure
 //   pre-scale, as three.js's ACESFilmicToneMapping and model-viewer's `aces`.
-// - agx: Troy Sobotka's AgX base look, with Benjamin Wrensch's polynomial sigmoid, as three.js's
-//   AgXToneMapping and model-viewer's `agx` (in sRGB primaries, without the Rec. 2020 round trip).
+// - agx: Troy Sobotka's AgX base look with Benjamin Wrensch's polynomial sigmoid and his matrices
+//   in sRGB primaries: three.js's AgXToneMapping (model-viewer's `agx`) has the same encoding and
+//   sigmoid, with Filament's matrices and a Rec. 2020 round trip, so saturated colours differ a little.
 // - linear: clamped at 1 (no curve), for comparisons and flat-shaded art.
 
 /** tone-mapping's values (model-viewer's names). */
