@@ -44,6 +44,8 @@ export class SceneLook {
     to.environmentIntensity = from.environmentIntensity;
     to.environmentRotation = from.environmentRotation;
     to.exposure = from.exposure;
+    to.toneMapping = from.toneMapping;
+    to.shadowSoftness = from.shadowSoftness;
     renderer.light.setDirection(this.sunDirection);
   }
 }
