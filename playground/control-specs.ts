@@ -69,7 +69,7 @@ function control(attribute: string, extra: Extra = {}): ControlSpec {
   const spec = specOf(PLANAR_MIRROR_ATTRIBUTE_SPECS, attribute);
   const base = { attribute, label: attribute, hint: extra.hint ?? ATTRIBUTE_DOCS[attribute].summary };
   const fallback = defaultText(spec) ?? '';
-  if (extra.range) return { ...base, kind: 'range', min: extra.range[0], max: extra.range[1], step: extra.range[2], fallback: Number(fallback) };
+  if (extra.range) return { ...base, kind: 'range', min: extra.range[0], max: extra.range[1], step: extra.range[2], fallback: parseFloat(fallback) };
   if (extra.options || spec.type.kind === 'choice') return { ...base, kind: 'select', options: extra.options ?? spec.type.choices ?? [], fallback };
   if (spec.type.kind === 'boolean') return { ...base, kind: 'switch' };
   if (attribute === 'camera-orbit') {
@@ -117,11 +117,13 @@ export const CONTROL_GROUPS: readonly { title: string; specs: readonly ControlSp
       control('exposure', { range: [0, 4, 0.05] }),
       control('environment-intensity', { range: [0, 4, 0.05] }),
       control('environment-rotation', { range: [-180, 180, 1] }),
-      control('environment-image', { options: ['', 'environments/softbox.hdr', 'environments/sunset.hdr'], hint: 'an equirectangular .hdr, PNG or JPEG as the light (empty: the built-in studio); or drop your own file onto the scene' }),
+      control('environment-image', { options: ['', 'neutral', 'environments/softbox.hdr', 'environments/sunset.hdr'], hint: 'an equirectangular .hdr, PNG or JPEG as the light (empty or neutral: the built-in studio); or drop your own file onto the scene' }),
       control('sun-intensity', { range: [0, 20, 0.1] }),
       control('sun-color'),
       control('sun-direction', { placeholder: 'x y z' }),
       control('shadow-intensity', { range: [0, 1, 0.01] }),
+      control('shadow-softness', { range: [0, 1, 0.01] }),
+      control('tone-mapping'),
     ],
   },
   {
@@ -134,9 +136,14 @@ export const CONTROL_GROUPS: readonly { title: string; specs: readonly ControlSp
       control('animation-crossfade-duration', { range: [0, 2000, 50] }),
       control('camera-orbit'),
       control('camera-target', { placeholder: 'x y z' }),
+      control('field-of-view', { range: [10, 90, 1] }),
       control('camera-controls'),
       control('disable-zoom'),
       control('auto-rotate'),
+      control('auto-rotate-delay', { range: [0, 5000, 100] }),
+      control('rotation-per-second', { range: [-180, 180, 1] }),
+      control('orbit-sensitivity', { range: [0, 4, 0.1] }),
+      control('interaction-prompt'),
       control('interpolation-decay', { range: [0, 500, 10] }),
       control('alt', { placeholder: 'describe the image' }),
     ],

@@ -5,7 +5,7 @@
 // and shipped (package.json "exports": ./types/*). The tools' CommonJS builds are loaded
 // (their ES builds wait on a worker here).
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdirSync, readFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
 
@@ -29,6 +29,15 @@ const quiet = { hideLogs: true, useCemTypes: true, typesSrc: 'jsxType' };
 
 const { generateJsxTypes } = require('@wc-toolkit/jsx-types');
 generateJsxTypes(manifest, { ...quiet, outdir, fileName: 'react.d.ts', globalTypePath, stronglyTypedEvents: true, modulePath: () => globalTypePath });
+// React 19's refs: the tool types `ref` as the element itself or a callback, so
+// `ref={useRef<PlanarMirrorElement>(null)}` would not compile; React's own Ref<T> takes a ref
+// object, a callback and null. (React 19 binds a custom element's events by their exact names,
+// `onload`, `oncamera-change`, which is what the tool types; `onLoad` would never fire.)
+const reactTypes = `${outdir}/react.d.ts`;
+const generic = '  ref?: (T | ((e: T) => void)) | undefined;';
+const react = readFileSync(reactTypes, 'utf8');
+if (!react.includes(generic)) throw new Error('framework-types: the generated ref type changed; update scripts/framework-types.mjs');
+writeFileSync(reactTypes, react.replace(generic, '  ref?: import("react").Ref<T> | undefined;'));
 require('custom-element-solidjs-integration').generateSolidJsTypes(manifest, { ...quiet, outdir, fileName: 'solid.d.ts', globalTypePath });
 require('custom-element-vuejs-integration').generateVuejsTypes(manifest, { ...quiet, outdir, fileName: 'vue.d.ts', globalTypePath });
 require('custom-element-svelte-integration').generateSvelteTypes(manifest, { ...quiet, outdir, fileName: 'svelte.d.ts', globalTypePath });

@@ -89,7 +89,7 @@ const ELEMENT_ROWS: readonly AnyAttributeSpec<ElementParts>[] = [
   // ---- camera ----
   { ...row('camera-orbit', 'camera', cameraOrbitType, null, (p, v) => p.rig.setOrbit(v), (p) => p.rig.orbit()), shownDefault: `${DEFAULT_ORBIT.azimuth} ${DEFAULT_ORBIT.elevation} ${DEFAULT_ORBIT.distance}` },
   { ...row('camera-target', 'camera', cameraTargetType, null, (p, v) => p.rig.setTarget(v), (p) => [...p.rig.target]), shownDefault: DEFAULT_TARGET.join(' ') },
-  { ...row('field-of-view', 'camera', FIELD_OF_VIEW, null, (p, v) => p.rig.setFieldOfView('fov', v), (p) => p.rig.goalFov), shownDefault: `auto (${DEFAULT_FIELD_OF_VIEW}deg)` },
+  row('field-of-view', 'camera', FIELD_OF_VIEW, DEFAULT_FIELD_OF_VIEW, (p, v) => p.rig.setFieldOfView('fov', v), (p) => p.rig.goalFov),
   { ...row('min-field-of-view', 'camera', FIELD_OF_VIEW, null, (p, v) => p.rig.setFieldOfView('min', v), (p) => p.rig.fovLimit('min')), shownDefault: 'auto' },
   { ...row('max-field-of-view', 'camera', FIELD_OF_VIEW, null, (p, v) => p.rig.setFieldOfView('max', v), (p) => p.rig.fovLimit('max')), shownDefault: 'auto' },
   row('camera-controls', 'camera', booleanType, false, (p, v) => { p.controls.setEnabled(v); p.prompt.controlsChanged(); }, (p) => p.controls.enabled),

@@ -168,7 +168,9 @@ export function angleType(min: number, max: number, allowAuto: boolean): ValueTy
     return degrees;
   };
   const type: ValueType<number | null> = {
-    kind: 'text',
+    kind: 'number',
+    min,
+    max,
     input: 'number | string',
     parse(text, name) {
       const terms = parseUnitTerms(text, name);

@@ -1,3 +1,5 @@
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { dirname } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
 import { mat4, vec3, vec4 } from 'gl-matrix';
 import { encodeHDR } from '../../scripts/rgbe.mjs';
@@ -70,6 +72,7 @@ test("a model-viewer page renamed: no error, the camera where its syntax says, h
   }, MODEL_VIEWER_MARKUP);
   const pixels = await readPixels(page);
   await page.locator('planar-mirror').screenshot({ path: 'test-results/model-viewer-parity-page.png' });
+  await checkDocsPicture(page, pixels);
 
   expect(result.errors).toEqual([]);
   expect(problems).toEqual([]);
@@ -113,6 +116,31 @@ test("a model-viewer page renamed: no error, the camera where its syntax says, h
   expect(result.picked?.position).toEqual({ x: expect.closeTo(0, 1), y: expect.closeTo(0.75, 1), z: expect.closeTo(0.5, 4) });
   expect(result.picked?.normal).toEqual({ x: expect.closeTo(0, 6), y: expect.closeTo(0, 6), z: expect.closeTo(1, 6) });
 });
+
+/**
+ * The docs' picture of this page (docs/pictures/model-viewer-page.png, shown by the README and
+ * docs/MODEL-VIEWER.md) against this fresh render: at most 2% of its pixels may differ by more
+ * than 8/255 (renderer drift). PLANAR_MIRROR_WRITE_PICTURES=1 (`npm run docs:pictures`) writes it.
+ */
+async function checkDocsPicture(page: Page, pixels: Pixels): Promise<void> {
+  const path = 'docs/pictures/model-viewer-page.png';
+  if (process.env.PLANAR_MIRROR_WRITE_PICTURES === '1') {
+    const url = await page.evaluate(() => document.querySelector('planar-mirror')!.toDataURL());
+    mkdirSync(dirname(path), { recursive: true });
+    writeFileSync(path, Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
+    return;
+  }
+  const stored = await page.evaluate(async (url) => {
+    const bitmap = await createImageBitmap(await (await fetch(url)).blob());
+    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const context = canvas.getContext('2d')!;
+    context.drawImage(bitmap, 0, 0);
+    return { width: bitmap.width, height: bitmap.height, data: Array.from(context.getImageData(0, 0, bitmap.width, bitmap.height).data) };
+  }, `/${path}`);
+  expect([stored.width, stored.height]).toEqual([pixels.width, pixels.height]);
+  const stale = differingPixels(stored, pixels, 8);
+  expect(stale, `${path}: ${stale} pixels differ from a fresh render (npm run docs:pictures redraws it)`).toBeLessThanOrEqual(0.02 * pixels.width * pixels.height);
+}
 
 /** The first row (from the top) with a pixel that passes. */
 function firstRow(pixels: Pixels, pass: (p: RGB) => boolean): number {
