@@ -9,14 +9,19 @@ import { reportError } from './report-error.js';
 
 /** What updateHotspot takes (model-viewer's): the hotspot's slot name and its new position and normal, as text. */
 export interface HotspotUpdate {
+  /** The hotspot's slot name (`hotspot-…`). */
   name: string;
+  /** Its new data-position, "x y z" (metres, or m / cm / mm), in the model's own space. */
   position?: string;
+  /** Its new data-normal, "x y z". */
   normal?: string;
 }
 
 /** A point on the model and the surface's normal there, in the model's own space (metres), as model-viewer's. */
 export interface PositionAndNormal {
+  /** The point, in the model's own space (what a hotspot's data-position takes). */
   position: { x: number; y: number; z: number };
+  /** The surface's unit normal there, facing the camera, in the model's own space. */
   normal: { x: number; y: number; z: number };
 }
 

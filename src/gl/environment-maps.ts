@@ -6,7 +6,6 @@ import { PlanarMirrorError } from '../errors.js';
 import type { EnvironmentImage } from '../loaders/load-environment.js';
 import { ENVIRONMENT_LEVELS, EnvironmentCube, STUDIO_KEY } from './environment-cube.js';
 
-export { ENVIRONMENT_LEVELS, ENVIRONMENT_SIZE, ENVIRONMENT_SOURCE_SIZE } from './environment-cube.js';
 
 /** The split sum's table: 32 x 32 (n·v, roughness) pairs of 128 samples. */
 export const BRDF_TABLE_SIZE = 32;

@@ -1,6 +1,6 @@
 // React 19 with the generated JSX types (dist/types/react.d.ts): the attributes and properties
 // of the table, typed; a misspelt attribute or a value of the wrong type does not compile.
-import { useRef } from 'react';
+import type { RefObject } from 'react';
 import 'planar-mirror';
 import type { PlanarMirrorElement } from 'planar-mirror';
 
@@ -32,8 +32,8 @@ export function Properties() {
 }
 
 export function WithRef() {
-  // React 19: a ref object of the element class, and events by their exact names.
-  const ref = useRef<PlanarMirrorElement>(null);
+  // React 19: a ref object of the element class (what useRef<PlanarMirrorElement>(null) returns), and events by their exact names.
+  const ref: RefObject<PlanarMirrorElement | null> = { current: null };
   return (
     <planar-mirror ref={ref} src="model.glb" camera-orbit="0deg 75deg 105%" field-of-view="30deg" tone-mapping="aces"
       onload={() => ref.current?.play()} oncamera-change={(event) => console.log(event.detail.source)} onmodel-visibility={(event) => console.log(event.detail.visible)}>
