@@ -22,6 +22,7 @@ export type { PlanarMirrorErrorDetail } from './element/report-error.js';
 export type { PlanarMirrorProgressDetail } from './element/model-source.js';
 export type { PlayAnimationOptions, PlanarMirrorLoopDetail } from './element/animation-player.js';
 export type { PlanarMirrorAnimationAPI } from './element/animation-api.js';
+export type { PlanarMirrorViewerAPI } from './element/viewer-api.js';
 export type { PlanarMirrorEnvironmentChangeDetail } from './element/environment-source.js';
 export { PlanarMirrorError } from './errors.js';
 export { WebGLUnavailableError } from './gl/webgl-unavailable-error.js';

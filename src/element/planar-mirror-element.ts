@@ -13,7 +13,7 @@ import type { PlanarMirrorProperties } from './generated/planar-mirror-propertie
 import { registerMirrorHost } from './mirror-hosts.js';
 import { reportError } from './report-error.js';
 import { LateErrors } from './typed-events.js';
-import type { HotspotUpdate, PositionAndNormal } from './hotspots.js';
+import { defineViewerAPI, type PlanarMirrorViewerAPI } from './viewer-api.js';
 import { UNSUPPORTED_NAMES, UnsupportedAttributes } from './unsupported-attributes.js';
 import { defineAnimationAPI, type PlanarMirrorAnimationAPI } from './animation-api.js';
 
@@ -58,6 +58,7 @@ export class PlanarMirrorElement extends LitElement {
   static {
     // The animation API (animation-api.ts) is the player's; the class keeps its other members.
     defineAnimationAPI(this.prototype, (element) => (element as PlanarMirrorElement).core.animation);
+    defineViewerAPI(this.prototype, (element) => (element as PlanarMirrorElement).core);
   }
 
   /** The objects drawn: add and remove your own {@link SceneObject}s. */
@@ -152,36 +153,6 @@ export class PlanarMirrorElement extends LitElement {
     return this.core.view.toDataURL(type);
   }
 
-  /**
-   * Draws a frame now and returns it as an image file (model-viewer's `toBlob`): PNG unless
-   * `mimeType` names another type the browser encodes (`image/jpeg`, `image/webp`), at
-   * `qualityArgument` (0..1) for the lossy ones.
-   *
-   * @throws PlanarMirrorError (the promise rejects) when there is no frame to encode (no WebGL2, not yet started)
-   */
-  toBlob(options: { mimeType?: string; qualityArgument?: number } = {}): Promise<Blob> {
-    this.core.drawFrame(0);
-    return this.core.view.toBlob(options.mimeType ?? 'image/png', options.qualityArgument);
-  }
-
-  /** Moves the hotspot of slot `name` (model-viewer's updateHotspot: `position` and `normal` as data-position / data-normal text). */
-  updateHotspot(config: HotspotUpdate): void {
-    this.core.hotspots.update(config);
-  }
-
-  /**
-   * The `src` model's surface under a point of the element (`x`, `y` in CSS pixels from its
-   * top-left corner): position and normal in the model's own space, ready for a hotspot's
-   * data-position and data-normal; null where the point shows no part of the model, or before
-   * the first frame.
-   */
-  positionAndNormalFromPoint(x: number, y: number): PositionAndNormal | null {
-    const renderer = this.core.view.renderer;
-    if (!renderer) return null;
-    const { cssWidth, cssHeight } = this.core.viewport;
-    return this.core.hotspots.pick(renderer.camera, cssWidth, cssHeight, this.core.stage.model, x, y);
-  }
-
   /** Asks for a frame (after changing scene objects from script). */
   requestRender(): void {
     this.core.loop.request();
@@ -215,8 +186,8 @@ export class PlanarMirrorElement extends LitElement {
 
 defineAttributeAccessors(PlanarMirrorElement.prototype, PLANAR_MIRROR_ATTRIBUTE_SPECS);
 
-/** The typed properties of every attribute (accessors made from the table), the animation API, and typed events. */
-export interface PlanarMirrorElement extends PlanarMirrorProperties, PlanarMirrorAnimationAPI {
+/** The typed properties of every attribute (accessors made from the table), the animation and viewer APIs, and typed events. */
+export interface PlanarMirrorElement extends PlanarMirrorProperties, PlanarMirrorAnimationAPI, PlanarMirrorViewerAPI {
   addEventListener<K extends keyof PlanarMirrorElementEventMap>(type: K, listener: (this: PlanarMirrorElement, event: PlanarMirrorElementEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;
   removeEventListener<K extends keyof PlanarMirrorElementEventMap>(type: K, listener: (this: PlanarMirrorElement, event: PlanarMirrorElementEventMap[K]) => unknown, options?: boolean | EventListenerOptions): void;
 }

@@ -1,3 +1,4 @@
+import { ACES_INPUT, ACES_OUTPUT, AGX_INSET, AGX_MAX_EV, AGX_MIN_EV, AGX_OUTSET, type ToneMapping } from '../tone-curves.js';
 import { toneMapPBRNeutral } from './brdf.js';
 
 // The tone-mapping curves, in TypeScript, for the tests and as the reference the shaders
@@ -12,12 +13,7 @@ import { toneMapPBRNeutral } from './brdf.js';
 //   sigmoid, with Filament's matrices and a Rec. 2020 round trip, so saturated colours differ a little.
 // - linear: clamped at 1 (no curve), for comparisons and flat-shaded art.
 
-/** tone-mapping's values (model-viewer's names). */
-export type ToneMapping = 'neutral' | 'aces' | 'agx' | 'linear';
-export const TONE_MAPPINGS: readonly ToneMapping[] = ['neutral', 'aces', 'agx', 'linear'];
-
-/** Each curve's number in the shaders' `uToneMapping`. */
-export const TONE_MAPPING_INDEX: Readonly<Record<ToneMapping, number>> = Object.freeze({ neutral: 0, aces: 1, agx: 2, linear: 3 });
+export { TONE_MAPPINGS, TONE_MAPPING_INDEX, type ToneMapping } from '../tone-curves.js';
 
 type RGB = [number, number, number];
 
@@ -33,9 +29,6 @@ export function toneMapNeutral(color: Readonly<RGB>): RGB {
   return toneMapPBRNeutral([0, 0, 0], color[0], color[1], color[2]) as RGB;
 }
 
-// ACES (Hill): sRGB to the RRT's space (AP1 with the RRT's saturation), and back, row-major.
-export const ACES_INPUT = [0.59719, 0.35458, 0.04823, 0.076, 0.90834, 0.01566, 0.0284, 0.13383, 0.83777];
-export const ACES_OUTPUT = [1.60475, -0.53108, -0.07367, -0.10208, 1.10813, -0.00605, -0.00327, -0.07276, 1.07602];
 
 /** ACES filmic (Hill's fit, three.js's pre-scale). */
 export function toneMapACES(color: Readonly<RGB>): RGB {
@@ -44,11 +37,6 @@ export function toneMapACES(color: Readonly<RGB>): RGB {
   return multiply(ACES_OUTPUT, fitted).map(clamp01) as RGB;
 }
 
-// AgX (Wrensch's fit of Sobotka's base): the inset into AgX's log space and the outset back, row-major.
-export const AGX_INSET = [0.842479062253094, 0.0784335999999992, 0.0792237451477643, 0.0423282422610123, 0.878468636469772, 0.0791661274605434, 0.0423756549057051, 0.0784336, 0.879142973793104];
-export const AGX_OUTSET = [1.19687900512017, -0.0980208811401368, -0.0990297440797205, -0.0528968517574562, 1.15190312990417, -0.0989611768448433, -0.0529716355144438, -0.0980434501171241, 1.15107367264116];
-export const AGX_MIN_EV = -12.47393;
-export const AGX_MAX_EV = 4.026069;
 
 /** AgX's sigmoid, a sixth-order polynomial on the log encoding in 0..1. */
 export function agxContrast(x: number): number {

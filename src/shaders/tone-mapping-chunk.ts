@@ -1,7 +1,7 @@
-import { ACES_INPUT, ACES_OUTPUT, AGX_INSET, AGX_MAX_EV, AGX_MIN_EV, AGX_OUTSET } from '../math/tone-mapping.js';
+import { ACES_INPUT, ACES_OUTPUT, AGX_INSET, AGX_MAX_EV, AGX_MIN_EV, AGX_OUTSET } from '../tone-curves.js';
 
-// The tone-mapping curves of math/tone-mapping.ts in GLSL (the same constants, written into the
-// source from there), chosen by `uToneMapping` (TONE_MAPPING_INDEX): one uniform branch per
+// The tone-mapping curves of math/tone-mapping.ts in GLSL (the same constants, tone-curves.ts,
+// written into the source), chosen by `uToneMapping` (TONE_MAPPING_INDEX): one uniform branch per
 // fragment, the same for the whole draw.
 
 /** A row-major 3 x 3 matrix as a GLSL mat3 constructor (column-major). */
