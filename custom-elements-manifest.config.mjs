@@ -12,7 +12,17 @@ const runner = { configFile: false, logLevel: 'silent' };
 const { module: table } = await runnerImport('./src/element/attribute-table.ts', runner);
 const { module: rows } = await runnerImport('./src/element/attribute-spec.ts', runner);
 const { module: prose } = await runnerImport('./src/element/attribute-docs.ts', runner);
+const { module: unsupported } = await runnerImport('./src/element/unsupported-attributes.ts', runner);
 const docOf = (spec) => prose.ATTRIBUTE_DOCS[spec.name];
+
+/** model-viewer's attributes that <planar-mirror> observes only to warn of (each with the reason). */
+const UNSUPPORTED = Object.entries(unsupported.UNSUPPORTED_ATTRIBUTES).map(([name, reason]) => ({
+  name,
+  summary: "model-viewer's; not supported (warns once when set)",
+  description: `model-viewer's attribute, not supported: ${reason}. Setting it warns once and does nothing else`,
+  type: { text: 'string' },
+  jsxType: { text: 'string | boolean' },
+}));
 const TABLES = {
   'planar-mirror': table.PLANAR_MIRROR_ATTRIBUTE_SPECS,
   'mirror-surface': table.MIRROR_ATTRIBUTE_SPECS,
@@ -120,7 +130,7 @@ const planarMirrorManifest = {
         // The DOM's own methods, overridden only to keep late errors, are not the element's API.
         for (const name of ['addEventListener', 'removeEventListener', 'dispatchEvent']) named.add(name);
         // The table's rows replace whatever the analyzer guessed; private members are not the element's API.
-        declaration.attributes = attributes;
+        declaration.attributes = declaration.tagName === 'planar-mirror' ? [...attributes, ...UNSUPPORTED] : attributes;
         declaration.members = [
           ...fields,
           ...(declaration.members ?? []).filter((m) => !named.has(m.name) && m.privacy !== 'private' && m.privacy !== 'protected'),

@@ -77,7 +77,7 @@ test('every row: its default is what the element reads, its text reads back the 
       ? false
       : text === null
         ? null
-        : spec.type.kind === 'text' ? text : JSON.parse(JSON.stringify(spec.name === 'sun-direction' ? unit(spec.default as number[]) : spec.type.parse(text, spec.name)));
+        : spec.type.kind === 'text' ? text : JSON.parse(JSON.stringify(spec.name === 'sun-direction' ? unit(spec.default as number[]) : readBack(spec, text)));
     expect(result.absent, `${spec.name}: read with the attribute absent`).toEqual(expected);
     if (text !== null) expect(result.written, `${spec.name}="${text}" reads the default`).toEqual(expected);
     expect(result.restored, `${spec.name}: removed again`).toEqual(expected);
@@ -91,6 +91,15 @@ test('every row: its default is what the element reads, its text reads back the 
   }
   expect(problems).toEqual([]);
 });
+
+/**
+ * What the property reads for the attribute text: the parsed value, and for the camera's lists
+ * (whose typed values also carry model-viewer's `auto` and `%`) its numbers, as written back.
+ */
+function readBack(spec: (typeof PLANAR_MIRROR_ATTRIBUTE_SPECS)[number], text: string): unknown {
+  const value = spec.type.parse(text, spec.name);
+  return spec.name === 'camera-orbit' || spec.name === 'camera-target' ? spec.type.format(value).split(' ').map(Number) : value;
+}
 
 function unit(v: readonly number[]): number[] {
   const length = Math.hypot(v[0], v[1], v[2]);
