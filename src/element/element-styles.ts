@@ -39,7 +39,9 @@ export const PLANAR_MIRROR_STYLES = css`
     cursor: grab;
     touch-action: pan-y;
   }
-  .poster {
+  /* Both lie over the scene, centred, letting the pointer through to the canvas. */
+  .poster,
+  .interaction-prompt {
     position: absolute;
     inset: 0;
     display: flex;
@@ -83,12 +85,6 @@ export const PLANAR_MIRROR_STYLES = css`
     transform: translate(-50%, -50%);
   }
   .interaction-prompt {
-    position: absolute;
-    inset: 0;
-    display: flex;
-    align-items: center;
-    justify-content: center;
-    pointer-events: none;
     color: rgba(255, 255, 255, 0.9);
     filter: drop-shadow(0 1px 2px rgba(0, 0, 0, 0.6));
   }
