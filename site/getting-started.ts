@@ -16,9 +16,10 @@ import { type PlanarMirrorElement } from 'planar-mirror';
 // the scene objects, the loaders, the renderer and the math
 import { Box, loadOBJ, type SceneObject } from 'planar-mirror/core';`;
 
-const FIRST = `<planar-mirror camera-controls alpha="0.35" style="width: 320px; height: 200px">
+const FIRST = `<planar-mirror src="../models/vase.glb" alt="A vase on a mirror floor" camera-controls
+  camera-orbit="30deg 75deg 105%" environment-image="neutral" style="width: 320px; height: 200px">
   <mirror-surface plane="1 0 0 4" size="8 4" center="-4 2 0" up="0 1 0" alpha="0.3"></mirror-surface>
-  <p>Your browser has no WebGL2: a teapot over a mirror floor, by a mirror wall.</p>
+  <p>Your browser has no WebGL2: a vase standing on a mirror floor, by a mirror wall.</p>
 </planar-mirror>`;
 
 showCode('embed-code', EMBED);
