@@ -105,8 +105,8 @@ export class Hotspots implements ReactiveController {
       if (!position) continue;
       const normalText = element.hasAttribute('data-normal') ? this.read(element, 'data-normal') : null;
       const normal = normalText && vec3.length(normalText) > 0 ? vec3.normalize(normalText, normalText) : null;
-      const before = this.list.find((h) => h.element === element);
-      list.push({ name, element, position, normal, wrapper: before?.wrapper ?? null, x: NaN, y: NaN, visible: before?.visible ?? null });
+      // The wrappers are found again after the next render: lit reuses its divs by position.
+      list.push({ name, element, position, normal, wrapper: null, x: NaN, y: NaN, visible: null });
     }
     this.list = list;
     this.host.requestUpdate();
@@ -132,7 +132,10 @@ export class Hotspots implements ReactiveController {
     mat4.multiply(viewProjection, camera.projection, camera.view);
     const placement = model ? model.modelMatrix() : null;
     if (placement) mat3.normalFromMat4(normalMatrix, placement);
-    for (const h of this.list) {
+    const list = this.list;
+    for (let i = 0; i < list.length; i++) {
+      const h = list[i];
+      // Found once, after the element rendered the hotspot's slot (the selector is text: not per frame).
       h.wrapper ??= this.host.renderRoot.querySelector<HTMLElement>(`.hotspot[data-hotspot="${CSS.escape(h.name)}"]`);
       if (!h.wrapper) continue;
       vec3.copy(world, h.position);
@@ -204,7 +207,9 @@ const partWorld = mat4.create();
 function raycastModel(model: GLTFModel, origin: vec3, direction: vec3): boolean {
   const placement = model.modelMatrix();
   let any = false;
-  for (const part of model.parts) {
+  const parts = model.parts;
+  for (let i = 0; i < parts.length; i++) {
+    const part = parts[i];
     if (part.skin >= 0) mat4.copy(partWorld, placement);
     else mat4.multiply(partWorld, placement, part.matrix);
     if (rayPlacedMesh(hit, part.mesh.positions, part.mesh.indices, partWorld, origin, direction)) any = true;
