@@ -123,6 +123,11 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
     summary: 'an equirectangular .hdr, PNG or JPEG as the light (empty, neutral or legacy: the built-in studio)',
     doc: 'the URL of an equirectangular image lighting the scene instead of the studio: Radiance `.hdr` (RGBE), PNG or JPEG (or another format the browser decodes whose header tells its size: WebP, AVIF, GIF, BMP), at most 4096 x 2048, checked from its header before it is decoded. `neutral` and `legacy` (model-viewer\'s built-in lights) are the built-in studio. Each element has its own light; elements with the same URL share one download and one prefiltered copy on the GPU. A failed load fires `error` (type `environment`) and keeps the light before',
   },
+  'skybox-image': {
+    type: 'string | null',
+    summary: 'an equirectangular image as the background (and the light, without environment-image)',
+    doc: "the URL of an equirectangular image (as `environment-image` takes) shown as the sky behind the scene, in the view and in every mirror, whatever `background` says; it also lights the scene unless `environment-image` is given, as model-viewer's does. A ground-projected sky (`skybox-height`) is not supported. A failed load fires `error` (type `environment`) and keeps the sky before",
+  },
   'sun-intensity': {
     type: 'number',
     summary: 'the sun, which casts the shadows',

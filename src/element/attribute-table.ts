@@ -72,6 +72,7 @@ const ELEMENT_ROWS: readonly AnyAttributeSpec<ElementParts>[] = [
   row('exposure', 'light', numberType(0, 100), LIGHTING.exposure, (p, v) => (p.look.lighting.exposure = v), (p) => p.look.lighting.exposure),
   row('environment-intensity', 'light', numberType(0, 100), LIGHTING.environmentIntensity, (p, v) => (p.look.lighting.environmentIntensity = v), (p) => p.look.lighting.environmentIntensity),
   row('environment-image', 'light', urlType, null, (p, v) => p.environment.set(v), (p) => p.environment.value),
+  row('skybox-image', 'light', urlType, null, (p, v) => p.skybox.set(v), (p) => p.skybox.value),
   row('environment-rotation', 'light', numberType(-MAX_ROTATION, MAX_ROTATION), LIGHTING.environmentRotation, (p, v) => (p.look.lighting.environmentRotation = v), (p) => p.look.lighting.environmentRotation),
   row('sun-intensity', 'light', numberType(0, 1000), LIGHTING.sunIntensity, (p, v) => (p.look.lighting.sunIntensity = v), (p) => p.look.lighting.sunIntensity),
   row('sun-color', 'light', colorType, { text: '#ffffff', rgba: [1, 1, 1, 1] }, (p, v) => p.look.setSunColor(v), (p) => p.look.sunColor.text),

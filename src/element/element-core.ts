@@ -51,6 +51,7 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
   readonly gate: LoadingGate;
   readonly stage: SceneStage;
   readonly environment: EnvironmentSource;
+  readonly skybox: EnvironmentSource;
   readonly view: ElementView;
   readonly loop: FrameLoop;
   readonly animation: AnimationPlayer;
@@ -73,6 +74,7 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     const mayLoad = () => this.gate.mayStart;
     this.stage = new SceneStage(host, this.mirrors, this.rig, () => this.viewport.aspect(2), mayLoad, (model) => this.modelShown(model));
     this.environment = new EnvironmentSource(host, mayLoad);
+    this.skybox = new EnvironmentSource(host, mayLoad, 'skybox-image');
     this.loop = new FrameLoop(host, this);
     this.animation = new AnimationPlayer(host, this.loop);
     this.view = new ElementView(host, host.scene, this);
@@ -90,6 +92,7 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     if (!this.host.isConnected || !this.view.startable || !this.gate.mayStart) return;
     this.stage.source.connected();
     this.environment.connected();
+    this.skybox.connected();
     if (!this.view.start()) return;
     this.host.requestRender();
   }
@@ -120,7 +123,10 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     const renderer = this.view.renderer!;
     this.options.applyTo(renderer.settings, shared.device);
     this.look.copyTo(renderer);
+    // skybox-image is a background: the sky shows it whatever background says.
+    if (this.skybox.given !== null) renderer.settings.sky = true;
     this.environment.apply(renderer);
+    this.skybox.applySky(renderer, this.environment.given === null);
     this.rig.applyTo(renderer.camera);
     renderer.mirrors = this.mirrors.list;
     this.animation.update(this.loop.time);

@@ -25,6 +25,7 @@ export interface ElementParts {
   readonly look: SceneLook;
   readonly stage: SceneStage;
   readonly environment: EnvironmentSource;
+  readonly skybox: EnvironmentSource;
   readonly loop: FrameLoop;
   readonly animation: AnimationPlayer;
   readonly rig: CameraRig;

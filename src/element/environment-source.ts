@@ -35,6 +35,8 @@ export class EnvironmentSource implements ReactiveController {
   /** A new light was given that no `environment-change` has announced yet. */
   private unannounced = false;
   private loading: AbortController | null = null;
+  /** An image the renderer refused (skybox-image: reported once). */
+  private refused: EnvironmentImage | null = null;
 
   /** A URL waiting for a lazy element to near the viewport. */
   private waiting: string | null = null;
@@ -46,6 +48,8 @@ export class EnvironmentSource implements ReactiveController {
   constructor(
     private readonly host: ReactiveControllerHost & HTMLElement & { requestRender(): void },
     private readonly mayLoad: () => boolean = () => true,
+    /** The attribute it serves, for its messages: environment-image, or skybox-image (the sky's own). */
+    private readonly attribute = 'environment-image',
   ) {
     host.addController(this);
   }
@@ -99,7 +103,7 @@ export class EnvironmentSource implements ReactiveController {
         reportError(this.host, {
           type: 'environment',
           url,
-          message: `environment-image ${quoteURL(url)} was not loaded, the light before it stays: ${messageOf(error)}`,
+          message: `${this.attribute} ${quoteURL(url)} was not loaded, the light before it stays: ${messageOf(error)}`,
         });
       },
     );
@@ -118,7 +122,24 @@ export class EnvironmentSource implements ReactiveController {
       renderer.environment = this.image;
     } catch (error) {
       this.unannounced = false;
-      reportError(this.host, { type: 'environment', message: `environment-image ${quoteURL(this.url ?? '')}: ${messageOf(error)}` });
+      reportError(this.host, { type: 'environment', message: `${this.attribute} ${quoteURL(this.url ?? '')}: ${messageOf(error)}` });
+    }
+  }
+
+  /**
+   * skybox-image's part of the frame: the sky shows its image (null: the light's), and, where
+   * `lights` (no environment-image given), it lights the scene too, as model-viewer's skybox-image
+   * does. Setting the same image again costs nothing; one the GPU refuses is reported once.
+   */
+  applySky(renderer: Renderer, lights: boolean): void {
+    const image = this.image;
+    if (image !== null && image === this.refused) return;
+    try {
+      renderer.skybox = image;
+      if (lights) renderer.environment = image;
+    } catch (error) {
+      this.refused = image;
+      reportError(this.host, { type: 'environment', message: `${this.attribute} ${quoteURL(this.url ?? '')}: ${messageOf(error)}` });
     }
   }
 

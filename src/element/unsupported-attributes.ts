@@ -13,7 +13,6 @@ export const UNSUPPORTED_ATTRIBUTES: Readonly<Record<string, string>> = Object.f
   'ar-usdz-max-texture-size': AR,
   'ios-src': AR,
   'xr-environment': AR,
-  'skybox-image': 'a sky other than the light is not supported yet; background="environment" shows the environment-image itself',
   'skybox-height': 'a ground-projected sky is not supported yet (the floor mirror would have to reflect the projected ground); use skybox-image or background="environment"',
   'variant-name': 'KHR_materials_variants is not supported: change the parts\' materials from script (element.model) instead',
   'orientation': 'the model is stood on the floor mirror as it is authored; turn it from script (element.model.rotation) instead',

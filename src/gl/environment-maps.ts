@@ -30,6 +30,8 @@ export class EnvironmentMaps implements GpuResource {
   readonly highDynamicRange: boolean;
   /** The cube the programs bind now (the studio's until a renderer selects another). */
   private current: EnvironmentCube | null = null;
+  /** The cube the sky shows (skybox-image), or null: the light's. */
+  private sky: EnvironmentCube | null = null;
   private disposed = false;
 
   constructor(private readonly device: GLDevice) {
@@ -52,12 +54,26 @@ export class EnvironmentMaps implements GpuResource {
   /** One user fewer of `image`'s cube (the last frees it); `cube` is no longer selected (each renderer selects its own before it draws). */
   release(image: EnvironmentImage | null, cube: EnvironmentCube): void {
     if (this.current === cube) this.current = null;
+    if (this.sky === cube) this.sky = null;
     this.device.cache.release(image ?? STUDIO_KEY);
   }
 
-  /** Makes `cube` the one the programs bind (a renderer, before it draws). */
-  select(cube: EnvironmentCube): void {
+  /** Makes `cube` the one the programs bind, and `sky` (null: the same) the one the sky shows (a renderer, before it draws). */
+  select(cube: EnvironmentCube, sky: EnvironmentCube | null = null): void {
     this.current = cube;
+    this.sky = sky;
+  }
+
+  /** The radiance scale of the cube the sky shows. */
+  get skyRadianceScale(): number {
+    return (this.sky ?? this.current)?.radianceScale ?? 1;
+  }
+
+  /** Binds the sky's cube (skybox-image's, or the light's) and the table. */
+  bindSky(): void {
+    const gl = this.device.gl;
+    this.device.state.bindTexture(ENVIRONMENT_UNIT, gl.TEXTURE_CUBE_MAP, (this.sky ?? this.current)?.texture ?? null);
+    this.device.state.bindTexture(BRDF_TABLE_UNIT, gl.TEXTURE_2D, this.brdfTable);
   }
 
   /**

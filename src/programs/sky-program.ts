@@ -10,7 +10,7 @@ import { ENVIRONMENT_UNIT, EnvironmentMaps } from '../gl/environment-maps.js';
 const renderedFromClip = mat4.create();
 const environmentFrame = mat3.create();
 
-/** The environment as the background (background="environment"), one per device. */
+/** The environment as the background (background="environment", or skybox-image's own), one per device. */
 export class SkyProgram {
   private readonly program: Program;
   private readonly environment: EnvironmentMaps;
@@ -35,13 +35,13 @@ export class SkyProgram {
     gl.uniformMatrix4fv(p.uniform('uRenderedFromClip'), false, renderedFromClip);
     gl.uniformMatrix3fv(p.uniform('uEnvironmentFrame'), false, environmentFrame);
     gl.uniform3fv(p.uniform('uCameraPosition'), cameraPosition);
-    gl.uniform1f(p.uniform('uEnvironmentIntensity'), lighting.environmentIntensity * this.environment.radianceScale);
+    gl.uniform1f(p.uniform('uEnvironmentIntensity'), lighting.environmentIntensity * this.environment.skyRadianceScale);
     gl.uniform1f(p.uniform('uExposure'), lighting.exposure);
     gl.uniform1i(p.uniform('uToneMapping'), TONE_MAPPING_INDEX[lighting.toneMapping]);
     // The sharpest level, 128² a face (a 0.7° texel), as it is: half a level more would mix in the
     // lobe of roughness 0.13 (a halo round the sun).
     gl.uniform1f(p.uniform('uBlur'), 0);
-    this.environment.bind();
+    this.environment.bindSky();
     this.device.state.bindVertexArray(null);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
   }

@@ -64,6 +64,10 @@ export class Renderer {
   /** The cube of the image this renderer holds (null: none yet), and that image (null: the studio). */
   private environmentCube: EnvironmentCube | null = null;
   private appliedEnvironment: EnvironmentImage | null = null;
+  /** skybox-image's image and its cube (null: the sky shows the light's). */
+  private skyboxImage: EnvironmentImage | null = null;
+  private skyCube: EnvironmentCube | null = null;
+  private appliedSkybox: EnvironmentImage | null = null;
   private readonly uses: GpuUses;
   private readonly context: FrameContext;
   private readonly queue: DrawQueue;
@@ -132,6 +136,22 @@ export class Renderer {
     this.environmentImage = image;
   }
 
+  /**
+   * The sky's own image (the element's skybox-image): the background shows it instead of the
+   * light's, in the view and in every mirror; null (the default) shows the light's.
+   *
+   * @throws PlanarMirrorError when the image is larger than the GPU's largest texture
+   */
+  get skybox(): EnvironmentImage | null {
+    return this.skyboxImage;
+  }
+
+  set skybox(image: EnvironmentImage | null) {
+    if (image === this.skyboxImage) return;
+    this.environmentMaps.check(image);
+    this.skyboxImage = image;
+  }
+
   setSize(width: number, height: number): void {
     this.width = Math.max(1, Math.floor(width));
     this.height = Math.max(1, Math.floor(height));
@@ -156,7 +176,8 @@ export class Renderer {
     this.light.update();
     if (this.environmentCube === null || this.appliedEnvironment !== this.environmentImage) this.takeEnvironment();
     // The programs are the context's: this renderer's light is the one they bind while it draws.
-    this.environmentMaps.select(this.environmentCube!);
+    if (this.appliedSkybox !== this.skyboxImage) this.takeSkybox();
+    this.environmentMaps.select(this.environmentCube!, this.skyCube);
     // After the image: its radiance scale is part of the light's intensity.
     this.lit.setLighting(settings.lighting);
 
@@ -200,6 +221,15 @@ export class Renderer {
     if (this.environmentCube) this.environmentMaps.release(this.appliedEnvironment, this.environmentCube);
     this.environmentCube = cube;
     this.appliedEnvironment = image;
+  }
+
+  /** Holds the sky's cube (null: none), then lets go of the one before. */
+  private takeSkybox(): void {
+    const image = this.skyboxImage;
+    const cube = image ? this.environmentMaps.acquire(image) : null;
+    if (this.skyCube) this.environmentMaps.release(this.appliedSkybox, this.skyCube);
+    this.skyCube = cube;
+    this.appliedSkybox = image;
   }
 
   /**
@@ -248,6 +278,8 @@ export class Renderer {
     this.view.release();
     if (this.environmentCube) this.environmentMaps.release(this.appliedEnvironment, this.environmentCube);
     this.environmentCube = null;
+    if (this.skyCube) this.environmentMaps.release(this.appliedSkybox, this.skyCube);
+    this.skyCube = null;
     if (this.ownsDevice) this.device.dispose();
   }
 }

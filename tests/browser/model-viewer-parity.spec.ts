@@ -226,6 +226,22 @@ test('two elements with two environment images each show their own light; tone-m
   }
   // The four are told apart on screen (linear clamps at white).
   expect(new Set(Object.values(found).map(Math.round)).size).toBe(4);
+
+  // skybox-image: the sky shows its own image (red) over environment-image's white, and
+  // background="transparent" does not hide it.
+  await page.evaluate((red) => {
+    const element = document.getElementById('a')!;
+    element.setAttribute('tone-mapping', 'linear');
+    element.setAttribute('background', 'transparent');
+    element.setAttribute('skybox-image', red);
+  }, red);
+  // skybox-image fires no environment-change: the frames are read until the sky turns (20 s at most).
+  let skyMean: RGB = [0, 0, 0];
+  for (let i = 0; i < 40 && !(skyMean[0] - skyMean[2] > 100); i++) {
+    await page.waitForTimeout(500);
+    skyMean = meanOf(await readPixels(page, '#a'));
+  }
+  expect(skyMean[0] - skyMean[2], `sky ${skyMean.map(Math.round)}`).toBeGreaterThan(100);
 });
 
 test('shadow-softness, camera-change with its source, the interaction prompt, toBlob', async ({ page }) => {

@@ -68,6 +68,9 @@ export interface PlanarMirrorProperties {
   /** an equirectangular .hdr, PNG or JPEG as the light (empty, neutral or legacy: the built-in studio) (`environment-image`) */
   get environmentImage(): string | null;
   set environmentImage(value: string | null | undefined);
+  /** an equirectangular image as the background (and the light, without environment-image) (`skybox-image`) */
+  get skyboxImage(): string | null;
+  set skyboxImage(value: string | null | undefined);
   /** turns the environment about +Y, degrees (`environment-rotation`) */
   get environmentRotation(): number;
   set environmentRotation(value: number | null | undefined);
