@@ -1,4 +1,5 @@
 import { vec3, vec4 } from 'gl-matrix';
+import type { EnvironmentCube } from '../gl/environment-cube.js';
 import { EnvironmentMaps } from '../gl/environment-maps.js';
 import { GLDevice, type FrameStats } from '../gl/gl-device.js';
 import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
@@ -70,8 +71,13 @@ export class Renderer {
   private readonly lit: LitProgram;
   private readonly environmentMaps: EnvironmentMaps;
   private environmentImage: EnvironmentImage | null = null;
-  /** The image this renderer last gave the maps (null: the studio, or none given yet). */
+  /** The cube of the image this renderer holds (null: none yet), and that image (null: the studio). */
+  private environmentCube: EnvironmentCube | null = null;
   private appliedEnvironment: EnvironmentImage | null = null;
+  /** skybox-image's image and its cube (null: the sky shows the light's). */
+  private skyboxImage: EnvironmentImage | null = null;
+  private skyCube: EnvironmentCube | null = null;
+  private appliedSkybox: EnvironmentImage | null = null;
   private readonly uses: GpuUses;
   private readonly context: FrameContext;
   private readonly queue: DrawQueue;
@@ -123,9 +129,9 @@ export class Renderer {
   /**
    * The image-based light: an equirectangular image (linear RGB, as `loadEnvironmentImage`
    * decodes one), or null (the default) for the built-in studio. A new value is prefiltered
-   * into the context's environment maps by the next {@link Renderer.render}. The maps are one
-   * per context: renderers that share a context share them, and the last to give them a new
-   * image wins.
+   * by the next {@link Renderer.render} into a cube of the context's GPU cache, keyed by the
+   * image: renderers given the same image object share its cube (prefiltered once), each
+   * renderer's own image lights only its scene.
    *
    * @throws PlanarMirrorError when the image is larger than the GPU's largest texture (the
    *   value, and the light, before it stay)
@@ -138,6 +144,22 @@ export class Renderer {
     if (image === this.environmentImage) return;
     this.environmentMaps.check(image);
     this.environmentImage = image;
+  }
+
+  /**
+   * The sky's own image (the element's skybox-image): the background shows it instead of the
+   * light's, in the view and in every mirror; null (the default) shows the light's.
+   *
+   * @throws PlanarMirrorError when the image is larger than the GPU's largest texture
+   */
+  get skybox(): EnvironmentImage | null {
+    return this.skyboxImage;
+  }
+
+  set skybox(image: EnvironmentImage | null) {
+    if (image === this.skyboxImage) return;
+    this.environmentMaps.check(image);
+    this.skyboxImage = image;
   }
 
   setSize(width: number, height: number): void {
@@ -162,10 +184,10 @@ export class Renderer {
     for (let i = 0; i < this.mirrors.length; i++) this.mirrors[i].updateDetail(this.camera.position, pixelsPerUnit);
     this.fitDepthRange();
     this.light.update(casterSphere(casters, this.scene.objects) ?? undefined);
-    if (this.appliedEnvironment !== this.environmentImage) {
-      this.appliedEnvironment = this.environmentImage;
-      this.environmentMaps.setImage(this.environmentImage);
-    }
+    if (this.environmentCube === null || this.appliedEnvironment !== this.environmentImage) this.takeEnvironment();
+    // The programs are the context's: this renderer's light is the one they bind while it draws.
+    if (this.appliedSkybox !== this.skyboxImage) this.takeSkybox();
+    this.environmentMaps.select(this.environmentCube!, this.skyCube);
     // After the image: its radiance scale is part of the light's intensity.
     this.lit.setLighting(settings.lighting);
     this.lit.setPunctualLights(this.punctualLights);
@@ -203,6 +225,24 @@ export class Renderer {
       state.viewFramebuffer = null;
     }
     passProfile.lap(device.gl, null);
+  }
+
+  /** Holds the cube of the image given (made on first use), then lets go of the one before. */
+  private takeEnvironment(): void {
+    const image = this.environmentImage;
+    const cube = this.environmentMaps.acquire(image);
+    if (this.environmentCube) this.environmentMaps.release(this.appliedEnvironment, this.environmentCube);
+    this.environmentCube = cube;
+    this.appliedEnvironment = image;
+  }
+
+  /** Holds the sky's cube (null: none), then lets go of the one before. */
+  private takeSkybox(): void {
+    const image = this.skyboxImage;
+    const cube = image ? this.environmentMaps.acquire(image) : null;
+    if (this.skyCube) this.environmentMaps.release(this.appliedSkybox, this.skyCube);
+    this.skyCube = cube;
+    this.appliedSkybox = image;
   }
 
   /**
@@ -249,6 +289,10 @@ export class Renderer {
     this.shadow.dispose();
     this.gloss.dispose();
     this.view.release();
+    if (this.environmentCube) this.environmentMaps.release(this.appliedEnvironment, this.environmentCube);
+    this.environmentCube = null;
+    if (this.skyCube) this.environmentMaps.release(this.appliedSkybox, this.skyCube);
+    this.skyCube = null;
     if (this.ownsDevice) this.device.dispose();
   }
 }
