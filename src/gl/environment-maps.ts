@@ -2,6 +2,10 @@ import type { GLDevice } from './gl-device.js';
 import type { GpuResource } from './gpu-cache.js';
 import { Program } from './program.js';
 import { environmentBRDFTable } from '../math/brdf.js';
+import { sheenAlbedoTable } from '../math/physical-brdf.js';
+
+/** The midpoint rule's steps per angle of the sheen's albedo (physical-brdf.ts: within 1% of 128). */
+const SHEEN_ALBEDO_STEPS = 16;
 import { renderState } from './render-state.js';
 import { BRIGHTEST_TEXEL, environmentTexels } from '../math/environment-texels.js';
 import { EQUIRECT_FRAGMENT, FULLSCREEN_VERTEX, INTEGRATE_FRAGMENT, PREFILTER_FRAGMENT, STUDIO_FRAGMENT } from '../shaders/environment-shaders.js';
@@ -67,6 +71,9 @@ export class EnvironmentMaps implements GpuResource {
    */
   radianceScale = 1;
   private disposed = false;
+  /** The table's (scale, bias) and sheen albedo per texel, RGBA (the sheen's B filled on first need). */
+  private brdfTexels: Float32Array | null = null;
+  private sheenFilled = false;
 
   constructor(private readonly device: GLDevice) {
     const gl = device.gl;
@@ -244,12 +251,35 @@ export class EnvironmentMaps implements GpuResource {
     return { texture, height: texels.height, scale: texels.scale };
   }
 
+  /**
+   * Fills the BRDF table's B channel with the white sheen's directional albedo
+   * (KHR_materials_sheen), once, when a sheen material is first drawn: about 0.1 s of CPU on
+   * this project's 2-core machine, which a scene without sheen never pays.
+   */
+  ensureSheenAlbedo(): void {
+    const texels = this.brdfTexels;
+    if (this.sheenFilled || texels === null) return;
+    this.sheenFilled = true;
+    const sheen = sheenAlbedoTable(BRDF_TABLE_SIZE, SHEEN_ALBEDO_STEPS);
+    for (let i = 0; i < sheen.length; i++) texels[4 * i + 2] = Math.min(sheen[i], 1);
+    const gl = this.device.gl;
+    this.device.state.bindTexture(BRDF_TABLE_UNIT, gl.TEXTURE_2D, this.brdfTable);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA16F, BRDF_TABLE_SIZE, BRDF_TABLE_SIZE, 0, gl.RGBA, gl.FLOAT, texels);
+  }
+
   private createBRDFTable(): WebGLTexture {
     const gl = this.device.gl;
     const texture = this.device.resources.track(gl.createTexture(), 'the environment BRDF table');
     this.device.state.bindTexture(0, gl.TEXTURE_2D, texture);
     const table = environmentBRDFTable(BRDF_TABLE_SIZE, BRDF_TABLE_SAMPLES);
-    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RG16F, BRDF_TABLE_SIZE, BRDF_TABLE_SIZE, 0, gl.RG, gl.FLOAT, table);
+    // RGBA: B is the sheen's albedo (ensureSheenAlbedo), A unused.
+    const texels = new Float32Array(BRDF_TABLE_SIZE * BRDF_TABLE_SIZE * 4);
+    for (let i = 0; i < BRDF_TABLE_SIZE * BRDF_TABLE_SIZE; i++) {
+      texels[4 * i] = table[2 * i];
+      texels[4 * i + 1] = table[2 * i + 1];
+    }
+    this.brdfTexels = texels;
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA16F, BRDF_TABLE_SIZE, BRDF_TABLE_SIZE, 0, gl.RGBA, gl.FLOAT, texels);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);

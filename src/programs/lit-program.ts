@@ -3,6 +3,8 @@ import { environmentFromRendered } from '../math/environment-frame.js';
 import type { GpuTexture } from '../gl/gpu-texture.js';
 import { EnvironmentMaps } from '../gl/environment-maps.js';
 import { FIRST_MAP_UNIT, LitVariant } from './lit-variant.js';
+import { FEATURE_DEFINES, SHEEN, TRANSMISSION } from './physical-features.js';
+import { SCENE_COPY_UNIT, SceneCopy } from '../gl/scene-copy.js';
 
 const IDENTITY_UV = new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1]);
 import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
@@ -34,20 +36,22 @@ export interface LitPass {
 const normalMatrix = mat3.create();
 const environmentFrame = mat3.create();
 
-/** Bits of a variant's index in LitProgram's list. */
+/** Bits of a variant's index in LitProgram's list (bits 4 to 32: physical-features.ts). */
 const DISCARDS = 1;
 const DEFORMS = 2;
+const VARIANT_COUNT = 64;
 const VARIANT_LABELS = ['lit', 'lit (discard)', 'lit (deform)', 'lit (deform, discard)'];
 
 /**
  * The lit program (one per device, from its GPU cache), with per-pass uniforms uploaded once
- * per pass. Four variants: one that never discards (so the rasterizer keeps its early depth and
+ * per pass. Its variants: one that never discards (so the rasterizer keeps its early depth and
  * stencil tests) for every pass without a discard plane, one for the passes that have one, and
  * each of those with the deform vertex path (skins, morph targets) for the meshes that have
- * them; all but the first compiled on first use.
+ * them, and with each combination of the glTF material extensions' paths for the materials
+ * that use them (physical-features.ts); all but the first compiled on first use.
  */
 export class LitProgram {
-  private readonly variants: (LitVariant | null)[] = [null, null, null, null];
+  private readonly variants: (LitVariant | null)[] = new Array<LitVariant | null>(VARIANT_COUNT).fill(null);
   private current: LitVariant;
   private shadowTexel = 1 / DEFAULT_SHADOW_MAP_SIZE;
   private readonly sunRadiance = new Float32Array([3, 3, 3]);
@@ -67,15 +71,18 @@ export class LitProgram {
    * @param discards take the variant that can discard (an alpha-masked draw) even where the pass
    *   has no discard plane
    * @param deforms take the variant with the deform vertex path (then call {@link setDeformation})
+   * @param features the material's extension paths (physicalFeatures); a transmissive one
+   *   samples the device's {@link SceneCopy}, which the pass must have captured
    */
-  bindPass(pass: LitPass, discards = false, deforms = false): void {
+  bindPass(pass: LitPass, discards = false, deforms = false, features = 0): void {
     const gl = this.device.gl;
-    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0));
+    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | features);
     this.current = v;
     v.program.use();
     // Through the state cache, so cheap when bound: a custom object may have used the units.
     this.device.state.bindTexture(1, gl.TEXTURE_2D, pass.shadowMap);
     this.environment.bind();
+    if (features & TRANSMISSION) this.device.state.bindTexture(SCENE_COPY_UNIT, gl.TEXTURE_2D, this.device.cache.shared(SceneCopy).texture);
     // Renderers of several elements share this program: a pass is theirs and its serial.
     if (v.uploadedPass === pass.passSerial && v.uploadedFrom === pass) return;
     v.uploadedPass = pass.passSerial;
@@ -183,6 +190,7 @@ export class LitProgram {
     }
     gl.uniform1i(v.maps, bound);
     gl.uniform1i(v.uvSets, uvSets);
+    v.physical?.set(material, model);
   }
 
   /** Deletes every variant; safe to call twice. */
@@ -193,14 +201,20 @@ export class LitProgram {
     }
   }
 
-  /** Variant `index` (bits DISCARDS, DEFORMS), compiled on first use. */
+  /** Variant `index` (bits DISCARDS, DEFORMS and the feature bits), compiled on first use. */
   private variant(index: number): LitVariant {
     let v = this.variants[index];
     if (v === null) {
       const deforms = (index & DEFORMS) !== 0;
       const vertex = deforms ? withDefines(LIT_VERTEX, 'DEFORM') : LIT_VERTEX;
-      const fragment = index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT;
-      v = new LitVariant(this.device, new Program(this.device, VARIANT_LABELS[index], vertex, fragment), deforms);
+      let fragment = index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT;
+      const features = index & ~(DISCARDS | DEFORMS);
+      const defines = FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name);
+      // The extensions' maps take slots 5 to 13; the sheen's albedo is the BRDF table's third channel.
+      if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...defines);
+      if (features & SHEEN) this.environment.ensureSheenAlbedo();
+      const label = `${VARIANT_LABELS[index & (DISCARDS | DEFORMS)]}${defines.length ? ` (${defines.join(', ').toLowerCase()})` : ''}`;
+      v = new LitVariant(this.device, new Program(this.device, label, vertex, fragment), deforms, features);
       this.variants[index] = v;
     }
     return v;

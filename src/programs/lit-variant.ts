@@ -3,11 +3,16 @@ import type { GLDevice } from '../gl/gl-device.js';
 import type { Program } from '../gl/program.js';
 import { DeformUniforms } from './deform-uniforms.js';
 import type { LitPass } from './lit-program.js';
+import { PhysicalUniforms } from './physical-uniforms.js';
 
 /** The texture unit of a draw's first material map ({@link MATERIAL_MAPS} order from there). */
 export const FIRST_MAP_UNIT = 4;
-/** The material maps' samplers, in MATERIAL_MAPS order. */
-const MAP_SAMPLERS = ['uBaseColorMap', 'uMetalnessRoughnessMap', 'uNormalMap', 'uOcclusionMap', 'uEmissiveMap'];
+/** The material maps' samplers, in MATERIAL_MAPS order (a variant without extensions has the first five). */
+const MAP_SAMPLERS = [
+  'uBaseColorMap', 'uMetalnessRoughnessMap', 'uNormalMap', 'uOcclusionMap', 'uEmissiveMap',
+  'uClearcoatMap', 'uClearcoatRoughnessMap', 'uClearcoatNormalMap', 'uSheenColorMap', 'uSheenRoughnessMap',
+  'uSpecularMap', 'uSpecularColorMap', 'uTransmissionMap', 'uThicknessMap',
+];
 
 /** One compiled variant of the lit program (lit-program.ts), with its uniform locations. */
 export class LitVariant {
@@ -45,14 +50,18 @@ export class LitVariant {
   readonly shadowTexel: WebGLUniformLocation | null;
   /** The skinning and morphing uniforms of a deform variant; null for the others. */
   readonly deform: DeformUniforms | null;
+  /** The material extensions' uniforms of a variant with any (physical-features.ts); null for the others. */
+  readonly physical: PhysicalUniforms | null;
 
   constructor(
     device: GLDevice,
     readonly program: Program,
     deforms: boolean,
+    features = 0,
   ) {
     const p = program;
     this.deform = deforms ? new DeformUniforms(device, p) : null;
+    this.physical = features !== 0 ? new PhysicalUniforms(device, p, features) : null;
     this.model = p.uniform('uModel');
     this.normal = p.uniform('uNormalMatrix');
     this.color = p.uniform('uColor');

@@ -1,5 +1,6 @@
 import { mat4, vec3, vec4, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
 import type { GLDevice } from '../gl/gl-device.js';
+import { SceneCopy } from '../gl/scene-copy.js';
 import type { RenderState } from '../gl/render-state.js';
 import { sphereInFrustum } from '../math/frustum.js';
 import { DepthProgram } from '../programs/depth-program.js';
@@ -44,6 +45,8 @@ export class DrawQueue {
   private readonly blended = new BlendedList();
   /** The view's height in pixels (for on-screen radii), set by {@link beginFrame}. */
   private height = 1;
+  /** The view's width in pixels (the transmission's copy), set by {@link beginFrame}. */
+  private width = 1;
   /** The size of the shadow map the surfaces are shadowed with, set by {@link beginFrame}. */
   private shadowMapSize = 1;
 
@@ -61,9 +64,10 @@ export class DrawQueue {
     this.surfaces = device.cache.shared(SurfaceProgram);
   }
 
-  /** The frame's view height in pixels, and the size of the shadow map its surfaces sample. */
-  beginFrame(height: number, shadowMapSize: number): void {
+  /** The frame's view height in pixels, the size of the shadow map its surfaces sample, and the view's width. */
+  beginFrame(height: number, shadowMapSize: number, width = 1): void {
     this.height = height;
+    this.width = width;
     this.shadowMapSize = shadowMapSize;
   }
 
@@ -127,6 +131,39 @@ export class DrawQueue {
       this.drawObject(blended.object(i));
     }
     blended.clear();
+  }
+
+  /** Whether recursion `depth` held back transmissive draws (then {@link drawTransmissive} them). */
+  hasTransmissive(depth: number): boolean {
+    return this.context.transmissive[depth].length > 0;
+  }
+
+  /**
+   * The transmissive draws that recursion `depth` held back (FrameContext), after everything
+   * else of its level: the drawing buffer is copied as it stands (the level's opaque objects,
+   * sky and mirrors, inside the level's scissor), then each is drawn in `pass` over it, reading
+   * the copy. The context must be pointed at the level.
+   */
+  drawTransmissive(depth: number, pass: RenderState): void {
+    const context = this.context;
+    const list = context.transmissive[depth];
+    if (list.length === 0) return;
+    const state = this.device.state;
+    this.device.cache.shared(SceneCopy).capture(state.viewFramebuffer, this.width, this.height);
+    context.deferring = false;
+    try {
+      for (let i = 0; i < list.length; i++) {
+        const object = list.object(i);
+        state.apply(pass, depth);
+        context.object = object;
+        context.pixelRadius = list.pixelRadius(i);
+        context.drawMesh(list.mesh(i), list.model(i), list.material(i), list.deformation(i));
+      }
+    } finally {
+      context.object = null;
+      context.deferring = true;
+      list.clear();
+    }
   }
 
   /**

@@ -9,11 +9,14 @@ import { KEEP_ALL_PLANE } from '../math/plane.js';
 import { DepthProgram } from '../programs/depth-program.js';
 import { LitProgram, type LitPass } from '../programs/lit-program.js';
 import type { DrawContext, PassKind } from '../scene/draw-context.js';
-import { MATERIAL_MAPS, NORMAL_MAP_SLOT, type MeshMaterial } from '../scene/material.js';
+import { CLEARCOAT_NORMAL_MAP_SLOT, MATERIAL_MAPS, NORMAL_MAP_SLOT, type MeshMaterial } from '../scene/material.js';
 import type { Texture } from '../scene/texture.js';
 import type { SceneObject } from '../scene/scene-object.js';
 import type { MeshDeformation } from '../scene/mesh-deformation.js';
 import type { GpuUses } from './gpu-uses.js';
+import { physicalFeatures, TRANSMISSION } from '../programs/physical-features.js';
+import { DeferredDraws } from './deferred-draws.js';
+import { MAX_RECURSION } from './renderer-settings.js';
 
 /** The renderer's one mutable {@link DrawContext}, re-pointed at each pass (no per-frame objects). */
 export class FrameContext implements DrawContext, LitPass {
@@ -32,6 +35,12 @@ export class FrameContext implements DrawContext, LitPass {
   pixelRadius = Infinity;
   /** The object being drawn (whose meshes {@link drawMesh} records), null between draws. */
   object: SceneObject | null = null;
+  /**
+   * Per recursion depth, the transmissive draws held back until the level's opaque scene is
+   * copied (DrawQueue.drawTransmissive draws them, with {@link deferring} off).
+   */
+  readonly transmissive: DeferredDraws[] = [];
+  deferring = true;
   readonly gl: WebGL2RenderingContext;
   private readonly lit: LitProgram;
   private readonly depthProgram: DepthProgram;
@@ -47,6 +56,7 @@ export class FrameContext implements DrawContext, LitPass {
     this.state = device.state;
     this.lit = device.cache.shared(LitProgram);
     this.depthProgram = device.cache.shared(DepthProgram);
+    for (let i = 0; i <= MAX_RECURSION + 1; i++) this.transmissive.push(new DeferredDraws());
   }
 
   beginPass(pass: PassKind, depth: number, viewProjection: ReadonlyMat4, reflection: ReadonlyMat4): void {
@@ -62,6 +72,11 @@ export class FrameContext implements DrawContext, LitPass {
   drawMesh(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation): void {
     const object = this.object;
     if (object === null) throw new PlanarMirrorError('drawMesh() draws only from inside a SceneObject\'s draw()');
+    const features = this.pass === 'color' ? physicalFeatures(material) : 0;
+    if (features & TRANSMISSION && this.deferring) {
+      this.transmissive[this.depth].add(object, data, model, material, deformation, this.pixelRadius);
+      return;
+    }
     const mesh = this.uses.mesh(object, data);
     // The deform path only where the mesh has something it moves: a pose for a rigid mesh is ignored.
     const deforms = deformation !== undefined && (mesh.skinSets > 0 || mesh.morphTargets !== null);
@@ -82,7 +97,8 @@ export class FrameContext implements DrawContext, LitPass {
       const maps = this.maps;
       for (let i = 0; i < MATERIAL_MAPS.length; i++) maps[i] = this.gpuMap(object, mesh, material[MATERIAL_MAPS[i]]);
       if (maps[NORMAL_MAP_SLOT] !== null && material.normalMap) mesh.ensureTangents(material.normalMap.uvSet);
-      this.lit.bindPass(this, material.alphaMode === 'mask', deforms);
+      if (maps[CLEARCOAT_NORMAL_MAP_SLOT] !== null && material.clearcoatNormalMap) mesh.ensureTangents(material.clearcoatNormalMap.uvSet);
+      this.lit.bindPass(this, material.alphaMode === 'mask', deforms, features);
       this.lit.setDraw(model, material, null, maps, mesh.hasColors);
       if (gpuDeformation) this.lit.setDeformation(mesh, gpuDeformation);
     }

@@ -124,6 +124,11 @@ export class MirrorRecursion {
       this.lap('surface', child.rect);
       queue.drawSurface(mirror, SURFACE_PASS, depth + 1);
     }
+    // Glass and other transmissive draws last, over a copy of everything the level drew.
+    if (queue.hasTransmissive(depth)) {
+      this.beginLevel(depth);
+      queue.drawTransmissive(depth, OPAQUE_PASS);
+    }
   }
 
   /** Without the stencil mask (the method's stage 2): reflections first, wherever they project. */
@@ -142,6 +147,7 @@ export class MirrorRecursion {
       this.device.stats.reflectionPasses++;
       this.beginLevel(1);
       queue.drawObjects(child, 1, OPAQUE_UNMASKED_PASS);
+      queue.drawTransmissive(1, OPAQUE_UNMASKED_PASS);
     }
     state.disableScissor();
     state.apply(CLEAR_PASS);
@@ -149,6 +155,10 @@ export class MirrorRecursion {
     this.beginLevel(0);
     queue.drawObjects(root, 0, OPAQUE_UNMASKED_PASS);
     for (let i = 0; i < mirrors.length; i++) queue.drawSurface(mirrors[i], SURFACE_UNMASKED_PASS, 0);
+    if (queue.hasTransmissive(0)) {
+      this.beginLevel(0);
+      queue.drawTransmissive(0, OPAQUE_UNMASKED_PASS);
+    }
   }
 
   /** Tells the profile (when on) that a pass of `kind` starts over `rect`. */

@@ -178,7 +178,7 @@ export class Renderer {
     context.shadowMap = shadows && shadowTarget ? shadowTarget.texture : null;
     context.shadowMatrix = this.light.shadowMatrix;
     vec3.copy(context.cameraPosition, this.camera.position);
-    this.queue.beginFrame(this.height, shadowTarget ? shadowTarget.size : settings.shadowMapSize);
+    this.queue.beginFrame(this.height, shadowTarget ? shadowTarget.size : settings.shadowMapSize, this.width);
     this.recursion.draw(this.mirrors, this.width, this.height);
 
     state.disableScissor();

@@ -56,9 +56,68 @@ export interface MeshMaterial {
   readonly alphaMode?: AlphaMode;
   /** 'mask' keeps the surface where its alpha is at least this (0..1, default 0.5). */
   readonly alphaCutoff?: number;
+  // The glTF material extensions (physical-material.ts reads them; each absent one costs nothing).
+  /** A clear lacquer over the base, 0..1 (KHR_materials_clearcoat's factor). Default 0: none. */
+  readonly clearcoat?: number;
+  /** The coat's roughness, 0..1. Default 0. */
+  readonly clearcoatRoughness?: number;
+  /** The coat's strength in R (linear), times `clearcoat`. */
+  readonly clearcoatMap?: Texture | null;
+  /** The coat's roughness in G (linear), times `clearcoatRoughness`. */
+  readonly clearcoatRoughnessMap?: Texture | null;
+  /** The coat's own tangent-space normal map; without one the coat follows the geometry, not `normalMap`. */
+  readonly clearcoatNormalMap?: Texture | null;
+  /** Scales the coat's normal map's x and y. Default 1. */
+  readonly clearcoatNormalScale?: number;
+  /** The sheen's colour, linear RGB (KHR_materials_sheen; fabrics). Default (0, 0, 0): none. */
+  readonly sheenColor?: ReadonlyVec3;
+  /** The sheen's roughness, 0..1. Default 0. */
+  readonly sheenRoughness?: number;
+  /** The sheen colour texture (sRGB RGB), times `sheenColor`. */
+  readonly sheenColorMap?: Texture | null;
+  /** The sheen roughness in A (linear), times `sheenRoughness`. */
+  readonly sheenRoughnessMap?: Texture | null;
+  /** Index of refraction, 1 or more (KHR_materials_ior): the dielectric F0 is ((ior - 1) / (ior + 1))². Default 1.5 (F0 0.04). */
+  readonly ior?: number;
+  /** The dielectric specular's strength, 0..1 (KHR_materials_specular). Default 1. */
+  readonly specular?: number;
+  /** Tints the dielectric F0, linear RGB (may exceed 1). Default (1, 1, 1). */
+  readonly specularColor?: ReadonlyVec3;
+  /** The specular strength in A (linear), times `specular`. */
+  readonly specularMap?: Texture | null;
+  /** The specular colour texture (sRGB RGB), times `specularColor`. */
+  readonly specularColorMap?: Texture | null;
+  /**
+   * How much light passes through the surface, 0..1 (KHR_materials_transmission): glass,
+   * water, thin plastic. Drawn after the opaque scene of each pass, refracting a copy of it.
+   * Default 0: none.
+   */
+  readonly transmission?: number;
+  /** The transmission in R (linear), times `transmission`. */
+  readonly transmissionMap?: Texture | null;
+  /** The volume's thickness in the mesh's own units (KHR_materials_volume); 0 a thin wall. Default 0. */
+  readonly thickness?: number;
+  /** The thickness in G (linear), times `thickness`. */
+  readonly thicknessMap?: Texture | null;
+  /** The colour white light has after `attenuationDistance` inside the volume, linear RGB. Default (1, 1, 1). */
+  readonly attenuationColor?: ReadonlyVec3;
+  /** The distance light travels in the volume before it has `attenuationColor`, more than 0. Default Infinity: no absorption. */
+  readonly attenuationDistance?: number;
 }
 
-/** The material's texture fields, in the order of the lit shader's map slots (its uMaps bits). */
-export const MATERIAL_MAPS = ['map', 'metalnessRoughnessMap', 'normalMap', 'occlusionMap', 'emissiveMap'] as const;
+/**
+ * The material's texture fields, in the order of the lit shader's map slots (its uMaps bits):
+ * the five of glTF's core material, then the extensions' (sampled only by the variants that
+ * have those extensions).
+ */
+export const MATERIAL_MAPS = [
+  'map', 'metalnessRoughnessMap', 'normalMap', 'occlusionMap', 'emissiveMap',
+  'clearcoatMap', 'clearcoatRoughnessMap', 'clearcoatNormalMap',
+  'sheenColorMap', 'sheenRoughnessMap',
+  'specularMap', 'specularColorMap',
+  'transmissionMap', 'thicknessMap',
+] as const;
 /** The slot of the normal map in {@link MATERIAL_MAPS}. */
 export const NORMAL_MAP_SLOT = 2;
+/** The slot of the clear coat's normal map in {@link MATERIAL_MAPS}. */
+export const CLEARCOAT_NORMAL_MAP_SLOT = 7;

@@ -46,6 +46,28 @@ export interface MeshObjectOptions {
   alphaMode?: AlphaMode;
   /** The cutoff of 'mask', 0..1. Default 0.5. */
   alphaCutoff?: number;
+  /** A clear lacquer over the material (car paint, varnished wood), 0..1. Default 0: none. */
+  clearcoat?: number;
+  /** The lacquer's roughness, 0..1. Default 0. */
+  clearcoatRoughness?: number;
+  /** A fabric's sheen at grazing angles (velvet), same forms as `color`. Default '#000000': none. */
+  sheenColor?: ColorValue;
+  /** The sheen's roughness, 0..1. Default 0. */
+  sheenRoughness?: number;
+  /** Index of refraction, 1 to 10 (sets the dielectric reflectance; 1 removes it). Default 1.5. */
+  ior?: number;
+  /** The dielectric reflection's strength, 0..1. Default 1. */
+  specular?: number;
+  /** Tints the dielectric reflection, same forms as `color`. Default '#ffffff'. */
+  specularColor?: ColorValue;
+  /** Light passing through (glass), 0..1; refracts what is drawn behind the object. Default 0. */
+  transmission?: number;
+  /** The glass's thickness in the object's units, 0 (a thin wall) or more. Default 0. */
+  thickness?: number;
+  /** The colour white light turns after `attenuationDistance` in the glass, same forms as `color`. Default '#ffffff'. */
+  attenuationColor?: ColorValue;
+  /** The distance for `attenuationColor`, more than 0 (Infinity: no absorption). Default Infinity. */
+  attenuationDistance?: number;
   castsShadow?: boolean;
   visible?: boolean;
 }
@@ -55,8 +77,9 @@ export interface MeshObjectOptions {
  * clamped: a wrong number is a bug to see, not to hide) with a PlanarMirrorError naming it and
  * its value: position and rotation must be three finite numbers (float32 range), scale three
  * finite non-zero numbers (a zero flattens the object and leaves its normals undefined),
- * opacity, metalness, roughness and occlusionStrength numbers from 0 to 1, emissiveIntensity
- * 0 or more, normalScale finite, the maps Textures, castsShadow, visible, doubleSided and unlit
+ * opacity, metalness, roughness, occlusionStrength, clearcoat, clearcoatRoughness,
+ * sheenRoughness, specular and transmission numbers from 0 to 1, emissiveIntensity and
+ * thickness 0 or more, ior from 1 to 10, attenuationDistance above 0 (Infinity allowed), normalScale finite, the maps Textures, castsShadow, visible, doubleSided and unlit
  * booleans; colours any CSS colour or [r, g, b] in 0..1 (text/css-color.ts).
  */
 export function checkMeshObjectOptions(options: unknown): MeshObjectOptions {
@@ -86,8 +109,16 @@ export function checkMeshObjectOptions(options: unknown): MeshObjectOptions {
   if (o.occlusionStrength !== undefined) checkNumber('occlusionStrength', o.occlusionStrength, 0, 1);
   if (o.emissiveIntensity !== undefined) checkNumber('emissiveIntensity', o.emissiveIntensity, 0, Number.MAX_VALUE);
   if (o.roughness !== undefined) checkNumber('roughness', o.roughness, 0, 1);
+  for (const name of ['clearcoat', 'clearcoatRoughness', 'sheenRoughness', 'specular', 'transmission'] as const) {
+    if (o[name] !== undefined) checkNumber(name, o[name], 0, 1);
+  }
+  if (o.ior !== undefined) checkNumber('ior', o.ior, 1, 10);
+  if (o.thickness !== undefined) checkNumber('thickness', o.thickness, 0, Number.MAX_VALUE);
+  if (o.attenuationDistance !== undefined && !(typeof o.attenuationDistance === 'number' && o.attenuationDistance > 0)) {
+    throw new PlanarMirrorError(`attenuationDistance must be a number above 0 (Infinity: no absorption), got ${describe(o.attenuationDistance)}`);
+  }
   // Checked here too, so an object is never half made: the colour's own parser says what is wrong.
-  for (const name of ['color', 'emissive'] as const) if (o[name] !== undefined) parseColor(o[name] as ColorValue, name);
+  for (const name of ['color', 'emissive', 'sheenColor', 'specularColor', 'attenuationColor'] as const) if (o[name] !== undefined) parseColor(o[name] as ColorValue, name);
   for (const name of ['castsShadow', 'visible', 'doubleSided', 'unlit'] as const) {
     if (o[name] !== undefined && typeof o[name] !== 'boolean') {
       throw new PlanarMirrorError(`${name} must be true or false, got ${describe(o[name])}`);

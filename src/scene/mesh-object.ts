@@ -58,6 +58,17 @@ export class MeshObject implements SceneObject {
     unlit: boolean;
     alphaMode: AlphaMode;
     alphaCutoff: number;
+    clearcoat: number;
+    clearcoatRoughness: number;
+    sheenColor: vec3;
+    sheenRoughness: number;
+    ior: number;
+    specular: number;
+    specularColor: vec3;
+    transmission: number;
+    thickness: number;
+    attenuationColor: vec3;
+    attenuationDistance: number;
   };
   /** The local-space bounding sphere of the geometry (x, y, z, r). */
   protected readonly localBounds = vec4.create();
@@ -94,6 +105,18 @@ export class MeshObject implements SceneObject {
       unlit: options.unlit ?? false,
       alphaMode: options.alphaMode ?? ((options.opacity ?? 1) < 1 ? 'blend' : 'opaque'),
       alphaCutoff: options.alphaCutoff ?? 0.5,
+      // The extensions' defaults leave the material on the plain shader (physical-features.ts).
+      clearcoat: options.clearcoat ?? 0,
+      clearcoatRoughness: options.clearcoatRoughness ?? 0,
+      sheenColor: parseColor(options.sheenColor ?? '#000000', 'sheenColor'),
+      sheenRoughness: options.sheenRoughness ?? 0,
+      ior: options.ior ?? 1.5,
+      specular: options.specular ?? 1,
+      specularColor: parseColor(options.specularColor ?? '#ffffff', 'specularColor'),
+      transmission: options.transmission ?? 0,
+      thickness: options.thickness ?? 0,
+      attenuationColor: parseColor(options.attenuationColor ?? '#ffffff', 'attenuationColor'),
+      attenuationDistance: options.attenuationDistance ?? Infinity,
     };
     this.castsShadow = options.castsShadow ?? true;
     this.visible = options.visible ?? true;

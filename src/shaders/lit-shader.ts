@@ -5,6 +5,7 @@
 
 import { BRDF_CHUNK, ENVIRONMENT_CHUNK, OUTPUT_CHUNK, SHADOW_PCF_CHUNK } from './pbr-chunks.js';
 import { DEFORM_CHUNK } from './deform-chunk.js';
+import { PHYSICAL_CHUNKS } from './physical-chunks.js';
 import { withDefines } from './shader-defines.js';
 
 export const LIT_VERTEX = /* glsl */ `#version 300 es
@@ -72,7 +73,8 @@ in vec3 vBitangent;
 uniform vec4 uColor;          // base colour, linear rgb; alpha = opacity
 // The material's textures, bit i of uMaps set when map i is bound: 0 base colour (sRGB, times
 // uColor), 1 metalness (B) and roughness (G), 2 normal (tangent space), 3 occlusion (R),
-// 4 emissive (sRGB, times uEmissive). Bit i of uUvSets: map i reads the second uv set.
+// 4 emissive (sRGB, times uEmissive); 5 to 13 the extensions' (physical-chunks.ts). Bit i of
+// uUvSets: map i reads the second uv set.
 uniform sampler2D uBaseColorMap;
 uniform sampler2D uMetalnessRoughnessMap;
 uniform sampler2D uNormalMap;
@@ -80,7 +82,10 @@ uniform sampler2D uOcclusionMap;
 uniform sampler2D uEmissiveMap;
 uniform int uMaps;
 uniform int uUvSets;
-uniform mat3 uUvTransforms[5]; // KHR_texture_transform per map (identity for none)
+#ifndef MAP_SLOTS
+#define MAP_SLOTS 5
+#endif
+uniform mat3 uUvTransforms[MAP_SLOTS]; // KHR_texture_transform per map (identity for none)
 uniform float uNormalScale;
 uniform float uOcclusionStrength;
 uniform float uUnlit;         // 1: the base colour as it is (KHR_materials_unlit)
@@ -119,24 +124,34 @@ vec2 mapUv(int i) {
   return (uUvTransforms[i] * vec3(uv, 1.0)).xy;
 }
 
-// The shading normal: the interpolated one, turned to the viewer on back faces, bent by the
-// normal map in the tangent frame (made orthonormal again after interpolation).
-vec3 shadingNormal() {
+// The interpolated normal, turned to the viewer on back faces.
+vec3 surfaceNormal() {
   vec3 n = normalize(vNormal);
   // Two-sided: a back face seen through an opening is lit from its visible side.
-  if (!gl_FrontFacing) n = -n;
-  if (!hasMap(2)) return n;
+  return gl_FrontFacing ? n : -n;
+}
+
+// n bent by the tangent-space normal m, in the tangent frame (made orthonormal again after
+// interpolation).
+vec3 bentNormal(vec3 n, vec3 m) {
   vec3 t = gl_FrontFacing ? vTangent : -vTangent;
   vec3 b = gl_FrontFacing ? vBitangent : -vBitangent;
   t -= n * dot(n, t);
   if (dot(t, t) < 1e-12) return n;
   t = normalize(t);
   b = cross(n, t) * (dot(cross(n, t), b) < 0.0 ? -1.0 : 1.0);
-  vec3 m = texture(uNormalMap, mapUv(2)).xyz * 2.0 - 1.0;
-  m.xy *= uNormalScale;
   return normalize(mat3(t, b, n) * m);
 }
 
+// The shading normal: the surface's, bent by the normal map.
+vec3 shadingNormal() {
+  vec3 n = surfaceNormal();
+  if (!hasMap(2)) return n;
+  vec3 m = texture(uNormalMap, mapUv(2)).xyz * 2.0 - 1.0;
+  m.xy *= uNormalScale;
+  return bentNormal(n, m);
+}
+${PHYSICAL_CHUNKS}
 void main() {
 #ifdef CLIP_DISCARD
   if (dot(uClipPlane, vec4(vRendered, 1.0)) < 0.0) discard;
@@ -166,11 +181,28 @@ void main() {
   // pixel (a small or curved surface), the lobe widens by as much, so highlights do not sparkle.
   vec3 geometric = normalize(vNormal);
   vec3 dxy = max(abs(dFdx(geometric)), abs(dFdy(geometric)));
-  roughness = min(max(clamp(roughness, 0.0, 1.0), 0.045) + max(max(dxy.x, dxy.y), dxy.z), 1.0);
+  float curvature = max(max(dxy.x, dxy.y), dxy.z);
+  roughness = min(max(clamp(roughness, 0.0, 1.0), 0.045) + curvature, 1.0);
   float alpha = max(roughness * roughness, MIN_ALPHA);
   vec3 diffuseColor = baseColor.rgb * (1.0 - metalness);
   float specularOn = 1.0 - uMirrorSurface;
-  vec3 f0 = mix(vec3(0.04), baseColor.rgb, metalness) * specularOn;
+  // The dielectric's F0 and the weight of its Fresnel terms (KHR_materials_ior, _specular).
+#ifdef SPECULAR
+  vec3 dielectricF0;
+  float specularWeight;
+  dielectricSpecular(dielectricF0, specularWeight);
+#else
+  const vec3 dielectricF0 = vec3(0.04);
+  const float specularWeight = 1.0;
+#endif
+  // What of the base's diffuse light stays diffuse (the rest is transmitted).
+#ifdef TRANSMISSION
+  float transmission = transmissionFactor() * (1.0 - metalness);
+  float diffuseKept = 1.0 - transmission;
+#else
+  const float diffuseKept = 1.0;
+#endif
+  vec3 f0 = mix(dielectricF0, baseColor.rgb, metalness) * specularOn;
   // The split sum's (scale, bias) of f0; rows are roughness 0 to 1 inclusive.
   float tableSize = float(textureSize(uBRDFTable, 0).y);
   vec2 brdf = texture(uBRDFTable, vec2(nDotV, (roughness * (tableSize - 1.0) + 0.5) / tableSize)).rg;
@@ -179,37 +211,83 @@ void main() {
   if (hasMap(4)) color *= texture(uEmissiveMap, mapUv(4)).rgb;
   // The sun: Lambert diffuse and GGX specular (glTF appendix B), shadowed.
   float nDotL = dot(n, uLightDirection);
+  float shadow = 1.0;
+#if defined(CLEARCOAT) || defined(SHEEN)
+  // The layers see the sun through their own normals: shadow it for them too.
+  shadow = mix(1.0, shadowFactor(), uShadowIntensity);
+#endif
+#ifdef SHEEN
+  vec3 sheenColor;
+  float sheenRoughness;
+  sheenInputs(sheenColor, sheenRoughness);
+  float sheenAlpha = sheenRoughness * sheenRoughness;
+  // 1 - max(sheenColor) E(n.v): what of the base's light the sheen leaves it.
+  float sheenScaling = 1.0 - max(sheenColor.r, max(sheenColor.g, sheenColor.b)) * sheenAlbedo(nDotV, sheenRoughness);
+  vec3 sheenLight = vec3(0.0);
+#endif
   // Faces turned from the sun get none of it: skip the four shadow taps.
   if (nDotL > 0.0) {
     vec3 h = normalize(uLightDirection + v);
     float nDotH = max(dot(n, h), 0.0);
     float vDotH = max(dot(v, h), 0.0);
+#ifdef SPECULAR
+    vec3 fresnel = mix(fresnelSchlick(dielectricF0, vDotH) * specularWeight, fresnelSchlick(baseColor.rgb, vDotH), metalness) * specularOn;
+#else
     vec3 fresnel = fresnelSchlick(f0, vDotH);
+#endif
     // The light single scattering loses, added back (Turquin 2019, as three.js and Filament):
     // 1 + f0 (1 / Ess - 1), Ess = a + b the white metal's single-scattering albedo.
     vec3 compensation = 1.0 + f0 * (1.0 / max(brdf.x + brdf.y, 1e-3) - 1.0);
     // f0 = 0 (a mirror's surface) makes Schlick's term (1 - vh)^5, not 0: weigh it out too.
     vec3 specular = fresnel * specularOn * compensation * (distributionGGX(nDotH, alpha) * visibilitySmithGGX(nDotL, nDotV, alpha));
     // What the dielectric layer reflects does not reach the diffuse one (glTF's fresnel_mix).
-    vec3 diffuse = (1.0 - fresnelSchlick(vec3(0.04), vDotH) * specularOn) * diffuseColor / PI;
-    float shadow = mix(1.0, shadowFactor(), uShadowIntensity);
+    vec3 diffuse = (1.0 - fresnelSchlick(dielectricF0, vDotH) * (specularWeight * specularOn)) * diffuseColor * (diffuseKept / PI);
+#if !defined(CLEARCOAT) && !defined(SHEEN)
+    shadow = mix(1.0, shadowFactor(), uShadowIntensity);
+#endif
     color += (diffuse + specular) * uSunRadiance * (nDotL * shadow);
+#ifdef SHEEN
+    sheenLight = sheenColor * (sheenSun(nDotH, nDotL, nDotV, sheenAlpha) * shadow) * uSunRadiance;
+#endif
   }
   // The environment: the split sum with multiple scattering for specular (for the dielectric
   // and the metal, mixed by metalness, as three.js), its roughest level (the irradiance) for
   // diffuse; occlusion darkens this light only (glTF: the sun's is shadowed instead).
   float occlusion = hasMap(3) ? 1.0 + uOcclusionStrength * (texture(uOcclusionMap, mapUv(3)).r - 1.0) : 1.0;
   vec3 singleDielectric, multipleDielectric, singleMetal, multipleMetal;
-  multipleScattering(brdf, vec3(0.04), singleDielectric, multipleDielectric);
+  multipleScattering(brdf, dielectricF0, singleDielectric, multipleDielectric);
+  singleDielectric *= specularWeight;
+  multipleDielectric *= specularWeight;
   multipleScattering(brdf, baseColor.rgb, singleMetal, multipleMetal);
   vec3 single = mix(singleDielectric, singleMetal, metalness) * specularOn;
   vec3 multiple = mix(multipleDielectric, multipleMetal, metalness) * specularOn;
-  vec3 diffuseWeight = diffuseColor * (1.0 - (singleDielectric + multipleDielectric) * specularOn);
+  vec3 diffuseWeight = diffuseColor * (1.0 - (singleDielectric + multipleDielectric) * specularOn) * diffuseKept;
   // A rough lobe's light comes from nearer the normal than the mirror direction (three.js's
   // bend): it then gathers nothing from behind the surface.
   vec3 r = normalize(mix(reflect(-v, n), n, roughness * roughness * roughness * roughness));
   vec3 ambient = environmentRadiance(r, roughness) * single + environmentIrradiance(n) * (multiple + diffuseWeight);
   color += ambient * occlusion;
+#ifdef TRANSMISSION
+  // What the dielectric does not reflect passes through, tinted by the base colour (the spec's
+  // specular_btdf times base colour), the copy's light refracted and absorbed.
+  color += transmission * (1.0 - singleDielectric - multipleDielectric) * baseColor.rgb * transmittedLight(n, v, roughness, uIor);
+#endif
+#ifdef SHEEN
+  color = color * sheenScaling + sheenLight + sheenColor * sheenAlbedo(nDotV, sheenRoughness) * environmentIrradiance(n) * occlusion;
+#endif
+#ifdef CLEARCOAT
+  float coatFactor, coatRoughness;
+  vec3 coatNormal;
+  clearcoatInputs(coatFactor, coatRoughness, coatNormal);
+  coatRoughness = min(max(clamp(coatRoughness, 0.0, 1.0), 0.045) + curvature, 1.0);
+  float coatAlpha = max(coatRoughness * coatRoughness, MIN_ALPHA);
+  float coatNDotV = clamp(abs(dot(coatNormal, v)), 1e-4, 1.0);
+  float coatFresnel = fresnelSchlick(vec3(0.04), coatNDotV).x;
+  vec2 coatBRDF = texture(uBRDFTable, vec2(coatNDotV, (coatRoughness * (tableSize - 1.0) + 0.5) / tableSize)).rg;
+  vec3 coatLight = clearcoatSun(coatNormal, v, uLightDirection, coatAlpha) * shadow * uSunRadiance
+    + environmentRadiance(reflect(-v, coatNormal), coatRoughness) * (0.04 * coatBRDF.x + coatBRDF.y) * occlusion;
+  color = color * (1.0 - coatFactor * coatFresnel) + coatFactor * coatLight * specularOn;
+#endif
 
   if (uFresnel > 0.5) opacity += (1.0 - opacity) * pow(1.0 - nDotV, 5.0);
   outColor = vec4(outputColor(color), opacity);

@@ -10,7 +10,22 @@ export const SUPPORTED_EXTENSIONS: readonly string[] = [
   'KHR_texture_transform',
   'KHR_materials_unlit',
   'KHR_materials_emissive_strength',
+  'KHR_materials_clearcoat',
+  'KHR_materials_sheen',
+  'KHR_materials_ior',
+  'KHR_materials_specular',
+  'KHR_materials_transmission',
+  'KHR_materials_volume',
 ];
+
+/**
+ * The extensions a file uses (extensionsUsed) that are not read, in its order (anisotropy,
+ * iridescence, dispersion, ...): the model is drawn without them, and says so once.
+ */
+export function unreadExtensions(json: GLTFJSON): string[] {
+  const used = Array.isArray(json.extensionsUsed) ? (json.extensionsUsed as unknown[]) : [];
+  return [...new Set(used.map(String))].filter((name) => !SUPPORTED_EXTENSIONS.includes(name));
+}
 
 /** Throws a PlanarMirrorError with a problem of the file (the checks' way to refuse). */
 export type Fail = (problem: string) => never;
@@ -89,6 +104,16 @@ export function checkStructure(json: GLTFJSON, name: string): void {
     const pbr = (material.pbrMetallicRoughness ?? {}) as Record<string, { index?: unknown } | undefined>;
     for (const info of [pbr.baseColorTexture, pbr.metallicRoughnessTexture, material.normalTexture, material.occlusionTexture, material.emissiveTexture]) {
       if (info !== undefined) ref((info as { index?: unknown }).index, 'textures', `materials[${m}]`);
+    }
+    // The extensions' texture references too (glTF-Transform would otherwise fail on them unnamed).
+    const extensions = (material as { extensions?: unknown }).extensions;
+    if (isObject(extensions)) {
+      for (const [extension, value] of Object.entries(extensions as Record<string, unknown>)) {
+        if (!isObject(value)) continue;
+        for (const [key, info] of Object.entries(value as Record<string, unknown>)) {
+          if (key.endsWith('Texture') && isObject(info)) ref((info as { index?: unknown }).index, 'textures', `materials[${m}].extensions.${extension}.${key}`);
+        }
+      }
     }
   });
   (json.textures ?? []).forEach((texture, t) => {

@@ -5,6 +5,7 @@ import type { AlphaMode, MeshMaterial } from '../../scene/material.js';
 import { Texture, type TextureColorSpace, type TextureImage, type TextureWrap } from '../../scene/texture.js';
 import { quoteURL } from '../../text/url-text.js';
 import type { ImageDecoder } from './image-decoder.js';
+import { readPhysicalMaterial } from './gltf-physical.js';
 
 /** glTF's sampler wrap modes (WebGL's enums). */
 const WRAPS: Readonly<Record<number, TextureWrap>> = { 33071: 'clamp', 33648: 'mirror', 10497: 'repeat' };
@@ -75,12 +76,14 @@ export class MaterialConverter {
   private async build(material: Material): Promise<MeshMaterial> {
     const [r, g, b, a] = material.getBaseColorFactor();
     const emissiveStrength = material.getExtension<EmissiveStrength>('KHR_materials_emissive_strength');
-    const [map, metalnessRoughnessMap, normalMap, occlusionMap, emissiveMap] = await Promise.all([
+    const physical = readPhysicalMaterial(material, (texture, info, colorSpace) => this.texture(texture, info, colorSpace));
+    const [map, metalnessRoughnessMap, normalMap, occlusionMap, emissiveMap, extensions] = await Promise.all([
       this.texture(material.getBaseColorTexture(), material.getBaseColorTextureInfo(), 'srgb'),
       this.texture(material.getMetallicRoughnessTexture(), material.getMetallicRoughnessTextureInfo(), 'linear'),
       this.texture(material.getNormalTexture(), material.getNormalTextureInfo(), 'linear'),
       this.texture(material.getOcclusionTexture(), material.getOcclusionTextureInfo(), 'linear'),
       this.texture(material.getEmissiveTexture(), material.getEmissiveTextureInfo(), 'srgb'),
+      physical,
     ]);
     const [er, eg, eb] = material.getEmissiveFactor();
     return {
@@ -101,6 +104,7 @@ export class MaterialConverter {
       unlit: material.getExtension('KHR_materials_unlit') !== null,
       alphaMode: ALPHA_MODES[material.getAlphaMode()] ?? 'opaque',
       alphaCutoff: material.getAlphaCutoff(),
+      ...extensions,
     };
   }
 

@@ -15,7 +15,7 @@ import { TaskSlicer } from '../task-slicer.js';
 import { checkMeshObjectOptions } from '../../scene/mesh-object-options.js';
 import { ByteBudget } from './byte-budget.js';
 import { readGLB, isGLB } from './glb-container.js';
-import { checkBufferRanges, checkStructure, declaredBufferLengths, failer } from './gltf-checks.js';
+import { checkBufferRanges, checkStructure, declaredBufferLengths, failer, SUPPORTED_EXTENSIONS, unreadExtensions } from './gltf-checks.js';
 import { checkHierarchy } from './gltf-hierarchy.js';
 import { checkImages } from './gltf-images.js';
 import { modelLimits } from './gltf-limits.js';
@@ -23,6 +23,7 @@ import { checkTotals, zeroFilledBytes } from './gltf-totals.js';
 import { decodersFor } from './gltf-decoders.js';
 import type { GLTFJSON } from './gltf-json.js';
 import { MaterialConverter } from './gltf-materials.js';
+import { PHYSICAL_EXTENSIONS } from './gltf-physical.js';
 import { GLTFModel } from './gltf-model.js';
 import { gatherResources } from './gltf-resources.js';
 import { documentToModel } from './gltf-scene.js';
@@ -43,6 +44,7 @@ const EXTENSIONS = [
   KHRTextureTransform,
   KHRMaterialsUnlit,
   KHRMaterialsEmissiveStrength,
+  ...PHYSICAL_EXTENSIONS,
 ];
 
 /** Reads, checks, decodes and converts a glTF source into a model (see loadGLTF). */
@@ -85,6 +87,8 @@ export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions
     const root = document.getRoot();
     const structure = await documentToModel(document, materials, limits, name, slicer);
     const problems = [...keptAnimations.problems.map((problem) => `glTF ${name}: ${problem}`), ...structure.problems];
+    const unread = unreadExtensions(json);
+    if (unread.length > 0) problems.push(`glTF ${name}: uses ${unread.join(', ')}, which ${unread.length === 1 ? 'is' : 'are'} not read: drawn without ${unread.length === 1 ? 'it' : 'them'} (read: ${SUPPORTED_EXTENSIONS.join(', ')})`);
     const animationProblems: string[] = [];
     const animations = readAnimations(root.listAnimations(), keptAnimations, root.listNodes(), structure.nodeIndex, structure.nodes, animationProblems);
     problems.push(...animationProblems.map((problem) => `glTF ${name}: ${problem}`));

@@ -1,0 +1,41 @@
+import type { MeshMaterial } from '../scene/material.js';
+
+// The lit program's variant bits of the glTF material extensions (lit-program.ts keeps bits 1
+// and 2 for the discard plane and the deform path). Each is a #define of the same name in the
+// lit shader (src/shaders/physical-chunks.ts).
+export const CLEARCOAT = 4;
+export const SHEEN = 8;
+export const SPECULAR = 16;
+export const TRANSMISSION = 32;
+
+/** The names of the feature bits' defines, lowest bit first (bit 4 upwards). */
+export const FEATURE_DEFINES: readonly [number, string][] = [
+  [CLEARCOAT, 'CLEARCOAT'],
+  [SHEEN, 'SHEEN'],
+  [SPECULAR, 'SPECULAR'],
+  [TRANSMISSION, 'TRANSMISSION'],
+];
+
+/**
+ * Which of the extensions' shader paths `material` needs: a coat above 0, a sheen colour above
+ * black, an IOR or specular other than glTF's defaults (1.5; 1 and white, no maps), a
+ * transmission above 0 (which refracts by the IOR, so takes the specular path too). Computed per
+ * draw (a handful of comparisons), so that a built-in object's material can change live.
+ */
+export function physicalFeatures(material: MeshMaterial): number {
+  let features = 0;
+  if ((material.clearcoat ?? 0) > 0) features |= CLEARCOAT;
+  const sheen = material.sheenColor;
+  if (sheen !== undefined && (sheen[0] > 0 || sheen[1] > 0 || sheen[2] > 0)) features |= SHEEN;
+  const tint = material.specularColor;
+  if (
+    (material.ior ?? 1.5) !== 1.5 ||
+    (material.specular ?? 1) !== 1 ||
+    (tint !== undefined && (tint[0] !== 1 || tint[1] !== 1 || tint[2] !== 1)) ||
+    material.specularMap || material.specularColorMap
+  ) {
+    features |= SPECULAR;
+  }
+  if ((material.transmission ?? 0) > 0) features |= TRANSMISSION | SPECULAR;
+  return features;
+}
