@@ -4,7 +4,7 @@ import { Program } from './program.js';
 import { environmentBRDFTable } from '../math/brdf.js';
 import { sheenAlbedoTable } from '../math/physical-brdf.js';
 
-/** The midpoint rule's steps per angle of the sheen's albedo (physical-brdf.ts: within 1% of 128). */
+/** The midpoint rule's steps per angle of the sheen's albedo (within 4% of 128 steps at grazing views, 1% elsewhere). */
 const SHEEN_ALBEDO_STEPS = 16;
 import { renderState } from './render-state.js';
 import { BRIGHTEST_TEXEL, environmentTexels } from '../math/environment-texels.js';

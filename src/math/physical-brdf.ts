@@ -118,3 +118,26 @@ export function sheenAlbedoTable(size: number, steps: number): Float32Array {
   }
   return table;
 }
+
+/**
+ * Undoes {@link toneMapPBRNeutral} as the transmission's decoding of its copy does
+ * (transmission-chunk.ts): the shoulder's peak compression (not its desaturation, so exact only
+ * below the shoulder, 0.76), then the toe's offset. Writes linear RGB into `out`.
+ */
+export function untoneMapPBRNeutral(out: Float64Array | number[], r: number, g: number, b: number): Float64Array | number[] {
+  const startCompression = 0.8 - 0.04;
+  const d = 1 - startCompression;
+  const peak = Math.max(r, g, b);
+  if (peak >= startCompression) {
+    const original = (d * d) / (1 - Math.min(peak, 0.999)) - d + startCompression;
+    r *= original / peak;
+    g *= original / peak;
+    b *= original / peak;
+  }
+  const m = Math.min(r, g, b);
+  const offset = m < 0.04 ? Math.sqrt(m / 6.25) - m : 0.04;
+  out[0] = r + offset;
+  out[1] = g + offset;
+  out[2] = b + offset;
+  return out;
+}

@@ -276,17 +276,7 @@ void main() {
   color = color * sheenScaling + sheenLight + sheenColor * sheenAlbedo(nDotV, sheenRoughness) * environmentIrradiance(n) * occlusion;
 #endif
 #ifdef CLEARCOAT
-  float coatFactor, coatRoughness;
-  vec3 coatNormal;
-  clearcoatInputs(coatFactor, coatRoughness, coatNormal);
-  coatRoughness = min(max(clamp(coatRoughness, 0.0, 1.0), 0.045) + curvature, 1.0);
-  float coatAlpha = max(coatRoughness * coatRoughness, MIN_ALPHA);
-  float coatNDotV = clamp(abs(dot(coatNormal, v)), 1e-4, 1.0);
-  float coatFresnel = fresnelSchlick(vec3(0.04), coatNDotV).x;
-  vec2 coatBRDF = texture(uBRDFTable, vec2(coatNDotV, (coatRoughness * (tableSize - 1.0) + 0.5) / tableSize)).rg;
-  vec3 coatLight = clearcoatSun(coatNormal, v, uLightDirection, coatAlpha) * shadow * uSunRadiance
-    + environmentRadiance(reflect(-v, coatNormal), coatRoughness) * (0.04 * coatBRDF.x + coatBRDF.y) * occlusion;
-  color = color * (1.0 - coatFactor * coatFresnel) + coatFactor * coatLight * specularOn;
+  color = clearcoatOver(color, v, curvature, shadow, occlusion * specularOn, specularOn);
 #endif
 
   if (uFresnel > 0.5) opacity += (1.0 - opacity) * pow(1.0 - nDotV, 5.0);
