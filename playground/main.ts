@@ -82,7 +82,10 @@ byId('demo-reset').addEventListener('click', () => {
 
 material = new MaterialControls(
   element,
-  { color: byId('material-color'), metalness: byId('material-metalness'), roughness: byId('material-roughness') },
+  {
+    color: byId('material-color'), metalness: byId('material-metalness'), roughness: byId('material-roughness'),
+    object: byId('material-object'), extensions: byId('material-extensions'),
+  },
   refreshSnippet,
 );
 

@@ -8,7 +8,9 @@
 // shift, no absorption. The copy holds what the canvas shows (exposed, tone mapped, sRGB), so it
 // is decoded back to linear light first: the sRGB curve and PBR Neutral's toe exactly, its
 // shoulder's compression without the desaturation (src/math/physical-brdf.ts has the same
-// steps). Needs hasMap, mapUv, vRendered and uExposure (map slots 12 and 13).
+// steps). Where the copy is see-through (a transparent background), the environment in the view
+// direction is behind it. Needs hasMap, mapUv, vRendered, uExposure and environmentRadiance
+// (map slots 12 and 13).
 
 export const TRANSMISSION_CHUNK = /* glsl */ `
 uniform float uTransmission;
@@ -51,7 +53,11 @@ vec3 transmittedLight(vec3 n, vec3 v, float roughness, float ior) {
   vec4 clip = uViewProjection * vec4(vRendered + ray, 1.0);
   vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
   float lod = log2(float(textureSize(uSceneCopy, 0).x)) * roughness * clamp(ior * 2.0 - 2.0, 0.0, 1.0);
-  vec3 light = untoneMapPBRNeutral(srgbToLinear(textureLod(uSceneCopy, uv, lod).rgb)) / uExposure;
+  vec4 behind = textureLod(uSceneCopy, uv, lod);
+  vec3 light = untoneMapPBRNeutral(srgbToLinear(behind.rgb)) / uExposure;
+  // Where the canvas is see-through (the default background), the page is what lies behind,
+  // which the shader cannot see: the environment stands in for it, as the light from there.
+  light += (1.0 - behind.a) * environmentRadiance(-v, roughness);
   if (uAttenuationDistance > 0.0) light *= pow(uAttenuationColor, vec3(length(ray) / uAttenuationDistance));
   return light;
 }

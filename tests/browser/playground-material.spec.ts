@@ -29,7 +29,7 @@ test('the Material card turns the teapot into chrome, says so in the snippet, an
   // The warm glaze (red well above blue) becomes a neutral metal.
   expect(glaze[0] - glaze[2], `glaze mean ${glaze.map(Math.round)}`).toBeGreaterThan(8);
   expect(Math.abs(chrome[0] - chrome[2]), `chrome mean ${chrome.map(Math.round)}`).toBeLessThan(glaze[0] - glaze[2] - 4);
-  expect(snippet).toContain("teapot.setColor('#e0e0e0'); teapot.material.metalness = 1; teapot.material.roughness = 0.1;");
+  expect(snippet).toContain("const object = element.scene.objects[0]; object.setColor('#e0e0e0'); object.material.metalness = 1; object.material.roughness = 0.1;");
   // Reset (which also restores the page's attributes, the running clock included) gives the
   // teapot its own material back.
   await page.locator('#demo-reset').click();
@@ -89,5 +89,39 @@ test("the src picker shows a bundled model on the mirror; a user's .glb dropped 
   await page.waitForFunction(() => document.querySelector('planar-mirror')!.model?.parts[0].mesh.indices.length === 36);
   expect(await page.locator('planar-mirror').getAttribute('src')).toMatch(/^blob:/);
   expect(await page.locator('#ctl-src option:checked').textContent()).toBe('your file');
+  expect(problems).toEqual([]);
+});
+
+test("the Material card's extension inputs make the teapot glass, in the snippet too; the src picker has the materials sample", async ({ page }) => {
+  const problems = await openPlayground(page, 200, 150);
+  const before = await readPixels(page);
+  await page.evaluate(() => {
+    const set = (id: string, value: string) => {
+      const input = document.getElementById(id) as HTMLInputElement;
+      input.value = value;
+      input.dispatchEvent(new Event('input'));
+    };
+    set('material-transmission', '1');
+    set('material-thickness', '0.5');
+    set('material-attenuationColor', '#4080ff');
+    set('material-clearcoat', '1');
+  });
+  const glass = await readPixels(page);
+  const material = await page.evaluate(() => {
+    const teapot = document.querySelector('planar-mirror')!.scene.objects[0] as unknown as { material: { transmission: number; thickness: number; clearcoat: number; attenuationColor: ArrayLike<number>; attenuationDistance: number } };
+    const m = teapot.material;
+    return { transmission: m.transmission, thickness: m.thickness, clearcoat: m.clearcoat, blue: Math.round(m.attenuationColor[2] * 1000), distance: m.attenuationDistance };
+  });
+  // The slider's top is Infinity: no absorption until it is moved down.
+  expect(material).toEqual({ transmission: 1, thickness: 0.5, clearcoat: 1, blue: 1000, distance: Infinity });
+  let changed = 0;
+  for (let i = 0; i < before.data.length; i += 4) if (Math.abs(before.data[i] - glass.data[i]) + Math.abs(before.data[i + 2] - glass.data[i + 2]) > 30) changed++;
+  expect(changed, 'pixels changed by the glass teapot').toBeGreaterThan(300);
+  const snippet = await page.locator('#snippet-code').textContent();
+  expect(snippet).toContain('object.material.clearcoat = 1; object.material.transmission = 1; object.material.thickness = 0.5; object.material.attenuationColor.set([0.051, 0.216, 1]);');
+  await page.selectOption('#ctl-src', 'models/materials.glb');
+  await page.waitForFunction(() => document.querySelector('planar-mirror')!.model !== null);
+  const parts = await page.evaluate(() => document.querySelector('planar-mirror')!.model!.parts.map((part) => [part.material.clearcoat ?? 0, part.material.transmission ?? 0, part.material.sheenRoughness ?? 0]));
+  expect(parts).toEqual([[1, 0, 0], [0, 1, 0], [0, 0, expect.closeTo(0.35, 5)]]);
   expect(problems).toEqual([]);
 });
