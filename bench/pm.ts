@@ -6,13 +6,15 @@ import { loadGLTF, type GLTFModel } from '../src/loaders/gltf/load-gltf.js';
 import { Mirror } from '../src/render/mirror.js';
 import { Renderer } from '../src/render/renderer.js';
 import { Scene } from '../src/scene/scene.js';
-import { Quad, Teapot } from '../src/scene/shapes.js';
+import { Quad, Sphere, Teapot } from '../src/scene/shapes.js';
 import {
   CAMERA_HEIGHT,
   CAMERA_RADIUS,
   CAMERA_TARGET,
   GRID_POSITIONS,
   GRID_SCALE,
+  COATED_TEAPOT,
+  GLASS_SPHERE,
   MODEL_URL,
   PBR_TEAPOT,
   cameraAzimuth,
@@ -53,7 +55,8 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
   const scene = new Scene();
   const teapots: Teapot[] = [];
   // The PBR case: a gold metal under the built-in studio (the element's default environment).
-  const teapotOptions = variant.pbr ? PBR_TEAPOT : ({ color: '#c8a060' } as const);
+  const teapotOptions = variant.physical ? COATED_TEAPOT : variant.pbr ? PBR_TEAPOT : ({ color: '#c8a060' } as const);
+  if (variant.physical) scene.add(new Sphere({ ...GLASS_SPHERE, segments: 32, ...(variant.plainGlass && { transmission: 0 }) }));
   // The glTF case: the model in place of the teapot (made to stand on y = 0, centred).
   let model: GLTFModel | null = null;
   if (variant.model) {

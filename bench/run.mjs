@@ -72,6 +72,8 @@ const ROWS = [
   { id: 'pbrFloor', group: 'renderer', subject: pm(V.pbrFloor), against: three(V.pbrFloor) },
   { id: 'gltfFloorRenderer', group: 'renderer', subject: pm(V.gltfRenderer), against: three(V.gltfThree), label: V.gltfRenderer.label },
   { id: 'gltfNone', group: 'renderer', subject: pm(V.gltfNone), against: three(V.gltfNone) },
+  { id: 'physFloor', group: 'renderer', subject: pm(V.physFloor), against: three(V.physFloor), vs: 'three.js MeshPhysicalMaterial (clearcoat, transmission) + RoomEnvironment + Reflector, antialias: true' },
+  { id: 'physOpaque', group: 'renderer', subject: pm(V.physOpaque), against: three(V.physOpaque), vs: 'three.js MeshPhysicalMaterial (clearcoat; sphere transmission 0) + RoomEnvironment + Reflector, antialias: true' },
 ];
 const only = args.variants ? new Set(args.variants.split(',')) : null;
 // --ab=id,id: also run those pm cases over bench/out/base/src (a snapshot of src/ before a change).

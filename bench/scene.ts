@@ -81,7 +81,19 @@ export interface Variant {
   walker?: boolean;
   /** Both canvases multisampled (`antialias: true`; the element's default). Default false. */
   antialias?: boolean;
+  /**
+   * The material extensions' case (#27): the teapot in {@link COATED_TEAPOT} and the glass sphere
+   * {@link GLASS_SPHERE} beside it, lit as the PBR case (three.js: MeshPhysicalMaterial for both).
+   * `plainGlass`: the sphere opaque (transmission 0), to measure what transmission costs.
+   */
+  physical?: boolean;
+  plainGlass?: boolean;
 }
+
+/** The physical case's teapot: red car paint under a clear coat (KHR_materials_clearcoat). */
+export const COATED_TEAPOT = { color: '#a01818', metalness: 0.3, roughness: 0.5, clearcoat: 1, clearcoatRoughness: 0.05 } as const;
+/** The physical case's glass sphere beside the teapot: radius 0.6, its thickness its diameter. */
+export const GLASS_SPHERE = { radius: 0.6, position: [1.9, 0.6, 0.6] as [number, number, number], color: '#ffffff', roughness: 0.05, transmission: 1, thickness: 1.2, ior: 1.5 } as const;
 
 /** The PBR cases' teapot: gold (glTF's linear 1, 0.766, 0.336 in sRGB), fully metallic, roughness 0.3. */
 export const PBR_TEAPOT = { color: '#ffe39d', metalness: 1, roughness: 0.3 } as const;

@@ -6,6 +6,7 @@ import {
   HemisphereLight,
   Mesh,
   MeshPhongMaterial,
+  MeshPhysicalMaterial,
   MeshStandardMaterial,
   NeutralToneMapping,
   PCFShadowMap,
@@ -13,6 +14,7 @@ import {
   PerspectiveCamera,
   PlaneGeometry,
   Scene,
+  SphereGeometry,
   WebGLRenderer,
   type Object3D,
 } from 'three';
@@ -28,6 +30,8 @@ import {
   CAMERA_TARGET,
   GRID_POSITIONS,
   GRID_SCALE,
+  COATED_TEAPOT,
+  GLASS_SPHERE,
   MODEL_URL,
   PBR_TEAPOT,
   WALKER_URL,
@@ -51,7 +55,7 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
 
   const scene = new Scene();
   const camera = new PerspectiveCamera(45, canvas.width / canvas.height, 0.1, 100);
-  const physical = variant.pbr === true || variant.model === true || variant.walker === true;
+  const physical = variant.pbr === true || variant.model === true || variant.walker === true || variant.physical === true;
   if (physical) {
     // The PBR and glTF cases: image-based light from RoomEnvironment, prefiltered once by PMREM
     // (as the three.js examples do), instead of the hemisphere light; Neutral tone mapping, as ours.
@@ -95,7 +99,9 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
     }
   } else {
     const geometry = new TeapotGeometry(1, 8);
-    const material = variant.pbr
+    const material = variant.physical
+      ? new MeshPhysicalMaterial(COATED_TEAPOT)
+      : variant.pbr
       ? new MeshStandardMaterial(PBR_TEAPOT)
       : new MeshPhongMaterial({ color: 0xc8a060, specular: 0x444444, shininess: 60 });
     if (variant.teapots === 1) {
@@ -113,6 +119,14 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
     teapot.castShadow = true;
     teapot.receiveShadow = true; // planar-mirror's lit shader always self-shadows
     scene.add(teapot);
+  }
+  if (variant.physical) {
+    const { radius, position, color, roughness, transmission, thickness, ior } = GLASS_SPHERE;
+    const glass = new Mesh(new SphereGeometry(radius, 32, 21), new MeshPhysicalMaterial({ color, roughness, transmission: variant.plainGlass ? 0 : transmission, thickness, ior }));
+    glass.position.set(...position);
+    glass.castShadow = true;
+    glass.receiveShadow = true;
+    scene.add(glass);
   }
 
   const reflectors: Reflector[] = [];

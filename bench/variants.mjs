@@ -58,5 +58,10 @@ export const V = {
   // antialiased: the element with src + autoplay on its clock; three.js GLTFLoader + AnimationMixer + Reflector.
   walkElement: { ...base, id: 'walkElement', label: 'walking figure (20 joints, 5,355 vertices), one floor mirror, element antialias="4"', mirrors: ['floor'], walker: true, element: true, elementAntialias: '4' },
   walkThree: { ...base, id: 'walkThree', label: 'walking figure, one floor mirror, antialiased', mirrors: ['floor'], walker: true, antialias: true },
+  // The material extensions (#27): a clear-coated teapot and a glass sphere on the floor mirror,
+  // antialiased (pm Renderer: the context's multisampling; three.js: MeshPhysicalMaterial, whose
+  // transmission renders the opaque scene again into its own target); and with the sphere opaque.
+  physFloor: { ...base, id: 'physFloor', label: 'clear-coated teapot + glass sphere, one floor mirror, antialias: true', mirrors: ['floor'], physical: true, antialias: true },
+  physOpaque: { ...base, id: 'physOpaque', label: 'clear-coated teapot + opaque sphere, one floor mirror, antialias: true', mirrors: ['floor'], physical: true, plainGlass: true, antialias: true },
   gltfThree: { ...base, id: 'gltfThree', label: 'glTF model (100,800 triangles), one floor mirror, antialiased', mirrors: ['floor'], model: true, antialias: true },
 };
