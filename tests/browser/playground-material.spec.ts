@@ -1,9 +1,20 @@
-import { expect, test } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import { readPixels, type Pixels } from './helpers/element-page';
 import { openPlayground } from './helpers/playground-page';
 
 // The playground's Material card edits the teapot's metallic-roughness material live, and the
 // snippet says how to do the same from script.
+
+/** Sets the inputs (by id) as a person would, each firing `input`. */
+async function setInputs(page: Page, values: Record<string, string>): Promise<void> {
+  await page.evaluate((values) => {
+    for (const [id, value] of Object.entries(values)) {
+      const input = document.getElementById(id) as HTMLInputElement;
+      input.value = value;
+      input.dispatchEvent(new Event('input'));
+    }
+  }, values);
+}
 
 function meanRGB(pixels: Pixels): number[] {
   const sum = [0, 0, 0];
@@ -14,16 +25,7 @@ function meanRGB(pixels: Pixels): number[] {
 test('the Material card turns the teapot into chrome, says so in the snippet, and Reset restores it', async ({ page }) => {
   const problems = await openPlayground(page, 200, 150);
   const glaze = meanRGB(await readPixels(page));
-  await page.evaluate(() => {
-    const set = (id: string, value: string) => {
-      const input = document.getElementById(id) as HTMLInputElement;
-      input.value = value;
-      input.dispatchEvent(new Event('input'));
-    };
-    set('material-color', '#e0e0e0');
-    set('material-metalness', '1');
-    set('material-roughness', '0.1');
-  });
+  await setInputs(page, { 'material-color': '#e0e0e0', 'material-metalness': '1', 'material-roughness': '0.1' });
   const chrome = meanRGB(await readPixels(page));
   const snippet = await page.locator('#snippet-code').textContent();
   // The warm glaze (red well above blue) becomes a neutral metal.
@@ -95,17 +97,7 @@ test("the src picker shows a bundled model on the mirror; a user's .glb dropped 
 test("the Material card's extension inputs make the teapot glass, in the snippet too; the src picker has the materials sample", async ({ page }) => {
   const problems = await openPlayground(page, 200, 150);
   const before = await readPixels(page);
-  await page.evaluate(() => {
-    const set = (id: string, value: string) => {
-      const input = document.getElementById(id) as HTMLInputElement;
-      input.value = value;
-      input.dispatchEvent(new Event('input'));
-    };
-    set('material-transmission', '1');
-    set('material-thickness', '0.5');
-    set('material-attenuationColor', '#4080ff');
-    set('material-clearcoat', '1');
-  });
+  await setInputs(page, { 'material-transmission': '1', 'material-thickness': '0.5', 'material-attenuationColor': '#4080ff', 'material-clearcoat': '1' });
   const glass = await readPixels(page);
   const material = await page.evaluate(() => {
     const teapot = document.querySelector('planar-mirror')!.scene.objects[0] as unknown as { material: { transmission: number; thickness: number; clearcoat: number; attenuationColor: ArrayLike<number>; attenuationDistance: number } };
