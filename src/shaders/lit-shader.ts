@@ -270,7 +270,10 @@ void main() {
 #ifdef TRANSMISSION
   // What the dielectric does not reflect passes through, tinted by the base colour (the spec's
   // specular_btdf times base colour), the copy's light refracted and absorbed.
-  color += transmission * (1.0 - singleDielectric - multipleDielectric) * baseColor.rgb * transmittedLight(n, v, roughness, uIor);
+  vec3 passed = transmission * (1.0 - singleDielectric - multipleDielectric) * baseColor.rgb;
+  float pageBehind;
+  color += passed * transmittedLight(n, v, roughness, uIor, pageBehind);
+  opacity -= dot(passed, vec3(1.0 / 3.0)) * pageBehind;
 #endif
 #ifdef SHEEN
   color = color * sheenScaling + sheenLight + sheenColor * sheenAlbedo(nDotV, sheenRoughness) * environmentIrradiance(n) * occlusion;

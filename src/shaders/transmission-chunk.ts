@@ -8,9 +8,10 @@
 // shift, no absorption. The copy holds what the canvas shows (exposed, tone mapped, sRGB), so it
 // is decoded back to linear light first: the sRGB curve and PBR Neutral's toe exactly, its
 // shoulder's compression without the desaturation (src/math/physical-brdf.ts has the same
-// steps). Where the copy is see-through (a transparent background), the environment in the view
-// direction is behind it. Needs hasMap, mapUv, vRendered, uExposure and environmentRadiance
-// (map slots 12 and 13).
+// steps). Where the copy is see-through (a transparent background), the page is behind it, which
+// the shader cannot see: half of it is taken as white light (tinted by the glass), half shows
+// through by the surface's alpha (untinted: a canvas's alpha is one number), as three.js does.
+// Needs hasMap, mapUv, vRendered and uExposure (map slots 12 and 13).
 
 export const TRANSMISSION_CHUNK = /* glsl */ `
 uniform float uTransmission;
@@ -45,8 +46,10 @@ vec3 untoneMapPBRNeutral(vec3 c) {
   return c + offset;
 }
 
-// The linear light behind the surface along the refracted view ray, absorbed by the volume.
-vec3 transmittedLight(vec3 n, vec3 v, float roughness, float ior) {
+// The linear light behind the surface along the refracted view ray, absorbed by the volume;
+// pageBehind: how much of the page behind a see-through canvas it lets through (the copy's
+// missing coverage, times the mean absorption).
+vec3 transmittedLight(vec3 n, vec3 v, float roughness, float ior, out float pageBehind) {
   float thickness = uThickness;
   if (hasMap(13)) thickness *= texture(uThicknessMap, mapUv(13)).g;
   vec3 ray = normalize(refract(-v, n, 1.0 / ior)) * thickness * uModelScale;
@@ -54,11 +57,12 @@ vec3 transmittedLight(vec3 n, vec3 v, float roughness, float ior) {
   vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
   float lod = log2(float(textureSize(uSceneCopy, 0).x)) * roughness * clamp(ior * 2.0 - 2.0, 0.0, 1.0);
   vec4 behind = textureLod(uSceneCopy, uv, lod);
-  vec3 light = untoneMapPBRNeutral(srgbToLinear(behind.rgb)) / uExposure;
-  // Where the canvas is see-through (the default background), the page is what lies behind,
-  // which the shader cannot see: the environment stands in for it, as the light from there.
-  light += (1.0 - behind.a) * environmentRadiance(-v, roughness);
-  if (uAttenuationDistance > 0.0) light *= pow(uAttenuationColor, vec3(length(ray) / uAttenuationDistance));
-  return light;
+  // What the canvas does not cover is taken as half white, half the page itself (three.js's
+  // guess for a see-through canvas: it clears its copy to white at alpha 0.5).
+  float uncovered = 1.0 - behind.a;
+  vec3 light = untoneMapPBRNeutral(srgbToLinear(behind.rgb)) / uExposure + 0.5 * uncovered;
+  vec3 absorbed = uAttenuationDistance > 0.0 ? pow(uAttenuationColor, vec3(length(ray) / uAttenuationDistance)) : vec3(1.0);
+  pageBehind = 0.5 * uncovered * dot(absorbed, vec3(1.0 / 3.0));
+  return light * absorbed;
 }
 `;

@@ -37,6 +37,11 @@ const CASES: FidelityCase[] = [
   { name: 'vase, sunset, three.js\'s per-pixel tangents', model: '/models/vase.glb', environment: SUNSET, orbit: [30, 10, 2.7], target: [0, 0.8, 0], referenceTangents: 'pixel', held: false },
   { name: 'textured box, softbox', model: '/models/textured-box.glb', environment: SOFTBOX, orbit: [35, 25, 2.6], target: [0, 0.5, 0] },
   { name: 'vertex colours, sunset', model: '/models/vertex-colors.glb', environment: SUNSET, orbit: [35, 25, 2.6], target: [0, 0.5, 0] },
+  // The material extensions (#27) against three.js's MeshPhysicalMaterial (GLTFLoader reads them
+  // all): a clear coat, a tinted glass (over the transparent background: both take what the
+  // canvas does not cover as half white, half the page) and a velvet.
+  { name: 'coat, glass and velvet (material extensions), softbox', model: '/models/materials.glb', environment: SOFTBOX, orbit: [0, 12, 4.2], target: [0, 0.4, 0] },
+  { name: 'coat, glass and velvet (material extensions), sunset', model: '/models/materials.glb', environment: SUNSET, orbit: [0, 12, 4.2], target: [0, 0.4, 0] },
 ];
 
 interface Row extends Comparison {
