@@ -36,11 +36,19 @@ export interface LitPass {
 const normalMatrix = mat3.create();
 const environmentFrame = mat3.create();
 
-/** Bits of a variant's index in LitProgram's list (bits 4 to 32: physical-features.ts). */
+/** Bits of a variant's index in LitProgram's list (bits 8 to 64: physical-features.ts). */
 const DISCARDS = 1;
 const DEFORMS = 2;
-const VARIANT_COUNT = 64;
-const VARIANT_LABELS = ['lit', 'lit (discard)', 'lit (deform)', 'lit (deform, discard)'];
+const INSTANCES = 4;
+const VARIANT_COUNT = 128;
+
+/** A variant's name in shader errors, from its bits. */
+function variantLabel(index: number): string {
+  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : ''];
+  for (const [bit, name] of FEATURE_DEFINES) traits.push(index & bit ? name.toLowerCase() : '');
+  const named = traits.filter(Boolean);
+  return named.length ? `lit (${named.join(', ')})` : 'lit';
+}
 
 /**
  * The lit program (one per device, from its GPU cache), with per-pass uniforms uploaded once
@@ -71,12 +79,13 @@ export class LitProgram {
    * @param discards take the variant that can discard (an alpha-masked draw) even where the pass
    *   has no discard plane
    * @param deforms take the variant with the deform vertex path (then call {@link setDeformation})
+   * @param instanced take the variant that reads a matrix a copy (an instanced draw)
    * @param features the material's extension paths (physicalFeatures); a transmissive one
    *   samples the device's {@link SceneCopy}, which the pass must have captured
    */
-  bindPass(pass: LitPass, discards = false, deforms = false, features = 0): void {
+  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false, features = 0): void {
     const gl = this.device.gl;
-    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | features);
+    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | features);
     this.current = v;
     v.program.use();
     // Through the state cache, so cheap when bound: a custom object may have used the units.
@@ -159,22 +168,22 @@ export class LitProgram {
     mat3.normalFromMat4(normalMatrix, model);
     gl.uniformMatrix3fv(v.normal, false, normalMatrix);
     const c = material.color;
-    gl.uniform4f(v.color, c[0], c[1], c[2], opacity);
-    gl.uniform1f(v.metalness, material.metalness);
-    gl.uniform1f(v.roughness, material.roughness);
+    v.vector(v.color, c[0], c[1], c[2], opacity);
+    v.float(v.metalness, material.metalness);
+    v.float(v.roughness, material.roughness);
     const e = material.emissive;
     const glow = material.emissiveIntensity ?? 1;
-    gl.uniform3f(v.emissive, e[0] * glow, e[1] * glow, e[2] * glow);
-    gl.uniform1f(v.fresnel, surface === 'fresnel' ? 1 : 0);
-    gl.uniform1f(v.mirrorSurface, surface === null ? 0 : 1);
-    gl.uniform1f(v.hasVertexColors, vertexColors ? 1 : 0);
-    gl.uniform1f(v.unlit, material.unlit ? 1 : 0);
-    gl.uniform1f(v.normalScale, material.normalScale ?? 1);
-    gl.uniform1f(v.occlusionStrength, material.occlusionStrength ?? 1);
+    v.vector(v.emissive, e[0] * glow, e[1] * glow, e[2] * glow);
+    v.float(v.fresnel, surface === 'fresnel' ? 1 : 0);
+    v.float(v.mirrorSurface, surface === null ? 0 : 1);
+    v.float(v.hasVertexColors, vertexColors ? 1 : 0);
+    v.float(v.unlit, material.unlit ? 1 : 0);
+    v.float(v.normalScale, material.normalScale ?? 1);
+    v.float(v.occlusionStrength, material.occlusionStrength ?? 1);
     // A mirror's surface is blended with its own alpha.
     const mode = surface !== null ? 'blend' : (material.alphaMode ?? 'opaque');
-    gl.uniform1i(v.alphaMode, mode === 'opaque' ? 0 : mode === 'mask' ? 1 : 2);
-    gl.uniform1f(v.alphaCutoff, material.alphaCutoff ?? 0.5);
+    v.int(v.alphaMode, mode === 'opaque' ? 0 : mode === 'mask' ? 1 : 2);
+    v.float(v.alphaCutoff, material.alphaCutoff ?? 0.5);
     let bound = 0;
     let uvSets = 0;
     if (maps !== null) {
@@ -188,8 +197,8 @@ export class LitProgram {
         this.device.state.bindTexture(FIRST_MAP_UNIT + i, gl.TEXTURE_2D, gpu.texture);
       }
     }
-    gl.uniform1i(v.maps, bound);
-    gl.uniform1i(v.uvSets, uvSets);
+    v.int(v.maps, bound);
+    v.int(v.uvSets, uvSets);
     v.physical?.set(material, model);
   }
 
@@ -206,15 +215,14 @@ export class LitProgram {
     let v = this.variants[index];
     if (v === null) {
       const deforms = (index & DEFORMS) !== 0;
-      const vertex = deforms ? withDefines(LIT_VERTEX, 'DEFORM') : LIT_VERTEX;
+      const defines = [deforms ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : ''].filter(Boolean);
+      const vertex = withDefines(LIT_VERTEX, ...defines);
       let fragment = index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT;
-      const features = index & ~(DISCARDS | DEFORMS);
-      const defines = FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name);
+      const features = index & ~(DISCARDS | DEFORMS | INSTANCES);
       // The extensions' maps take slots 5 to 13; the sheen's albedo is the BRDF table's third channel.
-      if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...defines);
+      if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name));
       if (features & SHEEN) this.environment.ensureSheenAlbedo();
-      const label = `${VARIANT_LABELS[index & (DISCARDS | DEFORMS)]}${defines.length ? ` (${defines.join(', ').toLowerCase()})` : ''}`;
-      v = new LitVariant(this.device, new Program(this.device, label, vertex, fragment), deforms, features);
+      v = new LitVariant(this.device, new Program(this.device, variantLabel(index), vertex, fragment), deforms, features);
       this.variants[index] = v;
     }
     return v;

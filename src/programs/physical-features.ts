@@ -1,14 +1,14 @@
 import type { MeshMaterial } from '../scene/material.js';
 
-// The lit program's variant bits of the glTF material extensions (lit-program.ts keeps bits 1
-// and 2 for the discard plane and the deform path). Each is a #define of the same name in the
+// The lit program's variant bits of the glTF material extensions (lit-program.ts keeps bits 1,
+// 2 and 4 for the discard plane, the deform path and instancing). Each is a #define of the same name in the
 // lit shader (src/shaders/physical-chunks.ts).
-export const CLEARCOAT = 4;
-export const SHEEN = 8;
-export const SPECULAR = 16;
-export const TRANSMISSION = 32;
+export const CLEARCOAT = 8;
+export const SHEEN = 16;
+export const SPECULAR = 32;
+export const TRANSMISSION = 64;
 
-/** The names of the feature bits' defines, lowest bit first (bit 4 upwards). */
+/** The names of the feature bits' defines, lowest bit first (bit 8 upwards). */
 export const FEATURE_DEFINES: readonly [number, string][] = [
   [CLEARCOAT, 'CLEARCOAT'],
   [SHEEN, 'SHEEN'],

@@ -1,13 +1,14 @@
 import { mat4, type ReadonlyMat4 } from 'gl-matrix';
 import type { MeshData } from '../geometry/mesh-data.js';
 import type { MeshDeformation } from '../scene/mesh-deformation.js';
+import type { MeshInstances } from '../scene/mesh-instances.js';
 import type { MeshMaterial } from '../scene/material.js';
 import type { SceneObject } from '../scene/scene-object.js';
 
 /**
  * The transmissive draws of one recursion level (KHR_materials_transmission), held back from
  * the level's opaque draws until its copy of the drawing buffer is made, then drawn in the
- * order they came. Each keeps its object, mesh, material, pose, on-screen radius and a copy of
+ * order they came. Each keeps its object, mesh, material, pose, copies, on-screen radius and a copy of
  * its model matrix (an object may reuse one matrix for several draws). The storage grows to
  * the most a level had and is then reused: nothing is allocated per frame.
  */
@@ -16,6 +17,7 @@ export class DeferredDraws {
   private readonly meshes: MeshData[] = [];
   private readonly materials: MeshMaterial[] = [];
   private readonly deformations: (MeshDeformation | undefined)[] = [];
+  private readonly instanceSets: (MeshInstances | undefined)[] = [];
   private readonly models: mat4[] = [];
   private radii = new Float64Array(8);
 
@@ -23,7 +25,7 @@ export class DeferredDraws {
     return this.objects.length;
   }
 
-  add(object: SceneObject, mesh: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation: MeshDeformation | undefined, pixelRadius: number): void {
+  add(object: SceneObject, mesh: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation: MeshDeformation | undefined, instances: MeshInstances | undefined, pixelRadius: number): void {
     const n = this.objects.length;
     if (n >= this.radii.length) {
       const radii = new Float64Array(this.radii.length * 2);
@@ -35,6 +37,7 @@ export class DeferredDraws {
     this.meshes.push(mesh);
     this.materials.push(material);
     this.deformations.push(deformation);
+    this.instanceSets.push(instances);
     mat4.copy(this.models[n], model);
     this.radii[n] = pixelRadius;
   }
@@ -59,6 +62,10 @@ export class DeferredDraws {
     return this.deformations[i];
   }
 
+  instances(i: number): MeshInstances | undefined {
+    return this.instanceSets[i];
+  }
+
   pixelRadius(i: number): number {
     return this.radii[i];
   }
@@ -69,5 +76,6 @@ export class DeferredDraws {
     this.meshes.length = 0;
     this.materials.length = 0;
     this.deformations.length = 0;
+    this.instanceSets.length = 0;
   }
 }

@@ -107,7 +107,7 @@ export class DrawQueue {
       if (object.getBoundingSphere(bounds)) {
         vec3.set(center, bounds[0], bounds[1], bounds[2]);
         vec3.transformMat4(center, center, level.reflection);
-        if (!sphereInFrustum(level.frustum, center, bounds[3])) {
+        if (this.settings.culling && !sphereInFrustum(level.frustum, center, bounds[3])) {
           stats.objectsCulled++;
           continue;
         }
@@ -157,7 +157,7 @@ export class DrawQueue {
         state.apply(pass, depth);
         context.object = object;
         context.pixelRadius = list.pixelRadius(i);
-        context.drawMesh(list.mesh(i), list.model(i), list.material(i), list.deformation(i));
+        context.drawMesh(list.mesh(i), list.model(i), list.material(i), list.deformation(i), list.instances(i));
       }
     } finally {
       context.object = null;

@@ -1,10 +1,11 @@
-import { mat4, vec3, type ReadonlyMat4, type ReadonlyVec4 } from 'gl-matrix';
+import { mat4, vec3, type ReadonlyMat4, type ReadonlyVec3, type ReadonlyVec4 } from 'gl-matrix';
 import { PlanarMirrorError } from '../errors.js';
 import type { MeshData } from '../geometry/mesh-data.js';
-import type { GLDevice } from '../gl/gl-device.js';
+import type { FrameStats, GLDevice } from '../gl/gl-device.js';
 import type { GLState } from '../gl/gl-state.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
 import type { GpuTexture } from '../gl/gpu-texture.js';
+import { createFrustumPlanes, sphereInFrustum, type FrustumPlanes } from '../math/frustum.js';
 import { KEEP_ALL_PLANE } from '../math/plane.js';
 import { DepthProgram } from '../programs/depth-program.js';
 import { LitProgram, type LitPass } from '../programs/lit-program.js';
@@ -13,10 +14,13 @@ import { CLEARCOAT_NORMAL_MAP_SLOT, MATERIAL_MAPS, NORMAL_MAP_SLOT, type MeshMat
 import type { Texture } from '../scene/texture.js';
 import type { SceneObject } from '../scene/scene-object.js';
 import type { MeshDeformation } from '../scene/mesh-deformation.js';
+import type { MeshInstances } from '../scene/mesh-instances.js';
 import type { GpuUses } from './gpu-uses.js';
 import { physicalFeatures, TRANSMISSION } from '../programs/physical-features.js';
 import { DeferredDraws } from './deferred-draws.js';
 import { MAX_RECURSION } from './renderer-settings.js';
+
+const renderedCenter = vec3.create();
 
 /** The renderer's one mutable {@link DrawContext}, re-pointed at each pass (no per-frame objects). */
 export class FrameContext implements DrawContext, LitPass {
@@ -33,6 +37,10 @@ export class FrameContext implements DrawContext, LitPass {
   shadows = true;
   passSerial = 0;
   pixelRadius = Infinity;
+  /** The pass's culling frustum, in its rendered space (set by {@link beginPass}). */
+  frustum: FrustumPlanes = createFrustumPlanes();
+  /** Whether {@link sphereVisible} culls (the renderer's `culling` setting). */
+  culling = true;
   /** The object being drawn (whose meshes {@link drawMesh} records), null between draws. */
   object: SceneObject | null = null;
   /**
@@ -45,6 +53,7 @@ export class FrameContext implements DrawContext, LitPass {
   private readonly lit: LitProgram;
   private readonly depthProgram: DepthProgram;
   private readonly state: GLState;
+  private readonly stats: FrameStats;
   /** One draw's material textures on the GPU, in MATERIAL_MAPS order (reused: no per-draw array). */
   private readonly maps: (GpuTexture | null)[] = MATERIAL_MAPS.map(() => null);
 
@@ -54,13 +63,15 @@ export class FrameContext implements DrawContext, LitPass {
   ) {
     this.gl = device.gl;
     this.state = device.state;
+    this.stats = device.stats;
     this.lit = device.cache.shared(LitProgram);
     this.depthProgram = device.cache.shared(DepthProgram);
     for (let i = 0; i <= MAX_RECURSION + 1; i++) this.transmissive.push(new DeferredDraws());
   }
 
-  beginPass(pass: PassKind, depth: number, viewProjection: ReadonlyMat4, reflection: ReadonlyMat4): void {
+  beginPass(pass: PassKind, depth: number, viewProjection: ReadonlyMat4, reflection: ReadonlyMat4, frustum: FrustumPlanes): void {
     this.pass = pass;
+    this.frustum = frustum;
     this.depth = depth;
     this.viewProjection = viewProjection;
     this.reflection = reflection;
@@ -69,23 +80,35 @@ export class FrameContext implements DrawContext, LitPass {
     this.passSerial++;
   }
 
-  drawMesh(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation): void {
+  sphereVisible(center: ReadonlyVec3, radius: number): boolean {
+    if (!this.culling) return true;
+    vec3.transformMat4(renderedCenter, center, this.reflection);
+    if (sphereInFrustum(this.frustum, renderedCenter, radius)) return true;
+    this.stats.partsCulled++;
+    return false;
+  }
+
+  drawMesh(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation | null, instances?: MeshInstances): void {
     const object = this.object;
     if (object === null) throw new PlanarMirrorError('drawMesh() draws only from inside a SceneObject\'s draw()');
     const features = this.pass === 'color' ? physicalFeatures(material) : 0;
     if (features & TRANSMISSION && this.deferring) {
-      this.transmissive[this.depth].add(object, data, model, material, deformation, this.pixelRadius);
+      this.transmissive[this.depth].add(object, data, model, material, deformation ?? undefined, instances, this.pixelRadius);
       return;
     }
     const mesh = this.uses.mesh(object, data);
     // The deform path only where the mesh has something it moves: a pose for a rigid mesh is ignored.
-    const deforms = deformation !== undefined && (mesh.skinSets > 0 || mesh.morphTargets !== null);
+    const deforms = deformation != null && (mesh.skinSets > 0 || mesh.morphTargets !== null);
     const gpuDeformation = deforms ? this.uses.deformation(object, deformation) : null;
+    const gpuInstances = instances ? this.uses.instances(object, instances) : null;
+    gpuInstances?.update();
     this.state.setDoubleSided(material.doubleSided === true);
     if (this.pass === 'shadow') {
       const depth = this.depthProgram;
       if (material.alphaMode === 'mask') {
-        depth.bindMasked(this.viewProjection, material, this.gpuMap(object, mesh, material.map), mesh.hasColors, deforms);
+        depth.bindMasked(this.viewProjection, material, this.gpuMap(object, mesh, material.map), mesh.hasColors, deforms, gpuInstances !== null);
+      } else if (gpuInstances) {
+        depth.bindInstanced(this.viewProjection, deforms);
       } else if (deforms) {
         depth.bindDeformed(this.viewProjection);
       } else {
@@ -98,11 +121,12 @@ export class FrameContext implements DrawContext, LitPass {
       for (let i = 0; i < MATERIAL_MAPS.length; i++) maps[i] = this.gpuMap(object, mesh, material[MATERIAL_MAPS[i]]);
       if (maps[NORMAL_MAP_SLOT] !== null && material.normalMap) mesh.ensureTangents(material.normalMap.uvSet);
       if (maps[CLEARCOAT_NORMAL_MAP_SLOT] !== null && material.clearcoatNormalMap) mesh.ensureTangents(material.clearcoatNormalMap.uvSet);
-      this.lit.bindPass(this, material.alphaMode === 'mask', deforms, features);
+      this.lit.bindPass(this, material.alphaMode === 'mask', deforms, gpuInstances !== null, features);
       this.lit.setDraw(model, material, null, maps, mesh.hasColors);
       if (gpuDeformation) this.lit.setDeformation(mesh, gpuDeformation);
     }
-    mesh.draw();
+    if (gpuInstances) mesh.drawInstanced(gpuInstances);
+    else mesh.draw();
   }
 
   /** The GPU copy of a material's texture, or null when unset or the mesh lacks its uv set. */

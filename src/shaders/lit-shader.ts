@@ -6,6 +6,7 @@
 import { BRDF_CHUNK, ENVIRONMENT_CHUNK, OUTPUT_CHUNK, SHADOW_PCF_CHUNK } from './pbr-chunks.js';
 import { DEFORM_CHUNK } from './deform-chunk.js';
 import { PHYSICAL_CHUNKS } from './physical-chunks.js';
+import { INSTANCE_CHUNK } from './instance-chunk.js';
 import { withDefines } from './shader-defines.js';
 
 export const LIT_VERTEX = /* glsl */ `#version 300 es
@@ -31,7 +32,14 @@ out vec4 vColor;
 out vec3 vTangent;
 out vec3 vBitangent;
 ${DEFORM_CHUNK}
+${INSTANCE_CHUNK}
 void main() {
+  mat4 model = instanceModel();
+#ifdef INSTANCED
+  mat3 normalMatrix = normalMatrixOf(model);
+#else
+  mat3 normalMatrix = uNormalMatrix;
+#endif
   vUv = uv;
   vUv1 = uv1;
   vColor = color;
@@ -43,14 +51,14 @@ void main() {
 #endif
   // Tangent and bitangent are directions on the surface: they move with the model matrix (not
   // the normal matrix) and with the reflections, which also carries any mirroring's handedness.
-  mat3 renderedFromModel = mat3(uReflection) * mat3(uModel);
+  mat3 renderedFromModel = mat3(uReflection) * mat3(model);
   vTangent = renderedFromModel * meshTangent;
   vBitangent = renderedFromModel * (cross(meshNormal, meshTangent) * tangent.w);
-  vec4 world = uModel * vec4(meshPosition, 1.0);
+  vec4 world = model * vec4(meshPosition, 1.0);
   vec4 rendered = uReflection * world;
   vRendered = rendered.xyz;
   // A reflection is orthogonal, so its linear part is its own inverse transpose.
-  vNormal = mat3(uReflection) * (uNormalMatrix * meshNormal);
+  vNormal = mat3(uReflection) * (normalMatrix * meshNormal);
   // Shadows are looked up at the unreflected position, in the original light's map.
   vShadow = uShadowMatrix * world;
   gl_Position = uViewProjection * rendered;
@@ -218,11 +226,9 @@ void main() {
 #endif
 #ifdef SHEEN
   vec3 sheenColor;
-  float sheenRoughness;
-  sheenInputs(sheenColor, sheenRoughness);
+  float sheenRoughness, sheenScaling;
+  sheenInputs(nDotV, sheenColor, sheenRoughness, sheenScaling);
   float sheenAlpha = sheenRoughness * sheenRoughness;
-  // 1 - max(sheenColor) E(n.v): what of the base's light the sheen leaves it.
-  float sheenScaling = 1.0 - max(sheenColor.r, max(sheenColor.g, sheenColor.b)) * sheenAlbedo(nDotV, sheenRoughness);
   vec3 sheenLight = vec3(0.0);
 #endif
   // Faces turned from the sun get none of it: skip the four shadow taps.
@@ -270,10 +276,7 @@ void main() {
 #ifdef TRANSMISSION
   // What the dielectric does not reflect passes through, tinted by the base colour (the spec's
   // specular_btdf times base colour), the copy's light refracted and absorbed.
-  vec3 passed = transmission * (1.0 - singleDielectric - multipleDielectric) * baseColor.rgb;
-  float pageBehind;
-  color += passed * transmittedLight(n, v, roughness, uIor, pageBehind);
-  opacity -= dot(passed, vec3(1.0 / 3.0)) * pageBehind;
+  color += transmitted(n, v, roughness, transmission * (1.0 - singleDielectric - multipleDielectric) * baseColor.rgb, opacity);
 #endif
 #ifdef SHEEN
   color = color * sheenScaling + sheenLight + sheenColor * sheenAlbedo(nDotV, sheenRoughness) * environmentIrradiance(n) * occlusion;

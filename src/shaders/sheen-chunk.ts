@@ -11,13 +11,6 @@ uniform float uSheenRoughness;
 uniform sampler2D uSheenColorMap;      // sRGB rgb
 uniform sampler2D uSheenRoughnessMap;  // A
 
-void sheenInputs(out vec3 color, out float roughness) {
-  color = uSheenColor;
-  roughness = uSheenRoughness;
-  if (hasMap(8)) color *= texture(uSheenColorMap, mapUv(8)).rgb;
-  if (hasMap(9)) roughness *= texture(uSheenRoughnessMap, mapUv(9)).a;
-  roughness = max(roughness, 0.07);
-}
 
 float charlieDistribution(float nDotH, float alpha) {
   float inverse = 1.0 / alpha;
@@ -49,5 +42,16 @@ float sheenSun(float nDotH, float nDotL, float nDotV, float alpha) {
 float sheenAlbedo(float nDotV, float roughness) {
   float rows = float(textureSize(uBRDFTable, 0).y);
   return texture(uBRDFTable, vec2(nDotV, (roughness * (rows - 1.0) + 0.5) / rows)).b;
+}
+
+// The sheen's colour and roughness here, and scaling = 1 - max(color) E(n.v): what of the
+// base's light the sheen leaves it.
+void sheenInputs(float nDotV, out vec3 color, out float roughness, out float scaling) {
+  color = uSheenColor;
+  roughness = uSheenRoughness;
+  if (hasMap(8)) color *= texture(uSheenColorMap, mapUv(8)).rgb;
+  if (hasMap(9)) roughness *= texture(uSheenRoughnessMap, mapUv(9)).a;
+  roughness = max(roughness, 0.07);
+  scaling = 1.0 - max(color.r, max(color.g, color.b)) * sheenAlbedo(nDotV, roughness);
 }
 `;

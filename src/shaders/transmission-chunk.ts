@@ -65,4 +65,13 @@ vec3 transmittedLight(vec3 n, vec3 v, float roughness, float ior, out float page
   pageBehind = 0.5 * uncovered * dot(absorbed, vec3(1.0 / 3.0));
   return light * absorbed;
 }
+
+// The light that passes (passed: the share, per channel), and the page behind a see-through
+// canvas through the surface's opacity.
+vec3 transmitted(vec3 n, vec3 v, float roughness, vec3 passed, inout float opacity) {
+  float pageBehind;
+  vec3 light = passed * transmittedLight(n, v, roughness, uIor, pageBehind);
+  opacity -= dot(passed, vec3(1.0 / 3.0)) * pageBehind;
+  return light;
+}
 `;

@@ -4,6 +4,7 @@ import { PlanarMirrorError } from '../../errors.js';
 import type { NodeTree } from '../../animation/node-tree.js';
 import { PoseBlender } from '../../animation/pose-blend.js';
 import type { Skin } from '../../animation/skin.js';
+import { boundingSphere, transformSphere } from '../../geometry/bounding-sphere.js';
 import type { Bounds } from '../../geometry/mesh-data.js';
 import type { DrawContext } from '../../scene/draw-context.js';
 import { ModelTransform } from '../../scene/model-transform.js';
@@ -64,8 +65,14 @@ export class GLTFModel implements SceneObject {
   private poseBounds: PoseBounds | null = null;
   /** One part per distinct deformation (parts of one node share theirs): what a pose updates. */
   private readonly posedParts: ModelPart[];
+  /** Each part's bounding sphere (x, y, z, r) in its mesh's space, and in the world as last drawn. */
+  private readonly partSpheres: vec4[];
+  private readonly worldSpheres: vec4[];
   private builtVersion = -1;
   private posed = true;
+  /** Counts poses and moves: {@link GLTFModel.drawVersion}. */
+  private version = 0;
+  private versionTransform = -1;
   private blender: PoseBlender | null = null;
 
   /** Made by loadGLTF from what it read and checked (a page gets its models from loadGLTF). */
@@ -85,6 +92,14 @@ export class GLTFModel implements SceneObject {
       (min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2,
       Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]) / 2,
     );
+    this.partSpheres = this.parts.map((part) => {
+      const sphere = boundingSphere(vec4.create(), part.mesh.positions);
+      if (!part.instances) return sphere;
+      // Copies are culled as a group: a sphere around all of them, in the node's space.
+      part.instances.updateBounds(sphere);
+      return vec4.clone(part.instances.bounds);
+    });
+    this.worldSpheres = this.parts.map(() => vec4.create());
     this.syncParts();
   }
 
@@ -108,6 +123,7 @@ export class GLTFModel implements SceneObject {
       this.clipOf(animation).pose(this.nodes, time);
     }
     this.posed = true;
+    this.version++;
   }
 
   /** Poses the model between two animations: `from` at `fromTime` mixed with `to` at `toTime`, `amount` of the way (0 to 1). */
@@ -115,6 +131,20 @@ export class GLTFModel implements SceneObject {
     this.blender ??= new PoseBlender(this.nodes);
     this.blender.pose(this.nodes, this.clipOf(from), fromTime, this.clipOf(to), toTime, amount);
     this.posed = true;
+    this.version++;
+  }
+
+  /**
+   * Changes when the model is posed or moved (its position, rotation or scale): while it stays,
+   * the renderer keeps the shadow map (a paused or still model costs no shadow pass).
+   */
+  drawVersion(): number {
+    this.modelMatrix();
+    if (this.versionTransform !== this.transform.version) {
+      this.versionTransform = this.transform.version;
+      this.version++;
+    }
+    return this.version;
   }
 
   /** The model's matrix from position, rotation and scale (cached). */
@@ -153,12 +183,22 @@ export class GLTFModel implements SceneObject {
         const part = parts[i];
         if (part.skin >= 0) mat4.copy(part.world, model);
         else mat4.multiply(part.world, model, part.matrix);
+        transformSphere(this.worldSpheres[i], this.partSpheres[i], part.world);
       }
       this.builtVersion = this.transform.version;
     }
+    const spheres = this.worldSpheres;
     for (let i = 0; i < parts.length; i++) {
       const part = parts[i];
-      if (part.deformation) context.drawMesh(part.mesh, part.world, part.material, part.deformation);
+      if (part.deformation) {
+        // Posed vertices leave the rest pose's sphere: culled with the whole model's motion bounds only.
+        context.drawMesh(part.mesh, part.world, part.material, part.deformation, part.instances ?? undefined);
+        continue;
+      }
+      const sphere = spheres[i];
+      vec3.set(center, sphere[0], sphere[1], sphere[2]);
+      if (!context.sphereVisible(center, sphere[3])) continue;
+      if (part.instances) context.drawMesh(part.mesh, part.world, part.material, null, part.instances);
       else context.drawMesh(part.mesh, part.world, part.material);
     }
   }
