@@ -12,6 +12,8 @@ import { keepsAll } from '../math/plane.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import type { LightingSettings } from '../scene/lighting.js';
+import type { PunctualLightSet } from '../scene/punctual-lights.js';
+import { withPunctualLights } from './punctual-uniforms.js';
 import { MATERIAL_MAPS, type MeshMaterial } from '../scene/material.js';
 import { LIT_FRAGMENT, LIT_FRAGMENT_DISCARD, LIT_VERTEX } from '../shaders/lit-shader.js';
 import { withDefines } from '../shaders/shader-defines.js';
@@ -36,15 +38,17 @@ export interface LitPass {
 const normalMatrix = mat3.create();
 const environmentFrame = mat3.create();
 
-/** Bits of a variant's index in LitProgram's list (bits 8 to 64: physical-features.ts). */
+/** Bits of a variant's index in LitProgram's list (bits 16 to 128: physical-features.ts). */
 const DISCARDS = 1;
 const DEFORMS = 2;
 const INSTANCES = 4;
-const VARIANT_COUNT = 128;
+/** With KHR_lights_punctual's lights (punctual-chunk.ts): compiled only when a frame has some. */
+const PUNCTUAL = 8;
+const VARIANT_COUNT = 256;
 
 /** A variant's name in shader errors, from its bits. */
 function variantLabel(index: number): string {
-  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : ''];
+  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : ''];
   for (const [bit, name] of FEATURE_DEFINES) traits.push(index & bit ? name.toLowerCase() : '');
   const named = traits.filter(Boolean);
   return named.length ? `lit (${named.join(', ')})` : 'lit';
@@ -55,11 +59,15 @@ function variantLabel(index: number): string {
  * per pass. Its variants: one that never discards (so the rasterizer keeps its early depth and
  * stencil tests) for every pass without a discard plane, one for the passes that have one, and
  * each of those with the deform vertex path (skins, morph targets) for the meshes that have
- * them, and with each combination of the glTF material extensions' paths for the materials
- * that use them (physical-features.ts); all but the first compiled on first use.
+ * them; each of those with KHR_lights_punctual's lights for frames that have some; and with
+ * each combination of the glTF material extensions' paths for the materials that use them
+ * (physical-features.ts). All but the first compiled on first use.
  */
 export class LitProgram {
   private readonly variants: (LitVariant | null)[] = new Array<LitVariant | null>(VARIANT_COUNT).fill(null);
+  /** The frame's punctual lights (null or empty: the variants without them), and the version last uploaded. */
+  private punctual: PunctualLightSet | null = null;
+  private punctualVersion = -1;
   private current: LitVariant;
   private shadowTexel = 1 / DEFAULT_SHADOW_MAP_SIZE;
   private readonly sunRadiance = new Float32Array([3, 3, 3]);
@@ -85,7 +93,8 @@ export class LitProgram {
    */
   bindPass(pass: LitPass, discards = false, deforms = false, instanced = false, features = 0): void {
     const gl = this.device.gl;
-    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | features);
+    const lights = this.punctual !== null && this.punctual.count > 0 ? PUNCTUAL : 0;
+    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | lights | features);
     this.current = v;
     v.program.use();
     // Through the state cache, so cheap when bound: a custom object may have used the units.
@@ -114,6 +123,16 @@ export class LitProgram {
     // honours it, mirror surfaces and panels included: it is the plane of the mirror the pass
     // is seen through, and any other mirror may reach behind it.
     if (v.clipPlane !== null) gl.uniform4fv(v.clipPlane, pass.clipPlane);
+    if (v.punctual !== null) v.punctual.upload(gl, this.punctual!);
+  }
+
+  /** Takes the frame's punctual lights (null: none); re-uploads them on the next pass only when they changed. */
+  setPunctualLights(lights: PunctualLightSet | null): void {
+    const version = lights === null ? -1 : lights.version;
+    if (this.punctual === lights && this.punctualVersion === version) return;
+    this.punctual = lights;
+    this.punctualVersion = version;
+    this.invalidate();
   }
 
   /** The skinned or morphed mesh's joints, targets and pose for the next draw; after {@link bindPass} with `deforms`. */
@@ -215,14 +234,15 @@ export class LitProgram {
     let v = this.variants[index];
     if (v === null) {
       const deforms = (index & DEFORMS) !== 0;
+      const punctual = (index & PUNCTUAL) !== 0;
       const defines = [deforms ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : ''].filter(Boolean);
       const vertex = withDefines(LIT_VERTEX, ...defines);
       let fragment = index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT;
-      const features = index & ~(DISCARDS | DEFORMS | INSTANCES);
+      const features = index & ~(DISCARDS | DEFORMS | INSTANCES | PUNCTUAL);
       // The extensions' maps take slots 5 to 13; the sheen's albedo is the BRDF table's third channel.
       if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name));
       if (features & SHEEN) this.environment.ensureSheenAlbedo();
-      v = new LitVariant(this.device, new Program(this.device, variantLabel(index), vertex, fragment), deforms, features);
+      v = new LitVariant(this.device, new Program(this.device, variantLabel(index), vertex, punctual ? withPunctualLights(fragment) : fragment), deforms, punctual, features);
       this.variants[index] = v;
     }
     return v;

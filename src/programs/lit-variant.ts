@@ -4,6 +4,7 @@ import type { Program } from '../gl/program.js';
 import { DeformUniforms } from './deform-uniforms.js';
 import type { LitPass } from './lit-program.js';
 import { PhysicalUniforms } from './physical-uniforms.js';
+import { PunctualUniforms } from './punctual-uniforms.js';
 
 /** The texture unit of a draw's first material map ({@link MATERIAL_MAPS} order from there). */
 export const FIRST_MAP_UNIT = 4;
@@ -52,6 +53,8 @@ export class LitVariant {
   readonly deform: DeformUniforms | null;
   /** The material extensions' uniforms of a variant with any (physical-features.ts); null for the others. */
   readonly physical: PhysicalUniforms | null;
+  /** The punctual lights' uniforms of a variant compiled with them; null for the others. */
+  readonly punctual: PunctualUniforms | null;
   /**
    * What the per-draw scalar and vector uniforms hold now (a uniform is the program's state, and
    * only this variant sets its material uniforms): a draw uploads only what differs from the
@@ -65,12 +68,14 @@ export class LitVariant {
     device: GLDevice,
     readonly program: Program,
     deforms: boolean,
+    punctual = false,
     features = 0,
   ) {
     const p = program;
     this.gl = device.gl;
     this.deform = deforms ? new DeformUniforms(device, p) : null;
     this.physical = features !== 0 ? new PhysicalUniforms(device, p, features) : null;
+    this.punctual = punctual ? new PunctualUniforms(p) : null;
     this.model = p.uniform('uModel');
     this.normal = p.uniform('uNormalMatrix');
     this.color = p.uniform('uColor');

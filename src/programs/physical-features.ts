@@ -1,14 +1,14 @@
 import type { MeshMaterial } from '../scene/material.js';
 
 // The lit program's variant bits of the glTF material extensions (lit-program.ts keeps bits 1,
-// 2 and 4 for the discard plane, the deform path and instancing). Each is a #define of the same name in the
+// 2, 4 and 8 for the discard plane, the deform path, instancing and punctual lights). Each is a #define of the same name in the
 // lit shader (src/shaders/physical-chunks.ts).
-export const CLEARCOAT = 8;
-export const SHEEN = 16;
-export const SPECULAR = 32;
-export const TRANSMISSION = 64;
+export const CLEARCOAT = 16;
+export const SHEEN = 32;
+export const SPECULAR = 64;
+export const TRANSMISSION = 128;
 
-/** The names of the feature bits' defines, lowest bit first (bit 8 upwards). */
+/** The names of the feature bits' defines, lowest bit first (bit 16 upwards). */
 export const FEATURE_DEFINES: readonly [number, string][] = [
   [CLEARCOAT, 'CLEARCOAT'],
   [SHEEN, 'SHEEN'],

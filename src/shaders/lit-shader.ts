@@ -8,6 +8,7 @@ import { DEFORM_CHUNK } from './deform-chunk.js';
 import { PHYSICAL_CHUNKS } from './physical-chunks.js';
 import { INSTANCE_CHUNK } from './instance-chunk.js';
 import { withDefines } from './shader-defines.js';
+import { PUNCTUAL_LIT_CHUNK } from './punctual-chunk.js';
 
 export const LIT_VERTEX = /* glsl */ `#version 300 es
 layout(location = 0) in vec3 position;
@@ -123,6 +124,7 @@ ${OUTPUT_CHUNK}
 out vec4 outColor;
 
 ${SHADOW_PCF_CHUNK}
+${PUNCTUAL_LIT_CHUNK}
 bool hasMap(int i) {
   return ((uMaps >> i) & 1) == 1;
 }
@@ -219,11 +221,8 @@ void main() {
   if (hasMap(4)) color *= texture(uEmissiveMap, mapUv(4)).rgb;
   // The sun: Lambert diffuse and GGX specular (glTF appendix B), shadowed.
   float nDotL = dot(n, uLightDirection);
-  float shadow = 1.0;
-#if defined(CLEARCOAT) || defined(SHEEN)
-  // The layers see the sun through their own normals: shadow it for them too.
-  shadow = mix(1.0, shadowFactor(), uShadowIntensity);
-#endif
+  // 0 where the surface turns from the sun (the coat's sun light too: its normal is the surface's, bent).
+  float shadow = 0.0;
 #ifdef SHEEN
   vec3 sheenColor;
   float sheenRoughness, sheenScaling;
@@ -248,14 +247,15 @@ void main() {
     vec3 specular = fresnel * specularOn * compensation * (distributionGGX(nDotH, alpha) * visibilitySmithGGX(nDotL, nDotV, alpha));
     // What the dielectric layer reflects does not reach the diffuse one (glTF's fresnel_mix).
     vec3 diffuse = (1.0 - fresnelSchlick(dielectricF0, vDotH) * (specularWeight * specularOn)) * diffuseColor * (diffuseKept / PI);
-#if !defined(CLEARCOAT) && !defined(SHEEN)
     shadow = mix(1.0, shadowFactor(), uShadowIntensity);
-#endif
     color += (diffuse + specular) * uSunRadiance * (nDotL * shadow);
 #ifdef SHEEN
     sheenLight = sheenColor * (sheenSun(nDotH, nDotL, nDotV, sheenAlpha) * shadow) * uSunRadiance;
 #endif
   }
+#ifdef PUNCTUAL_LIGHTS
+  color += punctualLights(vRendered, n, v, nDotV, f0, diffuseColor, alpha, brdf, specularOn);
+#endif
   // The environment: the split sum with multiple scattering for specular (for the dielectric
   // and the metal, mixed by metalness, as three.js), its roughest level (the irradiance) for
   // diffuse; occlusion darkens this light only (glTF: the sun's is shadowed instead).

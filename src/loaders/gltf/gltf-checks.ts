@@ -17,6 +17,11 @@ export const SUPPORTED_EXTENSIONS: readonly string[] = [
   'KHR_materials_specular',
   'KHR_materials_transmission',
   'KHR_materials_volume',
+  'KHR_texture_basisu',
+  'EXT_texture_webp',
+  'EXT_texture_avif',
+  'KHR_materials_variants',
+  'KHR_lights_punctual',
 ];
 
 /**

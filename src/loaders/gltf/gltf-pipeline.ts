@@ -2,10 +2,15 @@ import { Logger, WebIO } from '@gltf-transform/core';
 import {
   EXTMeshGPUInstancing,
   EXTMeshoptCompression,
+  EXTTextureAVIF,
+  EXTTextureWebP,
   KHRDracoMeshCompression,
   KHRMaterialsEmissiveStrength,
+  KHRLightsPunctual,
   KHRMaterialsUnlit,
+  KHRMaterialsVariants,
   KHRMeshQuantization,
+  KHRTextureBasisu,
   KHRTextureTransform,
 } from '@gltf-transform/extensions';
 import type { Document } from '@gltf-transform/core';
@@ -18,7 +23,7 @@ import { ByteBudget } from './byte-budget.js';
 import { readGLB, isGLB } from './glb-container.js';
 import { checkBufferRanges, checkStructure, declaredBufferLengths, failer, SUPPORTED_EXTENSIONS, unreadExtensions } from './gltf-checks.js';
 import { checkHierarchy } from './gltf-hierarchy.js';
-import { checkImages } from './gltf-images.js';
+import { checkImages, imageFallbacks } from './gltf-images.js';
 import { modelLimits } from './gltf-limits.js';
 import { checkTotals, zeroFilledBytes } from './gltf-totals.js';
 import { decodersFor } from './gltf-decoders.js';
@@ -28,6 +33,8 @@ import { PHYSICAL_EXTENSIONS } from './gltf-physical.js';
 import { GLTFModel } from './gltf-model.js';
 import { gatherResources } from './gltf-resources.js';
 import { documentToModel } from './gltf-scene.js';
+import { variantNames } from './gltf-variants.js';
+import { readLights } from './gltf-lights.js';
 import { dropUnreadableAnimations, readAnimations } from './gltf-animations.js';
 import { motionBounds } from './motion-bounds.js';
 import { PoseBounds } from './pose-bounds.js';
@@ -47,6 +54,11 @@ const EXTENSIONS = [
   KHRMaterialsUnlit,
   KHRMaterialsEmissiveStrength,
   ...PHYSICAL_EXTENSIONS,
+  KHRTextureBasisu,
+  EXTTextureWebP,
+  EXTTextureAVIF,
+  KHRMaterialsVariants,
+  KHRLightsPunctual,
 ];
 
 /** Reads, checks, decodes and converts a glTF source into a model (see loadGLTF). */
@@ -77,6 +89,8 @@ export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions
     checkBufferRanges(json, declaredBufferLengths(json, bin !== null, name), Math.max(limits.maxVertices, limits.maxTriangles * 3), name);
     const { resources, buffers } = await gatherResources(json, bin, base, name, budget, signal, (done, total) => progress(0.3 + (0.4 * done) / total));
     checkImages(json, (image) => imageBytes(json, image, resources, buffers), limits.maxTexturePixels, `glTF ${name}`, fail);
+    // Before the parser reads it: its image extensions replace each texture's source with theirs.
+    const fallbackImages = imageFallbacks(json);
     const io = new WebIO()
       .setLogger(new Logger(Logger.Verbosity.ERROR))
       .registerExtensions(EXTENSIONS)
@@ -85,10 +99,12 @@ export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions
     const document: Document = await io.readJSON({ json: json as never, resources: resources as Record<string, Uint8Array<ArrayBuffer>> });
     progress(0.8);
     signal?.throwIfAborted();
-    materials = new MaterialConverter(options.decodeImage ?? decodeImageInBrowser, name, document.getRoot().listTextures());
+    const fileTextures = document.getRoot().listTextures();
+    const fallbacks = new Map([...fallbackImages].map(([image, fallback]) => [fileTextures[image], fileTextures[fallback]]));
+    materials = new MaterialConverter(options.decodeImage ?? decodeImageInBrowser, name, fileTextures, fallbacks);
     const root = document.getRoot();
     const structure = await documentToModel(document, materials, limits, name, slicer);
-    const problems = [...keptAnimations.problems.map((problem) => `glTF ${name}: ${problem}`), ...structure.problems];
+    const problems = [...keptAnimations.problems.map((problem) => `glTF ${name}: ${problem}`), ...materials.problems, ...structure.problems];
     const unread = unreadExtensions(json);
     if (unread.length > 0) problems.push(`glTF ${name}: uses ${unread.join(', ')}, which ${unread.length === 1 ? 'is' : 'are'} not read: drawn without ${unread.length === 1 ? 'it' : 'them'} (read: ${SUPPORTED_EXTENSIONS.join(', ')})`);
     const animationProblems: string[] = [];
@@ -98,7 +114,10 @@ export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions
     const localBounds = poses.measure(structure.nodes);
     const bounds = await motionBounds(poses, structure.nodes, animations, slicer);
     signal?.throwIfAborted();
-    const model = new GLTFModel({ ...structure, animations, localBounds, motionBounds: bounds, problems });
+    const lightProblems: string[] = [];
+    const lights = readLights(root.listNodes(), structure.nodeIndex, lightProblems);
+    problems.push(...lightProblems.map((problem) => `glTF ${name}: ${problem}`));
+    const model = new GLTFModel({ ...structure, animations, localBounds, motionBounds: bounds, problems, variants: variantNames(document), lights });
     if (placement.position) vec3.copy(model.position, placement.position as vec3);
     if (placement.rotation) vec3.copy(model.rotation, placement.rotation as vec3);
     if (placement.scale) vec3.copy(model.scale, placement.scale as vec3);
