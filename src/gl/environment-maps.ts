@@ -2,6 +2,7 @@ import type { GLDevice } from './gl-device.js';
 import type { GpuResource } from './gpu-cache.js';
 import type { Program } from './program.js';
 import { environmentBRDFTable } from '../math/brdf.js';
+import { sheenAlbedoTable } from '../math/physical-brdf.js';
 import { PlanarMirrorError } from '../errors.js';
 import type { EnvironmentImage } from '../loaders/load-environment.js';
 import { ENVIRONMENT_LEVELS, EnvironmentCube, STUDIO_KEY } from './environment-cube.js';
@@ -9,6 +10,9 @@ import { ENVIRONMENT_LEVELS, EnvironmentCube, STUDIO_KEY } from './environment-c
 
 /** The split sum's table: 32 x 32 (n·v, roughness) pairs of 128 samples. */
 export const BRDF_TABLE_SIZE = 32;
+
+/** The midpoint rule's steps per angle of the sheen's albedo (within 4% of 128 steps at grazing views, 1% elsewhere). */
+const SHEEN_ALBEDO_STEPS = 16;
 /** Samples per (n·v, roughness) pair of the table. */
 export const BRDF_TABLE_SAMPLES = 128;
 
@@ -33,6 +37,9 @@ export class EnvironmentMaps implements GpuResource {
   /** The cube the sky shows (skybox-image), or null: the light's. */
   private sky: EnvironmentCube | null = null;
   private disposed = false;
+  /** The table's (scale, bias) and sheen albedo per texel, RGBA (the sheen's B filled on first need). */
+  private brdfTexels: Float32Array | null = null;
+  private sheenFilled = false;
 
   constructor(private readonly device: GLDevice) {
     const gl = device.gl;
@@ -129,12 +136,35 @@ export class EnvironmentMaps implements GpuResource {
     this.device.resources.release();
   }
 
+  /**
+   * Fills the BRDF table's B channel with the white sheen's directional albedo
+   * (KHR_materials_sheen), once, when a sheen material is first drawn: about 0.1 s of CPU on
+   * this project's 2-core machine, which a scene without sheen never pays.
+   */
+  ensureSheenAlbedo(): void {
+    const texels = this.brdfTexels;
+    if (this.sheenFilled || texels === null) return;
+    this.sheenFilled = true;
+    const sheen = sheenAlbedoTable(BRDF_TABLE_SIZE, SHEEN_ALBEDO_STEPS);
+    for (let i = 0; i < sheen.length; i++) texels[4 * i + 2] = Math.min(sheen[i], 1);
+    const gl = this.device.gl;
+    this.device.state.bindTexture(BRDF_TABLE_UNIT, gl.TEXTURE_2D, this.brdfTable);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA16F, BRDF_TABLE_SIZE, BRDF_TABLE_SIZE, 0, gl.RGBA, gl.FLOAT, texels);
+  }
+
   private createBRDFTable(): WebGLTexture {
     const gl = this.device.gl;
     const texture = this.device.resources.track(gl.createTexture(), 'the environment BRDF table');
     this.device.state.bindTexture(0, gl.TEXTURE_2D, texture);
     const table = environmentBRDFTable(BRDF_TABLE_SIZE, BRDF_TABLE_SAMPLES);
-    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RG16F, BRDF_TABLE_SIZE, BRDF_TABLE_SIZE, 0, gl.RG, gl.FLOAT, table);
+    // RGBA: B is the sheen's albedo (ensureSheenAlbedo), A unused.
+    const texels = new Float32Array(BRDF_TABLE_SIZE * BRDF_TABLE_SIZE * 4);
+    for (let i = 0; i < BRDF_TABLE_SIZE * BRDF_TABLE_SIZE; i++) {
+      texels[4 * i] = table[2 * i];
+      texels[4 * i + 1] = table[2 * i + 1];
+    }
+    this.brdfTexels = texels;
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA16F, BRDF_TABLE_SIZE, BRDF_TABLE_SIZE, 0, gl.RGBA, gl.FLOAT, texels);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);

@@ -3,6 +3,8 @@ import { environmentFromRendered } from '../math/environment-frame.js';
 import type { GpuTexture } from '../gl/gpu-texture.js';
 import { EnvironmentMaps } from '../gl/environment-maps.js';
 import { FIRST_MAP_UNIT, LitVariant } from './lit-variant.js';
+import { FEATURE_DEFINES, SHEEN, TRANSMISSION } from './physical-features.js';
+import { SCENE_COPY_UNIT, SceneCopy } from '../gl/scene-copy.js';
 
 const IDENTITY_UV = new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1]);
 import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
@@ -37,29 +39,33 @@ export interface LitPass {
 const normalMatrix = mat3.create();
 const environmentFrame = mat3.create();
 
-/** Bits of a variant's index in LitProgram's list. */
+/** Bits of a variant's index in LitProgram's list (bits 16 to 128: physical-features.ts). */
 const DISCARDS = 1;
 const DEFORMS = 2;
 const INSTANCES = 4;
 /** With KHR_lights_punctual's lights (punctual-chunk.ts): compiled only when a frame has some. */
 const PUNCTUAL = 8;
+const VARIANT_COUNT = 256;
 
 /** A variant's name in shader errors, from its bits. */
 function variantLabel(index: number): string {
-  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : ''].filter(Boolean);
-  return traits.length ? `lit (${traits.join(', ')})` : 'lit';
+  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : ''];
+  for (const [bit, name] of FEATURE_DEFINES) traits.push(index & bit ? name.toLowerCase() : '');
+  const named = traits.filter(Boolean);
+  return named.length ? `lit (${named.join(', ')})` : 'lit';
 }
 
 /**
  * The lit program (one per device, from its GPU cache), with per-pass uniforms uploaded once
- * per pass. Four variants: one that never discards (so the rasterizer keeps its early depth and
+ * per pass. Its variants: one that never discards (so the rasterizer keeps its early depth and
  * stencil tests) for every pass without a discard plane, one for the passes that have one, and
  * each of those with the deform vertex path (skins, morph targets) for the meshes that have
- * them; and each of those with KHR_lights_punctual's lights for frames that have some. All
- * but the first compiled on first use.
+ * them; each of those with KHR_lights_punctual's lights for frames that have some; and with
+ * each combination of the glTF material extensions' paths for the materials that use them
+ * (physical-features.ts). All but the first compiled on first use.
  */
 export class LitProgram {
-  private readonly variants: (LitVariant | null)[] = new Array<LitVariant | null>(16).fill(null);
+  private readonly variants: (LitVariant | null)[] = new Array<LitVariant | null>(VARIANT_COUNT).fill(null);
   /** The frame's punctual lights (null or empty: the variants without them), and the version last uploaded. */
   private punctual: PunctualLightSet | null = null;
   private punctualVersion = -1;
@@ -86,16 +92,19 @@ export class LitProgram {
    *   has no discard plane
    * @param deforms take the variant with the deform vertex path (then call {@link setDeformation})
    * @param instanced take the variant that reads a matrix a copy (an instanced draw)
+   * @param features the material's extension paths (physicalFeatures); a transmissive one
+   *   samples the device's {@link SceneCopy}, which the pass must have captured
    */
-  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false): void {
+  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false, features = 0): void {
     const gl = this.device.gl;
     const lights = this.punctual !== null && this.punctual.count > 0 ? PUNCTUAL : 0;
-    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | lights);
+    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | lights | features);
     this.current = v;
     v.program.use();
     // Through the state cache, so cheap when bound: a custom object may have used the units.
     this.device.state.bindTexture(1, gl.TEXTURE_2D, pass.shadowMap);
     this.environment.bind();
+    if (features & TRANSMISSION) this.device.state.bindTexture(SCENE_COPY_UNIT, gl.TEXTURE_2D, this.device.cache.shared(SceneCopy).texture);
     // Renderers of several elements share this program: a pass is theirs and its serial.
     if (v.uploadedPass === pass.passSerial && v.uploadedFrom === pass) return;
     v.uploadedPass = pass.passSerial;
@@ -223,6 +232,7 @@ export class LitProgram {
     }
     v.int(v.maps, bound);
     v.int(v.uvSets, uvSets);
+    v.physical?.set(material, model);
   }
 
   /** Deletes every variant; safe to call twice. */
@@ -233,7 +243,7 @@ export class LitProgram {
     }
   }
 
-  /** Variant `index` (bits DISCARDS, DEFORMS), compiled on first use. */
+  /** Variant `index` (bits DISCARDS, DEFORMS and the feature bits), compiled on first use. */
   private variant(index: number): LitVariant {
     let v = this.variants[index];
     if (v === null) {
@@ -241,8 +251,12 @@ export class LitProgram {
       const punctual = (index & PUNCTUAL) !== 0;
       const defines = [deforms ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : ''].filter(Boolean);
       const vertex = withDefines(LIT_VERTEX, ...defines);
-      const fragment = index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT;
-      v = new LitVariant(this.device, new Program(this.device, variantLabel(index), vertex, punctual ? withPunctualLights(fragment) : fragment), deforms, punctual);
+      let fragment = index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT;
+      const features = index & ~(DISCARDS | DEFORMS | INSTANCES | PUNCTUAL);
+      // The extensions' maps take slots 5 to 13; the sheen's albedo is the BRDF table's third channel.
+      if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name));
+      if (features & SHEEN) this.environment.ensureSheenAlbedo();
+      v = new LitVariant(this.device, new Program(this.device, variantLabel(index), vertex, punctual ? withPunctualLights(fragment) : fragment), deforms, punctual, features);
       this.variants[index] = v;
     }
     return v;

@@ -10,12 +10,15 @@ import { KEEP_ALL_PLANE } from '../math/plane.js';
 import { DepthProgram } from '../programs/depth-program.js';
 import { LitProgram, type LitPass } from '../programs/lit-program.js';
 import type { DrawContext, PassKind } from '../scene/draw-context.js';
-import { MATERIAL_MAPS, NORMAL_MAP_SLOT, type MeshMaterial } from '../scene/material.js';
+import { CLEARCOAT_NORMAL_MAP_SLOT, MATERIAL_MAPS, NORMAL_MAP_SLOT, type MeshMaterial } from '../scene/material.js';
 import type { Texture } from '../scene/texture.js';
 import type { SceneObject } from '../scene/scene-object.js';
 import type { MeshDeformation } from '../scene/mesh-deformation.js';
 import type { MeshInstances } from '../scene/mesh-instances.js';
 import type { GpuUses } from './gpu-uses.js';
+import { physicalFeatures, TRANSMISSION } from '../programs/physical-features.js';
+import { DeferredDraws } from './deferred-draws.js';
+import { MAX_RECURSION } from './renderer-settings.js';
 
 const renderedCenter = vec3.create();
 
@@ -40,6 +43,12 @@ export class FrameContext implements DrawContext, LitPass {
   culling = true;
   /** The object being drawn (whose meshes {@link drawMesh} records), null between draws. */
   object: SceneObject | null = null;
+  /**
+   * Per recursion depth, the transmissive draws held back until the level's opaque scene is
+   * copied (DrawQueue.drawTransmissive draws them, with {@link deferring} off).
+   */
+  readonly transmissive: DeferredDraws[] = [];
+  deferring = true;
   readonly gl: WebGL2RenderingContext;
   private readonly lit: LitProgram;
   private readonly depthProgram: DepthProgram;
@@ -57,6 +66,7 @@ export class FrameContext implements DrawContext, LitPass {
     this.stats = device.stats;
     this.lit = device.cache.shared(LitProgram);
     this.depthProgram = device.cache.shared(DepthProgram);
+    for (let i = 0; i <= MAX_RECURSION + 1; i++) this.transmissive.push(new DeferredDraws());
   }
 
   beginPass(pass: PassKind, depth: number, viewProjection: ReadonlyMat4, reflection: ReadonlyMat4, frustum: FrustumPlanes): void {
@@ -81,6 +91,11 @@ export class FrameContext implements DrawContext, LitPass {
   drawMesh(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation | null, instances?: MeshInstances): void {
     const object = this.object;
     if (object === null) throw new PlanarMirrorError('drawMesh() draws only from inside a SceneObject\'s draw()');
+    const features = this.pass === 'color' ? physicalFeatures(material) : 0;
+    if (features & TRANSMISSION && this.deferring) {
+      this.transmissive[this.depth].add(object, data, model, material, deformation ?? undefined, instances, this.pixelRadius);
+      return;
+    }
     const mesh = this.uses.mesh(object, data);
     // The deform path only where the mesh has something it moves: a pose for a rigid mesh is ignored.
     const deforms = deformation != null && (mesh.skinSets > 0 || mesh.morphTargets !== null);
@@ -105,7 +120,8 @@ export class FrameContext implements DrawContext, LitPass {
       const maps = this.maps;
       for (let i = 0; i < MATERIAL_MAPS.length; i++) maps[i] = this.gpuMap(object, mesh, material[MATERIAL_MAPS[i]]);
       if (maps[NORMAL_MAP_SLOT] !== null && material.normalMap) mesh.ensureTangents(material.normalMap.uvSet);
-      this.lit.bindPass(this, material.alphaMode === 'mask', deforms, gpuInstances !== null);
+      if (maps[CLEARCOAT_NORMAL_MAP_SLOT] !== null && material.clearcoatNormalMap) mesh.ensureTangents(material.clearcoatNormalMap.uvSet);
+      this.lit.bindPass(this, material.alphaMode === 'mask', deforms, gpuInstances !== null, features);
       this.lit.setDraw(model, material, null, maps, mesh.hasColors);
       if (gpuDeformation) this.lit.setDeformation(mesh, gpuDeformation);
     }
