@@ -1,0 +1,149 @@
+// Where the main thread's time went during a load, by phase: a V8 CPU profile of the page (taken
+// through the DevTools protocol), each sample charged to the innermost frame whose source (read
+// through the bundle's source maps) one of PHASES names. Unwrapped, the profile puts the time
+// spent inside WebGL calls under "(program)", with no caller: so every WebGL call is wrapped in a
+// JS function (GL_TIMER), which charges it to its caller's phase and also times it (the "of which
+// WebGL calls" column). GPU work on SwiftShader runs in the GPU process; the main thread pays for
+// it where it waits: in a call that needs an answer (a compile status, a read-back), or, outside
+// JS, when the compositor's commit reads the canvas back (software compositing) and waits for
+// every command before it: that wait is taken from a trace (commitWait) and shown on its own.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { TraceMap, originalPositionFor } from '@jridgewell/trace-mapping';
+
+export const PHASES = [
+  ['shader compile and link', /src\/gl\/program\.ts/],
+  ['BRDF table', /src\/math\/(brdf|multiple-scattering)\.ts/],
+  ['environment prefilter', /src\/gl\/environment-maps\.ts|src\/math\/environment-/],
+  ['glTF parse and convert', /@gltf-transform|src\/loaders\/gltf\/|meshoptimizer|draco/],
+  ['texture decode and upload', /src\/gl\/gpu-texture|src\/scene\/texture|src\/loaders\/(image|load-texture)/],
+  ['geometry build and upload', /src\/gl\/gpu-(mesh|morph)|src\/geometry\//],
+  ['drawing frames', /src\/(render|programs)\/|src\/gl\//],
+  ['element (lit, attributes, frame loop)', /lit-html|@lit|node_modules\/lit|src\/element\//],
+  ['other planar-mirror code', /src\//],
+];
+
+/** An init script: times every WebGL2 call and `getContext`, by call site (`window.__glTimes`). */
+export const GL_TIMER = () => {
+  const times = new Map();
+  window.__glTimes = times;
+  const wrap = (proto, name) => {
+    const original = proto[name];
+    proto[name] = function (...args) {
+      const start = performance.now();
+      try {
+        return original.apply(this, args);
+      } finally {
+        const spent = performance.now() - start;
+        if (spent > 0.05) {
+          const key = `${name}\n${new Error().stack.split('\n').slice(2, 12).join('\n')}`;
+          times.set(key, (times.get(key) ?? 0) + spent);
+        }
+      }
+    };
+  };
+  for (const name of Object.getOwnPropertyNames(WebGL2RenderingContext.prototype)) {
+    const value = Object.getOwnPropertyDescriptor(WebGL2RenderingContext.prototype, name).value;
+    if (typeof value === 'function' && name !== 'constructor') wrap(WebGL2RenderingContext.prototype, name);
+  }
+  wrap(HTMLCanvasElement.prototype, 'getContext');
+};
+
+/** Starts a sampling profile on `page` (call before navigating). */
+export async function startProfile(page) {
+  const session = await page.context().newCDPSession(page);
+  await session.send('Profiler.enable');
+  await session.send('Profiler.setSamplingInterval', { interval: 500 });
+  await session.send('Profiler.start');
+  return async () => (await session.send('Profiler.stop')).profile;
+}
+
+/**
+ * Starts a trace of `page`'s browser; resolves to the ms its main thread spent reading WebGL
+ * pixels back (the compositor's commit of a drawn canvas, and any readPixels of the page's own).
+ */
+export async function startCommitTrace(browser, page) {
+  await browser.startTracing(page, { categories: ['devtools.timeline', 'blink', 'toplevel', 'cc', 'gpu'] });
+  return async () => {
+    const { traceEvents } = JSON.parse((await browser.stopTracing()).toString());
+    const main = new Set(traceEvents.filter((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain').map((e) => `${e.pid}:${e.tid}`));
+    return traceEvents.filter((e) => e.name === 'GLES2::ReadPixels' && e.ph === 'X' && main.has(`${e.pid}:${e.tid}`)).reduce((s, e) => s + e.dur / 1000, 0);
+  };
+}
+
+/**
+ * Rows [phase, ms, of which in WebGL calls] of `profile`, with the WebGL calls `glTimes` timed
+ * ([key, ms] pairs from GL_TIMER) and `commitWait` (ms in the compositor's commit) taken out of
+ * the browser's own time; `root` is where the served files are (for their .map).
+ */
+export function phasesOf(profile, glTimes, commitWait, root) {
+  const maps = new Map();
+  const sourceOf = (frame) => {
+    if (!frame.url || !/\/dist\/.+\.js$/.test(frame.url)) return frame.url;
+    const file = new URL(frame.url).pathname;
+    if (!maps.has(file)) {
+      try {
+        maps.set(file, new TraceMap(readFileSync(join(root, `${file}.map`), 'utf8')));
+      } catch {
+        maps.set(file, null);
+      }
+    }
+    const map = maps.get(file);
+    if (!map) return frame.url;
+    return originalPositionFor(map, { line: frame.lineNumber + 1, column: Math.max(0, frame.columnNumber) }).source ?? frame.url;
+  };
+  const nodes = new Map(profile.nodes.map((node) => [node.id, node]));
+  const parent = new Map();
+  for (const node of profile.nodes) for (const child of node.children ?? []) parent.set(child, node.id);
+  const phaseOfNode = new Map();
+  const phaseOf = (id) => {
+    if (phaseOfNode.has(id)) return phaseOfNode.get(id);
+    const leaf = nodes.get(id).callFrame.functionName;
+    let phase = null;
+    if (leaf === '(idle)') phase = 'idle';
+    else if (leaf === '(garbage collector)') phase = 'garbage collection';
+    else if (leaf === '(program)') phase = 'browser (HTML, style, layout, script compile, GPU waits outside JS)';
+    for (let at = id; phase === null && at !== undefined; at = parent.get(at)) {
+      const source = sourceOf(nodes.get(at).callFrame);
+      if (!source) continue;
+      const hit = PHASES.find(([, pattern]) => pattern.test(source));
+      if (hit) phase = hit[0];
+    }
+    phase ??= 'other JS (three.js, model-viewer, the page)';
+    phaseOfNode.set(id, phase);
+    return phase;
+  };
+  const totals = {};
+  for (let i = 0; i < profile.samples.length; i++) {
+    const phase = phaseOf(profile.samples[i]);
+    totals[phase] = (totals[phase] ?? 0) + (profile.timeDeltas[i + 1] ?? 0) / 1000;
+  }
+  delete totals.idle;
+  const gl = {};
+  // The WebGL calls: each charged by the frames of its stack ("at f (url:line:col)").
+  for (const [key, ms] of glTimes) {
+    const [, ...frames] = key.split('\n');
+    let phase = null;
+    for (const frame of frames) {
+      const match = /(https?:\/\/[^\s)]+):(\d+):(\d+)\)?$/.exec(frame.trim());
+      if (!match) continue;
+      const source = sourceOf({ url: match[1], lineNumber: Number(match[2]) - 1, columnNumber: Number(match[3]) - 1 });
+      const hit = source && PHASES.find(([, pattern]) => pattern.test(source));
+      if (hit) {
+        phase = hit[0];
+        break;
+      }
+    }
+    phase ??= 'other JS (three.js, model-viewer, the page)';
+    gl[phase] = (gl[phase] ?? 0) + ms;
+  }
+  const browser = 'browser (HTML, style, layout, script compile, GPU waits outside JS)';
+  const commit = 'waiting for the GPU in the compositor\'s commit (the canvas read back)';
+  // The page's own readPixels calls are JS's (GL_TIMER timed them); the rest are the commit's.
+  const ownReads = glTimes.filter(([key]) => key.startsWith('readPixels\n')).reduce((sum, [, ms]) => sum + ms, 0);
+  if (totals[browser] !== undefined) {
+    totals[commit] = Math.min(Math.max(0, commitWait - ownReads), totals[browser]);
+    totals[browser] -= totals[commit];
+  }
+  return Object.entries(totals).sort((a, b) => b[1] - a[1]).map(([phase, ms]) => [phase, ms, gl[phase] ?? 0]);
+}
