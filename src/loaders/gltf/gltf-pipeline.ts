@@ -30,6 +30,7 @@ import { dropUnreadableAnimations, readAnimations } from './gltf-animations.js';
 import { motionBounds } from './motion-bounds.js';
 import { PoseBounds } from './pose-bounds.js';
 import { decodeImageInBrowser } from './image-decoder.js';
+import type { EarlyRequest } from './early-request.js';
 import type { LoadGLTFOptions } from './load-gltf.js';
 import { readSource, type GLTFSource } from './read-source.js';
 
@@ -45,8 +46,16 @@ const EXTENSIONS = [
   KHRMaterialsEmissiveStrength,
 ];
 
-/** Reads, checks, decodes and converts a glTF source into a model (see loadGLTF). */
-export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions): Promise<GLTFModel> {
+/**
+ * Reads, checks, decodes and converts a glTF source into a model (see loadGLTF); `request`: the
+ * source's, sent already; `slicer`: the load's (its clock, its signal).
+ */
+export async function readGLTFModel(
+  source: GLTFSource,
+  options: LoadGLTFOptions,
+  request: EarlyRequest | null = null,
+  slicer = new TaskSlicer(options.signal),
+): Promise<GLTFModel> {
   const { signal } = options;
   signal?.throwIfAborted();
   const limits = modelLimits(options);
@@ -57,10 +66,9 @@ export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions
   const progress = progressReporter(options.progress);
   const budget = new ByteBudget(limits.maxBytes, signal);
   progress(0);
-  const { bytes, name, base } = await readSource(source, budget, signal);
+  const { bytes, name, base } = await readSource(source, budget, signal, request);
   progress(0.3);
   let materials: MaterialConverter | null = null;
-  const slicer = new TaskSlicer(signal);
   try {
     const { json, bin } = await parseContainer(bytes, name, slicer);
     // Everything the JSON alone can tell is checked before a buffer is fetched or allocated.

@@ -1,4 +1,6 @@
 import type { MeshObjectOptions } from '../../scene/mesh-object-options.js';
+import { TaskSlicer } from '../task-slicer.js';
+import { EarlyRequest } from './early-request.js';
 import type { ImageDecoder } from './image-decoder.js';
 import type { GLTFModel } from './gltf-model.js';
 import type { GLTFSource } from './read-source.js';
@@ -46,8 +48,9 @@ export interface LoadGLTFOptions extends Pick<MeshObjectOptions, 'position' | 'r
  * accessors; Draco and meshopt compressed), its metallic-roughness materials with their
  * textures, and vertex colours. A .gltf's relative URIs resolve against its own URL.
  *
- * The parser (glTF-Transform) is a chunk of its own, fetched on the first call; the Draco and
- * meshopt decoders are fetched only for files that use them.
+ * The parser (glTF-Transform) is a chunk of its own, fetched on the first call; the file named
+ * by a URL is requested at once, beside it, not after it has loaded. The Draco and meshopt
+ * decoders are fetched only for files that use them.
  *
  * Every limit is over the whole model and checked from the JSON before any buffer is fetched or
  * allocated (the node tree in one linear walk; a scene that lists a node twice, or a node listed
@@ -62,6 +65,14 @@ export interface LoadGLTFOptions extends Pick<MeshObjectOptions, 'position' | 'r
  *   `signal.reason` when `signal` aborts
  */
 export async function loadGLTF(source: GLTFSource, options: LoadGLTFOptions = {}): Promise<GLTFModel> {
-  const { readGLTFModel } = await import('./gltf-pipeline.js');
-  return readGLTFModel(source, options);
+  const request = EarlyRequest.send(source, options.maxBytes, options.signal);
+  // Made here, the slicer is in the entry: the parser chunk needs no chunk of its own after it
+  // (it was bundle → parser → slicer chunk, one after the other).
+  const slicer = new TaskSlicer(options.signal);
+  try {
+    const { readGLTFModel } = await import('./gltf-pipeline.js');
+    return await readGLTFModel(source, options, request, slicer);
+  } finally {
+    request?.release();
+  }
 }
