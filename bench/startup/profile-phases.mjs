@@ -9,7 +9,7 @@
 // every command before it: that wait is taken from a trace (commitWait) and shown on its own.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { TraceMap, originalPositionFor } from '@jridgewell/trace-mapping';
+import { sourceMapLookup } from './source-map.mjs';
 
 export const PHASES = [
   ['shader compile and link', /src\/gl\/program\.ts/],
@@ -83,14 +83,14 @@ export function phasesOf(profile, glTimes, commitWait, root) {
     const file = new URL(frame.url).pathname;
     if (!maps.has(file)) {
       try {
-        maps.set(file, new TraceMap(readFileSync(join(root, `${file}.map`), 'utf8')));
+        maps.set(file, sourceMapLookup(JSON.parse(readFileSync(join(root, `${file}.map`), 'utf8'))));
       } catch {
         maps.set(file, null);
       }
     }
     const map = maps.get(file);
     if (!map) return frame.url;
-    return originalPositionFor(map, { line: frame.lineNumber + 1, column: Math.max(0, frame.columnNumber) }).source ?? frame.url;
+    return map(frame.lineNumber, Math.max(0, frame.columnNumber)) ?? frame.url;
   };
   const nodes = new Map(profile.nodes.map((node) => [node.id, node]));
   const parent = new Map();

@@ -7,7 +7,8 @@
 // the model's request, the longest main-thread task and the total of tasks over 50 ms (until the
 // first frame). --profile adds one profiled load of planar-mirror per model: its main thread's
 // time by phase (profile-phases.mjs).
-// Options: --runs=N (default 3), --impls=pm,three,mv, --models=knot,textured, --profile, --json.
+// Options: --runs=N (default 3), --impls=pm,three,mv, --models=knot,textured, --profile, --json,
+// --base=<folder>: also the bundle built in that folder (a dist/ from before a change), as "base".
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -33,8 +34,9 @@ const IMPLS = {
   pm: { page: 'pm.html', label: '<planar-mirror> no-build bundle' },
   mv: { page: 'model-viewer.html', label: '<model-viewer> min.js' },
   three: { page: 'three.html', label: 'three.js GLTFLoader + Reflector (import map)' },
+  base: { page: 'pm.html', query: '&bundle=/base/planar-mirror.bundle.js', label: '<planar-mirror> no-build bundle, before (--base)' },
 };
-const impls = (args.impls ?? 'pm,mv,three').split(',').filter((id) => {
+const impls = (args.impls ?? `pm,${args.base ? 'base,' : ''}mv,three`).split(',').filter((id) => {
   if (id !== 'mv' || existsSync(join(root, MODEL_VIEWER))) return true;
   console.error(`model-viewer is not installed (${MODEL_VIEWER} is missing: npm install --no-save @google/model-viewer@4.4.0); measuring without it`);
   return false;
@@ -58,7 +60,7 @@ async function load(impl, model, profile = false) {
     if (profile) await page.addInitScript(GL_TIMER);
     const stop = profile ? await startProfile(page) : null;
     const stopTrace = profile ? await startCommitTrace(browser, page) : null;
-    const url = `http://127.0.0.1:${PORT}/bench/startup/${IMPLS[impl].page}?model=${encodeURIComponent(MODELS[model].url)}`;
+    const url = `http://127.0.0.1:${PORT}/bench/startup/${IMPLS[impl].page}?model=${encodeURIComponent(MODELS[model].url)}${IMPLS[impl].query ?? ''}`;
     await page.goto(url);
     await page.waitForFunction(() => window.__startupError || performance.getEntriesByName('first-frame').length > 0, null, { timeout: 300_000, polling: 100 });
     // The task that drew the first frame ends after the mark: let it end and be reported.
@@ -69,7 +71,7 @@ async function load(impl, model, profile = false) {
       const request = resources.find((r) => r.name.endsWith(modelUrl));
       const firstFrame = mark('first-frame');
       const tasks = window.__longTasks.filter((t) => t.start < firstFrame);
-      const scripts = resources.filter((r) => /\.js$/.test(r.name));
+      const scripts = resources.filter((r) => /\.js$/.test(new URL(r.name).pathname));
       return {
         error: window.__startupError ?? null,
         moduleRan: mark('module-ran'),
@@ -99,7 +101,7 @@ const cell = (xs) => `${median(xs).toFixed(0)} (${range(xs)})`;
 async function main() {
   if (!existsSync(join(root, 'dist/planar-mirror.bundle.js'))) throw new Error('no dist/planar-mirror.bundle.js: npm run build:bundle first');
   await ensureTexturedModel();
-  const server = await serveStatic(root, PORT);
+  const server = await serveStatic(root, PORT, args.base ? { '/base/': resolve(args.base) } : {});
   const results = {};
   try {
     for (let run = 0; run < RUNS; run++) {
@@ -125,15 +127,18 @@ async function main() {
         lines.push(`| ${model} | ${IMPLS[impl].label} | ${cell(get('request'))} | ${cell(get('bytesDone'))} | ${cell(get('firstFrame'))} | ${cell(list.map((r) => r.request - r.moduleRan))} | ${cell(get('longest'))} | ${median(get('longTotal')).toFixed(0)} (${median(get('longCount'))}) |`);
       }
     }
-    if (impls.includes('mv')) {
-      lines.push('', '| model | first frame: planar-mirror / model-viewer (median of runs) |', '|---|---:|');
+    // Same run, same model, same round: planar-mirror's first frame over each other page's.
+    const others = impls.filter((id) => id !== 'pm');
+    if (impls.includes('pm') && others.length) {
+      lines.push('', `| model | ${others.map((id) => `first frame: planar-mirror / ${IMPLS[id].label}`).join(' | ')} |`, `|---|${others.map(() => '---:').join('|')}|`);
       for (const model of models) {
-        const ratios = results[`pm:${model}`].map((r, i) => r.firstFrame / results[`mv:${model}`][i].firstFrame);
-        lines.push(`| ${model} | ${median(ratios).toFixed(2)} |`);
+        const ratio = (id) => median(results[`pm:${model}`].map((r, i) => r.firstFrame / results[`${id}:${model}`][i].firstFrame)).toFixed(2);
+        lines.push(`| ${model} | ${others.map(ratio).join(' | ')} |`);
       }
     }
     for (const [model, r] of Object.entries(profiles)) {
-      lines.push('', `Main thread by phase, <planar-mirror>, ${MODELS[model].label}, one profiled load (first frame at ${r.firstFrame.toFixed(0)} ms; module ran at ${r.moduleRan.toFixed(0)} ms, its script's last byte at ${r.scripts.find((s) => s.name.endsWith('planar-mirror.bundle.js'))?.end.toFixed(0)} ms):`, '');
+      const bundle = r.scripts.find((s) => s.name.endsWith('planar-mirror.bundle.js'));
+      lines.push('', `Main thread by phase, <planar-mirror>, ${MODELS[model].label}, one profiled load (first frame at ${r.firstFrame.toFixed(0)} ms; module ran at ${r.moduleRan.toFixed(0)} ms, its script's last byte at ${bundle?.end.toFixed(0)} ms):`, '');
       lines.push('| phase | ms | of which in WebGL calls |', '|---|---:|---:|');
       for (const [phase, ms, gl] of r.phases) lines.push(`| ${phase} | ${ms.toFixed(0)} | ${gl ? gl.toFixed(0) : '-'} |`);
       lines.push('', `Scripts: ${r.scripts.map((s) => `${s.name.split('/').pop()} ${s.start.toFixed(0)}-${s.end.toFixed(0)} ms`).join(', ')}.`);

@@ -10,11 +10,14 @@ const TYPES = {
   '.bin': 'application/octet-stream', '.png': 'image/png', '.jpg': 'image/jpeg', '.hdr': 'application/octet-stream',
 };
 
-/** Serves `root` on 127.0.0.1:`port`; resolves with the server once it listens. */
-export function serveStatic(root, port) {
-  const base = resolve(root);
+/** Serves `root` on 127.0.0.1:`port` (and `mounts`: URL prefix → folder); resolves with the server once it listens. */
+export function serveStatic(root, port, mounts = {}) {
   const server = createServer((request, response) => {
-    const path = normalize(join(base, decodeURIComponent(new URL(request.url, 'http://x').pathname)));
+    let pathname = decodeURIComponent(new URL(request.url, 'http://x').pathname);
+    const prefix = Object.keys(mounts).find((p) => pathname.startsWith(p));
+    const base = resolve(prefix ? mounts[prefix] : root);
+    if (prefix) pathname = pathname.slice(prefix.length);
+    const path = normalize(join(base, pathname));
     let size = -1;
     try {
       if (path.startsWith(base)) size = statSync(path).isFile() ? statSync(path).size : -1;
