@@ -129,7 +129,7 @@ async function main() {
     }
     // Same run, same model, same round: planar-mirror's first frame over each other page's.
     const others = impls.filter((id) => id !== 'pm');
-    if (impls.includes('pm') && others.length) {
+    if (RUNS > 0 && impls.includes('pm') && others.length) {
       lines.push('', `| model | ${others.map((id) => `first frame: planar-mirror / ${IMPLS[id].label}`).join(' | ')} |`, `|---|${others.map(() => '---:').join('|')}|`);
       for (const model of models) {
         const ratio = (id) => median(results[`pm:${model}`].map((r, i) => r.firstFrame / results[`${id}:${model}`][i].firstFrame)).toFixed(2);

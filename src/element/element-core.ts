@@ -11,6 +11,7 @@ import { ElementDescription } from './element-description.js';
 import type { ElementParts } from './element-parts.js';
 import { ElementView, type ElementViewEvents } from './element-view.js';
 import { EnvironmentSource } from './environment-source.js';
+import { FirstFrameGate } from './first-frame-gate.js';
 import { FrameGuard } from './frame-guard.js';
 import { FrameLoop, type FrameLoopClient } from './frame-loop.js';
 import { LoadingGate } from './loading-gate.js';
@@ -48,6 +49,8 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
   readonly description: ElementDescription;
   readonly attributes: ElementAttributes<ElementParts>;
   private readonly guard: FrameGuard;
+  /** Until the first frame is shown: drawn unseen first, the GPU waited for without blocking. */
+  private readonly firstFrame = new FirstFrameGate();
   /** The first frame (of the model, with `src`) was drawn and announced. */
   private loaded = false;
 
@@ -93,8 +96,12 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     return !this.loaded;
   }
 
-  /** Brings the renderer up to date and draws one frame, `seconds` after the last; true while the camera still eases. */
-  drawFrame(seconds: number): boolean {
+  /**
+   * Brings the renderer up to date and draws one frame, `seconds` after the last; true while the
+   * camera still eases, or while the first frame waits for the GPU. `now`: drawn and shown
+   * whatever the first frame's gate says (drawFrames, toDataURL: their callers want it now).
+   */
+  drawFrame(seconds: number, now = false): boolean {
     const shared = this.view.context;
     if (!shared) return false;
     const moving = this.rig.step(seconds, this.loop.reducedMotion);
@@ -108,7 +115,18 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     this.rig.applyTo(renderer.camera);
     renderer.mirrors = this.mirrors.list;
     this.animation.update(this.loop.time);
-    if (!this.view.render(this.guard, this.loop.time)) return moving && this.view.renderer !== null;
+    const step = now ? 'seen' : this.firstFrame.step(this.stage.source.pending, this.view.gpuBusy);
+    // Skipped while the GPU catches up (polled each animation frame) or while the model loads.
+    if (step === 'skip') return this.view.gpuBusy || moving;
+    if (step !== 'reveal' || !this.view.reveal()) {
+      if (!this.view.render(this.guard, this.loop.time, step !== 'unseen')) return moving && this.view.renderer !== null;
+      if (step === 'unseen') {
+        this.view.markGpu();
+        this.firstFrame.drewUnseen();
+        return true;
+      }
+    }
+    this.firstFrame.drewSeen();
     this.environment.frameDrawn();
     // A model on its way is what the page waits for: its first frame is the one announced.
     if (!this.loaded && !this.stage.source.pending) {
@@ -122,6 +140,7 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
   /** A new `src` model is on the stage (null: none): `load` waits for its first frame; what it left out is reported. */
   private modelShown(model: GLTFModel | null): void {
     if (model) this.loaded = false;
+    this.firstFrame.changed();
     this.animation.setModel(model);
     for (const problem of model?.problems ?? []) reportError(this.host, { type: 'model', url: this.stage.source.url ?? undefined, message: problem });
   }

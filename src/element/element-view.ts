@@ -1,6 +1,7 @@
 import type { ReactiveController, ReactiveControllerHost } from 'lit';
 import { PlanarMirrorError } from '../errors.js';
 import type { FrameStats } from '../gl/gl-device.js';
+import { GpuFence } from '../gl/gpu-fence.js';
 import { SharedContext, type SharedContextUser } from '../gl/shared-context.js';
 import { WebGLUnavailableError } from '../gl/webgl-unavailable-error.js';
 import { Renderer } from '../render/renderer.js';
@@ -51,6 +52,8 @@ export class ElementView implements SharedContextUser, ReactiveController {
   onScreen = true;
   /** The shared canvas while it is in this element's box, over its own canvas: frames are drawn straight into it. */
   private shown: HTMLCanvasElement | null = null;
+  /** Marks the GPU commands of an unseen frame (first-frame-gate.ts). */
+  private fence: GpuFence | null = null;
 
   constructor(
     private readonly host: ReactiveControllerHost & HTMLElement,
@@ -132,7 +135,8 @@ export class ElementView implements SharedContextUser, ReactiveController {
       this.shown = frame;
       this.output?.clearRect(0, 0, canvas.width, canvas.height);
     } else if (!presenting && this.shown) {
-      // Still here unless another element took it meanwhile.
+      // Still here unless another element took it meanwhile; shown to the next as drawn.
+      this.shown.style.visibility = '';
       if (this.shown.parentNode === canvas?.parentNode) this.shown.remove();
       this.shown = null;
     }
@@ -150,8 +154,33 @@ export class ElementView implements SharedContextUser, ReactiveController {
     frameScheduler.wake();
   }
 
+  /**
+   * Shows the unseen frame drawn last, as it is (its commands have run: the browser's read of the
+   * canvas waits for nothing); false when it cannot be shown so (the frames are copied, or
+   * another element drew over it), and the frame is to be drawn again. An unshown canvas keeps
+   * its drawing buffer: it is cleared only once it has been shown.
+   */
+  reveal(): boolean {
+    if (!this.shown || this.shared?.drawnBy !== this) return false;
+    this.shown.style.visibility = '';
+    return true;
+  }
+
+  /** Marks the GPU commands issued so far (after an unseen frame): {@link gpuBusy} until they have run. */
+  markGpu(): void {
+    if (!this.shared) return;
+    (this.fence ??= new GpuFence(this.shared.device.gl)).insert();
+  }
+
+  /** Whether the GPU has yet to run what {@link markGpu} marked (never waits). */
+  get gpuBusy(): boolean {
+    return this.fence !== null && !this.fence.done;
+  }
+
   /** Frees every GPU resource of the element (it may be connected again). */
   private stop(): void {
+    this.fence?.dispose();
+    this.fence = null;
     // The shared context stays (other elements, a reconnect); what this element made on it
     // goes, at once or, when a draw() removed the element mid-frame, as that frame ends.
     if (this.renderer) {
@@ -186,9 +215,11 @@ export class ElementView implements SharedContextUser, ReactiveController {
 
   /**
    * Advances the scene to `time` and draws the frame, each step guarded (a scene object that
-   * throws is reported); true when a frame was drawn and copied into the canvas.
+   * throws is reported); true when a frame was drawn and copied into the canvas. `seen` false:
+   * drawn but not shown (the shared canvas hidden while this element presents it, nothing
+   * copied), for the GPU's set-up before the first frame (first-frame-gate.ts).
    */
-  render(guard: FrameGuard, time: number): boolean {
+  render(guard: FrameGuard, time: number, seen = true): boolean {
     const renderer = this.renderer!;
     const shared = this.shared!;
     guard.update(this.scene, time);
@@ -206,7 +237,13 @@ export class ElementView implements SharedContextUser, ReactiveController {
     if (!drawn) return false;
     copyStats(this.stats, renderer.stats);
     shared.drew(this);
-    if (this.shown) return true;
+    if (this.shown) {
+      const visibility = seen ? '' : 'hidden';
+      if (this.shown.style.visibility !== visibility) this.shown.style.visibility = visibility;
+      return true;
+    }
+    // A copy reads the frame back, waiting for the GPU: an unseen frame is not copied.
+    if (!seen) return true;
     const canvas = this.canvas!;
     const output = this.output!;
     // The frame lies in the shared canvas's bottom-left corner (GL's origin); 'copy' replaces
@@ -228,6 +265,7 @@ export class ElementView implements SharedContextUser, ReactiveController {
    * context does nothing) and a new one is made on restore.
    */
   contextLost(): void {
+    this.fence = null;
     this.events.lost();
     this.renderer?.dispose();
     this.renderer = null;

@@ -128,13 +128,13 @@ export class PlanarMirrorElement extends LitElement {
     checkDrawFrames(count, step, loop.time);
     for (let i = 0; i < count; i++) {
       if (!loop.paused) loop.time += step;
-      this.core.drawFrame(step);
+      this.core.drawFrame(step, true);
     }
   }
 
   /** Draws a frame now and returns it as a data URL (for screenshots and tests). */
   toDataURL(type = 'image/png'): string {
-    this.core.drawFrame(0);
+    this.core.drawFrame(0, true);
     return this.core.view.toDataURL(type);
   }
 

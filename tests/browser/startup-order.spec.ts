@@ -3,7 +3,8 @@ import { mountElement, openBlankPage } from './helpers/element-page';
 
 // Issue #30: the model's request goes out at once, beside the glTF parser's module, not after
 // it. Order, not timing: the parser's module is held at the network until the model has been
-// requested (or 10 s have passed, which is what the old order waited for).
+// requested (or 10 s have passed, which is what the old order waited for). And while the model
+// loads, the element draws its set-up frame unseen once, not the empty stage every frame.
 
 const BOX = '/models/textured-box.glb';
 const PARSER = /\/src\/loaders\/gltf\/gltf-pipeline\.ts/;
@@ -57,5 +58,52 @@ test('loadGLTF: the early request is dropped with a refused option or an abort, 
   expect(outcome.aborted).toBe('AbortError');
   // The early request checks the limit it was given: the file's Content-Length is over it.
   expect(outcome.tooSmall).toMatch(/textured-box\.glb.*over the 100-byte limit \(maxBytes\)/);
+  expect(problems).toEqual([]);
+});
+
+test('while the model loads: one unseen set-up frame, not a frame per animation frame; then the model is shown', async ({ page }) => {
+  const problems = await openBlankPage(page);
+  let release!: () => void;
+  const released = new Promise<void>((resolve) => (release = resolve));
+  await page.route((url) => url.pathname === BOX, async (route) => {
+    await released;
+    await route.continue();
+  });
+  const frames = () => page.evaluate(() => new Promise<number>((resolve) => {
+    // Draw calls on every WebGL2 context, counted over 30 animation frames from now.
+    const gl = WebGL2RenderingContext.prototype as unknown as Record<string, (...args: unknown[]) => unknown> & { __counted?: boolean };
+    const counter = window as unknown as { draws: number };
+    if (!gl.__counted) {
+      gl.__counted = true;
+      counter.draws = 0;
+      for (const name of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced']) {
+        const original = gl[name];
+        gl[name] = function (this: unknown, ...args: unknown[]) {
+          counter.draws++;
+          return original.apply(this, args);
+        };
+      }
+    }
+    let n = 0;
+    const step = () => (++n >= 30 ? resolve(counter.draws) : requestAnimationFrame(step));
+    requestAnimationFrame(step);
+  }));
+  await frames();
+  await page.evaluate((src) => {
+    document.body.innerHTML = `<planar-mirror style="width:160px;height:120px" src="${src}" disable-shadows></planar-mirror>`;
+    const element = document.querySelector('planar-mirror')!;
+    (window as unknown as { loaded: Promise<void> }).loaded = new Promise((resolve) => element.addEventListener('load', () => resolve(), { once: true }));
+  }, BOX);
+  // The set-up frame is drawn within these frames; none after it while the model is held.
+  const first = await frames();
+  const second = await frames();
+  expect(first, 'the set-up frame was drawn').toBeGreaterThan(0);
+  expect(second, 'draw calls during 30 more animation frames of loading').toBe(first);
+  release();
+  await page.evaluate(() => (window as unknown as { loaded: Promise<void> }).loaded);
+  expect(await page.evaluate(() => document.querySelector('planar-mirror')!.model?.parts.length)).toBe(1);
+  // Shown: the shared canvas, in the element's box, is visible again.
+  const hidden = await page.evaluate(() => [...document.querySelector('planar-mirror')!.shadowRoot!.querySelectorAll('canvas')].some((c) => c.style.visibility === 'hidden'));
+  expect(hidden).toBe(false);
   expect(problems).toEqual([]);
 });
