@@ -2,8 +2,10 @@
 // <planar-mirror> (the no-build bundle), <model-viewer> (when node_modules/@google/model-viewer
 // is installed) and three.js (GLTFLoader + Reflector, no build), on the same page size, the same
 // models and one static server, each load in a fresh browser, interleaved (A B C A B C ...).
-// Per load: navigation → the model's request, → its last byte, → the first frame (the element's
-// `load`, model-viewer's `load`, three.js's first render read back), the element's module run →
+// Per load: navigation → the model's request, → its last byte, → the first frame on screen (the
+// animation frame after the element's `load`, after model-viewer's `load`, after three.js's first
+// render read back: a frame drawn is painted before the next animation frame begins, and on a
+// software compositor that paint waits for the GPU to finish it), the element's module run →
 // the model's request, the longest main-thread task and the total of tasks over 50 ms (until the
 // first frame). --profile adds one profiled load of planar-mirror per model: its main thread's
 // time by phase (profile-phases.mjs).
