@@ -7,7 +7,7 @@
 // render read back: a frame drawn is painted before the next animation frame begins, and on a
 // software compositor that paint waits for the GPU to finish it), the element's module run →
 // the model's request, the longest main-thread task and the total of tasks over 50 ms (until the
-// first frame). --profile adds one profiled load of planar-mirror per model: its main thread's
+// first frame: begun before `load`). --profile adds one profiled load of planar-mirror per model: its main thread's
 // time by phase (profile-phases.mjs).
 // Options: --runs=N (default 3), --impls=pm,three,mv, --models=knot,textured, --profile, --json,
 // --base=<folder>: also the bundle built in that folder (a dist/ from before a change), as "base".
@@ -72,7 +72,10 @@ async function load(impl, model, profile = false) {
       const resources = performance.getEntriesByType('resource');
       const request = resources.find((r) => r.name.endsWith(modelUrl));
       const firstFrame = mark('first-frame');
-      const tasks = window.__longTasks.filter((t) => t.start < firstFrame);
+      // Tasks begun before `load` (or three.js's read-back): the task of the animation frame
+      // after it holds the mark and also the element's next frame, which is after the load.
+      const loaded = mark('loaded');
+      const tasks = window.__longTasks.filter((t) => t.start < loaded);
       const scripts = resources.filter((r) => /\.js$/.test(new URL(r.name).pathname));
       return {
         error: window.__startupError ?? null,

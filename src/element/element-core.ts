@@ -81,6 +81,12 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     this.host.requestRender();
   }
 
+  /** A frame is asked for from outside the loop (a change): the first frame's gate hears of it. */
+  requestFrame(): void {
+    this.firstFrame.invalidate();
+    this.loop.request();
+  }
+
   // ---- FrameLoopClient ----
 
   canDraw(): boolean {

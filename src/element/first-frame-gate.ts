@@ -20,6 +20,8 @@ export class FirstFrameGate {
   private shown = false;
   /** An unseen frame of the scene as it is now was drawn. */
   private warmed = false;
+  /** Something was asked to be drawn after that unseen frame: the first frame shown is drawn afresh. */
+  private stale = false;
 
   /**
    * What to do with the frame asked for now. `modelPending`: a `src` model still loads;
@@ -29,11 +31,13 @@ export class FirstFrameGate {
     if (this.shown) return 'seen';
     if (gpuBusy) return 'skip';
     if (!this.warmed) return 'unseen';
-    return modelPending ? 'skip' : 'reveal';
+    if (modelPending) return 'skip';
+    return this.stale ? 'seen' : 'reveal';
   }
 
   drewUnseen(): void {
     this.warmed = true;
+    this.stale = false;
   }
 
   drewSeen(): void {
@@ -43,5 +47,14 @@ export class FirstFrameGate {
   /** What the first frame shows changed (the model arrived): it is drawn unseen again first. */
   changed(): void {
     this.warmed = false;
+  }
+
+  /**
+   * A frame was asked for (an attribute, the camera, the canvas moved into the element's box):
+   * the unseen frame may no longer be what is to be shown, so the first frame is drawn afresh
+   * (and its commit waits for the GPU, as every later frame's does) rather than revealed.
+   */
+  invalidate(): void {
+    if (this.warmed) this.stale = true;
   }
 }

@@ -140,7 +140,7 @@ export class PlanarMirrorElement extends LitElement {
 
   /** Asks for a frame (after changing scene objects from script). */
   requestRender(): void {
-    this.core.loop.request();
+    this.core.requestFrame();
   }
 
   /** Hides the poster (with reveal="manual" it stays until this is called). */

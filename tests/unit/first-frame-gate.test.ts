@@ -38,4 +38,17 @@ describe('FirstFrameGate', () => {
     gate.changed();
     expect(gate.step(false, false)).toBe('seen');
   });
+
+  it('a frame asked for after the unseen one is drawn afresh, not revealed; a new unseen frame clears that', () => {
+    const gate = new FirstFrameGate();
+    gate.invalidate();
+    expect(gate.step(false, false)).toBe('unseen');
+    gate.drewUnseen();
+    gate.invalidate();
+    expect(gate.step(false, true)).toBe('skip');
+    expect(gate.step(false, false)).toBe('seen');
+    gate.changed();
+    gate.drewUnseen();
+    expect(gate.step(false, false)).toBe('reveal');
+  });
 });
