@@ -1,6 +1,6 @@
 // three.js side of the benchmark: WebGLRenderer, Reflector and TeapotGeometry (GLTFLoader for
 // the glTF case), r187.
-import { AnimationMixer, Mesh, MeshPhongMaterial, MeshStandardMaterial, PlaneGeometry, type Object3D } from 'three';
+import { AnimationMixer, Mesh, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, PlaneGeometry, SphereGeometry, type Object3D } from 'three';
 import { TeapotGeometry } from 'three/examples/jsm/geometries/TeapotGeometry.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
@@ -13,6 +13,8 @@ import {
   CAMERA_TARGET,
   GRID_POSITIONS,
   GRID_SCALE,
+  COATED_TEAPOT,
+  GLASS_SPHERE,
   MODEL_URL,
   PBR_TEAPOT,
   WALKER_URL,
@@ -24,7 +26,7 @@ import {
 } from './scene.js';
 
 export async function create(canvas: HTMLCanvasElement, variant: Variant): Promise<Runner> {
-  const physical = variant.pbr === true || variant.model === true || variant.walker === true;
+  const physical = variant.pbr === true || variant.model === true || variant.walker === true || variant.physical === true;
   const stage = threeStage(canvas, variant.antialias === true, physical);
   const { renderer, scene, camera } = stage;
 
@@ -48,7 +50,9 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
     }
   } else {
     const geometry = new TeapotGeometry(1, 8);
-    const material = variant.pbr
+    const material = variant.physical
+      ? new MeshPhysicalMaterial(COATED_TEAPOT)
+      : variant.pbr
       ? new MeshStandardMaterial(PBR_TEAPOT)
       : new MeshPhongMaterial({ color: 0xc8a060, specular: 0x444444, shininess: 60 });
     if (variant.teapots === 1) {
@@ -66,6 +70,14 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
     teapot.castShadow = true;
     teapot.receiveShadow = true; // planar-mirror's lit shader always self-shadows
     scene.add(teapot);
+  }
+  if (variant.physical) {
+    const { radius, position, color, roughness, transmission, thickness, ior } = GLASS_SPHERE;
+    const glass = new Mesh(new SphereGeometry(radius, 32, 21), new MeshPhysicalMaterial({ color, roughness, transmission: variant.plainGlass ? 0 : transmission, thickness, ior }));
+    glass.position.set(...position);
+    glass.castShadow = true;
+    glass.receiveShadow = true;
+    scene.add(glass);
   }
 
   const reflectors: Reflector[] = [];

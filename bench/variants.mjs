@@ -84,5 +84,10 @@ export const V = {
   pebblesThreeAA: { ...base, id: 'pebblesThreeAA', label: 'pebbles, three.js InstancedMesh, antialias: true (Reflector multisample 4)', mirrors: ['floor'], built: 'pebbles', pbr: true, antialias: true },
   // The glTF model standing still while the camera orbits: the shadow map's static case.
   gltfStill: { ...base, id: 'gltfStill', label: 'glTF model standing still (camera orbits), one floor mirror, element antialias="off"', mirrors: ['floor'], model: true, still: true, element: true, elementAntialias: 'off' },
+  // The material extensions (#27): a clear-coated teapot and a glass sphere on the floor mirror,
+  // antialiased (pm Renderer: the context's multisampling; three.js: MeshPhysicalMaterial, whose
+  // transmission renders the opaque scene again into its own target); and with the sphere opaque.
+  physFloor: { ...base, id: 'physFloor', label: 'clear-coated teapot + glass sphere, one floor mirror, antialias: true', mirrors: ['floor'], physical: true, antialias: true },
+  physOpaque: { ...base, id: 'physOpaque', label: 'clear-coated teapot + opaque sphere, one floor mirror, antialias: true', mirrors: ['floor'], physical: true, plainGlass: true, antialias: true },
   gltfThree: { ...base, id: 'gltfThree', label: 'glTF model (100,800 triangles), one floor mirror, antialiased', mirrors: ['floor'], model: true, antialias: true },
 };

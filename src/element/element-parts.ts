@@ -4,8 +4,10 @@ import type { CameraRig } from './camera-rig.js';
 import type { ElementDescription } from './element-description.js';
 import type { EnvironmentSource } from './environment-source.js';
 import type { FrameLoop } from './frame-loop.js';
+import type { InteractionPrompt } from './interaction-prompt.js';
 import type { LoadingGate } from './loading-gate.js';
 import type { MirrorList } from './mirror-list.js';
+import type { ModelVariants } from './model-variants.js';
 import type { RenderOptions } from './render-options.js';
 import type { SceneLook } from './scene-look.js';
 import type { SceneStage } from './scene-stage.js';
@@ -24,10 +26,13 @@ export interface ElementParts {
   readonly look: SceneLook;
   readonly stage: SceneStage;
   readonly environment: EnvironmentSource;
+  readonly skybox: EnvironmentSource;
   readonly loop: FrameLoop;
   readonly animation: AnimationPlayer;
   readonly rig: CameraRig;
   readonly controls: CameraControlsController;
+  readonly prompt: InteractionPrompt;
   readonly gate: LoadingGate;
   readonly description: ElementDescription;
+  readonly variants: ModelVariants;
 }

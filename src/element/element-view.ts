@@ -1,6 +1,7 @@
 import type { ReactiveController, ReactiveControllerHost } from 'lit';
 import { PlanarMirrorError } from '../errors.js';
 import type { FrameStats } from '../gl/gl-device.js';
+import { GpuFence } from '../gl/gpu-fence.js';
 import { SharedContext, type SharedContextUser } from '../gl/shared-context.js';
 import { WebGLUnavailableError } from '../gl/webgl-unavailable-error.js';
 import { Renderer } from '../render/renderer.js';
@@ -40,7 +41,7 @@ export class ElementView implements SharedContextUser, ReactiveController {
   renderer: Renderer | null = null;
   /** WebGL2 is missing: the element shows its slot. */
   unavailable = false;
-  readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, partsCulled: 0, shadowPasses: 0 };
+  readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, partsCulled: 0, shadowPasses: 0, textureBytes: 0 };
   private canvas: HTMLCanvasElement | null = null;
   /** The element's canvas shows frames drawn on the page's shared WebGL context. */
   private output: CanvasRenderingContext2D | null = null;
@@ -51,6 +52,8 @@ export class ElementView implements SharedContextUser, ReactiveController {
   onScreen = true;
   /** The shared canvas while it is in this element's box, over its own canvas: frames are drawn straight into it. */
   private shown: HTMLCanvasElement | null = null;
+  /** Marks the GPU commands of an unseen frame (first-frame-gate.ts). */
+  private fence: GpuFence | null = null;
 
   constructor(
     private readonly host: ReactiveControllerHost & HTMLElement,
@@ -132,7 +135,8 @@ export class ElementView implements SharedContextUser, ReactiveController {
       this.shown = frame;
       this.output?.clearRect(0, 0, canvas.width, canvas.height);
     } else if (!presenting && this.shown) {
-      // Still here unless another element took it meanwhile.
+      // Still here unless another element took it meanwhile; shown to the next as drawn.
+      this.shown.style.visibility = '';
       if (this.shown.parentNode === canvas?.parentNode) this.shown.remove();
       this.shown = null;
     }
@@ -150,8 +154,33 @@ export class ElementView implements SharedContextUser, ReactiveController {
     frameScheduler.wake();
   }
 
+  /**
+   * Shows the unseen frame drawn last, as it is (its commands have run: the browser's read of the
+   * canvas waits for nothing); false when it cannot be shown so (the frames are copied, or
+   * another element drew over it), and the frame is to be drawn again. An unshown canvas keeps
+   * its drawing buffer: it is cleared only once it has been shown.
+   */
+  reveal(): boolean {
+    if (!this.shown || this.shared?.drawnBy !== this) return false;
+    this.shown.style.visibility = '';
+    return true;
+  }
+
+  /** Marks the GPU commands issued so far (after an unseen frame): {@link gpuBusy} until they have run. */
+  markGpu(): void {
+    if (!this.shared) return;
+    (this.fence ??= new GpuFence(this.shared.device.gl)).insert();
+  }
+
+  /** Whether the GPU has yet to run what {@link markGpu} marked (never waits). */
+  get gpuBusy(): boolean {
+    return this.fence !== null && !this.fence.done;
+  }
+
   /** Frees every GPU resource of the element (it may be connected again). */
   private stop(): void {
+    this.fence?.dispose();
+    this.fence = null;
     // The shared context stays (other elements, a reconnect); what this element made on it
     // goes, at once or, when a draw() removed the element mid-frame, as that frame ends.
     if (this.renderer) {
@@ -186,9 +215,11 @@ export class ElementView implements SharedContextUser, ReactiveController {
 
   /**
    * Advances the scene to `time` and draws the frame, each step guarded (a scene object that
-   * throws is reported); true when a frame was drawn and copied into the canvas.
+   * throws is reported); true when a frame was drawn and copied into the canvas. `seen` false:
+   * drawn but not shown (the shared canvas hidden while this element presents it, nothing
+   * copied), for the GPU's set-up before the first frame (first-frame-gate.ts).
    */
-  render(guard: FrameGuard, time: number): boolean {
+  render(guard: FrameGuard, time: number, seen = true): boolean {
     const renderer = this.renderer!;
     const shared = this.shared!;
     guard.update(this.scene, time);
@@ -204,9 +235,15 @@ export class ElementView implements SharedContextUser, ReactiveController {
       return false;
     }
     if (!drawn) return false;
-    copyStats(this.stats, renderer.stats);
+    Object.assign(this.stats, renderer.stats); // numbers only: nothing allocated
     shared.drew(this);
-    if (this.shown) return true;
+    if (this.shown) {
+      const visibility = seen ? '' : 'hidden';
+      if (this.shown.style.visibility !== visibility) this.shown.style.visibility = visibility;
+      return true;
+    }
+    // A copy reads the frame back, waiting for the GPU: an unseen frame is not copied.
+    if (!seen) return true;
     const canvas = this.canvas!;
     const output = this.output!;
     // The frame lies in the shared canvas's bottom-left corner (GL's origin); 'copy' replaces
@@ -222,12 +259,25 @@ export class ElementView implements SharedContextUser, ReactiveController {
     return this.canvas?.toDataURL(type) ?? '';
   }
 
+  /** The frame shown as an image file (drawn just before, as for {@link toDataURL}). */
+  toBlob(type: string, quality: number | undefined): Promise<Blob> {
+    const canvas = this.shown ?? this.canvas;
+    return new Promise((resolve, reject) => {
+      if (!canvas || !this.renderer) {
+        reject(new PlanarMirrorError('toBlob: there is no frame to encode (the element has not started, or WebGL2 is unavailable)'));
+        return;
+      }
+      canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new PlanarMirrorError(`toBlob: the browser did not encode the frame as ${type}`))), type, quality);
+    });
+  }
+
   /**
    * The shared context was lost (called by {@link SharedContext}); the last frame stays shown.
    * GPU objects are gone with the context; the renderer forgets them (deleting on a lost
    * context does nothing) and a new one is made on restore.
    */
   contextLost(): void {
+    this.fence = null;
     this.events.lost();
     this.renderer?.dispose();
     this.renderer = null;
@@ -247,14 +297,4 @@ export class ElementView implements SharedContextUser, ReactiveController {
     this.host.dispatchEvent(new Event('context-restored'));
     this.events.restored();
   }
-}
-
-function copyStats(out: FrameStats, from: Readonly<FrameStats>): void {
-  out.drawCalls = from.drawCalls;
-  out.triangles = from.triangles;
-  out.reflectionPasses = from.reflectionPasses;
-  out.mirrorsCulled = from.mirrorsCulled;
-  out.objectsCulled = from.objectsCulled;
-  out.partsCulled = from.partsCulled;
-  out.shadowPasses = from.shadowPasses;
 }

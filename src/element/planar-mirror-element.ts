@@ -13,6 +13,8 @@ import type { PlanarMirrorProperties } from './generated/planar-mirror-propertie
 import { registerMirrorHost } from './mirror-hosts.js';
 import { reportError } from './report-error.js';
 import { LateErrors } from './typed-events.js';
+import { defineViewerAPI, type PlanarMirrorViewerAPI } from './viewer-api.js';
+import { UNSUPPORTED_NAMES, UnsupportedAttributes } from './unsupported-attributes.js';
 import { defineAnimationAPI, type PlanarMirrorAnimationAPI } from './animation-api.js';
 
 /**
@@ -25,11 +27,15 @@ import { defineAnimationAPI, type PlanarMirrorAnimationAPI } from './animation-a
  * @element planar-mirror
  * @slot - Fallback content, shown when WebGL2 is unavailable.
  * @slot poster - Shown until the first frame is drawn (instead of the `poster` image).
+ * @slot hotspot-* - Hotspots: elements placed over `data-position` on the model each frame, with `data-visible` while the point is in view.
+ * @slot interaction-prompt - Shown over the scene, with `camera-controls`, until the user first moves the camera (`interaction-prompt`).
+ * @csspart interaction-prompt - The interaction prompt's box.
  * @fires {Event} load - When the first frame is on screen, and again when the first frame with a new `src` model is.
  * @fires {CustomEvent<PlanarMirrorProgressDetail>} progress - How much of the `src` model has loaded.
  * @fires {CustomEvent<PlanarMirrorErrorDetail>} error - A bad attribute value, no WebGL2, a lost context, a model or image that did not load.
  * @fires {Event} context-restored - The WebGL context came back after a loss; the scene is drawn again.
- * @fires {CustomEvent<PlanarMirrorCameraChangeDetail>} camera-change - After the user moved the camera with the controls.
+ * @fires {CustomEvent<PlanarMirrorCameraChangeDetail>} camera-change - After the camera moved: the user (at once), auto-rotate or an attribute (with the frame); `detail.source` says which.
+ * @fires {CustomEvent<PlanarMirrorModelVisibilityDetail>} model-visibility - A drawn frame first shows the `src` model, or no longer does.
  * @fires {CustomEvent<PlanarMirrorEnvironmentChangeDetail>} environment-change - After the first frame lit by a new `environment-image` (or by the studio again) is drawn.
  * @fires {Event} play - The `src` model's animation started playing (`play()`, `autoplay`).
  * @fires {Event} pause - `pause()` stopped it.
@@ -38,14 +44,21 @@ import { defineAnimationAPI, type PlanarMirrorAnimationAPI } from './animation-a
  * @csspart canvas - The canvas the scene is drawn in.
  * @csspart poster - The poster's box, over the canvas until the first frame.
  * @cssprop [--planar-mirror-focus-ring=2px solid #4c9ffe] - The focus ring with camera-controls.
+ * @cssprop [--min-hotspot-opacity=0.25] - A hotspot's opacity while its point is hidden (model-viewer's).
  */
 export class PlanarMirrorElement extends LitElement {
   static override styles = PLANAR_MIRROR_STYLES;
   static override properties: PropertyDeclarations = attributeProperties(PLANAR_MIRROR_ATTRIBUTE_SPECS);
 
+  /** The table's attributes, and model-viewer's that are not supported (each warns once when set). */
+  static override get observedAttributes(): string[] {
+    return [...super.observedAttributes, ...UNSUPPORTED_NAMES];
+  }
+
   static {
     // The animation API (animation-api.ts) is the player's; the class keeps its other members.
     defineAnimationAPI(this.prototype, (element) => (element as PlanarMirrorElement).core.animation);
+    defineViewerAPI(this.prototype, (element) => (element as PlanarMirrorElement).core);
   }
 
   /** The objects drawn: add and remove your own {@link SceneObject}s. */
@@ -54,6 +67,7 @@ export class PlanarMirrorElement extends LitElement {
   /** Read by the accessors defineAttributeAccessors made (hence not a #private field). */
   private readonly elementAttributes = this.core.attributes;
   private readonly lateErrors = new LateErrors(this);
+  private readonly unsupported = new UnsupportedAttributes('planar-mirror');
 
   constructor() {
     super();
@@ -63,6 +77,7 @@ export class PlanarMirrorElement extends LitElement {
   }
 
   override attributeChangedCallback(name: string, old: string | null, value: string | null): void {
+    if (this.unsupported.changed(name, value)) return;
     if (!this.elementAttributes.changed(name, value)) super.attributeChangedCallback(name, old, value);
   }
 
@@ -128,19 +143,19 @@ export class PlanarMirrorElement extends LitElement {
     checkDrawFrames(count, step, loop.time);
     for (let i = 0; i < count; i++) {
       if (!loop.paused) loop.time += step;
-      this.core.drawFrame(step);
+      this.core.drawFrame(step, true);
     }
   }
 
   /** Draws a frame now and returns it as a data URL (for screenshots and tests). */
   toDataURL(type = 'image/png'): string {
-    this.core.drawFrame(0);
+    this.core.drawFrame(0, true);
     return this.core.view.toDataURL(type);
   }
 
   /** Asks for a frame (after changing scene objects from script). */
   requestRender(): void {
-    this.core.loop.request();
+    this.core.requestFrame();
   }
 
   /** Hides the poster (with reveal="manual" it stays until this is called). */
@@ -149,13 +164,14 @@ export class PlanarMirrorElement extends LitElement {
   }
 
   protected override render(): unknown {
-    const { view, gate, controls, description } = this.core;
+    const { view, gate, controls, description, prompt, hotspots } = this.core;
     const failed = view.unavailable;
     const poster = gate.posterShown && !failed;
-    return html`<div class="frame" ?hidden=${failed}><canvas part="canvas" role="img" aria-label=${description.alt} aria-describedby=${controls.enabled ? 'instructions' : nothing}></canvas></div>
+    return html`<div class="frame" ?hidden=${failed}><canvas part="canvas" role="img" aria-label=${description.alt} aria-describedby=${controls.enabled ? 'instructions' : nothing}></canvas>${hotspots.template()}</div>
       <div class="poster" part="poster" ?hidden=${!poster}>
         <slot name="poster">${gate.poster ? html`<img src=${gate.poster} alt="" />` : nothing}</slot>
       </div>
+      ${prompt.template()}
       <div class="fallback" ?hidden=${!failed}><slot></slot></div>
       <div id="instructions" hidden>${controls.instructions}</div>
       <div class="announcer" role="status" aria-live="polite">${controls.announcement}</div>`;
@@ -170,8 +186,8 @@ export class PlanarMirrorElement extends LitElement {
 
 defineAttributeAccessors(PlanarMirrorElement.prototype, PLANAR_MIRROR_ATTRIBUTE_SPECS);
 
-/** The typed properties of every attribute (accessors made from the table), the animation API, and typed events. */
-export interface PlanarMirrorElement extends PlanarMirrorProperties, PlanarMirrorAnimationAPI {
+/** The typed properties of every attribute (accessors made from the table), the animation and viewer APIs, and typed events. */
+export interface PlanarMirrorElement extends PlanarMirrorProperties, PlanarMirrorAnimationAPI, PlanarMirrorViewerAPI {
   addEventListener<K extends keyof PlanarMirrorElementEventMap>(type: K, listener: (this: PlanarMirrorElement, event: PlanarMirrorElementEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;
   removeEventListener<K extends keyof PlanarMirrorElementEventMap>(type: K, listener: (this: PlanarMirrorElement, event: PlanarMirrorElementEventMap[K]) => unknown, options?: boolean | EventListenerOptions): void;
 }

@@ -3,13 +3,18 @@ import { environmentFromRendered } from '../math/environment-frame.js';
 import type { GpuTexture } from '../gl/gpu-texture.js';
 import { EnvironmentMaps } from '../gl/environment-maps.js';
 import { FIRST_MAP_UNIT, LitVariant } from './lit-variant.js';
+import { FEATURE_DEFINES, SHEEN, TRANSMISSION } from './physical-features.js';
+import { SCENE_COPY_UNIT, SceneCopy } from '../gl/scene-copy.js';
 
 const IDENTITY_UV = new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1]);
 import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { keepsAll } from '../math/plane.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
-import type { LightingSettings } from '../scene/lighting.js';
+import type { PunctualLightSet } from '../scene/punctual-lights.js';
+import { withPunctualLights } from './punctual-uniforms.js';
+import { shadowFilterTexel, type LightingSettings } from '../scene/lighting.js';
+import { TONE_MAPPING_INDEX } from '../math/tone-mapping.js';
 import { MATERIAL_MAPS, type MeshMaterial } from '../scene/material.js';
 import { LIT_FRAGMENT, LIT_FRAGMENT_DISCARD, LIT_VERTEX } from '../shaders/lit-shader.js';
 import { withDefines } from '../shaders/shader-defines.js';
@@ -34,30 +39,43 @@ export interface LitPass {
 const normalMatrix = mat3.create();
 const environmentFrame = mat3.create();
 
-/** Bits of a variant's index in LitProgram's list. */
+/** Bits of a variant's index in LitProgram's list (bits 16 to 128: physical-features.ts). */
 const DISCARDS = 1;
 const DEFORMS = 2;
 const INSTANCES = 4;
+/** With KHR_lights_punctual's lights (punctual-chunk.ts): compiled only when a frame has some. */
+const PUNCTUAL = 8;
+const VARIANT_COUNT = 256;
 
 /** A variant's name in shader errors, from its bits. */
 function variantLabel(index: number): string {
-  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : ''].filter(Boolean);
-  return traits.length ? `lit (${traits.join(', ')})` : 'lit';
+  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : ''];
+  for (const [bit, name] of FEATURE_DEFINES) traits.push(index & bit ? name.toLowerCase() : '');
+  const named = traits.filter(Boolean);
+  return named.length ? `lit (${named.join(', ')})` : 'lit';
 }
 
 /**
  * The lit program (one per device, from its GPU cache), with per-pass uniforms uploaded once
- * per pass. Four variants: one that never discards (so the rasterizer keeps its early depth and
+ * per pass. Its variants: one that never discards (so the rasterizer keeps its early depth and
  * stencil tests) for every pass without a discard plane, one for the passes that have one, and
  * each of those with the deform vertex path (skins, morph targets) for the meshes that have
- * them; all but the first compiled on first use.
+ * them; each of those with KHR_lights_punctual's lights for frames that have some; and with
+ * each combination of the glTF material extensions' paths for the materials that use them
+ * (physical-features.ts). All but the first compiled on first use.
  */
 export class LitProgram {
-  private readonly variants: (LitVariant | null)[] = [null, null, null, null, null, null, null, null];
+  private readonly variants: (LitVariant | null)[] = new Array<LitVariant | null>(VARIANT_COUNT).fill(null);
+  /** The frame's punctual lights (null or empty: the variants without them), and the version last uploaded. */
+  private punctual: PunctualLightSet | null = null;
+  private punctualVersion = -1;
   private current: LitVariant;
   private shadowTexel = 1 / DEFAULT_SHADOW_MAP_SIZE;
   private readonly sunRadiance = new Float32Array([3, 3, 3]);
-  private readonly scalars = new Float32Array([1, 1, 1]);
+  /** Shadow intensity, environment intensity, exposure, tone mapping (TONE_MAPPING_INDEX). */
+  private readonly scalars = new Float32Array([1, 1, 1, 0]);
+  private shadowMapSize = DEFAULT_SHADOW_MAP_SIZE;
+  private shadowSoftness = 1;
   /** The environment's turn about +Y, degrees (LightingSettings.environmentRotation). */
   private rotation = 0;
   private readonly environment: EnvironmentMaps;
@@ -74,15 +92,19 @@ export class LitProgram {
    *   has no discard plane
    * @param deforms take the variant with the deform vertex path (then call {@link setDeformation})
    * @param instanced take the variant that reads a matrix a copy (an instanced draw)
+   * @param features the material's extension paths (physicalFeatures); a transmissive one
+   *   samples the device's {@link SceneCopy}, which the pass must have captured
    */
-  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false): void {
+  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false, features = 0): void {
     const gl = this.device.gl;
-    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0));
+    const lights = this.punctual !== null && this.punctual.count > 0 ? PUNCTUAL : 0;
+    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | lights | features);
     this.current = v;
     v.program.use();
     // Through the state cache, so cheap when bound: a custom object may have used the units.
     this.device.state.bindTexture(1, gl.TEXTURE_2D, pass.shadowMap);
     this.environment.bind();
+    if (features & TRANSMISSION) this.device.state.bindTexture(SCENE_COPY_UNIT, gl.TEXTURE_2D, this.device.cache.shared(SceneCopy).texture);
     // Renderers of several elements share this program: a pass is theirs and its serial.
     if (v.uploadedPass === pass.passSerial && v.uploadedFrom === pass) return;
     v.uploadedPass = pass.passSerial;
@@ -96,6 +118,7 @@ export class LitProgram {
     gl.uniform1f(v.shadowIntensity, this.scalars[0]);
     gl.uniform1f(v.environmentIntensity, this.scalars[1]);
     gl.uniform1f(v.exposure, this.scalars[2]);
+    gl.uniform1i(v.toneMapping, this.scalars[3]);
     // The environment's frame: back through the reflections (orthogonal), then its turn about +Y.
     environmentFromRendered(environmentFrame, pass.reflection, this.rotation);
     gl.uniformMatrix3fv(v.environmentFrame, false, environmentFrame);
@@ -105,6 +128,16 @@ export class LitProgram {
     // honours it, mirror surfaces and panels included: it is the plane of the mirror the pass
     // is seen through, and any other mirror may reach behind it.
     if (v.clipPlane !== null) gl.uniform4fv(v.clipPlane, pass.clipPlane);
+    if (v.punctual !== null) v.punctual.upload(gl, this.punctual!);
+  }
+
+  /** Takes the frame's punctual lights (null: none); re-uploads them on the next pass only when they changed. */
+  setPunctualLights(lights: PunctualLightSet | null): void {
+    const version = lights === null ? -1 : lights.version;
+    if (this.punctual === lights && this.punctualVersion === version) return;
+    this.punctual = lights;
+    this.punctualVersion = version;
+    this.invalidate();
   }
 
   /** The skinned or morphed mesh's joints, targets and pose for the next draw; after {@link bindPass} with `deforms`. */
@@ -120,8 +153,9 @@ export class LitProgram {
     this.rotation = lighting.environmentRotation;
     if (
       setChanged(this.sunRadiance, c[0] * i, c[1] * i, c[2] * i) |
-      setChanged(this.scalars, lighting.shadowIntensity, lighting.environmentIntensity * this.environment.radianceScale, lighting.exposure) |
-      (turned ? 1 : 0)
+      setChanged(this.scalars, lighting.shadowIntensity, lighting.environmentIntensity * this.environment.radianceScale, lighting.exposure, TONE_MAPPING_INDEX[lighting.toneMapping]) |
+      (turned ? 1 : 0) |
+      this.setShadowFilter(this.shadowMapSize, lighting.shadowSoftness)
     ) {
       this.invalidate();
     }
@@ -129,9 +163,17 @@ export class LitProgram {
 
   /** Sets the shadow map's texel size (after a resize of the map). */
   setShadowMapSize(size: number): void {
-    if (this.shadowTexel === 1 / size) return;
-    this.shadowTexel = 1 / size;
-    this.invalidate();
+    if (this.setShadowFilter(size, this.shadowSoftness)) this.invalidate();
+  }
+
+  /** The shadow lookup's texel step from the map's size and shadow-softness; 1 when it changed. */
+  private setShadowFilter(size: number, softness: number): number {
+    this.shadowMapSize = size;
+    this.shadowSoftness = softness;
+    const texel = shadowFilterTexel(size, softness);
+    if (this.shadowTexel === texel) return 0;
+    this.shadowTexel = texel;
+    return 1;
   }
 
   /**
@@ -190,6 +232,7 @@ export class LitProgram {
     }
     v.int(v.maps, bound);
     v.int(v.uvSets, uvSets);
+    v.physical?.set(material, model);
   }
 
   /** Deletes every variant; safe to call twice. */
@@ -200,15 +243,20 @@ export class LitProgram {
     }
   }
 
-  /** Variant `index` (bits DISCARDS, DEFORMS), compiled on first use. */
+  /** Variant `index` (bits DISCARDS, DEFORMS and the feature bits), compiled on first use. */
   private variant(index: number): LitVariant {
     let v = this.variants[index];
     if (v === null) {
       const deforms = (index & DEFORMS) !== 0;
+      const punctual = (index & PUNCTUAL) !== 0;
       const defines = [deforms ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : ''].filter(Boolean);
       const vertex = withDefines(LIT_VERTEX, ...defines);
-      const fragment = index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT;
-      v = new LitVariant(this.device, new Program(this.device, variantLabel(index), vertex, fragment), deforms);
+      let fragment = index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT;
+      const features = index & ~(DISCARDS | DEFORMS | INSTANCES | PUNCTUAL);
+      // The extensions' maps take slots 5 to 13; the sheen's albedo is the BRDF table's third channel.
+      if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name));
+      if (features & SHEEN) this.environment.ensureSheenAlbedo();
+      v = new LitVariant(this.device, new Program(this.device, variantLabel(index), vertex, punctual ? withPunctualLights(fragment) : fragment), deforms, punctual, features);
       this.variants[index] = v;
     }
     return v;
@@ -221,10 +269,11 @@ export class LitProgram {
 }
 
 /** Writes (x, y, z) into `out`; 1 when a value changed (as float32), else 0. */
-function setChanged(out: Float32Array, x: number, y: number, z: number): number {
-  if (out[0] === Math.fround(x) && out[1] === Math.fround(y) && out[2] === Math.fround(z)) return 0;
+function setChanged(out: Float32Array, x: number, y: number, z: number, w = 0): number {
+  if (out[0] === Math.fround(x) && out[1] === Math.fround(y) && out[2] === Math.fround(z) && (out.length < 4 || out[3] === w)) return 0;
   out[0] = x;
   out[1] = y;
   out[2] = z;
+  if (out.length > 3) out[3] = w;
   return 1;
 }

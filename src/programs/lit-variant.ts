@@ -3,11 +3,17 @@ import type { GLDevice } from '../gl/gl-device.js';
 import type { Program } from '../gl/program.js';
 import { DeformUniforms } from './deform-uniforms.js';
 import type { LitPass } from './lit-program.js';
+import { PhysicalUniforms } from './physical-uniforms.js';
+import { PunctualUniforms } from './punctual-uniforms.js';
 
 /** The texture unit of a draw's first material map ({@link MATERIAL_MAPS} order from there). */
 export const FIRST_MAP_UNIT = 4;
-/** The material maps' samplers, in MATERIAL_MAPS order. */
-const MAP_SAMPLERS = ['uBaseColorMap', 'uMetalnessRoughnessMap', 'uNormalMap', 'uOcclusionMap', 'uEmissiveMap'];
+/** The material maps' samplers, in MATERIAL_MAPS order (a variant without extensions has the first five). */
+const MAP_SAMPLERS = [
+  'uBaseColorMap', 'uMetalnessRoughnessMap', 'uNormalMap', 'uOcclusionMap', 'uEmissiveMap',
+  'uClearcoatMap', 'uClearcoatRoughnessMap', 'uClearcoatNormalMap', 'uSheenColorMap', 'uSheenRoughnessMap',
+  'uSpecularMap', 'uSpecularColorMap', 'uTransmissionMap', 'uThicknessMap',
+];
 
 /** One compiled variant of the lit program (lit-program.ts), with its uniform locations. */
 export class LitVariant {
@@ -40,11 +46,16 @@ export class LitVariant {
   readonly shadowIntensity: WebGLUniformLocation | null;
   readonly environmentIntensity: WebGLUniformLocation | null;
   readonly exposure: WebGLUniformLocation | null;
+  readonly toneMapping: WebGLUniformLocation | null;
   readonly environmentFrame: WebGLUniformLocation | null;
   readonly shadows: WebGLUniformLocation | null;
   readonly shadowTexel: WebGLUniformLocation | null;
   /** The skinning and morphing uniforms of a deform variant; null for the others. */
   readonly deform: DeformUniforms | null;
+  /** The material extensions' uniforms of a variant with any (physical-features.ts); null for the others. */
+  readonly physical: PhysicalUniforms | null;
+  /** The punctual lights' uniforms of a variant compiled with them; null for the others. */
+  readonly punctual: PunctualUniforms | null;
   /**
    * What the per-draw scalar and vector uniforms hold now (a uniform is the program's state, and
    * only this variant sets its material uniforms): a draw uploads only what differs from the
@@ -58,10 +69,14 @@ export class LitVariant {
     device: GLDevice,
     readonly program: Program,
     deforms: boolean,
+    punctual = false,
+    features = 0,
   ) {
     const p = program;
     this.gl = device.gl;
     this.deform = deforms ? new DeformUniforms(device, p) : null;
+    this.physical = features !== 0 ? new PhysicalUniforms(device, p, features) : null;
+    this.punctual = punctual ? new PunctualUniforms(p) : null;
     this.model = p.uniform('uModel');
     this.normal = p.uniform('uNormalMatrix');
     this.color = p.uniform('uColor');
@@ -89,6 +104,7 @@ export class LitVariant {
     this.shadowIntensity = p.uniform('uShadowIntensity');
     this.environmentIntensity = p.uniform('uEnvironmentIntensity');
     this.exposure = p.uniform('uExposure');
+    this.toneMapping = p.uniform('uToneMapping');
     this.environmentFrame = p.uniform('uEnvironmentFrame');
     this.shadows = p.uniform('uShadows');
     this.shadowTexel = p.uniform('uShadowTexel');

@@ -4,12 +4,15 @@ import type { GLDevice } from '../gl/gl-device.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
 import { Program } from '../gl/program.js';
 import { planeDistance, transformPlane } from '../math/plane.js';
-import type { LightingSettings } from '../scene/lighting.js';
+import { shadowFilterTexel, type LightingSettings } from '../scene/lighting.js';
 import type { MeshMaterial } from '../scene/material.js';
 import { SURFACE_FRAGMENT, SURFACE_VERTEX } from '../shaders/surface-shader.js';
+import { TONE_MAPPING_INDEX } from '../math/tone-mapping.js';
 import { EnvironmentMaps } from '../gl/environment-maps.js';
 import type { LitPass } from './lit-program.js';
 import { surfaceLighting } from './surface-lighting.js';
+import type { PunctualLightSet } from '../scene/punctual-lights.js';
+import { PunctualUniforms, withPunctualLights } from './punctual-uniforms.js';
 
 const plane = vec4.create();
 const normal = vec3.create();
@@ -44,10 +47,19 @@ export class SurfaceProgram {
   private readonly shadowTexel: WebGLUniformLocation | null;
   private readonly environmentIntensity: WebGLUniformLocation | null;
   private readonly exposure: WebGLUniformLocation | null;
+  private readonly toneMapping: WebGLUniformLocation | null;
 
-  constructor(private readonly device: GLDevice) {
+  /** The variant with punctual lights, compiled on the first frame that has some. */
+  private lit: SurfaceProgram | null = null;
+  private lights: PunctualLightSet | null = null;
+  private readonly punctual: PunctualUniforms | null;
+
+  constructor(private readonly device: GLDevice, punctual = false) {
     this.environment = device.cache.shared(EnvironmentMaps);
-    const p = (this.program = new Program(device, 'surface', SURFACE_VERTEX, SURFACE_FRAGMENT));
+    const p = (this.program = punctual
+      ? new Program(device, 'surface with punctual lights', SURFACE_VERTEX, withPunctualLights(SURFACE_FRAGMENT))
+      : new Program(device, 'surface', SURFACE_VERTEX, SURFACE_FRAGMENT));
+    this.punctual = punctual ? new PunctualUniforms(p) : null;
     this.reflection = p.uniform('uReflection');
     this.viewProjection = p.uniform('uViewProjection');
     this.shadowMatrix = p.uniform('uShadowMatrix');
@@ -65,6 +77,7 @@ export class SurfaceProgram {
     this.shadowTexel = p.uniform('uShadowTexel');
     this.environmentIntensity = p.uniform('uEnvironmentIntensity');
     this.exposure = p.uniform('uExposure');
+    this.toneMapping = p.uniform('uToneMapping');
     this.environment.setUp(p);
     device.gl.uniform1i(p.uniform('uShadowMap'), 1);
   }
@@ -87,6 +100,12 @@ export class SurfaceProgram {
     lighting: LightingSettings,
     shadowMapSize: number,
   ): void {
+    if (this.lights !== null && this.lights.count > 0 && this.punctual === null) {
+      this.lit ??= new SurfaceProgram(this.device, true);
+      this.lit.lights = this.lights;
+      this.lit.draw(mesh, pass, mirrorPlane, material, opacity, fresnel, lighting, shadowMapSize);
+      return;
+    }
     const gl = this.device.gl;
     // The plane in the pass's rendered space, its normal turned to the eye: the side the lit
     // shader shades (it flips the normal on back faces).
@@ -113,16 +132,25 @@ export class SurfaceProgram {
     gl.uniform1f(this.fresnel, fresnel ? 1 : 0);
     gl.uniform1f(this.shadows, pass.shadows && pass.shadowMap ? 1 : 0);
     gl.uniform1f(this.shadowIntensity, lighting.shadowIntensity);
-    gl.uniform1f(this.shadowTexel, 1 / shadowMapSize);
+    gl.uniform1f(this.shadowTexel, shadowFilterTexel(shadowMapSize, lighting.shadowSoftness));
     gl.uniform1f(this.environmentIntensity, lighting.environmentIntensity * this.environment.radianceScale);
     gl.uniform1f(this.exposure, lighting.exposure);
+    if (this.punctual !== null && this.lights !== null) this.punctual.upload(gl, this.lights);
+    gl.uniform1i(this.toneMapping, TONE_MAPPING_INDEX[lighting.toneMapping]);
     this.device.state.bindTexture(1, gl.TEXTURE_2D, pass.shadowMap);
     this.environment.bind();
     mesh.draw();
   }
 
-  /** Deletes the program; safe to call twice. */
+  /** The frame's punctual lights (null or empty: none), for the draws that follow. */
+  setPunctualLights(lights: PunctualLightSet | null): void {
+    this.lights = lights;
+  }
+
+  /** Deletes the program (and its variant with lights); safe to call twice. */
   dispose(): void {
     this.program.dispose();
+    this.lit?.dispose();
+    this.lit = null;
   }
 }

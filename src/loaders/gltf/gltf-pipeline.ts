@@ -2,10 +2,15 @@ import { Logger, WebIO } from '@gltf-transform/core';
 import {
   EXTMeshGPUInstancing,
   EXTMeshoptCompression,
+  EXTTextureAVIF,
+  EXTTextureWebP,
   KHRDracoMeshCompression,
   KHRMaterialsEmissiveStrength,
+  KHRLightsPunctual,
   KHRMaterialsUnlit,
+  KHRMaterialsVariants,
   KHRMeshQuantization,
+  KHRTextureBasisu,
   KHRTextureTransform,
 } from '@gltf-transform/extensions';
 import type { Document } from '@gltf-transform/core';
@@ -16,21 +21,25 @@ import { TaskSlicer } from '../task-slicer.js';
 import { checkMeshObjectOptions } from '../../scene/mesh-object-options.js';
 import { ByteBudget } from './byte-budget.js';
 import { readGLB, isGLB } from './glb-container.js';
-import { checkBufferRanges, checkStructure, declaredBufferLengths, failer } from './gltf-checks.js';
+import { checkBufferRanges, checkStructure, declaredBufferLengths, failer, SUPPORTED_EXTENSIONS, unreadExtensions } from './gltf-checks.js';
 import { checkHierarchy } from './gltf-hierarchy.js';
-import { checkImages } from './gltf-images.js';
+import { checkImages, imageFallbacks } from './gltf-images.js';
 import { modelLimits } from './gltf-limits.js';
 import { checkTotals, zeroFilledBytes } from './gltf-totals.js';
 import { decodersFor } from './gltf-decoders.js';
 import type { GLTFJSON } from './gltf-json.js';
 import { MaterialConverter } from './gltf-materials.js';
+import { PHYSICAL_EXTENSIONS } from './gltf-physical.js';
 import { GLTFModel } from './gltf-model.js';
 import { gatherResources } from './gltf-resources.js';
 import { documentToModel } from './gltf-scene.js';
+import { variantNames } from './gltf-variants.js';
+import { readLights } from './gltf-lights.js';
 import { dropUnreadableAnimations, readAnimations } from './gltf-animations.js';
 import { motionBounds } from './motion-bounds.js';
 import { PoseBounds } from './pose-bounds.js';
 import { decodeImageInBrowser } from './image-decoder.js';
+import type { EarlyRequest } from './early-request.js';
 import type { LoadGLTFOptions } from './load-gltf.js';
 import { readSource, type GLTFSource } from './read-source.js';
 
@@ -45,10 +54,24 @@ const EXTENSIONS = [
   KHRTextureTransform,
   KHRMaterialsUnlit,
   KHRMaterialsEmissiveStrength,
+  ...PHYSICAL_EXTENSIONS,
+  KHRTextureBasisu,
+  EXTTextureWebP,
+  EXTTextureAVIF,
+  KHRMaterialsVariants,
+  KHRLightsPunctual,
 ];
 
-/** Reads, checks, decodes and converts a glTF source into a model (see loadGLTF). */
-export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions): Promise<GLTFModel> {
+/**
+ * Reads, checks, decodes and converts a glTF source into a model (see loadGLTF); `request`: the
+ * source's, sent already; `slicer`: the load's (its clock, its signal).
+ */
+export async function readGLTFModel(
+  source: GLTFSource,
+  options: LoadGLTFOptions,
+  request: EarlyRequest | null = null,
+  slicer = new TaskSlicer(options.signal),
+): Promise<GLTFModel> {
   const { signal } = options;
   signal?.throwIfAborted();
   const limits = modelLimits(options);
@@ -59,10 +82,9 @@ export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions
   const progress = progressReporter(options.progress);
   const budget = new ByteBudget(limits.maxBytes, signal);
   progress(0);
-  const { bytes, name, base } = await readSource(source, budget, signal);
+  const { bytes, name, base } = await readSource(source, budget, signal, request);
   progress(0.3);
   let materials: MaterialConverter | null = null;
-  const slicer = new TaskSlicer(signal);
   try {
     const { json, bin } = await parseContainer(bytes, name, slicer);
     // Everything the JSON alone can tell is checked before a buffer is fetched or allocated.
@@ -75,6 +97,8 @@ export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions
     checkBufferRanges(json, declaredBufferLengths(json, bin !== null, name), Math.max(limits.maxVertices, limits.maxTriangles * 3), name);
     const { resources, buffers } = await gatherResources(json, bin, base, name, budget, signal, (done, total) => progress(0.3 + (0.4 * done) / total));
     checkImages(json, (image) => imageBytes(json, image, resources, buffers), limits.maxTexturePixels, `glTF ${name}`, fail);
+    // Before the parser reads it: its image extensions replace each texture's source with theirs.
+    const fallbackImages = imageFallbacks(json);
     const io = new WebIO()
       .setLogger(new Logger(Logger.Verbosity.ERROR))
       .registerExtensions(EXTENSIONS)
@@ -83,10 +107,14 @@ export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions
     const document: Document = await io.readJSON({ json: json as never, resources: resources as Record<string, Uint8Array<ArrayBuffer>> });
     progress(0.8);
     signal?.throwIfAborted();
-    materials = new MaterialConverter(options.decodeImage ?? decodeImageInBrowser, name, document.getRoot().listTextures());
+    const fileTextures = document.getRoot().listTextures();
+    const fallbacks = new Map([...fallbackImages].map(([image, fallback]) => [fileTextures[image], fileTextures[fallback]]));
+    materials = new MaterialConverter(options.decodeImage ?? decodeImageInBrowser, name, fileTextures, fallbacks);
     const root = document.getRoot();
     const structure = await documentToModel(document, materials, limits, name, slicer);
-    const problems = [...keptAnimations.problems.map((problem) => `glTF ${name}: ${problem}`), ...structure.problems];
+    const problems = [...keptAnimations.problems.map((problem) => `glTF ${name}: ${problem}`), ...materials.problems, ...structure.problems];
+    const unread = unreadExtensions(json);
+    if (unread.length > 0) problems.push(`glTF ${name}: uses ${unread.join(', ')}, which ${unread.length === 1 ? 'is' : 'are'} not read: drawn without ${unread.length === 1 ? 'it' : 'them'} (read: ${SUPPORTED_EXTENSIONS.join(', ')})`);
     const animationProblems: string[] = [];
     const animations = readAnimations(root.listAnimations(), keptAnimations, root.listNodes(), structure.nodeIndex, structure.nodes, animationProblems);
     problems.push(...animationProblems.map((problem) => `glTF ${name}: ${problem}`));
@@ -94,7 +122,10 @@ export async function readGLTFModel(source: GLTFSource, options: LoadGLTFOptions
     const localBounds = poses.measure(structure.nodes);
     const bounds = await motionBounds(poses, structure.nodes, animations, slicer);
     signal?.throwIfAborted();
-    const model = new GLTFModel({ ...structure, animations, localBounds, motionBounds: bounds, problems });
+    const lightProblems: string[] = [];
+    const lights = readLights(root.listNodes(), structure.nodeIndex, lightProblems);
+    problems.push(...lightProblems.map((problem) => `glTF ${name}: ${problem}`));
+    const model = new GLTFModel({ ...structure, animations, localBounds, motionBounds: bounds, problems, variants: variantNames(document), lights });
     if (placement.position) vec3.copy(model.position, placement.position as vec3);
     if (placement.rotation) vec3.copy(model.rotation, placement.rotation as vec3);
     if (placement.scale) vec3.copy(model.scale, placement.scale as vec3);
