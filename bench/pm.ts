@@ -6,6 +6,7 @@ import { loadGLTF, type GLTFModel } from '../src/loaders/gltf/load-gltf.js';
 import { Mirror } from '../src/render/mirror.js';
 import { Renderer } from '../src/render/renderer.js';
 import { Scene } from '../src/scene/scene.js';
+import { defaultLighting } from '../src/scene/lighting.js';
 import { Quad, Sphere, Teapot } from '../src/scene/shapes.js';
 import {
   CAMERA_HEIGHT,
@@ -32,7 +33,7 @@ const DEG = 180 / Math.PI;
  * too, so the sun is 2.5. Our ambient light is the built-in studio environment (image-based),
  * three's the hemisphere light: the images are alike, not equal (docs/BENCHMARKS.md).
  */
-const LIGHTING = { sunColor: [1, 1, 1] as [number, number, number], sunIntensity: 2.5, shadowIntensity: 1, environmentIntensity: 1, exposure: 1 };
+const LIGHTING = { ...defaultLighting(), sunColor: [1, 1, 1] as [number, number, number], sunIntensity: 2.5, shadowIntensity: 1, environmentIntensity: 1, exposure: 1 };
 
 /** An 8 x 4 wall mirror standing on the floor: `center` is 2 up (BENCH-SCENE.md). */
 function wall(plane: [number, number, number, number], center: [number, number, number]): Mirror {
