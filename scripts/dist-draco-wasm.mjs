@@ -28,3 +28,5 @@ function wasmBeside(module, specifier) {
 wasmBeside('loaders/gltf/gltf-decoders.js', 'draco3dgltf/draco_decoder_gltf.wasm');
 wasmBeside('loaders/ktx2/basis-module.js', 'three/examples/jsm/libs/basis/basis_transcoder.wasm');
 copyFileSync(fileURLToPath(new URL('../src/loaders/ktx2/basis-transcoder.js', import.meta.url)), dist('loaders/ktx2/basis-transcoder.js'));
+// Its declarations too: tsc emits none for a hand-written .d.ts, and dist's ktx2-image.d.ts imports them.
+copyFileSync(fileURLToPath(new URL('../src/loaders/ktx2/basis-transcoder.d.ts', import.meta.url)), dist('loaders/ktx2/basis-transcoder.d.ts'));

@@ -38,11 +38,13 @@ test('a 40,000-character or 1 MB attribute value is refused in milliseconds, its
   expect(results.events).toBe(4);
   for (const result of results.out) {
     expect(result.ms, result.attribute).toBeLessThan(50);
-    expect(result.warning.length, result.attribute).toBeLessThan(800);
+    // The value is cut to a short excerpt; the rest is the attribute's expected form (camera-orbit's
+    // names both its forms, ours and model-viewer's).
+    expect(result.warning.length, result.attribute).toBeLessThan(1000);
     expect(result.warning, result.attribute).toContain(`(${result.length} characters)`);
     expect(result.value.length, result.attribute).toBeLessThan(230);
     expect(result.value, result.attribute).toMatch(new RegExp(`… \\(${result.length} characters\\)$`));
-    expect(result.message.length, result.attribute).toBeLessThan(500);
+    expect(result.message.length, result.attribute).toBeLessThan(700);
   }
   expect(results.plane).toEqual([0, 1, 0, 0]); // the last good value is kept (the default)
   expect(problems).toEqual([]);

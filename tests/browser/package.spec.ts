@@ -9,6 +9,7 @@ import { fileURLToPath } from 'node:url';
 import { promisify } from 'node:util';
 import { expect, test, type Page } from '@playwright/test';
 import { MIRROR_ATTRIBUTE_SPECS, PLANAR_MIRROR_ATTRIBUTE_SPECS } from '../../src/element/attribute-table';
+import { UNSUPPORTED_NAMES } from '../../src/element/unsupported-attributes';
 import { readPixels } from './helpers/element-page';
 
 // The published package as a user gets it: `npm pack` (prepack builds dist/ and the manifest),
@@ -22,7 +23,8 @@ const vite = join(root, 'node_modules/.bin/vite');
 
 // The element's attribute table is the list.
 const MIRROR_ATTRIBUTES = MIRROR_ATTRIBUTE_SPECS.map((spec) => spec.name);
-const ELEMENT_ATTRIBUTES = PLANAR_MIRROR_ATTRIBUTE_SPECS.map((spec) => spec.name);
+// The table's attributes, and model-viewer's that the element names to warn that it does not support them.
+const ELEMENT_ATTRIBUTES = [...PLANAR_MIRROR_ATTRIBUTE_SPECS.map((spec) => spec.name), ...UNSUPPORTED_NAMES];
 
 let work = '';
 let consumer = '';

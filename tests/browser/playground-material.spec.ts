@@ -81,7 +81,8 @@ test("the src picker shows a bundled model on the mirror; a user's .glb dropped 
   await shown();
   const vase = await page.evaluate(() => document.querySelector('planar-mirror')!.model!.parts[0].mesh.indices.length / 3);
   expect(vase).toBe(6144);
-  expect(await page.locator('#status').textContent()).toContain('Model shown');
+  // The status follows the element's load event, which comes with the model's first frame on screen.
+  await expect(page.locator('#status')).toContainText('Model shown');
   const glb = Array.from(await (await page.request.get('/models/textured-box.glb')).body());
   await page.evaluate((bytes) => {
     const transfer = new DataTransfer();
