@@ -45,7 +45,14 @@ const DEFORMS = 2;
 const INSTANCES = 4;
 /** With KHR_lights_punctual's lights (punctual-chunk.ts): compiled only when a frame has some. */
 const PUNCTUAL = 8;
-const VARIANT_COUNT = 256;
+/**
+ * Bits 256 and 512: the tone curve (TONE_MAPPING_INDEX), compiled in rather than chosen by a
+ * uniform: a software rasterizer runs every branch of a uniform `if` for every pixel, and the
+ * four curves cost a quarter of a frame of lit pixels there.
+ */
+const TONE_SHIFT = 8;
+const TONE_BITS = 3 << TONE_SHIFT;
+const VARIANT_COUNT = 1024;
 
 /** A variant's name in shader errors, from its bits. */
 function variantLabel(index: number): string {
@@ -98,7 +105,8 @@ export class LitProgram {
   bindPass(pass: LitPass, discards = false, deforms = false, instanced = false, features = 0): void {
     const gl = this.device.gl;
     const lights = this.punctual !== null && this.punctual.count > 0 ? PUNCTUAL : 0;
-    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | lights | features);
+    const tone = this.scalars[3] << TONE_SHIFT;
+    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | lights | features | tone);
     this.current = v;
     v.program.use();
     // Through the state cache, so cheap when bound: a custom object may have used the units.
@@ -251,8 +259,8 @@ export class LitProgram {
       const punctual = (index & PUNCTUAL) !== 0;
       const defines = [deforms ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : ''].filter(Boolean);
       const vertex = withDefines(LIT_VERTEX, ...defines);
-      let fragment = index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT;
-      const features = index & ~(DISCARDS | DEFORMS | INSTANCES | PUNCTUAL);
+      let fragment = withDefines(index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT, `TONE_MAPPING_FIXED ${(index & TONE_BITS) >> TONE_SHIFT}`);
+      const features = index & ~(DISCARDS | DEFORMS | INSTANCES | PUNCTUAL | TONE_BITS);
       // The extensions' maps take slots 5 to 13; the sheen's albedo is the BRDF table's third channel.
       if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name));
       if (features & SHEEN) this.environment.ensureSheenAlbedo();

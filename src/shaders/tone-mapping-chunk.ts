@@ -44,10 +44,24 @@ vec3 toneMapAgX(vec3 color) {
   return clamp(pow(max(${mat3(AGX_OUTSET)} * encoded, vec3(0.0)), vec3(2.2)), 0.0, 1.0);
 }
 
+// A program compiled with TONE_MAPPING_FIXED (the lit program's variants) has one curve; the
+// others choose by uToneMapping (each branch costs every pixel on a software rasterizer).
 vec3 toneMap(vec3 color) {
+#ifdef TONE_MAPPING_FIXED
+#if TONE_MAPPING_FIXED == 1
+  return toneMapACES(color);
+#elif TONE_MAPPING_FIXED == 2
+  return toneMapAgX(color);
+#elif TONE_MAPPING_FIXED == 3
+  return clamp(color, 0.0, 1.0);
+#else
+  return toneMapPBRNeutral(color);
+#endif
+#else
   if (uToneMapping == 1) return toneMapACES(color);
   if (uToneMapping == 2) return toneMapAgX(color);
   if (uToneMapping == 3) return clamp(color, 0.0, 1.0);
   return toneMapPBRNeutral(color);
+#endif
 }
 `;
