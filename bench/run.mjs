@@ -539,6 +539,54 @@ physically based shader, against three.js's Phong).
   profile puts JS and uniform uploads at a few per cent, the time goes to shading pixels.
 - What is left in recursion 3 is mostly the teapot's own physically based shading at levels 0-2
   (about a fifth of the frame) and the panels past the last bounce.
+## Where the mirror frame goes (npm run bench:profile, issue #33)
+
+\`npm run bench:profile\` (bench/profile.mjs; src/render/pass-profile.ts, off by default) draws
+each element case again with a one-pixel read-back at every change of pass kind and charges the
+time since to the kind that ran (on SwiftShader that is the rasterizer's work), with the pixels
+each pass's scissor covered. 960 x 540, element \`antialias="off"\`, ms a frame (scissored Mpx).
+The floor mirror covers about 0.35 Mpx of the 0.52 Mpx view.
+
+Before (2026-12-23, 9a2667f):
+
+| case | frame | shadow | main | mask | reset | reflection | surface | panel |
+|---|---:|---:|---:|---:|---:|---:|---:|---:|
+| one floor mirror | 68.6 | 2.7 | 18.7 | 1.5 | 1.3 | 20.2 | 27.4 | - |
+| three mirrors, single bounce | 139.8 | 2.7 | 19.7 | 3.6 | 3.6 | 38.7 | 49.4 | 30.4 |
+| three mirrors, recursion 3 | 273.5 | 2.7 | 19 | 11.6 | 10.7 | 110.9 | 107.9 | 29.0 |
+
+After (2026-12-24, before the tone-curve variants; the floor row again after them):
+
+| case | frame | shadow | main | mask | reset | reflection | surface | panel |
+|---|---:|---:|---:|---:|---:|---:|---:|---:|
+| no mirror (\`plane="none"\`: the opaque floor, lit) | 102.8 → 79.2 after the tone-curve variants | 2.1 | 100.1 → 77.8 | - | - | - | - | - |
+| one floor mirror | 60.6 → 56.6 | 1.9 | 21.9 → 20.5 | 1.4 | 1.3 | 19.3 → 17.9 | 14.3 | - |
+| three mirrors, single bounce | 128.3 | 2.2 | 23.7 | 2.9 | 2.9 | 42.5 (0.65 Mpx) | 40.0 | 13.6 (1.31 Mpx) |
+| three mirrors, recursion 3 | 201.9 | 2.1 | 22.1 | 8.6 (1.48 Mpx) | 7.7 | 97.6 (1.48 Mpx) | 51.1 | 12.3 (1.04 Mpx) |
+
+What changed, each kept because it measured faster and changed no image (the reference images,
+the method invariants and the surface-program comparison pass unchanged):
+- The mirror surface's emission and environment irradiance are the same at every pixel of a
+  plane: looked up once a vertex (flat) instead of once a pixel (a cube-map read per pixel on
+  SwiftShader): the floor's surface pass 27.4 → 11.1 ms. The limit panels likewise: 30.4 →
+  13.6 ms in the single-bounce scene.
+- The tone curve is compiled into the lit program's variants: \`tone-mapping\`'s four curves behind a
+  uniform \`if\` ran for every pixel here (a software rasterizer runs every branch): 25% of the
+  no-mirror frame, 11% of the floor mirror's (the surface, panel and sky programs still branch:
+  3.6 ms of the floor mirror's surface pass).
+- The stencil already rejects hidden fragments early: the reflected scene's shaders neither
+  discard nor write depth (the discard variant only with \`clipping="discard"\`), the reflection pass
+  is scissored to the mirror's rectangle and culls objects (and now a glTF model's parts) against
+  the frustum narrowed to it and cut by its plane; the reflection pass's cost is the reflected
+  teapot's own shading (17.9 ms, as the main pass's teapot).
+
+Why the targets are missed (0.56, 0.76, 0.69 of three.js at no multisampling; 0.5, 0.6, 0.5
+asked): the lit shader's per-pixel cost. With no mirror the element's frame was 1.38 of
+three.js's in that bench run (before the tone-curve variants, which took it from 102 to 79 ms in
+the profile; not yet measured side by side with three.js since) (its floor is lit by the full physically based shader with the energy compensation of
+#31; three.js's \`MeshStandardMaterial\` floor is cheaper per pixel here), and the same shading runs
+again in each reflection. The mirror itself costs little: mask and reset 2.7 ms, the surface 14.3
+ms, and a mirror is cheaper than the opaque floor it replaces (0.68).
 `;
 
 function targets(r) {
