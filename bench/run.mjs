@@ -580,10 +580,9 @@ the method invariants and the surface-program comparison pass unchanged):
   the frustum narrowed to it and cut by its plane; the reflection pass's cost is the reflected
   teapot's own shading (17.9 ms, as the main pass's teapot).
 
-Why the targets are missed (0.56, 0.76, 0.69 of three.js at no multisampling; 0.5, 0.6, 0.5
-asked): the lit shader's per-pixel cost. With no mirror the element's frame was 1.38 of
-three.js's in that bench run (before the tone-curve variants, which took it from 102 to 79 ms in
-the profile; not yet measured side by side with three.js since) (its floor is lit by the full physically based shader with the energy compensation of
+Why the targets are missed (0.59, 0.73, 0.58 of three.js at no multisampling, 0.58 for one floor
+mirror with 4 samples; 0.5, 0.6, 0.5 asked): the lit shader's per-pixel cost. With no mirror the
+element's frame is 1.22 of three.js's (1.38 before the tone-curve variants) (its floor is lit by the full physically based shader with the energy compensation of
 #31; three.js's \`MeshStandardMaterial\` floor is cheaper per pixel here), and the same shading runs
 again in each reflection. The mirror itself costs little: mask and reset 2.7 ms, the surface 14.3
 ms, and a mirror is cheaper than the opaque floor it replaces (0.68).
