@@ -1,5 +1,5 @@
 import type { GLTFModel } from '../loaders/gltf/gltf-model.js';
-import { quoteText } from '../text/quote-text.js';
+import { messageOf } from '../errors.js';
 import { reportError } from './report-error.js';
 
 /**
@@ -38,20 +38,15 @@ export class ModelVariants {
 
   private apply(): void {
     const model = this.model;
-    if (model === null) return;
     const name = this.wanted;
-    if (name !== null && !model.variants.includes(name)) {
-      const names = model.variants.map((variant) => quoteText(variant)).join(', ');
-      reportError(this.host, {
-        type: 'attribute',
-        attribute: 'variant-name',
-        value: name,
-        message: `the model has no variant of that name (${model.variants.length ? `it has ${names}` : 'it has none'}); the variant shown stays`,
-      });
+    if (model === null || model.variant === name) return;
+    try {
+      model.setVariant(name);
+    } catch (error) {
+      // The model's message lists its variants (gltf-model.ts, in the glTF chunk, not the entry).
+      reportError(this.host, { type: 'attribute', attribute: 'variant-name', value: name ?? '', message: `${messageOf(error)}; the variant shown stays` });
       return;
     }
-    if (model.variant === name) return;
-    model.setVariant(name);
     this.host.requestRender();
   }
 }

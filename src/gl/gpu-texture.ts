@@ -1,7 +1,8 @@
-import type { Texture, TextureWrap } from '../scene/texture.js';
+import type { KTX2Image } from '../loaders/ktx2/ktx2-image.js';
+import type { Texture, TextureImage, TextureWrap } from '../scene/texture.js';
+import { extensionCode } from '../extension-code.js';
 import type { GLDevice } from './gl-device.js';
 import type { GpuResource } from './gpu-cache.js';
-import { isKTX2Image, uploadKTX2 } from './ktx2-upload.js';
 
 const MAX_ANISOTROPY = 8;
 
@@ -30,8 +31,9 @@ export class GpuTexture implements GpuResource {
     gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
     gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.NONE);
     if (isKTX2Image(source.image)) {
-      // Transcoded for this device, with the file's own mip levels.
-      this.bytes = uploadKTX2(gl, source.image, source.colorSpace).bytes;
+      // Transcoded for this device, with the file's own mip levels (ktx2-upload.ts, installed
+      // with the glTF pipeline that made the image: extension-code.ts).
+      this.bytes = extensionCode.uploadKTX2!(gl, source.image, source.colorSpace);
     } else {
       const internal = source.colorSpace === 'srgb' ? gl.SRGB8_ALPHA8 : gl.RGBA8;
       gl.texImage2D(gl.TEXTURE_2D, 0, internal, gl.RGBA, gl.UNSIGNED_BYTE, source.image as TexImageSource);
@@ -62,6 +64,11 @@ export class GpuTexture implements GpuResource {
     this.device.resources.dataBytes -= this.bytes;
     this.device.stats.textureBytes -= this.bytes;
   }
+}
+
+/** Whether a texture's image is a KTX2 (Basis) one, without importing its class into the entry. */
+function isKTX2Image(image: TextureImage): image is KTX2Image {
+  return typeof (image as Partial<KTX2Image>).transcode === 'function';
 }
 
 function wrapMode(gl: WebGL2RenderingContext, wrap: TextureWrap): number {

@@ -1,12 +1,7 @@
 import { messageOf } from '../errors.js';
 import type { KTX2Image, TranscodedLevel } from '../loaders/ktx2/ktx2-image.js';
-import type { TextureColorSpace, TextureImage } from '../scene/texture.js';
+import type { TextureColorSpace } from '../scene/texture.js';
 import { compressedInternalFormat, transcodeTarget, type TranscodeTarget } from './compressed-formats.js';
-
-/** Whether a texture's image is a KTX2 (Basis) one, without importing its class into the entry. */
-export function isKTX2Image(image: TextureImage): image is KTX2Image {
-  return typeof (image as Partial<KTX2Image>).transcode === 'function';
-}
 
 /** What {@link uploadKTX2} made: the format chosen and the bytes its levels take on the GPU. */
 export interface KTX2Upload {
@@ -15,6 +10,8 @@ export interface KTX2Upload {
 }
 
 /**
+ * In the glTF pipeline's lazy chunk (install-extension-code.ts), not the entry.
+ *
  * Transcodes a KTX2 image to the best format this context samples and uploads every level of
  * the file into the bound TEXTURE_2D; a file without a full mip chain samples only the levels
  * it has (TEXTURE_MAX_LEVEL), none are made up. Synchronous: the first frame that draws the

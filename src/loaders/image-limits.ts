@@ -8,10 +8,10 @@ import { READABLE_IMAGE_FORMATS, readImageHeader, type ImageHeader } from './ima
  * few bytes, before the decoder allocates them.
  *
  * @param where names the image in the message ("glTF \"a.glb\": image 2", "environment image …")
+ * @param header the header as read (a glTF's KTX2 image: ktx2/ktx2-header.ts)
  * @throws PlanarMirrorError naming `where`: a format whose size cannot be read, or a size over the limit
  */
-export function checkImageHeader(bytes: Uint8Array, where: string, maxWidth: number, maxHeight: number): ImageHeader {
-  const header = readImageHeader(bytes);
+export function checkImageHeader(bytes: Uint8Array, where: string, maxWidth: number, maxHeight: number, header = readImageHeader(bytes)): ImageHeader {
   if (header === null) {
     throw new PlanarMirrorError(`${where} (${bytes.byteLength} bytes) is not a ${READABLE_IMAGE_FORMATS} image whose size can be read from its header`);
   }

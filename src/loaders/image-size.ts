@@ -5,15 +5,14 @@ export interface ImageHeader {
   readonly height: number;
 }
 
-/** The formats whose headers {@link readImageHeader} reads. */
+/** The formats whose headers {@link readImageHeader} reads (and KTX2, ktx2/ktx2-header.ts). */
 export type ImageFormat = 'png' | 'jpeg' | 'webp' | 'avif' | 'heif' | 'gif' | 'bmp' | 'ktx2';
 
 /** The formats {@link readImageHeader} reads, for messages. */
 export const READABLE_IMAGE_FORMATS = 'PNG, JPEG, WebP, AVIF, GIF or BMP';
 
 /**
- * The size an image's header declares, for PNG, JPEG, WebP, AVIF (and HEIF), GIF, BMP and KTX2 (a glTF
- * texture's KHR_texture_basisu image; no other loader decodes it); null
+ * The size an image's header declares, for PNG, JPEG, WebP, AVIF (and HEIF), GIF and BMP; null
  * when the bytes are none of them or the header is cut short. A decoder allocates what the
  * header says (a 1 MB JPEG that claims 16384 x 16384 costs a gigabyte), so loaders check this
  * first and refuse without decoding. Reads a few dozen bytes, or for JPEG and AVIF walks their
@@ -27,8 +26,6 @@ export function readImageHeader(bytes: Uint8Array): ImageHeader | null {
   if (ascii(view, 0, 4) === 'RIFF' && ascii(view, 8, 4) === 'WEBP') return webp(view);
   if (ascii(view, 4, 4) === 'ftyp') return isobmff(view);
   if (ascii(view, 0, 6) === 'GIF87a' || ascii(view, 0, 6) === 'GIF89a') return sized('gif', view.getUint16(6, true), view.getUint16(8, true));
-  // KTX 2.0: «KTX 20»\r\n\x1A\n, vkFormat, typeSize, then pixelWidth and pixelHeight (little-endian).
-  if (view.getUint32(0) === 0xab4b5458 && view.getUint32(4) === 0x203230bb && bytes.byteLength >= 28) return sized('ktx2', view.getUint32(20, true), view.getUint32(24, true));
   if (ascii(view, 0, 2) === 'BM' && bytes.byteLength >= 26) return sized('bmp', Math.abs(view.getInt32(18, true)), Math.abs(view.getInt32(22, true)));
   return null;
 }

@@ -12,7 +12,7 @@ import { keepsAll } from '../math/plane.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
 import type { PunctualLightSet } from '../scene/punctual-lights.js';
-import { withPunctualLights } from './punctual-uniforms.js';
+import { extensionCode } from '../extension-code.js';
 import { shadowFilterTexel, type LightingSettings } from '../scene/lighting.js';
 import { TONE_MAPPING_INDEX } from '../math/tone-mapping.js';
 import { MATERIAL_MAPS, type MeshMaterial } from '../scene/material.js';
@@ -104,7 +104,8 @@ export class LitProgram {
    */
   bindPass(pass: LitPass, discards = false, deforms = false, instanced = false, features = 0): void {
     const gl = this.device.gl;
-    const lights = this.punctual !== null && this.punctual.count > 0 ? PUNCTUAL : 0;
+    // The lights' code comes with the glTF pipeline (extension-code.ts): none, no lights.
+    const lights = this.punctual !== null && this.punctual.count > 0 && extensionCode.punctual !== null ? PUNCTUAL : 0;
     const tone = this.scalars[3] << TONE_SHIFT;
     const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | lights | features | tone);
     this.current = v;
@@ -264,7 +265,7 @@ export class LitProgram {
       // The extensions' maps take slots 5 to 13; the sheen's albedo is the BRDF table's third channel.
       if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name));
       if (features & SHEEN) this.environment.ensureSheenAlbedo();
-      v = new LitVariant(this.device, new Program(this.device, variantLabel(index), vertex, punctual ? withPunctualLights(fragment) : fragment), deforms, punctual, features);
+      v = new LitVariant(this.device, new Program(this.device, variantLabel(index), vertex, punctual ? extensionCode.punctual!.lit(fragment) : fragment), deforms, punctual, features);
       this.variants[index] = v;
     }
     return v;

@@ -4,7 +4,7 @@ import type { Program } from '../gl/program.js';
 import { DeformUniforms } from './deform-uniforms.js';
 import type { LitPass } from './lit-program.js';
 import { PhysicalUniforms } from './physical-uniforms.js';
-import { PunctualUniforms } from './punctual-uniforms.js';
+import { extensionCode, type PunctualUploader } from '../extension-code.js';
 
 /** The texture unit of a draw's first material map ({@link MATERIAL_MAPS} order from there). */
 export const FIRST_MAP_UNIT = 4;
@@ -55,7 +55,7 @@ export class LitVariant {
   /** The material extensions' uniforms of a variant with any (physical-features.ts); null for the others. */
   readonly physical: PhysicalUniforms | null;
   /** The punctual lights' uniforms of a variant compiled with them; null for the others. */
-  readonly punctual: PunctualUniforms | null;
+  readonly punctual: PunctualUploader | null;
   /**
    * What the per-draw scalar and vector uniforms hold now (a uniform is the program's state, and
    * only this variant sets its material uniforms): a draw uploads only what differs from the
@@ -76,7 +76,7 @@ export class LitVariant {
     this.gl = device.gl;
     this.deform = deforms ? new DeformUniforms(device, p) : null;
     this.physical = features !== 0 ? new PhysicalUniforms(device, p, features) : null;
-    this.punctual = punctual ? new PunctualUniforms(p) : null;
+    this.punctual = punctual ? extensionCode.punctual!.uniforms(p) : null;
     this.model = p.uniform('uModel');
     this.normal = p.uniform('uNormalMatrix');
     this.color = p.uniform('uColor');

@@ -1,14 +1,19 @@
 import type { Program } from '../gl/program.js';
+import type { PunctualShading, PunctualUploader } from '../extension-code.js';
 import { MAX_PUNCTUAL_LIGHTS, type PunctualLightSet } from '../scene/punctual-lights.js';
-import { withDefines } from '../shaders/shader-defines.js';
+import { PUNCTUAL_LIT_CHUNK, PUNCTUAL_SURFACE_CHUNK } from '../shaders/punctual-chunk.js';
+import { withChunkBeforeMain, withDefines } from '../shaders/shader-defines.js';
 
-/** A fragment shader with its punctual-lights code on (punctual-chunk.ts), sized to {@link MAX_PUNCTUAL_LIGHTS}. */
-export function withPunctualLights(fragment: string): string {
-  return withDefines(fragment, 'PUNCTUAL_LIGHTS', `MAX_PUNCTUAL_LIGHTS ${MAX_PUNCTUAL_LIGHTS}`);
+// In the glTF pipeline's lazy chunk (install-extension-code.ts): a page that never reads a glTF
+// model with lights does not download the lights' shader code.
+
+/** A fragment shader with the punctual lights' `chunk` compiled in (punctual-chunk.ts), sized to {@link MAX_PUNCTUAL_LIGHTS}. */
+function withPunctualLights(fragment: string, chunk: string): string {
+  return withChunkBeforeMain(withDefines(fragment, 'PUNCTUAL_LIGHTS', `MAX_PUNCTUAL_LIGHTS ${MAX_PUNCTUAL_LIGHTS}`), chunk);
 }
 
 /** The punctual lights' uniforms of a program variant compiled with PUNCTUAL_LIGHTS (punctual-chunk.ts). */
-export class PunctualUniforms {
+class PunctualUniforms implements PunctualUploader {
   private readonly count: WebGLUniformLocation | null;
   private readonly positions: WebGLUniformLocation | null;
   private readonly directions: WebGLUniformLocation | null;
@@ -33,3 +38,10 @@ export class PunctualUniforms {
     gl.uniform2fv(this.cones, lights.cones, 0, 2 * lights.count);
   }
 }
+
+/** KHR_lights_punctual's shading, as the lit and surface programs take it (extension-code.ts). */
+export const PUNCTUAL_SHADING: PunctualShading = {
+  lit: (fragment) => withPunctualLights(fragment, PUNCTUAL_LIT_CHUNK),
+  surface: (fragment) => withPunctualLights(fragment, PUNCTUAL_SURFACE_CHUNK),
+  uniforms: (program) => new PunctualUniforms(program),
+};

@@ -12,7 +12,7 @@ import { EnvironmentMaps } from '../gl/environment-maps.js';
 import type { LitPass } from './lit-program.js';
 import { surfaceLighting } from './surface-lighting.js';
 import type { PunctualLightSet } from '../scene/punctual-lights.js';
-import { PunctualUniforms, withPunctualLights } from './punctual-uniforms.js';
+import { extensionCode, type PunctualUploader } from '../extension-code.js';
 
 const plane = vec4.create();
 const normal = vec3.create();
@@ -52,14 +52,16 @@ export class SurfaceProgram {
   /** The variant with punctual lights, compiled on the first frame that has some. */
   private lit: SurfaceProgram | null = null;
   private lights: PunctualLightSet | null = null;
-  private readonly punctual: PunctualUniforms | null;
+  private readonly punctual: PunctualUploader | null;
 
   constructor(private readonly device: GLDevice, punctual = false) {
     this.environment = device.cache.shared(EnvironmentMaps);
-    const p = (this.program = punctual
-      ? new Program(device, 'surface with punctual lights', SURFACE_VERTEX, withPunctualLights(SURFACE_FRAGMENT))
+    // With lights, the shading that came with the glTF pipeline (draw() checks it is there).
+    const shading = punctual ? extensionCode.punctual : null;
+    const p = (this.program = shading
+      ? new Program(device, 'surface with punctual lights', SURFACE_VERTEX, shading.surface(SURFACE_FRAGMENT))
       : new Program(device, 'surface', SURFACE_VERTEX, SURFACE_FRAGMENT));
-    this.punctual = punctual ? new PunctualUniforms(p) : null;
+    this.punctual = shading ? shading.uniforms(p) : null;
     this.reflection = p.uniform('uReflection');
     this.viewProjection = p.uniform('uViewProjection');
     this.shadowMatrix = p.uniform('uShadowMatrix');
@@ -100,7 +102,7 @@ export class SurfaceProgram {
     lighting: LightingSettings,
     shadowMapSize: number,
   ): void {
-    if (this.lights !== null && this.lights.count > 0 && this.punctual === null) {
+    if (this.lights !== null && this.lights.count > 0 && this.punctual === null && extensionCode.punctual !== null) {
       this.lit ??= new SurfaceProgram(this.device, true);
       this.lit.lights = this.lights;
       this.lit.draw(mesh, pass, mirrorPlane, material, opacity, fresnel, lighting, shadowMapSize);

@@ -1,5 +1,3 @@
-import type { ReadonlyVec3 } from 'gl-matrix';
-
 /**
  * The most punctual lights (KHR_lights_punctual) shaded at once. Each costs every lit pixel of
  * every pass a BRDF evaluation (the sun's, without its shadow taps), and the uniform arrays
@@ -28,12 +26,12 @@ export interface PunctualLight {
   readonly node: number;
 }
 
-const TYPE_CODES: Readonly<Record<PunctualLightType, number>> = { directional: 0, point: 1, spot: 2 };
-
 /**
  * The punctual lights of a frame in world space, packed as the shaders take them (the
- * renderer's `punctualLights`; a `<planar-mirror>` fills it from its model each frame). The
- * reflected passes carry them through their reflection in the shader, so a mirror shows the
+ * renderer's `punctualLights`; a `<planar-mirror>` fills it from its model each frame, and
+ * `GLTFModel.addLightsTo` fills it from script). Lights are packed, and shaded, by code that
+ * comes with the glTF loader's lazily loaded chunk (punctual-light-packing.ts), so a page
+ * without such a model does not load it. The reflected passes carry them through their reflection in the shader, so a mirror shows the
  * model lit as a mirror image would be, as the sun is (TECHNIQUE.md, stage 1).
  */
 export class PunctualLightSet {
@@ -54,26 +52,6 @@ export class PunctualLightSet {
   clear(): void {
     if (this.count === 0) return;
     this.count = 0;
-    this.version++;
-  }
-
-  /** Appends `light` at `position`, shining along the unit `direction` (both world); ignored past `MAX_PUNCTUAL_LIGHTS` (8). */
-  add(light: PunctualLight, position: ReadonlyVec3, direction: ReadonlyVec3): void {
-    const i = this.count;
-    if (i >= MAX_PUNCTUAL_LIGHTS) return;
-    this.positions.set(position, 4 * i);
-    this.positions[4 * i + 3] = TYPE_CODES[light.type];
-    this.directions.set(direction, 4 * i);
-    this.directions[4 * i + 3] = light.range ?? 0;
-    const [r, g, b] = light.color;
-    this.colors[4 * i] = r * light.intensity;
-    this.colors[4 * i + 1] = g * light.intensity;
-    this.colors[4 * i + 2] = b * light.intensity;
-    const outer = Math.cos(light.outerConeAngle);
-    const scale = 1 / Math.max(1e-3, Math.cos(light.innerConeAngle) - outer);
-    this.cones[2 * i] = light.type === 'spot' ? scale : 0;
-    this.cones[2 * i + 1] = light.type === 'spot' ? -outer * scale : 1;
-    this.count = i + 1;
     this.version++;
   }
 }

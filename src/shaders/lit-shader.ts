@@ -8,7 +8,6 @@ import { DEFORM_CHUNK } from './deform-chunk.js';
 import { PHYSICAL_CHUNKS } from './physical-chunks.js';
 import { INSTANCE_CHUNK } from './instance-chunk.js';
 import { withDefines } from './shader-defines.js';
-import { PUNCTUAL_LIT_CHUNK } from './punctual-chunk.js';
 
 export const LIT_VERTEX = /* glsl */ `#version 300 es
 layout(location = 0) in vec3 position;
@@ -124,7 +123,6 @@ ${OUTPUT_CHUNK}
 out vec4 outColor;
 
 ${SHADOW_PCF_CHUNK}
-${PUNCTUAL_LIT_CHUNK}
 bool hasMap(int i) {
   return ((uMaps >> i) & 1) == 1;
 }
@@ -254,6 +252,7 @@ void main() {
 #endif
   }
 #ifdef PUNCTUAL_LIGHTS
+  // The lights' chunk (punctual-chunk.ts) is inserted before main with this define.
   color += punctualLights(vRendered, n, v, nDotV, f0, diffuseColor, alpha, brdf, specularOn);
 #endif
   // The environment: the split sum with multiple scattering for specular (for the dielectric

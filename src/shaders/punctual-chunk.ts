@@ -1,13 +1,13 @@
 // KHR_lights_punctual in the lit and surface shaders: compiled only into the variants of a
-// frame that has punctual lights (the PUNCTUAL_LIGHTS define), so a scene without them pays
-// nothing. The lights come in world space; `uReflection` (the pass's product of reflections,
+// frame that has punctual lights (inserted before main with the PUNCTUAL_LIGHTS define by
+// programs/punctual-uniforms.ts, in the glTF pipeline's lazy chunk), so a scene without them
+// pays nothing, in shading or in the entry's bytes. The lights come in world space; `uReflection` (the pass's product of reflections,
 // also a vertex uniform) carries them into rendered space, so a reflected pass is lit by the
 // mirrored lights as it is by the mirrored sun. No shadows: only the sun casts the shadow map.
 // Attenuation as the extension recommends: (1 − (d/range)⁴)₊ / d² (1/d² without a range), and
 // the spot's smooth cone (cd · scale + offset)₊², with scale and offset from the cone angles.
 
-export const PUNCTUAL_CHUNK = /* glsl */ `
-#ifdef PUNCTUAL_LIGHTS
+const PUNCTUAL_CHUNK = /* glsl */ `
 // MAX_PUNCTUAL_LIGHTS is defined by the program with PUNCTUAL_LIGHTS (scene/punctual-lights.ts).
 uniform mat4 uReflection;
 uniform int uPunctualCount;
@@ -36,7 +36,6 @@ vec3 punctualRadiance(int i, vec3 p, out vec3 l) {
   float cone = clamp(dot(shines, -l) * uPunctualCone[i].x + uPunctualCone[i].y, 0.0, 1.0);
   return uPunctualColor[i].rgb * (attenuation * cone * cone);
 }
-#endif
 `;
 
 /**
@@ -45,7 +44,6 @@ vec3 punctualRadiance(int i, vec3 p, out vec3 l) {
  */
 export const PUNCTUAL_LIT_CHUNK = /* glsl */ `
 ${PUNCTUAL_CHUNK}
-#ifdef PUNCTUAL_LIGHTS
 vec3 punctualLights(vec3 p, vec3 n, vec3 v, float nDotV, vec3 f0, vec3 diffuseColor, float alpha, vec2 brdf, float specularOn) {
   vec3 sum = vec3(0.0);
   vec3 compensation = 1.0 + f0 * (1.0 / max(brdf.x + brdf.y, 1e-3) - 1.0);
@@ -64,13 +62,11 @@ vec3 punctualLights(vec3 p, vec3 n, vec3 v, float nDotV, vec3 f0, vec3 diffuseCo
   }
   return sum;
 }
-#endif
 `;
 
 /** The surface shader's: a mirror's film is diffuse only, lit on the side the eye sees (`n`). */
 export const PUNCTUAL_SURFACE_CHUNK = /* glsl */ `
 ${PUNCTUAL_CHUNK}
-#ifdef PUNCTUAL_LIGHTS
 uniform vec3 uDiffuseColor; // the vertex shader's (the film's diffuse colour)
 vec3 punctualDiffuse(vec3 p, vec3 n) {
   vec3 sum = vec3(0.0);
@@ -82,5 +78,4 @@ vec3 punctualDiffuse(vec3 p, vec3 n) {
   }
   return sum / 3.14159265359;
 }
-#endif
 `;

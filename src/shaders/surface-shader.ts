@@ -9,7 +9,6 @@
 // by 0; this one does not. It never discards, so early depth and stencil tests stay on.
 
 import { ENVIRONMENT_CHUNK, OUTPUT_CHUNK, SHADOW_PCF_CHUNK } from './pbr-chunks.js';
-import { PUNCTUAL_SURFACE_CHUNK } from './punctual-chunk.js';
 
 export const SURFACE_VERTEX = /* glsl */ `#version 300 es
 layout(location = 0) in vec3 position;
@@ -59,7 +58,6 @@ ${OUTPUT_CHUNK}
 out vec4 outColor;
 
 ${SHADOW_PCF_CHUNK}
-${PUNCTUAL_SURFACE_CHUNK}
 void main() {
   vec3 color = vAmbient;
   if (uSunLit > 0.5) color += uDirect * mix(1.0, shadowFactor(), uShadowIntensity);

@@ -183,7 +183,7 @@ test("variant-name switches the box between three colours in the view and its re
     return detail;
   });
   expect(error).toMatchObject({ type: 'attribute', attribute: 'variant-name' });
-  expect(error.message).toContain('it has "crimson", "emerald", "sapphire"');
+  expect(error.message).toContain('no variant "gold" (it has 3: "crimson", "emerald", "sapphire"); the variant shown stays');
   await page.evaluate(() => new Promise(requestAnimationFrame));
   expect(dominant(meanAround(await readPixels(page), projector, face))).toBe('green');
 

@@ -8,6 +8,8 @@ import { imageFallbacks } from '../../src/loaders/gltf/gltf-images';
 import { loadGLTF } from '../../src/loaders/gltf/load-gltf';
 import { restrictTranscodeTargets, transcodeTarget } from '../../src/gl/compressed-formats';
 import { MAX_PUNCTUAL_LIGHTS, PunctualLightSet, type PunctualLight } from '../../src/scene/punctual-lights';
+import { addPunctualLight } from '../../src/scene/punctual-light-packing';
+import { readKTX2Header } from '../../src/loaders/ktx2/ktx2-header';
 import type { TextureImage } from '../../src/scene/texture';
 import { uastcKTX2 } from '../../scripts/uastc-solid.mjs';
 import { expectNear } from './helpers/near';
@@ -55,8 +57,10 @@ describe('KTX2Image (the Basis transcoder in Node)', () => {
     expect(() => new KTX2Image(module, new Uint8Array(200).fill(7), 'image 1')).toThrow(/image 1 \(KTX2, 200 bytes\) is not a KTX2 file the Basis Universal transcoder can read/);
   });
 
-  it("the header reader gives a KTX2's size, as it does a PNG's", () => {
-    expect(readImageHeader(quadrantsKTX2())).toEqual({ format: 'ktx2', width: 8, height: 8 });
+  it("the KTX2 header reader gives its size (the glTF chunk's; the other loaders' reader does not know KTX2)", () => {
+    expect(readKTX2Header(quadrantsKTX2())).toEqual({ format: 'ktx2', width: 8, height: 8 });
+    expect(readKTX2Header(quadrantsKTX2().subarray(0, 27))).toBeNull();
+    expect(readImageHeader(quadrantsKTX2())).toBeNull();
   });
 });
 
@@ -103,8 +107,8 @@ describe('PunctualLightSet', () => {
 
   it("packs colour times intensity, the range (0: none), the type, and the spot's cone scale and offset", () => {
     const set = new PunctualLightSet();
-    set.add(light('spot', { innerConeAngle: 0.2, outerConeAngle: 0.35, range: 5 }), [1, 2, 3], [0, -1, 0]);
-    set.add(light('point'), [4, 5, 6], [0, 0, -1]);
+    addPunctualLight(set, light('spot', { innerConeAngle: 0.2, outerConeAngle: 0.35, range: 5 }), [1, 2, 3], [0, -1, 0]);
+    addPunctualLight(set, light('point'), [4, 5, 6], [0, 0, -1]);
     expect(set.count).toBe(2);
     expect([...set.colors.subarray(0, 3)]).toEqual([4, 2, 1]);
     expect([...set.positions.subarray(0, 8)]).toEqual([1, 2, 3, 2, 4, 5, 6, 1]);
@@ -122,7 +126,7 @@ describe('PunctualLightSet', () => {
 
   it(`keeps at most ${MAX_PUNCTUAL_LIGHTS}, and bumps its version on each change only`, () => {
     const set = new PunctualLightSet();
-    for (let i = 0; i < MAX_PUNCTUAL_LIGHTS + 3; i++) set.add(light('point'), [i, 0, 0], [0, 0, -1]);
+    for (let i = 0; i < MAX_PUNCTUAL_LIGHTS + 3; i++) addPunctualLight(set, light('point'), [i, 0, 0], [0, 0, -1]);
     expect(set.count).toBe(MAX_PUNCTUAL_LIGHTS);
     const version = set.version;
     set.clear();

@@ -1,4 +1,6 @@
 import { checkImageHeader } from '../image-limits.js';
+import { readImageHeader } from '../image-size.js';
+import { readKTX2Header } from '../ktx2/ktx2-header.js';
 import { MAX_TEXTURE_SIZE } from '../../scene/texture.js';
 import type { GLTFJSON } from './gltf-json.js';
 
@@ -39,7 +41,7 @@ export function checkImages(
   for (const image of images) {
     const bytes = imageBytes(image);
     if (bytes === null) continue;
-    const header = checkImageHeader(bytes, `${where}: image ${image}`, MAX_TEXTURE_SIZE, MAX_TEXTURE_SIZE);
+    const header = checkImageHeader(bytes, `${where}: image ${image}`, MAX_TEXTURE_SIZE, MAX_TEXTURE_SIZE, readKTX2Header(bytes) ?? readImageHeader(bytes));
     pixels += header.width * header.height;
   }
   if (pixels > maxTexturePixels) {

@@ -12,6 +12,7 @@ import type { SceneObject } from '../../scene/scene-object.js';
 import type { ModelPart } from './model-part.js';
 import type { PunctualLight, PunctualLightSet } from '../../scene/punctual-lights.js';
 import { PoseBounds } from './pose-bounds.js';
+import { addPunctualLight } from '../../scene/punctual-light-packing.js';
 
 const center = vec3.create();
 const lightWorld = mat4.create();
@@ -205,7 +206,7 @@ export class GLTFModel implements SceneObject {
       // The node's −Z, through its world matrix (directions ignore translation).
       vec3.set(lightDirection, -lightWorld[8], -lightWorld[9], -lightWorld[10]);
       vec3.normalize(lightDirection, lightDirection);
-      out.add(light, lightPosition, lightDirection);
+      addPunctualLight(out, light, lightPosition, lightDirection);
     }
   }
 

@@ -16,6 +16,7 @@ import {
 import type { Document } from '@gltf-transform/core';
 import { vec3 } from 'gl-matrix';
 import { PlanarMirrorError } from '../../errors.js';
+import { installExtensionCode } from '../../install-extension-code.js';
 import { decodeUTF8Sliced } from '../sliced-decoding.js';
 import { TaskSlicer } from '../task-slicer.js';
 import { checkMeshObjectOptions } from '../../scene/mesh-object-options.js';
@@ -74,6 +75,8 @@ export async function readGLTFModel(
 ): Promise<GLTFModel> {
   const { signal } = options;
   signal?.throwIfAborted();
+  // The lights' shading and the KTX2 upload, which came in this chunk, for the GL side.
+  installExtensionCode();
   const limits = modelLimits(options);
   const placement = checkMeshObjectOptions({
     position: options.position, rotation: options.rotation, scale: options.scale,

@@ -1,4 +1,5 @@
 import { messageOf, PlanarMirrorError } from '../../errors.js';
+import { installExtensionCode } from '../../install-extension-code.js';
 import type { BasisModule } from './basis-transcoder.js';
 import { basisModule } from './basis-module.js';
 import { KTX2Image } from './ktx2-image.js';
@@ -16,5 +17,6 @@ export async function decodeKTX2(bytes: Uint8Array, where: string): Promise<KTX2
   } catch (error) {
     throw new PlanarMirrorError(`${where}: the Basis Universal transcoder for its KTX2 image did not load (${messageOf(error)})`);
   }
+  installExtensionCode(); // its upload (extension-code.ts), for an image decoded outside readGLTFModel
   return new KTX2Image(module, bytes, where);
 }
