@@ -10,8 +10,9 @@ import { differingPixels, mountElement, openBlankPage, readPixels, WIDTH, HEIGHT
 // Issue #32 through the element, one test per row of its table: each hostile file, made here
 // and served from 127.0.0.1, gets its `error` of the right type within 1 s, the longest task
 // meanwhile is at most 300 ms, the JS heap (after a collection) and the GPU's scene data are back
-// within 5 MB of before, and the model shown before is still what is drawn. One page for them
-// all (serial): the good model is loaded once.
+// within 5 MB of before, and the model shown before is still what is drawn; a texture over the
+// limits costs that texture only (#28): the model is drawn without it. One page for them all
+// (serial): the good model is loaded once.
 
 const MIB = 1 << 20;
 let server: Server;
@@ -22,6 +23,7 @@ test.beforeAll(async () => {
   const glb = 'model/gltf-binary';
   const gltf = 'model/gltf+json';
   files.set('/good.glb', [glb, triangleModel(1)]);
+  files.set('/small-texture.glb', [glb, texturedTriangle(blackPNG(4, 4), 'image/png')]);
   files.set('/chain.glb', [glb, nodeChain(100_000)]);
   files.set('/roots.glb', [glb, repeatedRoots(100_000)]);
   files.set('/shared.glb', [glb, sharedMesh(100_000, 3)]);
@@ -144,6 +146,45 @@ async function refused(path: string, type: 'model' | 'environment', message: Reg
   return outcome;
 }
 
+/**
+ * A texture's bar (#28): the file at `path` shows, drawn without its texture, after an `error` of
+ * type `model` whose message matches `message` and one console warning naming the image, within
+ * 1 s and with no task over 300 ms; nothing is allocated for the image (heap and GPU data within
+ * 5 MB, no texture bytes on the GPU). The textured triangle drawn with its material's factors is
+ * the good model's white triangle, pixel for pixel.
+ */
+async function drawnWithout(path: string, message: RegExp): Promise<Outcome> {
+  // The first textured model on a page costs a task of up to 300 ms here (what any such model
+  // sets up, not its image's): the same triangle with a 4 x 4 PNG is shown first, then the good
+  // model again, so the bar measures the refused image alone.
+  expect((await outcomeOf('src', `${origin}/small-texture.glb`)).event).toBe('load');
+  expect((await outcomeOf('src', `${origin}/good.glb`)).event).toBe('load');
+  warnings.length = 0;
+  const before = await readPixels(page);
+  const [heapBefore, gpuBefore] = [await heap(), await dataBytes()];
+  const loaded = page.evaluate(() => new Promise<void>((resolve) => document.querySelector('planar-mirror')!.addEventListener('load', () => resolve(), { once: true })));
+  const outcome = await outcomeOf('src', `${origin}${path}`);
+  expect(outcome.event, outcome.message).toBe('error');
+  expect(outcome.type).toBe('model');
+  expect(outcome.message).toMatch(message);
+  expect(outcome.message).toContain('the material is drawn without it');
+  await loaded;
+  expect(outcome.ms, 'the error comes within 1 s').toBeLessThan(1000);
+  expect(outcome.longestTask, 'the longest task meanwhile').toBeLessThanOrEqual(300);
+  expect(warnings.filter((w) => w.includes('image 0'))).toHaveLength(1);
+  const shown = await page.evaluate(() => {
+    const element = document.querySelector('planar-mirror')!;
+    return { map: element.model!.parts[0].material.map ?? null, textureBytes: element.stats!.textureBytes };
+  });
+  expect(shown.map, 'the part has no base colour map').toBeNull();
+  expect(shown.textureBytes, 'texture bytes on the GPU').toBe(0);
+  expect(Math.abs((await heap()) - heapBefore), 'JS heap after a collection, against before').toBeLessThan(5 * MIB);
+  expect(Math.abs((await dataBytes()) - gpuBefore), 'scene data on the GPU').toBeLessThan(5 * MIB);
+  expect(differingPixels(await readPixels(page), before, 2), 'the triangle drawn with its factors').toBe(0);
+  console.log(`${path}: drawn without its texture, model error after ${outcome.ms.toFixed(0)} ms, longest task ${outcome.longestTask.toFixed(0)} ms`);
+  return outcome;
+}
+
 test('row 1: a chain of 100,000 nodes (2 MB) is refused from its JSON', async () => {
   await refused('/chain.glb', 'model', /it has 100000 nodes, over the limit of 50000 \(maxNodes\)/);
 });
@@ -170,8 +211,8 @@ test('row 5: maxVertices and maxTriangles are over the model: two primitives of 
   expect(messages[2]).toBe('loaded');
 });
 
-test('row 6: a 1 MiB JPEG and a 260 KB PNG whose headers say 16384 x 16384 are never decoded: as a glTF texture, an environment-image, through loadTexture', async () => {
-  await refused('/huge-texture.glb', 'model', /image 0 is 16384 x 16384 \(its JPEG header\): at most 4096 x 4096 is accepted, so it is not decoded/);
+test('row 6: a 1 MiB JPEG and a 260 KB PNG whose headers say 16384 x 16384 are never decoded: as a glTF texture (the model drawn without it), an environment-image, through loadTexture', async () => {
+  await drawnWithout('/huge-texture.glb', /image 0 is 16384 x 16384 \(its JPEG header\): at most 4096 x 4096 is accepted, so it is not decoded/);
   await refused('/huge.jpg', 'environment', /the image is 16384 x 16384 \(its JPEG header\): at most 4096 x 2048 is accepted/, 'environment-image');
   await refused('/huge.png', 'environment', /the image is 16384 x 16384 \(its PNG header\)/, 'environment-image');
   const [heapBefore, tasks] = [await heap(), await page.evaluate(() => ((window as unknown as { longTasks: number[] }).longTasks.length = 0))];
@@ -228,9 +269,8 @@ test("base64 decoded in pieces by the engine's decoder equals atob's, also with 
   expect(results).toEqual({ native: 'function', plain: true, spaced: true });
 });
 
-test('row 9: an undecodable texture given as a 1.3 MB data: URI is named in a message of a few hundred characters', async () => {
-  warnings.length = 0;
-  const outcome = await refused('/data-texture.glb', 'model', /image 0 \(1048576 bytes\) is not a PNG, JPEG, WebP, AVIF, GIF or BMP image/);
+test('row 9: an undecodable texture given as a 1.3 MB data: URI is named in a message of a few hundred characters; the model is drawn without it', async () => {
+  const outcome = await drawnWithout('/data-texture.glb', /image 0 \(1048576 bytes\) is not a PNG, JPEG, WebP, AVIF, GIF or BMP image/);
   expect(outcome.message.length).toBeLessThan(600);
   expect(warnings.length).toBe(1);
   expect(warnings[0].length).toBeLessThan(600);

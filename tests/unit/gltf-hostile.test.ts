@@ -119,18 +119,33 @@ describe('totals over the whole model', () => {
 });
 
 describe('images are checked from their headers before any is decoded', () => {
-  it('a 1 MiB JPEG whose header says 16384 x 16384 is refused without a decode', async () => {
+  /** The model's problems and whether its one part kept a base colour map. */
+  const drawnWithout = async (file: Uint8Array) => {
+    const model = await load(file);
+    return { problems: model.problems, map: model.parts[0].material.map ?? null };
+  };
+
+  it('a 1 MiB JPEG whose header says 16384 x 16384 is refused without a decode; the model draws without it', async () => {
     decodes.length = 0;
     const jpeg = uniformJPEG(16384, 16384);
     expect(jpeg.byteLength).toBeLessThan(1.1 * (1 << 20));
-    const { message, ms } = await refusal(texturedTriangle(jpeg, 'image/jpeg'));
-    expect(message).toBe('planar-mirror: glTF bytes: image 0 is 16384 x 16384 (its JPEG header): at most 4096 x 4096 is accepted, so it is not decoded');
-    expect(ms).toBeLessThan(300);
+    const start = performance.now();
+    const { problems, map } = await drawnWithout(texturedTriangle(jpeg, 'image/jpeg'));
+    expect(performance.now() - start).toBeLessThan(300);
+    expect(problems).toEqual(['glTF bytes: image 0 is 16384 x 16384 (its JPEG header): at most 4096 x 4096 is accepted, so it is not decoded; the material is drawn without it']);
+    expect(map).toBeNull();
     expect(decodes).toEqual([]);
   });
 
-  it('the same for a PNG of 16384 x 16384 (260 KB)', async () => {
-    await expect(load(texturedTriangle(blackPNG(16384, 16384), 'image/png'))).rejects.toThrow('image 0 is 16384 x 16384 (its PNG header)');
+  it('the same for a PNG of 16384 x 16384 (260 KB), and one of 4096 x 4096 is decoded', async () => {
+    decodes.length = 0;
+    const huge = await drawnWithout(texturedTriangle(blackPNG(16384, 16384), 'image/png'));
+    expect(huge.problems).toEqual([expect.stringContaining('image 0 is 16384 x 16384 (its PNG header)')]);
+    expect(decodes).toEqual([]);
+    const largest = await drawnWithout(texturedTriangle(blackPNG(4096, 4096), 'image/png'));
+    expect(largest.problems).toEqual([]);
+    expect(largest.map).not.toBeNull();
+    expect(decodes).toEqual(['image/png']);
   });
 
   it('the images together are limited (maxTexturePixels), each counted once', async () => {
@@ -141,10 +156,14 @@ describe('images are checked from their headers before any is decoded', () => {
     expect(decodes).toEqual(['image/png']);
   });
 
-  it('an undecodable 1.3 MB data: URI image is named in a message of a few hundred characters', async () => {
+  it('an undecodable 1.3 MB data: URI image is named in a message of a few hundred characters, and left out', async () => {
+    decodes.length = 0;
     const garbage = new Uint8Array(1_000_000).fill(7);
-    const { message } = await refusal(texturedTriangle(garbage, 'image/png', 'data-uri'));
-    expect(message).toMatch(/^planar-mirror: glTF bytes: image 0 \(1000000 bytes\) is not a PNG, JPEG, WebP, AVIF, GIF or BMP image whose size can be read from its header$/);
+    const { problems, map } = await drawnWithout(texturedTriangle(garbage, 'image/png', 'data-uri'));
+    expect(problems).toHaveLength(1);
+    expect(problems[0]).toMatch(/^glTF bytes: image 0 \(1000000 bytes\) is not a PNG, JPEG, WebP, AVIF, GIF or BMP image whose size can be read from its header; the material is drawn without it$/);
+    expect(map).toBeNull();
+    expect(decodes).toEqual([]);
   });
 });
 

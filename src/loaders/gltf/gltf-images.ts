@@ -1,3 +1,4 @@
+import { messageOf, PlanarMirrorError } from '../../errors.js';
 import { checkImageHeader } from '../image-limits.js';
 import { readImageHeader } from '../image-size.js';
 import { readKTX2Header } from '../ktx2/ktx2-header.js';
@@ -11,12 +12,15 @@ const MATERIAL_DEPTH = 4;
 
 /**
  * Checks, from their headers and before any is decoded, the images the materials use: each a
- * format whose size can be read, at most `MAX_TEXTURE_SIZE` on a side, and all together at
- * most `maxTexturePixels` (each image counted once, however many textures share it). An image no
- * material uses is never decoded, so it is not checked.
+ * format whose size can be read and at most `MAX_TEXTURE_SIZE` (4096) on a side, so at most
+ * 64 MiB decoded (RGBA8); an image that is not is refused, never decoded, and the materials draw
+ * without it. The images kept must together be at most `maxTexturePixels` (each image counted
+ * once, however many textures share it), or the model is refused. An image no material uses is
+ * never decoded, so it is not checked.
  *
  * @param imageBytes the bytes of image `i` (a fetched or data: URI, or its bufferView), null when absent
  * @param fail throws a PlanarMirrorError with the problem (the caller names the file)
+ * @returns the images refused: image index → the sentence why, naming it
  */
 export function checkImages(
   json: GLTFJSON,
@@ -24,7 +28,7 @@ export function checkImages(
   maxTexturePixels: number,
   where: string,
   fail: (problem: string) => never,
-): void {
+): Map<number, string> {
   const images = new Set<number>();
   const textures = json.textures ?? [];
   for (const material of json.materials ?? []) {
@@ -37,16 +41,23 @@ export function checkImages(
       }
     });
   }
+  const refused = new Map<number, string>();
   let pixels = 0;
   for (const image of images) {
     const bytes = imageBytes(image);
     if (bytes === null) continue;
-    const header = checkImageHeader(bytes, `${where}: image ${image}`, MAX_TEXTURE_SIZE, MAX_TEXTURE_SIZE, readKTX2Header(bytes) ?? readImageHeader(bytes));
-    pixels += header.width * header.height;
+    try {
+      const header = checkImageHeader(bytes, `${where}: image ${image}`, MAX_TEXTURE_SIZE, MAX_TEXTURE_SIZE, readKTX2Header(bytes) ?? readImageHeader(bytes));
+      pixels += header.width * header.height;
+    } catch (error) {
+      if (!(error instanceof PlanarMirrorError)) throw error;
+      refused.set(image, messageOf(error));
+    }
   }
   if (pixels > maxTexturePixels) {
-    fail(`its ${images.size} images take ${pixels} pixels, over the limit of ${maxTexturePixels} (maxTexturePixels)`);
+    fail(`its ${images.size - refused.size} images take ${pixels} pixels, over the limit of ${maxTexturePixels} (maxTexturePixels)`);
   }
+  return refused;
 }
 
 /** The extensions that give a texture an image in a format of their own, its plain `source` being the fallback. */

@@ -38,8 +38,9 @@ export class MaterialConverter {
   /** Each texture's image index in the file, for messages. */
   private readonly fileIndex: Map<GLTFTexture, number>;
   /**
-   * The textures left out, each a sentence naming its image and why (it did not decode, no
-   * fallback did): the materials are drawn without them. Read after the last `convert`.
+   * The textures left out, each a sentence naming its image and why (over the size limit or
+   * of unreadable size, or it did not decode, and no fallback did): the materials are drawn
+   * without them. Read after the last `convert`.
    */
   readonly problems: string[] = [];
 
@@ -47,12 +48,14 @@ export class MaterialConverter {
    * @param fileTextures the document's textures in file order (glTF-Transform's, one per glTF image)
    * @param fallbacks for an image given through EXT_texture_webp, EXT_texture_avif or
    *   KHR_texture_basisu, the texture's plain `source` (its fallback), decoded when it is not
+   * @param refused images refused from their headers (checkImages), with the sentence why: never decoded
    */
   constructor(
     private readonly decode: ImageDecoder,
     private readonly name: string,
     fileTextures: readonly GLTFTexture[] = [],
     private readonly fallbacks: ReadonlyMap<GLTFTexture, GLTFTexture> = new Map(),
+    private readonly refused: ReadonlyMap<GLTFTexture, string> = new Map(),
   ) {
     this.fileIndex = new Map(fileTextures.map((texture, i) => [texture, i]));
   }
@@ -174,11 +177,7 @@ export class MaterialConverter {
   private image(texture: GLTFTexture, where: string): Promise<TextureImage> {
     let image = this.images.get(texture);
     if (image === undefined) {
-      const bytes = texture.getImage();
-      const mimeType = texture.getMimeType();
-      image = bytes === null || bytes.byteLength === 0
-        ? Promise.reject(new PlanarMirrorError(`${where} has no image data`))
-        : mimeType === 'image/ktx2' ? decodeKTX2(bytes, where) : this.decode(bytes, mimeType, where);
+      image = this.decodeImage(texture, where);
       const fallback = this.fallbacks.get(texture);
       if (fallback !== undefined) {
         // WebP, AVIF or KTX2 this browser cannot decode: the file's own fallback image instead.
@@ -188,5 +187,15 @@ export class MaterialConverter {
       this.images.set(texture, image);
     }
     return image;
+  }
+
+  /** The decode of `texture`'s image, or why there is none (refused from its header, no data). */
+  private decodeImage(texture: GLTFTexture, where: string): Promise<TextureImage> {
+    const refusal = this.refused.get(texture);
+    if (refusal !== undefined) return Promise.reject(new PlanarMirrorError(refusal));
+    const bytes = texture.getImage();
+    if (bytes === null || bytes.byteLength === 0) return Promise.reject(new PlanarMirrorError(`${where} has no image data`));
+    const mimeType = texture.getMimeType();
+    return mimeType === 'image/ktx2' ? decodeKTX2(bytes, where) : this.decode(bytes, mimeType, where);
   }
 }

@@ -99,7 +99,8 @@ export async function readGLTFModel(
     budget.take(zeroFilledBytes(json), `glTF ${name}: zero-filling its accessors without a bufferView (their arrays count as if in the file)`);
     checkBufferRanges(json, declaredBufferLengths(json, bin !== null, name), Math.max(limits.maxVertices, limits.maxTriangles * 3), name);
     const { resources, buffers } = await gatherResources(json, bin, base, name, budget, signal, (done, total) => progress(0.3 + (0.4 * done) / total));
-    checkImages(json, (image) => imageBytes(json, image, resources, buffers), limits.maxTexturePixels, `glTF ${name}`, fail);
+    // An image over the limits is refused here, from its header, and never decoded; the model draws without it.
+    const refusedImages = checkImages(json, (image) => imageBytes(json, image, resources, buffers), limits.maxTexturePixels, `glTF ${name}`, fail);
     // Before the parser reads it: its image extensions replace each texture's source with theirs.
     const fallbackImages = imageFallbacks(json);
     const io = new WebIO()
@@ -112,7 +113,8 @@ export async function readGLTFModel(
     signal?.throwIfAborted();
     const fileTextures = document.getRoot().listTextures();
     const fallbacks = new Map([...fallbackImages].map(([image, fallback]) => [fileTextures[image], fileTextures[fallback]]));
-    materials = new MaterialConverter(options.decodeImage ?? decodeImageInBrowser, name, fileTextures, fallbacks);
+    const refused = new Map([...refusedImages].map(([image, why]) => [fileTextures[image], why]));
+    materials = new MaterialConverter(options.decodeImage ?? decodeImageInBrowser, name, fileTextures, fallbacks, refused);
     const root = document.getRoot();
     const structure = await documentToModel(document, materials, limits, name, slicer);
     const problems = [...keptAnimations.problems.map((problem) => `glTF ${name}: ${problem}`), ...materials.problems, ...structure.problems];
