@@ -2,7 +2,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { countPixels, differingPixels, isRed, luminance, mountElement, openBlankPage, pixelAt, readPixels, ScreenProjector, type Pixels } from './helpers/element-page';
 
 // Production glTF (#28): the quadrant box (make-gltf-fixtures.mjs) with its texture as KTX2
-// (UASTC), WebP and an undecodable AVIF with a PNG fallback (make-production-fixtures.mjs), each
+// (UASTC on each transcode target, ETC1S on the preferred one), WebP and an undecodable AVIF with a PNG fallback (make-production-fixtures.mjs), each
 // drawn as the PNG original is, on the model and in the floor mirror; a corrupt KTX2 costs its
 // texture, not the model. Screenshots: test-results/production-*.png.
 
@@ -55,7 +55,7 @@ function expectQuadrants(pixels: Pixels, name: string): void {
 // modifiers (the farthest quadrant colour is 2 levels off; filtering between quadrants adds to it).
 const TOLERANCE = 12;
 
-test('KTX2 (UASTC) on each transcode target, WebP and an AVIF falling back to PNG draw the quadrants as the PNG does, upright and mirrored; a corrupt KTX2 costs its texture only', async ({ page }) => {
+test('KTX2 (UASTC on each transcode target, ETC1S), WebP and an AVIF falling back to PNG draw the quadrants as the PNG does, upright and mirrored; a corrupt KTX2 costs its texture only', async ({ page }) => {
   test.setTimeout(90_000);
   const problems = await openBlankPage(page);
   await mountElement(page, ATTRIBUTES);
@@ -104,6 +104,17 @@ test('KTX2 (UASTC) on each transcode target, WebP and an AVIF falling back to PN
     const { restrictTranscodeTargets } = await import('/src/gl/compressed-formats.ts' as string) as typeof import('../../src/gl/compressed-formats');
     restrictTranscodeTargets(null);
   });
+  // ETC1S (basisu's encoder), on the target this device prefers for it (ETC2, else BC7, ASTC, RGBA8).
+  const etc1s = await show(page, '/models/textured-box-etc1s.glb');
+  expect(etc1s.problems, 'etc1s').toEqual([]);
+  const etc1sPixels = await readPixels(page);
+  const etc1sGPU = await page.evaluate(() => ({ bytes: document.querySelector('planar-mirror')!.stats!.textureBytes, error: window.planarMirrorDebug()!.gl.getError() }));
+  expect(etc1sGPU.error, 'etc1s').toBe(0);
+  expect([7 * 16, (64 + 16 + 4 + 1) * 4], 'etc1s: a block format or RGBA8').toContain(etc1sGPU.bytes);
+  await page.locator('planar-mirror').screenshot({ path: 'test-results/production-ktx2-etc1s.png' });
+  expectQuadrants(etc1sPixels, 'KTX2 ETC1S');
+  expect(differingPixels(etc1sPixels, png, TOLERANCE), `etc1s: pixels more than ${TOLERANCE} levels from the PNG box`).toBe(0);
+  measured.push(`ETC1S: ${etc1sGPU.bytes} bytes on the GPU, load and first frame ${etc1s.ms.toFixed(0)} ms`);
   console.log(`KTX2 box, per target (PNG: ${pngBytes} bytes): ${measured.join('; ')}`);
   // A corrupt KTX2 texture: a model error naming its image; the model still draws, without the texture.
   const url = '/tests/fixtures/gltf/corrupt-ktx2.glb';

@@ -15,7 +15,7 @@ import { uastcKTX2 } from '../../scripts/uastc-solid.mjs';
 import { expectNear } from './helpers/near';
 
 // #28 in Node: the real Basis transcoder (the vendored module, its wasm given as bytes) on the
-// UASTC files scripts/uastc-solid.mjs writes; the committed variants and lights fixtures through
+// UASTC files scripts/uastc-solid.mjs writes and the committed ETC1S fixture (basisu's); the committed variants and lights fixtures through
 // loadGLTF; the light set's packing and the choice of transcode target.
 
 const root = new URL('../../', import.meta.url);
@@ -34,6 +34,16 @@ const QUADRANTS = [[230, 20, 20, 255], [20, 200, 40, 255], [30, 40, 230, 255], [
 const quadrant = (x: number, y: number) => QUADRANTS[(y < 4 ? 0 : 2) + (x < 4 ? 0 : 1)];
 const quadrantsKTX2 = () => uastcKTX2(8, 8, (level: number, x: number, y: number) => (level === 0 ? quadrant(x, y) : [130, 125, 133, 255]));
 
+/** The bytes of a GLB's image 0 (its bufferView in the BIN chunk). */
+function glbImage(glb: Uint8Array): Uint8Array {
+  const view = new DataView(glb.buffer, glb.byteOffset, glb.byteLength);
+  const jsonLength = view.getUint32(12, true);
+  const json = JSON.parse(new TextDecoder().decode(glb.subarray(20, 20 + jsonLength))) as { images: { bufferView: number }[]; bufferViews: { byteOffset?: number; byteLength: number }[] };
+  const bufferView = json.bufferViews[json.images[0].bufferView];
+  const bin = 20 + jsonLength + 8;
+  return glb.slice(bin + (bufferView.byteOffset ?? 0), bin + (bufferView.byteOffset ?? 0) + bufferView.byteLength);
+}
+
 describe('KTX2Image (the Basis transcoder in Node)', () => {
   it('reads the UASTC quadrants: 8 x 8, four levels, and transcodes level 0 to RGBA8 exactly', async () => {
     const image = new KTX2Image(await transcoder(), quadrantsKTX2(), 'test');
@@ -48,6 +58,23 @@ describe('KTX2Image (the Basis transcoder in Node)', () => {
     for (const target of ['astc', 'bc7', 'etc2'] as const) {
       expect(image.transcode(target).map((l) => l.data.byteLength), target).toEqual([64, 16, 16, 16]);
     }
+  });
+
+  it("reads the committed ETC1S fixture (basisu's): 8 x 8, four levels, level 0 within 8 levels of the quadrants as RGBA8", async () => {
+    const image = new KTX2Image(await transcoder(), glbImage(read('public/models/textured-box-etc1s.glb')), 'test');
+    expect([image.width, image.height, image.levels, image.codec]).toEqual([8, 8, 4, 'etc1s']);
+    const levels = image.transcode('rgba8');
+    expect(levels.map((l) => `${l.width}x${l.height}`)).toEqual(['8x8', '4x4', '2x2', '1x1']);
+    let worst = 0;
+    for (let y = 0; y < 8; y++) {
+      for (let x = 0; x < 8; x++) {
+        const texel = levels[0].data.subarray((y * 8 + x) * 4, (y * 8 + x) * 4 + 4);
+        for (let c = 0; c < 4; c++) worst = Math.max(worst, Math.abs(texel[c] - quadrant(x, y)[c]));
+      }
+    }
+    expect(worst).toBeLessThanOrEqual(8);
+    // Block targets: 16 bytes a 4 x 4 block at every level, as for UASTC.
+    for (const target of ['etc2', 'bc7', 'astc'] as const) expect(image.transcode(target).map((l) => l.data.byteLength), target).toEqual([64, 16, 16, 16]);
   });
 
   it('refuses a file cut short (the transcoder itself opens it as valid) and one that is not KTX2, naming the image', async () => {
