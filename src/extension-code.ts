@@ -14,8 +14,8 @@ import type { TextureColorSpace } from './scene/texture.js';
 export interface PunctualShading {
   /** The lit fragment shader with the lights' code compiled in. */
   lit(fragment: string): string;
-  /** The mirror-surface fragment shader with the lights' (diffuse) code compiled in. */
-  surface(fragment: string): string;
+  /** A diffuse-only fragment shader (a mirror's surface, a panel past the recursion limit) with the lights' diffuse code compiled in. */
+  diffuse(fragment: string): string;
   /** The lights' uniforms of a program compiled with them. */
   uniforms(program: Program): PunctualUploader;
 }

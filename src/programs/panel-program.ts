@@ -8,6 +8,8 @@ import { PANEL_FRAGMENT, PANEL_VERTEX } from '../shaders/panel-shader.js';
 import { TONE_MAPPING_INDEX } from '../math/tone-mapping.js';
 import { EnvironmentMaps } from '../gl/environment-maps.js';
 import { panelLighting } from './panel-lighting.js';
+import type { PunctualLightSet } from '../scene/punctual-lights.js';
+import { extensionCode, type PunctualUploader } from '../extension-code.js';
 
 const direct = vec3.create();
 const panelNormal = vec3.create();
@@ -23,15 +25,26 @@ export interface PanelView {
 /**
  * Draws a mirror past the recursion limit, inside a reflection, as a lit, shadowed panel at a
  * fraction of the lit shader's cost (PANEL_FRAGMENT). The deepest level is where most pixels
- * of most mirrors are drawn as panels, so this is the frame's cheapest place to save.
+ * of most mirrors are drawn as panels, so this is the frame's cheapest place to save. A frame
+ * with punctual lights draws with a second program that adds their diffuse light, compiled on
+ * the first such frame (as SurfaceProgram's).
  */
 export class PanelProgram {
   private readonly program: Program;
   private readonly environment: EnvironmentMaps;
+  /** The variant with punctual lights, and the frame's lights (null or empty: none). */
+  private lit: PanelProgram | null = null;
+  private lights: PunctualLightSet | null = null;
+  private readonly punctual: PunctualUploader | null;
 
-  constructor(private readonly device: GLDevice) {
+  constructor(private readonly device: GLDevice, punctual = false) {
     this.environment = device.cache.shared(EnvironmentMaps);
-    const p = (this.program = new Program(device, 'panel', PANEL_VERTEX, PANEL_FRAGMENT));
+    // With lights, the shading that came with the glTF pipeline (draw() checks it is there).
+    const shading = punctual ? extensionCode.punctual : null;
+    const p = (this.program = shading
+      ? new Program(device, 'panel with punctual lights', PANEL_VERTEX, shading.diffuse(PANEL_FRAGMENT))
+      : new Program(device, 'panel', PANEL_VERTEX, PANEL_FRAGMENT));
+    this.punctual = shading ? shading.uniforms(p) : null;
     this.environment.setUp(p);
     device.gl.uniform1i(p.uniform('uShadowMap'), 1);
   }
@@ -51,6 +64,12 @@ export class PanelProgram {
     shadowMatrix: ReadonlyMat4,
     shadowMap: WebGLTexture | null,
   ): void {
+    if (this.lights !== null && this.lights.count > 0 && this.punctual === null && extensionCode.punctual !== null) {
+      this.lit ??= new PanelProgram(this.device, true);
+      this.lit.lights = this.lights;
+      this.lit.draw(quad, view, normal, color, lighting, shadowMatrix, shadowMap);
+      return;
+    }
     const gl = this.device.gl;
     const p = this.program;
     panelLighting(direct, color, normal, view.lightDirection, lighting);
@@ -70,13 +89,21 @@ export class PanelProgram {
     gl.uniform1f(p.uniform('uEnvironmentIntensity'), lighting.environmentIntensity * this.environment.radianceScale);
     gl.uniform1f(p.uniform('uExposure'), lighting.exposure);
     gl.uniform1i(p.uniform('uToneMapping'), TONE_MAPPING_INDEX[lighting.toneMapping]);
+    if (this.punctual !== null && this.lights !== null) this.punctual.upload(gl, this.lights);
     this.device.state.bindTexture(1, gl.TEXTURE_2D, shadowMap);
     this.environment.bind();
     quad.draw();
   }
 
-  /** Deletes the program; safe to call twice. */
+  /** The frame's punctual lights (null or empty: none), for the draws that follow. */
+  setPunctualLights(lights: PunctualLightSet | null): void {
+    this.lights = lights;
+  }
+
+  /** Deletes the program (and its variant with lights); safe to call twice. */
   dispose(): void {
     this.program.dispose();
+    this.lit?.dispose();
+    this.lit = null;
   }
 }

@@ -42,6 +42,6 @@ class PunctualUniforms implements PunctualUploader {
 /** KHR_lights_punctual's shading, as the lit and surface programs take it (extension-code.ts). */
 export const PUNCTUAL_SHADING: PunctualShading = {
   lit: (fragment) => withPunctualLights(fragment, PUNCTUAL_LIT_CHUNK),
-  surface: (fragment) => withPunctualLights(fragment, PUNCTUAL_SURFACE_CHUNK),
+  diffuse: (fragment) => withPunctualLights(fragment, PUNCTUAL_SURFACE_CHUNK),
   uniforms: (program) => new PunctualUniforms(program),
 };

@@ -59,7 +59,7 @@ export class SurfaceProgram {
     // With lights, the shading that came with the glTF pipeline (draw() checks it is there).
     const shading = punctual ? extensionCode.punctual : null;
     const p = (this.program = shading
-      ? new Program(device, 'surface with punctual lights', SURFACE_VERTEX, shading.surface(SURFACE_FRAGMENT))
+      ? new Program(device, 'surface with punctual lights', SURFACE_VERTEX, shading.diffuse(SURFACE_FRAGMENT))
       : new Program(device, 'surface', SURFACE_VERTEX, SURFACE_FRAGMENT));
     this.punctual = shading ? shading.uniforms(p) : null;
     this.reflection = p.uniform('uReflection');

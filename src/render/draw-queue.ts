@@ -65,9 +65,10 @@ export class DrawQueue {
     this.surfaces = device.cache.shared(SurfaceProgram);
   }
 
-  /** The frame's punctual lights, for the mirrors' surfaces (the lit program takes them from the renderer). */
+  /** The frame's punctual lights, for the mirrors' surfaces and limit panels (the lit program takes them from the renderer). */
   setPunctualLights(lights: PunctualLightSet): void {
     this.surfaces.setPunctualLights(lights);
+    this.panels.setPunctualLights(lights);
   }
 
   /** The frame's view height in pixels, the size of the shadow map its surfaces sample, and the view's width. */

@@ -64,10 +64,13 @@ vec3 punctualLights(vec3 p, vec3 n, vec3 v, float nDotV, vec3 f0, vec3 diffuseCo
 }
 `;
 
-/** The surface shader's: a mirror's film is diffuse only, lit on the side the eye sees (`n`). */
+/**
+ * The surface and panel shaders': a mirror's film, or a panel past the recursion limit, is
+ * diffuse only, lit on the side the eye sees (`n`).
+ */
 export const PUNCTUAL_SURFACE_CHUNK = /* glsl */ `
 ${PUNCTUAL_CHUNK}
-uniform vec3 uDiffuseColor; // the vertex shader's (the film's diffuse colour)
+uniform vec3 uDiffuseColor; // the vertex shader's (the film's or panel's diffuse colour)
 vec3 punctualDiffuse(vec3 p, vec3 n) {
   vec3 sum = vec3(0.0);
   for (int i = 0; i < MAX_PUNCTUAL_LIGHTS; i++) {

@@ -149,7 +149,7 @@ function meanAround(pixels: Pixels, projector: ScreenProjector, point: Vec3, rad
   return sum.map((s) => s / n) as [number, number, number];
 }
 
-test("variant-name switches the box between three colours in the view and its reflection within one frame; the model's point and spot lights light the floor and the box, also mirrored", async ({ page }) => {
+test("variant-name switches the box between three colours in the view and its reflection within one frame; the model's point and spot lights light the floor and the box, also mirrored and on a panel past the recursion limit", async ({ page }) => {
   test.setTimeout(90_000);
   const problems = await openBlankPage(page);
   const orbit: Vec3 = [0, 12, 5];
@@ -222,5 +222,24 @@ test("variant-name switches the box between three colours in the view and its re
   expect(gain([-0.2, 0.2, 0]), 'the lit side').toBeGreaterThan(15);
   expect(gain([-0.2, -0.2, 0]), 'the lit side, in the reflection').toBeGreaterThan(8);
   expect(brightness([-0.2, -0.2, 0]) - brightness([0, -0.2, 0.2]), 'lit side against the unlit one, in the reflection').toBeGreaterThan(8);
+
+  // A mirror's deepest level: with recursion 1 a wall mirror at x = -2.5 shows the floor as a
+  // panel past the limit (PanelProgram), which the point light lights too. Its pool's image
+  // lies at x = -3.8 (before the panel had the lights: the same with them and without, 41.0).
+  const panelOrbit: Vec3 = [90, 20, 6];
+  const panelTarget: Vec3 = [-1.5, 0.3, 0];
+  const wall = '<mirror-surface plane="1 0 0 2.5" size="5 3" center="-2.5 1.5 0" up="0 1 0" alpha="0"></mirror-surface>';
+  await mountElement(page, `src="/models/lights.glb" size="5 5" background="#000000" paused alpha="0.6" recursion="1" disable-shadows sun-intensity="0" environment-intensity="0.15" camera-orbit="${panelOrbit.join(' ')}" camera-target="${panelTarget.join(' ')}"`, wall);
+  const panelLit = await readPixels(page);
+  await page.locator('planar-mirror').screenshot({ path: 'test-results/production-lights-panel.png' });
+  await page.evaluate(async () => {
+    document.querySelector('planar-mirror')!.setAttribute('model-lights', 'off');
+    await new Promise(requestAnimationFrame);
+  });
+  const panelUnlit = await readPixels(page);
+  const panelProjector = new ScreenProjector(panelOrbit, panelTarget);
+  const pool: Vec3 = [-3.8, 0, 0.3];
+  const panelGain = luminance(meanAround(panelLit, panelProjector, pool, 2)) - luminance(meanAround(panelUnlit, panelProjector, pool, 2));
+  expect(panelGain, 'the point light pool on the floor panel seen in the wall').toBeGreaterThan(40);
   expect(problems.filter((p) => !p.includes('variant-name'))).toEqual([]);
 });
