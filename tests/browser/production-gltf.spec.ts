@@ -134,6 +134,26 @@ test('KTX2 (UASTC on each transcode target, ETC1S), WebP and an AVIF falling bac
   expect(problems).toEqual([]);
 });
 
+/**
+ * Mounts lights.glb (no sun, a dim environment) with `attributes` and `inner` children, seen
+ * from `orbit`, and draws it with the model's lights and then without (model-lights="off"); the
+ * first frame is saved as test-results/`screenshot`.png. `gain` is a point's luminance with the
+ * lights less without, `brightness` its luminance with them (both over a 5 x 5 pixel patch).
+ */
+async function withAndWithoutLights(page: Page, screenshot: string, orbit: Vec3, target: Vec3, attributes: string, inner = '') {
+  await mountElement(page, `src="/models/lights.glb" ${attributes} background="#000000" paused alpha="0.6" disable-shadows sun-intensity="0" environment-intensity="0.15" camera-orbit="${orbit.join(' ')}" camera-target="${target.join(' ')}"`, inner);
+  const lit = await readPixels(page);
+  await page.locator('planar-mirror').screenshot({ path: `test-results/${screenshot}.png` });
+  await page.evaluate(async () => {
+    document.querySelector('planar-mirror')!.setAttribute('model-lights', 'off');
+    await new Promise(requestAnimationFrame);
+  });
+  const unlit = await readPixels(page);
+  const projector = new ScreenProjector(orbit, target);
+  const brightness = (point: Vec3) => luminance(meanAround(lit, projector, point, 2));
+  return { brightness, gain: (point: Vec3) => brightness(point) - luminance(meanAround(unlit, projector, point, 2)) };
+}
+
 /** The mean colour of the pixels within `radius` of where `point` projects. */
 function meanAround(pixels: Pixels, projector: ScreenProjector, point: Vec3, radius = 3): [number, number, number] {
   const [cx, cy] = projector.project(point);
@@ -200,19 +220,7 @@ test("variant-name switches the box between three colours in the view and its re
 
   // KHR_lights_punctual, on a new element of the same page: the point light brightens the floor
   // near it and the box's lit side, also in the reflection; the spot's cone cuts its pool.
-  const lightsOrbit: Vec3 = [-50, 25, 6];
-  const target: Vec3 = [0, 0.2, 0];
-  await mountElement(page, `src="/models/lights.glb" size="7 7" background="#000000" paused alpha="0.6" disable-shadows sun-intensity="0" environment-intensity="0.15" camera-orbit="${lightsOrbit.join(' ')}" camera-target="${target.join(' ')}"`);
-  const lit = await readPixels(page);
-  await page.locator('planar-mirror').screenshot({ path: 'test-results/production-lights.png' });
-  await page.evaluate(async () => {
-    document.querySelector('planar-mirror')!.setAttribute('model-lights', 'off');
-    await new Promise(requestAnimationFrame);
-  });
-  const unlit = await readPixels(page);
-  const lightsProjector = new ScreenProjector(lightsOrbit, target);
-  const gain = (point: Vec3) => luminance(meanAround(lit, lightsProjector, point, 2)) - luminance(meanAround(unlit, lightsProjector, point, 2));
-  const brightness = (point: Vec3) => luminance(meanAround(lit, lightsProjector, point, 2));
+  const { gain, brightness } = await withAndWithoutLights(page, 'production-lights', [-50, 25, 6], [0, 0.2, 0], 'size="7 7"');
   // The floor under the point light, and far from it.
   expect(gain([-1.2, 0, 0.3]), 'floor under the point light').toBeGreaterThan(20);
   // The spot's pool (its axis meets the floor at x = 1.2; outer cone radius 1.5 tan 0.35 = 0.55 m).
@@ -226,20 +234,8 @@ test("variant-name switches the box between three colours in the view and its re
   // A mirror's deepest level: with recursion 1 a wall mirror at x = -2.5 shows the floor as a
   // panel past the limit (PanelProgram), which the point light lights too. Its pool's image
   // lies at x = -3.8 (before the panel had the lights: the same with them and without, 41.0).
-  const panelOrbit: Vec3 = [90, 20, 6];
-  const panelTarget: Vec3 = [-1.5, 0.3, 0];
   const wall = '<mirror-surface plane="1 0 0 2.5" size="5 3" center="-2.5 1.5 0" up="0 1 0" alpha="0"></mirror-surface>';
-  await mountElement(page, `src="/models/lights.glb" size="5 5" background="#000000" paused alpha="0.6" recursion="1" disable-shadows sun-intensity="0" environment-intensity="0.15" camera-orbit="${panelOrbit.join(' ')}" camera-target="${panelTarget.join(' ')}"`, wall);
-  const panelLit = await readPixels(page);
-  await page.locator('planar-mirror').screenshot({ path: 'test-results/production-lights-panel.png' });
-  await page.evaluate(async () => {
-    document.querySelector('planar-mirror')!.setAttribute('model-lights', 'off');
-    await new Promise(requestAnimationFrame);
-  });
-  const panelUnlit = await readPixels(page);
-  const panelProjector = new ScreenProjector(panelOrbit, panelTarget);
-  const pool: Vec3 = [-3.8, 0, 0.3];
-  const panelGain = luminance(meanAround(panelLit, panelProjector, pool, 2)) - luminance(meanAround(panelUnlit, panelProjector, pool, 2));
-  expect(panelGain, 'the point light pool on the floor panel seen in the wall').toBeGreaterThan(40);
+  const panel = await withAndWithoutLights(page, 'production-lights-panel', [90, 20, 6], [-1.5, 0.3, 0], 'size="5 5" recursion="1"', wall);
+  expect(panel.gain([-3.8, 0, 0.3]), 'the point light pool on the floor panel seen in the wall').toBeGreaterThan(40);
   expect(problems.filter((p) => !p.includes('variant-name'))).toEqual([]);
 });
