@@ -79,7 +79,7 @@ function control(attribute: string, extra: Extra = {}): ControlSpec {
   return { ...base, kind: 'text', fallback, placeholder: extra.placeholder ?? (fallback || 'default') };
 }
 
-const MODELS = ['', 'models/vase.glb', 'models/materials.glb', 'models/walker.glb', 'models/morph-shape.glb', 'models/textured-box.glb', 'models/hierarchy.glb', 'models/box-grid-instanced.glb', 'models/vertex-colors.glb', 'models/alpha-mask.glb', 'models/textured-box-draco.glb', 'models/textured-box-ktx2.glb', 'models/textured-box-webp.glb', 'models/variants-box.glb', 'models/lights.glb', 'models/external/textured-box.gltf'];
+const MODELS = ['', 'models/vase.glb', 'models/materials.glb', 'models/walker.glb', 'models/morph-shape.glb', 'models/textured-box.glb', 'models/hierarchy.glb', 'models/box-grid-instanced.glb', 'models/vertex-colors.glb', 'models/alpha-mask.glb', 'models/textured-box-draco.glb', 'models/textured-box-ktx2.glb', 'models/textured-box-etc1s.glb', 'models/textured-box-webp.glb', 'models/variants-box.glb', 'models/lights.glb', 'models/external/textured-box.gltf'];
 
 export const CONTROL_GROUPS: readonly { title: string; specs: readonly ControlSpec[] }[] = Object.freeze([
   {

@@ -385,6 +385,16 @@ test.describe('the no-build bundle in a plain HTML page', () => {
       await loaded;
     });
     expect((await foregroundShare(page)).share).toBeGreaterThan(0.1);
+    // The KTX2 box drawn: its upload comes with the parser's chunk (extension-code.ts), 7 blocks
+    // of 16 bytes in a block format or 85 RGBA8 texels on the GPU.
+    const textureBytes = await page.evaluate(async () => {
+      const element = document.querySelector('planar-mirror')!;
+      const loaded = new Promise((resolve) => element.addEventListener('load', resolve, { once: true }));
+      element.setAttribute('src', './textured-box-ktx2.glb');
+      await loaded;
+      return element.stats!.textureBytes;
+    });
+    expect([7 * 16, 85 * 4]).toContain(textureBytes);
     expect(log.errors).toEqual([]);
   });
 
