@@ -13,6 +13,10 @@ import { readKTX2Header } from '../../src/loaders/ktx2/ktx2-header';
 import type { TextureImage } from '../../src/scene/texture';
 import { uastcKTX2 } from '../../scripts/uastc-solid.mjs';
 import { expectNear } from './helpers/near';
+import { minifyGLSL } from '../../scripts/glsl-minify';
+import { PUNCTUAL_SHADING } from '../../src/programs/punctual-uniforms';
+import { LIT_FRAGMENT } from '../../src/shaders/lit-shader';
+import { PANEL_FRAGMENT } from '../../src/shaders/panel-shader';
 
 // #28 in Node: the real Basis transcoder (the vendored module, its wasm given as bytes) on the
 // UASTC files scripts/uastc-solid.mjs writes and the committed ETC1S fixture (basisu's); the committed variants and lights fixtures through
@@ -194,5 +198,20 @@ describe('the committed fixtures (scripts/make-production-fixtures.mjs) through 
     set.clear();
     model.addLightsTo(set);
     expectNear(set.positions[0], 0.8, 1e-6);
+  });
+});
+
+describe('the punctual lights\' shader code, inserted from the glTF chunk', () => {
+  it('goes after the version line (its defines) and just before main, in the source and as the bundle minifies it', () => {
+    for (const [name, fragment, insert] of [['lit', LIT_FRAGMENT, PUNCTUAL_SHADING.lit], ['panel', PANEL_FRAGMENT, PUNCTUAL_SHADING.diffuse]] as const) {
+      for (const source of [fragment, minifyGLSL(fragment)]) {
+        const out = insert(source);
+        expect(out.startsWith('#version 300 es\n#define PUNCTUAL_LIGHTS\n#define MAX_PUNCTUAL_LIGHTS 8\n'), name).toBe(true);
+        const chunk = out.indexOf('vec3 punctualRadiance(');
+        expect(chunk, name).toBeGreaterThan(0);
+        expect(out.indexOf('void main()'), name).toBeGreaterThan(chunk);
+        expect(out.split('void main()'), name).toHaveLength(2);
+      }
+    }
   });
 });
