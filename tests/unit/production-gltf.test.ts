@@ -8,12 +8,18 @@ import { imageFallbacks } from '../../src/loaders/gltf/gltf-images';
 import { loadGLTF } from '../../src/loaders/gltf/load-gltf';
 import { restrictTranscodeTargets, transcodeTarget } from '../../src/gl/compressed-formats';
 import { MAX_PUNCTUAL_LIGHTS, PunctualLightSet, type PunctualLight } from '../../src/scene/punctual-lights';
+import { addPunctualLight } from '../../src/scene/punctual-light-packing';
+import { readKTX2Header } from '../../src/loaders/ktx2/ktx2-header';
 import type { TextureImage } from '../../src/scene/texture';
 import { uastcKTX2 } from '../../scripts/uastc-solid.mjs';
 import { expectNear } from './helpers/near';
+import { minifyGLSL } from '../../scripts/glsl-minify';
+import { PUNCTUAL_SHADING } from '../../src/programs/punctual-uniforms';
+import { LIT_FRAGMENT } from '../../src/shaders/lit-shader';
+import { PANEL_FRAGMENT } from '../../src/shaders/panel-shader';
 
 // #28 in Node: the real Basis transcoder (the vendored module, its wasm given as bytes) on the
-// UASTC files scripts/uastc-solid.mjs writes; the committed variants and lights fixtures through
+// UASTC files scripts/uastc-solid.mjs writes and the committed ETC1S fixture (basisu's); the committed variants and lights fixtures through
 // loadGLTF; the light set's packing and the choice of transcode target.
 
 const root = new URL('../../', import.meta.url);
@@ -32,6 +38,16 @@ const QUADRANTS = [[230, 20, 20, 255], [20, 200, 40, 255], [30, 40, 230, 255], [
 const quadrant = (x: number, y: number) => QUADRANTS[(y < 4 ? 0 : 2) + (x < 4 ? 0 : 1)];
 const quadrantsKTX2 = () => uastcKTX2(8, 8, (level: number, x: number, y: number) => (level === 0 ? quadrant(x, y) : [130, 125, 133, 255]));
 
+/** The bytes of a GLB's image 0 (its bufferView in the BIN chunk). */
+function glbImage(glb: Uint8Array): Uint8Array {
+  const view = new DataView(glb.buffer, glb.byteOffset, glb.byteLength);
+  const jsonLength = view.getUint32(12, true);
+  const json = JSON.parse(new TextDecoder().decode(glb.subarray(20, 20 + jsonLength))) as { images: { bufferView: number }[]; bufferViews: { byteOffset?: number; byteLength: number }[] };
+  const bufferView = json.bufferViews[json.images[0].bufferView];
+  const bin = 20 + jsonLength + 8;
+  return glb.slice(bin + (bufferView.byteOffset ?? 0), bin + (bufferView.byteOffset ?? 0) + bufferView.byteLength);
+}
+
 describe('KTX2Image (the Basis transcoder in Node)', () => {
   it('reads the UASTC quadrants: 8 x 8, four levels, and transcodes level 0 to RGBA8 exactly', async () => {
     const image = new KTX2Image(await transcoder(), quadrantsKTX2(), 'test');
@@ -48,6 +64,23 @@ describe('KTX2Image (the Basis transcoder in Node)', () => {
     }
   });
 
+  it("reads the committed ETC1S fixture (basisu's): 8 x 8, four levels, level 0 within 8 levels of the quadrants as RGBA8", async () => {
+    const image = new KTX2Image(await transcoder(), glbImage(read('public/models/textured-box-etc1s.glb')), 'test');
+    expect([image.width, image.height, image.levels, image.codec]).toEqual([8, 8, 4, 'etc1s']);
+    const levels = image.transcode('rgba8');
+    expect(levels.map((l) => `${l.width}x${l.height}`)).toEqual(['8x8', '4x4', '2x2', '1x1']);
+    let worst = 0;
+    for (let y = 0; y < 8; y++) {
+      for (let x = 0; x < 8; x++) {
+        const texel = levels[0].data.subarray((y * 8 + x) * 4, (y * 8 + x) * 4 + 4);
+        for (let c = 0; c < 4; c++) worst = Math.max(worst, Math.abs(texel[c] - quadrant(x, y)[c]));
+      }
+    }
+    expect(worst).toBeLessThanOrEqual(8);
+    // Block targets: 16 bytes a 4 x 4 block at every level, as for UASTC.
+    for (const target of ['etc2', 'bc7', 'astc'] as const) expect(image.transcode(target).map((l) => l.data.byteLength), target).toEqual([64, 16, 16, 16]);
+  });
+
   it('refuses a file cut short (the transcoder itself opens it as valid) and one that is not KTX2, naming the image', async () => {
     const module = await transcoder();
     const bytes = quadrantsKTX2();
@@ -55,8 +88,10 @@ describe('KTX2Image (the Basis transcoder in Node)', () => {
     expect(() => new KTX2Image(module, new Uint8Array(200).fill(7), 'image 1')).toThrow(/image 1 \(KTX2, 200 bytes\) is not a KTX2 file the Basis Universal transcoder can read/);
   });
 
-  it("the header reader gives a KTX2's size, as it does a PNG's", () => {
-    expect(readImageHeader(quadrantsKTX2())).toEqual({ format: 'ktx2', width: 8, height: 8 });
+  it("the KTX2 header reader gives its size (the glTF chunk's; the other loaders' reader does not know KTX2)", () => {
+    expect(readKTX2Header(quadrantsKTX2())).toEqual({ format: 'ktx2', width: 8, height: 8 });
+    expect(readKTX2Header(quadrantsKTX2().subarray(0, 27))).toBeNull();
+    expect(readImageHeader(quadrantsKTX2())).toBeNull();
   });
 });
 
@@ -103,8 +138,8 @@ describe('PunctualLightSet', () => {
 
   it("packs colour times intensity, the range (0: none), the type, and the spot's cone scale and offset", () => {
     const set = new PunctualLightSet();
-    set.add(light('spot', { innerConeAngle: 0.2, outerConeAngle: 0.35, range: 5 }), [1, 2, 3], [0, -1, 0]);
-    set.add(light('point'), [4, 5, 6], [0, 0, -1]);
+    addPunctualLight(set, light('spot', { innerConeAngle: 0.2, outerConeAngle: 0.35, range: 5 }), [1, 2, 3], [0, -1, 0]);
+    addPunctualLight(set, light('point'), [4, 5, 6], [0, 0, -1]);
     expect(set.count).toBe(2);
     expect([...set.colors.subarray(0, 3)]).toEqual([4, 2, 1]);
     expect([...set.positions.subarray(0, 8)]).toEqual([1, 2, 3, 2, 4, 5, 6, 1]);
@@ -122,7 +157,7 @@ describe('PunctualLightSet', () => {
 
   it(`keeps at most ${MAX_PUNCTUAL_LIGHTS}, and bumps its version on each change only`, () => {
     const set = new PunctualLightSet();
-    for (let i = 0; i < MAX_PUNCTUAL_LIGHTS + 3; i++) set.add(light('point'), [i, 0, 0], [0, 0, -1]);
+    for (let i = 0; i < MAX_PUNCTUAL_LIGHTS + 3; i++) addPunctualLight(set, light('point'), [i, 0, 0], [0, 0, -1]);
     expect(set.count).toBe(MAX_PUNCTUAL_LIGHTS);
     const version = set.version;
     set.clear();
@@ -163,5 +198,20 @@ describe('the committed fixtures (scripts/make-production-fixtures.mjs) through 
     set.clear();
     model.addLightsTo(set);
     expectNear(set.positions[0], 0.8, 1e-6);
+  });
+});
+
+describe('the punctual lights\' shader code, inserted from the glTF chunk', () => {
+  it('goes after the version line (its defines) and just before main, in the source and as the bundle minifies it', () => {
+    for (const [name, fragment, insert] of [['lit', LIT_FRAGMENT, PUNCTUAL_SHADING.lit], ['panel', PANEL_FRAGMENT, PUNCTUAL_SHADING.diffuse]] as const) {
+      for (const source of [fragment, minifyGLSL(fragment)]) {
+        const out = insert(source);
+        expect(out.startsWith('#version 300 es\n#define PUNCTUAL_LIGHTS\n#define MAX_PUNCTUAL_LIGHTS 8\n'), name).toBe(true);
+        const chunk = out.indexOf('vec3 punctualRadiance(');
+        expect(chunk, name).toBeGreaterThan(0);
+        expect(out.indexOf('void main()'), name).toBeGreaterThan(chunk);
+        expect(out.split('void main()'), name).toHaveLength(2);
+      }
+    }
   });
 });
