@@ -20,6 +20,7 @@ export type { SceneObject } from './scene/scene-object.js';
 export type { DrawContext, PassKind } from './scene/draw-context.js';
 export { MeshObject, type MeshObjectOptions } from './scene/mesh-object.js';
 export { InstancedMesh } from './scene/instanced-mesh.js';
+export { StaticBatch, STATIC_BATCH_MAX_TRIANGLES, type StaticBatchOptions } from './scene/static-batch.js';
 export { MeshInstances, MAX_INSTANCES } from './scene/mesh-instances.js';
 export { Teapot, Box, Sphere, Quad, Mesh, type MeshArrays } from './scene/shapes.js';
 export { loadOBJ, type LoadOBJOptions } from './loaders/obj/load-obj.js';

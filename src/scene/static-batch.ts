@@ -1,0 +1,187 @@
+import { mat4, vec3, vec4 } from 'gl-matrix';
+import { PlanarMirrorError } from '../errors.js';
+import { boundingSphere } from '../geometry/bounding-sphere.js';
+import { mergeMeshes, type PlacedMesh } from '../geometry/merge-meshes.js';
+import type { MeshData } from '../geometry/mesh-data.js';
+import type { DrawContext } from './draw-context.js';
+import { InstancedMesh } from './instanced-mesh.js';
+import type { MeshMaterial } from './material.js';
+import { materialKey } from './material-key.js';
+import { MeshObject } from './mesh-object.js';
+import type { SceneObject } from './scene-object.js';
+
+/** Options of a {@link StaticBatch}. */
+export interface StaticBatchOptions {
+  /**
+   * The most triangles one merged draw holds (default 4096): a material's meshes are split
+   * into spatially compact pieces of at most this many (a single larger mesh stays whole),
+   * each culled on its own in every pass. Larger: fewer draws, coarser culling.
+   */
+  maxTriangles?: number;
+}
+
+/** The default of {@link StaticBatchOptions.maxTriangles}. */
+export const STATIC_BATCH_MAX_TRIANGLES = 4096;
+
+/** One merged draw: the meshes of one material near each other, in world space. */
+interface Piece {
+  readonly mesh: MeshData;
+  readonly material: MeshMaterial;
+  readonly castsShadow: boolean;
+  readonly center: vec3;
+  readonly radius: number;
+}
+
+/** A mesh to merge, with what the split sorts it by. */
+interface Member extends PlacedMesh {
+  readonly center: vec4;
+  readonly triangles: number;
+}
+
+const IDENTITY = mat4.create();
+
+/**
+ * Many still {@link MeshObject}s drawn as a few merged meshes: the objects' triangles are
+ * baked into world space once, grouped by equal material (every field equal, textures the same
+ * objects) and split into spatially compact pieces, each one draw a pass and culled on its own
+ * (the view's, each reflection's and the shadow map's frustum). 2,000 boxes in 30 colours cost a
+ * few dozen draws a pass instead of 2,000. The objects are read when the batch is made: moving
+ * them, or changing their materials, afterwards changes nothing; make a new batch instead. Add
+ * the batch to the scene in place of the objects.
+ *
+ * ```ts
+ * const boxes = positions.map((position) => new MeshObject(box, { position, color }));
+ * element.scene.add(new StaticBatch(boxes));
+ * ```
+ */
+export class StaticBatch implements SceneObject {
+  visible = true;
+  castsShadow: boolean;
+  private readonly pieces: Piece[] = [];
+  private readonly bounds = vec4.create();
+
+  /**
+   * @throws PlanarMirrorError when an object is not a MeshObject, is an InstancedMesh (already
+   *   one draw), or is see-through (`alphaMode: 'blend'`, drawn far to near on its own)
+   */
+  constructor(objects: readonly MeshObject[], options: StaticBatchOptions = {}) {
+    const maxTriangles = options.maxTriangles ?? STATIC_BATCH_MAX_TRIANGLES;
+    if (!(Number.isFinite(maxTriangles) && maxTriangles >= 1)) {
+      throw new PlanarMirrorError(`maxTriangles must be a number of at least 1 (got ${String(maxTriangles)})`);
+    }
+    const groups = new Map<string, { material: MeshMaterial; castsShadow: boolean; members: Member[] }>();
+    for (let i = 0; i < objects.length; i++) {
+      const object = objects[i];
+      if (!(object instanceof MeshObject) || object instanceof InstancedMesh) {
+        throw new PlanarMirrorError(`StaticBatch takes MeshObjects (object ${i} is ${object instanceof InstancedMesh ? 'an InstancedMesh' : typeof object})`);
+      }
+      if (object.material.alphaMode === 'blend') {
+        throw new PlanarMirrorError(`StaticBatch cannot merge see-through objects (object ${i} has alphaMode 'blend'): add it to the scene on its own`);
+      }
+      if (!object.visible) continue;
+      const mesh = object.geometry;
+      const key = `${materialKey(object.material)}|${object.castsShadow}|${layout(mesh)}`;
+      let group = groups.get(key);
+      if (!group) {
+        group = { material: copyMaterial(object.material), castsShadow: object.castsShadow, members: [] };
+        groups.set(key, group);
+      }
+      const center = vec4.create();
+      object.getBoundingSphere(center);
+      group.members.push({ mesh, model: mat4.clone(object.modelMatrix()), center, triangles: mesh.indices.length / 3 });
+    }
+    for (const group of groups.values()) this.split(group.members, group.material, group.castsShadow, maxTriangles);
+    this.castsShadow = this.pieces.some((piece) => piece.castsShadow);
+    this.fitBounds();
+  }
+
+  /** How many merged meshes there are: the most draws the batch makes in one pass. */
+  get pieceCount(): number {
+    return this.pieces.length;
+  }
+
+  getBoundingSphere(out: vec4): boolean {
+    vec4.copy(out, this.bounds);
+    return this.pieces.length > 0;
+  }
+
+  /** Never changes: what the batch draws was fixed when it was made (the shadow map is kept). */
+  drawVersion(): number {
+    return 0;
+  }
+
+  draw(context: DrawContext): void {
+    const shadow = context.pass === 'shadow';
+    const pieces = this.pieces;
+    for (let i = 0; i < pieces.length; i++) {
+      const piece = pieces[i];
+      if (shadow && !piece.castsShadow) continue;
+      if (!context.sphereVisible(piece.center, piece.radius)) continue;
+      context.drawMesh(piece.mesh, IDENTITY, piece.material);
+    }
+  }
+
+  /**
+   * Halves `members` at the median of their centres along the axis they spread most on, until
+   * a part holds at most `maxTriangles` (or one mesh), then merges each part.
+   */
+  private split(members: Member[], material: MeshMaterial, castsShadow: boolean, maxTriangles: number): void {
+    let triangles = 0;
+    for (const member of members) triangles += member.triangles;
+    if (triangles <= maxTriangles || members.length === 1) {
+      const mesh = mergeMeshes(members);
+      const sphere = boundingSphere(vec4.create(), mesh.positions);
+      this.pieces.push({ mesh, material, castsShadow, center: vec3.fromValues(sphere[0], sphere[1], sphere[2]), radius: sphere[3] });
+      return;
+    }
+    let axis = 0;
+    let widest = -1;
+    for (let k = 0; k < 3; k++) {
+      let min = Infinity, max = -Infinity;
+      for (const member of members) {
+        min = Math.min(min, member.center[k]);
+        max = Math.max(max, member.center[k]);
+      }
+      if (max - min > widest) {
+        widest = max - min;
+        axis = k;
+      }
+    }
+    members.sort((a, b) => a.center[axis] - b.center[axis]);
+    const half = members.length >> 1;
+    this.split(members.slice(0, half), material, castsShadow, maxTriangles);
+    this.split(members.slice(half), material, castsShadow, maxTriangles);
+  }
+
+  /** A sphere around every piece's sphere. */
+  private fitBounds(): void {
+    const min = [Infinity, Infinity, Infinity];
+    const max = [-Infinity, -Infinity, -Infinity];
+    for (const piece of this.pieces) {
+      for (let k = 0; k < 3; k++) {
+        min[k] = Math.min(min[k], piece.center[k] - piece.radius);
+        max[k] = Math.max(max[k], piece.center[k] + piece.radius);
+      }
+    }
+    if (this.pieces.length === 0) return;
+    const center = vec3.fromValues((min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2);
+    let radius = 0;
+    for (const piece of this.pieces) radius = Math.max(radius, vec3.distance(center, piece.center) + piece.radius);
+    vec4.set(this.bounds, center[0], center[1], center[2], radius);
+  }
+}
+
+/** Which optional vertex arrays a mesh has: meshes merge only with meshes of the same layout. */
+function layout(mesh: MeshData): string {
+  return `${mesh.uvs ? 'u' : ''}${mesh.uvs1 ? 'v' : ''}${mesh.tangents ? 't' : ''}${mesh.colors ? 'c' : ''}`;
+}
+
+/** A copy of the material's fields (colours copied, textures shared): later edits of the object's do not reach the batch. */
+function copyMaterial(material: MeshMaterial): MeshMaterial {
+  const copy: Record<string, unknown> = { ...material };
+  for (const name of Object.keys(copy)) {
+    const value = copy[name];
+    if (value instanceof Float32Array || Array.isArray(value)) copy[name] = value.slice();
+  }
+  return Object.freeze(copy) as unknown as MeshMaterial;
+}
