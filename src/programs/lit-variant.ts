@@ -63,6 +63,8 @@ export class LitVariant {
    */
   private readonly held = new Map<WebGLUniformLocation, number>();
   private readonly heldVectors = new Map<WebGLUniformLocation, Float32Array>();
+  /** The model matrix uModel holds (NaN: none yet): a static batch draws every piece with the identity. */
+  private readonly heldModel = new Float32Array(16).fill(NaN);
   private readonly gl: WebGL2RenderingContext;
 
   constructor(
@@ -113,6 +115,19 @@ export class LitVariant {
     gl.uniform1i(p.uniform('uShadowMap'), 1);
     gl.uniform1i(p.uniform('uBRDFTable'), BRDF_TABLE_UNIT);
     for (let i = 0; i < MAP_SAMPLERS.length; i++) gl.uniform1i(p.uniform(MAP_SAMPLERS[i]), FIRST_MAP_UNIT + i);
+  }
+
+  /** Whether `model` differs from the model matrix uModel holds; if so, takes it as held (the caller uploads it). */
+  modelChanged(model: ArrayLike<number>): boolean {
+    const held = this.heldModel;
+    let same = true;
+    for (let i = 0; i < 16; i++) {
+      if (held[i] !== Math.fround(model[i])) {
+        same = false;
+        held[i] = model[i];
+      }
+    }
+    return !same;
   }
 
   /** Sets a float uniform of this variant (bound) unless it holds `x` already. */
