@@ -52,11 +52,17 @@ const PUNCTUAL = 8;
  */
 const TONE_SHIFT = 8;
 const TONE_BITS = 3 << TONE_SHIFT;
-const VARIANT_COUNT = 1024;
+/**
+ * A draw with no texture, no vertex colours and none of the extensions' paths: the map
+ * branches, texture coordinates, colours and tangent frame are compiled out (lit-shader.ts's
+ * BARE), since a software rasterizer runs the untaken branches of uniform `if`s for every pixel.
+ */
+const BARE = 1024;
+const VARIANT_COUNT = 2048;
 
 /** A variant's name in shader errors, from its bits. */
 function variantLabel(index: number): string {
-  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : ''];
+  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : '', index & BARE ? 'bare' : ''];
   for (const [bit, name] of FEATURE_DEFINES) traits.push(index & bit ? name.toLowerCase() : '');
   const named = traits.filter(Boolean);
   return named.length ? `lit (${named.join(', ')})` : 'lit';
@@ -101,12 +107,14 @@ export class LitProgram {
    * @param instanced take the variant that reads a matrix a copy (an instanced draw)
    * @param features the material's extension paths (physicalFeatures); a transmissive one
    *   samples the device's {@link SceneCopy}, which the pass must have captured
+   * @param bare the draw binds no texture and has no vertex colours (then, with no features,
+   *   the variant without map branches)
    */
-  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false, features = 0): void {
+  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false, features = 0, bare = false): void {
     const gl = this.device.gl;
     const lights = this.punctual !== null && this.punctual.count > 0 ? PUNCTUAL : 0;
     const tone = this.scalars[3] << TONE_SHIFT;
-    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | lights | features | tone);
+    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | lights | features | tone | (bare && features === 0 ? BARE : 0));
     this.current = v;
     v.program.use();
     // Through the state cache, so cheap when bound: a custom object may have used the units.
@@ -205,9 +213,11 @@ export class LitProgram {
   ): void {
     const gl = this.device.gl;
     const v = this.current;
-    gl.uniformMatrix4fv(v.model, false, model);
-    mat3.normalFromMat4(normalMatrix, model);
-    gl.uniformMatrix3fv(v.normal, false, normalMatrix);
+    if (v.modelChanged(model)) {
+      gl.uniformMatrix4fv(v.model, false, model);
+      mat3.normalFromMat4(normalMatrix, model);
+      gl.uniformMatrix3fv(v.normal, false, normalMatrix);
+    }
     const c = material.color;
     v.vector(v.color, c[0], c[1], c[2], opacity);
     v.float(v.metalness, material.metalness);
@@ -257,10 +267,11 @@ export class LitProgram {
     if (v === null) {
       const deforms = (index & DEFORMS) !== 0;
       const punctual = (index & PUNCTUAL) !== 0;
-      const defines = [deforms ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : ''].filter(Boolean);
+      const bare = index & BARE ? 'BARE' : '';
+      const defines = [deforms ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : '', bare].filter(Boolean);
       const vertex = withDefines(LIT_VERTEX, ...defines);
-      let fragment = withDefines(index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT, `TONE_MAPPING_FIXED ${(index & TONE_BITS) >> TONE_SHIFT}`);
-      const features = index & ~(DISCARDS | DEFORMS | INSTANCES | PUNCTUAL | TONE_BITS);
+      let fragment = withDefines(index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT, `TONE_MAPPING_FIXED ${(index & TONE_BITS) >> TONE_SHIFT}`, ...(bare ? [bare] : []));
+      const features = index & ~(DISCARDS | DEFORMS | INSTANCES | PUNCTUAL | TONE_BITS | BARE);
       // The extensions' maps take slots 5 to 13; the sheen's albedo is the BRDF table's third channel.
       if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name));
       if (features & SHEEN) this.environment.ensureSheenAlbedo();

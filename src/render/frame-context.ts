@@ -118,10 +118,14 @@ export class FrameContext implements DrawContext, LitPass {
       if (gpuDeformation) depth.setDeformation(mesh, gpuDeformation);
     } else {
       const maps = this.maps;
-      for (let i = 0; i < MATERIAL_MAPS.length; i++) maps[i] = this.gpuMap(object, mesh, material[MATERIAL_MAPS[i]]);
+      let mapped = false;
+      for (let i = 0; i < MATERIAL_MAPS.length; i++) {
+        maps[i] = this.gpuMap(object, mesh, material[MATERIAL_MAPS[i]]);
+        if (maps[i] !== null) mapped = true;
+      }
       if (maps[NORMAL_MAP_SLOT] !== null && material.normalMap) mesh.ensureTangents(material.normalMap.uvSet);
       if (maps[CLEARCOAT_NORMAL_MAP_SLOT] !== null && material.clearcoatNormalMap) mesh.ensureTangents(material.clearcoatNormalMap.uvSet);
-      this.lit.bindPass(this, material.alphaMode === 'mask', deforms, gpuInstances !== null, features);
+      this.lit.bindPass(this, material.alphaMode === 'mask', deforms, gpuInstances !== null, features, !mapped && !mesh.hasColors);
       this.lit.setDraw(model, material, null, maps, mesh.hasColors);
       if (gpuDeformation) this.lit.setDeformation(mesh, gpuDeformation);
     }

@@ -40,7 +40,7 @@ void main() {
   vec3 meshTangent = tangent.xyz;
   deform(meshPosition, meshNormal, meshTangent);
 #endif
-  vec4 rendered = instanceModel() * vec4(meshPosition, 1.0);
+  vec4 rendered = modelPoint(meshPosition);
 #ifdef CLIP_DISCARD
   vRendered = rendered.xyz;
 #endif

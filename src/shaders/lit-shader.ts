@@ -6,7 +6,7 @@
 import { BRDF_CHUNK, ENVIRONMENT_CHUNK, OUTPUT_CHUNK, SHADOW_PCF_CHUNK } from './pbr-chunks.js';
 import { DEFORM_CHUNK } from './deform-chunk.js';
 import { PHYSICAL_CHUNKS } from './physical-chunks.js';
-import { INSTANCE_CHUNK } from './instance-chunk.js';
+import { INSTANCE_CHUNK, INSTANCE_NORMAL_CHUNK } from './instance-chunk.js';
 import { withDefines } from './shader-defines.js';
 import { PUNCTUAL_LIT_CHUNK } from './punctual-chunk.js';
 
@@ -27,23 +27,22 @@ uniform mat4 uShadowMatrix;
 out vec3 vRendered;
 out vec3 vNormal;
 out vec4 vShadow;
+#ifndef BARE
 out vec2 vUv;
 out vec2 vUv1;
 out vec4 vColor;
 out vec3 vTangent;
 out vec3 vBitangent;
+#endif
 ${DEFORM_CHUNK}
 ${INSTANCE_CHUNK}
+${INSTANCE_NORMAL_CHUNK}
 void main() {
-  mat4 model = instanceModel();
-#ifdef INSTANCED
-  mat3 normalMatrix = normalMatrixOf(model);
-#else
-  mat3 normalMatrix = uNormalMatrix;
-#endif
+#ifndef BARE
   vUv = uv;
   vUv1 = uv1;
   vColor = color;
+#endif
   vec3 meshPosition = position;
   vec3 meshNormal = normal;
   vec3 meshTangent = tangent.xyz;
@@ -52,14 +51,16 @@ void main() {
 #endif
   // Tangent and bitangent are directions on the surface: they move with the model matrix (not
   // the normal matrix) and with the reflections, which also carries any mirroring's handedness.
-  mat3 renderedFromModel = mat3(uReflection) * mat3(model);
+#ifndef BARE
+  mat3 renderedFromModel = mat3(uReflection) * modelLinear();
   vTangent = renderedFromModel * meshTangent;
   vBitangent = renderedFromModel * (cross(meshNormal, meshTangent) * tangent.w);
-  vec4 world = model * vec4(meshPosition, 1.0);
+#endif
+  vec4 world = modelPoint(meshPosition);
   vec4 rendered = uReflection * world;
   vRendered = rendered.xyz;
   // A reflection is orthogonal, so its linear part is its own inverse transpose.
-  vNormal = mat3(uReflection) * (normalMatrix * meshNormal);
+  vNormal = mat3(uReflection) * modelNormal(meshNormal);
   // Shadows are looked up at the unreflected position, in the original light's map.
   vShadow = uShadowMatrix * world;
   gl_Position = uViewProjection * rendered;
@@ -73,11 +74,21 @@ precision highp sampler2DShadow;
 in vec3 vRendered;
 in vec3 vNormal;
 in vec4 vShadow;
+#ifdef BARE
+// No texture, no vertex colours (LitProgram's bare variants): constants in place of the
+// varyings, and hasMap() false, so the map branches compile out.
+const vec2 vUv = vec2(0.0);
+const vec2 vUv1 = vec2(0.0);
+const vec4 vColor = vec4(1.0);
+const vec3 vTangent = vec3(0.0);
+const vec3 vBitangent = vec3(0.0);
+#else
 in vec2 vUv;
 in vec2 vUv1;
 in vec4 vColor;
 in vec3 vTangent;
 in vec3 vBitangent;
+#endif
 
 uniform vec4 uColor;          // base colour, linear rgb; alpha = opacity
 // The material's textures, bit i of uMaps set when map i is bound: 0 base colour (sRGB, times
@@ -126,7 +137,11 @@ out vec4 outColor;
 ${SHADOW_PCF_CHUNK}
 ${PUNCTUAL_LIT_CHUNK}
 bool hasMap(int i) {
+#ifdef BARE
+  return false;
+#else
   return ((uMaps >> i) & 1) == 1;
+#endif
 }
 
 vec2 mapUv(int i) {
