@@ -5,7 +5,7 @@
 // `<mirror-surface>` children, the clock paused; each frame
 // `cameraOrbit`, `drawFrames(1, 0)` (timed on its own: the frame's JS time) and the one-pixel
 // read-back of what it shows.
-import { InstancedMesh, MeshObject, type MeshData } from '../src/core.js';
+import { InstancedMesh, MeshObject, StaticBatch, type MeshData } from '../src/core.js';
 import type { PlanarMirrorElement } from '../src/index.js';
 import { PEBBLE_MATERIAL, SHOWROOM_CAMERA, SHOWROOM_HALF, SHOWROOM_WALL_HEIGHT, pebbles, showroom } from './built-scenes.js';
 import { benchLook, benchOrbit, mountElement, pixelReader, type ElementMarkup } from './element-mount.js';
@@ -58,21 +58,23 @@ function cameraAtStart(): [number, number, number] {
 /**
  * The 2,000 meshes, sharing one MeshData per shape (one upload each), in grid order or, with
  * `nearFirst`, nearest the camera's start first (the element draws opaque objects in scene
- * order: a diagnosis of what drawing order is worth, the camera moving 1.4 degrees in the frames timed).
+ * order: a diagnosis of what drawing order is worth, the camera moving 1.4 degrees in the frames timed);
+ * with `batched`, merged into one StaticBatch instead (pieces of `batchTriangles`, else its default).
  */
-function addShowroom(element: PlanarMirrorElement, nearFirst: boolean): void {
+function addShowroom(element: PlanarMirrorElement, variant: Variant): void {
   const built = showroom();
   const shapes: MeshData[] = built.shapes;
   const items = [...built.items];
-  if (nearFirst) {
+  if (variant.nearFirst === true) {
     const eye = cameraAtStart();
     const distance = (p: readonly number[]) => Math.hypot(p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]);
     items.sort((x, y) => distance(x.position) - distance(y.position));
   }
+  const objects: MeshObject[] = [];
   for (const item of items) {
     const material = built.materials[item.material];
     const s = item.scale;
-    element.scene.add(
+    objects.push(
       new MeshObject(shapes[item.shape], {
         position: item.position,
         rotation: [0, item.turn, 0],
@@ -83,6 +85,8 @@ function addShowroom(element: PlanarMirrorElement, nearFirst: boolean): void {
       }),
     );
   }
+  if (variant.batched) element.scene.add(new StaticBatch(objects, { maxTriangles: variant.batchTriangles }));
+  else for (const object of objects) element.scene.add(object);
 }
 
 /** Mounts the element with its scene filled; resolves once its `load` says frame 0 is on screen. */
@@ -97,7 +101,7 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
     return out;
   };
   const orbit = place([0, 0, 0], 0);
-  const element = await mountElement(canvas, builtMarkup(variant, orbit), room ? (el) => addShowroom(el, variant.nearFirst === true) : addPebbles);
+  const element = await mountElement(canvas, builtMarkup(variant, orbit), room ? (el) => addShowroom(el, variant) : addPebbles);
   let js = 0;
   return {
     drewFirstFrame: true,

@@ -86,6 +86,11 @@ const ROWS = [
   // its element runs say about static shadows, JS time and the heap.
   { id: 'showroomOff', group: 'element', subject: pm(V.showroomOff), against: three(V.showroomThreeMs0), vs: `${THREE_NO_AA}, a Reflector per mirror, single bounce (1 + 3 passes)` },
   { id: 'showroom', group: 'element', subject: pm(V.showroomEl), against: three(V.showroomThreeAA), vs: `${THREE_AA}, a Reflector per mirror, single bounce (1 + 3 passes)` },
+  // The same showroom with its meshes in one StaticBatch (merged by material, pieces culled): the page author's static batching.
+  { id: 'showroomBatchOff', group: 'element', subject: pm(V.showroomBatchOff), against: three(V.showroomThreeMs0), vs: `${THREE_NO_AA}, a Reflector per mirror, single bounce (1 + 3 passes)` },
+  { id: 'showroomBatch', group: 'element', subject: pm(V.showroomBatchEl), against: three(V.showroomThreeAA), vs: `${THREE_AA}, a Reflector per mirror, single bounce (1 + 3 passes)` },
+  // A diagnosis: pieces of up to 16,384 triangles (fewer draws, coarser culling) against the default 4,096.
+  { id: 'showroomBatch16k', group: 'element', subject: pm(V.showroomBatch16k), against: pm(V.showroomBatchOff), vs: 'the same page, pieces of up to 4,096 triangles (the default)' },
   // A diagnosis: the same element page with its meshes in the scene nearest the camera first.
   { id: 'showroomNearFirst', group: 'element', subject: pm(V.showroomNearFirst), against: pm(V.showroomOff), vs: 'the same element page, meshes in grid order' },
   // The pebbles: 10,000 instances on the floor mirror, the element's InstancedMesh against three.js's.
@@ -94,6 +99,7 @@ const ROWS = [
   { id: 'showroomStatic', group: 'static', subject: pm(V.showroomOff), against: null },
   { id: 'gltfStatic', group: 'static', subject: pm(V.gltfStill), against: null },
   { id: 'showroomJs', group: 'js', subject: pm(V.showroomOff), against: three(V.showroomThreeMs0), label: 'showroom, not antialiased: element `drawFrames(1, 0)` / three.js `render()`' },
+  { id: 'showroomBatchJs', group: 'js', subject: pm(V.showroomBatchOff), against: three(V.showroomThreeMs0), label: 'showroom in one StaticBatch, not antialiased: element `drawFrames(1, 0)` / three.js `render()`' },
   { id: 'showroomHeap', group: 'heap', subject: pm(V.showroomHeap), against: null, mode: 'heap' },
   { id: 'idlePaused', group: 'idle', subject: pm(V.idlePaused), against: null },
   { id: 'idleOffscreen', group: 'idle', subject: pm(V.idleOffscreen), against: null },
@@ -630,6 +636,9 @@ function targets(r) {
   add('static showroom, camera orbiting: shadow passes a frame after the first (element stats)', row('showroomStatic')?.subject?.shadowPassesPerFrame, 0, 'passes');
   add('static glTF model, camera orbiting: shadow passes a frame after the first (element stats)', row('gltfStatic')?.subject?.shadowPassesPerFrame, 0, 'passes');
   add('showroom: JS time a frame, drawFrames(1, 0), median', row('showroomJs')?.subject?.jsMedian, 2, 'ms');
+  add('showroom, meshes in one StaticBatch, element antialias="off" / three.js no antialiasing, single bounce', row('showroomBatchOff')?.ratio, 0.5);
+  add('showroom, meshes in one StaticBatch, element antialias="4" / three.js antialias: true, single bounce', row('showroomBatch')?.ratio, 0.5);
+  add('showroom in one StaticBatch: JS time a frame, drawFrames(1, 0), median', row('showroomBatchJs')?.subject?.jsMedian, 2, 'ms');
   add('showroom: heap retained over 1,000 frames, GC before and after', row('showroomHeap')?.subject?.retainedKB, 16, 'KB');
   if (r.heap?.['pm:floor']) {
     const h = r.heap['pm:floor'];

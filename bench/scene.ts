@@ -87,6 +87,9 @@ export interface Variant {
   built?: 'showroom' | 'pebbles';
   /** The showroom's meshes added to the element's scene nearest the camera first (a diagnosis of drawing order). */
   nearFirst?: boolean;
+  /** The showroom's meshes merged by material into one StaticBatch (static batching, #26), `batchTriangles` a piece at most. */
+  batched?: boolean;
+  batchTriangles?: number;
   /** The glTF model stands still (the camera orbits): the static case of the shadow map. */
   still?: boolean;
   /** Both canvases multisampled (`antialias: true`; the element's default). Default false. */

@@ -74,6 +74,10 @@ export const V = {
   showroomEl: { ...base, id: 'showroomEl', label: 'showroom: 2,000 meshes, floor + 2 wall mirrors, camera inside, element antialias="4"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: '4' },
   // The same page with the meshes added nearest the camera first: what drawing order is worth (the element draws in scene order).
   showroomNearFirst: { ...base, id: 'showroomNearFirst', label: 'showroom, element antialias="off", meshes added nearest the camera first', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off', nearFirst: true },
+  // The same meshes merged by material into one StaticBatch (planar-mirror/core): a few merged draws a pass, each piece culled.
+  showroomBatchOff: { ...base, id: 'showroomBatchOff', label: 'showroom, the 2,000 meshes in one StaticBatch, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off', batched: true },
+  showroomBatchEl: { ...base, id: 'showroomBatchEl', label: 'showroom, the 2,000 meshes in one StaticBatch, element antialias="4"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: '4', batched: true },
+  showroomBatch16k: { ...base, id: 'showroomBatch16k', label: 'showroom, one StaticBatch of pieces up to 16,384 triangles, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off', batched: true, batchTriangles: 16384 },
   // The same page for the heap row: 1,000 frames on a 96 x 54 canvas (its own id: another mode).
   showroomHeap: { ...base, id: 'showroomHeap', label: 'showroom, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off' },
   showroomThreeMs0: { ...base, id: 'showroomThreeMs0', label: 'showroom, three.js, no antialiasing (Reflector multisample 0)', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', pbr: true, singleBounce: true, multisample: 0 },
