@@ -117,17 +117,21 @@ export class LitVariant {
     for (let i = 0; i < MAP_SAMPLERS.length; i++) gl.uniform1i(p.uniform(MAP_SAMPLERS[i]), FIRST_MAP_UNIT + i);
   }
 
-  /** Whether `model` differs from the model matrix uModel holds; if so, takes it as held (the caller uploads it). */
+  /**
+   * Whether `model` differs from the model matrix uModel holds; if so, takes it as held (the
+   * caller uploads it). Compared as given: a matrix of doubles that rounds to the held floats
+   * counts as changed, which costs an upload, never a wrong draw.
+   */
   modelChanged(model: ArrayLike<number>): boolean {
     const held = this.heldModel;
-    let same = true;
+    let changed = false;
     for (let i = 0; i < 16; i++) {
-      if (held[i] !== Math.fround(model[i])) {
-        same = false;
+      if (held[i] !== model[i]) {
+        changed = true;
         held[i] = model[i];
       }
     }
-    return !same;
+    return changed;
   }
 
   /** Sets a float uniform of this variant (bound) unless it holds `x` already. */
