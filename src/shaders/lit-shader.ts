@@ -7,6 +7,7 @@ import { BRDF_CHUNK, ENVIRONMENT_CHUNK, OUTPUT_CHUNK, SHADOW_PCF_CHUNK } from '.
 import { DEFORM_CHUNK } from './deform-chunk.js';
 import { PHYSICAL_CHUNKS } from './physical-chunks.js';
 import { INSTANCE_CHUNK, INSTANCE_NORMAL_CHUNK } from './instance-chunk.js';
+import { LIT_VARYINGS_IN, LIT_VARYINGS_OUT } from './lit-varyings-chunk.js';
 import { withDefines } from './shader-defines.js';
 import { PUNCTUAL_LIT_CHUNK } from './punctual-chunk.js';
 
@@ -24,16 +25,7 @@ uniform mat4 uReflection;
 uniform mat4 uViewProjection;
 uniform mat4 uShadowMatrix;
 
-out vec3 vRendered;
-out vec3 vNormal;
-out vec4 vShadow;
-#ifndef BARE
-out vec2 vUv;
-out vec2 vUv1;
-out vec4 vColor;
-out vec3 vTangent;
-out vec3 vBitangent;
-#endif
+${LIT_VARYINGS_OUT}
 ${DEFORM_CHUNK}
 ${INSTANCE_CHUNK}
 ${INSTANCE_NORMAL_CHUNK}
@@ -71,24 +63,7 @@ export const LIT_FRAGMENT = /* glsl */ `#version 300 es
 precision highp float;
 precision highp sampler2DShadow;
 
-in vec3 vRendered;
-in vec3 vNormal;
-in vec4 vShadow;
-#ifdef BARE
-// No texture, no vertex colours (LitProgram's bare variants): constants in place of the
-// varyings, and hasMap() false, so the map branches compile out.
-const vec2 vUv = vec2(0.0);
-const vec2 vUv1 = vec2(0.0);
-const vec4 vColor = vec4(1.0);
-const vec3 vTangent = vec3(0.0);
-const vec3 vBitangent = vec3(0.0);
-#else
-in vec2 vUv;
-in vec2 vUv1;
-in vec4 vColor;
-in vec3 vTangent;
-in vec3 vBitangent;
-#endif
+${LIT_VARYINGS_IN}
 
 uniform vec4 uColor;          // base colour, linear rgb; alpha = opacity
 // The material's textures, bit i of uMaps set when map i is bound: 0 base colour (sRGB, times
