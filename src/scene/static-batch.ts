@@ -55,7 +55,9 @@ const IDENTITY = mat4.create();
  * ```
  */
 export class StaticBatch implements SceneObject {
+  /** Hides or shows every piece. */
   visible = true;
+  /** Whether the pieces of shadow-casting objects are drawn into the shadow map (true when any object cast one). */
   castsShadow: boolean;
   private readonly pieces: Piece[] = [];
   private readonly bounds = vec4.create();
@@ -100,6 +102,7 @@ export class StaticBatch implements SceneObject {
     return this.pieces.length;
   }
 
+  /** A sphere around every piece (false for an empty batch). */
   getBoundingSphere(out: vec4): boolean {
     vec4.copy(out, this.bounds);
     return this.pieces.length > 0;
@@ -110,6 +113,7 @@ export class StaticBatch implements SceneObject {
     return 0;
   }
 
+  /** Draws each piece that the pass can see (and, in the shadow pass, that casts shadows). */
   draw(context: DrawContext): void {
     const shadow = context.pass === 'shadow';
     const pieces = this.pieces;
