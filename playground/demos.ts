@@ -1,4 +1,4 @@
-import { Box, loadOBJ, Sphere, type SceneObject } from '../src/core';
+import { Box, loadOBJ, Sphere, StaticBatch, type SceneObject } from '../src/core';
 import type { PlanarMirrorElement } from '../src/index';
 import { archPoints } from '../site/examples/arch-points';
 import type { StatusLine } from './status-line';
@@ -87,6 +87,22 @@ export class Demos {
       const box = new Box({ position: [2, 0.2, -1.2], rotation: [0, 0.5, 0.6], width: 0.5, height: 2, depth: 0.5, color: '#4080c0' });
       this.addObject('custom', box, 'element.scene.add(new Box({ position: [2, 0.2, -1.2], rotation: [0, 0.5, 0.6], width: 0.5, height: 2, depth: 0.5, color: "#4080c0" }));');
       this.addObject('custom', new Sphere({ position: [-2, 0.7, 1.5], radius: 0.6, color: '#60b070' }), 'element.scene.add(new Sphere({ position: [-2, 0.7, 1.5], radius: 0.6, color: "#60b070" }));');
+    });
+  }
+
+  /** 400 still boxes in 8 colours around the teapot, merged into one StaticBatch: a few draws a pass instead of 400. */
+  batchedBoxes(): void {
+    this.run('Static batch', () => {
+      this.removeObjects('batch');
+      const colours = ['#c04040', '#40a060', '#4060c0', '#c0a030', '#a040a0', '#30a0a0', '#d07030', '#808080'];
+      const boxes = [];
+      for (let i = 0; i < 400; i++) {
+        const x = (i % 20) - 9.5, z = Math.floor(i / 20) - 9.5;
+        if (Math.abs(x) < 2.5 && Math.abs(z) < 2.5) continue; // leave the teapot room
+        boxes.push(new Box({ position: [x * 0.4, 0.1, z * 0.4], rotation: [0, i, 0], width: 0.2, height: 0.2 + (i % 5) * 0.06, depth: 0.2, color: colours[i % 8] }));
+      }
+      const batch = new StaticBatch(boxes);
+      this.addObject('batch', batch, `// ${boxes.length} Boxes on a grid, ${colours.length} colours: element.scene.add(new StaticBatch(boxes)); (${batch.pieceCount} pieces)`);
     });
   }
 

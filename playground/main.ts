@@ -76,6 +76,7 @@ byId('demo-corridor').addEventListener('click', () => demos?.infiniteCorridor())
 byId('demo-shapes').addEventListener('click', () => demos?.shapedMirrors());
 byId('demo-objects').addEventListener('click', () => demos?.customObjects());
 byId('demo-obj').addEventListener('click', () => void demos?.objModel());
+byId('demo-batch').addEventListener('click', () => demos?.batchedBoxes());
 byId('demo-reset').addEventListener('click', () => {
   demos?.reset();
   material?.reset();
