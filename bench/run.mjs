@@ -439,6 +439,10 @@ const DOC_NOTES = `## What each row drives
   hold every caster by itself). Antialiasing: \`antialias="off"\` against a canvas not antialiased and
   Reflector multisample 0; \`antialias="4"\` against \`antialias: true\` and multisample 4.
   1 warm-up + 5 timed frames a page, 1 + 3 antialiased (5-26 s a frame here).
+- The showroom in one \`StaticBatch\` (rows \`showroomBatchOff\`, \`showroomBatch\`,
+  \`showroomBatchJs\`; \`showroomBatch16k\` a diagnosis): the same 2,000 \`MeshObject\`s given to
+  \`new StaticBatch(objects)\` (pieces of at most 4,096 triangles of one material, 16,384 for the
+  diagnosis), the batch added to \`element.scene\` instead of the objects; three.js's page unchanged.
 - Static scenes (\`showroomStatic\`, \`gltfStatic\`): the element's \`stats.shadowPasses\` after each
   frame, summed over the frames after its \`load\` frame (warm-up and timed), the clock paused,
   only \`cameraOrbit\` changing; the glTF model (bench/models/bench-knot.glb) standing still.
