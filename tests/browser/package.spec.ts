@@ -56,6 +56,44 @@ function writeJSON(path: string, value: unknown): void {
   writeFileSync(path, `${JSON.stringify(value, null, 2)}\n`);
 }
 
+const TYPES: Record<string, string> = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.obj': 'text/plain; charset=utf-8',
+  '.glb': 'model/gltf-binary',
+  // As servers send it: the Basis transcoder compiles its wasm while it streams in, which
+  // browsers allow only for this type (it falls back, with a console error, for another).
+  '.wasm': 'application/wasm',
+};
+
+/** A static server for `site` on a free port. */
+async function serve(site: string): Promise<{ origin: string; server: Server }> {
+  const server = createServer((request, response) => {
+    const path = normalize(decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname));
+    const file = join(site, path === '/' ? 'index.html' : path);
+    if (!file.startsWith(site)) return void response.writeHead(403).end();
+    try {
+      const body = readFileSync(file);
+      response.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' }).end(body);
+    } catch {
+      response.writeHead(404).end();
+    }
+  });
+  await new Promise<void>((done) => server.listen(0, '127.0.0.1', done));
+  return { origin: `http://127.0.0.1:${(server.address() as AddressInfo).port}`, server };
+}
+
+/** Console errors and warnings, and uncaught exceptions, from here on. */
+function listen(page: Page): { errors: string[]; warnings: string[] } {
+  const log = { errors: [] as string[], warnings: [] as string[] };
+  page.on('console', (message) => {
+    if (message.type() === 'error') log.errors.push(message.text());
+    if (message.type() === 'warning') log.warnings.push(message.text());
+  });
+  page.on('pageerror', (error) => log.errors.push(String(error)));
+  return log;
+}
+
 test.describe.configure({ mode: 'serial' });
 
 test.beforeAll(async () => {
@@ -121,6 +159,10 @@ test('Node imports the package without a DOM (server-side rendering)', async () 
     // The no-build bundle imports in Node too (lit's Node builds inside it; issue #12, finding 9).
     const bundled = await import('planar-mirror/bundle');
     const manifest = await import('planar-mirror/custom-elements.json', { with: { type: 'json' } });
+    // Draco in Node: package.json's "#draco-decoder" gives Node draco3dgltf's own script (the
+    // browser half that dist/ carries has no fs to read its wasm with).
+    const { readFileSync } = await import('node:fs');
+    const draco = await core.loadGLTF(new Uint8Array(readFileSync(${JSON.stringify(join(root, 'public/models/textured-box-draco.glb'))})));
     console.log(JSON.stringify({
       element: typeof m.PlanarMirrorElement,
       surface: typeof m.MirrorSurfaceElement,
@@ -133,6 +175,7 @@ test('Node imports the package without a DOM (server-side rendering)', async () 
       bundle: import.meta.resolve('planar-mirror/bundle').endsWith('/dist/planar-mirror.bundle.js'),
       bundleElement: typeof bundled.PlanarMirrorElement,
       bundleLoaders: typeof bundled.loadGLTF,
+      dracoTriangles: draco.parts[0].mesh.indices.length / 3,
     }));`;
   const { stdout, stderr } = await sh('node', ['--input-type=module', '-e', script], consumer);
   const result = JSON.parse(stdout.trim().split('\n').pop() ?? '');
@@ -147,6 +190,7 @@ test('Node imports the package without a DOM (server-side rendering)', async () 
     bundle: true,
     bundleElement: 'function',
     bundleLoaders: 'function',
+    dracoTriangles: 12,
   });
   expect(stderr).not.toMatch(/Error/);
 });
@@ -211,17 +255,46 @@ el.alpha = 'x';
   expect(bad.output).toMatch(/bad\.ts\(4,1\): error TS2322: Type 'string' is not assignable to type 'number'/);
 });
 
-test('a bundler keeps the element definitions of a bare import', async () => {
-  writeFileSync(join(consumer, 'entry.js'), "import 'planar-mirror';\n");
-  writeFileSync(join(consumer, 'index.html'), '<script type="module" src="./entry.js"></script>\n');
-  await sh(vite, ['build', '--logLevel', 'error', '--outDir', 'site', '--emptyOutDir'], consumer);
-  const assets = join(consumer, 'site/assets');
+test('a Vite app keeps the element definitions of a bare import, builds without a warning, and loads glTF', async ({ page }) => {
+  // A build and a page with two decoders: about 20 s alone, more on a loaded machine.
+  test.setTimeout(120_000);
+  // The app as a user writes it: the element, and the loader from the core entry.
+  writeFileSync(
+    join(consumer, 'entry.js'),
+    "import 'planar-mirror';\nimport { loadGLTF } from 'planar-mirror/core';\nwindow.loadGLTF = loadGLTF;\n",
+  );
+  writeFileSync(join(consumer, 'index.html'), '<link rel="icon" href="data:,"><script type="module" src="./entry.js"></script>\n');
+  // At Vite's default log level: glTF-Transform's NodeIO (`node:fs`, `node:path`) and the Node
+  // branches of the Draco and Basis scripts (`fs`, `path`) made it warn "Module … has been
+  // externalized for browser compatibility" (issue #29); a user's build prints nothing now.
+  const { stdout, stderr } = await sh(vite, ['build', '--logLevel', 'warn', '--outDir', 'site', '--emptyOutDir'], consumer);
+  expect(`${stdout}${stderr}`).not.toMatch(/externalized|node:/);
+  expect(`${stdout}${stderr}`.trim()).toBe('');
+  const site = join(consumer, 'site');
+  const assets = join(site, 'assets');
   const code = readdirSync(assets)
     .filter((name) => name.endsWith('.js'))
     .map((name) => readFileSync(join(assets, name), 'utf8'))
     .join('\n');
   expect(code).toContain('planar-mirror');
   expect(code).toContain('already defined');
+  // The build's copies work in a browser: glTF-Transform's, and Draco's browser half.
+  for (const model of ['textured-box-draco.glb', 'textured-box-ktx2.glb']) copyFileSync(join(root, 'public', 'models', model), join(site, model));
+  const { origin, server } = await serve(site);
+  try {
+    const log = listen(page);
+    await page.goto(`${origin}/index.html`);
+    const parts = await page.evaluate(async () => {
+      const load = (window as unknown as { loadGLTF: (url: string) => Promise<{ parts: { mesh: { indices: ArrayLike<number> } }[]; problems: string[] }> }).loadGLTF;
+      const draco = await load('./textured-box-draco.glb');
+      const ktx2 = await load('./textured-box-ktx2.glb');
+      return [draco.parts.length, draco.parts[0].mesh.indices.length / 3, ktx2.problems.length];
+    });
+    expect(parts).toEqual([1, 12, 0]);
+    expect(log.errors).toEqual([]);
+  } finally {
+    await new Promise((done) => server.close(done));
+  }
 });
 
 test.describe('the no-build bundle in a plain HTML page', () => {
@@ -263,28 +336,7 @@ test.describe('the no-build bundle in a plain HTML page', () => {
       ),
     );
 
-    const types: Record<string, string> = {
-      '.html': 'text/html; charset=utf-8',
-      '.js': 'text/javascript; charset=utf-8',
-      '.obj': 'text/plain; charset=utf-8',
-      '.glb': 'model/gltf-binary',
-      // As servers send it: the Basis transcoder compiles its wasm while it streams in, which
-      // browsers allow only for this type (it falls back, with a console error, for another).
-      '.wasm': 'application/wasm',
-    };
-    server = createServer((request, response) => {
-      const path = normalize(decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname));
-      const file = join(site, path === '/' ? 'index.html' : path);
-      if (!file.startsWith(site)) return void response.writeHead(403).end();
-      try {
-        const body = readFileSync(file);
-        response.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream' }).end(body);
-      } catch {
-        response.writeHead(404).end();
-      }
-    });
-    await new Promise<void>((done) => server.listen(0, '127.0.0.1', done));
-    origin = `http://127.0.0.1:${(server.address() as AddressInfo).port}`;
+    ({ origin, server } = await serve(site));
 
     const manifest = JSON.parse(readFileSync(join(installed, 'custom-elements.json'), 'utf8'));
     for (const mod of manifest.modules) {
@@ -297,17 +349,6 @@ test.describe('the no-build bundle in a plain HTML page', () => {
   test.afterAll(async () => {
     await new Promise((done) => server?.close(done));
   });
-
-  /** Console errors and warnings, and uncaught exceptions, from here on. */
-  function listen(page: Page): { errors: string[]; warnings: string[] } {
-    const log = { errors: [] as string[], warnings: [] as string[] };
-    page.on('console', (message) => {
-      if (message.type() === 'error') log.errors.push(message.text());
-      if (message.type() === 'warning') log.warnings.push(message.text());
-    });
-    page.on('pageerror', (error) => log.errors.push(String(error)));
-    return log;
-  }
 
   /** Pixels of the element's frame that are not the #202020 background (per channel tolerance 8). */
   async function foregroundShare(page: Page): Promise<{ width: number; height: number; share: number }> {
