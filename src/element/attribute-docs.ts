@@ -126,7 +126,12 @@ export const ATTRIBUTE_DOCS: Readonly<Record<string, AttributeDoc>> = Object.fre
   'skybox-image': {
     type: 'string | null',
     summary: 'an equirectangular image as the background (and the light, without environment-image)',
-    doc: "the URL of an equirectangular image (as `environment-image` takes) shown as the sky behind the scene, in the view and in every mirror, whatever `background` says; it also lights the scene unless `environment-image` is given, as model-viewer's does. A ground-projected sky (`skybox-height`) is not supported. A failed load fires `error` (type `environment`) and keeps the sky before",
+    doc: "the URL of an equirectangular image (as `environment-image` takes) shown as the sky behind the scene, in the view and in every mirror, whatever `background` says; it also lights the scene unless `environment-image` is given, as model-viewer's does. A failed load fires `error` (type `environment`) and keeps the sky before",
+  },
+  'skybox-height': {
+    type: 'number',
+    summary: "projects the sky onto the ground: the height its image was taken from",
+    doc: "model-viewer's ground-projected sky: how far above the ground the sky's image was taken, a length (`1.5m`, `150cm`, `1500mm` or metres, 0..1000); the image's lower half is then projected onto the floor mirror's plane (centred under the camera's target) and a dome round it, so the model stands on the image's ground. 0 (the default) keeps the sky at infinity. It changes the sky wherever the sky is drawn (`skybox-image`, `background=\"environment\"`), not the light. The floor mirror, lying on that ground, reflects the dome above it, never the projected ground (docs/MODEL-VIEWER.md)",
   },
   'sun-intensity': {
     type: 'number',

@@ -117,6 +117,11 @@ export class CameraRig {
     return [this.goal.azimuth, this.goal.elevation, this.goal.distance];
   }
 
+  /** The distance the scene (or the model) is framed at: the default orbit's. */
+  get framedDistance(): number {
+    return this.defaultOrbit.distance;
+  }
+
   /** min-camera-orbit / max-camera-orbit: each entry a bound or `auto`. */
   setLimits(which: 'min' | 'max', limits: OrbitLimits): void {
     this.limits[which] = limits;

@@ -143,6 +143,7 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     if (this.skybox.given !== null) renderer.settings.sky = true;
     this.environment.apply(renderer);
     this.skybox.applySky(renderer, this.environment.given === null);
+    this.look.copyGroundProjection(renderer, this.mirrors.floorHeight(), this.rig.target, this.rig.framedDistance);
     this.rig.applyTo(renderer.camera);
     renderer.mirrors = this.mirrors.list;
     this.animation.update(this.loop.time);

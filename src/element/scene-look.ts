@@ -1,6 +1,7 @@
 import { srgbToLinear } from '../math/brdf.js';
 import type { GLTFModel } from '../loaders/gltf/gltf-model.js';
 import type { Renderer } from '../render/renderer.js';
+import { groundProjectionRadius } from '../scene/ground-projection.js';
 import { defaultLighting, type LightingSettings } from '../scene/lighting.js';
 import type { GivenColor } from './attribute-types.js';
 import type { Background } from './attribute-value-types.js';
@@ -19,6 +20,8 @@ export class SceneLook {
   readonly sunDirection: [number, number, number] = [0, 0, 0];
   /** `model-lights`: whether the `src` model's own lights (KHR_lights_punctual) shade the scene. */
   modelLights: 'on' | 'off' = 'on';
+  /** `skybox-height`, metres: the sky projected onto the ground from this height (0: at infinity). */
+  skyboxHeight = 0;
 
   /** A light has no alpha: a translucent colour's alpha is ignored. */
   setSunColor(color: GivenColor): void {
@@ -61,5 +64,18 @@ export class SceneLook {
     to.toneMapping = from.toneMapping;
     to.shadowSoftness = from.shadowSoftness;
     renderer.light.setDirection(this.sunDirection);
+  }
+
+  /**
+   * skybox-height's projection into the renderer: onto the floor mirror's plane at `groundY`,
+   * centred under the camera's `target`, its dome 10 `framedDistance`s out (no allocation: frame loop).
+   */
+  copyGroundProjection(renderer: Renderer, groundY: number, target: readonly number[], framedDistance: number): void {
+    const ground = renderer.settings.groundProjection;
+    ground.height = this.skyboxHeight;
+    ground.groundY = groundY;
+    ground.centerX = target[0];
+    ground.centerZ = target[2];
+    ground.radius = groundProjectionRadius(framedDistance, this.skyboxHeight);
   }
 }

@@ -13,7 +13,6 @@ export const UNSUPPORTED_ATTRIBUTES: Readonly<Record<string, string>> = Object.f
   'ar-usdz-max-texture-size': AR,
   'ios-src': AR,
   'xr-environment': AR,
-  'skybox-height': 'a ground-projected sky is not supported yet (the floor mirror would have to reflect the projected ground); use skybox-image or background="environment"',
   'orientation': 'the model is stood on the floor mirror as it is authored; turn it from script (element.model.rotation) instead',
   'scale': 'the model is framed at its own size; scale it from script (element.model.scale) instead',
   'interaction-prompt-style': 'there is one prompt style (a hand that sways; your own in the interaction-prompt slot)',

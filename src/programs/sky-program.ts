@@ -2,6 +2,7 @@ import { mat3, mat4, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
 import { environmentFromRendered } from '../math/environment-frame.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import { Program } from '../gl/program.js';
+import type { GroundProjection } from '../scene/ground-projection.js';
 import type { LightingSettings } from '../scene/lighting.js';
 import { SKY_FRAGMENT, SKY_VERTEX } from '../shaders/sky-shader.js';
 import { TONE_MAPPING_INDEX } from '../math/tone-mapping.js';
@@ -9,6 +10,9 @@ import { ENVIRONMENT_UNIT, EnvironmentMaps } from '../gl/environment-maps.js';
 
 const renderedFromClip = mat4.create();
 const environmentFrame = mat3.create();
+const worldFromRendered = mat4.create();
+const environmentFromWorld = mat3.create();
+const IDENTITY = mat4.create();
 
 /** The environment as the background (background="environment", or skybox-image's own), one per device. */
 export class SkyProgram {
@@ -24,9 +28,10 @@ export class SkyProgram {
 
   /**
    * Draws the sky over the whole viewport at the far plane, with the render state applied (the
-   * depth test keeps it behind what was drawn, the stencil inside the pass's mirror).
+   * depth test keeps it behind what was drawn, the stencil inside the pass's mirror); projected
+   * onto the ground when `ground` has a height (skybox-height).
    */
-  draw(viewProjection: ReadonlyMat4, reflection: ReadonlyMat4, cameraPosition: ReadonlyVec3, lighting: LightingSettings): void {
+  draw(viewProjection: ReadonlyMat4, reflection: ReadonlyMat4, cameraPosition: ReadonlyVec3, lighting: LightingSettings, ground: GroundProjection): void {
     const gl = this.device.gl;
     const p = this.program;
     p.use();
@@ -35,6 +40,15 @@ export class SkyProgram {
     gl.uniformMatrix4fv(p.uniform('uRenderedFromClip'), false, renderedFromClip);
     gl.uniformMatrix3fv(p.uniform('uEnvironmentFrame'), false, environmentFrame);
     gl.uniform3fv(p.uniform('uCameraPosition'), cameraPosition);
+    const height = ground.height > 0 ? ground.height : 0;
+    gl.uniform1f(p.uniform('uGroundHeight'), height);
+    if (height > 0) {
+      mat4.invert(worldFromRendered, reflection);
+      environmentFromRendered(environmentFromWorld, IDENTITY, lighting.environmentRotation);
+      gl.uniformMatrix4fv(p.uniform('uWorldFromRendered'), false, worldFromRendered);
+      gl.uniformMatrix3fv(p.uniform('uEnvironmentFromWorld'), false, environmentFromWorld);
+      gl.uniform4f(p.uniform('uGroundCenter'), ground.centerX, ground.groundY + height, ground.centerZ, ground.radius);
+    }
     gl.uniform1f(p.uniform('uEnvironmentIntensity'), lighting.environmentIntensity * this.environment.skyRadianceScale);
     gl.uniform1f(p.uniform('uExposure'), lighting.exposure);
     gl.uniform1i(p.uniform('uToneMapping'), TONE_MAPPING_INDEX[lighting.toneMapping]);

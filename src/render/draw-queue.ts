@@ -187,7 +187,7 @@ export class DrawQueue {
   /** The environment behind what `level` drew, inside its mirror (background="environment"). */
   drawSky(level: ReflectionLevel, depth: number): void {
     this.device.state.apply(SKY_PASS, depth);
-    this.device.cache.shared(SkyProgram).draw(level.viewProjection, level.reflection, this.context.cameraPosition, this.settings.lighting);
+    this.device.cache.shared(SkyProgram).draw(level.viewProjection, level.reflection, this.context.cameraPosition, this.settings.lighting, this.settings.groundProjection);
   }
 
   /**

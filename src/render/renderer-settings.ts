@@ -1,3 +1,4 @@
+import type { GroundProjection } from '../scene/ground-projection.js';
 import type { LightingSettings } from '../scene/lighting.js';
 
 /** How reflections are kept inside their mirrors. */
@@ -22,6 +23,8 @@ export interface RendererSettings {
   clearColor: [number, number, number, number];
   /** Draws the environment behind everything, in the main view and every reflection. */
   sky: boolean;
+  /** skybox-height's ground-projected sky (height 0: the sky at infinity), in every pass the sky is drawn in. */
+  groundProjection: GroundProjection;
   /** The sun, the environment's intensity and the exposure. */
   lighting: LightingSettings;
   /**

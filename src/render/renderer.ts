@@ -8,6 +8,7 @@ import { createViewTarget, viewTargetKey, type ViewTarget, type ViewTargetKey } 
 import type { EnvironmentImage } from '../loaders/load-environment.js';
 import { fitDepthRange, ViewContent } from '../math/depth-range.js';
 import { LitProgram } from '../programs/lit-program.js';
+import { noGroundProjection } from '../scene/ground-projection.js';
 import { defaultLighting } from '../scene/lighting.js';
 import type { Scene } from '../scene/scene.js';
 import { casterSphere } from './caster-bounds.js';
@@ -48,6 +49,7 @@ export class Renderer {
     shadowMapSize: DEFAULT_SHADOW_MAP_SIZE,
     clearColor: [0, 0, 0, 0],
     sky: false,
+    groundProjection: noGroundProjection(),
     lighting: defaultLighting(),
     scissor: true,
     culling: true,

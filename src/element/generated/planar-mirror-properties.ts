@@ -74,6 +74,9 @@ export interface PlanarMirrorProperties {
   /** an equirectangular image as the background (and the light, without environment-image) (`skybox-image`) */
   get skyboxImage(): string | null;
   set skyboxImage(value: string | null | undefined);
+  /** projects the sky onto the ground: the height its image was taken from (`skybox-height`) */
+  get skyboxHeight(): number;
+  set skyboxHeight(value: number | string | null | undefined);
   /** turns the environment about +Y, degrees (`environment-rotation`) */
   get environmentRotation(): number;
   set environmentRotation(value: number | null | undefined);
