@@ -12,7 +12,8 @@ export interface Stage {
 /** The stages that need only the element's own attributes (the corridor of walls is the tour's). */
 export const STAGES: readonly Stage[] = Object.freeze(
   TOUR_STAGES.filter((stage) => stage.extra !== 'facing-walls').map((stage) =>
-    Object.freeze({ title: stage.title, explanation: stage.explanation, attributes: Object.freeze({ ...stage.attributes, ...stage.on }) }),
+    // The tour's stages are told with the teapot (it bobs through the floor): the model, if any, gives way to it.
+    Object.freeze({ title: stage.title, explanation: stage.explanation, attributes: Object.freeze({ src: null, ...stage.attributes, ...stage.on }) }),
   ),
 );
 

@@ -80,3 +80,26 @@ test('the playground loads without errors, walks the stages, and its snippet rep
   expect(meanDifference(original, copy), 'mean channel difference, snippet vs playground').toBeLessThan(2);
   expect(problems).toEqual([]);
 });
+
+test('the playground opens on a glTF model on the floor mirror; the teapot is one choice away', async ({ page }) => {
+  const problems = await openPlayground(page, 160, 100, 'model');
+  const shown = () =>
+    page.evaluate(() => {
+      const element = document.querySelector('planar-mirror')!;
+      // The preset's objects are the scene's own (the model is `model`).
+      const preset = element.scene.objects.filter((object) => object !== (element.model as unknown)).length;
+      return { src: element.getAttribute('src'), triangles: element.model ? element.model.parts[0].mesh.indices.length / 3 : 0, objects: preset };
+    });
+  // The vase (6144 triangles) stands on the mirror, and the picker says so.
+  await expect.poll(async () => (await shown()).triangles).toBeGreaterThan(0);
+  expect(await shown()).toEqual({ src: 'models/vase.glb', triangles: 6144, objects: 0 });
+  await expect(page.locator('#ctl-src')).toHaveValue('models/vase.glb');
+  const vase = await imageOf(page);
+  // The empty choice is the preset: the teapot, in the model's place.
+  await page.selectOption('#ctl-src', '');
+  await expect.poll(async () => (await shown()).objects).toBeGreaterThan(0);
+  // (The picker writes src="", which names no model.)
+  expect(await shown()).toMatchObject({ src: '', triangles: 0 });
+  expect(meanDifference(vase, await imageOf(page))).toBeGreaterThan(1);
+  expect(problems).toEqual([]);
+});
