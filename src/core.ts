@@ -14,6 +14,7 @@ export { MESH_PLANARITY_TOLERANCE } from './geometry/planar-mesh.js';
 export { OrbitCamera } from './render/orbit-camera.js';
 export { DirectionalLight } from './render/directional-light.js';
 export { defaultLighting, type LightingSettings } from './scene/lighting.js';
+export { groundProjectedDirection, noGroundProjection, type GroundProjection } from './scene/ground-projection.js';
 export type { ToneMapping } from './math/tone-mapping.js';
 export { Scene, type SceneListener } from './scene/scene.js';
 export type { SceneObject } from './scene/scene-object.js';

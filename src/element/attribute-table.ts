@@ -5,11 +5,11 @@ import { defaultLighting } from '../scene/lighting.js';
 import { antialiasType } from './antialias.js';
 import { propertyName, type AnyAttributeSpec, type AttributeGroup, type AttributeSpec } from './attribute-spec.js';
 import { backgroundType, directionType, shadowMapSizeType } from './attribute-value-types.js';
-import { angleType, cameraOrbitType, cameraTargetType, FIELD_OF_VIEW_RANGE, orbitLimitsType } from './camera-value-types.js';
+import { cameraOrbitType, cameraTargetType, FIELD_OF_VIEW_RANGE, orbitLimitsType } from './camera-value-types.js';
 import { booleanType, choiceType, colorType, nameType, numberType, textType, urlType, type ValueType } from './attribute-types.js';
 import { DEFAULT_FIELD_OF_VIEW, DEFAULT_ORBIT, DEFAULT_TARGET } from './camera-rig.js';
 import { INTERACTION_PROMPTS } from './interaction-prompt.js';
-import { lengthType } from './length-type.js';
+import { angleType, lengthType } from './single-term-type.js';
 import { MAX_CAMERA_DISTANCE } from '../limits.js';
 import { TONE_MAPPINGS } from '../math/tone-mapping.js';
 import { MAX_TIME } from './draw-frames.js';
@@ -78,7 +78,7 @@ const ELEMENT_ROWS: readonly AnyAttributeSpec<ElementParts>[] = [
   row('environment-intensity', 'light', numberType(0, 100), LIGHTING.environmentIntensity, (p, v) => (p.look.lighting.environmentIntensity = v), (p) => p.look.lighting.environmentIntensity),
   row('environment-image', 'light', urlType, null, (p, v) => p.environment.set(v), (p) => p.environment.value),
   row('skybox-image', 'light', urlType, null, (p, v) => p.skybox.set(v), (p) => p.skybox.value),
-  row('skybox-height', 'light', lengthType(0, MAX_CAMERA_DISTANCE), 0, (p, v) => (p.look.skyboxHeight = v), (p) => p.look.skyboxHeight),
+  row('skybox-height', 'light', lengthType(0, MAX_CAMERA_DISTANCE), 0, (p, v) => (p.look.skyboxHeight = v ?? 0), (p) => p.look.skyboxHeight),
   row('environment-rotation', 'light', numberType(-MAX_ROTATION, MAX_ROTATION), LIGHTING.environmentRotation, (p, v) => (p.look.lighting.environmentRotation = v), (p) => p.look.lighting.environmentRotation),
   row('sun-intensity', 'light', numberType(0, 1000), LIGHTING.sunIntensity, (p, v) => (p.look.lighting.sunIntensity = v), (p) => p.look.lighting.sunIntensity),
   row('sun-color', 'light', colorType, { text: '#ffffff', rgba: [1, 1, 1, 1] }, (p, v) => p.look.setSunColor(v), (p) => p.look.sunColor.text),

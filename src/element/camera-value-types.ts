@@ -161,32 +161,3 @@ export const orbitLimitsType: ValueType<OrbitLimits> = {
 /** The narrowest and widest field of view, degrees. */
 export const FIELD_OF_VIEW_RANGE: readonly [number, number] = [1, 170];
 
-/** An angle in degrees, or null for `auto`: field-of-view, min/max-field-of-view, rotation-per-second. */
-export function angleType(min: number, max: number, allowAuto: boolean): ValueType<number | null> {
-  const check = (degrees: number, name: string, given: string): number => {
-    if (!(degrees >= min && degrees <= max)) throw new PlanarMirrorError(`${name} ${given} must be from ${min}deg to ${max}deg`);
-    return degrees;
-  };
-  const type: ValueType<number | null> = {
-    kind: 'number',
-    min,
-    max,
-    input: 'number | string',
-    parse(text, name) {
-      const terms = parseUnitTerms(text, name);
-      if (terms.length !== 1) throw new PlanarMirrorError(`${name} ${quoteText(text)} must be one angle (30deg, 0.5rad or degrees${allowAuto ? ', or auto' : ''})`);
-      const degrees = termDegrees(terms[0], name, 'deg');
-      if (degrees === null) {
-        if (!allowAuto) throw new PlanarMirrorError(`${name} ${quoteText(text)} must be an angle (30deg, 0.5rad or degrees)`);
-        return null;
-      }
-      return check(degrees, name, quoteText(text));
-    },
-    accept: (value, name) => {
-      if (typeof value === 'number') return check(value, name, String(value));
-      return type.parse(checkString(value, name), name);
-    },
-    format: (value) => (value === null ? 'auto' : `${value}deg`),
-  };
-  return type;
-}

@@ -26,8 +26,9 @@ export interface GroundProjection {
   height: number;
   /** The ground's height, world y (the floor mirror's plane). */
   groundY: number;
-  /** The centre's x and z, world (the camera's target, as model-viewer's follows its target). */
+  /** The centre's x, world (the camera's target's, as model-viewer's follows its target). */
   centerX: number;
+  /** The centre's z, world (the camera's target's). */
   centerZ: number;
   /** The dome's radius about the centre, > height. */
   radius: number;

@@ -1,6 +1,6 @@
 import { vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import { lengthType } from '../../src/element/length-type';
+import { lengthType } from '../../src/element/single-term-type';
 import { groundProjectedDirection, groundProjectionRadius, type GroundProjection } from '../../src/scene/ground-projection';
 
 // skybox-height's projection (the sky shader's groundProjected, in TypeScript): a ground point

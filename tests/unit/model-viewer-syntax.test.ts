@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { PlanarMirrorError } from '../../src/errors';
-import { angleType, cameraOrbitType, cameraTargetType, elevationFromPolar, orbitLimitsType } from '../../src/element/camera-value-types';
+import { cameraOrbitType, cameraTargetType, elevationFromPolar, orbitLimitsType } from '../../src/element/camera-value-types';
+import { angleType } from '../../src/element/single-term-type';
 import { CameraRig } from '../../src/element/camera-rig';
 import { hasUnits, parseLengthTriple, parseUnitTerms } from '../../src/text/css-units';
 
