@@ -2,7 +2,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { countPixels, differingPixels, isRed, luminance, mountElement, openBlankPage, pixelAt, readPixels, ScreenProjector, type Pixels } from './helpers/element-page';
 
 // Production glTF (#28): the quadrant box (make-gltf-fixtures.mjs) with its texture as KTX2
-// (UASTC), WebP and an undecodable AVIF with a PNG fallback (make-production-fixtures.mjs), each
+// (UASTC on each transcode target, ETC1S on the preferred one), WebP and an undecodable AVIF with a PNG fallback (make-production-fixtures.mjs), each
 // drawn as the PNG original is, on the model and in the floor mirror; a corrupt KTX2 costs its
 // texture, not the model. Screenshots: test-results/production-*.png.
 
@@ -55,7 +55,7 @@ function expectQuadrants(pixels: Pixels, name: string): void {
 // modifiers (the farthest quadrant colour is 2 levels off; filtering between quadrants adds to it).
 const TOLERANCE = 12;
 
-test('KTX2 (UASTC) on each transcode target, WebP and an AVIF falling back to PNG draw the quadrants as the PNG does, upright and mirrored; a corrupt KTX2 costs its texture only', async ({ page }) => {
+test('KTX2 (UASTC on each transcode target, ETC1S), WebP and an AVIF falling back to PNG draw the quadrants as the PNG does, upright and mirrored; a corrupt KTX2 costs its texture only', async ({ page }) => {
   test.setTimeout(90_000);
   const problems = await openBlankPage(page);
   await mountElement(page, ATTRIBUTES);
@@ -104,6 +104,17 @@ test('KTX2 (UASTC) on each transcode target, WebP and an AVIF falling back to PN
     const { restrictTranscodeTargets } = await import('/src/gl/compressed-formats.ts' as string) as typeof import('../../src/gl/compressed-formats');
     restrictTranscodeTargets(null);
   });
+  // ETC1S (basisu's encoder), on the target this device prefers for it (ETC2, else BC7, ASTC, RGBA8).
+  const etc1s = await show(page, '/models/textured-box-etc1s.glb');
+  expect(etc1s.problems, 'etc1s').toEqual([]);
+  const etc1sPixels = await readPixels(page);
+  const etc1sGPU = await page.evaluate(() => ({ bytes: document.querySelector('planar-mirror')!.stats!.textureBytes, error: window.planarMirrorDebug()!.gl.getError() }));
+  expect(etc1sGPU.error, 'etc1s').toBe(0);
+  expect([7 * 16, (64 + 16 + 4 + 1) * 4], 'etc1s: a block format or RGBA8').toContain(etc1sGPU.bytes);
+  await page.locator('planar-mirror').screenshot({ path: 'test-results/production-ktx2-etc1s.png' });
+  expectQuadrants(etc1sPixels, 'KTX2 ETC1S');
+  expect(differingPixels(etc1sPixels, png, TOLERANCE), `etc1s: pixels more than ${TOLERANCE} levels from the PNG box`).toBe(0);
+  measured.push(`ETC1S: ${etc1sGPU.bytes} bytes on the GPU, load and first frame ${etc1s.ms.toFixed(0)} ms`);
   console.log(`KTX2 box, per target (PNG: ${pngBytes} bytes): ${measured.join('; ')}`);
   // A corrupt KTX2 texture: a model error naming its image; the model still draws, without the texture.
   const url = '/tests/fixtures/gltf/corrupt-ktx2.glb';
@@ -123,6 +134,26 @@ test('KTX2 (UASTC) on each transcode target, WebP and an AVIF falling back to PN
   expect(problems).toEqual([]);
 });
 
+/**
+ * Mounts lights.glb (no sun, a dim environment) with `attributes` and `inner` children, seen
+ * from `orbit`, and draws it with the model's lights and then without (model-lights="off"); the
+ * first frame is saved as test-results/`screenshot`.png. `gain` is a point's luminance with the
+ * lights less without, `brightness` its luminance with them (both over a 5 x 5 pixel patch).
+ */
+async function withAndWithoutLights(page: Page, screenshot: string, orbit: Vec3, target: Vec3, attributes: string, inner = '') {
+  await mountElement(page, `src="/models/lights.glb" ${attributes} background="#000000" paused alpha="0.6" disable-shadows sun-intensity="0" environment-intensity="0.15" camera-orbit="${orbit.join(' ')}" camera-target="${target.join(' ')}"`, inner);
+  const lit = await readPixels(page);
+  await page.locator('planar-mirror').screenshot({ path: `test-results/${screenshot}.png` });
+  await page.evaluate(async () => {
+    document.querySelector('planar-mirror')!.setAttribute('model-lights', 'off');
+    await new Promise(requestAnimationFrame);
+  });
+  const unlit = await readPixels(page);
+  const projector = new ScreenProjector(orbit, target);
+  const brightness = (point: Vec3) => luminance(meanAround(lit, projector, point, 2));
+  return { brightness, gain: (point: Vec3) => brightness(point) - luminance(meanAround(unlit, projector, point, 2)) };
+}
+
 /** The mean colour of the pixels within `radius` of where `point` projects. */
 function meanAround(pixels: Pixels, projector: ScreenProjector, point: Vec3, radius = 3): [number, number, number] {
   const [cx, cy] = projector.project(point);
@@ -138,7 +169,7 @@ function meanAround(pixels: Pixels, projector: ScreenProjector, point: Vec3, rad
   return sum.map((s) => s / n) as [number, number, number];
 }
 
-test("variant-name switches the box between three colours in the view and its reflection within one frame; the model's point and spot lights light the floor and the box, also mirrored", async ({ page }) => {
+test("variant-name switches the box between three colours in the view and its reflection within one frame; the model's point and spot lights light the floor and the box, also mirrored and on a panel past the recursion limit", async ({ page }) => {
   test.setTimeout(90_000);
   const problems = await openBlankPage(page);
   const orbit: Vec3 = [0, 12, 5];
@@ -183,25 +214,13 @@ test("variant-name switches the box between three colours in the view and its re
     return detail;
   });
   expect(error).toMatchObject({ type: 'attribute', attribute: 'variant-name' });
-  expect(error.message).toContain('it has "crimson", "emerald", "sapphire"');
+  expect(error.message).toContain('no variant "gold" (it has 3: "crimson", "emerald", "sapphire"); the variant shown stays');
   await page.evaluate(() => new Promise(requestAnimationFrame));
   expect(dominant(meanAround(await readPixels(page), projector, face))).toBe('green');
 
   // KHR_lights_punctual, on a new element of the same page: the point light brightens the floor
   // near it and the box's lit side, also in the reflection; the spot's cone cuts its pool.
-  const lightsOrbit: Vec3 = [-50, 25, 6];
-  const target: Vec3 = [0, 0.2, 0];
-  await mountElement(page, `src="/models/lights.glb" size="7 7" background="#000000" paused alpha="0.6" disable-shadows sun-intensity="0" environment-intensity="0.15" camera-orbit="${lightsOrbit.join(' ')}" camera-target="${target.join(' ')}"`);
-  const lit = await readPixels(page);
-  await page.locator('planar-mirror').screenshot({ path: 'test-results/production-lights.png' });
-  await page.evaluate(async () => {
-    document.querySelector('planar-mirror')!.setAttribute('model-lights', 'off');
-    await new Promise(requestAnimationFrame);
-  });
-  const unlit = await readPixels(page);
-  const lightsProjector = new ScreenProjector(lightsOrbit, target);
-  const gain = (point: Vec3) => luminance(meanAround(lit, lightsProjector, point, 2)) - luminance(meanAround(unlit, lightsProjector, point, 2));
-  const brightness = (point: Vec3) => luminance(meanAround(lit, lightsProjector, point, 2));
+  const { gain, brightness } = await withAndWithoutLights(page, 'production-lights', [-50, 25, 6], [0, 0.2, 0], 'size="7 7"');
   // The floor under the point light, and far from it.
   expect(gain([-1.2, 0, 0.3]), 'floor under the point light').toBeGreaterThan(20);
   // The spot's pool (its axis meets the floor at x = 1.2; outer cone radius 1.5 tan 0.35 = 0.55 m).
@@ -211,5 +230,12 @@ test("variant-name switches the box between three colours in the view and its re
   expect(gain([-0.2, 0.2, 0]), 'the lit side').toBeGreaterThan(15);
   expect(gain([-0.2, -0.2, 0]), 'the lit side, in the reflection').toBeGreaterThan(8);
   expect(brightness([-0.2, -0.2, 0]) - brightness([0, -0.2, 0.2]), 'lit side against the unlit one, in the reflection').toBeGreaterThan(8);
+
+  // A mirror's deepest level: with recursion 1 a wall mirror at x = -2.5 shows the floor as a
+  // panel past the limit (PanelProgram), which the point light lights too. Its pool's image
+  // lies at x = -3.8 (before the panel had the lights: the same with them and without, 41.0).
+  const wall = '<mirror-surface plane="1 0 0 2.5" size="5 3" center="-2.5 1.5 0" up="0 1 0" alpha="0"></mirror-surface>';
+  const panel = await withAndWithoutLights(page, 'production-lights-panel', [90, 20, 6], [-1.5, 0.3, 0], 'size="5 5" recursion="1"', wall);
+  expect(panel.gain([-3.8, 0, 0.3]), 'the point light pool on the floor panel seen in the wall').toBeGreaterThan(40);
   expect(problems.filter((p) => !p.includes('variant-name'))).toEqual([]);
 });

@@ -16,6 +16,7 @@ import {
 import type { Document } from '@gltf-transform/core';
 import { vec3 } from 'gl-matrix';
 import { PlanarMirrorError } from '../../errors.js';
+import { installExtensionCode } from '../../install-extension-code.js';
 import { decodeUTF8Sliced } from '../sliced-decoding.js';
 import { TaskSlicer } from '../task-slicer.js';
 import { checkMeshObjectOptions } from '../../scene/mesh-object-options.js';
@@ -74,6 +75,8 @@ export async function readGLTFModel(
 ): Promise<GLTFModel> {
   const { signal } = options;
   signal?.throwIfAborted();
+  // The lights' shading and the KTX2 upload, which came in this chunk, for the GL side.
+  installExtensionCode();
   const limits = modelLimits(options);
   const placement = checkMeshObjectOptions({
     position: options.position, rotation: options.rotation, scale: options.scale,
@@ -96,7 +99,8 @@ export async function readGLTFModel(
     budget.take(zeroFilledBytes(json), `glTF ${name}: zero-filling its accessors without a bufferView (their arrays count as if in the file)`);
     checkBufferRanges(json, declaredBufferLengths(json, bin !== null, name), Math.max(limits.maxVertices, limits.maxTriangles * 3), name);
     const { resources, buffers } = await gatherResources(json, bin, base, name, budget, signal, (done, total) => progress(0.3 + (0.4 * done) / total));
-    checkImages(json, (image) => imageBytes(json, image, resources, buffers), limits.maxTexturePixels, `glTF ${name}`, fail);
+    // An image over the limits is refused here, from its header, and never decoded; the model draws without it.
+    const refusedImages = checkImages(json, (image) => imageBytes(json, image, resources, buffers), limits.maxTexturePixels, `glTF ${name}`, fail);
     // Before the parser reads it: its image extensions replace each texture's source with theirs.
     const fallbackImages = imageFallbacks(json);
     const io = new WebIO()
@@ -109,7 +113,8 @@ export async function readGLTFModel(
     signal?.throwIfAborted();
     const fileTextures = document.getRoot().listTextures();
     const fallbacks = new Map([...fallbackImages].map(([image, fallback]) => [fileTextures[image], fileTextures[fallback]]));
-    materials = new MaterialConverter(options.decodeImage ?? decodeImageInBrowser, name, fileTextures, fallbacks);
+    const refused = new Map([...refusedImages].map(([image, why]) => [fileTextures[image], why]));
+    materials = new MaterialConverter(options.decodeImage ?? decodeImageInBrowser, name, fileTextures, fallbacks, refused);
     const root = document.getRoot();
     const structure = await documentToModel(document, materials, limits, name, slicer);
     const problems = [...keptAnimations.problems.map((problem) => `glTF ${name}: ${problem}`), ...materials.problems, ...structure.problems];
