@@ -55,8 +55,15 @@ export async function startProfile(page) {
   await session.send('Profiler.enable');
   await session.send('Profiler.setSamplingInterval', { interval: 500 });
   await session.send('Profiler.start');
-  return async () => (await session.send('Profiler.stop')).profile;
+  return async () => {
+    const { profile } = await session.send('Profiler.stop');
+    if (process.env.STARTUP_PROFILE_OUT) (await import('node:fs')).writeFileSync(process.env.STARTUP_PROFILE_OUT, JSON.stringify(profile));
+    return profile;
+  };
 }
+
+// Trace events that only wrap others (a task, a script run, a frame, a command-buffer wait).
+const WRAPPERS = /RunTask|AsyncTask Run|ScriptRunner|PendingScript|HTMLParserScriptRunner|HTMLDocumentParser|BeginMainFrame|Blink\.Animate|PageAnimator|FrameRequestCallback|FireAnimationFrame|WaitForCmd|CommandBufferHelper|CommandBufferProxyImpl|DoUpdateLayers|MicrotaskCheckpoint/;
 
 /**
  * Starts a trace of `page`'s browser; resolves to the ms its main thread spent reading WebGL
@@ -66,8 +73,28 @@ export async function startCommitTrace(browser, page) {
   await browser.startTracing(page, { categories: ['devtools.timeline', 'blink', 'toplevel', 'cc', 'gpu'] });
   return async () => {
     const { traceEvents } = JSON.parse((await browser.stopTracing()).toString());
-    const main = new Set(traceEvents.filter((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain').map((e) => `${e.pid}:${e.tid}`));
-    return traceEvents.filter((e) => e.name === 'GLES2::ReadPixels' && e.ph === 'X' && main.has(`${e.pid}:${e.tid}`)).reduce((s, e) => s + e.dur / 1000, 0);
+    // The page's renderer: not the browser's own WebUI renderer, which also has a CrRendererMain.
+    const pages = new Set(traceEvents.filter((e) => e.name === 'process_name' && e.args?.name === 'Renderer').map((e) => e.pid));
+    const main = new Set(traceEvents.filter((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain' && pages.has(e.pid)).map((e) => `${e.pid}:${e.tid}`));
+    if (process.env.STARTUP_TRACE_OUT) (await import('node:fs')).writeFileSync(process.env.STARTUP_TRACE_OUT, JSON.stringify(traceEvents));
+    const onMain = traceEvents.filter((e) => e.ph === 'X' && main.has(`${e.pid}:${e.tid}`));
+    const commitWait = onMain.filter((e) => e.name === 'GLES2::ReadPixels').reduce((s, e) => s + e.dur / 1000, 0);
+    // Each main-thread task over 200 ms, with the longest events inside it (nested events are
+    // each counted: a diagnostic of what the task was, not a partition of its time).
+    const tasks = onMain.filter((e) => (e.name === 'RunTask' || e.name === 'ThreadControllerImpl::RunTask') && e.dur > 200_000).map((task) => {
+      const inside = new Map();
+      for (const e of onMain) {
+        if (e === task || e.ts < task.ts || e.ts + e.dur > task.ts + task.dur || WRAPPERS.test(e.name)) continue;
+        const what = e.args?.data?.functionName || e.args?.data?.url?.split('/').pop() || e.args?.data?.type;
+        const key = what ? `${e.name} ${what}` : e.name;
+        inside.set(key, (inside.get(key) ?? 0) + e.dur / 1000);
+      }
+      const top = [...inside].sort((a, b) => b[1] - a[1]).slice(0, 5).map(([k, ms]) => `${k} ${ms.toFixed(0)}`);
+      return { ts: task.ts, ms: task.dur / 1000, top };
+    });
+    const first = Math.min(...onMain.map((e) => e.ts));
+    for (const task of tasks) task.at = (task.ts - first) / 1000;
+    return { commitWait, tasks };
   };
 }
 
@@ -76,7 +103,7 @@ export async function startCommitTrace(browser, page) {
  * ([key, ms] pairs from GL_TIMER) and `commitWait` (ms in the compositor's commit) taken out of
  * the browser's own time; `root` is where the served files are (for their .map).
  */
-export function phasesOf(profile, glTimes, commitWait, root) {
+export function phasesOf(profile, glTimes, commitWait, root, tasks = []) {
   const maps = new Map();
   const sourceOf = (frame) => {
     if (!frame.url || !/\/dist\/.+\.js$/.test(frame.url)) return frame.url;
@@ -114,9 +141,21 @@ export function phasesOf(profile, glTimes, commitWait, root) {
     return phase;
   };
   const totals = {};
+  // The profile's clock is the trace's (both in µs of the same monotonic clock): each long
+  // task gets its own phases, from the samples inside it.
+  const byTask = tasks.map(() => ({}));
+  let at = profile.startTime;
   for (let i = 0; i < profile.samples.length; i++) {
+    at += profile.timeDeltas[i] ?? 0;
     const phase = phaseOf(profile.samples[i]);
-    totals[phase] = (totals[phase] ?? 0) + (profile.timeDeltas[i + 1] ?? 0) / 1000;
+    const ms = (profile.timeDeltas[i + 1] ?? 0) / 1000;
+    totals[phase] = (totals[phase] ?? 0) + ms;
+    for (let t = 0; t < tasks.length; t++) {
+      if (at >= tasks[t].ts && at < tasks[t].ts + tasks[t].ms * 1000) byTask[t][phase] = (byTask[t][phase] ?? 0) + ms;
+    }
+  }
+  for (let t = 0; t < tasks.length; t++) {
+    tasks[t].phases = Object.entries(byTask[t]).filter(([p]) => p !== 'idle').sort((a, b) => b[1] - a[1]).slice(0, 4).map(([p, ms]) => `${p.split(' (')[0]} ${ms.toFixed(0)}`);
   }
   delete totals.idle;
   const gl = {};

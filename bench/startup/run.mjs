@@ -90,7 +90,11 @@ async function load(impl, model, profile = false) {
         scripts: scripts.map((r) => ({ name: new URL(r.name).pathname, start: r.startTime, end: r.responseEnd, bytes: r.encodedBodySize })),
       };
     }, MODELS[model].url);
-    if (stop) result.phases = phasesOf(await stop(), result.glTimes, await stopTrace(), root);
+    if (stop) {
+      const trace = await stopTrace();
+      result.phases = phasesOf(await stop(), result.glTimes, trace.commitWait, root, trace.tasks);
+      result.traceTasks = trace.tasks;
+    }
     delete result.glTimes;
     if (result.error) throw new Error(`${impl} ${model}: ${result.error}`);
     return result;
@@ -146,6 +150,8 @@ async function main() {
       lines.push('', `Main thread by phase, <planar-mirror>, ${MODELS[model].label}, one profiled load (first frame at ${r.firstFrame.toFixed(0)} ms; module ran at ${r.moduleRan.toFixed(0)} ms, its script's last byte at ${bundle?.end.toFixed(0)} ms):`, '');
       lines.push('| phase | ms | of which in WebGL calls |', '|---|---:|---:|');
       for (const [phase, ms, gl] of r.phases) lines.push(`| ${phase} | ${ms.toFixed(0)} | ${gl ? gl.toFixed(0) : '-'} |`);
+      lines.push('', 'Its tasks over 200 ms (ms from the trace\'s first event; the longest events inside each):', '');
+      for (const t of r.traceTasks) lines.push(`- ${t.at.toFixed(0)}: ${t.ms.toFixed(0)} ms: ${t.phases.join(', ') || '(no JS samples)'}; trace: ${t.top.join(', ')}`);
       lines.push('', `Scripts: ${r.scripts.map((s) => `${s.name.split('/').pop()} ${s.start.toFixed(0)}-${s.end.toFixed(0)} ms`).join(', ')}.`);
     }
     console.log(lines.join('\n'));

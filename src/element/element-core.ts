@@ -154,7 +154,8 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
       if (!this.view.render(this.guard, this.loop.time, step !== 'unseen')) return moving && this.view.renderer !== null;
       if (step === 'unseen') {
         this.view.markGpu();
-        this.firstFrame.drewUnseen();
+        // A frame that left something out is drawn again, unseen, once the GPU has caught up.
+        if (!this.view.partial) this.firstFrame.drewUnseen();
         return true;
       }
     }

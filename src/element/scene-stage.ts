@@ -36,7 +36,14 @@ export class SceneStage {
   /** The `src` model in the scene, or null. */
   model: GLTFModel | null = null;
   readonly source: ModelSource;
-  private readonly presetObjects = [new BobbingTeapot()];
+  /**
+   * The preset's objects, made when first shown: the teapot's tessellation and welding took
+   * 0.6 s of the element's upgrade on this project's machine under load (issue #30), wasted on
+   * a page that sets `src`.
+   */
+  private presetObjects: readonly BobbingTeapot[] = [];
+  /** `src` was applied with a URL at least once (not merely its default, none). */
+  private sourceSet = false;
   private readonly presetFloor = new PresetFloor();
   /** The mirror size the page set (null: the default, or a model's framing). */
   private givenSize: readonly number[] | null = null;
@@ -77,6 +84,7 @@ export class SceneStage {
 
   /** `src`: a URL to load, or null for none. */
   setSource(url: string | null): void {
+    if (url !== null) this.sourceSet = true;
     this.source.set(url);
     // While the first model loads, the stage shows no preset.
     this.apply();
@@ -97,11 +105,23 @@ export class SceneStage {
     scene.remove(this.presetFloor);
     // A `src` model replaces the preset; while the first one loads, the stage stays empty.
     const showsModel = this.model !== null;
-    if (!showsModel && (this.preset !== 'teapot' || this.source.pending)) return;
-    if (!showsModel) for (const object of this.presetObjects) scene.add(object);
+    if (!showsModel && (this.preset !== 'teapot' || this.source.pending || this.srcInMarkup())) return;
+    if (!showsModel) {
+      if (this.presetObjects.length === 0) this.presetObjects = [new BobbingTeapot()];
+      for (const object of this.presetObjects) scene.add(object);
+    }
     // Without its floor mirror the teapot (or the model) stands on an opaque floor, drawn before
     // it, unless floor="none": then nothing is under it (model-viewer's bare model).
     if (!this.mirrors.hasOwnMirror && this.floor !== 'none') scene.add(this.presetFloor);
+  }
+
+  /**
+   * Whether the element's markup has a `src` its attribute callback has not applied yet (the
+   * element is being upgraded): the model will take the preset's place, so the teapot is not
+   * built for the frames before. Only until `src` is first applied.
+   */
+  private srcInMarkup(): boolean {
+    return this.presetObjects.length === 0 && (this.host.getAttribute('src') ?? '').trim() !== '' && !this.sourceSet;
   }
 
   /**

@@ -2,6 +2,7 @@ import { GLResources } from './gl-resources.js';
 import { GLState } from './gl-state.js';
 import { GpuCache } from './gpu-cache.js';
 import { isSoftwareRenderer, rendererName } from './software-rasterizer.js';
+import { WarmBudget } from './warm-budget.js';
 
 /** What one frame cost: read by the element's public `stats`. */
 export interface FrameStats {
@@ -36,9 +37,12 @@ export class GLDevice {
   readonly state: GLState;
   readonly resources = new GLResources();
   readonly cache: GpuCache = new GpuCache(this);
+  /** What the frame being drawn may wait for (the element's unseen first frames: one upload, no compile). */
+  readonly warm = new WarmBudget();
   readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, partsCulled: 0, shadowPasses: 0, textureBytes: 0 };
 
   private samplesLimit = -1;
+  private anisotropyLimit = -1;
   private software: boolean | null = null;
 
   private constructor(readonly gl: WebGL2RenderingContext) {
@@ -49,6 +53,19 @@ export class GLDevice {
   get maxSamples(): number {
     if (this.samplesLimit < 0) this.samplesLimit = (this.gl.getParameter(this.gl.MAX_SAMPLES) as number | null) ?? 0;
     return this.samplesLimit;
+  }
+
+  /**
+   * The most anisotropy a texture may have here (0: EXT_texture_filter_anisotropic is missing).
+   * Asked once: each `getExtension` / `getParameter` waits for the GPU process, which, with a
+   * texture upload before it in the queue, waited for that upload (issue #30).
+   */
+  get maxAnisotropy(): number {
+    if (this.anisotropyLimit < 0) {
+      const extension = this.gl.getExtension('EXT_texture_filter_anisotropic');
+      this.anisotropyLimit = extension ? ((this.gl.getParameter(extension.MAX_TEXTURE_MAX_ANISOTROPY_EXT) as number | null) ?? 0) : 0;
+    }
+    return this.anisotropyLimit;
   }
 
   /** Whether the GPU is a software rasterizer (SwiftShader, llvmpipe…), where every sample costs CPU time. */

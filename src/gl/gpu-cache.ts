@@ -52,6 +52,11 @@ export class GpuCache {
     return entry.resource as T;
   }
 
+  /** Whether `key` has a resource now (someone holds it). */
+  has(key: object): boolean {
+    return this.countedEntries.has(key);
+  }
+
   /** One user fewer of `key`'s resource; the last one frees it. Unknown keys are ignored. */
   release(key: object): void {
     const entry = this.countedEntries.get(key);

@@ -4,6 +4,8 @@ import type { GpuResource } from './gpu-cache.js';
 import { isKTX2Image, uploadKTX2 } from './ktx2-upload.js';
 
 const MAX_ANISOTROPY = 8;
+/** EXT_texture_filter_anisotropic's enum (the same in every implementation). */
+const TEXTURE_MAX_ANISOTROPY_EXT = 0x84fe;
 
 /**
  * A {@link Texture} on the GPU: mipmapped, trilinear, anisotropic (up to 8x) where
@@ -24,6 +26,9 @@ export class GpuTexture implements GpuResource {
     source: Texture,
   ) {
     const gl = device.gl;
+    // Asked (once per device) before the upload: asked after it, the answer waited for the
+    // upload to finish in the GPU process (1.2 s for a 2048² image here, issue #30).
+    const most = device.maxAnisotropy;
     this.texture = device.resources.track(gl.createTexture(), 'a texture');
     device.state.bindTexture(0, gl.TEXTURE_2D, this.texture);
     // Uploads only: restored below, so nothing else sees them.
@@ -45,11 +50,7 @@ export class GpuTexture implements GpuResource {
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, wrapMode(gl, source.wrapU));
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, wrapMode(gl, source.wrapV));
-    const anisotropic = gl.getExtension('EXT_texture_filter_anisotropic');
-    if (anisotropic) {
-      const most = gl.getParameter(anisotropic.MAX_TEXTURE_MAX_ANISOTROPY_EXT) as number;
-      gl.texParameterf(gl.TEXTURE_2D, anisotropic.TEXTURE_MAX_ANISOTROPY_EXT, Math.min(MAX_ANISOTROPY, most));
-    }
+    if (most > 0) gl.texParameterf(gl.TEXTURE_2D, TEXTURE_MAX_ANISOTROPY_EXT, Math.min(MAX_ANISOTROPY, most));
   }
 
   /** Deletes the texture; safe to call twice. */

@@ -1,5 +1,6 @@
 import { PlanarMirrorError } from '../errors.js';
 import type { GLDevice } from './gl-device.js';
+import { ProgramReadiness } from './program-readiness.js';
 import { formatShaderError } from './shader-source-error.js';
 
 /** Attribute locations shared by every program, so one vertex array works with all of them. */
@@ -28,17 +29,27 @@ const ATTRIBUTE_NAMES: readonly (readonly [number, string])[] = [
   [ATTRIBUTE_WEIGHTS1, 'weights1'],
 ];
 
-/** A linked program with its uniform locations looked up once. */
+/**
+ * A linked program with its uniform locations looked up once. Made `deferred`, its compile and
+ * link are not waited for: {@link ready} says, without waiting, when they have finished, and
+ * {@link finish} (called before any other use) checks the link.
+ */
 export class Program {
   readonly program: WebGLProgram;
   private readonly locations = new Map<string, WebGLUniformLocation | null>();
   private disposed = false;
+  /** Until {@link finish}: the shaders, for the error message of a failed link. */
+  private shaders: { vertex: WebGLShader; fragment: WebGLShader; vertexSource: string; fragmentSource: string } | null;
+  private readiness: ProgramReadiness | null = null;
+  /** The link status, once read (null: not yet). */
+  private linked: boolean | null = null;
 
   constructor(
     private readonly device: GLDevice,
     readonly label: string,
     vertexSource: string,
     fragmentSource: string,
+    deferred = false,
   ) {
     const gl = device.gl;
     const vertex = compile(gl, gl.VERTEX_SHADER, `${label} vertex`, vertexSource);
@@ -49,14 +60,61 @@ export class Program {
     gl.attachShader(program, fragment);
     for (const [location, attribute] of ATTRIBUTE_NAMES) gl.bindAttribLocation(program, location, attribute);
     gl.linkProgram(program);
-    gl.deleteShader(vertex);
-    gl.deleteShader(fragment);
-    if (!gl.getProgramParameter(program, gl.LINK_STATUS) && !gl.isContextLost()) {
-      const log = gl.getProgramInfoLog(program) ?? '';
-      gl.deleteProgram(program);
-      throw new PlanarMirrorError(`${label} program failed to link: ${log}`);
-    }
     this.program = device.resources.track(program, `the ${label} program`);
+    this.shaders = { vertex, fragment, vertexSource, fragmentSource };
+    if (deferred) {
+      this.readiness = new ProgramReadiness(gl, program);
+      device.warm.track(this);
+    } else {
+      this.finish();
+    }
+  }
+
+  /**
+   * Whether the link status was read (by {@link settle}, once the compile had finished), or the
+   * program {@link finish}ed: finishing then waits for nothing.
+   */
+  get settled(): boolean {
+    return this.shaders === null || this.linked !== null;
+  }
+
+  /** Reads the link status if the compile has finished (never waiting long); true once read. */
+  settle(): boolean {
+    if (this.settled) return true;
+    if (!this.readiness?.ready) return false;
+    this.linked = this.device.gl.getProgramParameter(this.program, this.device.gl.LINK_STATUS) as boolean;
+    return true;
+  }
+
+  /**
+   * Checks the link (waiting for it, unless {@link settled}); throws the numbered source of a
+   * shader that failed to compile, or the link's log, and the program is then disposed.
+   * Done once; the constructor calls it unless `deferred`.
+   */
+  finish(): void {
+    const shaders = this.shaders;
+    if (shaders === null) return;
+    this.shaders = null;
+    this.readiness?.dispose();
+    this.readiness = null;
+    this.device.warm.forget(this);
+    const gl = this.device.gl;
+    const { vertex, fragment } = shaders;
+    // One status asked for, the link's: each answer waits for the GPU process, and a shader
+    // that failed to compile fails the link too (its own status then says which and why).
+    const linked = this.linked ?? (gl.getProgramParameter(this.program, gl.LINK_STATUS) as boolean);
+    try {
+      if (!linked && !gl.isContextLost()) {
+        const log = gl.getProgramInfoLog(this.program) ?? '';
+        this.dispose();
+        checkCompiled(gl, vertex, `${this.label} vertex`, shaders.vertexSource);
+        checkCompiled(gl, fragment, `${this.label} fragment`, shaders.fragmentSource);
+        throw new PlanarMirrorError(`${this.label} program failed to link: ${log}`);
+      }
+    } finally {
+      gl.deleteShader(vertex);
+      gl.deleteShader(fragment);
+    }
   }
 
   /** The location of a uniform (looked up once; null when the compiler removed it). */
@@ -77,6 +135,8 @@ export class Program {
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
+    this.readiness?.dispose();
+    this.device.warm.forget(this);
     this.device.state.forget(this.program);
     this.device.gl.deleteProgram(this.program);
     this.device.resources.release();
@@ -88,10 +148,11 @@ function compile(gl: WebGL2RenderingContext, type: number, label: string, source
   if (!shader) throw new PlanarMirrorError(`could not create the ${label} shader (is the context lost?)`);
   gl.shaderSource(shader, source);
   gl.compileShader(shader);
-  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS) && !gl.isContextLost()) {
-    const log = gl.getShaderInfoLog(shader) ?? '';
-    gl.deleteShader(shader);
-    throw new PlanarMirrorError(formatShaderError(label, source, log));
-  }
   return shader;
+}
+
+/** Throws the numbered source of `shader` with the compiler's log if it failed to compile. */
+function checkCompiled(gl: WebGL2RenderingContext, shader: WebGLShader, label: string, source: string): void {
+  if (gl.getShaderParameter(shader, gl.COMPILE_STATUS)) return;
+  throw new PlanarMirrorError(formatShaderError(label, source, gl.getShaderInfoLog(shader) ?? ''));
 }

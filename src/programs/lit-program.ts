@@ -73,10 +73,13 @@ function variantLabel(index: number): string {
  */
 export class LitProgram {
   private readonly variants: (LitVariant | null)[] = new Array<LitVariant | null>(VARIANT_COUNT).fill(null);
+  /** Variants whose program was started in a frame that waited for no compile, until it is ready. */
+  private readonly compiling: ({ program: Program; deforms: boolean; punctual: boolean; features: number } | null)[] = new Array<null>(VARIANT_COUNT).fill(null);
   /** The frame's punctual lights (null or empty: the variants without them), and the version last uploaded. */
   private punctual: PunctualLightSet | null = null;
   private punctualVersion = -1;
-  private current: LitVariant;
+  /** The variant bound last: set by {@link bindPass}, before any draw reads it. */
+  private current!: LitVariant;
   private shadowTexel = 1 / DEFAULT_SHADOW_MAP_SIZE;
   private readonly sunRadiance = new Float32Array([3, 3, 3]);
   /** Shadow intensity, environment intensity, exposure, tone mapping (TONE_MAPPING_INDEX). */
@@ -89,7 +92,7 @@ export class LitProgram {
 
   constructor(private readonly device: GLDevice) {
     this.environment = device.cache.shared(EnvironmentMaps);
-    this.current = this.variant(0);
+    // No variant compiled here: each on first use, so only those the scene draws (issue #30).
   }
 
   /**
@@ -101,12 +104,15 @@ export class LitProgram {
    * @param instanced take the variant that reads a matrix a copy (an instanced draw)
    * @param features the material's extension paths (physicalFeatures); a transmissive one
    *   samples the device's {@link SceneCopy}, which the pass must have captured
+   * @returns false, binding nothing, while the variant compiles in a frame that waits for no
+   *   compile (gl/warm-budget.ts): the caller leaves the draw out
    */
-  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false, features = 0): void {
+  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false, features = 0): boolean {
     const gl = this.device.gl;
     const lights = this.punctual !== null && this.punctual.count > 0 ? PUNCTUAL : 0;
     const tone = this.scalars[3] << TONE_SHIFT;
     const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | lights | features | tone);
+    if (v === null) return false;
     this.current = v;
     v.program.use();
     // Through the state cache, so cheap when bound: a custom object may have used the units.
@@ -114,7 +120,7 @@ export class LitProgram {
     this.environment.bind();
     if (features & TRANSMISSION) this.device.state.bindTexture(SCENE_COPY_UNIT, gl.TEXTURE_2D, this.device.cache.shared(SceneCopy).texture);
     // Renderers of several elements share this program: a pass is theirs and its serial.
-    if (v.uploadedPass === pass.passSerial && v.uploadedFrom === pass) return;
+    if (v.uploadedPass === pass.passSerial && v.uploadedFrom === pass) return true;
     v.uploadedPass = pass.passSerial;
     v.uploadedFrom = pass;
     gl.uniformMatrix4fv(v.reflection, false, pass.reflection);
@@ -137,6 +143,7 @@ export class LitProgram {
     // is seen through, and any other mirror may reach behind it.
     if (v.clipPlane !== null) gl.uniform4fv(v.clipPlane, pass.clipPlane);
     if (v.punctual !== null) v.punctual.upload(gl, this.punctual!);
+    return true;
   }
 
   /** Takes the frame's punctual lights (null: none); re-uploads them on the next pass only when they changed. */
@@ -248,13 +255,31 @@ export class LitProgram {
     for (let i = 0; i < this.variants.length; i++) {
       this.variants[i]?.program.dispose();
       this.variants[i] = null;
+      this.compiling[i]?.program.dispose();
+      this.compiling[i] = null;
     }
   }
 
-  /** Variant `index` (bits DISCARDS, DEFORMS and the feature bits), compiled on first use. */
-  private variant(index: number): LitVariant {
+  /**
+   * Variant `index` (bits DISCARDS, DEFORMS and the feature bits), compiled on first use; null
+   * while it compiles in a frame that waits for no compile (gl/warm-budget.ts: its draw is left out).
+   */
+  private variant(index: number): LitVariant | null {
     let v = this.variants[index];
     if (v === null) {
+      const warm = this.device.warm;
+      const compiling = this.compiling[index];
+      if (compiling !== null) {
+        if (warm.limited && !compiling.program.settled) {
+          warm.defer();
+          return null;
+        }
+        this.compiling[index] = null;
+        compiling.program.finish();
+        v = new LitVariant(this.device, compiling.program, compiling.deforms, compiling.punctual, compiling.features);
+        this.variants[index] = v;
+        return v;
+      }
       const deforms = (index & DEFORMS) !== 0;
       const punctual = (index & PUNCTUAL) !== 0;
       const defines = [deforms ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : ''].filter(Boolean);
@@ -264,7 +289,14 @@ export class LitProgram {
       // The extensions' maps take slots 5 to 13; the sheen's albedo is the BRDF table's third channel.
       if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name));
       if (features & SHEEN) this.environment.ensureSheenAlbedo();
-      v = new LitVariant(this.device, new Program(this.device, variantLabel(index), vertex, punctual ? withPunctualLights(fragment) : fragment), deforms, punctual, features);
+      const program = new Program(this.device, variantLabel(index), vertex, punctual ? withPunctualLights(fragment) : fragment, warm.limited);
+      if (!program.settled) {
+        this.compiling[index] = { program, deforms, punctual, features };
+        warm.defer();
+        return null;
+      }
+      program.finish();
+      v = new LitVariant(this.device, program, deforms, punctual, features);
       this.variants[index] = v;
     }
     return v;

@@ -216,7 +216,7 @@ export class DrawQueue {
       this.surfaces.draw(this.uses.quad(mirror), context, mirror.plane, material, opacity, material.fresnel, this.settings.lighting, this.shadowMapSize);
       return;
     }
-    this.lit.bindPass(context);
+    if (!this.lit.bindPass(context)) return;
     this.lit.setDraw(identity, material, material.fresnel ? 'fresnel' : 'film', null, false, opacity);
     this.uses.quad(mirror).draw();
   }

@@ -121,7 +121,8 @@ export class FrameContext implements DrawContext, LitPass {
       for (let i = 0; i < MATERIAL_MAPS.length; i++) maps[i] = this.gpuMap(object, mesh, material[MATERIAL_MAPS[i]]);
       if (maps[NORMAL_MAP_SLOT] !== null && material.normalMap) mesh.ensureTangents(material.normalMap.uvSet);
       if (maps[CLEARCOAT_NORMAL_MAP_SLOT] !== null && material.clearcoatNormalMap) mesh.ensureTangents(material.clearcoatNormalMap.uvSet);
-      this.lit.bindPass(this, material.alphaMode === 'mask', deforms, gpuInstances !== null, features);
+      // Left out while its program compiles, in a frame that waits for no compile (gl/warm-budget.ts).
+      if (!this.lit.bindPass(this, material.alphaMode === 'mask', deforms, gpuInstances !== null, features)) return;
       this.lit.setDraw(model, material, null, maps, mesh.hasColors);
       if (gpuDeformation) this.lit.setDeformation(mesh, gpuDeformation);
     }

@@ -72,8 +72,9 @@ export class GpuUses {
     return this.resource(object, instances, createGpuInstances);
   }
 
-  /** The GPU copy of `texture`, drawn by `object`. */
-  texture(object: SceneObject, texture: Texture): GpuTexture {
+  /** The GPU copy of `texture`, drawn by `object`; null when it is not on the GPU yet and the frame's upload budget is spent. */
+  texture(object: SceneObject, texture: Texture): GpuTexture | null {
+    if (!this.device.cache.has(texture) && !this.device.warm.takeUpload()) return null;
     return this.resource(object, texture, createGpuTexture);
   }
 

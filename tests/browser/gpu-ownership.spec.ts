@@ -18,6 +18,15 @@ async function mountTwo(page: import('@playwright/test').Page): Promise<void> {
         (element) => new Promise((resolve) => element.addEventListener('load', resolve, { once: true })),
       ),
     );
+    // The lit program's variants compile on first use (issue #30): one lit object drawn and
+    // taken away before any count, so that the counts below are the meshes' alone.
+    const warm = new window.planarMirror.Box({ width: 0.2, height: 0.2, depth: 0.2 });
+    for (const element of document.querySelectorAll('planar-mirror')) {
+      element.scene.add(warm);
+      element.toDataURL();
+      element.scene.remove(warm);
+      element.toDataURL();
+    }
   });
 }
 

@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { mountElement, openBlankPage } from './helpers/element-page';
+import { differingPixels, mountElement, openBlankPage, type Pixels } from './helpers/element-page';
 
 // Issue #30: the model's request goes out at once, beside the glTF parser's module, not after
 // it. Order, not timing: the parser's module is held at the network until the model has been
@@ -105,5 +105,47 @@ test('while the model loads: one unseen set-up frame, not a frame per animation 
   // Shown: the shared canvas, in the element's box, is visible again.
   const hidden = await page.evaluate(() => [...document.querySelector('planar-mirror')!.shadowRoot!.querySelectorAll('canvas')].some((c) => c.style.visibility === 'hidden'));
   expect(hidden).toBe(false);
+  expect(problems).toEqual([]);
+});
+
+test('before the first frame: at most one texture uploaded per animation frame; the frame shown is the scene as drawn at once', async ({ page }) => {
+  const problems = await openBlankPage(page);
+  await page.evaluate(() => {
+    // Each image upload, with the animation frame it ran in (the timeline's time is that frame's).
+    const gl = WebGL2RenderingContext.prototype as unknown as { texImage2D: (...args: unknown[]) => void };
+    const log: (number | null)[] = [];
+    (window as unknown as { uploads: (number | null)[] }).uploads = log;
+    const original = gl.texImage2D;
+    gl.texImage2D = function (this: unknown, ...args: unknown[]) {
+      if (args[5] instanceof ImageBitmap) log.push(document.timeline.currentTime as number | null);
+      return original.apply(this, args);
+    };
+  });
+  // The vase has four textures (base colour, normal, occlusion-roughness-metalness, emissive).
+  await mountElement(page, 'src="/models/vase.glb" paused disable-shadows');
+  const uploads = await page.evaluate(() => (window as unknown as { uploads: (number | null)[] }).uploads);
+  const perFrame = new Map<number | null, number>();
+  for (const frame of uploads) perFrame.set(frame, (perFrame.get(frame) ?? 0) + 1);
+  expect(uploads.length, 'image uploads before load').toBeGreaterThanOrEqual(3);
+  expect(Math.max(...perFrame.values()), `uploads by frame: ${[...perFrame.values()].join(', ')}`).toBe(1);
+  // What is on screen now is the first frame; a frame drawn at once (toDataURL) has everything.
+  // Both over white, as the page shows the element's transparent background.
+  const overWhite = (url: string) => page.evaluate(async (url): Promise<Pixels> => {
+    const image = new Image();
+    image.src = url;
+    await image.decode();
+    const canvas = document.createElement('canvas');
+    canvas.width = image.width;
+    canvas.height = image.height;
+    const context = canvas.getContext('2d')!;
+    context.fillStyle = '#fff';
+    context.fillRect(0, 0, image.width, image.height);
+    context.drawImage(image, 0, 0);
+    return { width: image.width, height: image.height, data: Array.from(context.getImageData(0, 0, image.width, image.height).data) };
+  }, url);
+  const decoded = await overWhite(`data:image/png;base64,${(await page.locator('planar-mirror').screenshot()).toString('base64')}`);
+  const fresh = await overWhite(await page.evaluate(() => document.querySelector('planar-mirror')!.toDataURL()));
+  expect([decoded.width, decoded.height]).toEqual([fresh.width, fresh.height]);
+  expect(differingPixels(decoded, fresh, 4), 'pixels of the first frame unlike a frame drawn at once').toBeLessThan(fresh.width * fresh.height * 0.005);
   expect(problems).toEqual([]);
 });
