@@ -9,6 +9,8 @@
 // the model's request, the longest main-thread task and the total of tasks over 50 ms (until the
 // first frame: begun before `load`). --profile adds one profiled load of planar-mirror per model: its main thread's
 // time by phase (profile-phases.mjs).
+// STARTUP_TRACE_OUT / STARTUP_PROFILE_OUT=<file>: with --profile, also write the raw trace / CPU
+// profile of the last profiled load there.
 // Options: --runs=N (default 3), --impls=pm,three,mv, --models=knot,textured, --profile, --json,
 // --base=<folder>: also the bundle built in that folder (a dist/ from before a change), as "base".
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
@@ -59,6 +61,9 @@ async function load(impl, model, profile = false) {
   try {
     const page = await browser.newPage({ viewport: { width: 800, height: 450 }, deviceScaleFactor: 1 });
     await page.addInitScript(PROBE);
+    // The machine is offline: a page that reaches for a CDN (a decoder, an environment) shows here.
+    const failed = [];
+    page.on('requestfailed', (request) => failed.push(request.url()));
     if (profile) await page.addInitScript(GL_TIMER);
     const stop = profile ? await startProfile(page) : null;
     const stopTrace = profile ? await startCommitTrace(browser, page) : null;
@@ -96,6 +101,8 @@ async function load(impl, model, profile = false) {
       result.traceTasks = trace.tasks;
     }
     delete result.glTimes;
+    result.failedRequests = failed;
+    if (failed.length) console.error(`${impl} ${model}: failed requests: ${failed.join(', ')}`);
     if (result.error) throw new Error(`${impl} ${model}: ${result.error}`);
     return result;
   } finally {

@@ -64,6 +64,12 @@ test("an object's texture is freed with it; loadTexture and map refuse bad input
     const { Box, Texture, loadTexture } = window.planarMirror;
     const element = document.querySelector('planar-mirror')!;
     const live = () => window.planarMirrorDebug()!.live;
+    // The lit program's variants compile on first use (issue #30): one lit object drawn and
+    // taken away first, so that the counts are the box's and its texture's alone.
+    const warm = new Box();
+    element.scene.add(warm);
+    element.toDataURL();
+    element.scene.remove(warm);
     element.toDataURL();
     const baseline = live();
     const canvas = document.createElement('canvas');
