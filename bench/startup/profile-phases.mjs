@@ -101,16 +101,19 @@ export async function startCommitTrace(browser, page) {
 /**
  * Rows [phase, ms, of which in WebGL calls] of `profile`, with the WebGL calls `glTimes` timed
  * ([key, ms] pairs from GL_TIMER) and `commitWait` (ms in the compositor's commit) taken out of
- * the browser's own time; `root` is where the served files are (for their .map).
+ * the browser's own time; `root` is where the served files are (for their .map), `mounts` the
+ * folders served under other prefixes (`/base/`: --base).
  */
-export function phasesOf(profile, glTimes, commitWait, root, tasks = []) {
+export function phasesOf(profile, glTimes, commitWait, root, tasks = [], mounts = {}) {
   const maps = new Map();
   const sourceOf = (frame) => {
-    if (!frame.url || !/\/dist\/.+\.js$/.test(frame.url)) return frame.url;
+    if (!frame.url || !/\/(dist|base)\/.+\.js$/.test(frame.url)) return frame.url;
     const file = new URL(frame.url).pathname;
     if (!maps.has(file)) {
       try {
-        maps.set(file, sourceMapLookup(JSON.parse(readFileSync(join(root, `${file}.map`), 'utf8'))));
+        const mount = Object.keys(mounts).find((prefix) => file.startsWith(prefix));
+        const path = mount ? join(mounts[mount], file.slice(mount.length)) : join(root, file);
+        maps.set(file, sourceMapLookup(JSON.parse(readFileSync(`${path}.map`, 'utf8'))));
       } catch {
         maps.set(file, null);
       }

@@ -7,7 +7,8 @@
 // render read back: a frame drawn is painted before the next animation frame begins, and on a
 // software compositor that paint waits for the GPU to finish it), the element's module run →
 // the model's request, the longest main-thread task and the total of tasks over 50 ms (until the
-// first frame: begun before `load`). --profile adds one profiled load of planar-mirror per model: its main thread's
+// first frame: begun before `load`). --profile adds one profiled load of planar-mirror per model (--profile=pm,base:
+// of the bundle before too), its main thread's
 // time by phase (profile-phases.mjs).
 // STARTUP_TRACE_OUT / STARTUP_PROFILE_OUT=<file>: with --profile, also write the raw trace / CPU
 // profile of the last profiled load there.
@@ -97,7 +98,7 @@ async function load(impl, model, profile = false) {
     }, MODELS[model].url);
     if (stop) {
       const trace = await stopTrace();
-      result.phases = phasesOf(await stop(), result.glTimes, trace.commitWait, root, trace.tasks);
+      result.phases = phasesOf(await stop(), result.glTimes, trace.commitWait, root, trace.tasks, args.base ? { '/base/': resolve(args.base) } : {});
       result.traceTasks = trace.tasks;
     }
     delete result.glTimes;
@@ -130,7 +131,9 @@ async function main() {
       }
     }
     const profiles = {};
-    if (args.profile) for (const model of models) profiles[model] = (await load('pm', model, true));
+    // --profile: planar-mirror's bundle; --profile=pm,base: also the bundle before, interleaved.
+    const profiled = args.profile === 'true' ? ['pm'] : (args.profile ?? '').split(',').filter(Boolean);
+    for (const model of models) for (const impl of profiled) profiles[`${impl}:${model}`] = await load(impl, model, true);
     const lines = [];
     lines.push(`${RUNS} interleaved loads each, a fresh browser each; ms from navigation, median (range).`, '');
     lines.push('| model | page | → model request | → bytes done | → first frame | module run → request | longest task | tasks > 50 ms: total (count) |');
@@ -152,9 +155,10 @@ async function main() {
         lines.push(`| ${model} | ${others.map(ratio).join(' | ')} |`);
       }
     }
-    for (const [model, r] of Object.entries(profiles)) {
+    for (const [key, r] of Object.entries(profiles)) {
+      const [impl, model] = key.split(':');
       const bundle = r.scripts.find((s) => s.name.endsWith('planar-mirror.bundle.js'));
-      lines.push('', `Main thread by phase, <planar-mirror>, ${MODELS[model].label}, one profiled load (first frame at ${r.firstFrame.toFixed(0)} ms; module ran at ${r.moduleRan.toFixed(0)} ms, its script's last byte at ${bundle?.end.toFixed(0)} ms):`, '');
+      lines.push('', `Main thread by phase, ${IMPLS[impl].label}, ${MODELS[model].label}, one profiled load (first frame at ${r.firstFrame.toFixed(0)} ms; module ran at ${r.moduleRan.toFixed(0)} ms, its script's last byte at ${bundle?.end.toFixed(0)} ms):`, '');
       lines.push('| phase | ms | of which in WebGL calls |', '|---|---:|---:|');
       for (const [phase, ms, gl] of r.phases) lines.push(`| ${phase} | ${ms.toFixed(0)} | ${gl ? gl.toFixed(0) : '-'} |`);
       lines.push('', 'Its tasks over 200 ms (ms from the trace\'s first event; the longest events inside each):', '');

@@ -150,12 +150,19 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     const step = now ? 'seen' : this.firstFrame.step(this.stage.source.pending, this.view.gpuBusy);
     // Skipped while the GPU catches up (polled each animation frame) or while the model loads.
     if (step === 'skip') return this.view.gpuBusy || moving;
+    // An unseen frame uploads one new texture and waits for no compile; while a large image goes
+    // up a strip a frame, the strip is the frame's work (gl/warm-budget.ts, texture-strips.ts).
+    const warm = shared.device.warm;
+    if (step === 'unseen' && warm.pump()) return true;
     if (step !== 'reveal' || !this.view.reveal()) {
-      if (!this.view.render(this.guard, this.loop.time, step !== 'unseen')) return moving && this.view.renderer !== null;
+      if (step === 'unseen') warm.limit(1);
+      const drawn = this.view.render(this.guard, this.loop.time, step !== 'unseen');
+      warm.lift();
+      if (!drawn) return moving && this.view.renderer !== null;
       if (step === 'unseen') {
         this.view.markGpu();
         // A frame that left something out is drawn again, unseen, once the GPU has caught up.
-        if (!this.view.partial) this.firstFrame.drewUnseen();
+        if (!warm.deferred) this.firstFrame.drewUnseen();
         return true;
       }
     }

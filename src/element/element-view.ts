@@ -52,8 +52,6 @@ export class ElementView implements SharedContextUser, ReactiveController {
   onScreen = true;
   /** The shared canvas while it is in this element's box, over its own canvas: frames are drawn straight into it. */
   private shown: HTMLCanvasElement | null = null;
-  /** The last unseen frame left something out (a texture past its budget, a draw whose program compiles): it is drawn again. */
-  partial = false;
   /** Marks the GPU commands of an unseen frame (first-frame-gate.ts). */
   private fence: GpuFence | null = null;
 
@@ -227,14 +225,9 @@ export class ElementView implements SharedContextUser, ReactiveController {
     guard.update(this.scene, time);
     // An update() may have removed the element: stop() freed the renderer, draw nothing on it.
     if (this.renderer !== renderer) return false;
-    // An unseen frame uploads one new texture and waits for no compile (gl/warm-budget.ts).
-    const warm = shared.device.warm;
-    if (!seen) warm.limit(1);
     this.drawing = true;
     const drawn = guard.render(renderer);
     this.drawing = false;
-    warm.lift();
-    this.partial = !seen && warm.deferred;
     if (this.renderer !== renderer) {
       // A draw() removed the element; stop() left the frame's GPU objects to be freed here.
       renderer.dispose();

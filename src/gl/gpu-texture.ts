@@ -2,6 +2,7 @@ import type { Texture, TextureWrap } from '../scene/texture.js';
 import type { GLDevice } from './gl-device.js';
 import type { GpuResource } from './gpu-cache.js';
 import { isKTX2Image, uploadKTX2 } from './ktx2-upload.js';
+import { STRIPED_TEXELS, TextureStrips } from './texture-strips.js';
 
 const MAX_ANISOTROPY = 8;
 /** EXT_texture_filter_anisotropic's enum (the same in every implementation). */
@@ -20,6 +21,8 @@ export class GpuTexture implements GpuResource {
    */
   private readonly bytes: number;
   private disposed = false;
+  /** A large image still going up a strip a frame (null: all of it is up). */
+  private strips: TextureStrips | null = null;
 
   constructor(
     private readonly device: GLDevice,
@@ -39,8 +42,15 @@ export class GpuTexture implements GpuResource {
       this.bytes = uploadKTX2(gl, source.image, source.colorSpace).bytes;
     } else {
       const internal = source.colorSpace === 'srgb' ? gl.SRGB8_ALPHA8 : gl.RGBA8;
-      gl.texImage2D(gl.TEXTURE_2D, 0, internal, gl.RGBA, gl.UNSIGNED_BYTE, source.image as TexImageSource);
-      gl.generateMipmap(gl.TEXTURE_2D);
+      if (device.warm.limited && source.width * source.height > STRIPED_TEXELS) {
+        // Before the first frame: level 0 made empty, its rows sent a strip a frame (texture-strips.ts).
+        gl.texImage2D(gl.TEXTURE_2D, 0, internal, source.width, source.height, 0, gl.RGBA, gl.UNSIGNED_BYTE, null);
+        this.strips = new TextureStrips(device, this.texture, source.image as TexImageSource, source.width, source.height);
+        device.warm.stream(this.strips);
+      } else {
+        gl.texImage2D(gl.TEXTURE_2D, 0, internal, gl.RGBA, gl.UNSIGNED_BYTE, source.image as TexImageSource);
+        gl.generateMipmap(gl.TEXTURE_2D);
+      }
       this.bytes = Math.round((source.width * source.height * 4 * 4) / 3);
     }
     gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.BROWSER_DEFAULT_WEBGL);
@@ -53,10 +63,29 @@ export class GpuTexture implements GpuResource {
     if (most > 0) gl.texParameterf(gl.TEXTURE_2D, TEXTURE_MAX_ANISOTROPY_EXT, Math.min(MAX_ANISOTROPY, most));
   }
 
+  /**
+   * Whether every texel is up, so that it may be drawn with. In a frame that waits for no full
+   * upload a striped image is not (its strips go up one a frame, warm-budget.ts); any other
+   * frame sends what is left at once.
+   */
+  ready(): boolean {
+    const strips = this.strips;
+    if (strips === null) return true;
+    if (!strips.done) {
+      if (this.device.warm.limited) return false;
+      strips.finish();
+    }
+    this.device.warm.forgetStream(strips);
+    this.strips = null;
+    return true;
+  }
+
   /** Deletes the texture; safe to call twice. */
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
+    if (this.strips) this.device.warm.forgetStream(this.strips);
+    this.strips = null;
     this.device.state.forget(this.texture);
     this.device.gl.deleteTexture(this.texture);
     this.device.resources.release();

@@ -12,6 +12,8 @@ export class WarmBudget {
   private uploadsLeft = Number.POSITIVE_INFINITY;
   /** Programs compiling unwaited for, until their link status is read (program.ts). */
   private readonly settling = new Set<Settling>();
+  /** Large images going up a strip a frame (texture-strips.ts). */
+  private readonly streaming = new Set<Streaming>();
   /** Whether the frame being drawn is limited: new programs compile without being waited for. */
   limited = false;
   /** Whether something was left out since the last {@link limit}: that frame is not the scene as it is. */
@@ -29,6 +31,30 @@ export class WarmBudget {
   /** `program` compiles unwaited for: {@link limit} reads its status once it is ready. */
   track(program: Settling): void {
     this.settling.add(program);
+  }
+
+  /** `strips` go up one a frame, by {@link pump}. */
+  stream(strips: Streaming): void {
+    this.streaming.add(strips);
+  }
+
+  /** `strips` are all up, or their texture is gone. */
+  forgetStream(strips: Streaming): void {
+    this.streaming.delete(strips);
+  }
+
+  /**
+   * Sends one strip of a large image, if one is going up; true when it did (the element then
+   * draws no frame this animation frame: the strip is its work, and a frame drawn without the
+   * image would be drawn again anyway).
+   */
+  pump(): boolean {
+    for (const strips of this.streaming) {
+      strips.next();
+      if (strips.done) this.streaming.delete(strips);
+      return true;
+    }
+    return false;
   }
 
   /** `program` is finished or gone. */
@@ -62,4 +88,11 @@ export class WarmBudget {
 export interface Settling {
   /** Reads the link status if the compile has finished (so the read waits for little); true once read. */
   settle(): boolean;
+}
+
+/** A large image going up a strip at a time (texture-strips.ts). */
+export interface Streaming {
+  readonly done: boolean;
+  /** Sends the next strip. */
+  next(): void;
 }

@@ -3,21 +3,19 @@ import { environmentFromRendered } from '../math/environment-frame.js';
 import type { GpuTexture } from '../gl/gpu-texture.js';
 import { EnvironmentMaps } from '../gl/environment-maps.js';
 import { FIRST_MAP_UNIT, LitVariant } from './lit-variant.js';
-import { FEATURE_DEFINES, SHEEN, TRANSMISSION } from './physical-features.js';
+import { SHEEN, TRANSMISSION } from './physical-features.js';
 import { SCENE_COPY_UNIT, SceneCopy } from '../gl/scene-copy.js';
 
 const IDENTITY_UV = new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1]);
 import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { keepsAll } from '../math/plane.js';
 import type { GLDevice } from '../gl/gl-device.js';
-import { Program } from '../gl/program.js';
+import type { Program } from '../gl/program.js';
+import { DEFORMS, DISCARDS, INSTANCES, litVariantProgram, PUNCTUAL, TONE_BITS, TONE_SHIFT, VARIANT_COUNT } from './lit-variant-program.js';
 import type { PunctualLightSet } from '../scene/punctual-lights.js';
-import { withPunctualLights } from './punctual-uniforms.js';
 import { shadowFilterTexel, type LightingSettings } from '../scene/lighting.js';
 import { TONE_MAPPING_INDEX } from '../math/tone-mapping.js';
 import { MATERIAL_MAPS, type MeshMaterial } from '../scene/material.js';
-import { LIT_FRAGMENT, LIT_FRAGMENT_DISCARD, LIT_VERTEX } from '../shaders/lit-shader.js';
-import { withDefines } from '../shaders/shader-defines.js';
 import type { GpuDeformation } from '../gl/gpu-deformation.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
 
@@ -39,29 +37,6 @@ export interface LitPass {
 const normalMatrix = mat3.create();
 const environmentFrame = mat3.create();
 
-/** Bits of a variant's index in LitProgram's list (bits 16 to 128: physical-features.ts). */
-const DISCARDS = 1;
-const DEFORMS = 2;
-const INSTANCES = 4;
-/** With KHR_lights_punctual's lights (punctual-chunk.ts): compiled only when a frame has some. */
-const PUNCTUAL = 8;
-/**
- * Bits 256 and 512: the tone curve (TONE_MAPPING_INDEX), compiled in rather than chosen by a
- * uniform: a software rasterizer runs every branch of a uniform `if` for every pixel, and the
- * four curves cost a quarter of a frame of lit pixels there.
- */
-const TONE_SHIFT = 8;
-const TONE_BITS = 3 << TONE_SHIFT;
-const VARIANT_COUNT = 1024;
-
-/** A variant's name in shader errors, from its bits. */
-function variantLabel(index: number): string {
-  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : ''];
-  for (const [bit, name] of FEATURE_DEFINES) traits.push(index & bit ? name.toLowerCase() : '');
-  const named = traits.filter(Boolean);
-  return named.length ? `lit (${named.join(', ')})` : 'lit';
-}
-
 /**
  * The lit program (one per device, from its GPU cache), with per-pass uniforms uploaded once
  * per pass. Its variants: one that never discards (so the rasterizer keeps its early depth and
@@ -73,8 +48,8 @@ function variantLabel(index: number): string {
  */
 export class LitProgram {
   private readonly variants: (LitVariant | null)[] = new Array<LitVariant | null>(VARIANT_COUNT).fill(null);
-  /** Variants whose program was started in a frame that waited for no compile, until it is ready. */
-  private readonly compiling: ({ program: Program; deforms: boolean; punctual: boolean; features: number } | null)[] = new Array<null>(VARIANT_COUNT).fill(null);
+  /** Programs of variants started in a frame that waited for no compile, until they are ready. */
+  private readonly compiling: (Program | null)[] = new Array<Program | null>(VARIANT_COUNT).fill(null);
   /** The frame's punctual lights (null or empty: the variants without them), and the version last uploaded. */
   private punctual: PunctualLightSet | null = null;
   private punctualVersion = -1;
@@ -255,7 +230,7 @@ export class LitProgram {
     for (let i = 0; i < this.variants.length; i++) {
       this.variants[i]?.program.dispose();
       this.variants[i] = null;
-      this.compiling[i]?.program.dispose();
+      this.compiling[i]?.dispose();
       this.compiling[i] = null;
     }
   }
@@ -268,35 +243,21 @@ export class LitProgram {
     let v = this.variants[index];
     if (v === null) {
       const warm = this.device.warm;
-      const compiling = this.compiling[index];
-      if (compiling !== null) {
-        if (warm.limited && !compiling.program.settled) {
-          warm.defer();
-          return null;
-        }
-        this.compiling[index] = null;
-        compiling.program.finish();
-        v = new LitVariant(this.device, compiling.program, compiling.deforms, compiling.punctual, compiling.features);
-        this.variants[index] = v;
-        return v;
-      }
-      const deforms = (index & DEFORMS) !== 0;
-      const punctual = (index & PUNCTUAL) !== 0;
-      const defines = [deforms ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : ''].filter(Boolean);
-      const vertex = withDefines(LIT_VERTEX, ...defines);
-      let fragment = withDefines(index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT, `TONE_MAPPING_FIXED ${(index & TONE_BITS) >> TONE_SHIFT}`);
       const features = index & ~(DISCARDS | DEFORMS | INSTANCES | PUNCTUAL | TONE_BITS);
-      // The extensions' maps take slots 5 to 13; the sheen's albedo is the BRDF table's third channel.
-      if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name));
-      if (features & SHEEN) this.environment.ensureSheenAlbedo();
-      const program = new Program(this.device, variantLabel(index), vertex, punctual ? withPunctualLights(fragment) : fragment, warm.limited);
-      if (!program.settled) {
-        this.compiling[index] = { program, deforms, punctual, features };
+      let program = this.compiling[index];
+      if (program === null) {
+        // The sheen's albedo is the BRDF table's third channel.
+        if (features & SHEEN) this.environment.ensureSheenAlbedo();
+        program = litVariantProgram(this.device, index, warm.limited);
+      }
+      if (warm.limited && !program.settled) {
+        this.compiling[index] = program;
         warm.defer();
         return null;
       }
+      this.compiling[index] = null;
       program.finish();
-      v = new LitVariant(this.device, program, deforms, punctual, features);
+      v = new LitVariant(this.device, program, (index & DEFORMS) !== 0, (index & PUNCTUAL) !== 0, features);
       this.variants[index] = v;
     }
     return v;

@@ -74,8 +74,13 @@ export class GpuUses {
 
   /** The GPU copy of `texture`, drawn by `object`; null when it is not on the GPU yet and the frame's upload budget is spent. */
   texture(object: SceneObject, texture: Texture): GpuTexture | null {
-    if (!this.device.cache.has(texture) && !this.device.warm.takeUpload()) return null;
-    return this.resource(object, texture, createGpuTexture);
+    const warm = this.device.warm;
+    if (!this.device.cache.has(texture) && !warm.takeUpload()) return null;
+    const gpu = this.resource(object, texture, createGpuTexture);
+    // A large image still going up a strip a frame (gl/texture-strips.ts) is left out meanwhile.
+    if (gpu.ready()) return gpu;
+    warm.defer();
+    return null;
   }
 
   private resource<K extends object, T extends GpuResource>(object: SceneObject, key: K, create: (device: GLDevice, key: K) => T): T {

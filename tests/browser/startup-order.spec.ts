@@ -61,6 +61,31 @@ test('loadGLTF: the early request is dropped with a refused option or an abort, 
   expect(problems).toEqual([]);
 });
 
+/** Pixels of a PNG (a data URL) over white, as the page shows the element's transparent background. */
+function overWhite(page: Page, url: string): Promise<Pixels> {
+  return page.evaluate(async (url): Promise<Pixels> => {
+    const image = new Image();
+    image.src = url;
+    await image.decode();
+    const canvas = document.createElement('canvas');
+    canvas.width = image.width;
+    canvas.height = image.height;
+    const context = canvas.getContext('2d')!;
+    context.fillStyle = '#fff';
+    context.fillRect(0, 0, image.width, image.height);
+    context.drawImage(image, 0, 0);
+    return { width: image.width, height: image.height, data: Array.from(context.getImageData(0, 0, image.width, image.height).data) };
+  }, url);
+}
+
+/** The element's frame on screen (its first, nothing drawn since) is the frame drawn at once with everything (toDataURL). */
+async function expectFirstFrameComplete(page: Page): Promise<void> {
+  const shown = await overWhite(page, `data:image/png;base64,${(await page.locator('planar-mirror').screenshot()).toString('base64')}`);
+  const fresh = await overWhite(page, await page.evaluate(() => document.querySelector('planar-mirror')!.toDataURL()));
+  expect([shown.width, shown.height]).toEqual([fresh.width, fresh.height]);
+  expect(differingPixels(shown, fresh, 4), 'pixels of the first frame unlike a frame drawn at once').toBeLessThan(fresh.width * fresh.height * 0.005);
+}
+
 test('while the model loads: one unseen set-up frame, not a frame per animation frame; then the model is shown', async ({ page }) => {
   const problems = await openBlankPage(page);
   let release!: () => void;
@@ -129,23 +154,48 @@ test('before the first frame: at most one texture uploaded per animation frame; 
   expect(uploads.length, 'image uploads before load').toBeGreaterThanOrEqual(3);
   expect(Math.max(...perFrame.values()), `uploads by frame: ${[...perFrame.values()].join(', ')}`).toBe(1);
   // What is on screen now is the first frame; a frame drawn at once (toDataURL) has everything.
-  // Both over white, as the page shows the element's transparent background.
-  const overWhite = (url: string) => page.evaluate(async (url): Promise<Pixels> => {
-    const image = new Image();
-    image.src = url;
-    await image.decode();
-    const canvas = document.createElement('canvas');
-    canvas.width = image.width;
-    canvas.height = image.height;
-    const context = canvas.getContext('2d')!;
-    context.fillStyle = '#fff';
-    context.fillRect(0, 0, image.width, image.height);
-    context.drawImage(image, 0, 0);
-    return { width: image.width, height: image.height, data: Array.from(context.getImageData(0, 0, image.width, image.height).data) };
-  }, url);
-  const decoded = await overWhite(`data:image/png;base64,${(await page.locator('planar-mirror').screenshot()).toString('base64')}`);
-  const fresh = await overWhite(await page.evaluate(() => document.querySelector('planar-mirror')!.toDataURL()));
-  expect([decoded.width, decoded.height]).toEqual([fresh.width, fresh.height]);
-  expect(differingPixels(decoded, fresh, 4), 'pixels of the first frame unlike a frame drawn at once').toBeLessThan(fresh.width * fresh.height * 0.005);
+  await expectFirstFrameComplete(page);
+  expect(problems).toEqual([]);
+});
+
+test('before the first frame a large image goes up a strip an animation frame; the frame shown has all of it', async ({ page }) => {
+  const problems = await openBlankPage(page);
+  // The lit program compiled first (an element drawing a box at once), so that the first frame
+  // waits for the image's strips alone, and a frame drawn without them would be the one shown.
+  await mountElement(page, 'paused preset="none" disable-shadows');
+  await page.evaluate(() => {
+    const element = document.querySelector('planar-mirror')!;
+    element.scene.add(new window.planarMirror.Box());
+    element.toDataURL();
+  });
+  const strips = await page.evaluate(async () => {
+    // Each strip of an image (texSubImage2D from a canvas), with the animation frame it ran in.
+    const gl = WebGL2RenderingContext.prototype as unknown as { texSubImage2D: (...args: unknown[]) => void };
+    const log: (number | null)[] = [];
+    const original = gl.texSubImage2D;
+    gl.texSubImage2D = function (this: unknown, ...args: unknown[]) {
+      if (args[8] instanceof OffscreenCanvas) log.push(document.timeline.currentTime as number | null);
+      return original.apply(this, args);
+    };
+    // 2048 x 1024: four strips; stripes of colour, so that a row left out shows.
+    const image = new OffscreenCanvas(2048, 1024);
+    const context = image.getContext('2d')!;
+    for (let i = 0; i < 16; i++) {
+      context.fillStyle = `hsl(${i * 22}, 80%, 50%)`;
+      context.fillRect(0, i * 64, 2048, 64);
+    }
+    const { Box, Texture } = window.planarMirror;
+    document.body.innerHTML = '<planar-mirror style="width:160px;height:120px" paused preset="none" disable-shadows camera-orbit="20 20 6"></planar-mirror>';
+    const element = document.querySelector('planar-mirror')!;
+    const loaded = new Promise((resolve) => element.addEventListener('load', resolve, { once: true }));
+    element.scene.add(new Box({ width: 2, height: 2, depth: 2, position: [0, 1, 0], map: new Texture(image) }));
+    await loaded;
+    return log;
+  });
+  const perFrame = new Map<number | null, number>();
+  for (const frame of strips) perFrame.set(frame, (perFrame.get(frame) ?? 0) + 1);
+  expect(strips.length, 'strips before load').toBe(4);
+  expect(Math.max(...perFrame.values()), 'strips in one animation frame').toBe(1);
+  await expectFirstFrameComplete(page);
   expect(problems).toEqual([]);
 });

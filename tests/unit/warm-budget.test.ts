@@ -53,4 +53,21 @@ describe('WarmBudget', () => {
     budget.limit(1);
     expect([slow.reads, quick.reads, gone.reads]).toEqual([1, 1, 0]);
   });
+
+  it('pumps one strip an animation frame, from one image at a time, until none is left', () => {
+    const budget = new WarmBudget();
+    const image = (strips: number) => ({ sent: 0, get done() { return this.sent >= strips; }, next() { this.sent++; } });
+    const a = image(2);
+    const b = image(1);
+    const gone = image(5);
+    expect(budget.pump()).toBe(false);
+    budget.stream(a);
+    budget.stream(b);
+    budget.stream(gone);
+    budget.forgetStream(gone);
+    const pumped: boolean[] = [];
+    for (let frame = 0; frame < 5; frame++) pumped.push(budget.pump());
+    expect(pumped).toEqual([true, true, true, false, false]);
+    expect([a.sent, b.sent, gone.sent]).toEqual([2, 1, 0]);
+  });
 });

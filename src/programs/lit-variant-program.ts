@@ -1,0 +1,43 @@
+import type { GLDevice } from '../gl/gl-device.js';
+import { Program } from '../gl/program.js';
+import { LIT_FRAGMENT, LIT_FRAGMENT_DISCARD, LIT_VERTEX } from '../shaders/lit-shader.js';
+import { withDefines } from '../shaders/shader-defines.js';
+import { FEATURE_DEFINES } from './physical-features.js';
+import { withPunctualLights } from './punctual-uniforms.js';
+
+/** Bits of a variant's index in LitProgram's list (bits 16 to 128: physical-features.ts). */
+export const DISCARDS = 1;
+export const DEFORMS = 2;
+export const INSTANCES = 4;
+/** With KHR_lights_punctual's lights (punctual-chunk.ts): compiled only when a frame has some. */
+export const PUNCTUAL = 8;
+/**
+ * Bits 256 and 512: the tone curve (TONE_MAPPING_INDEX), compiled in rather than chosen by a
+ * uniform: a software rasterizer runs every branch of a uniform `if` for every pixel, and the
+ * four curves cost a quarter of a frame of lit pixels there.
+ */
+export const TONE_SHIFT = 8;
+export const TONE_BITS = 3 << TONE_SHIFT;
+export const VARIANT_COUNT = 1024;
+
+/** A variant's name in shader errors, from its bits. */
+function variantLabel(index: number): string {
+  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : ''];
+  for (const [bit, name] of FEATURE_DEFINES) traits.push(index & bit ? name.toLowerCase() : '');
+  const named = traits.filter(Boolean);
+  return named.length ? `lit (${named.join(', ')})` : 'lit';
+}
+
+/**
+ * The program of lit variant `index` (LitProgram's bits), linked; `deferred`: its compile is not
+ * waited for (Program's `settled`, gl/warm-budget.ts).
+ */
+export function litVariantProgram(device: GLDevice, index: number, deferred: boolean): Program {
+  const defines = [index & DEFORMS ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : ''].filter(Boolean);
+  const vertex = withDefines(LIT_VERTEX, ...defines);
+  let fragment = withDefines(index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT, `TONE_MAPPING_FIXED ${(index & TONE_BITS) >> TONE_SHIFT}`);
+  const features = index & ~(DISCARDS | DEFORMS | INSTANCES | PUNCTUAL | TONE_BITS);
+  // The extensions' maps take slots 5 to 13.
+  if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name));
+  return new Program(device, variantLabel(index), vertex, index & PUNCTUAL ? withPunctualLights(fragment) : fragment, deferred);
+}
