@@ -99,6 +99,8 @@ export class GpuMesh {
 
   /** Binds this mesh and draws all of its triangles with the current program and state. */
   draw(): void {
+    // Left out of an unseen first frame that is to be drawn again (warm-budget.ts).
+    if (this.device.warm.skipsDraws) return;
     this.device.state.bindVertexArray(this.vertexArray);
     this.device.gl.drawElements(this.device.gl.TRIANGLES, this.indexCount, this.indexType, 0);
     this.device.stats.drawCalls++;
@@ -114,7 +116,7 @@ export class GpuMesh {
   drawInstanced(instances: GpuInstances): void {
     const gl = this.device.gl;
     const count = instances.instances.count;
-    if (count === 0) return;
+    if (count === 0 || this.device.warm.skipsDraws) return;
     this.device.state.bindVertexArray(this.vertexArray);
     gl.bindBuffer(gl.ARRAY_BUFFER, instances.buffer);
     for (let column = 0; column < 4; column++) {

@@ -19,6 +19,15 @@ export class WarmBudget {
   /** Whether something was left out since the last {@link limit}: that frame is not the scene as it is. */
   deferred = false;
 
+  /**
+   * Whether mesh draws are left out now: once a limited frame has left something out it is
+   * drawn again anyway, so the rest of it is not worth the GPU's time (a software rasterizer's
+   * full frame: the reflection and main passes of a 100,800-triangle model cost seconds here).
+   */
+  get skipsDraws(): boolean {
+    return this.limited && this.deferred;
+  }
+
   /** From now on, at most `uploads` new textures and no compile waited for (until {@link lift}). */
   limit(uploads: number): void {
     this.limited = true;

@@ -31,8 +31,13 @@ describe('WarmBudget', () => {
     // A new limited frame starts with nothing left out.
     budget.limit(1);
     expect(budget.deferred).toBe(false);
+    expect(budget.skipsDraws).toBe(false);
     budget.defer();
     expect(budget.deferred).toBe(true);
+    // The rest of a limited frame that left something out is not drawn; an unlimited frame is.
+    expect(budget.skipsDraws).toBe(true);
+    budget.lift();
+    expect(budget.skipsDraws).toBe(false);
   });
 
   it('reads a tracked program\'s status at the start of a limited frame once it has compiled, and only once', () => {
