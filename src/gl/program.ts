@@ -31,7 +31,7 @@ const ATTRIBUTE_NAMES: readonly (readonly [number, string])[] = [
 
 /**
  * A linked program with its uniform locations looked up once. Made `deferred`, its compile and
- * link are not waited for: {@link ready} says, without waiting, when they have finished, and
+ * link are not waited for: {@link settle} reads the link status once they have finished, and
  * {@link finish} (called before any other use) checks the link.
  */
 export class Program {
