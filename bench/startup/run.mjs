@@ -7,8 +7,11 @@
 // render read back: a frame drawn is painted before the next animation frame begins, and on a
 // software compositor that paint waits for the GPU to finish it), the element's module run →
 // the model's request, the longest main-thread task and the total of tasks over 50 ms (until the
-// first frame: begun before `load`). --profile adds one profiled load of planar-mirror per model: its main thread's
+// first frame: begun before `load`). --profile adds one profiled load of planar-mirror per model (--profile=pm,base:
+// of the bundle before too), its main thread's
 // time by phase (profile-phases.mjs).
+// STARTUP_TRACE_OUT / STARTUP_PROFILE_OUT=<file>: with --profile, also write the raw trace / CPU
+// profile of the last profiled load there.
 // Options: --runs=N (default 3), --impls=pm,three,mv, --models=knot,textured, --profile, --json,
 // --base=<folder>: also the bundle built in that folder (a dist/ from before a change), as "base".
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
@@ -59,6 +62,9 @@ async function load(impl, model, profile = false) {
   try {
     const page = await browser.newPage({ viewport: { width: 800, height: 450 }, deviceScaleFactor: 1 });
     await page.addInitScript(PROBE);
+    // The machine is offline: a page that reaches for a CDN (a decoder, an environment) shows here.
+    const failed = [];
+    page.on('requestfailed', (request) => failed.push(request.url()));
     if (profile) await page.addInitScript(GL_TIMER);
     const stop = profile ? await startProfile(page) : null;
     const stopTrace = profile ? await startCommitTrace(browser, page) : null;
@@ -90,8 +96,14 @@ async function load(impl, model, profile = false) {
         scripts: scripts.map((r) => ({ name: new URL(r.name).pathname, start: r.startTime, end: r.responseEnd, bytes: r.encodedBodySize })),
       };
     }, MODELS[model].url);
-    if (stop) result.phases = phasesOf(await stop(), result.glTimes, await stopTrace(), root);
+    if (stop) {
+      const trace = await stopTrace();
+      result.phases = phasesOf(await stop(), result.glTimes, trace.commitWait, root, trace.tasks, args.base ? { '/base/': resolve(args.base) } : {});
+      result.traceTasks = trace.tasks;
+    }
     delete result.glTimes;
+    result.failedRequests = failed;
+    if (failed.length) console.error(`${impl} ${model}: failed requests: ${failed.join(', ')}`);
     if (result.error) throw new Error(`${impl} ${model}: ${result.error}`);
     return result;
   } finally {
@@ -119,7 +131,9 @@ async function main() {
       }
     }
     const profiles = {};
-    if (args.profile) for (const model of models) profiles[model] = (await load('pm', model, true));
+    // --profile: planar-mirror's bundle; --profile=pm,base: also the bundle before, interleaved.
+    const profiled = args.profile === 'true' ? ['pm'] : (args.profile ?? '').split(',').filter(Boolean);
+    for (const model of models) for (const impl of profiled) profiles[`${impl}:${model}`] = await load(impl, model, true);
     const lines = [];
     lines.push(`${RUNS} interleaved loads each, a fresh browser each; ms from navigation, median (range).`, '');
     lines.push('| model | page | → model request | → bytes done | → first frame | module run → request | longest task | tasks > 50 ms: total (count) |');
@@ -141,11 +155,14 @@ async function main() {
         lines.push(`| ${model} | ${others.map(ratio).join(' | ')} |`);
       }
     }
-    for (const [model, r] of Object.entries(profiles)) {
+    for (const [key, r] of Object.entries(profiles)) {
+      const [impl, model] = key.split(':');
       const bundle = r.scripts.find((s) => s.name.endsWith('planar-mirror.bundle.js'));
-      lines.push('', `Main thread by phase, <planar-mirror>, ${MODELS[model].label}, one profiled load (first frame at ${r.firstFrame.toFixed(0)} ms; module ran at ${r.moduleRan.toFixed(0)} ms, its script's last byte at ${bundle?.end.toFixed(0)} ms):`, '');
+      lines.push('', `Main thread by phase, ${IMPLS[impl].label}, ${MODELS[model].label}, one profiled load (first frame at ${r.firstFrame.toFixed(0)} ms; module ran at ${r.moduleRan.toFixed(0)} ms, its script's last byte at ${bundle?.end.toFixed(0)} ms):`, '');
       lines.push('| phase | ms | of which in WebGL calls |', '|---|---:|---:|');
       for (const [phase, ms, gl] of r.phases) lines.push(`| ${phase} | ${ms.toFixed(0)} | ${gl ? gl.toFixed(0) : '-'} |`);
+      lines.push('', 'Its tasks over 200 ms (ms from the trace\'s first event; the longest events inside each):', '');
+      for (const t of r.traceTasks) lines.push(`- ${t.at.toFixed(0)}: ${t.ms.toFixed(0)} ms: ${t.phases.join(', ') || '(no JS samples)'}; trace: ${t.top.join(', ')}`);
       lines.push('', `Scripts: ${r.scripts.map((s) => `${s.name.split('/').pop()} ${s.start.toFixed(0)}-${s.end.toFixed(0)} ms`).join(', ')}.`);
     }
     console.log(lines.join('\n'));

@@ -3,21 +3,20 @@ import { environmentFromRendered } from '../math/environment-frame.js';
 import type { GpuTexture } from '../gl/gpu-texture.js';
 import { EnvironmentMaps } from '../gl/environment-maps.js';
 import { FIRST_MAP_UNIT, LitVariant } from './lit-variant.js';
-import { FEATURE_DEFINES, SHEEN, TRANSMISSION } from './physical-features.js';
+import { SHEEN, TRANSMISSION } from './physical-features.js';
 import { SCENE_COPY_UNIT, SceneCopy } from '../gl/scene-copy.js';
 
 const IDENTITY_UV = new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1]);
 import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { keepsAll } from '../math/plane.js';
 import type { GLDevice } from '../gl/gl-device.js';
-import { Program } from '../gl/program.js';
+import type { Program } from '../gl/program.js';
+import { BARE, DEFORMS, DISCARDS, INSTANCES, litFeatures, litVariantProgram, PUNCTUAL, TONE_SHIFT, VARIANT_COUNT } from './lit-variant-program.js';
 import type { PunctualLightSet } from '../scene/punctual-lights.js';
 import { extensionCode } from '../extension-code.js';
 import { shadowFilterTexel, type LightingSettings } from '../scene/lighting.js';
 import { TONE_MAPPING_INDEX } from '../math/tone-mapping.js';
 import { MATERIAL_MAPS, type MeshMaterial } from '../scene/material.js';
-import { LIT_FRAGMENT, LIT_FRAGMENT_DISCARD, LIT_VERTEX } from '../shaders/lit-shader.js';
-import { withDefines } from '../shaders/shader-defines.js';
 import type { GpuDeformation } from '../gl/gpu-deformation.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
 
@@ -39,35 +38,6 @@ export interface LitPass {
 const normalMatrix = mat3.create();
 const environmentFrame = mat3.create();
 
-/** Bits of a variant's index in LitProgram's list (bits 16 to 128: physical-features.ts). */
-const DISCARDS = 1;
-const DEFORMS = 2;
-const INSTANCES = 4;
-/** With KHR_lights_punctual's lights (punctual-chunk.ts): compiled only when a frame has some. */
-const PUNCTUAL = 8;
-/**
- * Bits 256 and 512: the tone curve (TONE_MAPPING_INDEX), compiled in rather than chosen by a
- * uniform: a software rasterizer runs every branch of a uniform `if` for every pixel, and the
- * four curves cost a quarter of a frame of lit pixels there.
- */
-const TONE_SHIFT = 8;
-const TONE_BITS = 3 << TONE_SHIFT;
-/**
- * A draw with no texture, no vertex colours and none of the extensions' paths: the map
- * branches, texture coordinates, colours and tangent frame are compiled out (lit-shader.ts's
- * BARE), since a software rasterizer runs the untaken branches of uniform `if`s for every pixel.
- */
-const BARE = 1024;
-const VARIANT_COUNT = 2048;
-
-/** A variant's name in shader errors, from its bits. */
-function variantLabel(index: number): string {
-  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : '', index & BARE ? 'bare' : ''];
-  for (const [bit, name] of FEATURE_DEFINES) traits.push(index & bit ? name.toLowerCase() : '');
-  const named = traits.filter(Boolean);
-  return named.length ? `lit (${named.join(', ')})` : 'lit';
-}
-
 /**
  * The lit program (one per device, from its GPU cache), with per-pass uniforms uploaded once
  * per pass. Its variants: one that never discards (so the rasterizer keeps its early depth and
@@ -79,10 +49,13 @@ function variantLabel(index: number): string {
  */
 export class LitProgram {
   private readonly variants: (LitVariant | null)[] = new Array<LitVariant | null>(VARIANT_COUNT).fill(null);
+  /** Programs of variants started in a frame that waited for no compile, until they are ready. */
+  private readonly compiling: (Program | null)[] = new Array<Program | null>(VARIANT_COUNT).fill(null);
   /** The frame's punctual lights (null or empty: the variants without them), and the version last uploaded. */
   private punctual: PunctualLightSet | null = null;
   private punctualVersion = -1;
-  private current: LitVariant;
+  /** The variant bound last: set by {@link bindPass}, before any draw reads it. */
+  private current!: LitVariant;
   private shadowTexel = 1 / DEFAULT_SHADOW_MAP_SIZE;
   private readonly sunRadiance = new Float32Array([3, 3, 3]);
   /** Shadow intensity, environment intensity, exposure, tone mapping (TONE_MAPPING_INDEX). */
@@ -95,7 +68,7 @@ export class LitProgram {
 
   constructor(private readonly device: GLDevice) {
     this.environment = device.cache.shared(EnvironmentMaps);
-    this.current = this.variant(0);
+    // No variant compiled here: each on first use, so only those the scene draws (issue #30).
   }
 
   /**
@@ -109,13 +82,16 @@ export class LitProgram {
    *   samples the device's {@link SceneCopy}, which the pass must have captured
    * @param bare the draw binds no texture and has no vertex colours (then, with no features,
    *   the variant without map branches)
+   * @returns false, binding nothing, while the variant compiles in a frame that waits for no
+   *   compile (gl/warm-budget.ts): the caller leaves the draw out
    */
-  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false, features = 0, bare = false): void {
+  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false, features = 0, bare = false): boolean {
     const gl = this.device.gl;
     // The lights' code comes with the glTF pipeline (extension-code.ts): none, no lights.
     const lights = this.punctual !== null && this.punctual.count > 0 && extensionCode.punctual !== null ? PUNCTUAL : 0;
     const tone = this.scalars[3] << TONE_SHIFT;
     const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | lights | features | tone | (bare && features === 0 ? BARE : 0));
+    if (v === null) return false;
     this.current = v;
     v.program.use();
     // Through the state cache, so cheap when bound: a custom object may have used the units.
@@ -123,7 +99,7 @@ export class LitProgram {
     this.environment.bind();
     if (features & TRANSMISSION) this.device.state.bindTexture(SCENE_COPY_UNIT, gl.TEXTURE_2D, this.device.cache.shared(SceneCopy).texture);
     // Renderers of several elements share this program: a pass is theirs and its serial.
-    if (v.uploadedPass === pass.passSerial && v.uploadedFrom === pass) return;
+    if (v.uploadedPass === pass.passSerial && v.uploadedFrom === pass) return true;
     v.uploadedPass = pass.passSerial;
     v.uploadedFrom = pass;
     gl.uniformMatrix4fv(v.reflection, false, pass.reflection);
@@ -146,6 +122,7 @@ export class LitProgram {
     // is seen through, and any other mirror may reach behind it.
     if (v.clipPlane !== null) gl.uniform4fv(v.clipPlane, pass.clipPlane);
     if (v.punctual !== null) v.punctual.upload(gl, this.punctual!);
+    return true;
   }
 
   /** Takes the frame's punctual lights (null: none); re-uploads them on the next pass only when they changed. */
@@ -259,24 +236,34 @@ export class LitProgram {
     for (let i = 0; i < this.variants.length; i++) {
       this.variants[i]?.program.dispose();
       this.variants[i] = null;
+      this.compiling[i]?.dispose();
+      this.compiling[i] = null;
     }
   }
 
-  /** Variant `index` (bits DISCARDS, DEFORMS and the feature bits), compiled on first use. */
-  private variant(index: number): LitVariant {
+  /**
+   * Variant `index` (bits DISCARDS, DEFORMS and the feature bits), compiled on first use; null
+   * while it compiles in a frame that waits for no compile (gl/warm-budget.ts: its draw is left out).
+   */
+  private variant(index: number): LitVariant | null {
     let v = this.variants[index];
     if (v === null) {
-      const deforms = (index & DEFORMS) !== 0;
-      const punctual = (index & PUNCTUAL) !== 0;
-      const bare = index & BARE ? 'BARE' : '';
-      const defines = [deforms ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : '', bare].filter(Boolean);
-      const vertex = withDefines(LIT_VERTEX, ...defines);
-      let fragment = withDefines(index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT, `TONE_MAPPING_FIXED ${(index & TONE_BITS) >> TONE_SHIFT}`, ...(bare ? [bare] : []));
-      const features = index & ~(DISCARDS | DEFORMS | INSTANCES | PUNCTUAL | TONE_BITS | BARE);
-      // The extensions' maps take slots 5 to 13; the sheen's albedo is the BRDF table's third channel.
-      if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name));
-      if (features & SHEEN) this.environment.ensureSheenAlbedo();
-      v = new LitVariant(this.device, new Program(this.device, variantLabel(index), vertex, punctual ? extensionCode.punctual!.lit(fragment) : fragment), deforms, punctual, features);
+      const warm = this.device.warm;
+      const features = litFeatures(index);
+      let program = this.compiling[index];
+      if (program === null) {
+        // The sheen's albedo is the BRDF table's third channel.
+        if (features & SHEEN) this.environment.ensureSheenAlbedo();
+        program = litVariantProgram(this.device, index, warm.limited);
+      }
+      if (warm.limited && !program.settled) {
+        this.compiling[index] = program;
+        warm.defer();
+        return null;
+      }
+      this.compiling[index] = null;
+      program.finish();
+      v = new LitVariant(this.device, program, (index & DEFORMS) !== 0, (index & PUNCTUAL) !== 0, features);
       this.variants[index] = v;
     }
     return v;

@@ -125,7 +125,8 @@ export class FrameContext implements DrawContext, LitPass {
       }
       if (maps[NORMAL_MAP_SLOT] !== null && material.normalMap) mesh.ensureTangents(material.normalMap.uvSet);
       if (maps[CLEARCOAT_NORMAL_MAP_SLOT] !== null && material.clearcoatNormalMap) mesh.ensureTangents(material.clearcoatNormalMap.uvSet);
-      this.lit.bindPass(this, material.alphaMode === 'mask', deforms, gpuInstances !== null, features, !mapped && !mesh.hasColors);
+      // Left out while its program compiles, in a frame that waits for no compile (gl/warm-budget.ts).
+      if (!this.lit.bindPass(this, material.alphaMode === 'mask', deforms, gpuInstances !== null, features, !mapped && !mesh.hasColors)) return;
       this.lit.setDraw(model, material, null, maps, mesh.hasColors);
       if (gpuDeformation) this.lit.setDeformation(mesh, gpuDeformation);
     }
