@@ -1,11 +1,11 @@
 import type { GLDevice } from './gl-device.js';
 import type { GpuResource } from './gpu-cache.js';
 import type { Program } from './program.js';
-import { environmentBRDFTable } from '../math/brdf.js';
 import { sheenAlbedoTable } from '../math/physical-brdf.js';
 import { PlanarMirrorError } from '../errors.js';
 import type { EnvironmentImage } from '../loaders/load-environment.js';
 import { ENVIRONMENT_LEVELS, EnvironmentCube, STUDIO_KEY } from './environment-cube.js';
+import { BRDFTableSlices } from './brdf-table-slices.js';
 
 
 /** The split sum's table: 32 x 32 (n·v, roughness) pairs of 128 samples. */
@@ -40,11 +40,14 @@ export class EnvironmentMaps implements GpuResource {
   /** The table's (scale, bias) and sheen albedo per texel, RGBA (the sheen's B filled on first need). */
   private brdfTexels: Float32Array | null = null;
   private sheenFilled = false;
+  /** The table's rows, made a few a task until the first draw needs them all (brdf-table-slices.ts). */
+  private readonly brdfSlices: BRDFTableSlices;
 
   constructor(private readonly device: GLDevice) {
     const gl = device.gl;
     this.highDynamicRange = gl.getExtension('EXT_color_buffer_float') !== null;
     this.brdfTable = this.createBRDFTable();
+    this.brdfSlices = new BRDFTableSlices(BRDF_TABLE_SIZE, BRDF_TABLE_SAMPLES, (table) => this.uploadBRDFTable(table));
   }
 
   /**
@@ -78,6 +81,7 @@ export class EnvironmentMaps implements GpuResource {
 
   /** Binds the sky's cube (skybox-image's, or the light's) and the table. */
   bindSky(): void {
+    this.brdfSlices.finish();
     const gl = this.device.gl;
     this.device.state.bindTexture(ENVIRONMENT_UNIT, gl.TEXTURE_CUBE_MAP, (this.sky ?? this.current)?.texture ?? null);
     this.device.state.bindTexture(BRDF_TABLE_UNIT, gl.TEXTURE_2D, this.brdfTable);
@@ -120,6 +124,7 @@ export class EnvironmentMaps implements GpuResource {
 
   /** Binds the selected cube and the table to their units (through the state cache: cheap when bound). */
   bind(): void {
+    this.brdfSlices.finish();
     const gl = this.device.gl;
     this.device.state.bindTexture(ENVIRONMENT_UNIT, gl.TEXTURE_CUBE_MAP, this.current?.texture ?? null);
     this.device.state.bindTexture(BRDF_TABLE_UNIT, gl.TEXTURE_2D, this.brdfTable);
@@ -130,6 +135,7 @@ export class EnvironmentMaps implements GpuResource {
     if (this.disposed) return;
     this.disposed = true;
     this.current = null;
+    this.brdfSlices.cancel();
     const gl = this.device.gl;
     this.device.state.forget(this.brdfTable);
     gl.deleteTexture(this.brdfTable);
@@ -142,6 +148,7 @@ export class EnvironmentMaps implements GpuResource {
    * this project's 2-core machine, which a scene without sheen never pays.
    */
   ensureSheenAlbedo(): void {
+    this.brdfSlices.finish();
     const texels = this.brdfTexels;
     if (this.sheenFilled || texels === null) return;
     this.sheenFilled = true;
@@ -152,23 +159,29 @@ export class EnvironmentMaps implements GpuResource {
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA16F, BRDF_TABLE_SIZE, BRDF_TABLE_SIZE, 0, gl.RGBA, gl.FLOAT, texels);
   }
 
+  /** The table's texture, empty until its rows are made (brdfSlices, then uploadBRDFTable). */
   private createBRDFTable(): WebGLTexture {
     const gl = this.device.gl;
     const texture = this.device.resources.track(gl.createTexture(), 'the environment BRDF table');
     this.device.state.bindTexture(0, gl.TEXTURE_2D, texture);
-    const table = environmentBRDFTable(BRDF_TABLE_SIZE, BRDF_TABLE_SAMPLES);
-    // RGBA: B is the sheen's albedo (ensureSheenAlbedo), A unused.
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    return texture;
+  }
+
+  /** Sends the finished (a, b) table; RGBA: B is the sheen's albedo (ensureSheenAlbedo), A unused. */
+  private uploadBRDFTable(table: Float32Array): void {
+    if (this.disposed) return;
+    const gl = this.device.gl;
     const texels = new Float32Array(BRDF_TABLE_SIZE * BRDF_TABLE_SIZE * 4);
     for (let i = 0; i < BRDF_TABLE_SIZE * BRDF_TABLE_SIZE; i++) {
       texels[4 * i] = table[2 * i];
       texels[4 * i + 1] = table[2 * i + 1];
     }
     this.brdfTexels = texels;
+    this.device.state.bindTexture(BRDF_TABLE_UNIT, gl.TEXTURE_2D, this.brdfTable);
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA16F, BRDF_TABLE_SIZE, BRDF_TABLE_SIZE, 0, gl.RGBA, gl.FLOAT, texels);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-    return texture;
   }
 }

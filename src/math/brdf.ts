@@ -116,16 +116,25 @@ export function sampleVisibleNormalGGX(out: Float64Array | number[], vx: number,
  * (texel centres, from 0.5 / size) and roughness along y from 0 to 1 inclusive (row y is
  * roughness y / (size − 1), so the common 0 and 1 are read exactly: the shader reads row
  * coordinate (roughness (size − 1) + 0.5) / size). Made once per context at start-up, on the CPU
- * (32 x 32 with 128 samples: a few milliseconds).
+ * (32 x 32 with 128 samples: 35-45 ms on this project's 2-core machine, so a context makes it a few
+ * rows a task: gl/brdf-table-slices.ts).
  */
 export function environmentBRDFTable(size: number, sampleCount: number): Float32Array {
   const table = new Float32Array(size * size * 2);
-  for (let y = 0; y < size; y++) {
+  environmentBRDFRows(table, size, sampleCount, 0, size);
+  return table;
+}
+
+/**
+ * Rows `from` to `to` (exclusive) of {@link environmentBRDFTable} written into `table` (size x
+ * size x 2), so the table can be made a few rows a task (gl/brdf-table-slices.ts).
+ */
+export function environmentBRDFRows(table: Float32Array, size: number, sampleCount: number, from: number, to: number): void {
+  for (let y = from; y < to; y++) {
     for (let x = 0; x < size; x++) {
       integrateEnvironmentBRDF(table, 2 * (y * size + x), y / (size - 1), (x + 0.5) / size, sampleCount);
     }
   }
-  return table;
 }
 
 /**
