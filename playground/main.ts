@@ -132,8 +132,10 @@ new FileDrop(element.parentElement as HTMLElement, status, (kind, url, file) => 
 
 // A model's progress, and its first frame.
 element.addEventListener('progress', (event) => {
-  const { totalProgress } = (event as unknown as CustomEvent<PlanarMirrorProgressDetail>).detail;
-  if (totalProgress < 1) status.info(`Loading the model: ${Math.round(totalProgress * 100)}%`);
+  const { totalProgress, phase } = (event as unknown as CustomEvent<PlanarMirrorProgressDetail>).detail;
+  const doing = { fetch: 'fetching', parse: 'decoding', textures: 'sending its textures to the GPU', shaders: 'compiling its shaders' }[phase];
+  if (totalProgress < 1) status.info(`Loading the model (${doing}): ${Math.round(totalProgress * 100)}%`);
+  else status.info(phase === 'parse' ? 'Loaded; drawing its first frame…' : `Loaded; its first frame is ${doing}…`);
 });
 element.addEventListener('load', () => {
   if (element.model) status.info(`Model shown: ${element.model.parts.length} part(s), standing on the mirror.`);

@@ -25,7 +25,7 @@ export { StaticBatch, STATIC_BATCH_MAX_TRIANGLES, type StaticBatchOptions } from
 export { MeshInstances, MAX_INSTANCES } from './scene/mesh-instances.js';
 export { Teapot, Box, Sphere, Quad, Mesh, type MeshArrays } from './scene/shapes.js';
 export { loadOBJ, type LoadOBJOptions } from './loaders/obj/load-obj.js';
-export { loadGLTF, type LoadGLTFOptions, type GLTFModel, type GLTFModelContents, type GLTFSource, type ModelPart, type ImageDecoder } from './loaders/gltf/load-gltf.js';
+export { loadGLTF, type LoadGLTFOptions, type GLTFLoadPhase, type GLTFModel, type GLTFModelContents, type GLTFSource, type ModelPart, type ImageDecoder } from './loaders/gltf/load-gltf.js';
 export { frameBounds, type Framing } from './loaders/gltf/model-bounds.js';
 export type { MeshMaterial, AlphaMode } from './scene/material.js';
 export { Texture, MAX_TEXTURE_SIZE, type TextureOptions, type TextureWrap, type TextureColorSpace, type TextureImage } from './scene/texture.js';

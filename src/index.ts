@@ -19,7 +19,7 @@ export type { HotspotUpdate, PositionAndNormal } from './element/hotspots.js';
 export type { PlanarMirrorProperties } from './element/generated/planar-mirror-properties.js';
 export type { MirrorSurfaceProperties } from './element/generated/mirror-surface-properties.js';
 export type { PlanarMirrorErrorDetail } from './element/report-error.js';
-export type { PlanarMirrorProgressDetail } from './element/model-source.js';
+export type { PlanarMirrorProgressDetail, PlanarMirrorLoadPhase } from './element/model-source.js';
 export type { PlayAnimationOptions, PlanarMirrorLoopDetail } from './element/animation-player.js';
 export type { PlanarMirrorAnimationAPI } from './element/animation-api.js';
 export type { PlanarMirrorViewerAPI } from './element/viewer-api.js';

@@ -2,6 +2,7 @@ import type { ReactiveControllerHost } from 'lit';
 import type { PlanarMirrorCameraChangeDetail, PlanarMirrorModelVisibilityDetail } from './events.js';
 import type { GLTFModel } from '../loaders/gltf/gltf-model.js';
 import type { Scene } from '../scene/scene.js';
+import type { WarmWait } from '../gl/warm-budget.js';
 import { reportError } from './report-error.js';
 import { AnimationPlayer } from './animation-player.js';
 import { ElementAttributes } from './attribute-element.js';
@@ -154,13 +155,17 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     // An unseen frame uploads one new texture and waits for no compile; while a large image goes
     // up a strip a frame, the strip is the frame's work (gl/warm-budget.ts, texture-strips.ts).
     const warm = shared.device.warm;
-    if (step === 'unseen' && warm.pump()) return true;
+    if (step === 'unseen' && warm.pump()) {
+      this.announceWait(warm.waited);
+      return true;
+    }
     if (step !== 'reveal' || !this.view.reveal()) {
       if (step === 'unseen') warm.limit(1);
       const drawn = this.view.render(this.guard, this.loop.time, step !== 'unseen');
       warm.lift();
       if (!drawn) return moving && this.view.renderer !== null;
       if (step === 'unseen') {
+        this.announceWait(warm.waited);
         this.view.markGpu();
         // A frame that left something out is drawn again, unseen, once the GPU has caught up.
         if (!warm.deferred) this.firstFrame.drewUnseen();
@@ -179,6 +184,11 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
       this.host.dispatchEvent(new Event('load'));
     }
     return moving;
+  }
+
+  /** Before the model's `load`: a `progress` naming what its first frame waited for (model-source.ts). */
+  private announceWait(waited: WarmWait | null): void {
+    if (waited !== null && !this.loaded) this.stage.source.firstFrameWaited(waited);
   }
 
   /** Fires camera-change for a change the controls did not announce (attributes, framing: `none`; auto-rotate: `automatic`). */

@@ -1,16 +1,27 @@
 import type { ReactiveController, ReactiveControllerHost } from 'lit';
 import type { GLTFModel } from '../loaders/gltf/gltf-model.js';
-import { loadGLTF } from '../loaders/gltf/load-gltf.js';
+import { loadGLTF, type GLTFLoadPhase } from '../loaders/gltf/load-gltf.js';
+import type { WarmWait } from '../gl/warm-budget.js';
 import { messageOf } from '../errors.js';
 import { quoteURL } from '../text/url-text.js';
 import { reportError } from './report-error.js';
 
-/** What a `progress` event carries in its `detail` (as model-viewer's). */
+/**
+ * The phase of a `src` load a `progress` event names: `fetch` (the file, its buffers and images
+ * arriving), `parse` (decoded, the model built), then, with `totalProgress` 1, what the first
+ * frame is still waiting for before `load`: `textures` (going up to the GPU a few a frame) or
+ * `shaders` (compiling).
+ */
+export type PlanarMirrorLoadPhase = GLTFLoadPhase | WarmWait;
+
+/** What a `progress` event carries in its `detail` (as model-viewer's, with the phase). */
 export interface PlanarMirrorProgressDetail {
   /** The fraction of the model loaded, 0 to 1, never decreasing; 1 once it is ready to draw. */
   totalProgress: number;
   /** The `src` being loaded. */
   url: string;
+  /** What the load is doing now. */
+  phase: PlanarMirrorLoadPhase;
 }
 
 /** The element, as the model source reports to it. */
@@ -37,6 +48,8 @@ export class ModelSource implements ReactiveController {
   /** The URL being loaded, or null. */
   private pendingUrl: string | null = null;
   private loading: AbortController | null = null;
+  /** The phase the last `progress` named (so the first frame's phases are announced once each). */
+  private phase: PlanarMirrorLoadPhase | null = null;
 
   /** @param mayLoad false while a `loading="lazy"` element is far from the viewport: nothing is fetched. */
   constructor(
@@ -91,11 +104,12 @@ export class ModelSource implements ReactiveController {
     const loading = new AbortController();
     this.loading = loading;
     const host = this.host;
-    const progress = (fraction: number): void => {
+    const progress = (fraction: number, phase: PlanarMirrorLoadPhase): void => {
       if (loading.signal.aborted) return;
-      host.dispatchEvent(new CustomEvent<PlanarMirrorProgressDetail>('progress', { detail: { totalProgress: fraction, url } }));
+      this.phase = phase;
+      host.dispatchEvent(new CustomEvent<PlanarMirrorProgressDetail>('progress', { detail: { totalProgress: fraction, url, phase } }));
     };
-    progress(0);
+    progress(0, 'fetch');
     loadGLTF(url, { signal: loading.signal, progress }).then(
       (model) => {
         if (loading.signal.aborted) return;
@@ -118,6 +132,16 @@ export class ModelSource implements ReactiveController {
         this.fail(url, error);
       },
     );
+  }
+
+  /**
+   * The model is in and its first frame, drawn unseen, waited for `phase`: a `progress` of 1
+   * naming it, once per change of phase (the element, until its `load`).
+   */
+  firstFrameWaited(phase: WarmWait): void {
+    if (this.url === null || this.phase === phase) return;
+    this.phase = phase;
+    this.host.dispatchEvent(new CustomEvent<PlanarMirrorProgressDetail>('progress', { detail: { totalProgress: 1, url: this.url, phase } }));
   }
 
   private fail(url: string, error: unknown): void {

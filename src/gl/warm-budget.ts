@@ -18,6 +18,12 @@ export class WarmBudget {
   limited = false;
   /** Whether something was left out since the last {@link limit}: that frame is not the scene as it is. */
   deferred = false;
+  /**
+   * What the last limited frame (or {@link pump}) waited for: `textures` (an upload past the
+   * budget, or a strip of a large image), `shaders` (a program still compiling), or null: nothing
+   * (the element's `progress` names it before the first frame).
+   */
+  waited: WarmWait | null = null;
 
   /**
    * Whether mesh draws are left out now: once a limited frame has left something out it is
@@ -33,6 +39,7 @@ export class WarmBudget {
     this.limited = true;
     this.uploadsLeft = uploads;
     this.deferred = false;
+    this.waited = null;
     // Before the frame issues anything: a status read now waits for no draw or upload of it.
     for (const program of this.settling) if (program.settle()) this.settling.delete(program);
   }
@@ -59,6 +66,7 @@ export class WarmBudget {
    */
   pump(): boolean {
     for (const strips of this.streaming) {
+      this.waited = 'textures';
       strips.next();
       if (strips.done) this.streaming.delete(strips);
       return true;
@@ -81,6 +89,7 @@ export class WarmBudget {
   takeUpload(): boolean {
     if (this.uploadsLeft <= 0) {
       this.deferred = true;
+      this.waited ??= 'textures';
       return false;
     }
     this.uploadsLeft--;
@@ -90,8 +99,12 @@ export class WarmBudget {
   /** A draw was left out (its program still compiles). */
   defer(): void {
     this.deferred = true;
+    this.waited ??= 'shaders';
   }
 }
+
+/** What a frame before the element's first waited for ({@link WarmBudget.waited}). */
+export type WarmWait = 'textures' | 'shaders';
 
 /** A program compiling unwaited for (program.ts). */
 export interface Settling {

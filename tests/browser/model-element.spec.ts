@@ -31,8 +31,13 @@ test('src shows the model instead of the teapot: on the floor, centred, framed, 
   const problems = await openBlankPage(page);
   await page.evaluate(() => {
     const log: number[] = [];
-    (window as unknown as { progressLog: number[] }).progressLog = log;
-    document.addEventListener('progress', (event) => log.push((event as unknown as CustomEvent).detail.totalProgress), true);
+    const phases: string[] = [];
+    Object.assign(window, { progressLog: log, phaseLog: phases });
+    document.addEventListener('progress', (event) => {
+      const { detail } = event as unknown as CustomEvent;
+      log.push(detail.totalProgress);
+      phases.push(detail.phase);
+    }, true);
   });
   await mountElement(page, `src="${BOX}" background="#202020" paused disable-shadows`);
   const state = await sceneState(page);
@@ -46,6 +51,17 @@ test('src shows the model instead of the teapot: on the floor, centred, framed, 
   expect(progress[0]).toBe(0);
   expect(progress[progress.length - 1]).toBe(1);
   for (let i = 1; i < progress.length; i++) expect(progress[i]).toBeGreaterThanOrEqual(progress[i - 1]);
+  // The phases in order: fetch, parse, then (at 1) what the unseen first frame waited for, each once:
+  // here at least the lit shader, which compiles unwaited for in the first frame.
+  const phases = await page.evaluate(() => (window as unknown as { phaseLog: string[] }).phaseLog);
+  const order = ['fetch', 'parse', 'textures', 'shaders'];
+  expect(phases[0]).toBe('fetch');
+  expect(phases).toContain('parse');
+  const waits = phases.slice(phases.lastIndexOf('parse') + 1);
+  expect(waits.length, `phases ${phases.join(', ')}`).toBeGreaterThan(0);
+  expect(waits.every((phase, i) => order.indexOf(phase) >= 2 && (i === 0 || phase !== waits[i - 1]))).toBe(true);
+  expect(progress.slice(phases.lastIndexOf('parse')).every((fraction) => fraction === 1)).toBe(true);
+  expect(phases.slice(0, phases.indexOf('parse')).every((phase) => phase === 'fetch')).toBe(true);
   // Framed: the model and its reflection fill a good part of the canvas, not all of it.
   const pixels = await readPixels(page);
   const covered = countPixels(pixels, drawn) / (WIDTH * HEIGHT);

@@ -1,6 +1,6 @@
 // addEventListener on the elements is typed without casts: error's detail is our
 // PlanarMirrorErrorDetail (not the DOM's ErrorEvent), progress and camera-change have theirs.
-import type { PlanarMirrorErrorDetail } from 'planar-mirror';
+import type { PlanarMirrorErrorDetail, PlanarMirrorLoadPhase } from 'planar-mirror';
 
 const element = document.createElement('planar-mirror');
 element.addEventListener('error', (event) => {
@@ -9,6 +9,11 @@ element.addEventListener('error', (event) => {
   console.log(type, detail.message, detail.attribute, detail.url);
 });
 element.addEventListener('progress', (event) => console.log(event.detail.totalProgress.toFixed(2), event.detail.url));
+element.addEventListener('progress', (event) => {
+  const phase: PlanarMirrorLoadPhase = event.detail.phase;
+  const named: 'fetch' | 'parse' | 'textures' | 'shaders' = phase;
+  console.log(named);
+});
 element.addEventListener('camera-change', (event) => console.log(event.detail.source === 'user-interaction'));
 element.addEventListener('environment-change', (event) => console.log(event.detail.url?.length));
 element.addEventListener('load', (event) => console.log(event.type));
@@ -23,6 +28,9 @@ element.addEventListener('error', (event) => {
 element.addEventListener('progress', (event) => {
   // @ts-expect-error the progress detail has totalProgress, not loaded
   console.log(event.detail.loaded);
+  // @ts-expect-error the phases are named: 'decode' is not one
+  const wrong: PlanarMirrorLoadPhase = 'decode';
+  console.log(wrong, event.detail.phase);
 });
 
 const surface = document.createElement('mirror-surface');

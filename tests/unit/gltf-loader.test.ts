@@ -164,12 +164,23 @@ describe('loadGLTF: the fixtures', () => {
     expect(model.parts[0].mesh.indices.length).toBe(36);
   });
 
-  it('places the model by its options and reports progress up to 1', async () => {
+  it('places the model by its options and reports progress up to 1, fetch then parse', async () => {
     const fractions: number[] = [];
-    const model = await load('public/models/textured-box.glb', { position: [1, 0, 0], scale: [2, 2, 2], castsShadow: false, progress: (f) => fractions.push(f) });
+    const phases: string[] = [];
+    const model = await load('public/models/textured-box.glb', {
+      position: [1, 0, 0], scale: [2, 2, 2], castsShadow: false,
+      progress: (f, phase) => { fractions.push(f); phases.push(phase); },
+    });
     expect(fractions[0]).toBe(0);
     expect(fractions.at(-1)).toBe(1);
-    expect(fractions.every((f, i) => i === 0 || f > fractions[i - 1])).toBe(true);
+    // Never back; a report repeats a fraction only to name a new phase.
+    expect(fractions.every((f, i) => i === 0 || f > fractions[i - 1] || (f === fractions[i - 1] && phases[i] !== phases[i - 1]))).toBe(true);
+    expect(phases[0]).toBe('fetch');
+    expect(phases.at(-1)).toBe('parse');
+    const firstParse = phases.indexOf('parse');
+    expect(phases.slice(0, firstParse).every((phase) => phase === 'fetch')).toBe(true);
+    expect(phases.slice(firstParse).every((phase) => phase === 'parse')).toBe(true);
+    expect(fractions[firstParse]).toBe(0.7);
     expect(model.castsShadow).toBe(false);
     expectNear(model.worldBounds().min, [0, 0.5, -1]);
   });

@@ -41,7 +41,7 @@ import { motionBounds } from './motion-bounds.js';
 import { PoseBounds } from './pose-bounds.js';
 import { decodeImageInBrowser } from './image-decoder.js';
 import type { EarlyRequest } from './early-request.js';
-import type { LoadGLTFOptions } from './load-gltf.js';
+import type { GLTFLoadPhase, LoadGLTFOptions } from './load-gltf.js';
 import { readSource, type GLTFSource } from './read-source.js';
 
 // loadGLTF's working half, imported on its first use (load-gltf.ts): glTF-Transform and the
@@ -84,9 +84,9 @@ export async function readGLTFModel(
   });
   const progress = progressReporter(options.progress);
   const budget = new ByteBudget(limits.maxBytes, signal);
-  progress(0);
+  progress(0, 'fetch');
   const { bytes, name, base } = await readSource(source, budget, signal, request);
-  progress(0.3);
+  progress(0.3, 'fetch');
   let materials: MaterialConverter | null = null;
   try {
     const { json, bin } = await parseContainer(bytes, name, slicer);
@@ -98,7 +98,8 @@ export async function readGLTFModel(
     checkTotals(json, drawn, limits, fail);
     budget.take(zeroFilledBytes(json), `glTF ${name}: zero-filling its accessors without a bufferView (their arrays count as if in the file)`);
     checkBufferRanges(json, declaredBufferLengths(json, bin !== null, name), Math.max(limits.maxVertices, limits.maxTriangles * 3), name);
-    const { resources, buffers } = await gatherResources(json, bin, base, name, budget, signal, (done, total) => progress(0.3 + (0.4 * done) / total));
+    const { resources, buffers } = await gatherResources(json, bin, base, name, budget, signal, (done, total) => progress(0.3 + (0.4 * done) / total, 'fetch'));
+    progress(0.7, 'parse');
     // An image over the limits is refused here, from its header, and never decoded; the model draws without it.
     const refusedImages = checkImages(json, (image) => imageBytes(json, image, resources, buffers), limits.maxTexturePixels, `glTF ${name}`, fail);
     // Before the parser reads it: its image extensions replace each texture's source with theirs.
@@ -109,7 +110,7 @@ export async function readGLTFModel(
       .registerDependencies(await decodersFor(json));
     signal?.throwIfAborted();
     const document: Document = await io.readJSON({ json: json as never, resources: resources as Record<string, Uint8Array<ArrayBuffer>> });
-    progress(0.8);
+    progress(0.8, 'parse');
     signal?.throwIfAborted();
     const fileTextures = document.getRoot().listTextures();
     const fallbacks = new Map([...fallbackImages].map(([image, fallback]) => [fileTextures[image], fileTextures[fallback]]));
@@ -136,7 +137,7 @@ export async function readGLTFModel(
     if (placement.scale) vec3.copy(model.scale, placement.scale as vec3);
     model.castsShadow = placement.castsShadow ?? true;
     model.visible = placement.visible ?? true;
-    progress(1);
+    progress(1, 'parse');
     return model;
   } catch (error) {
     // Nothing decoded for a refused model outlives it: its bitmaps are closed now, not at the next GC.
@@ -177,12 +178,17 @@ function imageBytes(json: GLTFJSON, i: number, resources: Record<string, Uint8Ar
   return buffer.subarray(start, start + (view.byteLength as number));
 }
 
-/** Calls `callback` with a fraction only when it grew, so a listener never sees it go back. */
-function progressReporter(callback: ((fraction: number) => void) | undefined): (fraction: number) => void {
+/**
+ * Calls `callback` only when the fraction grew or the phase changed, so a listener never sees
+ * the fraction go back, nor the same report twice.
+ */
+function progressReporter(callback: LoadGLTFOptions['progress']): (fraction: number, phase: GLTFLoadPhase) => void {
   let last = -1;
-  return (fraction) => {
-    if (callback === undefined || fraction <= last) return;
+  let lastPhase: GLTFLoadPhase | null = null;
+  return (fraction, phase) => {
+    if (callback === undefined || fraction < last || (fraction === last && phase === lastPhase)) return;
     last = fraction;
-    callback(fraction);
+    lastPhase = phase;
+    callback(fraction, phase);
   };
 }

@@ -10,6 +10,9 @@ export type { GLTFSource } from './read-source.js';
 export type { ImageDecoder } from './image-decoder.js';
 export type { ModelPart } from './model-part.js';
 
+/** The phase a {@link loadGLTF} is in, as its `progress` reports it. */
+export type GLTFLoadPhase = 'fetch' | 'parse';
+
 /** What `loadGLTF` takes: limits, a signal, progress, and the model's placement. */
 export interface LoadGLTFOptions extends Pick<MeshObjectOptions, 'position' | 'rotation' | 'scale' | 'castsShadow' | 'visible'> {
   /**
@@ -35,8 +38,12 @@ export interface LoadGLTFOptions extends Pick<MeshObjectOptions, 'position' | 'r
    * `signal.reason` (an `AbortError` DOMException unless `abort()` was given another).
    */
   readonly signal?: AbortSignal;
-  /** Called with the fraction done, 0 to 1, never decreasing; 1 just before the promise resolves. */
-  readonly progress?: (fraction: number) => void;
+  /**
+   * Called with the fraction done, 0 to 1, never decreasing (1 just before the promise resolves),
+   * and the phase it is in: `fetch` while the file and its buffers and images arrive (to 0.7),
+   * `parse` while they are decoded and the model is built.
+   */
+  readonly progress?: (fraction: number, phase: GLTFLoadPhase) => void;
   /** Decodes the file's images (default: the browser's createImageBitmap, unpremultiplied). */
   readonly decodeImage?: ImageDecoder;
 }
