@@ -64,17 +64,18 @@ test("an object's texture is freed with it; loadTexture and map refuse bad input
     const { Box, Texture, loadTexture } = window.planarMirror;
     const element = document.querySelector('planar-mirror')!;
     const live = () => window.planarMirrorDebug()!.live;
-    // The lit program's variants compile on first use (issue #30): one lit object drawn and
-    // taken away first, so that the counts are the box's and its texture's alone.
-    const warm = new Box();
+    const canvas = document.createElement('canvas');
+    canvas.width = 8;
+    canvas.height = 4;
+    // The lit program's variants compile on first use (issue #30), and a textured draw runs
+    // another variant than a bare one (#26): one textured box drawn and taken away first (its
+    // texture freed with it), so that the counts are the box's and its texture's alone.
+    const warm = new Box({ map: await loadTexture(canvas.toDataURL('image/png')) });
     element.scene.add(warm);
     element.toDataURL();
     element.scene.remove(warm);
     element.toDataURL();
     const baseline = live();
-    const canvas = document.createElement('canvas');
-    canvas.width = 8;
-    canvas.height = 4;
     const map = await loadTexture(canvas.toDataURL('image/png'));
     const box = new Box({ map });
     element.scene.add(box);
