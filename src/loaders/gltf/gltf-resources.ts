@@ -43,10 +43,16 @@ export async function gatherResources(
     uris.add(item.uri);
   }
   let done = 0;
-  await Promise.all([...uris].map(async (uri) => {
-    resources[uri] = await resolveURI(uri, base, name, budget, signal);
+  const keys = new Map<string, string>();
+  await Promise.all([...uris].map(async (uri, i) => {
+    const key = resourceKey(uri, i);
+    keys.set(uri, key);
+    resources[key] = await resolveURI(uri, base, name, budget, signal);
     onResource(++done, uris.size);
   }));
+  for (const item of [...(json.buffers ?? []), ...(json.images ?? [])]) {
+    if (item.uri !== undefined) item.uri = keys.get(item.uri as string);
+  }
   const buffers = (json.buffers ?? []).map((buffer, b) => {
     const bytes = typeof buffer.uri === 'string' ? resources[buffer.uri] : b === 0 ? bin : null;
     const declared = buffer.byteLength;
@@ -74,6 +80,30 @@ async function resolveURI(uri: string, base: string | null, name: string, budget
   }
   return fetchBytes(url, `glTF ${name}: ${quoteURL(uri)}`, budget, signal);
 }
+
+/**
+ * The key a resource's bytes are kept under, and that its `uri` is rewritten to: the URI
+ * itself, but a short stand-in for a data: URI (`@data-uri-<n>.<extension of its media type>`,
+ * the extension being what glTF-Transform reads a type from). A data: URI can be tens of
+ * megabytes, and a string used as a property key (ours, and glTF-Transform's `uri in
+ * resources`) stays in the engine's inline caches after the model is gone: a 40 MB buffer's
+ * URI outlived its model by one load (hostile-models row 10).
+ */
+function resourceKey(uri: string, index: number): string {
+  if (uri.slice(0, 5).toLowerCase() !== 'data:') return uri;
+  // No regular expression on the URI, nor on a slice of it: the engine's last-match record
+  // would keep the whole URI alive (a slice refers to its parent string).
+  let end = 5;
+  while (end < uri.length && end < 5 + 64 && uri[end] !== ';' && uri[end] !== ',') end++;
+  const extension = DATA_EXTENSIONS.get(uri.slice(5, end).toLowerCase()) ?? 'bin';
+  return `@data-uri-${index}.${extension}`;
+}
+
+/** The extension glTF-Transform reads a data: URI's media type back from (its FileUtils). */
+const DATA_EXTENSIONS = new Map([
+  ['image/png', 'png'], ['image/jpeg', 'jpg'], ['image/webp', 'webp'], ['image/avif', 'avif'],
+  ['image/ktx2', 'ktx2'], ['image/gif', 'gif'], ['image/bmp', 'bmp'], ['model/gltf-binary', 'glb'],
+]);
 
 /**
  * A `data:[<type>][;base64],<data>` URI's bytes (RFC 2397). Found with indexOf, not a regular
