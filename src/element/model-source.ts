@@ -1,6 +1,6 @@
 import type { ReactiveController, ReactiveControllerHost } from 'lit';
 import type { GLTFModel } from '../loaders/gltf/gltf-model.js';
-import { loadGLTF, type GLTFLoadPhase } from '../loaders/gltf/load-gltf.js';
+import { loadGLTF } from '../loaders/gltf/load-gltf.js';
 import type { WarmWait } from '../gl/warm-budget.js';
 import { messageOf } from '../errors.js';
 import { quoteURL } from '../text/url-text.js';
@@ -12,7 +12,7 @@ import { reportError } from './report-error.js';
  * frame is still waiting for before `load`: `textures` (going up to the GPU a few a frame) or
  * `shaders` (compiling).
  */
-export type PlanarMirrorLoadPhase = GLTFLoadPhase | WarmWait;
+export type PlanarMirrorLoadPhase = 'fetch' | 'parse' | 'textures' | 'shaders';
 
 /** What a `progress` event carries in its `detail` (as model-viewer's, with the phase). */
 export interface PlanarMirrorProgressDetail {
