@@ -14,9 +14,9 @@ const normalMatrix = mat3.create();
  * would compute for each under its model matrix, done once on the CPU. Positions go through
  * the matrix, normals through its inverse transpose (renormalised), tangents' xyz through its
  * 3 x 3 (w kept: the shader forms the bitangent from the turned vectors), the uv sets and
- * colours are copied, the triangles keep their winding, as a draw with the matrix keeps it (the
- * renderer does not flip it by the matrix's determinant; the glTF loader reverses a mirrored
- * part's winding in its data). The optional arrays are kept only when every mesh has them
+ * colours are copied; the triangles keep their winding, except under a matrix that mirrors
+ * (negative determinant), where each is turned over, as a draw with that matrix turns the
+ * winding (the renderer's rule, glTF's and three.js's). The optional arrays are kept only when every mesh has them
  * (callers group by that). Skinning and morph data are dropped: a placed mesh is drawn as its
  * arrays stand.
  */
@@ -82,7 +82,16 @@ export function mergeMeshes(parts: readonly PlacedMesh[]): MeshData {
       }
     }
     const indices = mesh.indices;
-    for (let i = 0; i < indices.length; i++) out.indices[at++] = base + indices[i];
+    if (mat3.determinant(nm) < 0) {
+      // Baked by a mirroring matrix: the triangles turn over, as the draw with the matrix turns its winding.
+      for (let i = 0; i < indices.length; i += 3) {
+        out.indices[at++] = base + indices[i];
+        out.indices[at++] = base + indices[i + 2];
+        out.indices[at++] = base + indices[i + 1];
+      }
+    } else {
+      for (let i = 0; i < indices.length; i++) out.indices[at++] = base + indices[i];
+    }
     base += count;
   }
   const merged: { -readonly [K in keyof MeshData]: MeshData[K] } = { positions: out.positions, normals: out.normals, indices: out.indices };

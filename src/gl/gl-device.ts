@@ -44,6 +44,7 @@ export class GLDevice {
   private samplesLimit = -1;
   private anisotropyLimit = -1;
   private software: boolean | null = null;
+  private multiDrawExtension: WEBGL_multi_draw | null | undefined;
 
   private constructor(readonly gl: WebGL2RenderingContext) {
     this.state = new GLState(gl);
@@ -66,6 +67,12 @@ export class GLDevice {
       this.anisotropyLimit = extension ? ((this.gl.getParameter(extension.MAX_TEXTURE_MAX_ANISOTROPY_EXT) as number | null) ?? 0) : 0;
     }
     return this.anisotropyLimit;
+  }
+
+  /** `WEBGL_multi_draw`, or null where the context lacks it (asked on the first ranged draw). */
+  get multiDraw(): WEBGL_multi_draw | null {
+    if (this.multiDrawExtension === undefined) this.multiDrawExtension = this.gl.getExtension('WEBGL_multi_draw');
+    return this.multiDrawExtension;
   }
 
   /** Whether the GPU is a software rasterizer (SwiftShader, llvmpipe…), where every sample costs CPU time. */

@@ -1,5 +1,5 @@
-import { GL_CCW, GL_CW } from './gl-constants.js';
 import { ClearValues } from './clear-values.js';
+import { FaceState } from './face-state.js';
 import type { RenderState } from './render-state.js';
 
 /**
@@ -16,10 +16,6 @@ export class GLState {
   private depthWrite: boolean | null = null;
   private depthAtFar: boolean | null = null;
   private colorWrite: boolean | null = null;
-  private cull: boolean | null = null;
-  /** The last applied pass's culling, before a double-sided draw lifted it. */
-  private passCull = true;
-  private frontFaceCW: boolean | null = null;
   private blend: boolean | null = null;
   private blendSrc = -1;
   private blendDst = -1;
@@ -39,15 +35,18 @@ export class GLState {
   private readonly textures: (WebGLTexture | null | undefined)[] = [];
   private activeUnit = -1;
   private readonly clearValues: ClearValues;
+  private readonly faces: FaceState;
 
   constructor(readonly gl: WebGL2RenderingContext) {
     this.clearValues = new ClearValues(gl);
+    this.faces = new FaceState(gl);
   }
 
   /** Forgets every cached value (after a context restore or foreign GL calls). */
   reset(): void {
     this.depthTest = this.depthWrite = this.depthAtFar = this.colorWrite = null;
-    this.cull = this.frontFaceCW = this.blend = this.stencilTest = this.scissor = this.polygonOffset = null;
+    this.blend = this.stencilTest = this.scissor = this.polygonOffset = null;
+    this.faces.reset();
     this.depthFunc = this.blendSrc = this.blendDst = -1;
     this.stencilFunc = this.stencilRef = this.stencilFail = this.stencilDepthFail = this.stencilPass = -1;
     this.scissorBox.fill(-1);
@@ -89,8 +88,7 @@ export class GLState {
       this.colorWrite = on;
       this.stateChanges++;
     }
-    this.passCull = state.cullBackFaces;
-    this.setCulling(state.cullBackFaces);
+    this.stateChanges += this.faces.applyPass(state.cullBackFaces);
     if (this.blend !== state.blend) {
       if (state.blend) gl.enable(gl.BLEND);
       else gl.disable(gl.BLEND);
@@ -143,23 +141,21 @@ export class GLState {
    * keeps what the pass declared. The next {@link apply} starts single-sided again.
    */
   setDoubleSided(doubleSided: boolean): void {
-    this.setCulling(this.passCull && !doubleSided);
-  }
-
-  private setCulling(on: boolean): void {
-    if (this.cull === on) return;
-    if (on) this.gl.enable(this.gl.CULL_FACE);
-    else this.gl.disable(this.gl.CULL_FACE);
-    this.cull = on;
-    this.stateChanges++;
+    this.stateChanges += this.faces.setDoubleSided(doubleSided);
   }
 
   /** Counter-clockwise front faces normally; clockwise under an odd number of reflections. */
   setFrontFaceClockwise(clockwise: boolean): void {
-    if (this.frontFaceCW === clockwise) return;
-    this.gl.frontFace(clockwise ? GL_CW : GL_CCW);
-    this.frontFaceCW = clockwise;
-    this.stateChanges++;
+    this.stateChanges += this.faces.setPassClockwise(clockwise);
+  }
+
+  /**
+   * For one draw's model matrix: one that mirrors (a negative determinant, as a negative
+   * scale gives) turns the pass's winding over, as glTF and three.js do, so the front faces
+   * of a mirrored mesh stay front faces. The next {@link apply} restores the pass's winding.
+   */
+  setMirroredModel(mirrored: boolean): void {
+    this.stateChanges += this.faces.setMirroredModel(mirrored);
   }
 
   /** Restricts drawing to a rectangle in framebuffer pixels, or lifts the restriction (null). */
@@ -170,15 +166,9 @@ export class GLState {
       this.scissor = true;
       this.stateChanges++;
     }
-    const box = this.scissorBox;
-    if (box[0] !== x || box[1] !== y || box[2] !== width || box[3] !== height) {
-      gl.scissor(x, y, width, height);
-      box[0] = x;
-      box[1] = y;
-      box[2] = width;
-      box[3] = height;
-      this.stateChanges++;
-    }
+    if (!replaceBox(this.scissorBox, x, y, width, height)) return;
+    gl.scissor(x, y, width, height);
+    this.stateChanges++;
   }
 
   disableScissor(): void {
@@ -189,13 +179,8 @@ export class GLState {
   }
 
   setViewport(x: number, y: number, width: number, height: number): void {
-    const box = this.viewportBox;
-    if (box[0] === x && box[1] === y && box[2] === width && box[3] === height) return;
+    if (!replaceBox(this.viewportBox, x, y, width, height)) return;
     this.gl.viewport(x, y, width, height);
-    box[0] = x;
-    box[1] = y;
-    box[2] = width;
-    box[3] = height;
     this.stateChanges++;
   }
 
@@ -297,4 +282,14 @@ export class GLState {
     if (this.framebuffer === object) this.framebuffer = undefined;
     for (let i = 0; i < this.textures.length; i++) if (this.textures[i] === object) this.textures[i] = undefined;
   }
+}
+
+/** Writes the rectangle into `box`; false when it held it already (nothing to set). */
+function replaceBox(box: Int32Array, x: number, y: number, width: number, height: number): boolean {
+  if (box[0] === x && box[1] === y && box[2] === width && box[3] === height) return false;
+  box[0] = x;
+  box[1] = y;
+  box[2] = width;
+  box[3] = height;
+  return true;
 }

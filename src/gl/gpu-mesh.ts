@@ -108,6 +108,28 @@ export class GpuMesh {
   }
 
   /**
+   * Binds this mesh and draws `rangeCount` runs of its triangles: run k is `counts[k]` indices
+   * from byte `offsets[k]` of the index buffer. One call with `WEBGL_multi_draw`, else one a run.
+   */
+  drawRanges(counts: Int32Array, offsets: Int32Array, rangeCount: number): void {
+    if (rangeCount === 0 || this.device.warm.skipsDraws) return;
+    const device = this.device;
+    const gl = device.gl;
+    device.state.bindVertexArray(this.vertexArray);
+    const multiDraw = device.multiDraw;
+    if (multiDraw) {
+      multiDraw.multiDrawElementsWEBGL(gl.TRIANGLES, counts, 0, this.indexType, offsets, 0, rangeCount);
+      device.stats.drawCalls++;
+    } else {
+      for (let k = 0; k < rangeCount; k++) gl.drawElements(gl.TRIANGLES, counts[k], this.indexType, offsets[k]);
+      device.stats.drawCalls += rangeCount;
+    }
+    let indices = 0;
+    for (let k = 0; k < rangeCount; k++) indices += counts[k];
+    device.stats.triangles += indices / 3;
+  }
+
+  /**
    * Binds this mesh and draws every copy of `instances` (uploaded) in one call: the copy's matrix
    * at ATTRIBUTE_INSTANCE_MATRIX (four locations, one column each, advancing once a copy),
    * pointed at for this draw and switched off after it, so the mesh's vertex array stays as it

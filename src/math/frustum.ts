@@ -59,3 +59,16 @@ export function sphereInFrustum(planes: FrustumPlanes, center: ReadonlyVec3, rad
   }
   return true;
 }
+
+/**
+ * True when a sphere lies wholly inside every plane: whatever it holds is in view, so the parts
+ * of an object inside it need no test of their own.
+ */
+export function sphereInsideFrustum(planes: FrustumPlanes, center: ReadonlyVec3, radius: number): boolean {
+  for (let i = 0; i < 24; i += 4) {
+    if (planes[i] * center[0] + planes[i + 1] * center[1] + planes[i + 2] * center[2] + planes[i + 3] < radius) {
+      return false;
+    }
+  }
+  return true;
+}

@@ -3,9 +3,10 @@ import { PlanarMirrorError } from '../errors.js';
 import type { MeshData } from '../geometry/mesh-data.js';
 import type { FrameStats, GLDevice } from '../gl/gl-device.js';
 import type { GLState } from '../gl/gl-state.js';
+import type { GpuInstances } from '../gl/gpu-instances.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
 import type { GpuTexture } from '../gl/gpu-texture.js';
-import { createFrustumPlanes, sphereInFrustum, type FrustumPlanes } from '../math/frustum.js';
+import { createFrustumPlanes, sphereInFrustum, sphereInsideFrustum, type FrustumPlanes } from '../math/frustum.js';
 import { KEEP_ALL_PLANE } from '../math/plane.js';
 import { DepthProgram } from '../programs/depth-program.js';
 import { LitProgram, type LitPass } from '../programs/lit-program.js';
@@ -21,6 +22,11 @@ import { DeferredDraws } from './deferred-draws.js';
 import { MAX_RECURSION } from './renderer-settings.js';
 
 const renderedCenter = vec3.create();
+
+/** Whether a model matrix mirrors (its 3 x 3 part has a negative determinant). */
+function mirrors(m: ReadonlyMat4): boolean {
+  return m[0] * (m[5] * m[10] - m[6] * m[9]) - m[4] * (m[1] * m[10] - m[2] * m[9]) + m[8] * (m[1] * m[6] - m[2] * m[5]) < 0;
+}
 
 /** The renderer's one mutable {@link DrawContext}, re-pointed at each pass (no per-frame objects). */
 export class FrameContext implements DrawContext, LitPass {
@@ -56,6 +62,8 @@ export class FrameContext implements DrawContext, LitPass {
   private readonly stats: FrameStats;
   /** One draw's material textures on the GPU, in MATERIAL_MAPS order (reused: no per-draw array). */
   private readonly maps: (GpuTexture | null)[] = MATERIAL_MAPS.map(() => null);
+  /** The instances of the draw {@link prepareDraw} set up, or null for a single copy. */
+  private drawnInstances: GpuInstances | null = null;
 
   constructor(
     device: GLDevice,
@@ -88,13 +96,40 @@ export class FrameContext implements DrawContext, LitPass {
     return false;
   }
 
+  sphereInside(center: ReadonlyVec3, radius: number): boolean {
+    if (!this.culling) return true;
+    vec3.transformMat4(renderedCenter, center, this.reflection);
+    return sphereInsideFrustum(this.frustum, renderedCenter, radius);
+  }
+
   drawMesh(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation | null, instances?: MeshInstances): void {
+    const mesh = this.prepareDraw(data, model, material, deformation, instances);
+    if (mesh === null) return;
+    const gpuInstances = this.drawnInstances;
+    if (gpuInstances) mesh.drawInstanced(gpuInstances);
+    else mesh.draw();
+  }
+
+  drawMeshRanges(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, counts: Int32Array, offsets: Int32Array, rangeCount: number): void {
+    if (rangeCount === 0) return;
+    // A transmissive material's draw is held back whole (drawn later with every range): the same image.
+    const mesh = this.prepareDraw(data, model, material, null, undefined);
+    if (mesh !== null) mesh.drawRanges(counts, offsets, rangeCount);
+  }
+
+  /**
+   * Everything of a draw but the draw call: the program bound for the pass and the material,
+   * the draw's uniforms, textures and pose set ({@link drawnInstances} left for the call).
+   * Null when there is nothing to draw now: a transmissive draw held back (its whole mesh), or
+   * a program still compiling in a frame that waits for none.
+   */
+  private prepareDraw(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation: MeshDeformation | null | undefined, instances: MeshInstances | undefined): GpuMesh | null {
     const object = this.object;
     if (object === null) throw new PlanarMirrorError('drawMesh() draws only from inside a SceneObject\'s draw()');
     const features = this.pass === 'color' ? physicalFeatures(material) : 0;
     if (features & TRANSMISSION && this.deferring) {
       this.transmissive[this.depth].add(object, data, model, material, deformation ?? undefined, instances, this.pixelRadius);
-      return;
+      return null;
     }
     const mesh = this.uses.mesh(object, data);
     // The deform path only where the mesh has something it moves: a pose for a rigid mesh is ignored.
@@ -102,7 +137,9 @@ export class FrameContext implements DrawContext, LitPass {
     const gpuDeformation = deforms ? this.uses.deformation(object, deformation) : null;
     const gpuInstances = instances ? this.uses.instances(object, instances) : null;
     gpuInstances?.update();
+    this.drawnInstances = gpuInstances;
     this.state.setDoubleSided(material.doubleSided === true);
+    this.state.setMirroredModel(mirrors(model));
     if (this.pass === 'shadow') {
       const depth = this.depthProgram;
       if (material.alphaMode === 'mask') {
@@ -126,12 +163,11 @@ export class FrameContext implements DrawContext, LitPass {
       if (maps[NORMAL_MAP_SLOT] !== null && material.normalMap) mesh.ensureTangents(material.normalMap.uvSet);
       if (maps[CLEARCOAT_NORMAL_MAP_SLOT] !== null && material.clearcoatNormalMap) mesh.ensureTangents(material.clearcoatNormalMap.uvSet);
       // Left out while its program compiles, in a frame that waits for no compile (gl/warm-budget.ts).
-      if (!this.lit.bindPass(this, material.alphaMode === 'mask', deforms, gpuInstances !== null, features, !mapped && !mesh.hasColors)) return;
+      if (!this.lit.bindPass(this, material.alphaMode === 'mask', deforms, gpuInstances !== null, features, !mapped && !mesh.hasColors)) return null;
       this.lit.setDraw(model, material, null, maps, mesh.hasColors);
       if (gpuDeformation) this.lit.setDeformation(mesh, gpuDeformation);
     }
-    if (gpuInstances) mesh.drawInstanced(gpuInstances);
-    else mesh.draw();
+    return mesh;
   }
 
   /** The GPU copy of a material's texture, or null when unset or the mesh lacks its uv set. */

@@ -63,6 +63,12 @@ export interface DrawContext {
    */
   sphereVisible(center: ReadonlyVec3, radius: number): boolean;
   /**
+   * Whether a world-space sphere lies wholly inside this pass's frustum (always true while the
+   * renderer's `culling` setting is off): every part of an object inside it is in view, so the
+   * parts need no test of their own. Counts nothing.
+   */
+  sphereInside(center: ReadonlyVec3, radius: number): boolean;
+  /**
    * Draws `mesh` with the built-in lit shader (colour passes: lit, shadowed, clipped as the
    * pass says) or into the shadow map (shadow pass), `model` placing it in the world. The mesh
    * is uploaded on first use and shared with every object and element that draws the same
@@ -77,4 +83,12 @@ export interface DrawContext {
    *   space `model` takes on from. Cull them as a group (their bounds under `model`).
    */
   drawMesh(mesh: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation | null, instances?: MeshInstances): void;
+  /**
+   * {@link drawMesh} for part of a rigid mesh: only `rangeCount` runs of its index array, run k
+   * being `counts[k]` indices from byte `offsets[k]` (the first index times the index array's
+   * `BYTES_PER_ELEMENT`, as WebGL's `drawElements` takes it). One call where the context has
+   * `WEBGL_multi_draw`, one a run elsewhere. For a merged mesh whose parts are culled one by
+   * one ({@link StaticBatch}): the mesh stays one upload, and a pass draws what it can see.
+   */
+  drawMeshRanges(mesh: MeshData, model: ReadonlyMat4, material: MeshMaterial, counts: Int32Array, offsets: Int32Array, rangeCount: number): void;
 }

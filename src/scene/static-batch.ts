@@ -23,13 +23,21 @@ export interface StaticBatchOptions {
 /** The default of {@link StaticBatchOptions.maxTriangles}. */
 export const STATIC_BATCH_MAX_TRIANGLES = 4096;
 
-/** One merged draw: the meshes of one material near each other, in world space. */
+/**
+ * One merged draw: the meshes of one material near each other, in world space, each a run of
+ * the merged index array in the order they were merged.
+ */
 interface Piece {
   readonly mesh: MeshData;
   readonly material: MeshMaterial;
   readonly castsShadow: boolean;
   readonly center: vec3;
   readonly radius: number;
+  /** Each member's world sphere: x, y, z, radius. */
+  readonly spheres: Float32Array;
+  /** Each member's run of the index array: its index count, and its first index's byte offset. */
+  readonly counts: Int32Array;
+  readonly offsets: Int32Array;
 }
 
 /** A mesh to merge, with what the split sorts it by. */
@@ -39,13 +47,15 @@ interface Member extends PlacedMesh {
 }
 
 const IDENTITY = mat4.create();
+const memberCenter = vec3.create();
 
 /**
  * Many still {@link MeshObject}s drawn as a few merged meshes: the objects' triangles are
  * baked into world space once, grouped by equal material (every field equal, textures the same
  * objects) and split into spatially compact pieces, each one draw a pass and culled on its own
- * (the view's, each reflection's and the shadow map's frustum). 2,000 boxes in 30 colours cost a
- * few dozen draws a pass instead of 2,000. The objects are read when the batch is made: moving
+ * (the view's, each reflection's and the shadow map's frustum); a piece partly in view draws only
+ * the runs of its objects in view, so a pass draws the triangles it would one by one. 2,000 boxes
+ * in 30 colours cost a few dozen draws a pass instead of 2,000. The objects are read when the batch is made: moving
  * them, or changing their materials, afterwards changes nothing; make a new batch instead. Add
  * the batch to the scene in place of the objects.
  *
@@ -61,6 +71,9 @@ export class StaticBatch implements SceneObject {
   castsShadow: boolean;
   private readonly pieces: Piece[] = [];
   private readonly bounds = vec4.create();
+  /** The runs one partly visible piece draws (sized for the piece with the most members). */
+  private runCounts = new Int32Array(0);
+  private runOffsets = new Int32Array(0);
 
   /**
    * @throws PlanarMirrorError when an object is not a MeshObject, is an InstancedMesh (already
@@ -113,7 +126,12 @@ export class StaticBatch implements SceneObject {
     return 0;
   }
 
-  /** Draws each piece that the pass can see (and, in the shadow pass, that casts shadows). */
+  /**
+   * Draws what the pass can see of each piece (in the shadow pass, of each that casts
+   * shadows): a piece wholly in view in one draw, a piece partly in view as the runs of its
+   * members in view (one call with `WEBGL_multi_draw`), so culling is as fine as the objects'
+   * own and the draws stay one a piece.
+   */
   draw(context: DrawContext): void {
     const shadow = context.pass === 'shadow';
     const pieces = this.pieces;
@@ -121,8 +139,39 @@ export class StaticBatch implements SceneObject {
       const piece = pieces[i];
       if (shadow && !piece.castsShadow) continue;
       if (!context.sphereVisible(piece.center, piece.radius)) continue;
-      context.drawMesh(piece.mesh, IDENTITY, piece.material);
+      if (piece.counts.length === 1 || context.sphereInside(piece.center, piece.radius)) {
+        context.drawMesh(piece.mesh, IDENTITY, piece.material);
+        continue;
+      }
+      const runs = this.visibleRuns(context, piece);
+      if (runs === 1 && this.runCounts[0] === piece.mesh.indices.length) context.drawMesh(piece.mesh, IDENTITY, piece.material);
+      else if (runs > 0) context.drawMeshRanges(piece.mesh, IDENTITY, piece.material, this.runCounts, this.runOffsets, runs);
     }
+  }
+
+  /** Fills the run arrays with the piece's members in view, neighbours in the index array joined; returns how many runs. */
+  private visibleRuns(context: DrawContext, piece: Piece): number {
+    const { spheres, counts, offsets } = piece;
+    const runCounts = this.runCounts, runOffsets = this.runOffsets;
+    const bytes = piece.mesh.indices.BYTES_PER_ELEMENT;
+    let runs = 0;
+    let open = false;
+    for (let m = 0; m < counts.length; m++) {
+      vec3.set(memberCenter, spheres[4 * m], spheres[4 * m + 1], spheres[4 * m + 2]);
+      if (!context.sphereVisible(memberCenter, spheres[4 * m + 3])) {
+        open = false;
+        continue;
+      }
+      if (open && runOffsets[runs - 1] + runCounts[runs - 1] * bytes === offsets[m]) {
+        runCounts[runs - 1] += counts[m];
+      } else {
+        runCounts[runs] = counts[m];
+        runOffsets[runs] = offsets[m];
+        runs++;
+        open = true;
+      }
+    }
+    return runs;
   }
 
   /**
@@ -135,7 +184,21 @@ export class StaticBatch implements SceneObject {
     if (triangles <= maxTriangles || members.length === 1) {
       const mesh = mergeMeshes(members);
       const sphere = boundingSphere(vec4.create(), mesh.positions);
-      this.pieces.push({ mesh, material, castsShadow, center: vec3.fromValues(sphere[0], sphere[1], sphere[2]), radius: sphere[3] });
+      const spheres = new Float32Array(4 * members.length);
+      const counts = new Int32Array(members.length);
+      const offsets = new Int32Array(members.length);
+      let first = 0;
+      for (let m = 0; m < members.length; m++) {
+        spheres.set(members[m].center, 4 * m);
+        counts[m] = members[m].mesh.indices.length;
+        offsets[m] = first * mesh.indices.BYTES_PER_ELEMENT;
+        first += counts[m];
+      }
+      if (members.length > this.runCounts.length) {
+        this.runCounts = new Int32Array(members.length);
+        this.runOffsets = new Int32Array(members.length);
+      }
+      this.pieces.push({ mesh, material, castsShadow, center: vec3.fromValues(sphere[0], sphere[1], sphere[2]), radius: sphere[3], spheres, counts, offsets });
       return;
     }
     let axis = 0;

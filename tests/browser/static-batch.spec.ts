@@ -28,30 +28,44 @@ async function addObjects(page: Page, batched: boolean): Promise<void> {
   }, batched);
 }
 
-test('StaticBatch: the same frame as its objects one by one, in a third of the draws, pieces culled', async ({ page }) => {
-  const problems = await openBlankPage(page);
-  await mountElement(page, VIEW, '<mirror-surface plane="0 0 1 5" size="12 3" center="0 1.5 -5" up="0 1 0"></mirror-surface>');
-  await addObjects(page, false);
-  const separate = await readPixels(page);
-  const separateStats = await frameStats(page);
-  await page.evaluate(() => {
-    const element = document.querySelector('planar-mirror')!;
-    for (const object of [...element.scene.objects]) element.scene.remove(object);
+for (const multiDraw of [true, false]) {
+  test(`StaticBatch: the same frame as its objects one by one, in a third of the draws and no more triangles${multiDraw ? '' : ', without WEBGL_multi_draw'}`, async ({ page }) => {
+    // Without the extension a partly visible piece draws its runs one call each.
+    if (!multiDraw) {
+      await page.addInitScript(() => {
+        const getExtension = WebGL2RenderingContext.prototype.getExtension;
+        WebGL2RenderingContext.prototype.getExtension = function (this: WebGL2RenderingContext, name: string) {
+          return name === 'WEBGL_multi_draw' ? null : getExtension.call(this, name);
+        } as typeof getExtension;
+      });
+    }
+    const problems = await openBlankPage(page);
+    await mountElement(page, VIEW, '<mirror-surface plane="0 0 1 5" size="12 3" center="0 1.5 -5" up="0 1 0"></mirror-surface>');
+    await addObjects(page, false);
+    const separate = await readPixels(page);
+    const separateStats = await frameStats(page);
+    await page.evaluate(() => {
+      const element = document.querySelector('planar-mirror')!;
+      for (const object of [...element.scene.objects]) element.scene.remove(object);
+    });
+    await addObjects(page, true);
+    const batched = await readPixels(page);
+    const batchedStats = await frameStats(page);
+    expect(separateStats.drawCalls, 'draw calls, objects one by one').toBeGreaterThan(200);
+    expect(batchedStats.drawCalls, 'draw calls, batched').toBeLessThan(separateStats.drawCalls / 3);
+    // A piece partly in view draws only its objects in view: the triangles of one by one
+    // (before, a piece was drawn whole once any of it showed: 1.7x the triangles in the showroom).
+    expect(batchedStats.triangles, 'triangles, batched').toBeLessThanOrEqual(separateStats.triangles * 1.02);
+    let coloured = 0;
+    for (let i = 0; i < batched.data.length; i += 4) {
+      const [r, g, b] = [batched.data[i], batched.data[i + 1], batched.data[i + 2]];
+      if (Math.max(r, g, b) - Math.min(r, g, b) > 60) coloured++;
+    }
+    expect(coloured, 'coloured pixels (the objects and their reflections)').toBeGreaterThan(2000);
+    // Vertices placed on the CPU instead of the GPU: last-bit differences in the shadow map move
+    // a few shadow-edge pixels on the floor by a few levels (seen: 62 of 19,200 by more than 12, none by more than 30).
+    expect(differingPixels(separate, batched, 12), 'pixels that differ').toBeLessThan(separate.width * separate.height * 0.006);
+    expect(differingPixels(separate, batched, 40), 'pixels that differ much').toBe(0);
+    expect(problems).toEqual([]);
   });
-  await addObjects(page, true);
-  const batched = await readPixels(page);
-  const batchedStats = await frameStats(page);
-  expect(separateStats.drawCalls, 'draw calls, objects one by one').toBeGreaterThan(200);
-  expect(batchedStats.drawCalls, 'draw calls, batched').toBeLessThan(separateStats.drawCalls / 3);
-  let coloured = 0;
-  for (let i = 0; i < batched.data.length; i += 4) {
-    const [r, g, b] = [batched.data[i], batched.data[i + 1], batched.data[i + 2]];
-    if (Math.max(r, g, b) - Math.min(r, g, b) > 60) coloured++;
-  }
-  expect(coloured, 'coloured pixels (the objects and their reflections)').toBeGreaterThan(2000);
-  // Vertices placed on the CPU instead of the GPU: last-bit differences in the shadow map move
-  // a few shadow-edge pixels on the floor by a few levels (seen: 62 of 19,200 by more than 12, none by more than 30).
-  expect(differingPixels(separate, batched, 12), 'pixels that differ').toBeLessThan(separate.width * separate.height * 0.006);
-  expect(differingPixels(separate, batched, 40), 'pixels that differ much').toBe(0);
-  expect(problems).toEqual([]);
-});
+}

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { mat4, vec4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import { createFrustumPlanes, frustumPlanes, sphereInFrustum } from '../../src/math/frustum';
+import { createFrustumPlanes, frustumPlanes, sphereInFrustum, sphereInsideFrustum } from '../../src/math/frustum';
 import { expectNear } from './helpers/near';
 
 const projection = mat4.perspectiveNO(mat4.create(), Math.PI / 4, 16 / 9, 0.1, 100);
@@ -107,5 +107,30 @@ describe('sphereInFrustum at the boundary', () => {
     const planes = frustumPlanes(createFrustumPlanes(), mat4.create());
     expect(sphereInFrustum(planes, [-2, 0, 0], 1)).toBe(true);
     expect(sphereInFrustum(planes, [-2, 0, 0], 0.999)).toBe(false);
+  });
+});
+
+describe('sphereInsideFrustum', () => {
+  it('is true only when the sphere clears every plane by its radius', () => {
+    // The identity's planes are the NDC cube's faces: the unit cube about the origin.
+    const planes = frustumPlanes(createFrustumPlanes(), mat4.create());
+    expect(sphereInsideFrustum(planes, [0, 0, 0], 1)).toBe(true);
+    expect(sphereInsideFrustum(planes, [0, 0, 0], 1.001)).toBe(false);
+    expect(sphereInsideFrustum(planes, [0.5, 0, 0], 0.5)).toBe(true);
+    expect(sphereInsideFrustum(planes, [0.5, 0, 0], 0.501)).toBe(false);
+    expect(sphereInsideFrustum(planes, [0, 0, -0.5], 0.501)).toBe(false); // the near plane
+    expect(sphereInsideFrustum(planes, [0, 0.9, 0], 0.2)).toBe(false); // the top plane
+  });
+
+  it('implies sphereInFrustum, for any sphere', () => {
+    const planes = frustumPlanes(createFrustumPlanes(), viewProjection, -0.3, 0.5, -0.6, 0.2);
+    const coordinate = fc.double({ min: -1.5, max: 1.5, noNaN: true });
+    fc.assert(
+      fc.property(coordinate, coordinate, depth, fc.double({ min: 0, max: 5, noNaN: true }), (x, y, z, radius) => {
+        const center = unproject(x, y, z);
+        if (sphereInsideFrustum(planes, center, radius)) expect(sphereInFrustum(planes, center, radius)).toBe(true);
+      }),
+      { numRuns: 1000 },
+    );
   });
 });

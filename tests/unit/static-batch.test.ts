@@ -58,10 +58,21 @@ describe('mergeMeshes', () => {
     }
   });
 
-  it('keeps the winding under a mirroring matrix, as a draw with the matrix does', () => {
-    const merged = mergeMeshes([{ mesh: box, model: mirrored }]);
-    expect(Array.from(merged.indices)).toEqual(Array.from(box.indices));
+  it('turns the triangles over under a mirroring matrix, as a draw with the matrix turns its winding', () => {
+    const merged = mergeMeshes([{ mesh: box, model: mirrored }, { mesh: box, model: turned }]);
+    const n = box.positions.length / 3;
+    for (let i = 0; i < box.indices.length; i += 3) {
+      expect([merged.indices[i], merged.indices[i + 1], merged.indices[i + 2]]).toEqual([box.indices[i], box.indices[i + 2], box.indices[i + 1]]);
+    }
+    // The unmirrored one keeps its winding.
+    expect(Array.from(merged.indices.subarray(box.indices.length))).toEqual(Array.from(box.indices, (i) => i + n));
     expect(merged.positions[0]).toBe(-box.positions[0]);
+    // Turned over, each face's winding agrees with its (mirrored) outward normal again.
+    for (let t = 0; t < box.indices.length / 3; t++) {
+      const vertex = merged.indices[3 * t];
+      const normal = [merged.normals[3 * vertex], merged.normals[3 * vertex + 1], merged.normals[3 * vertex + 2]] as const;
+      expect(vec3.dot(faceNormal(merged, t), normal)).toBeGreaterThan(0.99);
+    }
   });
 
   it('keeps an optional array only when every mesh has it; tangents turned, their handedness kept', () => {
@@ -101,13 +112,34 @@ describe('materialKey', () => {
 /** A context that records what a batch draws and culls against a box of space. */
 class RecordingContext {
   pass: PassKind = 'color';
-  draws: { mesh: MeshData; model: ReadonlyMat4; material: MeshMaterial }[] = [];
+  /** Each draw, with the index runs it drew (the whole index array for a drawMesh). */
+  draws: { mesh: MeshData; model: ReadonlyMat4; material: MeshMaterial; runs: [number, number][] }[] = [];
   keep: (center: ReadonlyVec3, radius: number) => boolean = () => true;
+  /** Whether a sphere is wholly in view; by default only when every sphere is kept. */
+  inside: (center: ReadonlyVec3, radius: number) => boolean = () => false;
   sphereVisible(center: ReadonlyVec3, radius: number): boolean {
     return this.keep(center, radius);
   }
+  sphereInside(center: ReadonlyVec3, radius: number): boolean {
+    return this.inside(center, radius);
+  }
   drawMesh(mesh: MeshData, model: ReadonlyMat4, material: MeshMaterial): void {
-    this.draws.push({ mesh, model, material });
+    this.draws.push({ mesh, model, material, runs: [[0, mesh.indices.length]] });
+  }
+  drawMeshRanges(mesh: MeshData, model: ReadonlyMat4, material: MeshMaterial, counts: Int32Array, offsets: Int32Array, rangeCount: number): void {
+    const runs: [number, number][] = [];
+    for (let k = 0; k < rangeCount; k++) runs.push([offsets[k] / mesh.indices.BYTES_PER_ELEMENT, counts[k]]);
+    this.draws.push({ mesh, model, material, runs });
+  }
+  /** The triangles drawn, as [x of its first vertex] per triangle. */
+  drawnTriangles(): number[] {
+    const xs: number[] = [];
+    for (const d of this.draws) {
+      for (const [first, count] of d.runs) {
+        for (let i = first; i < first + count; i += 3) xs.push(d.mesh.positions[3 * d.mesh.indices[i]]);
+      }
+    }
+    return xs;
   }
 }
 
@@ -152,6 +184,41 @@ describe('StaticBatch', () => {
         expect(Math.hypot(p[i] - bounds[0], p[i + 1] - bounds[1], p[i + 2] - bounds[2])).toBeLessThanOrEqual(bounds[3] + 1e-5);
       }
     }
+  });
+
+  it('draws a partly visible piece as the runs of its members in view, neighbours joined', () => {
+    const objects = grid(['#ff0000'], 16); // x = -7.5 … 7.5, one box each
+    const batch = new StaticBatch(objects);
+    expect(batch.pieceCount).toBe(1);
+    const perBox = box.indices.length;
+    const context = new RecordingContext();
+    // The piece straddles x = 0 (kept, not inside); members: only those wholly at x > 2 or x < -5.
+    context.keep = (center, radius) => radius > 2 || center[0] - radius > 2 || center[0] + radius < -5;
+    batch.draw(context as unknown as DrawContext);
+    expect(context.draws.length).toBe(1);
+    const xs = context.drawnTriangles();
+    expect(xs.length).toBe((6 + 3) * (perBox / 3)); // centres 2.5 … 7.5 and -7.5 … -5.5
+    for (const x of xs) expect(x > 2 || x < -5).toBe(true);
+    // Members are merged in space order: the kept ones on each side form one run each.
+    expect(context.draws[0].runs.length).toBe(2);
+    // Wholly inside: one plain draw of the whole piece, no member tested.
+    let tested = 0;
+    context.draws = [];
+    context.keep = () => (tested++, true);
+    context.inside = () => true;
+    batch.draw(context as unknown as DrawContext);
+    expect(tested).toBe(1);
+    expect(context.draws[0].runs).toEqual([[0, 16 * perBox]]);
+    // Every member in view but the piece not wholly inside: still one plain draw.
+    context.draws = [];
+    context.inside = () => false;
+    batch.draw(context as unknown as DrawContext);
+    expect(context.draws[0].runs).toEqual([[0, 16 * perBox]]);
+    // No member in view: nothing drawn.
+    context.draws = [];
+    context.keep = (_, radius) => radius > 2;
+    batch.draw(context as unknown as DrawContext);
+    expect(context.draws).toEqual([]);
   });
 
   it('keeps non-casters out of the shadow pass, hidden objects out, and is not changed by later edits', () => {

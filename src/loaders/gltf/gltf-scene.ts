@@ -43,8 +43,8 @@ export interface ModelStructure {
  * nodes): every triangle primitive under every node, skinned where its node has a skin and its
  * mesh JOINTS_0 / WEIGHTS_0, morphed where it has targets. Walks the hierarchy without recursion
  * (a deep chain cannot overflow the stack); a primitive used by several nodes is converted once.
- * A rigid part whose node mirrors (negative determinant, in the rest pose) gets the primitive
- * with its winding reversed, so its front faces stay front faces. Cameras and lights are not drawn.
+ * A part whose node mirrors (negative determinant) keeps its data: the renderer turns the
+ * winding of a draw whose model matrix mirrors, in any pose. Cameras and lights are not drawn.
  *
  * The totals were checked from the JSON (gltf-totals.ts); they are counted again here from the
  * decoded arrays, before each primitive is converted, since a Draco or meshopt stream decodes to
@@ -78,7 +78,6 @@ export async function documentToModel(
   const converted = new Map<Primitive, MeshData | null>();
   /** Each converted primitive's vertices as the file has them (a primitive without normals is unwelded to more). */
   const fileVertices = new Map<Primitive, number>();
-  const mirrored = new Map<MeshData, MeshData>();
   const parts: ModelPart[] = [];
   const deformations = new Map<string, MeshDeformation>();
   /** Each node's copies, read once for all its primitives (null: none, or a skinned node's, which are not drawn as copies). */
@@ -121,7 +120,6 @@ export async function documentToModel(
         if (triangles > limits.maxTriangles) throw new PlanarMirrorError(`${where} takes the triangles drawn to ${triangles}, over the limit of ${limits.maxTriangles} (maxTriangles)`);
         const skinned = skin !== null && data.joints !== undefined;
         if (skinned) checkJointIndices(data, skin.listJoints().length, where);
-        if (!skinned && mat4.determinant(matrix) < 0) data = mirroredMesh(mirrored, data);
         const skinAt = skinned ? skinOf(skin) : -1;
         const targets = data.morphTargets?.length ?? 0;
         // The primitives of one node share its pose: one set of joint matrices and weights, uploaded once.
@@ -221,18 +219,3 @@ function checkDecodedTotals(primitive: Primitive, vertices: number, triangles: n
   if (triangles + most > limits.maxTriangles) throw new PlanarMirrorError(`${where} decodes to ${indices} indices, taking the model past the limit of ${limits.maxTriangles} triangles (maxTriangles)`);
 }
 
-/** `mesh` with every triangle's winding reversed (made once per mesh). */
-function mirroredMesh(cache: Map<MeshData, MeshData>, mesh: MeshData): MeshData {
-  let flipped = cache.get(mesh);
-  if (flipped === undefined) {
-    const indices = mesh.indices.slice();
-    for (let i = 0; i < indices.length; i += 3) {
-      const b = indices[i + 1];
-      indices[i + 1] = indices[i + 2];
-      indices[i + 2] = b;
-    }
-    flipped = { ...mesh, indices };
-    cache.set(mesh, flipped);
-  }
-  return flipped;
-}
