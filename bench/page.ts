@@ -51,7 +51,7 @@ const mode = params.get('mode') ?? 'time';
 /** Heap mode: frames drawn before the baseline (default as many as are measured). */
 const lead = Number(params.get('lead') ?? frames);
 // The heap run measures JS allocations, not pixels: a small canvas keeps it short.
-const scale = mode === 'heap' ? 0.1 : 1;
+const scale = mode === 'heap' ? 0.1 : (variant.scale ?? 1);
 
 async function main(): Promise<void> {
   const canvas = document.createElement('canvas');
@@ -144,7 +144,7 @@ async function main(): Promise<void> {
     }
     passProfile.enabled = false;
     const per = (map: Map<string, number>) => Object.fromEntries([...map].map(([k, v]) => [k, v / frames]));
-    result.profile = { milliseconds: per(passProfile.milliseconds), pixels: per(passProfile.pixels) };
+    result.profile = { milliseconds: per(passProfile.milliseconds), pixels: per(passProfile.pixels), triangles: per(passProfile.triangles) };
   } else {
     const times = result.times;
     const jsTimes: number[] = [];

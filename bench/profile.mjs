@@ -2,7 +2,7 @@
 // for the element cases of the benchmark: each page times its frames as `npm run bench` does, then
 // draws them again with the profile on (gl.finish() at each change of pass kind, the time since
 // charged to the kind that ran; on SwiftShader that is the rasterizer's work), and reports ms and
-// scissored megapixels a frame per kind, beside the mirrors' own screen area.
+// scissored megapixels and thousands of triangles a frame per kind, beside the mirrors' own screen area.
 // Options: --variants=<id>,<id> (default: the element cases below), --runs=N (default 2),
 // --warm=N --frames=N (default 10 + 40; the generated scenes of #26 and the still model 2 + 5), --json (print the raw results).
 import { launchBrowser, startServer } from './bench-browser.mjs';
@@ -66,7 +66,8 @@ async function main() {
       const ms = (kind) => avg(list.map((r) => r.profile.milliseconds[kind] ?? 0));
       const px = (kind) => avg(list.map((r) => r.profile.pixels[kind] ?? 0)) / 1e6;
       const total = KINDS.reduce((s, k) => s + ms(k), 0);
-      const cell = (kind) => (ms(kind) === 0 && px(kind) === 0 ? '-' : `${ms(kind).toFixed(1)} (${px(kind).toFixed(2)} Mpx)`);
+      const tri = (kind) => avg(list.map((r) => r.profile.triangles?.[kind] ?? 0)) / 1e3;
+      const cell = (kind) => (ms(kind) === 0 && px(kind) === 0 ? '-' : `${ms(kind).toFixed(1)} (${px(kind).toFixed(2)} Mpx${tri(kind) > 0 ? `, ${tri(kind).toFixed(0)} k tri` : ''})`);
       lines.push(`| ${V[id].label} | ${avg(list.map((r) => median(r.times))).toFixed(1)} | ${total.toFixed(1)} | ${KINDS.map(cell).join(' | ')} |`);
     }
     console.log(lines.join('\n'));

@@ -89,6 +89,8 @@ const ROWS = [
   // The same showroom with its meshes in one StaticBatch (merged by material, pieces culled): the page author's static batching.
   { id: 'showroomBatchOff', group: 'element', subject: pm(V.showroomBatchOff), against: three(V.showroomThreeMs0), vs: `${THREE_NO_AA}, a Reflector per mirror, single bounce (1 + 3 passes)` },
   { id: 'showroomBatch', group: 'element', subject: pm(V.showroomBatchEl), against: three(V.showroomThreeAA), vs: `${THREE_AA}, a Reflector per mirror, single bounce (1 + 3 passes)` },
+  // A diagnosis: both sides on a 96 x 54 canvas (a hundredth of the pixels, the same vertices), against the full-size rows.
+  { id: 'showroomOffSmall', group: 'element', subject: pm(V.showroomOffSmall), against: three(V.showroomThreeMs0Small), vs: `${THREE_NO_AA}, a Reflector per mirror, single bounce, 96 x 54 canvas` },
   // A diagnosis: pieces of up to 16,384 triangles (fewer draws, coarser culling) against the default 4,096.
   { id: 'showroomBatch16k', group: 'element', subject: pm(V.showroomBatch16k), against: pm(V.showroomBatchOff), vs: 'the same page, pieces of up to 4,096 triangles (the default)' },
   // A diagnosis: the same element page with its meshes in the scene nearest the camera first.

@@ -90,6 +90,11 @@ export interface Variant {
   /** The showroom's meshes merged by material into one StaticBatch (static batching, #26), `batchTriangles` a piece at most. */
   batched?: boolean;
   batchTriangles?: number;
+  /**
+   * The canvas's size as a fraction of 960 x 540 (default 1): a small canvas keeps the vertex
+   * work and drops most of the pixels, which splits a frame's cost between the two.
+   */
+  scale?: number;
   /** The glTF model stands still (the camera orbits): the static case of the shadow map. */
   still?: boolean;
   /** Both canvases multisampled (`antialias: true`; the element's default). Default false. */

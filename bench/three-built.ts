@@ -21,7 +21,7 @@ function bufferGeometry(mesh: Triangles): BufferGeometry {
 
 /** A Reflector of `width` x `height` (BENCH-SCENE's options, the variant's multisampling). */
 function reflector(variant: Variant, width: number, height: number): Reflector {
-  return new Reflector(new PlaneGeometry(width, height), { clipBias: 0.003, textureWidth: 960, textureHeight: 540, multisample: variant.multisample });
+  return new Reflector(new PlaneGeometry(width, height), { clipBias: 0.003, textureWidth: Math.round(960 * (variant.scale ?? 1)), textureHeight: Math.round(540 * (variant.scale ?? 1)), multisample: variant.multisample });
 }
 
 export function create(canvas: HTMLCanvasElement, variant: Variant): Runner {

@@ -80,6 +80,9 @@ export const V = {
   showroomBatch16k: { ...base, id: 'showroomBatch16k', label: 'showroom, one StaticBatch of pieces up to 16,384 triangles, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off', batched: true, batchTriangles: 16384 },
   // The same page for the heap row: 1,000 frames on a 96 x 54 canvas (its own id: another mode).
   showroomHeap: { ...base, id: 'showroomHeap', label: 'showroom, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off' },
+  // The vertex / pixel split: the same showroom on a 96 x 54 canvas (both sides).
+  showroomOffSmall: { ...base, id: 'showroomOffSmall', label: 'showroom, element antialias="off", 96 x 54 canvas', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off', scale: 0.1 },
+  showroomThreeMs0Small: { ...base, id: 'showroomThreeMs0Small', label: 'showroom, three.js, no antialiasing, 96 x 54 canvas', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', pbr: true, singleBounce: true, multisample: 0, scale: 0.1 },
   showroomThreeMs0: { ...base, id: 'showroomThreeMs0', label: 'showroom, three.js, no antialiasing (Reflector multisample 0)', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', pbr: true, singleBounce: true, multisample: 0 },
   showroomThreeAA: { ...base, id: 'showroomThreeAA', label: 'showroom, three.js antialias: true (Reflector multisample 4)', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', pbr: true, singleBounce: true, antialias: true },
   pebblesOff: { ...base, id: 'pebblesOff', label: 'pebbles: 10,000 instances of a 36-triangle mesh (InstancedMesh), one floor mirror, element antialias="off"', mirrors: ['floor'], built: 'pebbles', element: true, elementAntialias: 'off' },

@@ -1,3 +1,5 @@
+import { GLDevice } from '../gl/gl-device.js';
+
 /** The kinds of pass a frame is made of, as the profile counts them (docs/BENCHMARKS.md). */
 export type ProfiledPass = 'shadow' | 'clear' | 'main' | 'mask' | 'reset' | 'reflection' | 'sky' | 'gloss' | 'surface' | 'panel' | 'resolve';
 
@@ -14,8 +16,11 @@ export class PassProfile {
   readonly milliseconds = new Map<ProfiledPass, number>();
   /** Pixels of the scissor rectangles each kind drew in, since {@link reset}. */
   readonly pixels = new Map<ProfiledPass, number>();
+  /** Triangles each kind drew (the vertex work), since {@link reset}. */
+  readonly triangles = new Map<ProfiledPass, number>();
   private current: ProfiledPass | null = null;
   private since = 0;
+  private trianglesSince = 0;
   private readonly pixel = new Uint8Array(4);
 
   /** The frame moves on to a pass of `kind` (null: the frame ended), over `pixels` pixels. */
@@ -23,10 +28,16 @@ export class PassProfile {
     if (!this.enabled) return;
     this.waitForGPU(gl);
     const now = performance.now();
-    if (this.current !== null) this.milliseconds.set(this.current, (this.milliseconds.get(this.current) ?? 0) + now - this.since);
+    // The context's frame statistics (reset with each renderer's frame, before its first lap).
+    const triangles = GLDevice.of(gl)?.stats.triangles ?? 0;
+    if (this.current !== null) {
+      this.milliseconds.set(this.current, (this.milliseconds.get(this.current) ?? 0) + now - this.since);
+      this.triangles.set(this.current, (this.triangles.get(this.current) ?? 0) + triangles - this.trianglesSince);
+    }
     if (kind !== null) this.pixels.set(kind, (this.pixels.get(kind) ?? 0) + pixels);
     this.current = kind;
     this.since = now;
+    this.trianglesSince = triangles;
   }
 
   /**
@@ -43,6 +54,7 @@ export class PassProfile {
   reset(): void {
     this.milliseconds.clear();
     this.pixels.clear();
+    this.triangles.clear();
     this.current = null;
   }
 }

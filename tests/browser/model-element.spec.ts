@@ -142,7 +142,8 @@ test('a newer src, or the element leaving the page, aborts a slow load', async (
   const events = await page.evaluate(async () => {
     const element = document.querySelector('planar-mirror')!;
     const seen: string[] = [];
-    for (const type of ['error', 'load']) element.addEventListener(type, () => seen.push(type));
+    // With what it says: a failure here names its cause.
+    for (const type of ['error', 'load']) element.addEventListener(type, (event) => seen.push(`${type} ${JSON.stringify((event as CustomEvent).detail ?? null)}`));
     element.remove();
     await new Promise((resolve) => setTimeout(resolve, 300));
     return seen;

@@ -31,13 +31,17 @@ let consumer = '';
 let tarball = '';
 let installed = '';
 
-/** Runs a command; on failure the error carries its output. */
-async function sh(file: string, args: string[], cwd: string): Promise<{ stdout: string; stderr: string }> {
+/**
+ * Runs a command; on failure the error carries its output. With `timeout` (ms) a command that
+ * hangs is stopped and fails with what it printed, rather than the test timing out in silence.
+ */
+async function sh(file: string, args: string[], cwd: string, timeout = 0): Promise<{ stdout: string; stderr: string }> {
   try {
-    return await run(file, args, { cwd, encoding: 'utf8', maxBuffer: 16 << 20 });
+    return await run(file, args, { cwd, encoding: 'utf8', maxBuffer: 16 << 20, timeout });
   } catch (error) {
-    const e = error as { message: string; stdout?: string; stderr?: string };
-    throw new Error(`${e.message}\n${e.stdout ?? ''}\n${e.stderr ?? ''}`);
+    const e = error as { message: string; stdout?: string; stderr?: string; killed?: boolean };
+    const stopped = e.killed ? ` (stopped after ${timeout} ms)` : '';
+    throw new Error(`${e.message}${stopped}\n${e.stdout ?? ''}\n${e.stderr ?? ''}`);
   }
 }
 
@@ -267,7 +271,7 @@ test('a Vite app keeps the element definitions of a bare import, builds without 
   // At Vite's default log level: glTF-Transform's NodeIO (`node:fs`, `node:path`) and the Node
   // branches of the Draco and Basis scripts (`fs`, `path`) made it warn "Module … has been
   // externalized for browser compatibility" (issue #29); a user's build prints nothing now.
-  const { stdout, stderr } = await sh(vite, ['build', '--logLevel', 'warn', '--outDir', 'site', '--emptyOutDir'], consumer);
+  const { stdout, stderr } = await sh(vite, ['build', '--logLevel', 'warn', '--outDir', 'site', '--emptyOutDir'], consumer, 75_000);
   expect(`${stdout}${stderr}`).not.toMatch(/externalized|node:/);
   expect(`${stdout}${stderr}`.trim()).toBe('');
   const site = join(consumer, 'site');
@@ -284,12 +288,12 @@ test('a Vite app keeps the element definitions of a bare import, builds without 
   try {
     const log = listen(page);
     await page.goto(`${origin}/index.html`);
-    const parts = await page.evaluate(async () => {
+    const parts = await test.step('load a Draco and a KTX2 model in the built app', () => page.evaluate(async () => {
       const load = (window as unknown as { loadGLTF: (url: string) => Promise<{ parts: { mesh: { indices: ArrayLike<number> } }[]; problems: string[] }> }).loadGLTF;
       const draco = await load('./textured-box-draco.glb');
       const ktx2 = await load('./textured-box-ktx2.glb');
       return [draco.parts.length, draco.parts[0].mesh.indices.length / 3, ktx2.problems.length];
-    });
+    }));
     expect(parts).toEqual([1, 12, 0]);
     expect(log.errors).toEqual([]);
   } finally {
