@@ -84,11 +84,11 @@ export interface DrawContext {
    */
   drawMesh(mesh: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation | null, instances?: MeshInstances): void;
   /**
-   * {@link drawMesh} for part of a rigid mesh: only `rangeCount` runs of its index array, run k
+   * {@link DrawContext.drawMesh} for part of a rigid mesh: only `rangeCount` runs of its index array, run k
    * being `counts[k]` indices from byte `offsets[k]` (the first index times the index array's
    * `BYTES_PER_ELEMENT`, as WebGL's `drawElements` takes it). One call where the context has
    * `WEBGL_multi_draw`, one a run elsewhere. For a merged mesh whose parts are culled one by
-   * one ({@link StaticBatch}): the mesh stays one upload, and a pass draws what it can see.
+   * one (a `StaticBatch`): the mesh stays one upload, and a pass draws what it can see.
    */
   drawMeshRanges(mesh: MeshData, model: ReadonlyMat4, material: MeshMaterial, counts: Int32Array, offsets: Int32Array, rangeCount: number): void;
 }
