@@ -4,7 +4,8 @@
 // Options: --runs=N (default 2), --only=pm|three, --variants=<row id>,<row id>, --skip-extras (no size/heap),
 // --warm=N --frames=N (default 20 + 150 per page; fewer for a quick partial run),
 // --screenshots (each page's last frame to bench/out/<impl>-<variant>.png, to look at),
-// --heap-frames=N (default 1,000: the heap runs' frames, fewer for a quick check).
+// --heap-frames=N (default 1,000: the heap runs' frames, fewer for a quick check),
+// --built-frames=N (default 5: the timed frames of the generated scenes' pages, more for steadier JS medians).
 import { execFileSync, execSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
@@ -40,7 +41,7 @@ const MODEL_FRAMES = Math.min(FRAMES, 50);
  * antialiased one near 4.
  */
 const BUILT_WARM = Math.min(WARM, 1);
-const BUILT_FRAMES = Math.min(FRAMES, 5);
+const BUILT_FRAMES = Number(args['built-frames'] ?? Math.min(FRAMES, 5));
 const BUILT_AA_FRAMES = Math.min(FRAMES, 3);
 const antialiased = (v) => v.antialias === true || (v.element === true && v.elementAntialias !== 'off');
 const HEAP_FRAMES = Number(args['heap-frames'] ?? 1000);
@@ -91,8 +92,8 @@ const ROWS = [
   { id: 'showroomBatch', group: 'element', subject: pm(V.showroomBatchEl), against: three(V.showroomThreeAA), vs: `${THREE_AA}, a Reflector per mirror, single bounce (1 + 3 passes)` },
   // A diagnosis: both sides on a 96 x 54 canvas (a hundredth of the pixels, the same vertices), against the full-size rows.
   { id: 'showroomOffSmall', group: 'element', subject: pm(V.showroomOffSmall), against: three(V.showroomThreeMs0Small), vs: `${THREE_NO_AA}, a Reflector per mirror, single bounce, 96 x 54 canvas` },
-  // A diagnosis: pieces of up to 16,384 triangles (fewer draws, coarser culling) against the default 4,096.
-  { id: 'showroomBatch16k', group: 'element', subject: pm(V.showroomBatch16k), against: pm(V.showroomBatchOff), vs: 'the same page, pieces of up to 4,096 triangles (the default)' },
+  // A diagnosis: pieces of up to 4,096 triangles (more draws, the same triangles) against the default 16,384.
+  { id: 'showroomBatch4k', group: 'element', subject: pm(V.showroomBatch4k), against: pm(V.showroomBatchOff), vs: 'the same page, pieces of up to 16,384 triangles (the default)' },
   // A diagnosis: the same element page with its meshes in the scene nearest the camera first.
   { id: 'showroomNearFirst', group: 'element', subject: pm(V.showroomNearFirst), against: pm(V.showroomOff), vs: 'the same element page, meshes in grid order' },
   // The pebbles: 10,000 instances on the floor mirror, the element's InstancedMesh against three.js's.
@@ -102,6 +103,8 @@ const ROWS = [
   { id: 'gltfStatic', group: 'static', subject: pm(V.gltfStill), against: null },
   { id: 'showroomJs', group: 'js', subject: pm(V.showroomOff), against: three(V.showroomThreeMs0), label: 'showroom, not antialiased: element `drawFrames(1, 0)` / three.js `render()`' },
   { id: 'showroomBatchJs', group: 'js', subject: pm(V.showroomBatchOff), against: three(V.showroomThreeMs0), label: 'showroom in one StaticBatch, not antialiased: element `drawFrames(1, 0)` / three.js `render()`' },
+  { id: 'showroomBatch64kJs', group: 'js', subject: pm(V.showroomBatch64k), against: three(V.showroomThreeMs0), label: 'showroom in one StaticBatch of 65,536-triangle pieces, not antialiased: element `drawFrames(1, 0)` / three.js `render()`' },
+  { id: 'showroomBatch4kJs', group: 'js', subject: pm(V.showroomBatch4k), against: three(V.showroomThreeMs0), label: 'showroom in one StaticBatch of 4,096-triangle pieces, not antialiased: element `drawFrames(1, 0)` / three.js `render()`' },
   { id: 'showroomHeap', group: 'heap', subject: pm(V.showroomHeap), against: null, mode: 'heap' },
   { id: 'idlePaused', group: 'idle', subject: pm(V.idlePaused), against: null },
   { id: 'idleOffscreen', group: 'idle', subject: pm(V.idleOffscreen), against: null },
@@ -442,9 +445,12 @@ const DOC_NOTES = `## What each row drives
   Reflector multisample 0; \`antialias="4"\` against \`antialias: true\` and multisample 4.
   1 warm-up + 5 timed frames a page, 1 + 3 antialiased (5-26 s a frame here).
 - The showroom in one \`StaticBatch\` (rows \`showroomBatchOff\`, \`showroomBatch\`,
-  \`showroomBatchJs\`; \`showroomBatch16k\` a diagnosis): the same 2,000 \`MeshObject\`s given to
-  \`new StaticBatch(objects)\` (pieces of at most 4,096 triangles of one material, 16,384 for the
-  diagnosis), the batch added to \`element.scene\` instead of the objects; three.js's page unchanged.
+  \`showroomBatchJs\`; \`showroomBatch4k\`, \`showroomBatch4kJs\` and \`showroomBatch64kJs\` diagnoses):
+  the same 2,000 \`MeshObject\`s given to \`new StaticBatch(objects)\` (pieces of at most 16,384
+  triangles of one material, the default; 4,096 and 65,536 for the diagnoses), the batch added to
+  \`element.scene\` instead of the objects; three.js's page unchanged.
+- \`showroomOffSmall\`: the showroom on a 96 x 54 canvas on both sides (three.js's Reflector
+  targets too): the same vertices, a hundredth of the pixels, against the full-size rows.
 - Static scenes (\`showroomStatic\`, \`gltfStatic\`): the element's \`stats.shadowPasses\` after each
   frame, summed over the frames after its \`load\` frame (warm-up and timed), the clock paused,
   only \`cameraOrbit\` changing; the glTF model (bench/models/bench-knot.glb) standing still.

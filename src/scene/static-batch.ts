@@ -13,15 +13,18 @@ import type { SceneObject } from './scene-object.js';
 /** Options of a {@link StaticBatch}. */
 export interface StaticBatchOptions {
   /**
-   * The most triangles one merged draw holds (default 4096): a material's meshes are split
-   * into spatially compact pieces of at most this many (a single larger mesh stays whole),
-   * each culled on its own in every pass. Larger: fewer draws, coarser culling.
+   * The most triangles one merged draw holds (default 16,384): a material's meshes are split
+   * into spatially compact pieces of at most this many (a single larger mesh stays whole). A
+   * pass culls each piece, and each object in a piece partly in view, so the size does not
+   * change what is drawn: larger pieces make fewer draws and more per-object tests in the
+   * pieces a view cuts (on the bench's showroom 16,384 took the JS time from 4.35 to 2.45 ms
+   * a frame; 65,536 gave no more).
    */
   maxTriangles?: number;
 }
 
 /** The default of {@link StaticBatchOptions.maxTriangles}. */
-export const STATIC_BATCH_MAX_TRIANGLES = 4096;
+export const STATIC_BATCH_MAX_TRIANGLES = 16384;
 
 /**
  * One merged draw: the meshes of one material near each other, in world space, each a run of
