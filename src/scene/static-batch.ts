@@ -17,8 +17,8 @@ export interface StaticBatchOptions {
    * into spatially compact pieces of at most this many (a single larger mesh stays whole). A
    * pass culls each piece, and each object in a piece partly in view, so the size does not
    * change what is drawn: larger pieces make fewer draws and more per-object tests in the
-   * pieces a view cuts (on the bench's showroom 16,384 took the JS time from 4.35 to 2.45 ms
-   * a frame; 65,536 gave no more).
+   * pieces a view cuts (on the bench's showroom 16,384 makes 268 draws a frame instead of
+   * 783 for 4,096, in the same or less JS time; 65,536 gave no more).
    */
   maxTriangles?: number;
 }
