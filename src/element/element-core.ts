@@ -174,7 +174,7 @@ export class ElementCore implements ElementParts, FrameLoopClient, ElementViewEv
     }
     this.firstFrame.drewSeen();
     this.environment.frameDrawn();
-    this.hotspots.place(renderer.camera, this.viewport.cssWidth, this.viewport.cssHeight, this.stage.model);
+    this.hotspots.place(renderer.camera, this.viewport.cssWidth, this.viewport.cssHeight, this.stage.model, this.host.scene.objects);
     this.announceCamera();
     this.announceModelVisibility();
     // A model on its way is what the page waits for: its first frame is the one announced.

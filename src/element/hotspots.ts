@@ -3,6 +3,8 @@ import { mat3, mat4, vec3, vec4 } from 'gl-matrix';
 import type { GLTFModel } from '../loaders/gltf/gltf-model.js';
 import { createRayHit, rayPlacedMesh, type RayHit } from '../math/ray-mesh.js';
 import type { OrbitCamera } from '../render/orbit-camera.js';
+import { rayMeshObjects } from '../scene/scene-ray.js';
+import type { SceneObject } from '../scene/scene-object.js';
 import { parseLengthTriple } from '../text/css-units.js';
 import { messageOf } from '../errors.js';
 import { reportError } from './report-error.js';
@@ -57,8 +59,9 @@ const hit: RayHit = createRayHit();
  * `data-position="x y z"` (metres, on the model: the `src` model's own space, the world's
  * without one) and optionally `data-normal`. Each drawn frame places each one's shadow wrapper
  * over its point (CSS pixels, centred) and toggles `data-visible` on the child: present while
- * the point faces the camera (the normal towards it) and the model does not hide it (a ray from
- * the camera meets nothing of the model first). Hidden ones fade to `--min-hotspot-opacity`.
+ * the point faces the camera (the normal towards it) and nothing hides it (a ray from the camera
+ * meets nothing of the model, nor of the scene's meshes: the teapot preset, a page's shapes,
+ * first). Hidden ones fade to `--min-hotspot-opacity`.
  * Hotspots are page elements over the canvas: the mirrors do not reflect them.
  */
 export class Hotspots implements ReactiveController {
@@ -127,7 +130,7 @@ export class Hotspots implements ReactiveController {
    * After a frame: each hotspot over its point of `camera`'s view (`width` x `height` CSS pixels),
    * visible or not. Writes the DOM only where a hotspot moved or changed visibility.
    */
-  place(camera: OrbitCamera, width: number, height: number, model: GLTFModel | null): void {
+  place(camera: OrbitCamera, width: number, height: number, model: GLTFModel | null, objects: readonly SceneObject[] = []): void {
     if (this.list.length === 0) return;
     mat4.multiply(viewProjection, camera.projection, camera.view);
     const placement = model ? model.modelMatrix() : null;
@@ -152,7 +155,7 @@ export class Hotspots implements ReactiveController {
         if (placement) vec3.transformMat3(worldNormal, worldNormal, normalMatrix);
         visible = vec3.dot(worldNormal, toCamera) > 0;
       }
-      if (visible && model) visible = !this.hidden(model, camera.position, world);
+      if (visible) visible = !this.hidden(model, objects, camera.position, world);
       if (x !== h.x || y !== h.y) {
         h.x = x;
         h.y = y;
@@ -167,11 +170,12 @@ export class Hotspots implements ReactiveController {
     }
   }
 
-  /** Whether the model lies between the camera and the point. */
-  private hidden(model: GLTFModel, eye: vec3, point: vec3): boolean {
+  /** Whether the model, or a mesh of the scene (the teapot, a page's shapes), lies between the camera and the point. */
+  private hidden(model: GLTFModel | null, objects: readonly SceneObject[], eye: vec3, point: vec3): boolean {
     vec3.subtract(toCamera, point, eye);
     hit.t = OCCLUSION_MARGIN;
-    return raycastModel(model, eye, toCamera);
+    if (model && raycastModel(model, eye, toCamera)) return true;
+    return rayMeshObjects(hit, objects, eye, toCamera);
   }
 
   /**
