@@ -128,9 +128,10 @@ export class Hotspots implements ReactiveController {
 
   /**
    * After a frame: each hotspot over its point of `camera`'s view (`width` x `height` CSS pixels),
-   * visible or not. Writes the DOM only where a hotspot moved or changed visibility.
+   * visible or not (hidden by `model` or by a mesh among the scene's `objects`). Writes the DOM
+   * only where a hotspot moved or changed visibility.
    */
-  place(camera: OrbitCamera, width: number, height: number, model: GLTFModel | null, objects: readonly SceneObject[] = []): void {
+  place(camera: OrbitCamera, width: number, height: number, model: GLTFModel | null, objects: readonly SceneObject[]): void {
     if (this.list.length === 0) return;
     mat4.multiply(viewProjection, camera.projection, camera.view);
     const placement = model ? model.modelMatrix() : null;

@@ -23,11 +23,6 @@ import { MAX_RECURSION } from './renderer-settings.js';
 
 const renderedCenter = vec3.create();
 
-/** Whether a model matrix mirrors (its 3 x 3 part has a negative determinant). */
-function mirrors(m: ReadonlyMat4): boolean {
-  return m[0] * (m[5] * m[10] - m[6] * m[9]) - m[4] * (m[1] * m[10] - m[2] * m[9]) + m[8] * (m[1] * m[6] - m[2] * m[5]) < 0;
-}
-
 /** The renderer's one mutable {@link DrawContext}, re-pointed at each pass (no per-frame objects). */
 export class FrameContext implements DrawContext, LitPass {
   pass: PassKind = 'color';
@@ -139,7 +134,8 @@ export class FrameContext implements DrawContext, LitPass {
     gpuInstances?.update();
     this.drawnInstances = gpuInstances;
     this.state.setDoubleSided(material.doubleSided === true);
-    this.state.setMirroredModel(mirrors(model));
+    // A model matrix that mirrors (an affine one's determinant is its 3 x 3's) turns the winding.
+    this.state.setMirroredModel(mat4.determinant(model) < 0);
     if (this.pass === 'shadow') {
       const depth = this.depthProgram;
       if (material.alphaMode === 'mask') {

@@ -152,11 +152,13 @@ export class StaticBatch implements SceneObject {
     }
   }
 
-  /** Fills the run arrays with the piece's members in view, neighbours in the index array joined; returns how many runs. */
+  /**
+   * Fills the run arrays with the piece's members in view, neighbours joined (members lie in
+   * the index array one after another, in their order); returns how many runs.
+   */
   private visibleRuns(context: DrawContext, piece: Piece): number {
     const { spheres, counts, offsets } = piece;
     const runCounts = this.runCounts, runOffsets = this.runOffsets;
-    const bytes = piece.mesh.indices.BYTES_PER_ELEMENT;
     let runs = 0;
     let open = false;
     for (let m = 0; m < counts.length; m++) {
@@ -165,7 +167,7 @@ export class StaticBatch implements SceneObject {
         open = false;
         continue;
       }
-      if (open && runOffsets[runs - 1] + runCounts[runs - 1] * bytes === offsets[m]) {
+      if (open) {
         runCounts[runs - 1] += counts[m];
       } else {
         runCounts[runs] = counts[m];
