@@ -55,7 +55,7 @@ export default defineConfig({
   // first test run). Pages that import another package must add it here.
   optimizeDeps: {
     noDiscovery: true,
-    include: ['lit', 'gl-matrix', '@gltf-transform/core', '@gltf-transform/extensions', 'meshoptimizer/decoder', 'draco3dgltf/draco_decoder_gltf_nodejs.js'],
+    include: ['lit', 'gl-matrix', '@gltf-transform/core', '@gltf-transform/extensions', 'meshoptimizer/decoder', 'meshoptimizer/simplifier', 'draco3dgltf/draco_decoder_gltf_nodejs.js'],
   },
   build: {
     outDir: 'dist-site',

@@ -42,6 +42,8 @@ export class FrameContext implements DrawContext, LitPass {
   frustum: FrustumPlanes = createFrustumPlanes();
   /** Whether {@link sphereVisible} culls (the renderer's `culling` setting). */
   culling = true;
+  /** Whether objects may draw simplified levels (the renderer's `levelOfDetail` setting). */
+  levelOfDetail = true;
   /** The object being drawn (whose meshes {@link drawMesh} records), null between draws. */
   object: SceneObject | null = null;
   /**

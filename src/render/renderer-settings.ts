@@ -1,5 +1,6 @@
-import type { GroundProjection } from '../scene/ground-projection.js';
-import type { LightingSettings } from '../scene/lighting.js';
+import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
+import { noGroundProjection, type GroundProjection } from '../scene/ground-projection.js';
+import { defaultLighting, type LightingSettings } from '../scene/lighting.js';
 
 /** How reflections are kept inside their mirrors. */
 export type MaskingMode = 'stencil' | 'none';
@@ -40,10 +41,34 @@ export interface RendererSettings {
    */
   culling: boolean;
   /**
+   * Let small images of MeshObjects draw simplified levels of their geometry, within half a
+   * pixel of the full surface (DETAIL_PIXEL_ERROR). True by default; off, every object draws its
+   * full geometry (a testing aid, and what a page can set for exact geometry everywhere).
+   */
+  levelOfDetail: boolean;
+  /**
    * Samples per pixel: 0 (the default) draws into the context's own framebuffer, with whatever
    * antialiasing the context was made with; 2, 4, 8… draw into a multisampled view target that
    * is resolved into the canvas at the end of the frame (clamped to the device's MAX_SAMPLES).
    * The context needs `alpha: true` for that resolve (the target is RGBA).
    */
   samples: number;
+}
+
+/** A renderer's settings before anything sets them: one bounce, stencil masking, shadows, culling and levels of detail on. */
+export function defaultRendererSettings(): RendererSettings {
+  return {
+    masking: 'stencil',
+    recursion: 1,
+    shadows: true,
+    shadowMapSize: DEFAULT_SHADOW_MAP_SIZE,
+    clearColor: [0, 0, 0, 0],
+    sky: false,
+    groundProjection: noGroundProjection(),
+    lighting: defaultLighting(),
+    scissor: true,
+    culling: true,
+    levelOfDetail: true,
+    samples: 0,
+  };
 }

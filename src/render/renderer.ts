@@ -2,14 +2,11 @@ import { vec3, vec4 } from 'gl-matrix';
 import type { EnvironmentCube } from '../gl/environment-cube.js';
 import { EnvironmentMaps } from '../gl/environment-maps.js';
 import { GLDevice, type FrameStats } from '../gl/gl-device.js';
-import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { TargetHold } from '../gl/target-hold.js';
 import { createViewTarget, viewTargetKey, type ViewTarget, type ViewTargetKey } from '../gl/view-target.js';
 import type { EnvironmentImage } from '../loaders/load-environment.js';
 import { fitDepthRange, ViewContent } from '../math/depth-range.js';
 import { LitProgram } from '../programs/lit-program.js';
-import { noGroundProjection } from '../scene/ground-projection.js';
-import { defaultLighting } from '../scene/lighting.js';
 import type { Scene } from '../scene/scene.js';
 import { casterSphere } from './caster-bounds.js';
 import { DirectionalLight } from './directional-light.js';
@@ -22,7 +19,7 @@ import type { Mirror } from './mirror.js';
 import { MirrorRecursion } from './mirror-recursion.js';
 import { OrbitCamera } from './orbit-camera.js';
 import { CLEAR_PASS } from './pass-states.js';
-import type { RendererSettings } from './renderer-settings.js';
+import { defaultRendererSettings, type RendererSettings } from './renderer-settings.js';
 import { passProfile } from './pass-profile.js';
 import { ShadowPass } from './shadow-pass.js';
 
@@ -42,19 +39,7 @@ const depthRange = new Float64Array(2);
 export class Renderer {
   readonly camera = new OrbitCamera();
   readonly light = new DirectionalLight();
-  readonly settings: RendererSettings = {
-    masking: 'stencil',
-    recursion: 1,
-    shadows: true,
-    shadowMapSize: DEFAULT_SHADOW_MAP_SIZE,
-    clearColor: [0, 0, 0, 0],
-    sky: false,
-    groundProjection: noGroundProjection(),
-    lighting: defaultLighting(),
-    scissor: true,
-    culling: true,
-    samples: 0,
-  };
+  readonly settings: RendererSettings = defaultRendererSettings();
   width = 1;
   height = 1;
 
@@ -197,6 +182,7 @@ export class Renderer {
 
     const shadows = settings.shadows;
     this.context.culling = settings.culling;
+    this.context.levelOfDetail = settings.levelOfDetail;
     if (shadows) this.shadow.draw(settings.shadowMapSize, this.light, this.scene.objects);
 
     const view = this.viewTarget();

@@ -55,6 +55,12 @@ export interface DrawContext {
    */
   readonly pixelRadius: number;
   /**
+   * Whether objects may draw simplified geometry where it changes their image by less than half
+   * a pixel (the renderer's `levelOfDetail` setting, true by default; a `MeshObject` does, where
+   * its own `levelOfDetail` is true too).
+   */
+  readonly levelOfDetail: boolean;
+  /**
    * Whether a world-space sphere can show in this pass: it touches the pass's frustum (the
    * view's; a reflection's, narrowed to its mirror's screen rectangle and cut by its plane; or
    * the light's in the shadow pass). An object made of parts may skip those that cannot: the

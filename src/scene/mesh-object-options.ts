@@ -70,6 +70,13 @@ export interface MeshObjectOptions {
   attenuationDistance?: number;
   castsShadow?: boolean;
   visible?: boolean;
+  /**
+   * Where the object's image is small, draw a simplified version of its geometry whose surface
+   * lies within half a pixel of the full one's (made once per geometry, off the frame). Default
+   * true; false always draws the full geometry. Geometries under 128 triangles, skinned or
+   * morphed ones, and objects given a coarse geometry of their own (the teapot) never simplify.
+   */
+  levelOfDetail?: boolean;
 }
 
 /**
@@ -79,8 +86,8 @@ export interface MeshObjectOptions {
  * finite non-zero numbers (a zero flattens the object and leaves its normals undefined),
  * opacity, metalness, roughness, occlusionStrength, clearcoat, clearcoatRoughness,
  * sheenRoughness, specular and transmission numbers from 0 to 1, emissiveIntensity and
- * thickness 0 or more, ior from 1 to 10, attenuationDistance above 0 (Infinity allowed), normalScale finite, the maps Textures, castsShadow, visible, doubleSided and unlit
- * booleans; colours any CSS colour or [r, g, b] in 0..1 (text/css-color.ts).
+ * thickness 0 or more, ior from 1 to 10, attenuationDistance above 0 (Infinity allowed), normalScale finite, the maps Textures, castsShadow, visible, levelOfDetail, doubleSided and
+ * unlit booleans; colours any CSS colour or [r, g, b] in 0..1 (text/css-color.ts).
  */
 export function checkMeshObjectOptions(options: unknown): MeshObjectOptions {
   if (options === undefined) return {};
@@ -119,7 +126,7 @@ export function checkMeshObjectOptions(options: unknown): MeshObjectOptions {
   }
   // Checked here too, so an object is never half made: the colour's own parser says what is wrong.
   for (const name of ['color', 'emissive', 'sheenColor', 'specularColor', 'attenuationColor'] as const) if (o[name] !== undefined) parseColor(o[name] as ColorValue, name);
-  for (const name of ['castsShadow', 'visible', 'doubleSided', 'unlit'] as const) {
+  for (const name of ['castsShadow', 'visible', 'levelOfDetail', 'doubleSided', 'unlit'] as const) {
     if (o[name] !== undefined && typeof o[name] !== 'boolean') {
       throw new PlanarMirrorError(`${name} must be true or false, got ${describe(o[name])}`);
     }

@@ -7,6 +7,8 @@ import type { DrawContext } from './draw-context.js';
 import type { AlphaMode, MeshMaterial } from './material.js';
 import type { Texture } from './texture.js';
 import { checkMeshObjectOptions, type MeshObjectOptions } from './mesh-object-options.js';
+import { chooseDetailLevel } from '../geometry/detail-levels.js';
+import { detailLevels } from './detail-library.js';
 import type { SceneObject } from './scene-object.js';
 
 export type { MeshObjectOptions } from './mesh-object-options.js';
@@ -18,6 +20,13 @@ export type { MeshObjectOptions } from './mesh-object-options.js';
  * under one pixel at r = 50. Deep reflections are small, and their cost is mostly vertices.
  */
 export const COARSE_BELOW_PIXEL_RADIUS = 50;
+
+/**
+ * The most a simplified level may move an object's surface on screen, in drawing-buffer pixels,
+ * for the renderer to draw it instead of the full geometry (`levelOfDetail`). Half a pixel: a
+ * silhouette or a shading edge moves by less than the pixel it crosses.
+ */
+export const DETAIL_PIXEL_ERROR = 0.5;
 
 /** The roughness of a built-in object unless its options say otherwise: a satin finish. */
 export const DEFAULT_ROUGHNESS = 0.5;
@@ -40,6 +49,11 @@ export class MeshObject implements SceneObject {
   readonly scale: vec3 = this.transform.scale;
   visible = true;
   castsShadow = true;
+  /**
+   * Whether a small image of the object draws a simplified geometry, its surface within half a
+   * pixel of the full one's (see MeshObjectOptions.levelOfDetail).
+   */
+  levelOfDetail = true;
   /** Colours are linear RGB (setColor converts sRGB); change the values in place. */
   readonly material: MeshMaterial & {
     color: vec3;
@@ -121,6 +135,7 @@ export class MeshObject implements SceneObject {
     };
     this.castsShadow = options.castsShadow ?? true;
     this.visible = options.visible ?? true;
+    this.levelOfDetail = options.levelOfDetail ?? true;
     boundingSphere(this.localBounds, geometry.positions);
   }
 
@@ -150,11 +165,22 @@ export class MeshObject implements SceneObject {
     return true;
   }
 
-  /** Draws the geometry (the coarse one where it is small) with the public drawing API. */
+  /** Draws the geometry (a coarse or simplified one where it is small) with the public drawing API. */
   draw(context: DrawContext): void {
-    // pixelRadius is Infinity in the shadow pass: the map gets the full mesh.
+    context.drawMesh(this.geometryFor(context), this.modelMatrix(), this.material);
+  }
+
+  /**
+   * The geometry this pass draws: the given coarse one where the image is small, else the
+   * coarsest simplified level within DETAIL_PIXEL_ERROR, else the full one. pixelRadius is
+   * Infinity in the shadow pass: the map always gets the full mesh.
+   */
+  private geometryFor(context: DrawContext): MeshData {
     const coarse = this.coarseGeometry;
-    const mesh = coarse !== null && context.pixelRadius < COARSE_BELOW_PIXEL_RADIUS ? coarse : this.geometry;
-    context.drawMesh(mesh, this.modelMatrix(), this.material);
+    if (coarse !== null) return context.pixelRadius < COARSE_BELOW_PIXEL_RADIUS ? coarse : this.geometry;
+    if (!this.levelOfDetail || !context.levelOfDetail || !(context.pixelRadius < Infinity)) return this.geometry;
+    const radius = this.localBounds[3];
+    const level = chooseDetailLevel(detailLevels(this.geometry, radius), context.pixelRadius, radius, DETAIL_PIXEL_ERROR);
+    return level === null ? this.geometry : level.mesh;
   }
 }

@@ -16,7 +16,8 @@ async function addObjects(page: Page, batched: boolean): Promise<void> {
     const objects = [];
     for (let i = 0; i < 120; i++) {
       const x = (i % 12) - 5.5, z = Math.floor(i / 12) - 4.5;
-      const options = { color: colours[i % 4], metalness: i % 4 === 3 ? 1 : 0, roughness: 0.4, position: [x * 0.9, 0.3 + (i % 3) * 0.15, z * 0.9] as [number, number, number] };
+      // Full detail one by one too: a batch's pieces are never simplified (mesh-detail.spec.ts tests the levels).
+      const options = { color: colours[i % 4], metalness: i % 4 === 3 ? 1 : 0, roughness: 0.4, position: [x * 0.9, 0.3 + (i % 3) * 0.15, z * 0.9] as [number, number, number], levelOfDetail: false };
       const object = i % 5 === 0 ? new Sphere({ ...options, radius: 0.3, segments: 12 }) : new Box({ ...options, width: 0.5, height: 0.35, depth: 0.25 });
       object.rotation[1] = i * 0.7;
       // Every seventh mirrored: merged, its triangles are drawn as the object's draw would draw them.

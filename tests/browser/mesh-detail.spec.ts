@@ -1,0 +1,118 @@
+import { expect, test, type Page } from '@playwright/test';
+import { openPlayground } from './helpers/playground-page';
+import { differingPixels, frameStats, mountElement, openBlankPage, pixelAt, readPixels, type Pixels } from './helpers/element-page';
+
+// MeshObjects whose images are small draw simplified levels of their geometry (made once per
+// geometry, off the frame), within half a pixel of the full surface: far fewer triangles, the
+// same picture. A 9 x 9 field of 1,840-triangle spheres receding from a low camera, on a floor
+// mirror, shadows on (the shadow map always draws the full meshes).
+
+const SPHERES = 81;
+const FULL_TRIANGLES = 1840;
+
+async function addField(page: Page): Promise<void> {
+  await page.evaluate((count) => {
+    const element = document.querySelector('planar-mirror')!;
+    const side = Math.sqrt(count);
+    for (let i = 0; i < count; i++) {
+      const x = (i % side) - (side - 1) / 2;
+      const z = -Math.floor(i / side) * 1.5;
+      const hue = (i * 47) % 360;
+      element.scene.add(new window.planarMirror.Sphere({ radius: 0.35, segments: 40, position: [x, 0.4, z], color: `hsl(${hue} 70% 55%)`, roughness: 0.3 }));
+    }
+  }, SPHERES);
+}
+
+/**
+ * Pixels of `after` that differ from `before` by more than `tolerance` and take no colour of
+ * `before`'s 3 x 3 neighbourhood either: changes that are not an edge moving by under a pixel.
+ */
+function changesBeyondEdges(before: Pixels, after: Pixels, tolerance: number): number {
+  const near = (p: number[], q: number[]) => Math.max(Math.abs(p[0] - q[0]), Math.abs(p[1] - q[1]), Math.abs(p[2] - q[2])) <= tolerance;
+  let count = 0;
+  for (let y = 0; y < after.height; y++) {
+    for (let x = 0; x < after.width; x++) {
+      const p = pixelAt(after, x, y);
+      let found = false;
+      for (let dy = -1; dy <= 1 && !found; dy++) {
+        for (let dx = -1; dx <= 1 && !found; dx++) {
+          const qx = x + dx, qy = y + dy;
+          if (qx >= 0 && qy >= 0 && qx < after.width && qy < after.height && near(p, pixelAt(before, qx, qy))) found = true;
+        }
+      }
+      if (!found) count++;
+    }
+  }
+  return count;
+}
+
+/** Draws until the triangle count stops falling (the levels are made between frames). */
+async function settledTriangles(page: Page): Promise<number> {
+  let last = Infinity;
+  for (let round = 0; round < 40; round++) {
+    const triangles = (await frameStats(page)).triangles;
+    if (triangles === last) return triangles;
+    last = triangles;
+    await page.waitForTimeout(100);
+  }
+  throw new Error(`the triangle count was still changing after 40 frames (${last})`);
+}
+
+function setLevelOfDetail(page: Page, on: boolean): Promise<void> {
+  return page.evaluate((on) => {
+    window.planarMirrorRenderer(document.querySelector('planar-mirror')!)!.settings.levelOfDetail = on;
+  }, on);
+}
+
+test('small images of meshes draw simplified levels: far fewer triangles, the same pixels within a tolerance', async ({ page }, testInfo) => {
+  const problems = await openBlankPage(page);
+  await mountElement(page, 'preset="none" paused plane="0 1 0 0" size="12 16" center="0 0 -6" alpha="0.5" camera-orbit="0 8 4" camera-target="0 0.5 -4"');
+  await addField(page);
+  await setLevelOfDetail(page, false);
+  const full = await settledTriangles(page);
+  const fullImage = await readPixels(page);
+  await page.locator('planar-mirror').screenshot({ path: testInfo.outputPath('full.png') });
+  // Every sphere is drawn whole, at least in the view or its reflection.
+  expect(full).toBeGreaterThanOrEqual(SPHERES * FULL_TRIANGLES);
+
+  await setLevelOfDetail(page, true);
+  const simplified = await settledTriangles(page);
+  const simplifiedImage = await readPixels(page);
+  await page.locator('planar-mirror').screenshot({ path: testInfo.outputPath('simplified.png') });
+  expect(simplified, 'triangles with levels of detail').toBeLessThan(full * 0.5);
+  // Edges move by under half a pixel: without antialiasing a pixel whose centre an edge crosses
+  // flips from one side's colour to the other's, so a few pixels along silhouettes change
+  // (each to a colour next to it); shading inside a surface changes by little. At 2 pixels of
+  // error instead, 319 pixels change and 16 x fewer triangles are drawn: this test fails.
+  const pixels = fullImage.width * fullImage.height;
+  const changed = differingPixels(fullImage, simplifiedImage, 24);
+  const beyondEdges = changesBeyondEdges(fullImage, simplifiedImage, 24);
+  expect(changed, 'pixels changed by more than 24 of 255').toBeLessThan(pixels * 0.01);
+  expect(beyondEdges, 'changed pixels that took no neighbour\'s colour').toBeLessThan(pixels * 0.001);
+
+  // An object can opt out: its own levelOfDetail = false draws it whole again.
+  await page.evaluate(() => {
+    for (const object of document.querySelector('planar-mirror')!.scene.objects) if (object instanceof window.planarMirror.MeshObject) object.levelOfDetail = false;
+  });
+  expect((await frameStats(page)).triangles).toBe(full);
+  expect(problems).toEqual([]);
+});
+
+test('the playground\'s sphere field: 160 spheres whose far ones draw simplified levels', async ({ page }) => {
+  test.setTimeout(120_000);
+  const problems = await openPlayground(page, 240, 150);
+  const before = await page.evaluate(() => document.querySelector('planar-mirror')!.scene.objects.length);
+  await page.click('#demo-field');
+  expect(await page.evaluate(() => document.querySelector('planar-mirror')!.scene.objects.length)).toBe(before + 160);
+  const simplified = await settledTriangles(page);
+  // The page's own switch, each object's levelOfDetail (the playground has no renderer hook).
+  await page.evaluate(() => {
+    for (const object of document.querySelector('planar-mirror')!.scene.objects) if ('levelOfDetail' in object) object.levelOfDetail = false;
+  });
+  const full = await frameStats(page);
+  // The field alone is 294,400 triangles in each of the view and the floor's reflection, less what either culls.
+  expect(simplified, 'triangles with levels of detail').toBeLessThan(full.triangles * 0.6);
+  await expect(page.locator('#snippet-code')).toContainText('element.scene.add(new Sphere({ position: [(i % 16)');
+  await page.locator('planar-mirror').screenshot({ path: test.info().outputPath('playground-field.png') });
+  expect(problems).toEqual([]);
+});
