@@ -77,6 +77,7 @@ byId('demo-shapes').addEventListener('click', () => demos?.shapedMirrors());
 byId('demo-objects').addEventListener('click', () => demos?.customObjects());
 byId('demo-obj').addEventListener('click', () => void demos?.objModel());
 byId('demo-batch').addEventListener('click', () => demos?.batchedBoxes());
+byId('demo-field').addEventListener('click', () => demos?.sphereField());
 byId('demo-reset').addEventListener('click', () => {
   demos?.reset();
   material?.reset();
