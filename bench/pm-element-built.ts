@@ -82,6 +82,7 @@ function addShowroom(element: PlanarMirrorElement, variant: Variant): void {
         color: material.color,
         metalness: material.metalness,
         roughness: material.roughness,
+        levelOfDetail: variant.fullDetail !== true,
       }),
     );
   }

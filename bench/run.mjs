@@ -94,6 +94,9 @@ const ROWS = [
   { id: 'showroomOffSmall', group: 'element', subject: pm(V.showroomOffSmall), against: three(V.showroomThreeMs0Small), vs: `${THREE_NO_AA}, a Reflector per mirror, single bounce, 96 x 54 canvas` },
   // A diagnosis: pieces of up to 4,096 triangles (more draws, the same triangles) against the default 16,384.
   { id: 'showroomBatch4k', group: 'element', subject: pm(V.showroomBatch4k), against: pm(V.showroomBatchOff), vs: 'the same page, pieces of up to 16,384 triangles (the default)' },
+  // What the simplified levels save: the same page with every mesh drawn whole (levelOfDetail: false).
+  { id: 'showroomFullDetail', group: 'element', subject: pm(V.showroomFullDetail), against: pm(V.showroomOff), vs: 'the same element page, levels of detail on (the default)' },
+  { id: 'showroomFullDetailJs', group: 'js', subject: pm(V.showroomFullDetail), against: three(V.showroomThreeMs0), label: 'showroom, every mesh drawn whole, not antialiased: element `drawFrames(1, 0)` / three.js `render()`' },
   // A diagnosis: the same element page with its meshes in the scene nearest the camera first.
   { id: 'showroomNearFirst', group: 'element', subject: pm(V.showroomNearFirst), against: pm(V.showroomOff), vs: 'the same element page, meshes in grid order' },
   // The pebbles: 10,000 instances on the floor mirror, the element's InstancedMesh against three.js's.
@@ -449,6 +452,12 @@ const DOC_NOTES = `## What each row drives
   the same 2,000 \`MeshObject\`s given to \`new StaticBatch(objects)\` (pieces of at most 16,384
   triangles of one material, the default; 4,096 and 65,536 for the diagnoses), the batch added to
   \`element.scene\` instead of the objects; three.js's page unchanged.
+- Levels of detail: the element's \`MeshObject\`s draw simplified levels where their image is small
+  (within half a pixel of the full surface; made once per shape, off the frame, during the
+  warm-up frames), at their defaults; three.js draws every mesh whole (it has \`LOD\` objects a page
+  builds by hand, with meshes of its own; the bench's page, like most, has none).
+  \`showroomFullDetail\` and \`showroomFullDetailJs\`: the same element page with every
+  \`MeshObject\` made with \`levelOfDetail: false\` (the element before levels of detail).
 - \`showroomOffSmall\`: the showroom on a 96 x 54 canvas on both sides (three.js's Reflector
   targets too): the same vertices, a hundredth of the pixels, against the full-size rows.
 - Static scenes (\`showroomStatic\`, \`gltfStatic\`): the element's \`stats.shadowPasses\` after each

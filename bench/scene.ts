@@ -87,6 +87,8 @@ export interface Variant {
   built?: 'showroom' | 'pebbles';
   /** The showroom's meshes added to the element's scene nearest the camera first (a diagnosis of drawing order). */
   nearFirst?: boolean;
+  /** The showroom's MeshObjects made with `levelOfDetail: false`: every pass draws the full meshes (the element before levels of detail). */
+  fullDetail?: boolean;
   /** The showroom's meshes merged by material into one StaticBatch (static batching, #26), `batchTriangles` a piece at most. */
   batched?: boolean;
   batchTriangles?: number;

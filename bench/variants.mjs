@@ -79,6 +79,8 @@ export const V = {
   showroomBatchEl: { ...base, id: 'showroomBatchEl', label: 'showroom, the 2,000 meshes in one StaticBatch, element antialias="4"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: '4', batched: true },
   showroomBatch64k: { ...base, id: 'showroomBatch64k', label: 'showroom, one StaticBatch of pieces up to 65,536 triangles, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off', batched: true, batchTriangles: 65536 },
   showroomBatch4k: { ...base, id: 'showroomBatch4k', label: 'showroom, one StaticBatch of pieces up to 4,096 triangles (the default before 2026-12-24), element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off', batched: true, batchTriangles: 4096 },
+  // The same page with every MeshObject's levelOfDetail off: full meshes in every pass (what the simplified levels save).
+  showroomFullDetail: { ...base, id: 'showroomFullDetail', label: 'showroom, element antialias="off", every mesh drawn whole (levelOfDetail: false)', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off', fullDetail: true },
   // The same page for the heap row: 1,000 frames on a 96 x 54 canvas (its own id: another mode).
   showroomHeap: { ...base, id: 'showroomHeap', label: 'showroom, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off' },
   // The vertex / pixel split: the same showroom on a 96 x 54 canvas (both sides).
