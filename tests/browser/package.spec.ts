@@ -33,15 +33,32 @@ let installed = '';
 
 /**
  * Runs a command; on failure the error carries its output. With `timeout` (ms) a command that
- * hangs is stopped and fails with what it printed, rather than the test timing out in silence.
+ * hangs is killed (SIGKILL: a process stuck in native threads may not act on SIGTERM) and fails
+ * with what it printed, rather than the test timing out in silence.
  */
 async function sh(file: string, args: string[], cwd: string, timeout = 0): Promise<{ stdout: string; stderr: string }> {
   try {
-    return await run(file, args, { cwd, encoding: 'utf8', maxBuffer: 16 << 20, timeout });
+    return await run(file, args, { cwd, encoding: 'utf8', maxBuffer: 16 << 20, timeout, killSignal: 'SIGKILL' });
   } catch (error) {
     const e = error as { message: string; stdout?: string; stderr?: string; killed?: boolean };
     const stopped = e.killed ? ` (stopped after ${timeout} ms)` : '';
     throw new Error(`${e.message}${stopped}\n${e.stdout ?? ''}\n${e.stderr ?? ''}`);
+  }
+}
+
+/**
+ * `vite build` in `cwd`, tried twice: Vite 8's bundler (rolldown) is known to stall now and then
+ * on 2-core machines with its output already written and the process never exiting (rolldown
+ * issues #10102 and #10606, vite #21784). Each try is killed after `timeout` ms (a build takes
+ * 0.5-2 s here); two stalls fail with their output.
+ */
+async function viteBuild(args: string[], cwd: string, timeout: number): Promise<{ stdout: string; stderr: string }> {
+  try {
+    return await sh(vite, args, cwd, timeout);
+  } catch (error) {
+    if (!(error instanceof Error) || !error.message.includes('(stopped after')) throw error;
+    console.warn(`vite build stalled and was killed after ${timeout} ms; trying once more`);
+    return sh(vite, args, cwd, timeout);
   }
 }
 
@@ -260,8 +277,9 @@ el.alpha = 'x';
 });
 
 test('a Vite app keeps the element definitions of a bare import, builds without a warning, and loads glTF', async ({ page }) => {
-  // A build and a page with two decoders: about 20 s alone, more on a loaded machine.
-  test.setTimeout(120_000);
+  // A build and a page with two decoders: about 20 s alone, more on a loaded machine; two tries
+  // of the build at most 80 s, the models at most 40 s.
+  test.setTimeout(150_000);
   // The app as a user writes it: the element, and the loader from the core entry.
   writeFileSync(
     join(consumer, 'entry.js'),
@@ -271,7 +289,7 @@ test('a Vite app keeps the element definitions of a bare import, builds without 
   // At Vite's default log level: glTF-Transform's NodeIO (`node:fs`, `node:path`) and the Node
   // branches of the Draco and Basis scripts (`fs`, `path`) made it warn "Module … has been
   // externalized for browser compatibility" (issue #29); a user's build prints nothing now.
-  const { stdout, stderr } = await sh(vite, ['build', '--logLevel', 'warn', '--outDir', 'site', '--emptyOutDir'], consumer, 75_000);
+  const { stdout, stderr } = await test.step('vite build the app', () => viteBuild(['build', '--logLevel', 'warn', '--outDir', 'site', '--emptyOutDir'], consumer, 40_000));
   expect(`${stdout}${stderr}`).not.toMatch(/externalized|node:/);
   expect(`${stdout}${stderr}`.trim()).toBe('');
   const site = join(consumer, 'site');
@@ -290,8 +308,10 @@ test('a Vite app keeps the element definitions of a bare import, builds without 
     await page.goto(`${origin}/index.html`);
     const parts = await test.step('load a Draco and a KTX2 model in the built app', () => page.evaluate(async () => {
       const load = (window as unknown as { loadGLTF: (url: string) => Promise<{ parts: { mesh: { indices: ArrayLike<number> } }[]; problems: string[] }> }).loadGLTF;
-      const draco = await load('./textured-box-draco.glb');
-      const ktx2 = await load('./textured-box-ktx2.glb');
+      // Each within 20 s, or the step fails naming the file (not the test's timeout, in silence).
+      const within = <T,>(url: string, promise: Promise<T>) => Promise.race([promise, new Promise<never>((_, reject) => setTimeout(() => reject(new Error(`${url} did not load within 20 s`)), 20_000))]);
+      const draco = await within('textured-box-draco.glb', load('./textured-box-draco.glb'));
+      const ktx2 = await within('textured-box-ktx2.glb', load('./textured-box-ktx2.glb'));
       return [draco.parts.length, draco.parts[0].mesh.indices.length / 3, ktx2.problems.length];
     }));
     expect(parts).toEqual([1, 12, 0]);

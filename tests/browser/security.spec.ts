@@ -50,7 +50,13 @@ test.describe('strict Content-Security-Policy', () => {
     test.setTimeout(120_000);
     // The no-build bundle (what a plain page would load), built into a folder of its own.
     out = mkdtempSync(join(tmpdir(), 'planar-mirror-csp-'));
-    await promisify(execFile)(join(root, 'node_modules/.bin/vite'), ['build', '-c', 'vite.bundle.config.ts', '--outDir', out, '--logLevel', 'warn'], { cwd: root });
+    // Two tries, each killed after 45 s: Vite 8's bundler now and then stalls on 2-core machines
+    // with its output written (rolldown #10102, #10606; see package.spec.ts's viteBuild).
+    const build = () => promisify(execFile)(join(root, 'node_modules/.bin/vite'), ['build', '-c', 'vite.bundle.config.ts', '--outDir', out, '--logLevel', 'warn'], { cwd: root, timeout: 45_000, killSignal: 'SIGKILL' });
+    await build().catch((error: { killed?: boolean }) => {
+      if (!error.killed) throw error;
+      return build();
+    });
     const files: Record<string, [string, string]> = {
       '/': ['text/html', '<!doctype html><html><head><meta charset="utf-8"><link rel="stylesheet" href="/page.css"><script type="module" src="/page.js"></script></head><body><planar-mirror paused time="1" alt="A teapot">No WebGL2</planar-mirror></body></html>'],
       '/page.css': ['text/css', 'body { margin: 0 } planar-mirror { display: block; width: 160px; height: 120px }'],
