@@ -46,3 +46,6 @@ export function rendererOf(element: Element): Renderer | null {
   const core = (element as unknown as { core?: { view: { renderer: Renderer | null } } }).core;
   return core?.view.renderer ?? null;
 }
+
+/** Resolves once the simplified levels of every mesh asked for so far are made (tests draw after it, for frames that do not change when they arrive). */
+export { detailLevelsSettled } from '../scene/detail-library.js';

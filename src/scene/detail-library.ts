@@ -1,15 +1,19 @@
 import { buildDetailLevels, canHaveDetailLevels, type DetailLevel, type Simplify } from '../geometry/detail-levels.js';
+import { vec4 } from 'gl-matrix';
+import { boundingSphere } from '../geometry/bounding-sphere.js';
 import type { MeshData } from '../geometry/mesh-data.js';
 
 // The simpler levels of each MeshData, made once and shared by every object and element that
-// draws it. Made off the frame: the first draw that could use them asks, and gets the full mesh
-// until they are ready (drawing it is always right; the levels only save work). The simplifier
-// (meshoptimizer's, its wasm inside the module) is a chunk of its own, loaded on that first ask.
+// draws it. Made off the frame: asked for when a MeshObject joins a scene (and by a draw that
+// could use them), they are usually ready by its first small image; a draw before then gets the
+// full mesh (always right: the levels only save work). The simplifier (meshoptimizer's, its wasm
+// inside the module) is a chunk of its own, loaded on the first ask.
 
 const NONE: readonly DetailLevel[] = [];
 const PENDING: readonly DetailLevel[] = [];
 const levelsOf = new WeakMap<MeshData, readonly DetailLevel[]>();
-const queue: { mesh: MeshData; radius: number }[] = [];
+const queue: MeshData[] = [];
+const bounds = vec4.create();
 let simplifier: Promise<Simplify | null> | null = null;
 let working = false;
 
@@ -31,11 +35,11 @@ async function work(): Promise<void> {
   try {
     const simplify = await loadSimplifier();
     while (queue.length > 0) {
-      const { mesh, radius } = queue.shift()!;
+      const mesh = queue.shift()!;
       let levels = NONE;
       if (simplify !== null) {
         try {
-          levels = buildDetailLevels(simplify, mesh, radius);
+          levels = buildDetailLevels(simplify, mesh, boundingSphere(bounds, mesh.positions)[3]);
         } catch {
           levels = NONE;
         }
@@ -49,11 +53,11 @@ async function work(): Promise<void> {
 }
 
 /**
- * The simpler levels of `mesh` (finest first; `radius` its bounding radius), or an empty list
- * while they are being made or when it has none (too small, deformed, or no simplifier). The
- * first call for a mesh starts making them.
+ * The simpler levels of `mesh` (finest first), or an empty list while they are being made or
+ * when it has none (too small, deformed, or no simplifier). The first call for a mesh starts
+ * making them.
  */
-export function detailLevels(mesh: MeshData, radius: number): readonly DetailLevel[] {
+export function detailLevels(mesh: MeshData): readonly DetailLevel[] {
   const known = levelsOf.get(mesh);
   if (known !== undefined) return known;
   if (!canHaveDetailLevels(mesh)) {
@@ -61,7 +65,12 @@ export function detailLevels(mesh: MeshData, radius: number): readonly DetailLev
     return NONE;
   }
   levelsOf.set(mesh, PENDING);
-  queue.push({ mesh, radius });
+  queue.push(mesh);
   void work();
   return PENDING;
+}
+
+/** Resolves once every mesh asked for so far has its levels or is known to have none (tests wait on it). */
+export async function detailLevelsSettled(): Promise<void> {
+  while (working || queue.length > 0) await new Promise((resolve) => setTimeout(resolve, 5));
 }

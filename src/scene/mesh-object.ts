@@ -180,7 +180,18 @@ export class MeshObject implements SceneObject {
     if (coarse !== null) return context.pixelRadius < COARSE_BELOW_PIXEL_RADIUS ? coarse : this.geometry;
     if (!this.levelOfDetail || !context.levelOfDetail || !(context.pixelRadius < Infinity)) return this.geometry;
     const radius = this.localBounds[3];
-    const level = chooseDetailLevel(detailLevels(this.geometry, radius), context.pixelRadius, radius, DETAIL_PIXEL_ERROR);
+    const level = chooseDetailLevel(detailLevels(this.geometry), context.pixelRadius, radius, DETAIL_PIXEL_ERROR);
     return level === null ? this.geometry : level.mesh;
   }
+}
+
+/**
+ * Starts making the levels `object` will draw where it is small (`scene.add` calls it), so that
+ * they are usually ready before its first small image. Only for a MeshObject that draws with
+ * MeshObject's own `draw` (an InstancedMesh, a StaticBatch or a subclass with a draw of its own
+ * never simplifies) and has no coarse geometry of its own.
+ */
+export function prepareDetailLevels(object: SceneObject): void {
+  if (!(object instanceof MeshObject) || object.draw !== MeshObject.prototype.draw) return;
+  if (object.coarseGeometry === null && object.levelOfDetail) detailLevels(object.geometry);
 }

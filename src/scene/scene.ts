@@ -1,4 +1,5 @@
 import { PlanarMirrorError } from '../errors.js';
+import { prepareDetailLevels } from './mesh-object.js';
 import type { SceneObject } from './scene-object.js';
 
 /** Told of every add (`removed` null) and remove (the object that left). */
@@ -32,6 +33,7 @@ export class Scene {
     }
     if (!this.list.includes(object)) {
       this.list.push(object);
+      prepareDetailLevels(object);
       this.notify(null);
     }
     return this;

@@ -139,6 +139,12 @@ declare global {
     planarMirrorDebug: typeof import('../../../src/element/debug-info').debugInfo;
     /** An element's renderer (src/element/debug-info.ts), for tests that switch its settings or read its camera. */
     planarMirrorRenderer: typeof import('../../../src/element/debug-info').rendererOf;
+    /**
+     * Waits until the simplified levels asked for so far are made (src/element/debug-info.ts): the
+     * helpers that draw a frame wait on it first, so that a frame never changes because levels
+     * arrived between two of a test's frames. Absent on pages other than the blank one.
+     */
+    planarMirrorDetailSettled?: typeof import('../../../src/element/debug-info').detailLevelsSettled;
   }
 }
 
@@ -162,7 +168,8 @@ export async function addShape(
 
 /** Draws a frame of the mounted element now and returns its `stats`. */
 export async function frameStats(page: Page): Promise<NonNullable<HTMLElementTagNameMap['planar-mirror']['stats']>> {
-  return page.evaluate(() => {
+  return page.evaluate(async () => {
+    await window.planarMirrorDetailSettled?.();
     const element = document.querySelector('planar-mirror')!;
     element.toDataURL();
     return element.stats!;

@@ -14,6 +14,8 @@ declare global {
  * sends its source to the page), so it cannot call anything else of the test.
  */
 async function frameOf(element: HTMLElementTagNameMap['planar-mirror']): Promise<ImageData> {
+  // Simplified levels still being made would change a later frame: draw after them.
+  await window.planarMirrorDetailSettled?.();
   const image = new Image();
   image.src = element.toDataURL();
   await image.decode();
