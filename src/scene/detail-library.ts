@@ -1,6 +1,6 @@
-import { buildDetailLevels, canHaveDetailLevels, type DetailLevel, type Simplify } from '../geometry/detail-levels.js';
 import { vec4 } from 'gl-matrix';
 import { boundingSphere } from '../geometry/bounding-sphere.js';
+import { buildDetailLevels, canHaveDetailLevels, type DetailLevel, type Simplify } from '../geometry/detail-levels.js';
 import type { MeshData } from '../geometry/mesh-data.js';
 
 // The simpler levels of each MeshData, made once and shared by every object and element that
