@@ -107,20 +107,20 @@ export class Demos {
   }
 
   /**
-   * 160 smooth spheres (1,840 triangles each) in rows behind the teapot: the far ones draw
-   * simplified levels, within half a pixel of the full surface (the stats' triangle count shows
-   * it; each sphere's `levelOfDetail = false` draws it whole).
+   * 160 smooth spheres (1,840 triangles each) in rows behind the model, on a floor mirror made
+   * 12 x 12 to hold them: the far ones draw simplified levels, within half a pixel of the full
+   * surface (the stats' triangle count shows it; each sphere's `levelOfDetail = false` draws it whole).
    */
   sphereField(): void {
     this.run('Sphere field (levels of detail)', () => {
       this.removeObjects('field');
-      let added = 0;
+      this.host.setAttributes({ size: '12 12' });
+      // One snippet line for the 160: the loop that makes them.
+      const note = 'for (let i = 0; i < 160; i++) element.scene.add(new Sphere({ position: [(i % 16) * 0.55 - 4.1, 0.25, -1.4 - Math.floor(i / 16) * 0.5], radius: 0.22, segments: 40 }));';
       for (let i = 0; i < 160; i++) {
-        const x = (i % 16) * 0.55 - 4.1, z = -1.6 - Math.floor(i / 16) * 0.7;
+        const x = (i % 16) * 0.55 - 4.1, z = -1.4 - Math.floor(i / 16) * 0.5;
         const sphere = new Sphere({ position: [x, 0.25, z], radius: 0.22, segments: 40, color: `hsl(${(i * 37) % 360} 65% 55%)`, roughness: 0.35 });
-        // One snippet line for the 160: the loop that makes them.
-        const note = 'for (let i = 0; i < 160; i++) element.scene.add(new Sphere({ position: [(i % 16) * 0.55 - 4.1, 0.25, -1.6 - Math.floor(i / 16) * 0.7], radius: 0.22, segments: 40 }));';
-        this.addObject('field', sphere, added++ === 0 ? note : '');
+        this.addObject('field', sphere, i === 0 ? note : '');
       }
     });
   }

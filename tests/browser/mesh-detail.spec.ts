@@ -113,6 +113,7 @@ test('the playground\'s sphere field: 160 spheres whose far ones draw simplified
   // The field alone is 294,400 triangles in each of the view and the floor's reflection, less what either culls.
   expect(simplified, 'triangles with levels of detail').toBeLessThan(full.triangles * 0.6);
   await expect(page.locator('#snippet-code')).toContainText('element.scene.add(new Sphere({ position: [(i % 16)');
+  await expect(page.locator('#snippet-code')).toContainText('size="12 12"');
   await page.locator('planar-mirror').screenshot({ path: test.info().outputPath('playground-field.png') });
   expect(problems).toEqual([]);
 });
