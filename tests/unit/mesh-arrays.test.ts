@@ -66,9 +66,12 @@ describe('object options and transforms', () => {
       [{ emissiveIntensity: -1 }, /emissiveIntensity must be a number from 0/],
       [{ doubleSided: 1 }, /doubleSided must be true or false/],
       [{ unlit: 'yes' }, /unlit must be true or false/],
+      [{ levelOfDetail: 'auto' }, /levelOfDetail must be true or false, got "auto"/],
     ];
     for (const [options, message] of bad) expect(() => checkMeshObjectOptions(options)).toThrow(message);
     expect(checkMeshObjectOptions({ position: [1, 2, 3], scale: [-1, 2, 0.5], opacity: 0.5 })).toEqual({ position: [1, 2, 3], scale: [-1, 2, 0.5], opacity: 0.5 });
+    expect(new MeshObject(meshDataFrom(QUAD)).levelOfDetail).toBe(true);
+    expect(new MeshObject(meshDataFrom(QUAD), { levelOfDetail: false }).levelOfDetail).toBe(false);
   });
   it('a transform made NaN at run time throws where the matrix is built; a zero scale draws as MIN_SCALE', () => {
     const object = new MeshObject(meshDataFrom(QUAD));
