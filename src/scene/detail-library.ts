@@ -9,8 +9,8 @@ import type { MeshData } from '../geometry/mesh-data.js';
 // full mesh (always right: the levels only save work). The simplifier (meshoptimizer's, its wasm
 // inside the module) is a chunk of its own, loaded on the first ask.
 
+/** The answer for a mesh without levels, and for one whose levels are still being made. */
 const NONE: readonly DetailLevel[] = [];
-const PENDING: readonly DetailLevel[] = [];
 const levelsOf = new WeakMap<MeshData, readonly DetailLevel[]>();
 const queue: MeshData[] = [];
 const bounds = vec4.create();
@@ -36,7 +36,7 @@ async function work(): Promise<void> {
     const simplify = await loadSimplifier();
     while (queue.length > 0) {
       const mesh = queue.shift()!;
-      let levels = NONE;
+      let levels: readonly DetailLevel[] = NONE;
       if (simplify !== null) {
         try {
           levels = buildDetailLevels(simplify, mesh, boundingSphere(bounds, mesh.positions)[3]);
@@ -44,7 +44,7 @@ async function work(): Promise<void> {
           levels = NONE;
         }
       }
-      levelsOf.set(mesh, levels.length > 0 ? levels : NONE);
+      levelsOf.set(mesh, levels);
       await new Promise((resolve) => setTimeout(resolve, 0));
     }
   } finally {
@@ -64,10 +64,10 @@ export function detailLevels(mesh: MeshData): readonly DetailLevel[] {
     levelsOf.set(mesh, NONE);
     return NONE;
   }
-  levelsOf.set(mesh, PENDING);
+  levelsOf.set(mesh, NONE);
   queue.push(mesh);
   void work();
-  return PENDING;
+  return NONE;
 }
 
 /** Resolves once every mesh asked for so far has its levels or is known to have none (tests wait on it). */
