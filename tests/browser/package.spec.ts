@@ -53,12 +53,17 @@ async function sh(file: string, args: string[], cwd: string, timeout = 0): Promi
  * 0.5-2 s here); two stalls fail with their output.
  */
 async function viteBuild(args: string[], cwd: string, timeout: number): Promise<{ stdout: string; stderr: string }> {
+  // Raced with a timer too: a killed process whose pipes something else still holds never "closes".
+  const bounded = () => Promise.race([
+    sh(vite, args, cwd, timeout),
+    new Promise<never>((_, reject) => setTimeout(() => reject(new Error(`vite build: no result (stopped after ${timeout + 5000} ms)`)), timeout + 5000)),
+  ]);
   try {
-    return await sh(vite, args, cwd, timeout);
+    return await bounded();
   } catch (error) {
     if (!(error instanceof Error) || !error.message.includes('(stopped after')) throw error;
     console.warn(`vite build stalled and was killed after ${timeout} ms; trying once more`);
-    return sh(vite, args, cwd, timeout);
+    return bounded();
   }
 }
 
@@ -305,7 +310,7 @@ test('a Vite app keeps the element definitions of a bare import, builds without 
   const { origin, server } = await serve(site);
   try {
     const log = listen(page);
-    await page.goto(`${origin}/index.html`);
+    await test.step('open the built app', () => page.goto(`${origin}/index.html`, { timeout: 20_000 }));
     const parts = await test.step('load a Draco and a KTX2 model in the built app', () => page.evaluate(async () => {
       const load = (window as unknown as { loadGLTF: (url: string) => Promise<{ parts: { mesh: { indices: ArrayLike<number> } }[]; problems: string[] }> }).loadGLTF;
       // Each within 20 s, or the step fails naming the file (not the test's timeout, in silence).
@@ -317,6 +322,8 @@ test('a Vite app keeps the element definitions of a bare import, builds without 
     expect(parts).toEqual([1, 12, 0]);
     expect(log.errors).toEqual([]);
   } finally {
+    // Not waiting on the page's keep-alive connections.
+    server.closeAllConnections();
     await new Promise((done) => server.close(done));
   }
 });
