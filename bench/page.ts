@@ -94,6 +94,7 @@ async function main(): Promise<void> {
   };
   if (document.readyState !== 'complete') await new Promise((resolve) => addEventListener('load', resolve, { once: true }));
   await new Promise((resolve) => setTimeout(resolve, 0));
+  await runner.settled?.();
   // The animation's CPU cost, measured on its own before the frames (which then pose it again).
   if (runner.animationCost) result.animationMs = runner.animationCost();
   // From here on: one task.

@@ -7,6 +7,7 @@ import { elementScene } from './pm-element-scene.js';
 import type { Runner } from './pm.js';
 import { modelTurn, type Variant } from './scene.js';
 import type { GLTFModel } from '../src/index.js';
+import { detailLevelsSettled } from '../src/scene/detail-library.js';
 
 /**
  * The animation's CPU cost a frame (ms): sampling "Walk" and the joint matrices of its skin, as
@@ -53,5 +54,6 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
     animationCost: variant.walker && model ? () => animationCost(model) : undefined,
     drawCalls: () => element.stats?.drawCalls ?? 0,
     triangles: () => element.stats?.triangles ?? 0,
+    settled: detailLevelsSettled,
   };
 }

@@ -6,6 +6,7 @@ import { loadGLTF, type GLTFModel } from '../src/loaders/gltf/load-gltf.js';
 import { Mirror } from '../src/render/mirror.js';
 import { Renderer } from '../src/render/renderer.js';
 import { Scene } from '../src/scene/scene.js';
+import { detailLevelsSettled } from '../src/scene/detail-library.js';
 import { defaultLighting } from '../src/scene/lighting.js';
 import { Quad, Sphere, Teapot } from '../src/scene/shapes.js';
 import {
@@ -53,6 +54,12 @@ export interface Runner {
   shadowPasses?: () => number;
   /** The animated case: the animation's CPU cost a frame in ms (sampling and joint matrices), measured apart from the frames. */
   animationCost?: () => number;
+  /**
+   * Resolves once work the implementation does off the frame after load is done (planar-mirror:
+   * the levels of detail of the scene's meshes): the timed frames are the steady state a page
+   * shows a moment after load, not its first frames.
+   */
+  settled?: () => Promise<void>;
 }
 
 export async function create(canvas: HTMLCanvasElement, variant: Variant): Promise<Runner> {
@@ -127,5 +134,6 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
     },
     drawCalls: () => renderer.stats.drawCalls,
     triangles: () => renderer.stats.triangles,
+    settled: detailLevelsSettled,
   };
 }

@@ -1,4 +1,4 @@
-import { Box, loadOBJ, Sphere, StaticBatch, type SceneObject } from '../src/core';
+import { Box, loadOBJ, MeshObject, Sphere, StaticBatch, type SceneObject } from '../src/core';
 import type { PlanarMirrorElement } from '../src/index';
 import { archPoints } from '../site/examples/arch-points';
 import type { StatusLine } from './status-line';
@@ -43,6 +43,8 @@ const SHAPED_WALLS: readonly Attributes[] = [
 export class Demos {
   /** Script-added objects, tagged by the demo that added them. */
   private readonly added: { object: SceneObject; note: string; tag: string }[] = [];
+  /** The "Levels of detail" switch: what every object and the model are given. */
+  private levelOfDetail = true;
 
   constructor(
     private readonly element: PlanarMirrorElement,
@@ -109,7 +111,7 @@ export class Demos {
   /**
    * 160 smooth spheres (1,840 triangles each) in rows behind the model, on a floor mirror made
    * 12 x 12 to hold them: the far ones draw simplified levels, within half a pixel of the full
-   * surface (the stats' triangle count shows it; each sphere's `levelOfDetail = false` draws it whole).
+   * surface (the stats' triangle count shows it; the "Levels of detail" switch draws them whole).
    */
   sphereField(): void {
     this.run('Sphere field (levels of detail)', () => {
@@ -176,7 +178,20 @@ export class Demos {
     }
   }
 
+  /**
+   * The "Levels of detail" switch: each MeshObject's and the `src` model's `levelOfDetail` (on:
+   * where small, they draw simplified meshes within half a pixel of the full surface; the stats'
+   * triangle count shows the difference). Also called after each model load, for the new model.
+   */
+  setLevelOfDetail(on: boolean): void {
+    this.levelOfDetail = on;
+    for (const object of this.element.scene.objects) if (object instanceof MeshObject) object.levelOfDetail = on;
+    if (this.element.model) this.element.model.levelOfDetail = on;
+    this.element.requestRender();
+  }
+
   private addObject(tag: string, object: SceneObject, note: string): void {
+    if (object instanceof MeshObject) object.levelOfDetail = this.levelOfDetail;
     this.element.scene.add(object);
     this.added.push({ object, note, tag });
     this.host.changed();

@@ -78,6 +78,10 @@ byId('demo-objects').addEventListener('click', () => demos?.customObjects());
 byId('demo-obj').addEventListener('click', () => void demos?.objModel());
 byId('demo-batch').addEventListener('click', () => demos?.batchedBoxes());
 byId('demo-field').addEventListener('click', () => demos?.sphereField());
+const detailSwitch = byId<HTMLInputElement>('demo-detail');
+detailSwitch.addEventListener('change', () => demos?.setLevelOfDetail(detailSwitch.checked));
+// A model loaded later (another src) gets the switch's state too.
+element.addEventListener('load', () => demos?.setLevelOfDetail(detailSwitch.checked));
 byId('demo-reset').addEventListener('click', () => {
   demos?.reset();
   material?.reset();

@@ -47,20 +47,26 @@ export function canHaveDetailLevels(mesh: MeshData): boolean {
  * judged at). Empty for a mesh {@link canHaveDetailLevels} refuses.
  */
 export function buildDetailLevels(simplify: Simplify, mesh: MeshData, radius: number): DetailLevel[] {
-  const levels: DetailLevel[] = [];
-  if (!canHaveDetailLevels(mesh) || !(radius > 0)) return levels;
+  return [...detailLevelSteps(simplify, mesh, radius)];
+}
+
+/**
+ * {@link buildDetailLevels} one level at a time, finest first: a caller may yield between
+ * levels (the first of a mesh of 100,000 triangles takes tens of milliseconds).
+ */
+export function* detailLevelSteps(simplify: Simplify, mesh: MeshData, radius: number): Generator<DetailLevel, void, undefined> {
+  if (!canHaveDetailLevels(mesh) || !(radius > 0)) return;
   const full = Uint32Array.from(mesh.indices);
   const limit = (radius * MAX_RELATIVE_ERROR) / SIMPLIFIER_ERROR_MARGIN;
   let triangles = full.length / 3;
-  while (levels.length < MAX_LEVELS && triangles >= 2 * FLOOR_TRIANGLES) {
+  for (let made = 0; made < MAX_LEVELS && triangles >= 2 * FLOOR_TRIANGLES; made++) {
     const target = 3 * Math.max(FLOOR_TRIANGLES, Math.floor(triangles / 2));
     const [indices, error] = simplify(full, mesh.positions, 3, target, limit, ['ErrorAbsolute']);
     const kept = indices.length / 3;
-    if (kept === 0 || kept > triangles * KEEP_RATIO || !(error <= limit)) break;
-    levels.push({ mesh: compactMesh(mesh, indices), error: error * SIMPLIFIER_ERROR_MARGIN });
+    if (kept === 0 || kept > triangles * KEEP_RATIO || !(error <= limit)) return;
+    yield { mesh: compactMesh(mesh, indices), error: error * SIMPLIFIER_ERROR_MARGIN };
     triangles = kept;
   }
-  return levels;
 }
 
 /** Per-vertex arrays of MeshData that a level carries over, with their components per vertex. */

@@ -3,6 +3,7 @@ import type { GLDevice } from '../gl/gl-device.js';
 import { SceneCopy } from '../gl/scene-copy.js';
 import type { RenderState } from '../gl/render-state.js';
 import { sphereInFrustum } from '../math/frustum.js';
+import { pixelScale, projectedRadius } from '../math/projected-radius.js';
 import { DepthProgram } from '../programs/depth-program.js';
 import { LitProgram } from '../programs/lit-program.js';
 import { PanelProgram } from '../programs/panel-program.js';
@@ -75,6 +76,7 @@ export class DrawQueue {
   beginFrame(height: number, shadowMapSize: number, width = 1): void {
     this.height = height;
     this.width = width;
+    this.context.pixelScale = pixelScale(this.camera.projection[5], height);
     this.shadowMapSize = shadowMapSize;
   }
 
@@ -118,7 +120,7 @@ export class DrawQueue {
           stats.objectsCulled++;
           continue;
         }
-        pixelRadius = this.projectedRadius(level.viewProjection, center, bounds[3]);
+        pixelRadius = projectedRadius(level.viewProjection, center, bounds[3], this.context.pixelScale);
       }
       if (object instanceof MeshObject && object.material.alphaMode === 'blend') {
         // Drawn after the opaque ones; unbounded ones (none are MeshObjects) never get here.
@@ -171,18 +173,6 @@ export class DrawQueue {
       context.deferring = true;
       list.clear();
     }
-  }
-
-  /**
-   * The on-screen radius in pixels of a rendered-space sphere (Infinity when the eye is within
-   * a radius of it). Uses clip w, which the oblique near plane leaves alone, and the distance
-   * to the sphere's near side, so it errs large.
-   */
-  private projectedRadius(viewProjection: ReadonlyMat4, c: vec3, radius: number): number {
-    const m = viewProjection;
-    const w = m[3] * c[0] + m[7] * c[1] + m[11] * c[2] + m[15];
-    if (!(w > radius)) return Infinity;
-    return (radius * Math.abs(this.camera.projection[5]) * this.height) / (2 * (w - radius));
   }
 
   /** The environment behind what `level` drew, inside its mirror (background="environment"). */

@@ -8,6 +8,7 @@ import type { GpuMesh } from '../gl/gpu-mesh.js';
 import type { GpuTexture } from '../gl/gpu-texture.js';
 import { createFrustumPlanes, sphereInFrustum, sphereInsideFrustum, type FrustumPlanes } from '../math/frustum.js';
 import { KEEP_ALL_PLANE } from '../math/plane.js';
+import { projectedRadius } from '../math/projected-radius.js';
 import { DepthProgram } from '../programs/depth-program.js';
 import { LitProgram, type LitPass } from '../programs/lit-program.js';
 import type { DrawContext, PassKind } from '../scene/draw-context.js';
@@ -38,6 +39,8 @@ export class FrameContext implements DrawContext, LitPass {
   shadows = true;
   passSerial = 0;
   pixelRadius = Infinity;
+  /** Pixels per unit of projected y over w on this frame's view (DrawQueue.beginFrame sets it). */
+  pixelScale = 0;
   /** The pass's culling frustum, in its rendered space (set by {@link beginPass}). */
   frustum: FrustumPlanes = createFrustumPlanes();
   /** Whether {@link sphereVisible} culls (the renderer's `culling` setting). */
@@ -91,6 +94,12 @@ export class FrameContext implements DrawContext, LitPass {
     if (sphereInFrustum(this.frustum, renderedCenter, radius)) return true;
     this.stats.partsCulled++;
     return false;
+  }
+
+  sphereRadiusInPixels(center: ReadonlyVec3, radius: number): number {
+    if (this.pass !== 'color') return Infinity;
+    vec3.transformMat4(renderedCenter, center, this.reflection);
+    return projectedRadius(this.viewProjection, renderedCenter, radius, this.pixelScale);
   }
 
   sphereInside(center: ReadonlyVec3, radius: number): boolean {

@@ -1,6 +1,6 @@
 import { vec4 } from 'gl-matrix';
 import { boundingSphere } from '../geometry/bounding-sphere.js';
-import { buildDetailLevels, canHaveDetailLevels, type DetailLevel, type Simplify } from '../geometry/detail-levels.js';
+import { canHaveDetailLevels, chooseDetailLevel, detailLevelSteps, type DetailLevel, type Simplify } from '../geometry/detail-levels.js';
 import type { MeshData } from '../geometry/mesh-data.js';
 
 // The simpler levels of each MeshData, made once and shared by every object and element that
@@ -8,6 +8,13 @@ import type { MeshData } from '../geometry/mesh-data.js';
 // could use them), they are usually ready by its first small image; a draw before then gets the
 // full mesh (always right: the levels only save work). The simplifier (meshoptimizer's, its wasm
 // inside the module) is a chunk of its own, loaded on the first ask.
+
+/**
+ * The most a simplified level may move a surface on screen, in drawing-buffer pixels, for the
+ * renderer to draw it instead of the full geometry (`levelOfDetail`). Half a pixel: a
+ * silhouette or a shading edge moves by less than the pixel it crosses.
+ */
+export const DETAIL_PIXEL_ERROR = 0.5;
 
 /** The answer for a mesh without levels, and for one whose levels are still being made. */
 const NONE: readonly DetailLevel[] = [];
@@ -28,28 +35,43 @@ function loadSimplifier(): Promise<Simplify | null> {
   return simplifier;
 }
 
-/** One mesh a task, so that a scene of many large meshes never holds the page for long. */
+/**
+ * Levels are made in tasks of about TASK_MS, so that a scene of many large meshes never holds
+ * the page for long: a task ends after the level that passes it (the first level of a
+ * 100,000-triangle mesh alone takes tens of milliseconds), and many small meshes share one.
+ */
+const TASK_MS = 8;
+
+/** A mesh's levels show as they are made (finest first, so a draw meanwhile picks from those). */
 async function work(): Promise<void> {
   if (working) return;
   working = true;
   try {
     const simplify = await loadSimplifier();
+    let taskStart = performance.now();
     while (queue.length > 0) {
       const mesh = queue.shift()!;
-      let levels: readonly DetailLevel[] = NONE;
-      if (simplify !== null) {
-        try {
-          levels = buildDetailLevels(simplify, mesh, boundingSphere(bounds, mesh.positions)[3]);
-        } catch {
-          levels = NONE;
+      if (simplify === null) continue;
+      const levels: DetailLevel[] = [];
+      try {
+        for (const level of detailLevelSteps(simplify, mesh, boundingSphere(bounds, mesh.positions)[3])) {
+          levels.push(level);
+          levelsOf.set(mesh, levels.slice());
+          if (performance.now() - taskStart < TASK_MS) continue;
+          await nextTask();
+          taskStart = performance.now();
         }
+      } catch {
+        // A simplifier failure keeps what was made (each level stands on its own).
       }
-      levelsOf.set(mesh, levels);
-      await new Promise((resolve) => setTimeout(resolve, 0));
     }
   } finally {
     working = false;
   }
+}
+
+function nextTask(): Promise<void> {
+  return new Promise((resolve) => setTimeout(resolve, 0));
 }
 
 /**
@@ -68,6 +90,34 @@ export function detailLevels(mesh: MeshData): readonly DetailLevel[] {
   queue.push(mesh);
   void work();
   return NONE;
+}
+
+/**
+ * What to draw of `mesh` (bounding radius `radius` in its own units) where its image is
+ * `pixelRadius` pixels in radius: the coarsest level within {@link DETAIL_PIXEL_ERROR}, else
+ * `mesh` itself (also while its levels are being made, which this starts).
+ */
+export function meshAtDetail(mesh: MeshData, pixelRadius: number, radius: number): MeshData {
+  if (!(pixelRadius < Infinity)) return mesh;
+  const level = chooseDetailLevel(detailLevels(mesh), pixelRadius, radius, DETAIL_PIXEL_ERROR);
+  return level === null ? mesh : level.mesh;
+}
+
+/** What starts making the levels of an object made of parts (a GLTFModel), when it joins a scene. */
+const partPreparers = new WeakMap<object, () => void>();
+
+/**
+ * Registers `prepare` as what `scene.add(object)` calls to start making the levels of the
+ * parts `object` draws (it asks {@link detailLevels} for each), so that they are usually ready
+ * before its first small image, as a MeshObject's are.
+ */
+export function prepareDetailPartsOnAdd(object: object, prepare: () => void): void {
+  partPreparers.set(object, prepare);
+}
+
+/** Calls what {@link prepareDetailPartsOnAdd} registered for `object`, if anything. */
+export function prepareDetailParts(object: object): void {
+  partPreparers.get(object)?.();
 }
 
 /** Resolves once every mesh asked for so far has its levels or is known to have none (tests wait on it). */

@@ -61,6 +61,13 @@ export interface DrawContext {
    */
   readonly levelOfDetail: boolean;
   /**
+   * The radius in drawing-buffer pixels of a world-space sphere as this colour pass projects it
+   * ({@link DrawContext.pixelRadius} for a part of an object: a glTF model's primitives choose
+   * their levels of detail by it). Infinity in the shadow pass, and when the eye is within a
+   * radius of the sphere.
+   */
+  sphereRadiusInPixels(center: ReadonlyVec3, radius: number): number;
+  /**
    * Whether a world-space sphere can show in this pass: it touches the pass's frustum (the
    * view's; a reflection's, narrowed to its mirror's screen rectangle and cut by its plane; or
    * the light's in the shadow pass). An object made of parts may skip those that cannot: the

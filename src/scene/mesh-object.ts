@@ -7,8 +7,7 @@ import type { DrawContext } from './draw-context.js';
 import type { AlphaMode, MeshMaterial } from './material.js';
 import type { Texture } from './texture.js';
 import { checkMeshObjectOptions, type MeshObjectOptions } from './mesh-object-options.js';
-import { chooseDetailLevel } from '../geometry/detail-levels.js';
-import { detailLevels } from './detail-library.js';
+import { detailLevels, meshAtDetail, prepareDetailParts } from './detail-library.js';
 import type { SceneObject } from './scene-object.js';
 
 export type { MeshObjectOptions } from './mesh-object-options.js';
@@ -20,13 +19,6 @@ export type { MeshObjectOptions } from './mesh-object-options.js';
  * under one pixel at r = 50. Deep reflections are small, and their cost is mostly vertices.
  */
 export const COARSE_BELOW_PIXEL_RADIUS = 50;
-
-/**
- * The most a simplified level may move an object's surface on screen, in drawing-buffer pixels,
- * for the renderer to draw it instead of the full geometry (`levelOfDetail`). Half a pixel: a
- * silhouette or a shading edge moves by less than the pixel it crosses.
- */
-export const DETAIL_PIXEL_ERROR = 0.5;
 
 /** The roughness of a built-in object unless its options say otherwise: a satin finish. */
 export const DEFAULT_ROUGHNESS = 0.5;
@@ -172,16 +164,14 @@ export class MeshObject implements SceneObject {
 
   /**
    * The geometry this pass draws: the given coarse one where the image is small, else the
-   * coarsest simplified level within DETAIL_PIXEL_ERROR, else the full one. pixelRadius is
+   * coarsest simplified level within detail-library's DETAIL_PIXEL_ERROR, else the full one. pixelRadius is
    * Infinity in the shadow pass: the map always gets the full mesh.
    */
   private geometryFor(context: DrawContext): MeshData {
     const coarse = this.coarseGeometry;
     if (coarse !== null) return context.pixelRadius < COARSE_BELOW_PIXEL_RADIUS ? coarse : this.geometry;
     if (!this.levelOfDetail || !context.levelOfDetail || !(context.pixelRadius < Infinity)) return this.geometry;
-    const radius = this.localBounds[3];
-    const level = chooseDetailLevel(detailLevels(this.geometry), context.pixelRadius, radius, DETAIL_PIXEL_ERROR);
-    return level === null ? this.geometry : level.mesh;
+    return meshAtDetail(this.geometry, context.pixelRadius, this.localBounds[3]);
   }
 }
 
@@ -192,6 +182,7 @@ export class MeshObject implements SceneObject {
  * never simplifies) and has no coarse geometry of its own.
  */
 export function prepareDetailLevels(object: SceneObject): void {
+  prepareDetailParts(object);
   if (!(object instanceof MeshObject) || object.draw !== MeshObject.prototype.draw) return;
   if (object.coarseGeometry === null && object.levelOfDetail) detailLevels(object.geometry);
 }

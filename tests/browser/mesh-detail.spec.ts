@@ -98,6 +98,32 @@ test('small images of meshes draw simplified levels: far fewer triangles, the sa
   expect(problems).toEqual([]);
 });
 
+test('a glTF model\'s primitives draw simplified levels where small: fewer triangles, the same pixels within a tolerance', async ({ page }, testInfo) => {
+  const problems = await openBlankPage(page);
+  // The vase (one primitive of 6,144 triangles) from afar, on the floor mirror, shadows on.
+  await mountElement(page, 'src="/models/vase.glb" paused alpha="0.5" camera-orbit="20 12 9" camera-target="0 0.6 0"');
+  const setModelDetail = (on: boolean) => page.evaluate((on) => {
+    document.querySelector('planar-mirror')!.model!.levelOfDetail = on;
+  }, on);
+  await setModelDetail(false);
+  const full = await settledTriangles(page);
+  const fullImage = await readPixels(page);
+  await page.locator('planar-mirror').screenshot({ path: testInfo.outputPath('vase-full.png') });
+  // The view and the reflection each draw the whole primitive (the still scene's shadow map
+  // was drawn once, before: a paused frame keeps it).
+  expect(full).toBeGreaterThanOrEqual(2 * 6144);
+  await setModelDetail(true);
+  const simplified = await settledTriangles(page);
+  const simplifiedImage = await readPixels(page);
+  await page.locator('planar-mirror').screenshot({ path: testInfo.outputPath('vase-simplified.png') });
+  // The view and the reflection draw a level of it, under a quarter of its triangles here.
+  expect(simplified, 'triangles with levels of detail').toBeLessThan(full * 0.25);
+  const pixels = fullImage.width * fullImage.height;
+  expect(differingPixels(fullImage, simplifiedImage, 24), 'pixels changed by more than 24 of 255').toBeLessThan(pixels * 0.01);
+  expect(changesBeyondEdges(fullImage, simplifiedImage, 24), 'changed pixels that took no neighbour\'s colour').toBeLessThan(pixels * 0.001);
+  expect(problems).toEqual([]);
+});
+
 test('the playground\'s sphere field: 160 spheres whose far ones draw simplified levels', async ({ page }) => {
   test.setTimeout(120_000);
   const problems = await openPlayground(page, 240, 150);
@@ -105,10 +131,12 @@ test('the playground\'s sphere field: 160 spheres whose far ones draw simplified
   await page.click('#demo-field');
   expect(await page.evaluate(() => document.querySelector('planar-mirror')!.scene.objects.length)).toBe(before + 160);
   const simplified = await settledTriangles(page);
-  // The page's own switch, each object's levelOfDetail (the playground has no renderer hook).
-  await page.evaluate(() => {
-    for (const object of document.querySelector('planar-mirror')!.scene.objects) if ('levelOfDetail' in object) object.levelOfDetail = false;
-  });
+  // The playground's "Levels of detail" switch: every object's and the model's levelOfDetail.
+  await page.uncheck('#demo-detail');
+  expect(await page.evaluate(() => {
+    const element = document.querySelector('planar-mirror')!;
+    return [element.model?.levelOfDetail, ...element.scene.objects.map((object) => ('levelOfDetail' in object ? object.levelOfDetail : false))].filter(Boolean).length;
+  }), 'objects still simplifying after the switch').toBe(0);
   const full = await frameStats(page);
   // The field alone is 294,400 triangles in each of the view and the floor's reflection, less what either culls.
   expect(simplified, 'triangles with levels of detail').toBeLessThan(full.triangles * 0.6);

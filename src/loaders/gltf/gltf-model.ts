@@ -12,12 +12,10 @@ import type { SceneObject } from '../../scene/scene-object.js';
 import type { ModelPart } from './model-part.js';
 import type { PunctualLight, PunctualLightSet } from '../../scene/punctual-lights.js';
 import { PoseBounds } from './pose-bounds.js';
-import { addPunctualLight } from '../../scene/punctual-light-packing.js';
+import { detailLevels, meshAtDetail, prepareDetailPartsOnAdd } from '../../scene/detail-library.js';
+import { addModelLights } from './model-light-placement.js';
 
 const center = vec3.create();
-const lightWorld = mat4.create();
-const lightPosition = vec3.create();
-const lightDirection = vec3.create();
 
 /** What a loaded model is made of (gltf-scene.ts builds it). */
 export interface GLTFModelContents {
@@ -47,6 +45,13 @@ export interface GLTFModelContents {
 export class GLTFModel implements SceneObject {
   visible = true;
   castsShadow = true;
+  /**
+   * Whether a rigid primitive may draw a simplified level of itself where its image is small
+   * enough that the level moves its surface by under half a pixel (as a MeshObject's
+   * `levelOfDetail`); the shadow map always gets the full primitive. False draws every
+   * primitive in full. Skinned, morphed and instanced primitives always draw in full.
+   */
+  levelOfDetail = true;
   /** The primitives under their nodes, in the file's scene order. */
   readonly parts: readonly ModelPart[];
   /** The node hierarchy (names, parents, rest and current transforms, morph weights). */
@@ -127,6 +132,9 @@ export class GLTFModel implements SceneObject {
     });
     this.worldSpheres = this.parts.map(() => vec4.create());
     this.syncParts();
+    prepareDetailPartsOnAdd(this, () => {
+      if (this.levelOfDetail) for (const part of this.parts) if (!part.deformation && !part.instances) detailLevels(part.mesh);
+    });
   }
 
   /** The animation named `name` (the first of that name), or at `index`; null when there is none. */
@@ -197,17 +205,7 @@ export class GLTFModel implements SceneObject {
    * (allocates nothing: the element calls it every frame).
    */
   addLightsTo(out: PunctualLightSet): void {
-    const model = this.modelMatrix();
-    for (let i = 0; i < this.lights.length; i++) {
-      const light = this.lights[i];
-      this.nodes.worldInto(lightWorld, light.node);
-      mat4.multiply(lightWorld, model, lightWorld);
-      vec3.set(lightPosition, lightWorld[12], lightWorld[13], lightWorld[14]);
-      // The node's −Z, through its world matrix (directions ignore translation).
-      vec3.set(lightDirection, -lightWorld[8], -lightWorld[9], -lightWorld[10]);
-      vec3.normalize(lightDirection, lightDirection);
-      addPunctualLight(out, light, lightPosition, lightDirection);
-    }
+    addModelLights(out, this.lights, this.nodes, this.modelMatrix());
   }
 
   /** The model's matrix from position, rotation and scale (cached). */
@@ -251,6 +249,7 @@ export class GLTFModel implements SceneObject {
       this.builtVersion = this.transform.version;
     }
     const spheres = this.worldSpheres;
+    const simplify = this.levelOfDetail && context.levelOfDetail;
     for (let i = 0; i < parts.length; i++) {
       const part = parts[i];
       if (part.deformation) {
@@ -262,6 +261,8 @@ export class GLTFModel implements SceneObject {
       vec3.set(center, sphere[0], sphere[1], sphere[2]);
       if (!context.sphereVisible(center, sphere[3])) continue;
       if (part.instances) context.drawMesh(part.mesh, part.world, part.material, null, part.instances);
+      // The level for the part's own image (the shadow pass's radius is Infinity: the full part).
+      else if (simplify) context.drawMesh(meshAtDetail(part.mesh, context.sphereRadiusInPixels(center, sphere[3]), this.partSpheres[i][3]), part.world, part.material);
       else context.drawMesh(part.mesh, part.world, part.material);
     }
   }
