@@ -11,7 +11,7 @@ import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { keepsAll } from '../math/plane.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import type { Program } from '../gl/program.js';
-import { BARE, DEFORMS, DISCARDS, INSTANCES, litFeatures, litVariantProgram, PUNCTUAL, TONE_SHIFT, VARIANT_COUNT } from './lit-variant-program.js';
+import { DEFORMS, DISCARDS, INSTANCES, litFeatures, litVariantProgram, PUNCTUAL, TONE_SHIFT, VARIANT_COUNT, type VertexInputs } from './lit-variant-program.js';
 import type { PunctualLightSet } from '../scene/punctual-lights.js';
 import { extensionCode } from '../extension-code.js';
 import { shadowFilterTexel, type LightingSettings } from '../scene/lighting.js';
@@ -80,17 +80,18 @@ export class LitProgram {
    * @param instanced take the variant that reads a matrix a copy (an instanced draw)
    * @param features the material's extension paths (physicalFeatures); a transmissive one
    *   samples the device's {@link SceneCopy}, which the pass must have captured
-   * @param bare the draw binds no texture and has no vertex colours (then, with no features,
-   *   the variant without map branches)
+   * @param inputs what the draw's vertices hand its pixels, with no features: BARE (no texture,
+   *   no vertex colours: the variant without map branches), LEAN (the first uv set only), or 0
+   *   (everything)
    * @returns false, binding nothing, while the variant compiles in a frame that waits for no
    *   compile (gl/warm-budget.ts): the caller leaves the draw out
    */
-  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false, features = 0, bare = false): boolean {
+  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false, features = 0, inputs: VertexInputs = 0): boolean {
     const gl = this.device.gl;
     // The lights' code comes with the glTF pipeline (extension-code.ts): none, no lights.
     const lights = this.punctual !== null && this.punctual.count > 0 && extensionCode.punctual !== null ? PUNCTUAL : 0;
     const tone = this.scalars[3] << TONE_SHIFT;
-    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | lights | features | tone | (bare && features === 0 ? BARE : 0));
+    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | lights | features | tone | (features === 0 ? inputs : 0));
     if (v === null) return false;
     this.current = v;
     v.program.use();

@@ -24,11 +24,20 @@ export const TONE_BITS = 3 << TONE_SHIFT;
  * BARE), since a software rasterizer runs the untaken branches of uniform `if`s for every pixel.
  */
 export const BARE = 1024;
-export const VARIANT_COUNT = 2048;
+/**
+ * A draw whose maps all read the first uv set, none a normal map, with no vertex colours and
+ * none of the extensions' paths: only that uv set is passed on (lit-shader.ts's LEAN), not the
+ * second set, the colours or the tangent frame. A software rasterizer sets up and interpolates
+ * every varying of every triangle: a textured model's 24 floats become 12.
+ */
+export const LEAN = 2048;
+export const VARIANT_COUNT = 4096;
+/** Which vertex inputs a draw passes to its pixels: {@link BARE}, {@link LEAN}, or 0 for all. */
+export type VertexInputs = 0 | typeof BARE | typeof LEAN;
 
 /** A variant's name in shader errors, from its bits. */
 function variantLabel(index: number): string {
-  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : '', index & BARE ? 'bare' : ''];
+  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : '', index & BARE ? 'bare' : '', index & LEAN ? 'lean' : ''];
   for (const [bit, name] of FEATURE_DEFINES) traits.push(index & bit ? name.toLowerCase() : '');
   const named = traits.filter(Boolean);
   return named.length ? `lit (${named.join(', ')})` : 'lit';
@@ -39,10 +48,10 @@ function variantLabel(index: number): string {
  * waited for (Program's `settled`, gl/warm-budget.ts).
  */
 export function litVariantProgram(device: GLDevice, index: number, deferred: boolean): Program {
-  const bare = index & BARE ? 'BARE' : '';
-  const defines = [index & DEFORMS ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : '', bare].filter(Boolean);
+  const inputs = index & BARE ? 'BARE' : index & LEAN ? 'LEAN' : '';
+  const defines = [index & DEFORMS ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : '', inputs].filter(Boolean);
   const vertex = withDefines(LIT_VERTEX, ...defines);
-  let fragment = withDefines(index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT, `TONE_MAPPING_FIXED ${(index & TONE_BITS) >> TONE_SHIFT}`, ...(bare ? [bare] : []));
+  let fragment = withDefines(index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT, `TONE_MAPPING_FIXED ${(index & TONE_BITS) >> TONE_SHIFT}`, ...(inputs ? [inputs] : []));
   const features = litFeatures(index);
   // The extensions' maps take slots 5 to 13.
   if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name));
@@ -51,5 +60,5 @@ export function litVariantProgram(device: GLDevice, index: number, deferred: boo
 
 /** The material-extension bits of variant `index` (physical-features.ts). */
 export function litFeatures(index: number): number {
-  return index & ~(DISCARDS | DEFORMS | INSTANCES | PUNCTUAL | TONE_BITS | BARE);
+  return index & ~(DISCARDS | DEFORMS | INSTANCES | PUNCTUAL | TONE_BITS | BARE | LEAN);
 }

@@ -11,6 +11,7 @@ import { KEEP_ALL_PLANE } from '../math/plane.js';
 import { projectedRadius } from '../math/projected-radius.js';
 import { DepthProgram } from '../programs/depth-program.js';
 import { LitProgram, type LitPass } from '../programs/lit-program.js';
+import { BARE, LEAN } from '../programs/lit-variant-program.js';
 import type { DrawContext, PassKind } from '../scene/draw-context.js';
 import { CLEARCOAT_NORMAL_MAP_SLOT, MATERIAL_MAPS, NORMAL_MAP_SLOT, type MeshMaterial } from '../scene/material.js';
 import type { Texture } from '../scene/texture.js';
@@ -163,14 +164,19 @@ export class FrameContext implements DrawContext, LitPass {
     } else {
       const maps = this.maps;
       let mapped = false;
+      let secondUvs = false;
       for (let i = 0; i < MATERIAL_MAPS.length; i++) {
-        maps[i] = this.gpuMap(object, mesh, material[MATERIAL_MAPS[i]]);
-        if (maps[i] !== null) mapped = true;
+        const texture = material[MATERIAL_MAPS[i]];
+        maps[i] = this.gpuMap(object, mesh, texture);
+        if (maps[i] === null) continue;
+        mapped = true;
+        if (texture!.uvSet === 1) secondUvs = true;
       }
       if (maps[NORMAL_MAP_SLOT] !== null && material.normalMap) mesh.ensureTangents(material.normalMap.uvSet);
       if (maps[CLEARCOAT_NORMAL_MAP_SLOT] !== null && material.clearcoatNormalMap) mesh.ensureTangents(material.clearcoatNormalMap.uvSet);
       // Left out while its program compiles, in a frame that waits for no compile (gl/warm-budget.ts).
-      if (!this.lit.bindPass(this, material.alphaMode === 'mask', deforms, gpuInstances !== null, features, !mapped && !mesh.hasColors)) return null;
+      const inputs = mesh.hasColors ? 0 : !mapped ? BARE : secondUvs || maps[NORMAL_MAP_SLOT] !== null ? 0 : LEAN;
+      if (!this.lit.bindPass(this, material.alphaMode === 'mask', deforms, gpuInstances !== null, features, inputs)) return null;
       this.lit.setDraw(model, material, null, maps, mesh.hasColors);
       if (gpuDeformation) this.lit.setDeformation(mesh, gpuDeformation);
     }

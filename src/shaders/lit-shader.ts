@@ -31,6 +31,8 @@ ${INSTANCE_NORMAL_CHUNK}
 void main() {
 #ifndef BARE
   vUv = uv;
+#endif
+#if !defined(BARE) && !defined(LEAN)
   vUv1 = uv1;
   vColor = color;
 #endif
@@ -42,7 +44,7 @@ void main() {
 #endif
   // Tangent and bitangent are directions on the surface: they move with the model matrix (not
   // the normal matrix) and with the reflections, which also carries any mirroring's handedness.
-#ifndef BARE
+#if !defined(BARE) && !defined(LEAN)
   mat3 renderedFromModel = mat3(uReflection) * modelLinear();
   vTangent = renderedFromModel * meshTangent;
   vBitangent = renderedFromModel * (cross(meshNormal, meshTangent) * tangent.w);
@@ -113,12 +115,20 @@ bool hasMap(int i) {
 #ifdef BARE
   return false;
 #else
+#ifdef LEAN
+  // LEAN draws have no normal map (its tangent frame is not passed on).
+  if (i == 2) return false;
+#endif
   return ((uMaps >> i) & 1) == 1;
 #endif
 }
 
 vec2 mapUv(int i) {
+#ifdef LEAN
+  vec2 uv = vUv;
+#else
   vec2 uv = ((uUvSets >> i) & 1) == 1 ? vUv1 : vUv;
+#endif
   return (uUvTransforms[i] * vec3(uv, 1.0)).xy;
 }
 
@@ -156,7 +166,9 @@ void main() {
 #endif
   vec4 baseColor = uColor;
   if (hasMap(0)) baseColor *= texture(uBaseColorMap, mapUv(0));
+#if !defined(BARE) && !defined(LEAN)
   if (uHasVertexColors > 0.5) baseColor *= vColor;
+#endif
 #ifdef CLIP_DISCARD
   if (uAlphaMode == 1 && baseColor.a < uAlphaCutoff) discard;
 #endif

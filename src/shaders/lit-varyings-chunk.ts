@@ -2,7 +2,8 @@
 // texture, no vertex colours, no extension path) pass only position, normal and shadow
 // coordinate: the fragment shader gets constants for the rest, and its hasMap() is false, so
 // the map branches compile out (a software rasterizer runs untaken branches for every pixel,
-// and interpolates every varying).
+// and interpolates every varying). The LEAN ones (lit-variant-program.ts: maps on the first uv set,
+// no normal map, no vertex colours) add that uv set alone.
 
 export const LIT_VARYINGS_OUT = /* glsl */ `
 out vec3 vRendered;
@@ -10,6 +11,8 @@ out vec3 vNormal;
 out vec4 vShadow;
 #ifndef BARE
 out vec2 vUv;
+#endif
+#if !defined(BARE) && !defined(LEAN)
 out vec2 vUv1;
 out vec4 vColor;
 out vec3 vTangent;
@@ -23,6 +26,12 @@ in vec3 vNormal;
 in vec4 vShadow;
 #ifdef BARE
 const vec2 vUv = vec2(0.0);
+const vec2 vUv1 = vec2(0.0);
+const vec4 vColor = vec4(1.0);
+const vec3 vTangent = vec3(0.0);
+const vec3 vBitangent = vec3(0.0);
+#elif defined(LEAN)
+in vec2 vUv;
 const vec2 vUv1 = vec2(0.0);
 const vec4 vColor = vec4(1.0);
 const vec3 vTangent = vec3(0.0);

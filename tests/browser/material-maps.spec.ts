@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { luminance, mountElement, openBlankPage, pixelAt, readPixels, ScreenProjector, type Pixels } from './helpers/element-page';
+import { differingPixels, luminance, mountElement, openBlankPage, pixelAt, readPixels, ScreenProjector, type Pixels } from './helpers/element-page';
 
 // The material's other textures (#10): metalness-roughness, normal, occlusion and emissive maps,
 // texture coordinate sets and transforms, double-sided materials, alpha-mask shadows, unlit.
@@ -193,6 +193,48 @@ test('a texture reads the uv set and the transform it names (KHR_texture_transfo
   expect(isBlue(left) && isRed(right), `offset: ${left} | ${right}`).toBe(true);
   expect(problems).toEqual([]);
 });
+
+test('a textured mesh without vertex colours or a normal map shades as one with white vertex colours (its lean variant)', async ({ page }) => {
+  const problems = await openBlankPage(page);
+  // Shadows on: the lean variant passes the shadow coordinate on as the full one does.
+  await mountElement(page, `background="#202020" paused preset="none" alpha="0.5" camera-orbit="${ORBIT.join(' ')}" camera-target="${TARGET.join(' ')}"`);
+  const draw = async (white: boolean) => {
+    await page.evaluate(async (white) => {
+      const { Mesh, Sphere, loadTexture } = window.planarMirror;
+      const scene = document.querySelector('planar-mirror')!.scene;
+      for (const object of [...scene.objects]) scene.remove(object);
+      const canvas = document.createElement('canvas');
+      canvas.width = canvas.height = 64;
+      const context = canvas.getContext('2d')!;
+      const gradient = context.createLinearGradient(0, 0, 64, 64);
+      gradient.addColorStop(0, '#ff3000');
+      gradient.addColorStop(1, '#0060ff');
+      context.fillStyle = gradient;
+      context.fillRect(0, 0, 64, 64);
+      context.fillStyle = '#ffffff';
+      context.fillRect(0, 28, 64, 8);
+      const map = await loadTexture(canvas);
+      const { positions, normals, uvs, indices } = new Sphere({ segments: 24 }).geometry;
+      // White vertex colours change no colour but take the variant that passes every input on.
+      const colors = white ? new Float32Array((positions.length / 3) * 4).fill(1) : undefined;
+      scene.add(new Mesh({ positions, normals, uvs, indices, colors }, { position: [0, 1, 0], roughness: 0.4, map, levelOfDetail: false }));
+    }, white);
+    return readPixels(page);
+  };
+  const lean = await draw(false);
+  const full = await draw(true);
+  const textured = countTextured(lean);
+  expect(textured, 'pixels of the textured sphere (and its reflection)').toBeGreaterThan(1500);
+  expect(differingPixels(lean, full, 2), 'pixels that differ by more than 2 of 255').toBe(0);
+  expect(problems).toEqual([]);
+});
+
+/** Pixels far from the #202020 background: the sphere and its reflection. */
+function countTextured(pixels: Pixels): number {
+  let n = 0;
+  for (let i = 0; i < pixels.data.length; i += 4) if (Math.abs(pixels.data[i] - 32) + Math.abs(pixels.data[i + 1] - 32) + Math.abs(pixels.data[i + 2] - 32) > 60) n++;
+  return n;
+}
 
 test('back faces are culled unless the material is double-sided, in the reflection too', async ({ page }) => {
   const problems = await openBlankPage(page);
