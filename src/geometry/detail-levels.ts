@@ -10,10 +10,21 @@ export interface DetailLevel {
   readonly error: number;
 }
 
-/** The one call of meshoptimizer's simplifier these levels need (its `MeshoptSimplifier.simplify`). */
+/** The one call of meshoptimizer's simplifier these levels need (its `MeshoptSimplifier.simplifyWithAttributes`). */
 export interface Simplify {
-  (indices: Uint32Array, positions: Float32Array, stride: number, targetIndexCount: number, targetError: number, flags: ['ErrorAbsolute']): [Uint32Array, number];
+  (
+    indices: Uint32Array, positions: Float32Array, stride: number, attributes: Float32Array, attributeStride: number,
+    weights: number[], lock: null, targetIndexCount: number, targetError: number, flags: ['ErrorAbsolute'],
+  ): [Uint32Array, number];
 }
+
+/**
+ * How much the normals weigh in a level's error against its positions (meshoptimizer's attribute
+ * weight: a change of 1 / weight in a normal across an edge counts as much as moving the edge by
+ * its length). Positions alone let a level bend the normals over a larger triangle as far as it
+ * likes: a sphere's silhouette stays within half a pixel while its highlights and reflections move.
+ */
+export const NORMAL_WEIGHT = 1;
 
 /** Meshes of fewer triangles get no levels: what a level could save is less than its draw call costs. */
 export const MIN_DETAIL_TRIANGLES = 128;
@@ -58,10 +69,11 @@ export function* detailLevelSteps(simplify: Simplify, mesh: MeshData, radius: nu
   if (!canHaveDetailLevels(mesh) || !(radius > 0)) return;
   const full = Uint32Array.from(mesh.indices);
   const limit = (radius * MAX_RELATIVE_ERROR) / SIMPLIFIER_ERROR_MARGIN;
+  const weights = [NORMAL_WEIGHT, NORMAL_WEIGHT, NORMAL_WEIGHT];
   let triangles = full.length / 3;
   for (let made = 0; made < MAX_LEVELS && triangles >= 2 * FLOOR_TRIANGLES; made++) {
     const target = 3 * Math.max(FLOOR_TRIANGLES, Math.floor(triangles / 2));
-    const [indices, error] = simplify(full, mesh.positions, 3, target, limit, ['ErrorAbsolute']);
+    const [indices, error] = simplify(full, mesh.positions, 3, mesh.normals, 3, weights, null, target, limit, ['ErrorAbsolute']);
     const kept = indices.length / 3;
     if (kept === 0 || kept > triangles * KEEP_RATIO || !(error <= limit)) return;
     yield { mesh: compactMesh(mesh, indices), error: error * SIMPLIFIER_ERROR_MARGIN };

@@ -28,7 +28,7 @@ function loadSimplifier(): Promise<Simplify | null> {
   simplifier ??= import('meshoptimizer/simplifier')
     .then(async ({ MeshoptSimplifier }) => {
       await MeshoptSimplifier.ready;
-      return MeshoptSimplifier.supported ? (MeshoptSimplifier.simplify as Simplify) : null;
+      return MeshoptSimplifier.supported ? (MeshoptSimplifier.simplifyWithAttributes as Simplify) : null;
     })
     // Without it (no WebAssembly), every mesh draws in full: correct, only dearer.
     .catch(() => null);

@@ -8,7 +8,7 @@ import type { MeshData } from '../../src/geometry/mesh-data';
 let simplify: Simplify;
 beforeAll(async () => {
   await MeshoptSimplifier.ready;
-  simplify = MeshoptSimplifier.simplify as Simplify;
+  simplify = MeshoptSimplifier.simplifyWithAttributes as Simplify;
 });
 
 /**
