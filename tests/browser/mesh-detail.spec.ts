@@ -83,7 +83,7 @@ test('small images of meshes draw simplified levels: far fewer triangles, the sa
   // Edges move by under half a pixel: without antialiasing a pixel whose centre an edge crosses
   // flips from one side's colour to the other's, so a few pixels along silhouettes change
   // (each to a colour next to it); shading inside a surface changes by little. At 2 pixels of
-  // error instead, 319 pixels change and 16 x fewer triangles are drawn: this test fails.
+  // error instead, 328 pixels change (319 with levels chosen by positions alone): this test fails.
   const pixels = fullImage.width * fullImage.height;
   const changed = differingPixels(fullImage, simplifiedImage, 24);
   const beyondEdges = changesBeyondEdges(fullImage, simplifiedImage, 24);
