@@ -24,7 +24,7 @@ export interface Simplify {
  * its length). Positions alone let a level bend the normals over a larger triangle as far as it
  * likes: a sphere's silhouette stays within half a pixel while its highlights and reflections move.
  */
-export const NORMAL_WEIGHT = 1;
+const NORMAL_WEIGHT = 1;
 
 /** Meshes of fewer triangles get no levels: what a level could save is less than its draw call costs. */
 export const MIN_DETAIL_TRIANGLES = 128;

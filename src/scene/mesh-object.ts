@@ -164,13 +164,13 @@ export class MeshObject implements SceneObject {
 
   /**
    * The geometry this pass draws: the given coarse one where the image is small, else the
-   * coarsest simplified level within detail-library's DETAIL_PIXEL_ERROR, else the full one. pixelRadius is
-   * Infinity in the shadow pass: the map always gets the full mesh.
+   * coarsest simplified level within detail-library's DETAIL_PIXEL_ERROR, else the full one.
+   * pixelRadius is Infinity in the shadow pass: the map always gets the full mesh.
    */
   private geometryFor(context: DrawContext): MeshData {
     const coarse = this.coarseGeometry;
     if (coarse !== null) return context.pixelRadius < COARSE_BELOW_PIXEL_RADIUS ? coarse : this.geometry;
-    if (!this.levelOfDetail || !context.levelOfDetail || !(context.pixelRadius < Infinity)) return this.geometry;
+    if (!this.levelOfDetail || !context.levelOfDetail) return this.geometry;
     return meshAtDetail(this.geometry, context.pixelRadius, this.localBounds[3]);
   }
 }
