@@ -6,6 +6,7 @@
 // `cameraOrbit`, `drawFrames(1, 0)` (timed on its own: the frame's JS time) and the one-pixel
 // read-back of what it shows.
 import { InstancedMesh, MeshObject, StaticBatch, type MeshData } from '../src/core.js';
+import { rendererOf } from '../src/element/debug-info.js';
 import type { PlanarMirrorElement } from '../src/index.js';
 import { PEBBLE_MATERIAL, SHOWROOM_CAMERA, SHOWROOM_HALF, SHOWROOM_WALL_HEIGHT, pebbles, showroom } from './built-scenes.js';
 import { benchLook, benchOrbit, mountElement, pixelReader, type ElementMarkup } from './element-mount.js';
@@ -103,6 +104,8 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
   };
   const orbit = place([0, 0, 0], 0);
   const element = await mountElement(canvas, builtMarkup(variant, orbit), room ? (el) => addShowroom(el, variant) : addPebbles);
+  // The before of the gathered draws: an internal setting (the renderer's), not the element's API.
+  if (variant.instancing === false) rendererOf(element)!.settings.instancing = false;
   let js = 0;
   return {
     drewFirstFrame: true,

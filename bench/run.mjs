@@ -95,6 +95,8 @@ const ROWS = [
   // A diagnosis: pieces of up to 4,096 triangles (more draws, the same triangles) against the default 16,384.
   { id: 'showroomBatch4k', group: 'element', subject: pm(V.showroomBatch4k), against: pm(V.showroomBatchOff), vs: 'the same page, pieces of up to 16,384 triangles (the default)' },
   // What the simplified levels save: the same page with every mesh drawn whole (levelOfDetail: false).
+  { id: 'showroomGathered', group: 'element', subject: pm(V.showroomOff), against: pm(V.showroomAlone), vs: 'the same element page, each mesh drawn alone (instancing off)' },
+  { id: 'showroomAloneJs', group: 'js', subject: pm(V.showroomAlone), against: three(V.showroomThreeMs0), label: 'showroom, each mesh drawn alone (instancing off), not antialiased: element `drawFrames(1, 0)` / three.js `render()`' },
   { id: 'showroomFullDetail', group: 'element', subject: pm(V.showroomFullDetail), against: pm(V.showroomOff), vs: 'the same element page, levels of detail on (the default)' },
   { id: 'showroomFullDetailJs', group: 'js', subject: pm(V.showroomFullDetail), against: three(V.showroomThreeMs0), label: 'showroom, every mesh drawn whole, not antialiased: element `drawFrames(1, 0)` / three.js `render()`' },
   // A diagnosis: the same element page with its meshes in the scene nearest the camera first.

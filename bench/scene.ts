@@ -89,6 +89,8 @@ export interface Variant {
   nearFirst?: boolean;
   /** The showroom's MeshObjects made with `levelOfDetail: false`: every pass draws the full meshes (the element before levels of detail). */
   fullDetail?: boolean;
+  /** Built scenes through the element: false draws every object alone (RendererSettings.instancing off), for the gathered draws' before/after. */
+  instancing?: boolean;
   /** The showroom's meshes merged by material into one StaticBatch (static batching, #26), `batchTriangles` a piece at most. */
   batched?: boolean;
   batchTriangles?: number;

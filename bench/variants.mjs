@@ -80,6 +80,7 @@ export const V = {
   showroomBatch64k: { ...base, id: 'showroomBatch64k', label: 'showroom, one StaticBatch of pieces up to 65,536 triangles, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off', batched: true, batchTriangles: 65536 },
   showroomBatch4k: { ...base, id: 'showroomBatch4k', label: 'showroom, one StaticBatch of pieces up to 4,096 triangles (the default before 2026-12-24), element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off', batched: true, batchTriangles: 4096 },
   // The same page with every MeshObject's levelOfDetail off: full meshes in every pass (what the simplified levels save).
+  showroomAlone: { ...base, id: 'showroomAlone', label: 'showroom, element antialias="off", each mesh drawn alone (instancing off)', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off', instancing: false },
   showroomFullDetail: { ...base, id: 'showroomFullDetail', label: 'showroom, element antialias="off", every mesh drawn whole (levelOfDetail: false)', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off', fullDetail: true },
   // The same page for the heap row: 1,000 frames on a 96 x 54 canvas (its own id: another mode).
   showroomHeap: { ...base, id: 'showroomHeap', label: 'showroom, element antialias="off"', mirrors: ['floor', 'wallX', 'wallZ'], built: 'showroom', element: true, elementAntialias: 'off' },

@@ -11,7 +11,7 @@ export function startStatsPanel(element: PlanarMirrorElement, output: HTMLElemen
       return;
     }
     output.textContent =
-      `draw calls ${stats.drawCalls} · reflection passes ${stats.reflectionPasses} · ` +
+      `draw calls ${stats.drawCalls} (${stats.gatheredDraws} draws gathered into copies) · reflection passes ${stats.reflectionPasses} · ` +
       `triangles ${stats.triangles.toLocaleString('en-US')} · mirrors culled ${stats.mirrorsCulled} · ` +
       `objects culled ${stats.objectsCulled} · shadow map ${stats.shadowPasses ? 'drawn' : !element.disableShadows ? 'kept' : 'off'} · time ${element.time.toFixed(1)} s`;
   };

@@ -41,7 +41,7 @@ export class ElementView implements SharedContextUser, ReactiveController {
   renderer: Renderer | null = null;
   /** WebGL2 is missing: the element shows its slot. */
   unavailable = false;
-  readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, partsCulled: 0, shadowPasses: 0, textureBytes: 0 };
+  readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, partsCulled: 0, gatheredDraws: 0, shadowPasses: 0, textureBytes: 0 };
   private canvas: HTMLCanvasElement | null = null;
   /** The element's canvas shows frames drawn on the page's shared WebGL context. */
   private output: CanvasRenderingContext2D | null = null;

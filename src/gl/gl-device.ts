@@ -16,6 +16,11 @@ export interface FrameStats {
   objectsCulled: number;
   /** Parts of objects (a glTF model's primitives) skipped by frustum culling, over all passes. */
   partsCulled: number;
+  /**
+   * Draws of one geometry in equal materials that were drawn together, one instanced draw per
+   * group per pass (render/copy-groups.ts): each draw counts here, its group once in `drawCalls`.
+   */
+  gatheredDraws: number;
   /** 1 when the shadow map was drawn this frame, 0 when last frame's still held (nothing moved). */
   shadowPasses: number;
   /**
@@ -39,7 +44,7 @@ export class GLDevice {
   readonly cache: GpuCache = new GpuCache(this);
   /** What the frame being drawn may wait for (the element's unseen first frames: one upload, no compile). */
   readonly warm = new WarmBudget();
-  readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, partsCulled: 0, shadowPasses: 0, textureBytes: 0 };
+  readonly stats: FrameStats = { drawCalls: 0, triangles: 0, reflectionPasses: 0, mirrorsCulled: 0, objectsCulled: 0, partsCulled: 0, gatheredDraws: 0, shadowPasses: 0, textureBytes: 0 };
 
   private samplesLimit = -1;
   private anisotropyLimit = -1;
@@ -104,6 +109,6 @@ export class GLDevice {
 
   resetStats(): void {
     const stats = this.stats;
-    stats.drawCalls = stats.triangles = stats.reflectionPasses = stats.mirrorsCulled = stats.objectsCulled = stats.partsCulled = stats.shadowPasses = 0;
+    stats.drawCalls = stats.triangles = stats.reflectionPasses = stats.mirrorsCulled = stats.objectsCulled = stats.partsCulled = stats.gatheredDraws = stats.shadowPasses = 0;
   }
 }

@@ -38,6 +38,8 @@ export class GpuMesh {
   private readonly indexType: number;
   /** Whether the tangent attribute is filled (the file's, or derived on the first normal-mapped draw). */
   private hasTangents: boolean;
+  /** Whether the vertex array's copy attributes are switched on (the first {@link drawCopies}). */
+  private copyAttributes = false;
   /** What the buffers hold, counted in `resources.dataBytes` while they live. */
   private bytes = 0;
   private disposed = false;
@@ -131,24 +133,32 @@ export class GpuMesh {
 
   /**
    * Binds this mesh and draws every copy of `instances` (uploaded) in one call: the copy's matrix
-   * at ATTRIBUTE_INSTANCE_MATRIX (four locations, one column each, advancing once a copy),
-   * pointed at for this draw and switched off after it, so the mesh's vertex array stays as it
-   * was for plain draws.
+   * at ATTRIBUTE_INSTANCE_MATRIX (four locations, one column each, advancing once a copy).
    */
   drawInstanced(instances: GpuInstances): void {
+    this.drawCopies(instances.buffer, 0, instances.instances.count);
+  }
+
+  /**
+   * Binds this mesh and draws `count` copies in one call, copy k placed by the matrix at
+   * `first + k` of `buffer` (16 floats a copy). The copy attributes stay switched on in the
+   * mesh's vertex array once set up (a program that does not read them ignores them, WebGL's
+   * rule for attributes a program does not use): a draw of copies then only points them.
+   */
+  drawCopies(buffer: WebGLBuffer, first: number, count: number): void {
     const gl = this.device.gl;
-    const count = instances.instances.count;
     if (count === 0 || this.device.warm.skipsDraws) return;
     this.device.state.bindVertexArray(this.vertexArray);
-    gl.bindBuffer(gl.ARRAY_BUFFER, instances.buffer);
-    for (let column = 0; column < 4; column++) {
-      const location = ATTRIBUTE_INSTANCE_MATRIX + column;
-      gl.enableVertexAttribArray(location);
-      gl.vertexAttribPointer(location, 4, gl.FLOAT, false, 64, column * 16);
-      gl.vertexAttribDivisor(location, 1);
+    if (!this.copyAttributes) {
+      this.copyAttributes = true;
+      for (let column = 0; column < 4; column++) {
+        gl.enableVertexAttribArray(ATTRIBUTE_INSTANCE_MATRIX + column);
+        gl.vertexAttribDivisor(ATTRIBUTE_INSTANCE_MATRIX + column, 1);
+      }
     }
+    gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+    for (let column = 0; column < 4; column++) gl.vertexAttribPointer(ATTRIBUTE_INSTANCE_MATRIX + column, 4, gl.FLOAT, false, 64, first * 64 + column * 16);
     gl.drawElementsInstanced(gl.TRIANGLES, this.indexCount, this.indexType, 0, count);
-    for (let column = 0; column < 4; column++) gl.disableVertexAttribArray(ATTRIBUTE_INSTANCE_MATRIX + column);
     this.device.stats.drawCalls++;
     this.device.stats.triangles += (this.indexCount / 3) * count;
   }

@@ -11,7 +11,7 @@ import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { keepsAll } from '../math/plane.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import type { Program } from '../gl/program.js';
-import { DEFORMS, DISCARDS, INSTANCES, litFeatures, litVariantProgram, PUNCTUAL, TONE_SHIFT, VARIANT_COUNT, type VertexInputs } from './lit-variant-program.js';
+import { DEFORMS, DISCARDS, litFeatures, litVariantProgram, PUNCTUAL, TONE_SHIFT, VARIANT_COUNT, type Instancing, type VertexInputs } from './lit-variant-program.js';
 import type { PunctualLightSet } from '../scene/punctual-lights.js';
 import { extensionCode } from '../extension-code.js';
 import { shadowFilterTexel, type LightingSettings } from '../scene/lighting.js';
@@ -77,7 +77,8 @@ export class LitProgram {
    * @param discards take the variant that can discard (an alpha-masked draw) even where the pass
    *   has no discard plane
    * @param deforms take the variant with the deform vertex path (then call {@link setDeformation})
-   * @param instanced take the variant that reads a matrix a copy (an instanced draw)
+   * @param instanced take the variant that reads a matrix a copy (an instanced draw): INSTANCES,
+   *   or INSTANCES | COPIES for gathered copies (world matrices, the draw's matrix the identity)
    * @param features the material's extension paths (physicalFeatures); a transmissive one
    *   samples the device's {@link SceneCopy}, which the pass must have captured
    * @param inputs what the draw's vertices hand its pixels, with no features: BARE (no texture,
@@ -86,12 +87,12 @@ export class LitProgram {
    * @returns false, binding nothing, while the variant compiles in a frame that waits for no
    *   compile (gl/warm-budget.ts): the caller leaves the draw out
    */
-  bindPass(pass: LitPass, discards = false, deforms = false, instanced = false, features = 0, inputs: VertexInputs = 0): boolean {
+  bindPass(pass: LitPass, discards = false, deforms = false, instanced: Instancing = 0, features = 0, inputs: VertexInputs = 0): boolean {
     const gl = this.device.gl;
     // The lights' code comes with the glTF pipeline (extension-code.ts): none, no lights.
     const lights = this.punctual !== null && this.punctual.count > 0 && extensionCode.punctual !== null ? PUNCTUAL : 0;
     const tone = this.scalars[3] << TONE_SHIFT;
-    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | (instanced ? INSTANCES : 0) | lights | features | tone | (features === 0 ? inputs : 0));
+    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | instanced | lights | features | tone | (features === 0 ? inputs : 0));
     if (v === null) return false;
     this.current = v;
     v.program.use();

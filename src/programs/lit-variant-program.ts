@@ -31,13 +31,23 @@ export const BARE = 1024;
  * every varying of every triangle: a textured model's 24 floats become 12.
  */
 export const LEAN = 2048;
-export const VARIANT_COUNT = 4096;
+/**
+ * With INSTANCES: a gathered draw's copies (render/copy-groups.ts), whose matrices are world
+ * matrices and whose draw matrix is the identity: the shader leaves the draw's matrices out, and
+ * takes each copy's colour, metalness and roughness from its matrix's fourth row.
+ */
+export const COPIES = 4096;
+export const VARIANT_COUNT = 8192;
+/** Gathered copies: INSTANCES | COPIES. */
+export const GATHERED = (INSTANCES | COPIES) as 4100;
+/** How a draw's copies are placed: 0 (one copy), INSTANCES (an instanced mesh's), GATHERED. */
+export type Instancing = 0 | typeof INSTANCES | typeof GATHERED;
 /** Which vertex inputs a draw passes to its pixels: {@link BARE}, {@link LEAN}, or 0 for all. */
 export type VertexInputs = 0 | typeof BARE | typeof LEAN;
 
 /** A variant's name in shader errors, from its bits. */
 function variantLabel(index: number): string {
-  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? 'instanced' : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : '', index & BARE ? 'bare' : '', index & LEAN ? 'lean' : ''];
+  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? (index & COPIES ? 'gathered copies' : 'instanced') : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : '', index & BARE ? 'bare' : '', index & LEAN ? 'lean' : ''];
   for (const [bit, name] of FEATURE_DEFINES) traits.push(index & bit ? name.toLowerCase() : '');
   const named = traits.filter(Boolean);
   return named.length ? `lit (${named.join(', ')})` : 'lit';
@@ -49,9 +59,9 @@ function variantLabel(index: number): string {
  */
 export function litVariantProgram(device: GLDevice, index: number, deferred: boolean): Program {
   const inputs = index & BARE ? 'BARE' : index & LEAN ? 'LEAN' : '';
-  const defines = [index & DEFORMS ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : '', inputs].filter(Boolean);
+  const defines = [index & DEFORMS ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : '', index & COPIES ? 'COPIES' : '', inputs].filter(Boolean);
   const vertex = withDefines(LIT_VERTEX, ...defines);
-  let fragment = withDefines(index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT, `TONE_MAPPING_FIXED ${(index & TONE_BITS) >> TONE_SHIFT}`, ...(inputs ? [inputs] : []));
+  let fragment = withDefines(index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT, `TONE_MAPPING_FIXED ${(index & TONE_BITS) >> TONE_SHIFT}`, ...(inputs ? [inputs] : []), ...(index & COPIES ? ['COPIES'] : []));
   const features = litFeatures(index);
   // The extensions' maps take slots 5 to 13.
   if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name));
@@ -60,5 +70,5 @@ export function litVariantProgram(device: GLDevice, index: number, deferred: boo
 
 /** The material-extension bits of variant `index` (physical-features.ts). */
 export function litFeatures(index: number): number {
-  return index & ~(DISCARDS | DEFORMS | INSTANCES | PUNCTUAL | TONE_BITS | BARE | LEAN);
+  return index & ~(DISCARDS | DEFORMS | INSTANCES | COPIES | PUNCTUAL | TONE_BITS | BARE | LEAN);
 }

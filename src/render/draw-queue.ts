@@ -83,20 +83,34 @@ export class DrawQueue {
   /**
    * Draws one object in the current pass. An object other than a MeshObject may use raw GL: it
    * gets no vertex array bound (so its buffer bindings cannot land in one of ours), and the
-   * state cache forgets what it knew afterwards (DrawContext's rules).
+   * state cache forgets what it knew afterwards (DrawContext's rules); what was gathered before
+   * it is drawn first. A MeshObject with MeshObject's own draw has its draw gathered with the
+   * equal ones of the pass (RendererSettings.instancing): call {@link drawGathered} after the
+   * pass's objects.
    */
   drawObject(object: SceneObject): void {
     const context = this.context;
     const foreign = !(object instanceof MeshObject);
     this.uses.hold(object);
+    if (foreign) {
+      context.drawGathered();
+      this.device.state.bindVertexArray(null);
+    }
     context.object = object;
-    if (foreign) this.device.state.bindVertexArray(null);
+    context.gathering = this.settings.instancing && !foreign && object.draw === MeshObject.prototype.draw;
     try {
       object.draw(context);
     } finally {
       context.object = null;
+      context.gathering = false;
       if (foreign) this.device.state.reset();
     }
+  }
+
+  /** Draws what {@link drawObject} gathered, in `pass` (at stencil reference `depth`). */
+  drawGathered(pass: RenderState, depth: number): void {
+    this.device.state.apply(pass, depth);
+    this.context.drawGathered();
   }
 
   /**
@@ -132,6 +146,7 @@ export class DrawQueue {
       this.device.state.apply(pass, depth);
       this.drawObject(object);
     }
+    this.drawGathered(pass, depth);
     const blendedPass = pass === OPAQUE_PASS ? BLENDED_PASS : BLENDED_UNMASKED_PASS;
     blended.sortFarthestFirst();
     for (let i = 0; i < blended.length; i++) {

@@ -11,7 +11,7 @@ import { KEEP_ALL_PLANE } from '../math/plane.js';
 import { projectedRadius } from '../math/projected-radius.js';
 import { DepthProgram } from '../programs/depth-program.js';
 import { LitProgram, type LitPass } from '../programs/lit-program.js';
-import { BARE, LEAN } from '../programs/lit-variant-program.js';
+import { BARE, GATHERED, INSTANCES, LEAN } from '../programs/lit-variant-program.js';
 import type { DrawContext, PassKind } from '../scene/draw-context.js';
 import { CLEARCOAT_NORMAL_MAP_SLOT, MATERIAL_MAPS, NORMAL_MAP_SLOT, type MeshMaterial } from '../scene/material.js';
 import type { Texture } from '../scene/texture.js';
@@ -21,12 +21,13 @@ import type { MeshInstances } from '../scene/mesh-instances.js';
 import type { GpuUses } from './gpu-uses.js';
 import { physicalFeatures, TRANSMISSION } from '../programs/physical-features.js';
 import { DeferredDraws } from './deferred-draws.js';
+import { GatheredDraws, type DrawPreparer } from './gathered-draws.js';
 import { MAX_RECURSION } from './renderer-settings.js';
 
 const renderedCenter = vec3.create();
 
 /** The renderer's one mutable {@link DrawContext}, re-pointed at each pass (no per-frame objects). */
-export class FrameContext implements DrawContext, LitPass {
+export class FrameContext implements DrawContext, LitPass, DrawPreparer {
   pass: PassKind = 'color';
   depth = 0;
   viewProjection: ReadonlyMat4 = mat4.create();
@@ -56,6 +57,12 @@ export class FrameContext implements DrawContext, LitPass {
    */
   readonly transmissive: DeferredDraws[] = [];
   deferring = true;
+  /**
+   * Whether {@link drawMesh} gathers the draws it can (opaque, rigid, single, not mirrored) into
+   * groups of one geometry in equal materials, drawn by {@link drawGathered} as one instanced
+   * draw each. The draw queue sets it around the built-in objects it knows draw nothing else.
+   */
+  gathering = false;
   readonly gl: WebGL2RenderingContext;
   private readonly lit: LitProgram;
   private readonly depthProgram: DepthProgram;
@@ -65,17 +72,25 @@ export class FrameContext implements DrawContext, LitPass {
   private readonly maps: (GpuTexture | null)[] = MATERIAL_MAPS.map(() => null);
   /** The instances of the draw {@link prepareDraw} set up, or null for a single copy. */
   private drawnInstances: GpuInstances | null = null;
+  /** What {@link drawMesh} gathered this pass (see {@link gathering}). */
+  private readonly gathered: GatheredDraws;
 
   constructor(
     device: GLDevice,
     private readonly uses: GpuUses,
   ) {
+    this.gathered = new GatheredDraws(device, uses);
     this.gl = device.gl;
     this.state = device.state;
     this.stats = device.stats;
     this.lit = device.cache.shared(LitProgram);
     this.depthProgram = device.cache.shared(DepthProgram);
     for (let i = 0; i <= MAX_RECURSION + 1; i++) this.transmissive.push(new DeferredDraws());
+  }
+
+  /** Starts a frame: materials are sorted into classes again (a page may have edited one). */
+  beginFrame(): void {
+    this.gathered.beginFrame();
   }
 
   beginPass(pass: PassKind, depth: number, viewProjection: ReadonlyMat4, reflection: ReadonlyMat4, frustum: FrustumPlanes): void {
@@ -110,6 +125,12 @@ export class FrameContext implements DrawContext, LitPass {
   }
 
   drawMesh(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation | null, instances?: MeshInstances): void {
+    if (this.gathering && deformation == null && instances === undefined && this.gathered.gathers(material, model)) {
+      this.gathered.add(this.object!, data, material, model, this.pass === 'color');
+      return;
+    }
+    // What was gathered is drawn before anything that was not: only gathered draws change order.
+    if (this.gathered.pending > 0) this.drawGathered();
     const mesh = this.prepareDraw(data, model, material, deformation, instances);
     if (mesh === null) return;
     const gpuInstances = this.drawnInstances;
@@ -119,9 +140,30 @@ export class FrameContext implements DrawContext, LitPass {
 
   drawMeshRanges(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, counts: Int32Array, offsets: Int32Array, rangeCount: number): void {
     if (rangeCount === 0) return;
+    if (this.gathered.pending > 0) this.drawGathered();
     // A transmissive material's draw is held back whole (drawn later with every range): the same image.
     const mesh = this.prepareDraw(data, model, material, null, undefined);
     if (mesh !== null) mesh.drawRanges(counts, offsets, rangeCount);
+  }
+
+  /** Draws what {@link drawMesh} gathered since the last call, in the pass state applied now (GatheredDraws.draw). */
+  drawGathered(): void {
+    const drawing = this.object;
+    try {
+      this.gathered.draw(this);
+    } finally {
+      this.object = drawing;
+    }
+  }
+
+  prepareGathered(object: SceneObject, data: MeshData, model: ReadonlyMat4, material: MeshMaterial, copies: boolean): GpuMesh | null {
+    this.object = object;
+    return this.prepareDraw(data, model, material, null, undefined, copies);
+  }
+
+  /** Frees the buffer of gathered matrices; safe to call twice. */
+  dispose(): void {
+    this.gathered.dispose();
   }
 
   /**
@@ -130,7 +172,7 @@ export class FrameContext implements DrawContext, LitPass {
    * Null when there is nothing to draw now: a transmissive draw held back (its whole mesh), or
    * a program still compiling in a frame that waits for none.
    */
-  private prepareDraw(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation: MeshDeformation | null | undefined, instances: MeshInstances | undefined): GpuMesh | null {
+  private prepareDraw(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation: MeshDeformation | null | undefined, instances: MeshInstances | undefined, copies = false): GpuMesh | null {
     const object = this.object;
     if (object === null) throw new PlanarMirrorError('drawMesh() draws only from inside a SceneObject\'s draw()');
     const features = this.pass === 'color' ? physicalFeatures(material) : 0;
@@ -145,14 +187,16 @@ export class FrameContext implements DrawContext, LitPass {
     const gpuInstances = instances ? this.uses.instances(object, instances) : null;
     gpuInstances?.update();
     this.drawnInstances = gpuInstances;
+    const instancing = gpuInstances !== null ? INSTANCES : copies ? GATHERED : 0;
+    const instanced = instancing !== 0;
     this.state.setDoubleSided(material.doubleSided === true);
     // A model matrix that mirrors (an affine one's determinant is its 3 x 3's) turns the winding.
     this.state.setMirroredModel(mat4.determinant(model) < 0);
     if (this.pass === 'shadow') {
       const depth = this.depthProgram;
       if (material.alphaMode === 'mask') {
-        depth.bindMasked(this.viewProjection, material, this.gpuMap(object, mesh, material.map), mesh.hasColors, deforms, gpuInstances !== null);
-      } else if (gpuInstances) {
+        depth.bindMasked(this.viewProjection, material, this.gpuMap(object, mesh, material.map), mesh.hasColors, deforms, instanced);
+      } else if (instanced) {
         depth.bindInstanced(this.viewProjection, deforms);
       } else if (deforms) {
         depth.bindDeformed(this.viewProjection);
@@ -176,7 +220,7 @@ export class FrameContext implements DrawContext, LitPass {
       if (maps[CLEARCOAT_NORMAL_MAP_SLOT] !== null && material.clearcoatNormalMap) mesh.ensureTangents(material.clearcoatNormalMap.uvSet);
       // Left out while its program compiles, in a frame that waits for no compile (gl/warm-budget.ts).
       const inputs = mesh.hasColors ? 0 : !mapped ? BARE : secondUvs || maps[NORMAL_MAP_SLOT] !== null ? 0 : LEAN;
-      if (!this.lit.bindPass(this, material.alphaMode === 'mask', deforms, gpuInstances !== null, features, inputs)) return null;
+      if (!this.lit.bindPass(this, material.alphaMode === 'mask', deforms, instancing, features, inputs)) return null;
       this.lit.setDraw(model, material, null, maps, mesh.hasColors);
       if (gpuDeformation) this.lit.setDeformation(mesh, gpuDeformation);
     }

@@ -47,6 +47,9 @@ export class GpuUses {
   private readonly objects = new Map<SceneObject, ObjectResources>();
   private readonly quads = new Map<Mirror, { data: MeshData; mesh: GpuMesh }>();
 
+  /** Counts {@link releaseObject}s that let go of something: what was held before one may not be now. */
+  releases = 0;
+
   constructor(private readonly device: GLDevice) {}
 
   /** Records that `object` is drawn by this renderer (once; the first time it holds the object). */
@@ -101,6 +104,7 @@ export class GpuUses {
   releaseObject(object: SceneObject): void {
     const meshes = this.objects.get(object);
     if (meshes === undefined) return;
+    this.releases++;
     this.objects.delete(object);
     const cache = this.device.cache;
     for (const data of meshes.keys()) cache.release(data);

@@ -47,6 +47,14 @@ export interface RendererSettings {
    */
   levelOfDetail: boolean;
   /**
+   * Draw the MeshObjects that share one geometry and have equal materials (every field the same
+   * value, whichever objects hold them) as one instanced draw per pass: 2,000 objects of 10
+   * shapes in 32 colours cost a few hundred draws a pass instead of thousands. Only opaque and
+   * alpha-masked ones with MeshObject's own draw, not mirrored by their scale. True by default;
+   * turning it off changes no pixel, only the cost (a testing aid, as `culling`).
+   */
+  instancing: boolean;
+  /**
    * Samples per pixel: 0 (the default) draws into the context's own framebuffer, with whatever
    * antialiasing the context was made with; 2, 4, 8… draw into a multisampled view target that
    * is resolved into the canvas at the end of the frame (clamped to the device's MAX_SAMPLES).
@@ -55,7 +63,7 @@ export interface RendererSettings {
   samples: number;
 }
 
-/** A renderer's settings before anything sets them: one bounce, stencil masking, shadows, culling and levels of detail on. */
+/** A renderer's settings before anything sets them: one bounce, stencil masking, shadows, culling, levels of detail and instancing on. */
 export function defaultRendererSettings(): RendererSettings {
   return {
     masking: 'stencil',
@@ -69,6 +77,7 @@ export function defaultRendererSettings(): RendererSettings {
     scissor: true,
     culling: true,
     levelOfDetail: true,
+    instancing: true,
     samples: 0,
   };
 }

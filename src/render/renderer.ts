@@ -183,6 +183,7 @@ export class Renderer {
     const shadows = settings.shadows;
     this.context.culling = settings.culling;
     this.context.levelOfDetail = settings.levelOfDetail;
+    this.context.beginFrame();
     if (shadows) this.shadow.draw(settings.shadowMapSize, this.light, this.scene.objects);
 
     const view = this.viewTarget();
@@ -275,6 +276,7 @@ export class Renderer {
     this.unsubscribe();
     this.uses.releaseAll();
     this.shadow.dispose();
+    this.context.dispose();
     this.gloss.dispose();
     this.view.release();
     if (this.environmentCube) this.environmentMaps.release(this.appliedEnvironment, this.environmentCube);

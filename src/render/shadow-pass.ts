@@ -75,6 +75,7 @@ export class ShadowPass {
       }
       this.queue.drawObject(object);
     }
+    this.queue.drawGathered(SHADOW_PASS, 0);
   }
 
   /** Lets go of the map (freed when no other renderer holds it); safe to call twice. */

@@ -19,15 +19,16 @@ function textureId(texture: Texture): number {
  * colours element by element, textures by identity), whatever objects hold them: static
  * batching merges the meshes of equal materials. Every own field is read, so a field added
  * to {@link MeshMaterial} later takes part without a change here. Built once per mesh when a
- * batch is made, never per frame.
+ * batch is made, never per frame. `leaveOut` names fields not to compare (the gathered draws'
+ * per-copy fields).
  */
-export function materialKey(material: MeshMaterial): string {
+export function materialKey(material: MeshMaterial, leaveOut: ReadonlySet<string> | null = null): string {
   const record = material as unknown as Record<string, unknown>;
   const names = Object.keys(record).sort();
   let key = '';
   for (const name of names) {
     const value = record[name];
-    if (value === undefined) continue;
+    if (value === undefined || leaveOut?.has(name)) continue;
     key += name + '=';
     if (value === null) key += '-';
     else if (typeof value === 'object' && 'length' in (value as object)) key += Array.prototype.join.call(value, ',');

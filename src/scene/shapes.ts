@@ -11,6 +11,25 @@ import { MeshObject, type MeshObjectOptions } from './mesh-object.js';
 let teapotGeometry: MeshData | null = null;
 let coarseTeapotGeometry: MeshData | null = null;
 
+/** Past this many sizes the shapes' geometry cache starts again (it only saves uploads and draws). */
+const MAX_SHARED_SHAPES = 256;
+const shapeGeometries = new Map<string, MeshData>();
+
+/**
+ * The geometry of a built-in shape of these dimensions, made once: boxes (spheres, quads) of one
+ * size share one MeshData, so one GPU upload, and their draws can be gathered into one
+ * instanced draw (RendererSettings.instancing).
+ */
+function sharedShape(key: string, create: () => MeshData): MeshData {
+  let geometry = shapeGeometries.get(key);
+  if (geometry === undefined) {
+    if (shapeGeometries.size >= MAX_SHARED_SHAPES) shapeGeometries.clear();
+    geometry = create();
+    shapeGeometries.set(key, geometry);
+  }
+  return geometry;
+}
+
 /** The teapot's roughness unless its options say otherwise. */
 export const TEAPOT_ROUGHNESS = 0.35;
 
@@ -25,25 +44,28 @@ export class Teapot extends MeshObject {
   }
 }
 
-/** An axis-aligned box of the given size, centred on its position. */
+/** An axis-aligned box of the given size, centred on its position. Boxes of one size share their geometry. */
 export class Box extends MeshObject {
   constructor(options: MeshObjectOptions & { width?: number; height?: number; depth?: number } = {}) {
-    super(createBoxGeometry(options.width ?? 1, options.height ?? 1, options.depth ?? 1), options);
+    const [width, height, depth] = [options.width ?? 1, options.height ?? 1, options.depth ?? 1];
+    super(sharedShape(`box ${width} ${height} ${depth}`, () => createBoxGeometry(width, height, depth)), options);
   }
 }
 
-/** A UV sphere. */
+/** A UV sphere. Spheres of one radius and segment count share their geometry. */
 export class Sphere extends MeshObject {
   constructor(options: MeshObjectOptions & { radius?: number; segments?: number } = {}) {
     const segments = options.segments ?? 24;
-    super(createSphereGeometry(options.radius ?? 0.5, segments, Math.max(3, Math.round(segments * 0.66))), options);
+    const radius = options.radius ?? 0.5;
+    super(sharedShape(`sphere ${radius} ${segments}`, () => createSphereGeometry(radius, segments, Math.max(3, Math.round(segments * 0.66)))), options);
   }
 }
 
-/** A flat rectangle in the XZ plane facing +Y (rotate it to face elsewhere). */
+/** A flat rectangle in the XZ plane facing +Y (rotate it to face elsewhere). Quads of one size share their geometry. */
 export class Quad extends MeshObject {
   constructor(options: MeshObjectOptions & { width?: number; height?: number } = {}) {
-    super(createQuadGeometry(options.width ?? 1, options.height ?? 1), options);
+    const [width, height] = [options.width ?? 1, options.height ?? 1];
+    super(sharedShape(`quad ${width} ${height}`, () => createQuadGeometry(width, height)), options);
   }
 }
 

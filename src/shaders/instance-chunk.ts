@@ -5,7 +5,13 @@
 // the plain variants compute exactly what they did.
 
 export const INSTANCE_CHUNK = /* glsl */ `
-#ifdef INSTANCED
+#if defined(INSTANCED) && defined(COPIES)
+layout(location = 12) in mat4 instanceMatrix;
+// Gathered draws (render/copy-groups.ts): a copy's matrix is its world matrix (the draw's is the
+// identity, not applied), affine, its fourth row holding the copy's material instead of
+// (0, 0, 0, 1): the point is placed by the upper three rows.
+vec4 modelPoint(vec3 p) { return vec4(mat3(instanceMatrix) * p + instanceMatrix[3].xyz, 1.0); }
+#elif defined(INSTANCED)
 layout(location = 12) in mat4 instanceMatrix;
 // Two matrix-vector products a vertex, rather than a matrix product and one.
 vec4 modelPoint(vec3 p) { return uModel * (instanceMatrix * vec4(p, 1.0)); }
@@ -24,9 +30,18 @@ vec3 modelNormal(vec3 n) {
   mat3 m = mat3(instanceMatrix);
   mat3 cofactor = mat3(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1]));
   vec3 turned = cofactor * n;
+#ifdef COPIES
+  // Never mirrored (frame-context.ts gathers no mirroring matrix), the draw's normal matrix the identity.
+  return turned;
+#else
   return uNormalMatrix * (dot(m[0], cofactor[0]) < 0.0 ? -turned : turned);
+#endif
 }
+#ifdef COPIES
+mat3 modelLinear() { return mat3(instanceMatrix); }
+#else
 mat3 modelLinear() { return mat3(uModel) * mat3(instanceMatrix); }
+#endif
 #else
 vec3 modelNormal(vec3 n) { return uNormalMatrix * n; }
 mat3 modelLinear() { return mat3(uModel); }

@@ -8,6 +8,7 @@ import { DEFORM_CHUNK } from './deform-chunk.js';
 import { PHYSICAL_CHUNKS } from './physical-chunks.js';
 import { INSTANCE_CHUNK, INSTANCE_NORMAL_CHUNK } from './instance-chunk.js';
 import { LIT_VARYINGS_IN, LIT_VARYINGS_OUT } from './lit-varyings-chunk.js';
+import { COPY_MATERIAL_CHUNK, COPY_MATERIAL_OUT_CHUNK } from './copy-material-chunk.js';
 import { withDefines } from './shader-defines.js';
 
 export const LIT_VERTEX = /* glsl */ `#version 300 es
@@ -28,6 +29,7 @@ ${LIT_VARYINGS_OUT}
 ${DEFORM_CHUNK}
 ${INSTANCE_CHUNK}
 ${INSTANCE_NORMAL_CHUNK}
+${COPY_MATERIAL_OUT_CHUNK}
 void main() {
 #ifndef BARE
   vUv = uv;
@@ -57,6 +59,7 @@ void main() {
   // Shadows are looked up at the unreflected position, in the original light's map.
   vShadow = uShadowMatrix * world;
   gl_Position = uViewProjection * rendered;
+  passCopyMaterial();
 }
 `;
 
@@ -160,11 +163,12 @@ vec3 shadingNormal() {
   return bentNormal(n, m);
 }
 ${PHYSICAL_CHUNKS}
+${COPY_MATERIAL_CHUNK}
 void main() {
 #ifdef CLIP_DISCARD
   if (dot(uClipPlane, vec4(vRendered, 1.0)) < 0.0) discard;
 #endif
-  vec4 baseColor = uColor;
+  vec4 baseColor = materialColor();
   if (hasMap(0)) baseColor *= texture(uBaseColorMap, mapUv(0));
 #if !defined(BARE) && !defined(LEAN)
   if (uHasVertexColors > 0.5) baseColor *= vColor;
@@ -180,13 +184,9 @@ void main() {
   vec3 n = shadingNormal();
   vec3 v = normalize(uCameraPosition - vRendered);
   float nDotV = clamp(abs(dot(n, v)), 1e-4, 1.0);
-  float metalness = uMetalness;
-  float roughness = uRoughness;
-  if (hasMap(1)) {
-    vec4 metalRough = texture(uMetalnessRoughnessMap, mapUv(1));
-    roughness *= metalRough.g;
-    metalness *= metalRough.b;
-  }
+  vec2 metalRoughness = materialMetalRoughness();
+  float metalness = metalRoughness.x;
+  float roughness = metalRoughness.y;
   // Specular anti-aliasing, as three.js and Filament: where the geometric normal turns within a
   // pixel (a small or curved surface), the lobe widens by as much, so highlights do not sparkle.
   vec3 geometric = normalize(vNormal);

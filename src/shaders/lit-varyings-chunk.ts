@@ -3,12 +3,16 @@
 // coordinate: the fragment shader gets constants for the rest, and its hasMap() is false, so
 // the map branches compile out (a software rasterizer runs untaken branches for every pixel,
 // and interpolates every varying). The LEAN ones (lit-variant-program.ts: maps on the first uv set,
-// no normal map, no vertex colours) add that uv set alone.
+// no normal map, no vertex colours) add that uv set alone. The COPIES ones (gathered draws) add
+// each copy's colour, metalness and roughness, flat: the same over the copy.
 
 export const LIT_VARYINGS_OUT = /* glsl */ `
 out vec3 vRendered;
 out vec3 vNormal;
 out vec4 vShadow;
+#ifdef COPIES
+flat out vec4 vCopyMaterial;
+#endif
 #ifndef BARE
 out vec2 vUv;
 #endif
@@ -24,6 +28,10 @@ export const LIT_VARYINGS_IN = /* glsl */ `
 in vec3 vRendered;
 in vec3 vNormal;
 in vec4 vShadow;
+#ifdef COPIES
+// A gathered copy's own colour (rgb) and packed metalness and roughness (copy-material.ts).
+flat in vec4 vCopyMaterial;
+#endif
 #ifdef BARE
 const vec2 vUv = vec2(0.0);
 const vec2 vUv1 = vec2(0.0);

@@ -52,9 +52,11 @@ test('InstancedMesh: copies turned by their own matrices are lit and reflected a
   await addSpiral(page, true, 60);
   const copies = await readPixels(page);
   const copyStats = await frameStats(page);
-  // The boxes one by one, turned as the copies are.
+  // The boxes one by one, turned as the copies are, each drawn alone (equal boxes share a
+  // geometry, so with instancing on they would be gathered into copies again: gathered-draws.spec.ts).
   await page.evaluate(() => {
     const element = document.querySelector('planar-mirror')!;
+    window.planarMirrorRenderer(element)!.settings.instancing = false;
     for (const object of [...element.scene.objects]) if (object instanceof window.planarMirror.InstancedMesh) element.scene.remove(object);
   });
   await page.evaluate(() => {

@@ -138,6 +138,10 @@ test('the playground\'s sphere field: 160 spheres whose far ones draw simplified
     return [element.model?.levelOfDetail, ...element.scene.objects.map((object) => ('levelOfDetail' in object ? object.levelOfDetail : false))].filter(Boolean).length;
   }), 'objects still simplifying after the switch').toBe(0);
   const full = await frameStats(page);
+  // The 160 equal spheres share one geometry and equal materials: whole, each pass draws them as
+  // a few instanced draws (gathered draws), and the stats line says how many were gathered.
+  expect(full.gatheredDraws, 'sphere draws gathered into copies').toBeGreaterThan(160);
+  await expect(page.locator('#stats')).toContainText('draws gathered into copies', { timeout: 5_000 });
   // The field alone is 294,400 triangles in each of the view and the floor's reflection, less what either culls.
   expect(simplified, 'triangles with levels of detail').toBeLessThan(full.triangles * 0.6);
   await expect(page.locator('#snippet-code')).toContainText('element.scene.add(new Sphere({ position: [(i % 16)');
