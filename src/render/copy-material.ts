@@ -7,6 +7,11 @@ import type { MeshMaterial } from '../scene/material.js';
  */
 export const PER_COPY_FIELDS: ReadonlySet<string> = new Set(['color', 'metalness', 'roughness']);
 
+/** Whether `name` is one of PER_COPY_FIELDS: string comparisons, cheaper than the set's lookup once a field a material a frame. */
+export function isPerCopyField(name: string): boolean {
+  return name === 'color' || name === 'metalness' || name === 'roughness';
+}
+
 /** Steps of metalness and of roughness: 12 bits each, so that both fit a float's 24-bit mantissa exactly. */
 const STEPS = 4095;
 

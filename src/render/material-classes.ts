@@ -1,6 +1,6 @@
 import { materialKey } from '../scene/material-key.js';
 import type { MeshMaterial } from '../scene/material.js';
-import { PER_COPY_FIELDS } from './copy-material.js';
+import { isPerCopyField, PER_COPY_FIELDS } from './copy-material.js';
 
 /** Past this many classes the registry starts again (a colour animated every frame makes one a frame). */
 const MAX_CLASSES = 1024;
@@ -37,7 +37,7 @@ export function inClass(material: MeshMaterial, materialClass: MaterialClass): b
   // for...in allocates nothing; own enumerable fields only (a material is a plain object).
   for (const name in record) {
     const value = record[name];
-    if (value === undefined || PER_COPY_FIELDS.has(name)) continue;
+    if (value === undefined || isPerCopyField(name)) continue;
     count++;
     const held = snapshot[name];
     if (value === held) continue;
@@ -52,7 +52,7 @@ function snapshotOf(material: MeshMaterial): Record<string, unknown> {
   const snapshot: Record<string, unknown> = {};
   for (const name in record) {
     const value = record[name];
-    if (value === undefined || PER_COPY_FIELDS.has(name)) continue;
+    if (value === undefined || isPerCopyField(name)) continue;
     // Colours are copied (they are edited in place); textures and scalars are kept as they are.
     snapshot[name] = isArrayLike(value) ? Array.from(value) : value;
   }

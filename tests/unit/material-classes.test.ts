@@ -2,7 +2,7 @@ import { mat4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { CopyGroups } from '../../src/render/copy-groups';
 import { MaterialClasses } from '../../src/render/material-classes';
-import { PER_COPY_FIELDS, packMetalRough, unpackMetalRough, writeCopyMaterial } from '../../src/render/copy-material';
+import { isPerCopyField, PER_COPY_FIELDS, packMetalRough, unpackMetalRough, writeCopyMaterial } from '../../src/render/copy-material';
 import { MeshObject } from '../../src/scene/mesh-object';
 import { createBoxGeometry } from '../../src/geometry/box';
 import type { Texture } from '../../src/scene/texture';
@@ -29,6 +29,7 @@ describe('material classes (gathered draws)', () => {
     const b = new MeshObject(box, { color: '#30a050', metalness: 1, roughness: 0.9 });
     expect(classes.classOf(b.material)).toBe(classes.classOf(a.material));
     expect(PER_COPY_FIELDS).toEqual(new Set(['color', 'metalness', 'roughness']));
+    for (const name of ['color', 'metalness', 'roughness', 'emissive', 'opacity', 'map']) expect(isPerCopyField(name)).toBe(PER_COPY_FIELDS.has(name));
   });
 
   it('packs metalness and roughness into one float exactly, 12 bits each', () => {
