@@ -112,6 +112,8 @@ export class Demos {
    * 160 smooth spheres (1,840 triangles each) in rows behind the model, on a floor mirror made
    * 12 x 12 to hold them: the far ones draw simplified levels, within half a pixel of the full
    * surface (the stats' triangle count shows it; the "Levels of detail" switch draws them whole).
+   * Equal spheres share one geometry, so each pass gathers them into a few instanced draws, each
+   * copy in its own colour (the stats' gathered draws).
    */
   sphereField(): void {
     this.run('Sphere field (levels of detail)', () => {

@@ -96,7 +96,7 @@ test('a colour edited in place shows in its copy; another field edited leaves th
   expect(problems).toEqual([]);
 });
 
-test('objects only ever drawn gathered each hold the mesh: removing the one that drew it first uploads nothing again, the last frees it', async ({ page }) => {
+test('objects only ever drawn gathered each hold the mesh (one that left and came back too): removing the one that drew it first uploads nothing again, the last frees it', async ({ page }) => {
   const problems = await openBlankPage(page);
   await mountElement(page, VIEW);
   await addObjects(page);
@@ -117,45 +117,28 @@ test('objects only ever drawn gathered each hold the mesh: removing the one that
     element.scene.remove(posts[0]);
     element.toDataURL();
     const firstGone = snapshot();
-    for (const post of posts.slice(1)) element.scene.remove(post);
+    // The last post leaves (letting go of its hold) and comes back, drawn gathered from then on:
+    // it must hold the mesh again, or removing the others would free it and upload it anew.
+    element.scene.remove(posts[7]);
+    element.scene.add(posts[7]);
     element.toDataURL();
-    return { baseline, drawn, gathered, firstGone, allGone: snapshot(), error: debug().gl.getError() };
+    element.toDataURL();
+    const returned = snapshot();
+    for (const post of posts.slice(1, 7)) element.scene.remove(post);
+    element.toDataURL();
+    const lastLeft = snapshot();
+    element.scene.remove(posts[7]);
+    element.toDataURL();
+    return { baseline, drawn, gathered, firstGone, returned, lastLeft, allGone: snapshot(), error: debug().gl.getError() };
   });
   expect(result.drawn.meshes, 'the posts\' one mesh').toBe(result.baseline.meshes + 1);
   expect(result.gathered, 'draws gathered with the posts').toBeGreaterThan(8);
   // Nothing deleted and made again: the other seven held the mesh.
   expect(result.firstGone).toEqual(result.drawn);
+  expect(result.returned.created, 'GPU objects made while the last post left and came back').toBe(result.drawn.created);
+  expect(result.lastLeft.created, 'GPU objects made after the others left').toBe(result.drawn.created);
   expect(result.allGone.meshes, 'the last post frees the mesh').toBe(result.baseline.meshes);
   expect(result.allGone.live, 'GPU objects live after the last post').toBe(result.baseline.live);
-  expect(result.error).toBe(0);
-  expect(problems).toEqual([]);
-});
-
-test('an object taken out and added again holds the gathered mesh again: removing the rest then frees nothing it draws', async ({ page }) => {
-  const problems = await openBlankPage(page);
-  await mountElement(page, VIEW);
-  await addObjects(page);
-  await readPixels(page);
-  const result = await page.evaluate(() => {
-    const { Box, MeshObject } = window.planarMirror;
-    const element = document.querySelector('planar-mirror')!;
-    const debug = () => window.planarMirrorDebug()!;
-    const geometry = new Box({ width: 0.2, height: 1.2, depth: 0.2 }).geometry;
-    const posts = Array.from({ length: 4 }, (_, i) => new MeshObject(geometry, { color: '#f0f0f0', position: [-4 + i, 0.6, 3], levelOfDetail: false }));
-    for (const post of posts) element.scene.add(post);
-    element.toDataURL();
-    // The last post leaves (letting go of its hold) and comes back, drawn gathered from then on.
-    element.scene.remove(posts[3]);
-    element.scene.add(posts[3]);
-    element.toDataURL();
-    element.toDataURL();
-    const drawn = debug().created;
-    for (const post of posts.slice(0, 3)) element.scene.remove(post);
-    element.toDataURL();
-    return { drawn, after: debug().created, error: debug().gl.getError() };
-  });
-  // Had the returning post not held the mesh again, it would be freed and uploaded anew here.
-  expect(result.after, 'GPU objects made after the other posts left').toBe(result.drawn);
   expect(result.error).toBe(0);
   expect(problems).toEqual([]);
 });
