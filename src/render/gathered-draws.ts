@@ -97,9 +97,12 @@ export class GatheredDraws {
         if (group.count < 2) continue;
         const material = group.material;
         let mesh: GpuMesh | null = null;
+        // Set up by the group before (its program, uniforms and textures): the first object holds nothing yet.
+        let unheld = 0;
         if (before !== null && before.materialClass === group.materialClass && !material.normalMap && !material.clearcoatNormalMap) {
           mesh = this.uses.mesh(group.objects[0]!, group.data);
-          if (!sameInputs(mesh, beforeMesh!)) mesh = null;
+          if (sameInputs(mesh, beforeMesh!)) unheld = 1;
+          else mesh = null;
         }
         mesh ??= preparer.prepareGathered(group.objects[0]!, group.data, identity, material, true);
         if (mesh === null) {
@@ -107,7 +110,7 @@ export class GatheredDraws {
           before = beforeMesh = null;
         } else {
           mesh.drawCopies(buffer!, first, group.count);
-          this.holdForCopies(group);
+          this.holdForCopies(group, 1 - unheld);
           this.stats.gatheredDraws += group.count;
           before = group;
           beforeMesh = mesh;
@@ -142,12 +145,13 @@ export class GatheredDraws {
    * have by drawing alone: the first object leaving the scene must not free what the rest draw.
    * An object that held this geometry in this class at its last gathered draw, with no object
    * let go of since (GpuUses.releases), holds them still: one lookup instead of the holds'.
+   * `from`: the first object to hold (1 when the group's draw set up the first one's).
    */
-  private holdForCopies(group: CopyGroup): void {
+  private holdForCopies(group: CopyGroup, from: number): void {
     const material = group.material;
     const held = this.held;
     const releases = this.uses.releases;
-    for (let k = 1; k < group.count; k++) {
+    for (let k = from; k < group.count; k++) {
       const object = group.objects[k]!;
       const last = held.get(object);
       if (last !== undefined && last.data === group.data && last.materialClass === group.materialClass && last.releases === releases) continue;

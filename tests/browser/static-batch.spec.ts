@@ -42,6 +42,11 @@ for (const multiDraw of [true, false]) {
     }
     const problems = await openBlankPage(page);
     await mountElement(page, VIEW, '<mirror-surface plane="0 0 1 5" size="12 3" center="0 1.5 -5" up="0 1 0"></mirror-surface>');
+    // One by one means each object alone: equal boxes would otherwise be gathered into instanced
+    // draws (gathered-draws.spec.ts), which is not what the batch is compared with here.
+    await page.evaluate(() => {
+      window.planarMirrorRenderer(document.querySelector('planar-mirror')!)!.settings.instancing = false;
+    });
     await addObjects(page, false);
     const separate = await readPixels(page);
     const separateStats = await frameStats(page);
