@@ -15,6 +15,7 @@ import { MeshObject } from '../scene/mesh-object.js';
 import type { Scene } from '../scene/scene.js';
 import type { SceneObject } from '../scene/scene-object.js';
 import { BlendedList } from './blended-list.js';
+import { FrameBounds } from './frame-bounds.js';
 import type { FrameContext } from './frame-context.js';
 import type { GpuUses } from './gpu-uses.js';
 import type { Mirror } from './mirror.js';
@@ -45,6 +46,8 @@ export class DrawQueue {
   private readonly panels: PanelProgram;
   private readonly surfaces: SurfaceProgram;
   private readonly blended = new BlendedList();
+  /** Each object's world sphere this frame (the renderer updates it first; the shadow pass reads it too). */
+  readonly bounds = new FrameBounds();
   /** The view's height in pixels (for on-screen radii), set by {@link beginFrame}. */
   private height = 1;
   /** The view's width in pixels (the transmission's copy), set by {@link beginFrame}. */
@@ -123,11 +126,12 @@ export class DrawQueue {
     const eye = this.context.cameraPosition;
     const blended = this.blended;
     blended.clear();
+    const gathering = this.settings.instancing;
     for (let i = 0; i < objects.length; i++) {
       const object = objects[i];
       if (!object.visible) continue;
       let pixelRadius = Infinity;
-      if (object.getBoundingSphere(bounds)) {
+      if (this.bounds.sphere(i, object, bounds)) {
         vec3.set(center, bounds[0], bounds[1], bounds[2]);
         vec3.transformMat4(center, center, level.reflection);
         if (this.settings.culling && !sphereInFrustum(level.frustum, center, bounds[3])) {
@@ -141,6 +145,8 @@ export class DrawQueue {
         blended.add(object, vec3.squaredDistance(center, eye), pixelRadius);
         continue;
       }
+      // The common case first: a plain MeshObject's draw is gathered here, not asked of it.
+      if (gathering && object instanceof MeshObject && object.draw === MeshObject.prototype.draw && this.context.gatherObject(object, pixelRadius)) continue;
       this.context.pixelRadius = pixelRadius;
       // Objects may bind programs; the pass's fixed-function state is re-applied per object.
       this.device.state.apply(pass, depth);

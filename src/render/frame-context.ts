@@ -16,6 +16,7 @@ import type { DrawContext, PassKind } from '../scene/draw-context.js';
 import { CLEARCOAT_NORMAL_MAP_SLOT, MATERIAL_MAPS, NORMAL_MAP_SLOT, type MeshMaterial } from '../scene/material.js';
 import type { Texture } from '../scene/texture.js';
 import type { SceneObject } from '../scene/scene-object.js';
+import type { MeshObject } from '../scene/mesh-object.js';
 import type { MeshDeformation } from '../scene/mesh-deformation.js';
 import type { MeshInstances } from '../scene/mesh-instances.js';
 import type { GpuUses } from './gpu-uses.js';
@@ -144,6 +145,19 @@ export class FrameContext implements DrawContext, LitPass, DrawPreparer {
     // A transmissive material's draw is held back whole (drawn later with every range): the same image.
     const mesh = this.prepareDraw(data, model, material, null, undefined);
     if (mesh !== null) mesh.drawRanges(counts, offsets, rangeCount);
+  }
+
+  /**
+   * Gathers the draw of a MeshObject that draws with MeshObject's own `draw`, as that draw would
+   * (its geometry at `pixelRadius`), without calling it: false, gathering nothing, when its
+   * material or matrix cannot be gathered (then draw it as any object).
+   */
+  gatherObject(object: MeshObject, pixelRadius: number): boolean {
+    const model = object.modelMatrix();
+    const material = object.material;
+    if (!this.gathered.gathers(material, model)) return false;
+    this.gathered.add(object, object.geometryAt(pixelRadius, this.levelOfDetail), material, model, this.pass === 'color');
+    return true;
   }
 
   /** Draws what {@link drawMesh} gathered since the last call, in the pass state applied now (GatheredDraws.draw). */

@@ -169,8 +169,11 @@ export class Renderer {
     // An ellipse's segments follow its size on screen (one count per frame, for every pass).
     const pixelsPerUnit = (this.camera.projection[5] * this.height) / 2;
     for (let i = 0; i < this.mirrors.length; i++) this.mirrors[i].updateDetail(this.camera.position, pixelsPerUnit);
+    // Every object's sphere once: the depth fit, the shadow frustum and every pass read them.
+    const frameBounds = this.queue.bounds;
+    frameBounds.update(this.scene.objects, bounds);
     this.fitDepthRange();
-    this.light.update(casterSphere(casters, this.scene.objects) ?? undefined);
+    this.light.update(casterSphere(casters, this.scene.objects, frameBounds) ?? undefined);
     if (this.environmentCube === null || this.appliedEnvironment !== this.environmentImage) this.takeEnvironment();
     // The programs are the context's: this renderer's light is the one they bind while it draws.
     if (this.appliedSkybox !== this.skyboxImage) this.takeSkybox();
@@ -254,7 +257,7 @@ export class Renderer {
     for (let i = 0; i < objects.length; i++) {
       const object = objects[i];
       if (!object.visible) continue;
-      if (object.getBoundingSphere(bounds)) content.addSphere(bounds);
+      if (this.queue.bounds.sphere(i, object, bounds)) content.addSphere(bounds);
       else content.unbounded = true;
     }
     const mirrors = this.mirrors;

@@ -66,7 +66,7 @@ export class ShadowPass {
     for (let i = 0; i < objects.length; i++) {
       const object = objects[i];
       if (!object.visible || !object.castsShadow) continue;
-      if (culling && object.getBoundingSphere(bounds)) {
+      if (culling && this.queue.bounds.sphere(i, object, bounds)) {
         vec3.set(center, bounds[0], bounds[1], bounds[2]);
         if (!sphereInFrustum(frustum, center, bounds[3])) {
           stats.objectsCulled++;

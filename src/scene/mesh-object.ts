@@ -159,19 +159,22 @@ export class MeshObject implements SceneObject {
 
   /** Draws the geometry (a coarse or simplified one where it is small) with the public drawing API. */
   draw(context: DrawContext): void {
-    context.drawMesh(this.geometryFor(context), this.modelMatrix(), this.material);
+    context.drawMesh(this.geometryAt(context.pixelRadius, context.levelOfDetail), this.modelMatrix(), this.material);
   }
 
   /**
-   * The geometry this pass draws: the given coarse one where the image is small, else the
-   * coarsest simplified level within detail-library's DETAIL_PIXEL_ERROR, else the full one.
-   * pixelRadius is Infinity in the shadow pass: the map always gets the full mesh.
+   * The geometry a pass draws for an image of `pixelRadius` (the object's projected radius in
+   * drawing-buffer pixels; Infinity in the shadow pass, which always gets the full mesh): the
+   * given coarse one where the image is small, else the coarsest simplified level within
+   * detail-library's DETAIL_PIXEL_ERROR, else the full one.
+   *
+   * @param levelOfDetail false (the renderer's setting off) draws the full geometry
    */
-  private geometryFor(context: DrawContext): MeshData {
+  geometryAt(pixelRadius: number, levelOfDetail = true): MeshData {
     const coarse = this.coarseGeometry;
-    if (coarse !== null) return context.pixelRadius < COARSE_BELOW_PIXEL_RADIUS ? coarse : this.geometry;
-    if (!this.levelOfDetail || !context.levelOfDetail) return this.geometry;
-    return meshAtDetail(this.geometry, context.pixelRadius, this.localBounds[3]);
+    if (coarse !== null) return pixelRadius < COARSE_BELOW_PIXEL_RADIUS ? coarse : this.geometry;
+    if (!this.levelOfDetail || !levelOfDetail) return this.geometry;
+    return meshAtDetail(this.geometry, pixelRadius, this.localBounds[3]);
   }
 }
 
