@@ -16,7 +16,9 @@ export class CopyGroup {
   /** Each draw's material (equal but for PER_COPY_FIELDS). */
   readonly materials: (MeshMaterial | null)[] = [];
   /** The first draw's material this pass (the others equal it but for PER_COPY_FIELDS). */
-  material!: MeshMaterial;
+  get material(): MeshMaterial {
+    return this.materials[0]!;
+  }
 
   constructor(
     readonly data: MeshData,
@@ -28,7 +30,6 @@ export class CopyGroup {
    * into its matrix's fourth row (copy-material.ts).
    */
   add(object: SceneObject, material: MeshMaterial, model: ReadonlyMat4, perCopy: boolean): void {
-    if (this.count === 0) this.material = material;
     const at = this.count * 16;
     if (at + 16 > this.matrices.length) {
       const larger = new Float32Array(this.matrices.length * 2);
