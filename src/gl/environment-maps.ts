@@ -155,7 +155,7 @@ export class EnvironmentMaps implements GpuResource {
     const sheen = sheenAlbedoTable(BRDF_TABLE_SIZE, SHEEN_ALBEDO_STEPS);
     for (let i = 0; i < sheen.length; i++) texels[4 * i + 2] = Math.min(sheen[i], 1);
     const gl = this.device.gl;
-    this.device.state.bindTexture(BRDF_TABLE_UNIT, gl.TEXTURE_2D, this.brdfTable);
+    this.device.state.bindTextureForUpload(gl.TEXTURE_2D, this.brdfTable, BRDF_TABLE_UNIT);
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA16F, BRDF_TABLE_SIZE, BRDF_TABLE_SIZE, 0, gl.RGBA, gl.FLOAT, texels);
   }
 
@@ -181,7 +181,7 @@ export class EnvironmentMaps implements GpuResource {
       texels[4 * i + 1] = table[2 * i + 1];
     }
     this.brdfTexels = texels;
-    this.device.state.bindTexture(BRDF_TABLE_UNIT, gl.TEXTURE_2D, this.brdfTable);
+    this.device.state.bindTextureForUpload(gl.TEXTURE_2D, this.brdfTable, BRDF_TABLE_UNIT);
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA16F, BRDF_TABLE_SIZE, BRDF_TABLE_SIZE, 0, gl.RGBA, gl.FLOAT, texels);
   }
 }

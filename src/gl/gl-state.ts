@@ -242,11 +242,15 @@ export class GLState {
     this.stateChanges++;
   }
 
-  /** Binds `texture` on unit 0 and makes that unit active: uploads act on the active unit, which {@link bindTexture} leaves as it was for a texture already bound. */
-  bindTextureForUpload(target: number, texture: WebGLTexture): void {
-    if (this.activeUnit !== 0) this.gl.activeTexture(this.gl.TEXTURE0);
-    this.activeUnit = 0;
-    this.bindTexture(0, target, texture);
+  /**
+   * Binds `texture` on `unit` (0 unless it is to stay bound on its own) and makes that unit
+   * active: uploads and mipmap generation act on the active unit, which {@link bindTexture}
+   * leaves as it was for a texture already bound.
+   */
+  bindTextureForUpload(target: number, texture: WebGLTexture, unit = 0): void {
+    if (this.activeUnit !== unit) this.gl.activeTexture(this.gl.TEXTURE0 + unit);
+    this.activeUnit = unit;
+    this.bindTexture(unit, target, texture);
   }
 
   // Clears obey the write masks and the scissor test: callers apply a pass that writes what is

@@ -41,7 +41,7 @@ export class SceneCopy implements GpuResource {
       this.texture = this.allocate(width, height);
     }
     state.blitFramebuffer(source, this.framebuffer, 0, 0, width, height, gl.COLOR_BUFFER_BIT);
-    state.bindTexture(SCENE_COPY_UNIT, gl.TEXTURE_2D, this.texture);
+    state.bindTextureForUpload(gl.TEXTURE_2D, this.texture, SCENE_COPY_UNIT);
     gl.generateMipmap(gl.TEXTURE_2D);
     state.bindView();
   }
