@@ -1,8 +1,9 @@
 import type { GLDevice } from './gl-device.js';
 
 /**
- * The matrices of a pass's gathered draws (render/copy-groups.ts) on the GPU: one buffer, given
- * new storage at each upload, since the draws of the pass before may still read the old.
+ * The copy table slots of a pass's gathered draws (render/copy-groups.ts) on the GPU: one
+ * buffer, given new storage at each upload, since the draws of the pass before may still read
+ * the old.
  */
 export class CopyBuffer {
   private buffer: WebGLBuffer | null = null;
@@ -10,7 +11,7 @@ export class CopyBuffer {
   constructor(private readonly device: GLDevice) {}
 
   /** Uploads the first `length` numbers of `values` (made on first use); the buffer to draw from. */
-  upload(values: Float32Array, length: number): WebGLBuffer {
+  upload(values: Uint32Array, length: number): WebGLBuffer {
     const device = this.device;
     const gl = device.gl;
     this.buffer ??= device.resources.track(gl.createBuffer(), 'a buffer of gathered draws');

@@ -38,8 +38,13 @@ export class GpuMesh {
   private readonly indexType: number;
   /** Whether the tangent attribute is filled (the file's, or derived on the first normal-mapped draw). */
   private hasTangents: boolean;
-  /** Whether the vertex array's copy attributes are switched on (the first {@link drawCopies}). */
-  private copyAttributes = false;
+  /** Whether the instance matrix attributes (four locations) were switched on in the vertex array. */
+  private matrixAttributes = false;
+  /** Whether the gathered copies' slot attribute was switched on in the vertex array. */
+  private slotAttribute = false;
+  /** The buffer and first slot the slot attribute points at (null: pointed elsewhere or not yet). */
+  private slotsFrom: WebGLBuffer | null = null;
+  private slotsFirst = 0;
   /** What the buffers hold, counted in `resources.dataBytes` while they live. */
   private bytes = 0;
   private disposed = false;
@@ -133,31 +138,51 @@ export class GpuMesh {
 
   /**
    * Binds this mesh and draws every copy of `instances` (uploaded) in one call: the copy's matrix
-   * at ATTRIBUTE_INSTANCE_MATRIX (four locations, one column each, advancing once a copy).
+   * at ATTRIBUTE_INSTANCE_MATRIX (four locations, one column each, advancing once a copy). The
+   * copy attributes stay switched on in the mesh's vertex array once set up (a program that does
+   * not read them ignores them, WebGL's rule for attributes a program does not use).
    */
   drawInstanced(instances: GpuInstances): void {
-    this.drawCopies(instances.buffer, 0, instances.instances.count);
-  }
-
-  /**
-   * Binds this mesh and draws `count` copies in one call, copy k placed by the matrix at
-   * `first + k` of `buffer` (16 floats a copy). The copy attributes stay switched on in the
-   * mesh's vertex array once set up (a program that does not read them ignores them, WebGL's
-   * rule for attributes a program does not use): a draw of copies then only points them.
-   */
-  drawCopies(buffer: WebGLBuffer, first: number, count: number): void {
     const gl = this.device.gl;
+    const count = instances.instances.count;
     if (count === 0 || this.device.warm.skipsDraws) return;
     this.device.state.bindVertexArray(this.vertexArray);
-    if (!this.copyAttributes) {
-      this.copyAttributes = true;
+    if (!this.matrixAttributes) {
+      this.matrixAttributes = true;
       for (let column = 0; column < 4; column++) {
         gl.enableVertexAttribArray(ATTRIBUTE_INSTANCE_MATRIX + column);
         gl.vertexAttribDivisor(ATTRIBUTE_INSTANCE_MATRIX + column, 1);
       }
     }
-    gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-    for (let column = 0; column < 4; column++) gl.vertexAttribPointer(ATTRIBUTE_INSTANCE_MATRIX + column, 4, gl.FLOAT, false, 64, first * 64 + column * 16);
+    gl.bindBuffer(gl.ARRAY_BUFFER, instances.buffer);
+    for (let column = 0; column < 4; column++) gl.vertexAttribPointer(ATTRIBUTE_INSTANCE_MATRIX + column, 4, gl.FLOAT, false, 64, column * 16);
+    this.slotsFrom = null;
+    gl.drawElementsInstanced(gl.TRIANGLES, this.indexCount, this.indexType, 0, count);
+    this.device.stats.drawCalls++;
+    this.device.stats.triangles += (this.indexCount / 3) * count;
+  }
+
+  /**
+   * Binds this mesh and draws `count` gathered copies in one call, copy k in the copy table's
+   * slot at `first + k` of `buffer` (one unsigned integer a copy, at ATTRIBUTE_INSTANCE_MATRIX,
+   * which the COPIES variants read as the slot). The pointer is set only when it moved: a draw
+   * of the same buffer and offset as this mesh's last one only draws.
+   */
+  drawCopies(buffer: WebGLBuffer, first: number, count: number): void {
+    const gl = this.device.gl;
+    if (count === 0 || this.device.warm.skipsDraws) return;
+    this.device.state.bindVertexArray(this.vertexArray);
+    if (!this.slotAttribute) {
+      this.slotAttribute = true;
+      gl.enableVertexAttribArray(ATTRIBUTE_INSTANCE_MATRIX);
+      gl.vertexAttribDivisor(ATTRIBUTE_INSTANCE_MATRIX, 1);
+    }
+    if (this.slotsFrom !== buffer || this.slotsFirst !== first) {
+      gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+      gl.vertexAttribIPointer(ATTRIBUTE_INSTANCE_MATRIX, 1, gl.UNSIGNED_INT, 4, first * 4);
+      this.slotsFrom = buffer;
+      this.slotsFirst = first;
+    }
     gl.drawElementsInstanced(gl.TRIANGLES, this.indexCount, this.indexType, 0, count);
     this.device.stats.drawCalls++;
     this.device.stats.triangles += (this.indexCount / 3) * count;

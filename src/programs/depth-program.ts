@@ -13,6 +13,8 @@ import {
   DEPTH_VERTEX_MASK,
 } from '../shaders/depth-shader.js';
 import { withDefines } from '../shaders/shader-defines.js';
+import { COPY_TABLE_UNIT } from '../gl/copy-texture.js';
+import { GATHERED, type Instancing } from './lit-variant-program.js';
 import type { GpuDeformation } from '../gl/gpu-deformation.js';
 import type { GpuMesh } from '../gl/gpu-mesh.js';
 import { DeformUniforms } from './deform-uniforms.js';
@@ -30,12 +32,23 @@ class DepthVariant {
   /** The skinning and morphing uniforms of a deform variant; null for the others. */
   readonly deform: DeformUniforms | null;
 
+  /** Whether the copy table's sampler was pointed at its unit (COPIES variants). */
+  private copiesSetUp = false;
+
   constructor(readonly program: Program, device: GLDevice | null = null) {
     this.deform = device ? new DeformUniforms(device, program) : null;
     this.model = program.uniform('uModel');
     this.viewProjection = program.uniform('uViewProjection');
     this.color = program.uniform('uColor');
     this.clipPlane = program.uniform('uClipPlane');
+  }
+
+  /** Points a COPIES variant's copy table sampler at its unit (once). */
+  setUpCopies(device: GLDevice): void {
+    if (this.copiesSetUp) return;
+    this.copiesSetUp = true;
+    this.program.use();
+    device.gl.uniform1i(this.program.uniform('uCopies'), COPY_TABLE_UNIT);
   }
 }
 
@@ -75,8 +88,11 @@ export class DepthProgram {
   private masking: MaskVariant | null = null;
   private deforming: DepthVariant | null = null;
   private maskingDeformed: MaskVariant | null = null;
-  /** The shadow map's variants that read a matrix a copy: [plain, deform, mask, mask + deform]. */
-  private readonly instanced: (DepthVariant | null)[] = [null, null, null, null];
+  /**
+   * The shadow map's variants that read a matrix a copy: [plain, deform, mask, mask + deform],
+   * then those of gathered copies (their matrices in the copy table): [plain, mask].
+   */
+  private readonly instanced: (DepthVariant | null)[] = [null, null, null, null, null, null];
   private current: DepthVariant;
 
   constructor(private readonly device: GLDevice) {
@@ -104,13 +120,18 @@ export class DepthProgram {
     this.use(v, viewProjection);
   }
 
-  /** Binds the shadow map's variant for an instanced draw (a matrix a copy), with the deform vertex path if `deforms`. */
-  bindInstanced(viewProjection: ReadonlyMat4, deforms: boolean): void {
-    const slot = deforms ? 1 : 0;
+  /**
+   * Binds the shadow map's variant for an instanced draw (a matrix a copy), with the deform
+   * vertex path if `deforms`; `copies`: a gathered draw's (never deformed), its matrices in the
+   * copy table (bound by the caller).
+   */
+  bindInstanced(viewProjection: ReadonlyMat4, deforms: boolean, copies = false): void {
+    const slot = copies ? 4 : deforms ? 1 : 0;
     const v = (this.instanced[slot] ??= new DepthVariant(
-      new Program(this.device, deforms ? 'depth (instanced, deform)' : 'depth (instanced)', withDefines(DEPTH_VERTEX, 'INSTANCED', ...(deforms ? ['DEFORM'] : [])), DEPTH_FRAGMENT),
+      new Program(this.device, copies ? 'depth (gathered copies)' : deforms ? 'depth (instanced, deform)' : 'depth (instanced)', withDefines(DEPTH_VERTEX, 'INSTANCED', ...(copies ? ['COPIES'] : deforms ? ['DEFORM'] : [])), DEPTH_FRAGMENT),
       deforms ? this.device : null,
     ));
+    if (copies) v.setUpCopies(this.device);
     this.use(v, viewProjection);
   }
 
@@ -124,19 +145,22 @@ export class DepthProgram {
    * Binds the shadow map's variant for an alpha-masked material (compiled on first use) and
    * sets what it cuts away by: opacity times the base colour map's alpha (`map`, null for none)
    * times the vertex colours' (when `vertexColors`), below `alphaCutoff`; `deforms`: with the
-   * deform vertex path (then call {@link setDeformation}); `instanced`: reading a matrix a copy.
+   * deform vertex path (then call {@link setDeformation}); `instancing`: reading a matrix a copy
+   * (INSTANCES), or a gathered draw's from the copy table (GATHERED, never deformed).
    */
-  bindMasked(viewProjection: ReadonlyMat4, material: MeshMaterial, map: GpuTexture | null, vertexColors: boolean, deforms = false, instanced = false): void {
+  bindMasked(viewProjection: ReadonlyMat4, material: MeshMaterial, map: GpuTexture | null, vertexColors: boolean, deforms = false, instancing: Instancing = 0): void {
     const gl = this.device.gl;
-    const v = instanced
-      ? ((this.instanced[deforms ? 3 : 2] ??= new MaskVariant(
+    const copies = instancing === GATHERED;
+    const v = instancing !== 0
+      ? ((this.instanced[copies ? 5 : deforms ? 3 : 2] ??= new MaskVariant(
           this.device,
-          new Program(this.device, deforms ? 'depth (alpha mask, instanced, deform)' : 'depth (alpha mask, instanced)', withDefines(DEPTH_VERTEX_MASK, 'INSTANCED', ...(deforms ? ['DEFORM'] : [])), DEPTH_FRAGMENT_MASK),
+          new Program(this.device, copies ? 'depth (alpha mask, gathered copies)' : deforms ? 'depth (alpha mask, instanced, deform)' : 'depth (alpha mask, instanced)', withDefines(DEPTH_VERTEX_MASK, 'INSTANCED', ...(copies ? ['COPIES'] : deforms ? ['DEFORM'] : [])), DEPTH_FRAGMENT_MASK),
           deforms,
         )) as MaskVariant)
       : deforms
         ? (this.maskingDeformed ??= new MaskVariant(this.device, new Program(this.device, 'depth (alpha mask, deform)', withDefines(DEPTH_VERTEX_MASK, 'DEFORM'), DEPTH_FRAGMENT_MASK), true))
         : (this.masking ??= new MaskVariant(this.device, new Program(this.device, 'depth (alpha mask)', DEPTH_VERTEX_MASK, DEPTH_FRAGMENT_MASK), false));
+    if (copies) v.setUpCopies(this.device);
     this.use(v, viewProjection);
     gl.uniform1f(v.opacity, material.opacity);
     gl.uniform1f(v.alphaCutoff, material.alphaCutoff ?? 0.5);

@@ -32,9 +32,10 @@ export const BARE = 1024;
  */
 export const LEAN = 2048;
 /**
- * With INSTANCES: a gathered draw's copies (render/copy-groups.ts), whose matrices are world
- * matrices and whose draw matrix is the identity: the shader leaves the draw's matrices out, and
- * takes each copy's colour, metalness and roughness from its matrix's fourth row.
+ * With INSTANCES: a gathered draw's copies (render/copy-groups.ts), each naming its slot in the
+ * copy table (render/copy-table.ts), whose matrices are world matrices and whose draw matrix is
+ * the identity: the shader fetches the slot's matrix, leaves the draw's matrices out, and takes
+ * each copy's colour, metalness and roughness from its matrix's fourth row.
  */
 export const COPIES = 4096;
 export const VARIANT_COUNT = 8192;

@@ -1,4 +1,5 @@
 import { BRDF_TABLE_UNIT, EnvironmentMaps } from '../gl/environment-maps.js';
+import { COPY_TABLE_UNIT } from '../gl/copy-texture.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import type { Program } from '../gl/program.js';
 import { DeformUniforms } from './deform-uniforms.js';
@@ -114,6 +115,7 @@ export class LitVariant {
     const gl = device.gl;
     gl.uniform1i(p.uniform('uShadowMap'), 1);
     gl.uniform1i(p.uniform('uBRDFTable'), BRDF_TABLE_UNIT);
+    gl.uniform1i(p.uniform('uCopies'), COPY_TABLE_UNIT);
     for (let i = 0; i < MAP_SAMPLERS.length; i++) gl.uniform1i(p.uniform(MAP_SAMPLERS[i]), FIRST_MAP_UNIT + i);
   }
 

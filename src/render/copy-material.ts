@@ -1,3 +1,4 @@
+import type { ReadonlyMat4 } from 'gl-matrix';
 import type { MeshMaterial } from '../scene/material.js';
 
 /**
@@ -28,11 +29,30 @@ export function unpackMetalRough(packed: number): [number, number] {
   return [m / STEPS, (packed - m * 4096) / STEPS];
 }
 
-/** Writes `material`'s per-copy fields into the fourth row of the column-major matrix at `at`. */
-export function writeCopyMaterial(matrices: Float32Array, at: number, material: MeshMaterial): void {
+/**
+ * Writes a gathered copy's row at `at` of `rows`: `model`'s upper three rows, and in the fourth
+ * `material`'s PER_COPY_FIELDS (its colour, and metalness and roughness packed in one number);
+ * whether any of the 16 numbers changed.
+ */
+export function writeCopyRow(rows: Float32Array, at: number, model: ReadonlyMat4, material: MeshMaterial): boolean {
   const c = material.color;
-  matrices[at + 3] = c[0];
-  matrices[at + 7] = c[1];
-  matrices[at + 11] = c[2];
-  matrices[at + 15] = packMetalRough(material.metalness, material.roughness);
+  // Rounded as the texture will hold them, so an unchanged slot compares equal.
+  const r = Math.fround(c[0]);
+  const g = Math.fround(c[1]);
+  const b = Math.fround(c[2]);
+  const metalRough = packMetalRough(material.metalness, material.roughness);
+  let changed = rows[at + 3] !== r || rows[at + 7] !== g || rows[at + 11] !== b || rows[at + 15] !== metalRough;
+  for (let column = 0; column < 4; column++) {
+    for (let k = 0; k < 3; k++) {
+      const value = Math.fround(model[column * 4 + k]);
+      if (rows[at + column * 4 + k] === value) continue;
+      rows[at + column * 4 + k] = value;
+      changed = true;
+    }
+  }
+  rows[at + 3] = r;
+  rows[at + 7] = g;
+  rows[at + 11] = b;
+  rows[at + 15] = metalRough;
+  return changed;
 }

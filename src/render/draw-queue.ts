@@ -87,9 +87,8 @@ export class DrawQueue {
    * Draws one object in the current pass. An object other than a MeshObject may use raw GL: it
    * gets no vertex array bound (so its buffer bindings cannot land in one of ours), and the
    * state cache forgets what it knew afterwards (DrawContext's rules); what was gathered before
-   * it is drawn first. A MeshObject with MeshObject's own draw has its draw gathered with the
-   * equal ones of the pass (RendererSettings.instancing): call {@link drawGathered} after the
-   * pass's objects.
+   * it is drawn first (a MeshObject's draw flushes it too). Plain MeshObjects are gathered
+   * instead ({@link gatherOrDraw}).
    */
   drawObject(object: SceneObject): void {
     const context = this.context;
@@ -100,14 +99,26 @@ export class DrawQueue {
       this.device.state.bindVertexArray(null);
     }
     context.object = object;
-    context.gathering = this.settings.instancing && !foreign && object.draw === MeshObject.prototype.draw;
     try {
       object.draw(context);
     } finally {
       context.object = null;
-      context.gathering = false;
       if (foreign) this.device.state.reset();
     }
+  }
+
+  /**
+   * Gathers the draw of `object`, the scene's `slot`-th, with the equal ones of the pass when
+   * the frame's copy table admits it (a plain MeshObject, RendererSettings.instancing: call
+   * {@link drawGathered} after the pass's objects), else draws it now in `pass`.
+   */
+  gatherOrDraw(slot: number, object: SceneObject, pixelRadius: number, pass: RenderState, depth: number): void {
+    // The common case first: a plain MeshObject's draw is gathered here, not asked of it.
+    if (object instanceof MeshObject && this.context.gatherObject(slot, object, pixelRadius)) return;
+    this.context.pixelRadius = pixelRadius;
+    // Objects may bind programs; the pass's fixed-function state is re-applied per object.
+    this.device.state.apply(pass, depth);
+    this.drawObject(object);
   }
 
   /** Draws what {@link drawObject} gathered, in `pass` (at stencil reference `depth`). */
@@ -126,7 +137,6 @@ export class DrawQueue {
     const eye = this.context.cameraPosition;
     const blended = this.blended;
     blended.clear();
-    const gathering = this.settings.instancing;
     for (let i = 0; i < objects.length; i++) {
       const object = objects[i];
       if (!object.visible) continue;
@@ -145,12 +155,7 @@ export class DrawQueue {
         blended.add(object, vec3.squaredDistance(center, eye), pixelRadius);
         continue;
       }
-      // The common case first: a plain MeshObject's draw is gathered here, not asked of it.
-      if (gathering && object instanceof MeshObject && object.draw === MeshObject.prototype.draw && this.context.gatherObject(object, pixelRadius)) continue;
-      this.context.pixelRadius = pixelRadius;
-      // Objects may bind programs; the pass's fixed-function state is re-applied per object.
-      this.device.state.apply(pass, depth);
-      this.drawObject(object);
+      this.gatherOrDraw(i, object, pixelRadius, pass, depth);
     }
     this.drawGathered(pass, depth);
     const blendedPass = pass === OPAQUE_PASS ? BLENDED_PASS : BLENDED_UNMASKED_PASS;

@@ -58,12 +58,6 @@ export class FrameContext implements DrawContext, LitPass, DrawPreparer {
    */
   readonly transmissive: DeferredDraws[] = [];
   deferring = true;
-  /**
-   * Whether {@link drawMesh} gathers the draws it can (opaque, rigid, single, not mirrored) into
-   * groups of one geometry in equal materials, drawn by {@link drawGathered} as one instanced
-   * draw each. The draw queue sets it around the built-in objects it knows draw nothing else.
-   */
-  gathering = false;
   readonly gl: WebGL2RenderingContext;
   private readonly lit: LitProgram;
   private readonly depthProgram: DepthProgram;
@@ -73,7 +67,7 @@ export class FrameContext implements DrawContext, LitPass, DrawPreparer {
   private readonly maps: (GpuTexture | null)[] = MATERIAL_MAPS.map(() => null);
   /** The instances of the draw {@link prepareDraw} set up, or null for a single copy. */
   private drawnInstances: GpuInstances | null = null;
-  /** What {@link drawMesh} gathered this pass (see {@link gathering}). */
+  /** What {@link gatherObject} gathered this pass. */
   private readonly gathered: GatheredDraws;
 
   constructor(
@@ -89,9 +83,12 @@ export class FrameContext implements DrawContext, LitPass, DrawPreparer {
     for (let i = 0; i <= MAX_RECURSION + 1; i++) this.transmissive.push(new DeferredDraws());
   }
 
-  /** Starts a frame: materials are sorted into classes again (a page may have edited one). */
-  beginFrame(): void {
-    this.gathered.beginFrame();
+  /**
+   * Starts a frame: materials are sorted into classes again (a page may have edited one), and
+   * the frame's gatherable objects among `objects` are listed (none unless `instancing`).
+   */
+  beginFrame(objects: readonly SceneObject[], instancing: boolean): void {
+    this.gathered.beginFrame(objects, instancing);
   }
 
   beginPass(pass: PassKind, depth: number, viewProjection: ReadonlyMat4, reflection: ReadonlyMat4, frustum: FrustumPlanes): void {
@@ -126,10 +123,6 @@ export class FrameContext implements DrawContext, LitPass, DrawPreparer {
   }
 
   drawMesh(data: MeshData, model: ReadonlyMat4, material: MeshMaterial, deformation?: MeshDeformation | null, instances?: MeshInstances): void {
-    if (this.gathering && deformation == null && instances === undefined && this.gathered.gathers(material, model)) {
-      this.gathered.add(this.object!, data, material, model, this.pass === 'color');
-      return;
-    }
     // What was gathered is drawn before anything that was not: only gathered draws change order.
     if (this.gathered.pending > 0) this.drawGathered();
     const mesh = this.prepareDraw(data, model, material, deformation, instances);
@@ -148,16 +141,12 @@ export class FrameContext implements DrawContext, LitPass, DrawPreparer {
   }
 
   /**
-   * Gathers the draw of a MeshObject that draws with MeshObject's own `draw`, as that draw would
-   * (its geometry at `pixelRadius`), without calling it: false, gathering nothing, when its
-   * material or matrix cannot be gathered (then draw it as any object).
+   * Gathers the draw of `object`, the scene's `slot`-th, as its own `draw` would make it (its
+   * geometry at `pixelRadius`), without calling it: false, gathering nothing, when the frame's
+   * copy table does not admit it (then draw it as any object).
    */
-  gatherObject(object: MeshObject, pixelRadius: number): boolean {
-    const model = object.modelMatrix();
-    const material = object.material;
-    if (!this.gathered.gathers(material, model)) return false;
-    this.gathered.add(object, object.geometryAt(pixelRadius, this.levelOfDetail), material, model, this.pass === 'color');
-    return true;
+  gatherObject(slot: number, object: MeshObject, pixelRadius: number): boolean {
+    return this.gathered.add(slot, object, object.geometryAt(pixelRadius, this.levelOfDetail));
   }
 
   /** Draws what {@link drawMesh} gathered since the last call, in the pass state applied now (GatheredDraws.draw). */
@@ -203,15 +192,16 @@ export class FrameContext implements DrawContext, LitPass, DrawPreparer {
     this.drawnInstances = gpuInstances;
     const instancing = gpuInstances !== null ? INSTANCES : copies ? GATHERED : 0;
     const instanced = instancing !== 0;
+    if (copies) this.gathered.table.bind();
     this.state.setDoubleSided(material.doubleSided === true);
     // A model matrix that mirrors (an affine one's determinant is its 3 x 3's) turns the winding.
     this.state.setMirroredModel(mat4.determinant(model) < 0);
     if (this.pass === 'shadow') {
       const depth = this.depthProgram;
       if (material.alphaMode === 'mask') {
-        depth.bindMasked(this.viewProjection, material, this.gpuMap(object, mesh, material.map), mesh.hasColors, deforms, instanced);
+        depth.bindMasked(this.viewProjection, material, this.gpuMap(object, mesh, material.map), mesh.hasColors, deforms, instancing);
       } else if (instanced) {
-        depth.bindInstanced(this.viewProjection, deforms);
+        depth.bindInstanced(this.viewProjection, deforms, copies);
       } else if (deforms) {
         depth.bindDeformed(this.viewProjection);
       } else {

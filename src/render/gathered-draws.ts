@@ -6,6 +6,7 @@ import type { GpuMesh } from '../gl/gpu-mesh.js';
 import { MATERIAL_MAPS, type MeshMaterial } from '../scene/material.js';
 import type { SceneObject } from '../scene/scene-object.js';
 import { CopyGroups, type CopyGroup } from './copy-groups.js';
+import { CopyTable } from './copy-table.js';
 import type { GpuUses } from './gpu-uses.js';
 import { MaterialClasses, type MaterialClass } from './material-classes.js';
 
@@ -16,8 +17,8 @@ const copyModel = mat4.create();
 export interface DrawPreparer {
   /**
    * Binds the program and sets the uniforms and textures of `object`'s draw of `data` (as
-   * `copies` of a gathered draw, placed by their own matrices, or alone by `model`); null
-   * while its program compiles in a frame that waits for none.
+   * `copies` of a gathered draw, placed by the copy table, or alone by `model`); null while its
+   * program compiles in a frame that waits for none.
    */
   prepareGathered(object: SceneObject, data: MeshData, model: ReadonlyMat4, material: MeshMaterial, copies: boolean): GpuMesh | null;
 }
@@ -29,23 +30,29 @@ function sameInputs(mesh: GpuMesh, before: GpuMesh): boolean {
 
 /**
  * Draws of one geometry in equal materials, gathered over a pass and drawn as one instanced draw
- * per group (RendererSettings.instancing): the frame context gathers the draws of MeshObjects
- * that draw nothing else, and draws them before anything it was not allowed to gather.
+ * per group (RendererSettings.instancing): the draw queue gathers the plain MeshObjects that
+ * the frame's {@link CopyTable} admits, by their slot, and has them drawn before anything it
+ * did not gather.
  */
 export class GatheredDraws {
   private readonly groups = new CopyGroups();
   private readonly classes = new MaterialClasses();
-  /** The gathered draws' matrices, uploaded once a {@link draw}. */
+  readonly table: CopyTable;
+  /** The slots of a pass's gathered draws, uploaded once a {@link draw}. */
   private readonly buffer: CopyBuffer;
   private readonly stats: FrameStats;
-  /** What each object last held for a gathered draw (holdForCopies). */
-  private readonly held = new WeakMap<SceneObject, { data: MeshData; materialClass: MaterialClass; releases: number }>();
+  /** Per slot, what its object held at its last gathered draw (holdForCopies). */
+  private readonly heldBy: (SceneObject | undefined)[] = [];
+  private readonly heldData: (MeshData | undefined)[] = [];
+  private readonly heldClass: (MaterialClass | undefined)[] = [];
+  private readonly heldReleases: number[] = [];
 
   constructor(
     device: GLDevice,
     private readonly uses: GpuUses,
   ) {
     this.buffer = new CopyBuffer(device);
+    this.table = new CopyTable(device);
     this.stats = device.stats;
   }
 
@@ -54,30 +61,33 @@ export class GatheredDraws {
     return this.groups.pending;
   }
 
-  /** Starts a frame: materials are sorted into classes again (a page may have edited one). */
-  beginFrame(): void {
-    this.classes.beginFrame();
-  }
-
-  /** Whether a draw of `material` placed by `model` can be gathered. */
-  gathers(material: MeshMaterial, model: ReadonlyMat4): boolean {
-    if (material.alphaMode === 'blend' || (material.transmission ?? 0) > 0) return false;
-    // The fourth row carries the copy's material: only an affine matrix leaves it free.
-    if (model[3] !== 0 || model[7] !== 0 || model[11] !== 0 || model[15] !== 1) return false;
-    // A mirroring matrix turns the winding: drawn alone (its copies would share one face state).
-    return mat4.determinant(model) > 0;
-  }
-
   /**
-   * Gathers `object`'s draw of `data` (its matrix copied: a caller may reuse it); `colour`: a
-   * colour pass, whose copies carry their own colour, metalness and roughness.
+   * Starts a frame: materials are sorted into classes again (a page may have edited one), and
+   * the copy table is built for `objects` (nothing gathers unless `enabled`).
    */
-  add(object: SceneObject, data: MeshData, material: MeshMaterial, model: ReadonlyMat4, colour: boolean): void {
-    this.groups.add(object, data, material, this.classes.classOf(material), model, colour);
+  beginFrame(objects: readonly SceneObject[], enabled: boolean): void {
+    this.classes.beginFrame();
+    this.table.update(objects, this.classes, enabled);
+    // Slots past the scene's end hold no object any more (nor keep one alive).
+    const n = objects.length;
+    if (this.heldBy.length > n) {
+      this.heldBy.length = this.heldData.length = this.heldClass.length = this.heldReleases.length = n;
+    }
   }
 
   /**
-   * Draws what was gathered, in the pass state applied now: every matrix uploaded in one buffer
+   * Gathers the draw of `data` by `object`, the scene's `slot`-th; false, gathering nothing,
+   * when the frame's table does not admit it (then draw it as any object).
+   */
+  add(slot: number, object: SceneObject, data: MeshData): boolean {
+    const materialClass = this.table.classAt(slot, object);
+    if (materialClass === null) return false;
+    this.groups.add(slot, data, materialClass);
+    return true;
+  }
+
+  /**
+   * Draws what was gathered, in the pass state applied now: every slot uploaded in one buffer
    * first, each group of two or more in one instanced draw, class by class (a group in the class
    * and with the vertex inputs of the one before keeps its program and material uniforms), then
    * each group of one as a plain draw. While the instanced variant compiles (a frame that waits
@@ -89,28 +99,30 @@ export class GatheredDraws {
     try {
       const length = groups.pack();
       const buffer = length > 0 ? this.buffer.upload(groups.packed, length) : null;
+      const table = this.table;
       let first = 0;
       let before: CopyGroup | null = null;
       let beforeMesh: GpuMesh | null = null;
       for (let i = 0; i < groups.length; i++) {
         const group = groups.group(i);
         if (group.count < 2) continue;
-        const material = group.material;
+        const leader = table.object(group.slots[0]);
+        const material = table.material(group.slots[0]);
         let mesh: GpuMesh | null = null;
         // Set up by the group before (its program, uniforms and textures): the first object holds nothing yet.
         let unheld = 0;
         if (before !== null && before.materialClass === group.materialClass && !material.normalMap && !material.clearcoatNormalMap) {
-          mesh = this.uses.mesh(group.objects[0]!, group.data);
+          mesh = this.uses.mesh(leader, group.data);
           if (sameInputs(mesh, beforeMesh!)) unheld = 1;
           else mesh = null;
         }
-        mesh ??= preparer.prepareGathered(group.objects[0]!, group.data, identity, material, true);
+        mesh ??= preparer.prepareGathered(leader, group.data, identity, material, true);
         if (mesh === null) {
           for (let k = 0; k < group.count; k++) this.drawOne(preparer, group, k);
           before = beforeMesh = null;
         } else {
           mesh.drawCopies(buffer!, first, group.count);
-          this.holdForCopies(group, 1 - unheld);
+          this.holdForCopies(group, material, 1 - unheld);
           this.stats.gatheredDraws += group.count;
           before = group;
           beforeMesh = mesh;
@@ -126,46 +138,45 @@ export class GatheredDraws {
     }
   }
 
-  /** Frees the buffer of gathered matrices; safe to call twice. */
+  /** Frees the buffer of slots and the copy table's texture; safe to call twice. */
   dispose(): void {
     this.buffer.dispose();
+    this.table.dispose();
   }
 
-  /** Draws copy `k` of `group` on its own, by its own matrix (its fourth row put back) and material. */
+  /** Draws copy `k` of `group` on its own, by its own matrix and material. */
   private drawOne(preparer: DrawPreparer, group: CopyGroup, k: number): void {
-    const matrices = group.matrices;
-    for (let i = 0; i < 16; i++) copyModel[i] = matrices[k * 16 + i];
-    copyModel[3] = copyModel[7] = copyModel[11] = 0;
-    copyModel[15] = 1;
-    preparer.prepareGathered(group.objects[k]!, group.data, copyModel, group.materials[k]!, false)?.draw();
+    const slot = group.slots[k];
+    const table = this.table;
+    preparer.prepareGathered(table.object(slot), group.data, table.model(slot, copyModel), table.material(slot), false)?.draw();
   }
 
   /**
    * Every object of the group holds the mesh and textures the group's draw used, as it would
    * have by drawing alone: the first object leaving the scene must not free what the rest draw.
-   * An object that held this geometry in this class at its last gathered draw, with no object
-   * let go of since (GpuUses.releases), holds them still: one lookup instead of the holds'.
-   * `from`: the first object to hold (1 when the group's draw set up the first one's).
+   * An object that held this geometry in this class at its last gathered draw from the same
+   * slot, with no object let go of since (GpuUses.releases), holds them still: a few array reads
+   * instead of the holds' lookups. `from`: the first copy to hold (1 when the group's draw set up
+   * the first one's).
    */
-  private holdForCopies(group: CopyGroup, from: number): void {
-    const material = group.material;
-    const held = this.held;
+  private holdForCopies(group: CopyGroup, material: MeshMaterial, from: number): void {
     const releases = this.uses.releases;
+    const table = this.table;
+    const data = group.data;
+    const materialClass = group.materialClass;
     for (let k = from; k < group.count; k++) {
-      const object = group.objects[k]!;
-      const last = held.get(object);
-      if (last !== undefined && last.data === group.data && last.materialClass === group.materialClass && last.releases === releases) continue;
-      this.uses.mesh(object, group.data);
+      const slot = group.slots[k];
+      const object = table.object(slot);
+      if (this.heldBy[slot] === object && this.heldData[slot] === data && this.heldClass[slot] === materialClass && this.heldReleases[slot] === releases) continue;
+      this.uses.mesh(object, data);
       for (let i = 0; i < MATERIAL_MAPS.length; i++) {
         const texture = material[MATERIAL_MAPS[i]];
         if (texture) this.uses.texture(object, texture);
       }
-      if (last === undefined) held.set(object, { data: group.data, materialClass: group.materialClass, releases });
-      else {
-        last.data = group.data;
-        last.materialClass = group.materialClass;
-        last.releases = releases;
-      }
+      this.heldBy[slot] = object;
+      this.heldData[slot] = data;
+      this.heldClass[slot] = materialClass;
+      this.heldReleases[slot] = releases;
     }
   }
 }

@@ -186,7 +186,7 @@ export class Renderer {
     const shadows = settings.shadows;
     this.context.culling = settings.culling;
     this.context.levelOfDetail = settings.levelOfDetail;
-    this.context.beginFrame();
+    this.context.beginFrame(this.scene.objects, settings.instancing);
     if (shadows) this.shadow.draw(settings.shadowMapSize, this.light, this.scene.objects);
 
     const view = this.viewTarget();

@@ -73,7 +73,7 @@ export class ShadowPass {
           continue;
         }
       }
-      this.queue.drawObject(object);
+      this.queue.gatherOrDraw(i, object, Infinity, SHADOW_PASS, 0);
     }
     this.queue.drawGathered(SHADOW_PASS, 0);
   }

@@ -29,6 +29,7 @@ layout(location = 4) in vec4 tangent;
 ${DEFORM_CHUNK}
 ${INSTANCE_CHUNK}
 void main() {
+  loadCopy();
 #ifdef ALPHA_MASK
   vUv = (uUvTransform * vec3(uUvSet == 1 ? uv1 : uv, 1.0)).xy;
   vColor = color;

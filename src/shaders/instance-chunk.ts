@@ -1,21 +1,37 @@
 // The per-copy matrix of an instanced draw (src/gl/gpu-instances.ts), for the vertex shaders'
 // INSTANCED variants: `modelPoint(p)` places a vertex by the copy's matrix, then the draw's;
 // `modelNormal(n)` and `modelLinear()` (lit shader only, INSTANCE_NORMAL_CHUNK) turn normals
-// and surface directions the same way. Without INSTANCED they are the uniforms' products, so
+// and surface directions the same way; `loadCopy()`, first in main(), reads a gathered copy's
+// matrix (COPIES). Without INSTANCED they are the uniforms' products, so
 // the plain variants compute exactly what they did.
 
 export const INSTANCE_CHUNK = /* glsl */ `
 #if defined(INSTANCED) && defined(COPIES)
-layout(location = 12) in mat4 instanceMatrix;
-// Gathered draws (render/copy-groups.ts): a copy's matrix is its world matrix (the draw's is the
-// identity, not applied), affine, its fourth row holding the copy's material instead of
-// (0, 0, 0, 1): the point is placed by the upper three rows.
+// Gathered draws (render/copy-groups.ts): each copy names its slot in the copy table
+// (render/copy-table.ts, gl/copy-texture.ts), whose four texels are its world matrix's columns
+// (the draw's matrix is the identity, not applied), affine, its fourth row holding the copy's
+// material instead of (0, 0, 0, 1): the point is placed by the upper three rows.
+layout(location = 12) in uint copySlot;
+uniform highp sampler2D uCopies;
+mat4 instanceMatrix;
+// Called first in main(): the slot's matrix, fetched once for every use below.
+void loadCopy() {
+  int slot = int(copySlot);
+  ivec2 at = ivec2((slot & 511) * 4, slot >> 9);
+  instanceMatrix = mat4(
+    texelFetch(uCopies, at, 0),
+    texelFetch(uCopies, at + ivec2(1, 0), 0),
+    texelFetch(uCopies, at + ivec2(2, 0), 0),
+    texelFetch(uCopies, at + ivec2(3, 0), 0));
+}
 vec4 modelPoint(vec3 p) { return vec4(mat3(instanceMatrix) * p + instanceMatrix[3].xyz, 1.0); }
 #elif defined(INSTANCED)
 layout(location = 12) in mat4 instanceMatrix;
+void loadCopy() {}
 // Two matrix-vector products a vertex, rather than a matrix product and one.
 vec4 modelPoint(vec3 p) { return uModel * (instanceMatrix * vec4(p, 1.0)); }
 #else
+void loadCopy() {}
 vec4 modelPoint(vec3 p) { return uModel * vec4(p, 1.0); }
 #endif
 `;

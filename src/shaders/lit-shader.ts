@@ -31,6 +31,7 @@ ${INSTANCE_CHUNK}
 ${INSTANCE_NORMAL_CHUNK}
 ${COPY_MATERIAL_OUT_CHUNK}
 void main() {
+  loadCopy();
 #ifndef BARE
   vUv = uv;
 #endif

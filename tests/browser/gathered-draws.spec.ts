@@ -142,3 +142,43 @@ test('objects only ever drawn gathered each hold the mesh (one that left and cam
   expect(result.error).toBe(0);
   expect(problems).toEqual([]);
 });
+
+test('copies past the copy table\'s first row draw where they are, after a move and after a removal shifts every slot', async ({ page }) => {
+  const problems = await openBlankPage(page);
+  await mountElement(page, VIEW);
+  // 520 hidden objects first: the 30 drawn ones sit in slots 520 and up, the table texture's second row.
+  await page.evaluate(() => {
+    const { Box, MeshObject } = window.planarMirror;
+    const element = document.querySelector('planar-mirror')!;
+    const box = new Box({ width: 0.5, height: 0.35, depth: 0.25 }).geometry;
+    for (let i = 0; i < 520; i++) element.scene.add(new MeshObject(box, { visible: false }));
+    const colours = ['#d04030', '#30a050', '#3060d0'];
+    for (let i = 0; i < 30; i++) {
+      const object = new MeshObject(box, { color: colours[i % 3], position: [((i % 6) - 2.5) * 1.1, 0.3, (Math.floor(i / 6) - 2) * 1.1], levelOfDetail: false });
+      object.rotation[1] = i * 0.7;
+      element.scene.add(object);
+    }
+  });
+  const matches = async (label: string): Promise<Pixels> => {
+    const gathered = await frameWith(page, true);
+    const alone = await frameWith(page, false);
+    expect(gathered.stats.gatheredDraws, `${label}: draws gathered`).toBeGreaterThan(30);
+    expect(differingPixels(gathered.pixels, alone.pixels, 2), `${label}: pixels that differ`).toBeLessThan(20);
+    expect(differingPixels(gathered.pixels, alone.pixels, 12), `${label}: pixels that differ much`).toBe(0);
+    return gathered.pixels;
+  };
+  const first = await matches('slots 520-549');
+  await page.evaluate(() => {
+    const moving = document.querySelector('planar-mirror')!.scene.objects[535] as unknown as { position: Float32Array };
+    moving.position[0] += 0.6;
+  });
+  const moved = await matches('one moved');
+  expect(differingPixels(moved, first, 12), 'pixels the move changed').toBeGreaterThan(50);
+  await page.evaluate(() => {
+    const element = document.querySelector('planar-mirror')!;
+    element.scene.remove(element.scene.objects[0]);
+  });
+  const shifted = await matches('every slot one down');
+  expect(differingPixels(shifted, moved, 2), 'pixels the shift changed').toBeLessThan(20);
+  expect(problems).toEqual([]);
+});

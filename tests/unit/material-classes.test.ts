@@ -2,7 +2,8 @@ import { mat4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { CopyGroups } from '../../src/render/copy-groups';
 import { MaterialClasses } from '../../src/render/material-classes';
-import { isPerCopyField, PER_COPY_FIELDS, packMetalRough, unpackMetalRough, writeCopyMaterial } from '../../src/render/copy-material';
+import { isPerCopyField, PER_COPY_FIELDS, packMetalRough, unpackMetalRough, writeCopyRow } from '../../src/render/copy-material';
+import { gathers } from '../../src/render/copy-table';
 import { MeshObject } from '../../src/scene/mesh-object';
 import { createBoxGeometry } from '../../src/geometry/box';
 import type { Texture } from '../../src/scene/texture';
@@ -44,13 +45,38 @@ describe('material classes (gathered draws)', () => {
     expect(packMetalRough(-1, 2)).toBe(packMetalRough(0, 1));
   });
 
-  it('writes a copy\'s colour and packed metalness and roughness into its matrix\'s fourth row', () => {
+  it('writes a copy\'s row: its matrix\'s upper three rows, and its colour and packed metalness and roughness in the fourth; says when it changed', () => {
     const object = new MeshObject(box, { color: '#ff0000', metalness: 1, roughness: 0.5, position: [1, 2, 3] });
-    const matrices = new Float32Array(32);
-    writeCopyMaterial(matrices, 16, object.material);
-    expect([matrices[19], matrices[23], matrices[27]]).toEqual([1, 0, 0]);
-    expect(unpackMetalRough(matrices[31])).toEqual([1, 2048 / 4095]);
-    expect(Array.from(matrices.subarray(0, 16))).toEqual(new Array(16).fill(0));
+    const rows = new Float32Array(32);
+    expect(writeCopyRow(rows, 16, object.modelMatrix(), object.material)).toBe(true);
+    expect([rows[19], rows[23], rows[27]]).toEqual([1, 0, 0]);
+    expect(unpackMetalRough(rows[31])).toEqual([1, 2048 / 4095]);
+    expect([rows[16], rows[21], rows[26], rows[28], rows[29], rows[30]]).toEqual([1, 1, 1, 1, 2, 3]);
+    expect(Array.from(rows.subarray(0, 16))).toEqual(new Array(16).fill(0));
+    // Written again unchanged: no change (the table uploads nothing for it).
+    expect(writeCopyRow(rows, 16, object.modelMatrix(), object.material)).toBe(false);
+    object.position[0] = 1.5;
+    expect(writeCopyRow(rows, 16, object.modelMatrix(), object.material)).toBe(true);
+    expect(rows[28]).toBe(1.5);
+    object.material.roughness = 0.25;
+    expect(writeCopyRow(rows, 16, object.modelMatrix(), object.material)).toBe(true);
+    expect(unpackMetalRough(rows[31])[1]).toBeCloseTo(0.25, 3);
+    (object.material.color as Float32Array)[2] = 0.5;
+    expect(writeCopyRow(rows, 16, object.modelMatrix(), object.material)).toBe(true);
+    expect(rows[27]).toBe(0.5);
+  });
+
+  it('gathers opaque and masked materials by affine, unmirrored matrices only', () => {
+    const plain = new MeshObject(box);
+    expect(gathers(plain.material, plain.modelMatrix())).toBe(true);
+    expect(gathers({ ...plain.material, alphaMode: 'mask' }, plain.modelMatrix())).toBe(true);
+    expect(gathers({ ...plain.material, alphaMode: 'blend' }, plain.modelMatrix())).toBe(false);
+    expect(gathers({ ...plain.material, transmission: 0.5 }, plain.modelMatrix())).toBe(false);
+    const mirrored = new MeshObject(box, { scale: [-1, 1, 1] });
+    expect(gathers(mirrored.material, mirrored.modelMatrix())).toBe(false);
+    const projective = mat4.create();
+    projective[11] = -1;
+    expect(gathers(plain.material, projective)).toBe(false);
   });
 
   it('moves a material edited in place to its new class on the next frame, without changing the old class', () => {
@@ -87,7 +113,7 @@ describe('material classes (gathered draws)', () => {
 });
 
 describe('copy groups', () => {
-  it('lists groups class by class, packs the matrices of groups of two or more, and empties', () => {
+  it('lists groups class by class, packs the slots of groups of two or more, and empties', () => {
     const classes = new MaterialClasses();
     classes.beginFrame();
     const groups = new CopyGroups();
@@ -95,24 +121,27 @@ describe('copy groups', () => {
     // Plain on the box, glowing on the box, plain on the other box, plain on the box, glowing on the box.
     const made: [typeof box, string][] = [[box, '#000000'], [box, '#400000'], [other, '#000000'], [box, '#000000'], [box, '#400000']];
     const objects = made.map(([geometry, emissive], i) => new MeshObject(geometry, { emissive, position: [i, 0, 0] }));
-    for (const object of objects) groups.add(object, object.geometry, object.material, classes.classOf(object.material), object.modelMatrix(), false);
+    objects.forEach((object, slot) => groups.add(slot, object.geometry, classes.classOf(object.material)));
     expect(groups.pending).toBe(5);
     // Both plain groups first (the class met first), then the glowing one.
-    expect(groups.pack()).toBe(64);
+    expect(groups.pack()).toBe(4);
     expect(groups.length).toBe(3);
     expect([0, 1, 2].map((i) => [groups.group(i).data === box, groups.group(i).count])).toEqual([[true, 2], [false, 1], [true, 2]]);
-    // The plain box's copies (translations 0 and 3), then the glowing box's (1 and 4); the lone one is not packed.
-    expect([0, 1, 2, 3].map((k) => groups.packed[k * 16 + 12])).toEqual([0, 3, 1, 4]);
+    // The plain box's slots (0 and 3), then the glowing box's (1 and 4); the lone one is not packed.
+    expect(Array.from(groups.packed.subarray(0, 4))).toEqual([0, 3, 1, 4]);
     groups.clear();
     expect(groups.pending).toBe(0);
-    expect(groups.group(0).objects[0]).toBeNull();
+    expect(groups.pack()).toBe(0);
+    // The next pass: the same slots go to the same groups; a slot drawing another level goes to that geometry's group.
+    objects.forEach((object, slot) => groups.add(slot, slot === 3 ? other : object.geometry, classes.classOf(object.material)));
+    expect(groups.pack()).toBe(4);
+    expect([0, 1, 2].map((i) => [groups.group(i).data === box, groups.group(i).count])).toEqual([[true, 1], [false, 2], [true, 2]]);
+    expect(Array.from(groups.packed.subarray(0, 4))).toEqual([2, 3, 1, 4]);
+    groups.clear();
     // A group grows past its first storage.
-    const many = mat4.create();
-    for (let i = 0; i < 40; i++) groups.add(objects[0], box, objects[0].material, classes.classOf(objects[0].material), mat4.fromTranslation(many, [i, 0, 0]), true);
-    expect(groups.pack()).toBe(40 * 16);
+    for (let i = 0; i < 40; i++) groups.add(i, box, classes.classOf(objects[0].material));
+    expect(groups.pack()).toBe(40);
     expect(groups.length).toBe(1);
-    expect(groups.packed[39 * 16 + 12]).toBe(39);
-    // A colour pass's copies carry their material in the fourth row: #c8a060 (the default) in linear red.
-    expect(groups.packed[39 * 16 + 3]).toBeCloseTo(objects[0].material.color[0], 6);
+    expect(groups.packed[39]).toBe(39);
   });
 });
