@@ -31,6 +31,13 @@ export class CopyTable {
   private readonly classes: (MaterialClass | null)[] = [];
   /** Each gathered slot's material (null for the others). */
   private readonly materials: (MeshMaterial | null)[] = [];
+  /**
+   * Per slot, the last two geometries its object took holds for in gathered draws (a view and a
+   * reflection may draw different levels; GatheredDraws writes them): forgotten when the slot's
+   * object or class changes, so a match means the same object holds it still.
+   */
+  readonly held: (object | undefined)[] = [];
+  readonly heldBefore: (object | undefined)[] = [];
   /** How many slots the last {@link update} filled. */
   private count = 0;
   /** The slots changed since the last upload (-1: none): uploaded when a gathered draw binds the table. */
@@ -55,7 +62,6 @@ export class CopyTable {
     let last = -1;
     for (let i = 0; i < n; i++) {
       const object = objects[i];
-      this.objects[i] = object;
       let materialClass: MaterialClass | null = null;
       let gathered: MeshMaterial | null = null;
       if (enabled && object.visible && object instanceof MeshObject && object.draw === MeshObject.prototype.draw) {
@@ -70,6 +76,8 @@ export class CopyTable {
           }
         }
       }
+      if (this.objects[i] !== object || this.classes[i] !== materialClass) this.held[i] = this.heldBefore[i] = undefined;
+      this.objects[i] = object;
       this.classes[i] = materialClass;
       this.materials[i] = gathered;
     }
@@ -77,6 +85,7 @@ export class CopyTable {
       this.objects[i] = null;
       this.classes[i] = null;
       this.materials[i] = null;
+      this.held[i] = this.heldBefore[i] = undefined;
     }
     this.count = n;
     if (first >= 0) {

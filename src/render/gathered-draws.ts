@@ -8,7 +8,7 @@ import type { SceneObject } from '../scene/scene-object.js';
 import { CopyGroups, type CopyGroup } from './copy-groups.js';
 import { CopyTable } from './copy-table.js';
 import type { GpuUses } from './gpu-uses.js';
-import { MaterialClasses, type MaterialClass } from './material-classes.js';
+import { MaterialClasses } from './material-classes.js';
 
 const identity = mat4.create();
 const copyModel = mat4.create();
@@ -41,11 +41,8 @@ export class GatheredDraws {
   /** The slots of a pass's gathered draws, uploaded once a {@link draw}. */
   private readonly buffer: CopyBuffer;
   private readonly stats: FrameStats;
-  /** Per slot, what its object held at its last gathered draw (holdForCopies). */
-  private readonly heldBy: (SceneObject | undefined)[] = [];
-  private readonly heldData: (MeshData | undefined)[] = [];
-  private readonly heldClass: (MaterialClass | undefined)[] = [];
-  private readonly heldReleases: number[] = [];
+  /** GpuUses.releases when the table's holds were last known good (holdForCopies). */
+  private releases = 0;
 
   constructor(
     device: GLDevice,
@@ -68,10 +65,11 @@ export class GatheredDraws {
   beginFrame(objects: readonly SceneObject[], enabled: boolean): void {
     this.classes.beginFrame();
     this.table.update(objects, this.classes, enabled);
-    // Slots past the scene's end hold no object any more (nor keep one alive).
-    const n = objects.length;
-    if (this.heldBy.length > n) {
-      this.heldBy.length = this.heldData.length = this.heldClass.length = this.heldReleases.length = n;
+    // An object let go of since may have taken a hold with it: every slot holds again.
+    if (this.uses.releases !== this.releases) {
+      this.releases = this.uses.releases;
+      this.table.held.fill(undefined);
+      this.table.heldBefore.fill(undefined);
     }
   }
 
@@ -154,29 +152,32 @@ export class GatheredDraws {
   /**
    * Every object of the group holds the mesh and textures the group's draw used, as it would
    * have by drawing alone: the first object leaving the scene must not free what the rest draw.
-   * An object that held this geometry in this class at its last gathered draw from the same
-   * slot, with no object let go of since (GpuUses.releases), holds them still: a few array reads
-   * instead of the holds' lookups. `from`: the first copy to hold (1 when the group's draw set up
-   * the first one's).
+   * A slot whose object holds this geometry for a gathered draw already (CopyTable.held and
+   * heldBefore, its last two: kept while the slot's object and class stay and no object is let
+   * go of, GpuUses.releases) holds its textures too (they are its class's): two array reads
+   * instead of the holds' lookups.
+   * `from`: the first copy to hold (1 when the group's draw set up the first one's).
    */
   private holdForCopies(group: CopyGroup, material: MeshMaterial, from: number): void {
-    const releases = this.uses.releases;
     const table = this.table;
+    const held = table.held;
+    const heldBefore = table.heldBefore;
     const data = group.data;
-    const materialClass = group.materialClass;
+    const slots = group.slots;
     for (let k = from; k < group.count; k++) {
-      const slot = group.slots[k];
+      const slot = slots[k];
+      if (held[slot] === data || heldBefore[slot] === data) continue;
       const object = table.object(slot);
-      if (this.heldBy[slot] === object && this.heldData[slot] === data && this.heldClass[slot] === materialClass && this.heldReleases[slot] === releases) continue;
       this.uses.mesh(object, data);
+      let holdsAll = true;
       for (let i = 0; i < MATERIAL_MAPS.length; i++) {
         const texture = material[MATERIAL_MAPS[i]];
-        if (texture) this.uses.texture(object, texture);
+        // A texture left for a later frame's upload budget is held when it is asked for again.
+        if (texture && this.uses.texture(object, texture) === null) holdsAll = false;
       }
-      this.heldBy[slot] = object;
-      this.heldData[slot] = data;
-      this.heldClass[slot] = materialClass;
-      this.heldReleases[slot] = releases;
+      if (!holdsAll) continue;
+      heldBefore[slot] = held[slot];
+      held[slot] = data;
     }
   }
 }
