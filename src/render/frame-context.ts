@@ -146,10 +146,13 @@ export class FrameContext implements DrawContext, LitPass, DrawPreparer {
    * copy table does not admit it (then draw it as any object).
    */
   gatherObject(slot: number, object: MeshObject, pixelRadius: number): boolean {
-    return this.gathered.add(slot, object, object.geometryAt(pixelRadius, this.levelOfDetail));
+    const materialClass = this.gathered.classAt(slot, object);
+    if (materialClass === null) return false;
+    this.gathered.add(slot, object.geometryAt(pixelRadius, this.levelOfDetail), materialClass);
+    return true;
   }
 
-  /** Draws what {@link drawMesh} gathered since the last call, in the pass state applied now (GatheredDraws.draw). */
+  /** Draws what {@link gatherObject} gathered since the last call, in the pass state applied now (GatheredDraws.draw). */
   drawGathered(): void {
     const drawing = this.object;
     try {

@@ -8,7 +8,7 @@ import type { SceneObject } from '../scene/scene-object.js';
 import { CopyGroups, type CopyGroup } from './copy-groups.js';
 import { CopyTable } from './copy-table.js';
 import type { GpuUses } from './gpu-uses.js';
-import { MaterialClasses } from './material-classes.js';
+import { MaterialClasses, type MaterialClass } from './material-classes.js';
 
 const identity = mat4.create();
 const copyModel = mat4.create();
@@ -73,15 +73,14 @@ export class GatheredDraws {
     }
   }
 
-  /**
-   * Gathers the draw of `data` by `object`, the scene's `slot`-th; false, gathering nothing,
-   * when the frame's table does not admit it (then draw it as any object).
-   */
-  add(slot: number, object: SceneObject, data: MeshData): boolean {
-    const materialClass = this.table.classAt(slot, object);
-    if (materialClass === null) return false;
+  /** The class `object`, the scene's `slot`-th, gathers in this frame; null when the frame's table does not admit it (then draw it as any object). */
+  classAt(slot: number, object: SceneObject): MaterialClass | null {
+    return this.table.classAt(slot, object);
+  }
+
+  /** Gathers the draw of `data` by the object in `slot`, admitted in `materialClass` ({@link classAt}). */
+  add(slot: number, data: MeshData, materialClass: MaterialClass): void {
     this.groups.add(slot, data, materialClass);
-    return true;
   }
 
   /**
