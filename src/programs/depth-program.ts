@@ -32,9 +32,6 @@ class DepthVariant {
   /** The skinning and morphing uniforms of a deform variant; null for the others. */
   readonly deform: DeformUniforms | null;
 
-  /** Whether the copy table's sampler was pointed at its unit (COPIES variants). */
-  private copiesSetUp = false;
-
   constructor(readonly program: Program, device: GLDevice | null = null) {
     this.deform = device ? new DeformUniforms(device, program) : null;
     this.model = program.uniform('uModel');
@@ -42,14 +39,12 @@ class DepthVariant {
     this.color = program.uniform('uColor');
     this.clipPlane = program.uniform('uClipPlane');
   }
+}
 
-  /** Points a COPIES variant's copy table sampler at its unit (once). */
-  setUpCopies(device: GLDevice): void {
-    if (this.copiesSetUp) return;
-    this.copiesSetUp = true;
-    this.program.use();
-    device.gl.uniform1i(this.program.uniform('uCopies'), COPY_TABLE_UNIT);
-  }
+/** Points a COPIES variant's copy table sampler at its unit, once, as it is made. */
+function readCopyTable(variant: DepthVariant, device: GLDevice): void {
+  variant.program.use();
+  device.gl.uniform1i(variant.program.uniform('uCopies'), COPY_TABLE_UNIT);
 }
 
 /** The alpha-mask variant: the depth variant plus what decides a cut-out. */
@@ -127,12 +122,32 @@ export class DepthProgram {
    */
   bindInstanced(viewProjection: ReadonlyMat4, deforms: boolean, copies = false): void {
     const slot = copies ? 4 : deforms ? 1 : 0;
-    const v = (this.instanced[slot] ??= new DepthVariant(
-      new Program(this.device, copies ? 'depth (gathered copies)' : deforms ? 'depth (instanced, deform)' : 'depth (instanced)', withDefines(DEPTH_VERTEX, 'INSTANCED', ...(copies ? ['COPIES'] : deforms ? ['DEFORM'] : [])), DEPTH_FRAGMENT),
-      deforms ? this.device : null,
-    ));
-    if (copies) v.setUpCopies(this.device);
+    let v = this.instanced[slot];
+    if (v === null) {
+      v = new DepthVariant(
+        new Program(this.device, copies ? 'depth (gathered copies)' : deforms ? 'depth (instanced, deform)' : 'depth (instanced)', withDefines(DEPTH_VERTEX, 'INSTANCED', ...(copies ? ['COPIES'] : deforms ? ['DEFORM'] : [])), DEPTH_FRAGMENT),
+        deforms ? this.device : null,
+      );
+      if (copies) readCopyTable(v, this.device);
+      this.instanced[slot] = v;
+    }
     this.use(v, viewProjection);
+  }
+
+  /** The alpha-masked variant that reads a matrix a copy (`copies`: from the copy table), made on first use. */
+  private instancedMask(copies: boolean, deforms: boolean): MaskVariant {
+    const slot = copies ? 5 : deforms ? 3 : 2;
+    let v = this.instanced[slot] as MaskVariant | null;
+    if (v === null) {
+      v = new MaskVariant(
+        this.device,
+        new Program(this.device, copies ? 'depth (alpha mask, gathered copies)' : deforms ? 'depth (alpha mask, instanced, deform)' : 'depth (alpha mask, instanced)', withDefines(DEPTH_VERTEX_MASK, 'INSTANCED', ...(copies ? ['COPIES'] : deforms ? ['DEFORM'] : [])), DEPTH_FRAGMENT_MASK),
+        deforms,
+      );
+      if (copies) readCopyTable(v, this.device);
+      this.instanced[slot] = v;
+    }
+    return v;
   }
 
   private use(v: DepthVariant, viewProjection: ReadonlyMat4): void {
@@ -150,17 +165,11 @@ export class DepthProgram {
    */
   bindMasked(viewProjection: ReadonlyMat4, material: MeshMaterial, map: GpuTexture | null, vertexColors: boolean, deforms = false, instancing: Instancing = 0): void {
     const gl = this.device.gl;
-    const copies = instancing === GATHERED;
     const v = instancing !== 0
-      ? ((this.instanced[copies ? 5 : deforms ? 3 : 2] ??= new MaskVariant(
-          this.device,
-          new Program(this.device, copies ? 'depth (alpha mask, gathered copies)' : deforms ? 'depth (alpha mask, instanced, deform)' : 'depth (alpha mask, instanced)', withDefines(DEPTH_VERTEX_MASK, 'INSTANCED', ...(copies ? ['COPIES'] : deforms ? ['DEFORM'] : [])), DEPTH_FRAGMENT_MASK),
-          deforms,
-        )) as MaskVariant)
+      ? this.instancedMask(instancing === GATHERED, deforms)
       : deforms
         ? (this.maskingDeformed ??= new MaskVariant(this.device, new Program(this.device, 'depth (alpha mask, deform)', withDefines(DEPTH_VERTEX_MASK, 'DEFORM'), DEPTH_FRAGMENT_MASK), true))
         : (this.masking ??= new MaskVariant(this.device, new Program(this.device, 'depth (alpha mask)', DEPTH_VERTEX_MASK, DEPTH_FRAGMENT_MASK), false));
-    if (copies) v.setUpCopies(this.device);
     this.use(v, viewProjection);
     gl.uniform1f(v.opacity, material.opacity);
     gl.uniform1f(v.alphaCutoff, material.alphaCutoff ?? 0.5);

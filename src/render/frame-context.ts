@@ -146,7 +146,7 @@ export class FrameContext implements DrawContext, LitPass, DrawPreparer {
    * copy table does not admit it (then draw it as any object).
    */
   gatherObject(slot: number, object: MeshObject, pixelRadius: number): boolean {
-    const materialClass = this.gathered.classAt(slot, object);
+    const materialClass = this.gathered.table.classAt(slot, object);
     if (materialClass === null) return false;
     this.gathered.add(slot, object.geometryAt(pixelRadius, this.levelOfDetail), materialClass);
     return true;

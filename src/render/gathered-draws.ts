@@ -73,12 +73,7 @@ export class GatheredDraws {
     }
   }
 
-  /** The class `object`, the scene's `slot`-th, gathers in this frame; null when the frame's table does not admit it (then draw it as any object). */
-  classAt(slot: number, object: SceneObject): MaterialClass | null {
-    return this.table.classAt(slot, object);
-  }
-
-  /** Gathers the draw of `data` by the object in `slot`, admitted in `materialClass` ({@link classAt}). */
+  /** Gathers the draw of `data` by the object in `slot`, admitted in `materialClass` (the table's CopyTable.classAt). */
   add(slot: number, data: MeshData, materialClass: MaterialClass): void {
     this.groups.add(slot, data, materialClass);
   }
