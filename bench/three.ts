@@ -5,6 +5,9 @@ import { TeapotGeometry } from 'three/examples/jsm/geometries/TeapotGeometry.js'
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
 import type { Runner } from './pm.js';
+
+/** The anisotropic samples planar-mirror's textures take by default (src/scene/texture.ts). */
+const ELEMENT_ANISOTROPY = 8;
 import { blurReflector } from './three-blur.js';
 import { singleBounce, threeRunner, threeStage } from './three-stage.js';
 import {
@@ -39,9 +42,15 @@ export async function create(canvas: HTMLCanvasElement, variant: Variant): Promi
   if (variant.model || variant.walker) {
     const gltf = await new GLTFLoader().loadAsync(variant.walker ? WALKER_URL : MODEL_URL);
     model = gltf.scene;
+    // planar-mirror filters textures with 8 anisotropic samples by default (Texture's
+    // `anisotropy`); three.js's default is 1: equal quality takes its textures to the same.
+    const anisotropy = Math.min(ELEMENT_ANISOTROPY, renderer.capabilities.getMaxAnisotropy());
     model.traverse((object: Object3D) => {
       object.castShadow = true;
       object.receiveShadow = true; // planar-mirror's lit shader always self-shadows
+      const material = (object as Mesh).material as MeshStandardMaterial | undefined;
+      if (material === undefined) return;
+      for (const map of [material.map, material.normalMap, material.roughnessMap, material.metalnessMap, material.aoMap, material.emissiveMap]) if (map) map.anisotropy = anisotropy;
     });
     scene.add(model);
     if (variant.walker) {

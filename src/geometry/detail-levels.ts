@@ -63,13 +63,16 @@ export function buildDetailLevels(simplify: Simplify, mesh: MeshData, radius: nu
 
 /**
  * {@link buildDetailLevels} one level at a time, finest first: a caller may yield between
- * levels (the first of a mesh of 100,000 triangles takes tens of milliseconds).
+ * levels (the first of a mesh of 100,000 triangles takes tens of milliseconds). `weighNormals`
+ * false: positions alone decide, for levels that shade with the full mesh's normals from a
+ * baked map (normal-bake.ts), whose vertex normals then matter to nothing but their shadows.
  */
-export function* detailLevelSteps(simplify: Simplify, mesh: MeshData, radius: number): Generator<DetailLevel, void, undefined> {
+export function* detailLevelSteps(simplify: Simplify, mesh: MeshData, radius: number, weighNormals = true): Generator<DetailLevel, void, undefined> {
   if (!canHaveDetailLevels(mesh) || !(radius > 0)) return;
   const full = Uint32Array.from(mesh.indices);
   const limit = (radius * MAX_RELATIVE_ERROR) / SIMPLIFIER_ERROR_MARGIN;
-  const weights = [NORMAL_WEIGHT, NORMAL_WEIGHT, NORMAL_WEIGHT];
+  const weight = weighNormals ? NORMAL_WEIGHT : 0;
+  const weights = [weight, weight, weight];
   let triangles = full.length / 3;
   for (let made = 0; made < MAX_LEVELS && triangles >= 2 * FLOOR_TRIANGLES; made++) {
     const target = 3 * Math.max(FLOOR_TRIANGLES, Math.floor(triangles / 2));

@@ -5,12 +5,11 @@ import type { GLDevice } from './gl-device.js';
 import type { GpuResource } from './gpu-cache.js';
 import { STRIPED_TEXELS, TextureStrips } from './texture-strips.js';
 
-const MAX_ANISOTROPY = 8;
 /** EXT_texture_filter_anisotropic's enum (the same in every implementation). */
 const TEXTURE_MAX_ANISOTROPY_EXT = 0x84fe;
 
 /**
- * A {@link Texture} on the GPU: mipmapped, trilinear, anisotropic (up to 8x) where
+ * A {@link Texture} on the GPU: mipmapped, trilinear, anisotropic (its `anisotropy`, 8 by default) where
  * EXT_texture_filter_anisotropic exists; sRGB images in SRGB8_ALPHA8, so sampling returns
  * linear light. Not premultiplied: the lit shader multiplies alpha itself.
  */
@@ -62,7 +61,7 @@ export class GpuTexture implements GpuResource {
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, wrapMode(gl, source.wrapU));
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, wrapMode(gl, source.wrapV));
-    if (most > 0) gl.texParameterf(gl.TEXTURE_2D, TEXTURE_MAX_ANISOTROPY_EXT, Math.min(MAX_ANISOTROPY, most));
+    if (most > 0 && source.anisotropy > 1) gl.texParameterf(gl.TEXTURE_2D, TEXTURE_MAX_ANISOTROPY_EXT, Math.min(source.anisotropy, most));
   }
 
   /**

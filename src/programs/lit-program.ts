@@ -11,7 +11,7 @@ import { DEFAULT_SHADOW_MAP_SIZE } from '../gl/shadow-target.js';
 import { keepsAll } from '../math/plane.js';
 import type { GLDevice } from '../gl/gl-device.js';
 import type { Program } from '../gl/program.js';
-import { DEFORMS, DISCARDS, litFeatures, litVariantProgram, PUNCTUAL, TONE_SHIFT, VARIANT_COUNT, type Instancing, type VertexInputs } from './lit-variant-program.js';
+import { DEFORMS, DISCARDS, litFeatures, litVariantProgram, OBJECT_NORMALS, PUNCTUAL, TONE_SHIFT, VARIANT_COUNT, type Instancing, type VertexInputs } from './lit-variant-program.js';
 import type { PunctualLightSet } from '../scene/punctual-lights.js';
 import { extensionCode } from '../extension-code.js';
 import { shadowFilterTexel, type LightingSettings } from '../scene/lighting.js';
@@ -92,7 +92,7 @@ export class LitProgram {
     // The lights' code comes with the glTF pipeline (extension-code.ts): none, no lights.
     const lights = this.punctual !== null && this.punctual.count > 0 && extensionCode.punctual !== null ? PUNCTUAL : 0;
     const tone = this.scalars[3] << TONE_SHIFT;
-    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | instanced | lights | features | tone | (features === 0 ? inputs : 0));
+    const v = this.variant((discards || !keepsAll(pass.clipPlane) ? DISCARDS : 0) | (deforms ? DEFORMS : 0) | instanced | lights | features | tone | (features === 0 ? inputs : inputs & OBJECT_NORMALS));
     if (v === null) return false;
     this.current = v;
     v.program.use();

@@ -38,17 +38,27 @@ export const LEAN = 2048;
  * each copy's colour, metalness and roughness from its matrix's fourth row.
  */
 export const COPIES = 4096;
-export const VARIANT_COUNT = 8192;
+/**
+ * A draw whose normal map is object-space (scene/baked-normals.ts: a simplified level shading
+ * with its full mesh's baked normals): the map replaces the interpolated normal, through the
+ * model's normal matrix, and no tangent frame is needed (with LEAN, only the first uv set is
+ * passed on).
+ */
+export const OBJECT_NORMALS = 8192;
+export const VARIANT_COUNT = 16384;
 /** Gathered copies: INSTANCES | COPIES. */
 export const GATHERED = (INSTANCES | COPIES) as 4100;
 /** How a draw's copies are placed: 0 (one copy), INSTANCES (an instanced mesh's), GATHERED. */
 export type Instancing = 0 | typeof INSTANCES | typeof GATHERED;
-/** Which vertex inputs a draw passes to its pixels: {@link BARE}, {@link LEAN}, or 0 for all. */
-export type VertexInputs = 0 | typeof BARE | typeof LEAN;
+/**
+ * Which vertex inputs a draw passes to its pixels: {@link BARE}, {@link LEAN}, or 0 for all;
+ * with {@link OBJECT_NORMALS} (not with BARE) for an object-space normal map.
+ */
+export type VertexInputs = 0 | typeof BARE | typeof LEAN | typeof OBJECT_NORMALS | (typeof LEAN | typeof OBJECT_NORMALS);
 
 /** A variant's name in shader errors, from its bits. */
 function variantLabel(index: number): string {
-  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? (index & COPIES ? 'gathered copies' : 'instanced') : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : '', index & BARE ? 'bare' : '', index & LEAN ? 'lean' : ''];
+  const traits = [index & DEFORMS ? 'deform' : '', index & INSTANCES ? (index & COPIES ? 'gathered copies' : 'instanced') : '', index & DISCARDS ? 'discard' : '', index & PUNCTUAL ? 'punctual lights' : '', index & BARE ? 'bare' : '', index & LEAN ? 'lean' : '', index & OBJECT_NORMALS ? 'object-space normals' : ''];
   for (const [bit, name] of FEATURE_DEFINES) traits.push(index & bit ? name.toLowerCase() : '');
   const named = traits.filter(Boolean);
   return named.length ? `lit (${named.join(', ')})` : 'lit';
@@ -62,7 +72,7 @@ export function litVariantProgram(device: GLDevice, index: number, deferred: boo
   const inputs = index & BARE ? 'BARE' : index & LEAN ? 'LEAN' : '';
   const defines = [index & DEFORMS ? 'DEFORM' : '', index & INSTANCES ? 'INSTANCED' : '', index & COPIES ? 'COPIES' : '', inputs].filter(Boolean);
   const vertex = withDefines(LIT_VERTEX, ...defines);
-  let fragment = withDefines(index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT, `TONE_MAPPING_FIXED ${(index & TONE_BITS) >> TONE_SHIFT}`, ...(inputs ? [inputs] : []), ...(index & COPIES ? ['COPIES'] : []));
+  let fragment = withDefines(index & DISCARDS ? LIT_FRAGMENT_DISCARD : LIT_FRAGMENT, `TONE_MAPPING_FIXED ${(index & TONE_BITS) >> TONE_SHIFT}`, ...(inputs ? [inputs] : []), ...(index & COPIES ? ['COPIES'] : []), ...(index & OBJECT_NORMALS ? ['OBJECT_NORMALS'] : []));
   const features = litFeatures(index);
   // The extensions' maps take slots 5 to 13.
   if (features !== 0) fragment = withDefines(fragment, 'MAP_SLOTS 14', ...FEATURE_DEFINES.filter(([bit]) => features & bit).map(([, name]) => name));
@@ -71,5 +81,5 @@ export function litVariantProgram(device: GLDevice, index: number, deferred: boo
 
 /** The material-extension bits of variant `index` (physical-features.ts). */
 export function litFeatures(index: number): number {
-  return index & ~(DISCARDS | DEFORMS | INSTANCES | COPIES | PUNCTUAL | TONE_BITS | BARE | LEAN);
+  return index & ~(DISCARDS | DEFORMS | INSTANCES | COPIES | PUNCTUAL | TONE_BITS | BARE | LEAN | OBJECT_NORMALS);
 }

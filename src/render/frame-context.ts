@@ -11,7 +11,8 @@ import { KEEP_ALL_PLANE } from '../math/plane.js';
 import { projectedRadius } from '../math/projected-radius.js';
 import { DepthProgram } from '../programs/depth-program.js';
 import { LitProgram, type LitPass } from '../programs/lit-program.js';
-import { BARE, GATHERED, INSTANCES, LEAN } from '../programs/lit-variant-program.js';
+import { BARE, GATHERED, INSTANCES, LEAN, OBJECT_NORMALS, type VertexInputs } from '../programs/lit-variant-program.js';
+import { isObjectSpaceNormalMap } from '../scene/baked-normals.js';
 import type { DrawContext, PassKind } from '../scene/draw-context.js';
 import { CLEARCOAT_NORMAL_MAP_SLOT, MATERIAL_MAPS, NORMAL_MAP_SLOT, type MeshMaterial } from '../scene/material.js';
 import type { Texture } from '../scene/texture.js';
@@ -223,10 +224,13 @@ export class FrameContext implements DrawContext, LitPass, DrawPreparer {
         mapped = true;
         if (texture!.uvSet === 1) secondUvs = true;
       }
-      if (maps[NORMAL_MAP_SLOT] !== null && material.normalMap) mesh.ensureTangents(material.normalMap.uvSet);
+      // An object-space normal map (a level's baked normals) needs no tangent frame.
+      const objectNormals = maps[NORMAL_MAP_SLOT] !== null && isObjectSpaceNormalMap(material.normalMap);
+      if (maps[NORMAL_MAP_SLOT] !== null && material.normalMap && !objectNormals) mesh.ensureTangents(material.normalMap.uvSet);
       if (maps[CLEARCOAT_NORMAL_MAP_SLOT] !== null && material.clearcoatNormalMap) mesh.ensureTangents(material.clearcoatNormalMap.uvSet);
+      const tangentSpace = maps[NORMAL_MAP_SLOT] !== null && !objectNormals;
+      const inputs = ((mesh.hasColors ? 0 : !mapped ? BARE : secondUvs || tangentSpace ? 0 : LEAN) | (objectNormals ? OBJECT_NORMALS : 0)) as VertexInputs;
       // Left out while its program compiles, in a frame that waits for no compile (gl/warm-budget.ts).
-      const inputs = mesh.hasColors ? 0 : !mapped ? BARE : secondUvs || maps[NORMAL_MAP_SLOT] !== null ? 0 : LEAN;
       if (!this.lit.bindPass(this, material.alphaMode === 'mask', deforms, instancing, features, inputs)) return null;
       this.lit.setDraw(model, material, null, maps, mesh.hasColors);
       if (gpuDeformation) this.lit.setDeformation(mesh, gpuDeformation);

@@ -2,6 +2,9 @@ import { vec4 } from 'gl-matrix';
 import { boundingSphere } from '../geometry/bounding-sphere.js';
 import { canHaveDetailLevels, chooseDetailLevel, detailLevelSteps, type DetailLevel, type Simplify } from '../geometry/detail-levels.js';
 import type { MeshData } from '../geometry/mesh-data.js';
+import { normalBakeSteps, type NormalBake } from '../geometry/normal-bake.js';
+import { bakedNormalTexture } from './baked-normals.js';
+import type { Texture } from './texture.js';
 
 // The simpler levels of each MeshData, made once and shared by every object and element that
 // draws it. Made off the frame: asked for when a MeshObject joins a scene (and by a draw that
@@ -19,7 +22,10 @@ export const DETAIL_PIXEL_ERROR = 0.5;
 /** The answer for a mesh without levels, and for one whose levels are still being made. */
 const NONE: readonly DetailLevel[] = [];
 const levelsOf = new WeakMap<MeshData, readonly DetailLevel[]>();
-const queue: MeshData[] = [];
+/** The full mesh's normals baked over its uvs, for meshes whose levels shade with them (positional levels). */
+const bakedNormalsOf = new WeakMap<MeshData, Texture>();
+/** Meshes waiting for levels, and whether each asked for baked normals. */
+const queue: { mesh: MeshData; bake: boolean }[] = [];
 const bounds = vec4.create();
 let simplifier: Promise<Simplify | null> | null = null;
 let working = false;
@@ -50,11 +56,25 @@ async function work(): Promise<void> {
     const simplify = await loadSimplifier();
     let taskStart = performance.now();
     while (queue.length > 0) {
-      const mesh = queue.shift()!;
+      const { mesh, bake } = queue.shift()!;
       if (simplify === null) continue;
       const levels: DetailLevel[] = [];
       try {
-        for (const level of detailLevelSteps(simplify, mesh, boundingSphere(bounds, mesh.positions)[3])) {
+        // The bake first: its levels are chosen by positions alone, so none may show before it.
+        let baked = false;
+        if (bake) {
+          const steps = normalBakeSteps(mesh);
+          let step = steps.next();
+          for (; !step.done; step = steps.next()) {
+            if (performance.now() - taskStart < TASK_MS) continue;
+            await nextTask();
+            taskStart = performance.now();
+          }
+          const texture = step.value === null ? null : bakedTexture(step.value);
+          if (texture !== null) bakedNormalsOf.set(mesh, texture);
+          baked = texture !== null;
+        }
+        for (const level of detailLevelSteps(simplify, mesh, boundingSphere(bounds, mesh.positions)[3], !baked)) {
           levels.push(level);
           levelsOf.set(mesh, levels.slice());
           if (performance.now() - taskStart < TASK_MS) continue;
@@ -70,6 +90,15 @@ async function work(): Promise<void> {
   }
 }
 
+/** The bake as a texture; null where none can be made (no ImageData outside a browser): its levels then weigh normals. */
+function bakedTexture(bake: NormalBake): Texture | null {
+  try {
+    return bakedNormalTexture(bake);
+  } catch {
+    return null;
+  }
+}
+
 function nextTask(): Promise<void> {
   return new Promise((resolve) => setTimeout(resolve, 0));
 }
@@ -77,9 +106,11 @@ function nextTask(): Promise<void> {
 /**
  * The simpler levels of `mesh` (finest first), or an empty list while they are being made or
  * when it has none (too small, deformed, or no simplifier). The first call for a mesh starts
- * making them.
+ * making them; `bakeNormals` (that first call's): bake the mesh's normals over its uvs
+ * (normal-bake.ts) and, where that works (a layout without overlaps), choose the levels by
+ * their positions alone, for draws that shade with the bake ({@link bakedNormals}).
  */
-export function detailLevels(mesh: MeshData): readonly DetailLevel[] {
+export function detailLevels(mesh: MeshData, bakeNormals = false): readonly DetailLevel[] {
   const known = levelsOf.get(mesh);
   if (known !== undefined) return known;
   if (!canHaveDetailLevels(mesh)) {
@@ -87,20 +118,28 @@ export function detailLevels(mesh: MeshData): readonly DetailLevel[] {
     return NONE;
   }
   levelsOf.set(mesh, NONE);
-  queue.push(mesh);
+  queue.push({ mesh, bake: bakeNormals && mesh.uvs !== undefined });
   void work();
   return NONE;
+}
+
+/** The object-space normal map baked from `mesh` for its levels, or null (none asked for, not made yet, or refused). */
+export function bakedNormals(mesh: MeshData): Texture | null {
+  return bakedNormalsOf.get(mesh) ?? null;
 }
 
 /**
  * What to draw of `mesh` (bounding radius `radius` in its own units) where its image is
  * `pixelRadius` pixels in radius: the coarsest level within {@link DETAIL_PIXEL_ERROR}, else
- * `mesh` itself (also while its levels are being made, which this starts).
+ * `mesh` itself (also while its levels are being made, which this starts). Levels chosen by
+ * their positions alone (a baked mesh's) are only for a draw that shades with the bake:
+ * `withBakedNormals` false gets the full mesh for those.
  */
-export function meshAtDetail(mesh: MeshData, pixelRadius: number, radius: number): MeshData {
+export function meshAtDetail(mesh: MeshData, pixelRadius: number, radius: number, withBakedNormals = false): MeshData {
   if (!(pixelRadius < Infinity)) return mesh;
-  const level = chooseDetailLevel(detailLevels(mesh), pixelRadius, radius, DETAIL_PIXEL_ERROR);
-  return level === null ? mesh : level.mesh;
+  const level = chooseDetailLevel(detailLevels(mesh, withBakedNormals), pixelRadius, radius, DETAIL_PIXEL_ERROR);
+  if (level === null || (!withBakedNormals && bakedNormalsOf.has(mesh))) return mesh;
+  return level.mesh;
 }
 
 /** What starts making the levels of an object made of parts (a GLTFModel), when it joins a scene. */

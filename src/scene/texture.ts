@@ -26,11 +26,19 @@ export interface TextureOptions {
   rotation?: number;
   /** How many times the image repeats along u and v. Default [1, 1]. */
   repeat?: readonly [number, number];
+  /**
+   * The most samples anisotropic filtering takes (sharper at grazing angles, dearer: on a
+   * software rasterizer 8 cost a quarter of a textured model's frame), 1 for none; the device's
+   * limit caps it. Default 8.
+   */
+  anisotropy?: number;
 }
 
 
 /** The largest width or height accepted (every WebGL2 device samples 4096²). */
 export const MAX_TEXTURE_SIZE = 4096;
+/** Anisotropic filtering's samples unless a texture says otherwise. */
+const DEFAULT_ANISOTROPY = 8;
 const WRAPS: readonly TextureWrap[] = ['repeat', 'clamp', 'mirror'];
 const COLOR_SPACES: readonly TextureColorSpace[] = ['srgb', 'linear'];
 
@@ -54,6 +62,8 @@ export class Texture {
   readonly uvTransform: Float32Array | null;
   readonly width: number;
   readonly height: number;
+  /** The most anisotropic filtering samples (1: none; the device's limit caps it). */
+  readonly anisotropy: number;
 
   /**
    * @throws PlanarMirrorError when the image has no pixels or is larger than
@@ -74,6 +84,10 @@ export class Texture {
     }
     const uvSet = options.uvSet ?? 0;
     if (uvSet !== 0 && uvSet !== 1) throw new PlanarMirrorError(`texture uvSet must be 0 or 1, got ${quoteText(String(uvSet))}`);
+    const anisotropy = options.anisotropy ?? DEFAULT_ANISOTROPY;
+    if (typeof anisotropy !== 'number' || !(anisotropy >= 1 && anisotropy <= 16)) {
+      throw new PlanarMirrorError(`texture anisotropy must be a number from 1 to 16, got ${quoteText(String(anisotropy))}`);
+    }
     const { width, height } = imageSize(image);
     if (!(width > 0 && height > 0)) throw new PlanarMirrorError('a texture image must have pixels (it is 0 x 0, or not loaded yet)');
     if (width > MAX_TEXTURE_SIZE || height > MAX_TEXTURE_SIZE) {
@@ -86,6 +100,7 @@ export class Texture {
     this.uvTransform = uvTransformOf(options);
     this.width = width;
     this.height = height;
+    this.anisotropy = anisotropy;
   }
 }
 

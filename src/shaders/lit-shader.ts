@@ -10,6 +10,7 @@ import { INSTANCE_CHUNK, INSTANCE_NORMAL_CHUNK } from './instance-chunk.js';
 import { LIT_VARYINGS_IN, LIT_VARYINGS_OUT } from './lit-varyings-chunk.js';
 import { COPY_MATERIAL_CHUNK, COPY_MATERIAL_OUT_CHUNK } from './copy-material-chunk.js';
 import { withDefines } from './shader-defines.js';
+import { NORMAL_CHUNK } from './normal-chunk.js';
 
 export const LIT_VERTEX = /* glsl */ `#version 300 es
 layout(location = 0) in vec3 position;
@@ -109,6 +110,11 @@ uniform float uShadows;
 uniform float uShadowTexel;
 uniform sampler2DShadow uShadowMap;
 uniform sampler2D uBRDFTable; // the split sum's (scale, bias) of f0 by (n.v, roughness)
+#ifdef OBJECT_NORMALS
+// The vertex shader's: an object-space normal map's normal goes to rendered space by them.
+uniform mat3 uNormalMatrix;
+uniform mat4 uReflection;
+#endif
 ${BRDF_CHUNK}
 ${ENVIRONMENT_CHUNK}
 ${OUTPUT_CHUNK}
@@ -136,33 +142,7 @@ vec2 mapUv(int i) {
   return (uUvTransforms[i] * vec3(uv, 1.0)).xy;
 }
 
-// The interpolated normal, turned to the viewer on back faces.
-vec3 surfaceNormal() {
-  vec3 n = normalize(vNormal);
-  // Two-sided: a back face seen through an opening is lit from its visible side.
-  return gl_FrontFacing ? n : -n;
-}
-
-// n bent by the tangent-space normal m, in the tangent frame (made orthonormal again after
-// interpolation).
-vec3 bentNormal(vec3 n, vec3 m) {
-  vec3 t = gl_FrontFacing ? vTangent : -vTangent;
-  vec3 b = gl_FrontFacing ? vBitangent : -vBitangent;
-  t -= n * dot(n, t);
-  if (dot(t, t) < 1e-12) return n;
-  t = normalize(t);
-  b = cross(n, t) * (dot(cross(n, t), b) < 0.0 ? -1.0 : 1.0);
-  return normalize(mat3(t, b, n) * m);
-}
-
-// The shading normal: the surface's, bent by the normal map.
-vec3 shadingNormal() {
-  vec3 n = surfaceNormal();
-  if (!hasMap(2)) return n;
-  vec3 m = texture(uNormalMap, mapUv(2)).xyz * 2.0 - 1.0;
-  m.xy *= uNormalScale;
-  return bentNormal(n, m);
-}
+${NORMAL_CHUNK}
 ${PHYSICAL_CHUNKS}
 ${COPY_MATERIAL_CHUNK}
 void main() {
@@ -190,7 +170,12 @@ void main() {
   float roughness = metalRoughness.y;
   // Specular anti-aliasing, as three.js and Filament: where the geometric normal turns within a
   // pixel (a small or curved surface), the lobe widens by as much, so highlights do not sparkle.
+#ifdef OBJECT_NORMALS
+  // The full mesh's normal turns as the baked one does, not as the level's larger triangles'.
+  vec3 geometric = n;
+#else
   vec3 geometric = normalize(vNormal);
+#endif
   vec3 dxy = max(abs(dFdx(geometric)), abs(dFdy(geometric)));
   float curvature = max(max(dxy.x, dxy.y), dxy.z);
   roughness = min(max(clamp(roughness, 0.0, 1.0), 0.045) + curvature, 1.0);

@@ -9,7 +9,10 @@
 
 const PUNCTUAL_CHUNK = /* glsl */ `
 // MAX_PUNCTUAL_LIGHTS is defined by the program with PUNCTUAL_LIGHTS (scene/punctual-lights.ts).
+// The lit shader declares it already where it reads an object-space normal map.
+#ifndef OBJECT_NORMALS
 uniform mat4 uReflection;
+#endif
 uniform int uPunctualCount;
 uniform vec4 uPunctualPosition[MAX_PUNCTUAL_LIGHTS];  // world xyz, w: 0 directional, 1 point, 2 spot
 uniform vec4 uPunctualDirection[MAX_PUNCTUAL_LIGHTS]; // where it shines (world, unit), w: range (0: none)

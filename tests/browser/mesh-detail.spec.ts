@@ -1,6 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { openPlayground } from './helpers/playground-page';
-import { differingPixels, frameStats, mountElement, openBlankPage, pixelAt, readPixels, type Pixels } from './helpers/element-page';
+import { differingPixels, frameStats, mountElement, openBlankPage, readPixels } from './helpers/element-page';
+import { changesBeyondEdges, settledTriangles } from './helpers/detail-levels';
 
 // MeshObjects whose images are small draw simplified levels of their geometry (made once per
 // geometry, off the frame), within half a pixel of the full surface: far fewer triangles, the
@@ -23,41 +24,6 @@ async function addField(page: Page): Promise<void> {
   }, SPHERES);
 }
 
-/**
- * Pixels of `after` that differ from `before` by more than `tolerance` and take no colour of
- * `before`'s 3 x 3 neighbourhood either: changes that are not an edge moving by under a pixel.
- */
-function changesBeyondEdges(before: Pixels, after: Pixels, tolerance: number): number {
-  const near = (p: number[], q: number[]) => Math.max(Math.abs(p[0] - q[0]), Math.abs(p[1] - q[1]), Math.abs(p[2] - q[2])) <= tolerance;
-  let count = 0;
-  for (let y = 0; y < after.height; y++) {
-    for (let x = 0; x < after.width; x++) {
-      const p = pixelAt(after, x, y);
-      let found = false;
-      for (let dy = -1; dy <= 1 && !found; dy++) {
-        for (let dx = -1; dx <= 1 && !found; dx++) {
-          const qx = x + dx, qy = y + dy;
-          if (qx >= 0 && qy >= 0 && qx < after.width && qy < after.height && near(p, pixelAt(before, qx, qy))) found = true;
-        }
-      }
-      if (!found) count++;
-    }
-  }
-  return count;
-}
-
-/** Draws until the triangle count stops falling (the levels are made between frames). */
-async function settledTriangles(page: Page): Promise<number> {
-  let last = Infinity;
-  for (let round = 0; round < 40; round++) {
-    const triangles = (await frameStats(page)).triangles;
-    if (triangles === last) return triangles;
-    last = triangles;
-    await page.waitForTimeout(100);
-  }
-  throw new Error(`the triangle count was still changing after 40 frames (${last})`);
-}
-
 function setLevelOfDetail(page: Page, on: boolean): Promise<void> {
   return page.evaluate((on) => {
     window.planarMirrorRenderer(document.querySelector('planar-mirror')!)!.settings.levelOfDetail = on;
@@ -69,14 +35,14 @@ test('small images of meshes draw simplified levels: far fewer triangles, the sa
   await mountElement(page, 'preset="none" paused plane="0 1 0 0" size="12 16" center="0 0 -6" alpha="0.5" camera-orbit="0 8 4" camera-target="0 0.5 -4"');
   await addField(page);
   await setLevelOfDetail(page, false);
-  const full = await settledTriangles(page);
+  const full = await settledTriangles(page, 40, 100);
   const fullImage = await readPixels(page);
   await page.locator('planar-mirror').screenshot({ path: testInfo.outputPath('full.png') });
   // Every sphere is drawn whole, at least in the view or its reflection.
   expect(full).toBeGreaterThanOrEqual(SPHERES * FULL_TRIANGLES);
 
   await setLevelOfDetail(page, true);
-  const simplified = await settledTriangles(page);
+  const simplified = await settledTriangles(page, 40, 100);
   const simplifiedImage = await readPixels(page);
   await page.locator('planar-mirror').screenshot({ path: testInfo.outputPath('simplified.png') });
   expect(simplified, 'triangles with levels of detail').toBeLessThan(full * 0.5);
@@ -106,14 +72,14 @@ test('a glTF model\'s primitives draw simplified levels where small: fewer trian
     document.querySelector('planar-mirror')!.model!.levelOfDetail = on;
   }, on);
   await setModelDetail(false);
-  const full = await settledTriangles(page);
+  const full = await settledTriangles(page, 40, 100);
   const fullImage = await readPixels(page);
   await page.locator('planar-mirror').screenshot({ path: testInfo.outputPath('vase-full.png') });
   // The view and the reflection each draw the whole primitive (the still scene's shadow map
   // was drawn once, before: a paused frame keeps it).
   expect(full).toBeGreaterThanOrEqual(2 * 6144);
   await setModelDetail(true);
-  const simplified = await settledTriangles(page);
+  const simplified = await settledTriangles(page, 40, 100);
   const simplifiedImage = await readPixels(page);
   await page.locator('planar-mirror').screenshot({ path: testInfo.outputPath('vase-simplified.png') });
   // The view and the reflection draw a level of it, under a quarter of its triangles here.
@@ -130,7 +96,7 @@ test('the playground\'s sphere field: 160 spheres whose far ones draw simplified
   const before = await page.evaluate(() => document.querySelector('planar-mirror')!.scene.objects.length);
   await page.click('#demo-field');
   expect(await page.evaluate(() => document.querySelector('planar-mirror')!.scene.objects.length)).toBe(before + 160);
-  const simplified = await settledTriangles(page);
+  const simplified = await settledTriangles(page, 40, 100);
   // The playground's "Levels of detail" switch: every object's and the model's levelOfDetail.
   await page.uncheck('#demo-detail');
   expect(await page.evaluate(() => {

@@ -12,7 +12,9 @@ import type { SceneObject } from '../../scene/scene-object.js';
 import type { ModelPart } from './model-part.js';
 import type { PunctualLight, PunctualLightSet } from '../../scene/punctual-lights.js';
 import { PoseBounds } from './pose-bounds.js';
-import { detailLevels, meshAtDetail, prepareDetailPartsOnAdd } from '../../scene/detail-library.js';
+import { detailLevels, prepareDetailPartsOnAdd } from '../../scene/detail-library.js';
+import { canShadeWithBakedNormals } from '../../scene/baked-normals.js';
+import { drawPartLevel } from './part-level.js';
 import { addModelLights } from './model-light-placement.js';
 
 const center = vec3.create();
@@ -133,7 +135,7 @@ export class GLTFModel implements SceneObject {
     this.worldSpheres = this.parts.map(() => vec4.create());
     this.syncParts();
     prepareDetailPartsOnAdd(this, () => {
-      if (this.levelOfDetail) for (const part of this.parts) if (!part.deformation && !part.instances) detailLevels(part.mesh);
+      if (this.levelOfDetail) for (const part of this.parts) if (!part.deformation && !part.instances) detailLevels(part.mesh, canShadeWithBakedNormals(part.material));
     });
   }
 
@@ -261,8 +263,7 @@ export class GLTFModel implements SceneObject {
       vec3.set(center, sphere[0], sphere[1], sphere[2]);
       if (!context.sphereVisible(center, sphere[3])) continue;
       if (part.instances) context.drawMesh(part.mesh, part.world, part.material, null, part.instances);
-      // The level for the part's own image (the shadow pass's radius is Infinity: the full part).
-      else if (simplify) context.drawMesh(meshAtDetail(part.mesh, context.sphereRadiusInPixels(center, sphere[3]), this.partSpheres[i][3]), part.world, part.material);
+      else if (simplify) drawPartLevel(context, part, context.sphereRadiusInPixels(center, sphere[3]), this.partSpheres[i][3]);
       else context.drawMesh(part.mesh, part.world, part.material);
     }
   }

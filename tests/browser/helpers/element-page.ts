@@ -27,7 +27,7 @@ export async function openBlankPage(page: Page): Promise<string[]> {
 }
 
 /** Puts one `<planar-mirror>` with these attributes (and inner HTML) on the page and waits for `load`. */
-export async function mountElement(page: Page, attributes: string, inner = ''): Promise<void> {
+export async function mountElement(page: Page, attributes: string, inner = '', width = WIDTH, height = HEIGHT): Promise<void> {
   await page.evaluate(
     async ([attributes, inner, width, height]) => {
       document.body.innerHTML = `<planar-mirror style="width:${width}px;height:${height}px" ${attributes}>${inner}</planar-mirror>`;
@@ -37,7 +37,7 @@ export async function mountElement(page: Page, attributes: string, inner = ''): 
         setTimeout(() => reject(new Error('no load event within 20 s')), 20_000);
       });
     },
-    [attributes, inner, WIDTH, HEIGHT] as const,
+    [attributes, inner, width, height] as const,
   );
 }
 
