@@ -108,17 +108,15 @@ interface Raster {
 /**
  * One edge's function, its ends taken in a fixed order (by x, then y), so that the two triangles
  * sharing the edge compute the same value at a texel, one with each sign: a texel centre on the
- * edge belongs to exactly one of them (the one for which `owns` is true), none to both.
+ * edge belongs to exactly one of them (the one whose `side` is +1), none to both.
  */
 class Edge {
   x0 = 0;
   y0 = 0;
   dx = 0;
   dy = 0;
-  /** +1 or -1: the sign that makes the value positive inside the triangle. */
+  /** +1 or -1: the sign that makes the value positive inside the triangle; +1 also owns a texel centre on the edge. */
   side = 1;
-  /** Whether a texel centre on the edge is this triangle's. */
-  owns = false;
 
   set(px: number, py: number, qx: number, qy: number, interiorSign: number): void {
     const swap = px > qx || (px === qx && py > qy);
@@ -127,7 +125,6 @@ class Edge {
     this.dx = swap ? px - qx : qx - px;
     this.dy = swap ? py - qy : qy - py;
     this.side = swap ? -interiorSign : interiorSign;
-    this.owns = this.side > 0;
   }
 
   /** The edge function at (x, y), positive inside the triangle; NaN-free for finite input. */
@@ -141,7 +138,7 @@ const edgeB = new Edge();
 const edgeC = new Edge();
 
 function inside(edge: Edge, value: number): boolean {
-  return value > 0 || (value === 0 && edge.owns);
+  return value > 0 || (value === 0 && edge.side > 0);
 }
 
 /** Writes triangle (a, b, c)'s interpolated normal into the texels whose centres it covers. */

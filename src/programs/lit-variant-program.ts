@@ -54,7 +54,9 @@ export type Instancing = 0 | typeof INSTANCES | typeof GATHERED;
  * Which vertex inputs a draw passes to its pixels: {@link BARE}, {@link LEAN}, or 0 for all;
  * with {@link OBJECT_NORMALS} (not with BARE) for an object-space normal map.
  */
-export type VertexInputs = 0 | typeof BARE | typeof LEAN | typeof OBJECT_NORMALS | (typeof LEAN | typeof OBJECT_NORMALS);
+export type VertexInputs = 0 | typeof BARE | typeof LEAN | typeof OBJECT_NORMALS | typeof LEAN_OBJECT_NORMALS;
+/** LEAN | OBJECT_NORMALS: a level's textured draw with baked normals. */
+export const LEAN_OBJECT_NORMALS = (LEAN | OBJECT_NORMALS) as 10240;
 
 /** A variant's name in shader errors, from its bits. */
 function variantLabel(index: number): string {

@@ -225,10 +225,11 @@ export class FrameContext implements DrawContext, LitPass, DrawPreparer {
         if (texture!.uvSet === 1) secondUvs = true;
       }
       // An object-space normal map (a level's baked normals) needs no tangent frame.
-      const objectNormals = maps[NORMAL_MAP_SLOT] !== null && isObjectSpaceNormalMap(material.normalMap);
-      if (maps[NORMAL_MAP_SLOT] !== null && material.normalMap && !objectNormals) mesh.ensureTangents(material.normalMap.uvSet);
+      const normalMap = maps[NORMAL_MAP_SLOT] !== null ? material.normalMap : null;
+      const objectNormals = isObjectSpaceNormalMap(normalMap);
+      if (normalMap && !objectNormals) mesh.ensureTangents(normalMap.uvSet);
       if (maps[CLEARCOAT_NORMAL_MAP_SLOT] !== null && material.clearcoatNormalMap) mesh.ensureTangents(material.clearcoatNormalMap.uvSet);
-      const tangentSpace = maps[NORMAL_MAP_SLOT] !== null && !objectNormals;
+      const tangentSpace = normalMap != null && !objectNormals;
       const inputs = ((mesh.hasColors ? 0 : !mapped ? BARE : secondUvs || tangentSpace ? 0 : LEAN) | (objectNormals ? OBJECT_NORMALS : 0)) as VertexInputs;
       // Left out while its program compiles, in a frame that waits for no compile (gl/warm-budget.ts).
       if (!this.lit.bindPass(this, material.alphaMode === 'mask', deforms, instancing, features, inputs)) return null;

@@ -28,7 +28,7 @@ export interface TextureOptions {
   repeat?: readonly [number, number];
   /**
    * The most samples anisotropic filtering takes (sharper at grazing angles, dearer: on a
-   * software rasterizer 8 cost a quarter of a textured model's frame), 1 for none; the device's
+   * software rasterizer 8 cost a tenth of a textured model's frame), 1 for none; the device's
    * limit caps it. Default 8.
    */
   anisotropy?: number;
