@@ -43,6 +43,8 @@ export class FrameContext implements DrawContext, LitPass, DrawPreparer {
   shadows = true;
   passSerial = 0;
   pixelRadius = Infinity;
+  /** The shadow pass's map texels to a world unit (ShadowPass sets it; 0 in colour passes). */
+  shadowTexelsPerUnit = 0;
   /** Pixels per unit of projected y over w on this frame's view (DrawQueue.beginFrame sets it). */
   pixelScale = 0;
   /** The pass's culling frustum, in its rendered space (set by {@link beginPass}). */
@@ -100,6 +102,7 @@ export class FrameContext implements DrawContext, LitPass, DrawPreparer {
     this.reflection = reflection;
     this.clipPlane = KEEP_ALL_PLANE;
     this.pixelRadius = Infinity;
+    this.shadowTexelsPerUnit = 0;
     this.passSerial++;
   }
 

@@ -3,6 +3,7 @@ import type { GLDevice } from '../gl/gl-device.js';
 import { createShadowTarget, shadowMapKey, type ShadowMapKey, type ShadowTarget } from '../gl/shadow-target.js';
 import { TargetHold } from '../gl/target-hold.js';
 import { createFrustumPlanes, frustumPlanes, sphereInFrustum } from '../math/frustum.js';
+import { texelsPerUnit } from '../math/map-texels.js';
 import { LitProgram } from '../programs/lit-program.js';
 import type { SceneObject } from '../scene/scene-object.js';
 import type { DirectionalLight } from './directional-light.js';
@@ -61,6 +62,7 @@ export class ShadowPass {
     state.clearDepth();
     const frustum = frustumPlanes(this.frustum, light.viewProjection);
     this.context.beginPass('shadow', 0, light.viewProjection, identity, frustum);
+    this.context.shadowTexelsPerUnit = texelsPerUnit(light.viewProjection, size);
     const culling = this.context.culling;
     const stats = this.device.stats;
     for (let i = 0; i < objects.length; i++) {

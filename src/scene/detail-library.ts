@@ -142,6 +142,19 @@ export function meshAtDetail(mesh: MeshData, pixelRadius: number, radius: number
   return level.mesh;
 }
 
+/**
+ * The shadow map's level of `mesh`, `texelsPerUnit` shadow-map texels to one of its units: the
+ * coarsest within {@link DETAIL_PIXEL_ERROR} texels, or null for the full mesh (also while its
+ * levels are being made; this starts none, a colour pass does). Any level will do, chosen by
+ * its normals or not: the map keeps depth alone.
+ */
+export function shadowLevel(mesh: MeshData, texelsPerUnit: number): DetailLevel | null {
+  const levels = levelsOf.get(mesh);
+  if (levels === undefined || levels.length === 0 || !(texelsPerUnit > 0)) return null;
+  // Errors are in the mesh's units: a sphere of radius 1 spans texelsPerUnit texels.
+  return chooseDetailLevel(levels, texelsPerUnit, 1, DETAIL_PIXEL_ERROR);
+}
+
 /** What starts making the levels of an object made of parts (a GLTFModel), when it joins a scene. */
 const partPreparers = new WeakMap<object, () => void>();
 

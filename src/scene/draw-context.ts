@@ -48,6 +48,14 @@ export interface DrawContext {
   readonly shadowMap: WebGLTexture | null;
   readonly shadows: boolean;
   /**
+   * In the shadow pass, how many shadow-map texels a world unit spans (0 in colour passes): an
+   * object may cast a simpler mesh where that moves its outline in the map by under half a
+   * texel, as a glTF model's parts cast their levels of detail. The map's depth offset (two
+   * texels' worth of each triangle's slope) and the receivers' bias cover a surface that far
+   * from the one drawn in colour, so it does not shadow itself.
+   */
+  readonly shadowTexelsPerUnit: number;
+  /**
    * The radius, in drawing-buffer pixels, of the object's bounding sphere as this colour pass
    * projects it (Infinity in the shadow pass, when the sphere is unknown, or when the camera is
    * inside it). An object may draw less detail when it is small: the built-in teapot switches

@@ -18,6 +18,7 @@ const vase = () => loadGLTF(new File([readFileSync(new URL('public/models/vase.g
 class RadiusContext {
   pass: PassKind = 'color';
   levelOfDetail = true;
+  shadowTexelsPerUnit = 0;
   pixels = 1e6;
   asked: number[] = [];
   drawn: MeshData[] = [];
@@ -63,21 +64,38 @@ describe('GLTFModel levels of detail', () => {
     expect(context.asked.at(-1)).toBeCloseTo(2 * boundingSphere(vec4.create(), model.parts[0].mesh.positions)[3], 5);
   });
 
-  it('draw every primitive whole in the shadow map, with the model\'s or the renderer\'s switch off', async () => {
+  it('cast the level within half a shadow-map texel, and every primitive whole with the model\'s or the renderer\'s switch off', async () => {
     const model = await vase();
     new Scene().add(model);
     await detailLevelsSettled();
     const full = model.parts[0].mesh.indices.length / 3;
+    const levels = detailLevels(model.parts[0].mesh);
     const context = new RadiusContext();
     context.pixels = 10;
     expect(drawnTriangles(model, context)).toBeLessThan(full);
+    // The shadow pass answers spheres with Infinity: its texels decide instead.
     context.pass = 'shadow';
+    expect(drawnTriangles(model, context), 'no texels known').toBe(full);
+    context.shadowTexelsPerUnit = 0.5 / levels[0].error / 1.01;
+    expect(drawnTriangles(model, context), 'the first level within half a texel').toBe(levels[0].mesh.indices.length / 3);
+    context.shadowTexelsPerUnit = 0.5 / levels[0].error * 1.01;
+    expect(drawnTriangles(model, context), 'the first level half a texel out').toBe(full);
+    context.shadowTexelsPerUnit = 1;
+    expect(drawnTriangles(model, context)).toBe(levels.at(-1)!.mesh.indices.length / 3);
+    // Under the model's scale of 2, a texel is half as much of the mesh.
+    model.scale[0] = model.scale[1] = model.scale[2] = 2;
+    model.modelMatrix();
+    context.shadowTexelsPerUnit = 0.5 / levels[0].error / 1.01;
     expect(drawnTriangles(model, context)).toBe(full);
-    context.pass = 'color';
     context.levelOfDetail = false;
+    context.shadowTexelsPerUnit = 1;
+    expect(drawnTriangles(model, context), 'the renderer\'s switch off').toBe(full);
+    context.pass = 'color';
     expect(drawnTriangles(model, context)).toBe(full);
     context.levelOfDetail = true;
     model.levelOfDetail = false;
     expect(drawnTriangles(model, context)).toBe(full);
+    context.pass = 'shadow';
+    expect(drawnTriangles(model, context), 'the model\'s switch off').toBe(full);
   });
 });
